@@ -1,0 +1,5 @@
+find_package(benchmark REQUIRED)
+
+add_executable(conditioning_bench conditioning_bench.cpp)
+target_link_libraries(conditioning_bench PRIVATE groundhog::conditioning benchmark::benchmark_main)
+groundhog_target_defaults(conditioning_bench)

@@ -1,0 +1,46 @@
+#pragma once
+
+#include <charconv>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <system_error>
+#include <vector>
+
+namespace groundhog::io {
+
+/// The shortest text that reads back as exactly the same double ("51", "24.99", "0.30000000000000004").
+std::string format_number(double value);
+/// A number with a fixed count of decimals, for CSV columns meant to be read by people too.
+std::string format_fixed(double value, int decimals);
+
+/// The whole word as a number, or nothing (no sign games, no trailing text).
+template <typename T>
+std::optional<T> parse_number(std::string_view word) {
+  T value{};
+  const char* end = word.data() + word.size();
+  const auto [ptr, error] = std::from_chars(word.data(), end, value);
+  if (error != std::errc() || ptr != end || word.empty()) return std::nullopt;
+  return value;
+}
+
+/// Walks a text line by line, skipping blank lines and lines starting with '#', splitting each into words
+/// at spaces, tabs and carriage returns. Line numbers start at 1.
+class LineReader {
+ public:
+  explicit LineReader(std::string_view text) : text_(text) {}
+
+  /// Moves to the next line with words; false at the end of the text.
+  bool next();
+  const std::vector<std::string_view>& words() const { return words_; }
+  /// The number of the current line (the last one read at the end of the text).
+  int number() const { return number_; }
+
+ private:
+  std::string_view text_;
+  std::size_t offset_ = 0;
+  int number_ = 0;
+  std::vector<std::string_view> words_;
+};
+
+}  // namespace groundhog::io

@@ -1,0 +1,48 @@
+#include <groundhog/io/text_format.h>
+
+#include <array>
+#include <cassert>
+
+namespace groundhog::io {
+
+std::string format_number(double value) {
+  std::array<char, 32> buffer{};
+  const auto result = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value);
+  assert(result.ec == std::errc());
+  return std::string(buffer.data(), result.ptr);
+}
+
+std::string format_fixed(double value, int decimals) {
+  std::array<char, 64> buffer{};
+  const auto result =
+      std::to_chars(buffer.data(), buffer.data() + buffer.size(), value, std::chars_format::fixed, decimals);
+  if (result.ec != std::errc()) return format_number(value);  // too large for fixed notation
+  std::string out(buffer.data(), result.ptr);
+  if (out.starts_with('-') && out.find_first_not_of("-0.") == std::string::npos) out.erase(0, 1);  // no "-0.00"
+  return out;
+}
+
+bool LineReader::next() {
+  while (offset_ < text_.size()) {
+    std::size_t end = text_.find('\n', offset_);
+    if (end == std::string_view::npos) end = text_.size();
+    const std::string_view line = text_.substr(offset_, end - offset_);
+    offset_ = end + 1;
+    ++number_;
+
+    words_.clear();
+    std::size_t i = 0;
+    while (i < line.size()) {
+      while (i < line.size() && (line[i] == ' ' || line[i] == '\t' || line[i] == '\r')) ++i;
+      std::size_t j = i;
+      while (j < line.size() && line[j] != ' ' && line[j] != '\t' && line[j] != '\r') ++j;
+      if (j > i) words_.push_back(line.substr(i, j - i));
+      i = j;
+    }
+    if (!words_.empty() && !words_[0].starts_with('#')) return true;
+  }
+  words_.clear();
+  return false;
+}
+
+}  // namespace groundhog::io

@@ -1,0 +1,32 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# groundhog_test(NAME SOURCES ... DEPS ...): one test executable a module, its cases registered with CTest.
+function(groundhog_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS;LABELS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_DEPS} GTest::gtest_main GTest::gmock)
+  target_compile_definitions(${name} PRIVATE GROUNDHOG_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+                                             GROUNDHOG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  groundhog_target_defaults(${name})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${ARG_LABELS}")
+endfunction()
+
+groundhog_test(core_test
+  SOURCES core/week_time_test.cpp core/pose2_test.cpp
+  DEPS groundhog::core)
+
+groundhog_test(conditioning_test
+  SOURCES conditioning/rescorla_wagner_test.cpp conditioning/grid_test.cpp conditioning/memory_test.cpp
+          conditioning/conditioning_unit_test.cpp conditioning/conditioning_config_test.cpp
+  DEPS groundhog::conditioning)
+
+groundhog_test(io_test
+  SOURCES io/memory_file_test.cpp io/atomic_file_test.cpp io/text_format_test.cpp
+  DEPS groundhog::io)
+
+# The installed package works for a project of its own: install into a scratch prefix, then build a consumer.
+add_test(NAME cmake_consumer
+  COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DCONSUMER_DIR=${CMAKE_CURRENT_SOURCE_DIR}/cmake_consumer
+          -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cmake_consumer -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake_consumer/check.cmake)
+set_tests_properties(cmake_consumer PROPERTIES LABELS install)

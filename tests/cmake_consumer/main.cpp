@@ -1,0 +1,19 @@
+// Learns one hit through the installed library and prints its memory.
+#include <cstdio>
+#include <vector>
+
+#include <groundhog/conditioning/conditioning_unit.h>
+#include <groundhog/core/version.h>
+#include <groundhog/io/memory_file.h>
+
+int main() {
+  using namespace groundhog::conditioning;
+  const ConditioningConfig config;
+  ConditioningUnit unit(config, Memory(Grid({0.0, 0.0}, 0.4, 10, 10), config.keying));
+  const groundhog::Pose2 robot(1.0, 1.0, 0.0);
+  const groundhog::WeekTime noon{0, groundhog::Weekday::kMonday, 12 * groundhog::kSecondsPerHour};
+  const std::vector<Event> events = {{EventType::kHitFront, robot, noon}};
+  unit.tick({noon, robot, events});
+  std::printf("groundhog %s\n%s", groundhog::kVersion, groundhog::io::format_memory(unit.memory()).c_str());
+  return unit.memory().v(12, {3, 2}) == 30.0 ? 0 : 1;
+}

@@ -1,0 +1,48 @@
+#include <groundhog/io/text_format.h>
+
+#include <limits>
+
+#include <gtest/gtest.h>
+
+namespace groundhog::io {
+namespace {
+
+// Doubles print in their shortest exact form and read back bit for bit.
+TEST(TextFormat, NumbersRoundTrip) {
+  EXPECT_EQ(format_number(51.0), "51");
+  EXPECT_EQ(format_number(0.1 + 0.2), "0.30000000000000004");
+  for (double x : {24.99, 1e-300, -3.5, 123456.789, std::numeric_limits<double>::max()}) {
+    EXPECT_EQ(parse_number<double>(format_number(x)), x);
+  }
+}
+
+// Fixed decimals round, and never print a negative zero.
+TEST(TextFormat, FixedDecimals) {
+  EXPECT_EQ(format_fixed(24.99, 4), "24.9900");
+  EXPECT_EQ(format_fixed(-0.00001, 4), "0.0000");
+  EXPECT_EQ(format_fixed(-1.5, 1), "-1.5");
+}
+
+// A number must be the whole word.
+TEST(TextFormat, ParseRefusesPartialWords) {
+  EXPECT_FALSE(parse_number<int>("12x").has_value());
+  EXPECT_FALSE(parse_number<int>("").has_value());
+  EXPECT_FALSE(parse_number<int>("1.5").has_value());
+  EXPECT_EQ(parse_number<int>("-7"), -7);
+}
+
+// Lines split into words; blank and comment lines are skipped; numbers count every line.
+TEST(LineReader, SkipsBlankAndCommentLines) {
+  LineReader reader("# header\n\nfirst  line\r\n\t# indented comment\nsecond\tline");
+  ASSERT_TRUE(reader.next());
+  EXPECT_EQ(reader.number(), 3);
+  ASSERT_EQ(reader.words().size(), 2u);
+  EXPECT_EQ(reader.words()[1], "line");
+  ASSERT_TRUE(reader.next());
+  EXPECT_EQ(reader.number(), 5);
+  EXPECT_EQ(reader.words()[0], "second");
+  EXPECT_FALSE(reader.next());
+}
+
+}  // namespace
+}  // namespace groundhog::io
