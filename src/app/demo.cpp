@@ -20,9 +20,9 @@ class PrintingListener : public UpdateListener {
  public:
   void on_update(const Update& u) override {
     const Eigen::Vector2d centre = grid_->center(u.cell);
-    std::printf("  %-8s %-10s cell (%d, %d) centred at (%.2f, %.2f)  V %7.4f -> %7.4f\n", update_kind_name(u.kind),
-                std::string(event_name(u.event)).c_str(), u.cell.x, u.cell.y, centre.x(), centre.y(), u.v_before,
-                u.v_after);
+    std::printf("  %-8s %-10s cell (%d, %d) centred at (%.2f, %.2f)  V %7.4f -> %7.4f\n",
+                update_kind_name(u.kind), std::string(event_name(u.event)).c_str(), u.cell.x, u.cell.y,
+                centre.x(), centre.y(), u.v_before, u.v_after);
   }
   const Grid* grid_ = nullptr;
 };
@@ -49,7 +49,8 @@ int run_demo(const std::filesystem::path& out_dir) {
       {{1.80, 1.40, -north}, {}},                     // back at the start
   };
 
-  std::printf("groundhog conditioning demo: step 3 of the corridor experiment (Fig 5.9), one tick a second\n");
+  std::printf(
+      "groundhog conditioning demo: step 3 of the corridor experiment (Fig 5.9), one tick a second\n");
   for (std::size_t second = 0; second < steps.size(); ++second) {
     std::vector<Event> events;
     for (EventType type : steps[second].events) events.push_back({type, steps[second].robot, {}});

@@ -1,6 +1,6 @@
-#include <groundhog/conditioning/conditioning_config.h>
-
 #include <cmath>
+
+#include <groundhog/conditioning/conditioning_config.h>
 #include <groundhog/conditioning/memory.h>
 
 namespace groundhog::conditioning {

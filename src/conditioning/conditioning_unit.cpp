@@ -1,7 +1,7 @@
-#include <groundhog/conditioning/conditioning_unit.h>
-
 #include <algorithm>
 #include <cassert>
+
+#include <groundhog/conditioning/conditioning_unit.h>
 #include <groundhog/conditioning/rescorla_wagner.h>
 
 namespace groundhog::conditioning {
@@ -49,7 +49,8 @@ void ConditioningUnit::increase(const TickInput& input, const Event& event, int 
   if (state.count_of(event.type) < config_.max_entries_per_type) state.add_entry(event.type);
   raised_this_tick_.push_back(*cell);
   ++report.increases;
-  notify({UpdateKind::kIncrease, input.now, layer, *cell, event.type, before, state.v, input.robot, position});
+  notify(
+      {UpdateKind::kIncrease, input.now, layer, *cell, event.type, before, state.v, input.robot, position});
 }
 
 void ConditioningUnit::decrease(const TickInput& input, CellIndex cell, int layer, TickReport& report) {

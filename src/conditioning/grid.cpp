@@ -1,7 +1,7 @@
-#include <groundhog/conditioning/grid.h>
-
 #include <cassert>
 #include <cmath>
+
+#include <groundhog/conditioning/grid.h>
 
 namespace groundhog::conditioning {
 

@@ -1,8 +1,8 @@
-#include <groundhog/conditioning/memory.h>
-
 #include <algorithm>
 #include <cassert>
 #include <numeric>
+
+#include <groundhog/conditioning/memory.h>
 
 namespace groundhog::conditioning {
 

@@ -1,6 +1,6 @@
-#include <groundhog/conditioning/rescorla_wagner.h>
-
 #include <cmath>
+
+#include <groundhog/conditioning/rescorla_wagner.h>
 
 namespace groundhog::conditioning {
 

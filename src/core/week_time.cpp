@@ -1,10 +1,10 @@
-#include <groundhog/core/week_time.h>
-
 #include <array>
 #include <cassert>
 #include <cctype>
 #include <cmath>
 #include <string>
+
+#include <groundhog/core/week_time.h>
 
 namespace groundhog {
 namespace {

@@ -1,16 +1,14 @@
-#include <groundhog/io/atomic_file.h>
-
 #include <cerrno>
 #include <cstring>
+#include <fcntl.h>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
 #include <string>
-
-#include <fcntl.h>
 #include <unistd.h>
 
 #include <groundhog/core/input_error.h>
+#include <groundhog/io/atomic_file.h>
 
 namespace groundhog::io {
 namespace {
@@ -81,7 +79,8 @@ void write_file_atomically(const std::filesystem::path& path, std::string_view c
 
 std::string read_file(const std::filesystem::path& path) {
   std::error_code error;
-  if (std::filesystem::is_directory(path, error)) throw InputError(path.string() + ": is a directory, not a file");
+  if (std::filesystem::is_directory(path, error))
+    throw InputError(path.string() + ": is a directory, not a file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path.string() + ": cannot open: " + std::strerror(errno));
   std::ostringstream buffer;

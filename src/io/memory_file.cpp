@@ -1,5 +1,3 @@
-#include <groundhog/io/memory_file.h>
-
 #include <charconv>
 #include <cmath>
 #include <optional>
@@ -8,6 +6,7 @@
 
 #include <groundhog/core/input_error.h>
 #include <groundhog/io/atomic_file.h>
+#include <groundhog/io/memory_file.h>
 #include <groundhog/io/text_format.h>
 
 namespace groundhog::io {
@@ -96,7 +95,8 @@ class Parser {
 
   Grid parse_grid() {
     const auto& words = next("the grid line");
-    if (words.empty() || words[0] != "grid") fail("expected the grid line 'grid ORIGIN_X ORIGIN_Y CELL_SIZE COLS ROWS'");
+    if (words.empty() || words[0] != "grid")
+      fail("expected the grid line 'grid ORIGIN_X ORIGIN_Y CELL_SIZE COLS ROWS'");
     expect_words(words, 6, "grid ORIGIN_X ORIGIN_Y CELL_SIZE COLS ROWS");
     const double x = number<double>(words[1], "grid origin x");
     const double y = number<double>(words[2], "grid origin y");
@@ -111,7 +111,8 @@ class Parser {
 
   LayerKeying parse_keying() {
     const auto& words = next("the keying line");
-    if (words.size() != 2 || words[0] != "keying") fail("expected 'keying hour_of_day' or 'keying weekday_hour'");
+    if (words.size() != 2 || words[0] != "keying")
+      fail("expected 'keying hour_of_day' or 'keying weekday_hour'");
     if (words[1] == "hour_of_day") return LayerKeying::kHourOfDay;
     if (words[1] == "weekday_hour") return LayerKeying::kWeekdayHour;
     fail("unknown keying '" + std::string(words[1]) + "' (expected hour_of_day or weekday_hour)");
@@ -141,7 +142,8 @@ class Parser {
     const double v = number<double>(words[3], "V");
     if (v < kVMin || v > kVMax) fail("V must be in 0..100, not " + std::string(words[3]));
     if (memory.find(layer, cell) != nullptr) {
-      fail("cell (" + std::to_string(cell.x) + ", " + std::to_string(cell.y) + ") appears twice in this layer");
+      fail("cell (" + std::to_string(cell.x) + ", " + std::to_string(cell.y) +
+           ") appears twice in this layer");
     }
     CellState state;
     state.v = v;
@@ -194,8 +196,8 @@ std::string format_memory(const Memory& memory) {
   out += "# groundhog conditioning memory: V per cell and hour layer (docs/memory-format.md)\n";
   out += std::string(kMagic) + " " + std::to_string(kMemoryFormatVersion) + "\n";
   out += "grid " + format_number(grid.origin().x()) + " " + format_number(grid.origin().y()) + " " +
-         format_number(grid.cell_size()) + " " + std::to_string(grid.cols()) + " " + std::to_string(grid.rows()) +
-         "\n";
+         format_number(grid.cell_size()) + " " + std::to_string(grid.cols()) + " " +
+         std::to_string(grid.rows()) + "\n";
   out += "keying " + std::string(keying_name(memory.keying())) + "\n";
   std::size_t cells = 0;
   for (int layer = 0; layer < memory.layer_count(); ++layer) {

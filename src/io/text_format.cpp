@@ -1,7 +1,7 @@
-#include <groundhog/io/text_format.h>
-
 #include <array>
 #include <cassert>
+
+#include <groundhog/io/text_format.h>
 
 namespace groundhog::io {
 
@@ -18,7 +18,8 @@ std::string format_fixed(double value, int decimals) {
       std::to_chars(buffer.data(), buffer.data() + buffer.size(), value, std::chars_format::fixed, decimals);
   if (result.ec != std::errc()) return format_number(value);  // too large for fixed notation
   std::string out(buffer.data(), result.ptr);
-  if (out.starts_with('-') && out.find_first_not_of("-0.") == std::string::npos) out.erase(0, 1);  // no "-0.00"
+  if (out.starts_with('-') && out.find_first_not_of("-0.") == std::string::npos)
+    out.erase(0, 1);  // no "-0.00"
   return out;
 }
 

@@ -1,8 +1,8 @@
-#include <groundhog/conditioning/conditioning_config.h>
-
 #include <limits>
 
 #include <gtest/gtest.h>
+
+#include <groundhog/conditioning/conditioning_config.h>
 
 namespace groundhog::conditioning {
 namespace {

@@ -1,8 +1,8 @@
-#include <groundhog/conditioning/conditioning_unit.h>
-
 #include <vector>
 
 #include <gtest/gtest.h>
+
+#include <groundhog/conditioning/conditioning_unit.h>
 
 namespace groundhog::conditioning {
 namespace {
@@ -21,7 +21,8 @@ WeekTime at(Weekday day, int hour, double seconds = 0.0) {
 // lies 0.25 m above it.
 class ConditioningUnitTest : public ::testing::Test {
  protected:
-  ConditioningUnitTest() : unit_(ConditioningConfig{}, Memory(Grid({0.0, 0.0}, 0.4, 10, 10), LayerKeying::kHourOfDay)) {
+  ConditioningUnitTest()
+      : unit_(ConditioningConfig{}, Memory(Grid({0.0, 0.0}, 0.4, 10, 10), LayerKeying::kHourOfDay)) {
     unit_.set_listener(&listener_);
   }
 
@@ -86,7 +87,7 @@ TEST_F(ConditioningUnitTest, StayingDoesNotDecrease) {
 TEST_F(ConditioningUnitTest, HourChangeTriggersDecrease) {
   tick(at(Weekday::kMonday, 12, 3599), below_, {EventType::kHitFront});
   tick(at(Weekday::kMonday, 13, 0), below_, {EventType::kHitFront});  // raises layer 13 too
-  tick(at(Weekday::kMonday, 13, 1), in_hit_cell_);                     // entering: 30 -> 21
+  tick(at(Weekday::kMonday, 13, 1), in_hit_cell_);                    // entering: 30 -> 21
   EXPECT_DOUBLE_EQ(v(hit_cell_, 13), 21.0);
   tick(at(Weekday::kMonday, 13, 2), in_hit_cell_);  // staying: nothing
   EXPECT_DOUBLE_EQ(v(hit_cell_, 13), 21.0);
@@ -97,7 +98,7 @@ TEST_F(ConditioningUnitTest, HourChangeTriggersDecrease) {
 
 // The hour change lowers the current layer of the cell the robot sits in.
 TEST_F(ConditioningUnitTest, HourChangeDecreasesTheNewHoursLayer) {
-  tick(at(Weekday::kMonday, 12, 0), below_, {EventType::kHitFront});  // layer 12: 30
+  tick(at(Weekday::kMonday, 12, 0), below_, {EventType::kHitFront});   // layer 12: 30
   tick(at(Weekday::kMonday, 12, 1), in_hit_cell_);                     // entering: 21
   tick(at(Weekday::kTuesday, 11, 0), below_, {EventType::kHitFront});  // layer 11: 30
   tick(at(Weekday::kTuesday, 11, 1), in_hit_cell_);                    // entering: 21

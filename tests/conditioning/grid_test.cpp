@@ -1,8 +1,8 @@
-#include <groundhog/conditioning/grid.h>
-
 #include <limits>
 
 #include <gtest/gtest.h>
+
+#include <groundhog/conditioning/grid.h>
 
 namespace groundhog::conditioning {
 namespace {

@@ -1,6 +1,6 @@
-#include <groundhog/conditioning/memory.h>
-
 #include <gtest/gtest.h>
+
+#include <groundhog/conditioning/memory.h>
 
 namespace groundhog::conditioning {
 namespace {

@@ -1,6 +1,6 @@
-#include <groundhog/core/pose2.h>
-
 #include <gtest/gtest.h>
+
+#include <groundhog/core/pose2.h>
 
 namespace groundhog {
 namespace {

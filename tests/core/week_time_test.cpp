@@ -1,6 +1,6 @@
-#include <groundhog/core/week_time.h>
-
 #include <gtest/gtest.h>
+
+#include <groundhog/core/week_time.h>
 
 namespace groundhog {
 namespace {

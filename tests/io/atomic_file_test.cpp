@@ -1,10 +1,10 @@
-#include <groundhog/io/atomic_file.h>
-
 #include <filesystem>
 #include <stdexcept>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+
+#include <groundhog/io/atomic_file.h>
 
 namespace groundhog::io {
 namespace {

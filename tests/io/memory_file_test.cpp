@@ -1,5 +1,3 @@
-#include <groundhog/io/memory_file.h>
-
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -9,6 +7,7 @@
 
 #include <groundhog/core/input_error.h>
 #include <groundhog/io/atomic_file.h>
+#include <groundhog/io/memory_file.h>
 
 namespace groundhog::io {
 namespace {
@@ -118,7 +117,8 @@ TEST(MemoryFile, MissingFileIsAnInputError) {
 
 // save_memory then load_memory through a real file.
 TEST(MemoryFile, SavesAndLoadsFiles) {
-  const std::filesystem::path path = std::filesystem::path(::testing::TempDir()) / "groundhog_memory_test.txt";
+  const std::filesystem::path path =
+      std::filesystem::path(::testing::TempDir()) / "groundhog_memory_test.txt";
   const Memory memory = sample_memory(LayerKeying::kHourOfDay);
   save_memory(memory, path);
   EXPECT_EQ(load_memory(path), memory);

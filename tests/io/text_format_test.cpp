@@ -1,8 +1,8 @@
-#include <groundhog/io/text_format.h>
-
 #include <limits>
 
 #include <gtest/gtest.h>
+
+#include <groundhog/io/text_format.h>
 
 namespace groundhog::io {
 namespace {

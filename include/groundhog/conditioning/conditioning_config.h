@@ -21,9 +21,9 @@ struct ConditioningConfig {
   std::array<double, kEventTypeCount> beta = {0.3, 0.3, 0.3, 0.3, 0.3, 0.4};
   /// Direction of the event from the robot's heading, per type (Table 4.1) [rad].
   std::array<double, kEventTypeCount> angle = {deg_to_rad(45.0), 0.0, deg_to_rad(-45.0), 0.0, 0.0, 0.0};
-  double event_distance = 0.25;   ///< from the robot's centre to the end of the sensor (eq. 4.2) [m]
-  double erase_below = 10.0;      ///< a decrease that leaves V below this forgets the cell (V = 0)
-  int max_entries_per_type = 2;   ///< the same event type is stored at most this often per cell and hour
+  double event_distance = 0.25;  ///< from the robot's centre to the end of the sensor (eq. 4.2) [m]
+  double erase_below = 10.0;     ///< a decrease that leaves V below this forgets the cell (V = 0)
+  int max_entries_per_type = 2;  ///< the same event type is stored at most this often per cell and hour
   LayerKeying keying = LayerKeying::kHourOfDay;
 
   double beta_of(EventType type) const { return beta[index_of(type)]; }

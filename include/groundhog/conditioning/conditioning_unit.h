@@ -26,7 +26,7 @@ struct TickReport {
   int increases = 0;
   int decreases = 0;
   int erased_cells = 0;
-  int off_grid_events = 0;    ///< events whose position fell off the grid: counted, not stored
+  int off_grid_events = 0;  ///< events whose position fell off the grid: counted, not stored
   bool robot_off_grid = false;
 };
 

@@ -36,7 +36,7 @@ constexpr int index_of(EventType type) { return static_cast<int>(type); }
 /// One event as the interpreter raised it: what, where the robot was, and when.
 struct Event {
   EventType type = EventType::kHitFront;
-  Pose2 robot;   ///< the robot's pose when the event was sensed (world frame)
+  Pose2 robot;  ///< the robot's pose when the event was sensed (world frame)
   WeekTime time;
 };
 

@@ -30,7 +30,9 @@ class Grid {
   std::int32_t rows() const { return rows_; }
   std::int64_t cell_count() const { return static_cast<std::int64_t>(cols_) * rows_; }
 
-  bool contains(CellIndex cell) const { return cell.x >= 0 && cell.y >= 0 && cell.x < cols_ && cell.y < rows_; }
+  bool contains(CellIndex cell) const {
+    return cell.x >= 0 && cell.y >= 0 && cell.x < cols_ && cell.y < rows_;
+  }
   /// The cell a world point [m] lies in, or nothing when it is off the grid.
   std::optional<CellIndex> cell_of(const Eigen::Vector2d& p_W) const;
   /// The centre of a cell [m].

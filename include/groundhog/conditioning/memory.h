@@ -31,7 +31,8 @@ class CellState {
   void clear_entries() { count_ = 0; }
 
   friend bool operator==(const CellState& a, const CellState& b) {
-    return a.v == b.v && std::equal(a.entries().begin(), a.entries().end(), b.entries().begin(), b.entries().end());
+    return a.v == b.v &&
+           std::equal(a.entries().begin(), a.entries().end(), b.entries().begin(), b.entries().end());
   }
 
  private:

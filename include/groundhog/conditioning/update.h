@@ -19,13 +19,13 @@ const char* update_kind_name(UpdateKind kind);
 /// One change of V, as the conditioning unit reports it.
 struct Update {
   UpdateKind kind = UpdateKind::kIncrease;
-  WeekTime time;         ///< the tick's time
+  WeekTime time;  ///< the tick's time
   int layer = 0;
   CellIndex cell;
   EventType event = EventType::kHitFront;  ///< the event that raised V, or the stored entry that lowered it
   double v_before = 0.0;
   double v_after = 0.0;
-  Pose2 robot;           ///< the robot's pose at the tick
+  Pose2 robot;                                    ///< the robot's pose at the tick
   std::optional<Eigen::Vector2d> event_position;  ///< [m], for increases only
 };
 

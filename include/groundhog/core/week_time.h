@@ -21,9 +21,9 @@ std::optional<Weekday> parse_weekday(std::string_view text);
 
 /// A moment on the working calendar.
 struct WeekTime {
-  std::int64_t day = 0;             ///< 0-based index of the simulated weekday
+  std::int64_t day = 0;  ///< 0-based index of the simulated weekday
   Weekday weekday = Weekday::kMonday;
-  double second_of_day = 0.0;       ///< [s] since midnight, in [0, 86400)
+  double second_of_day = 0.0;  ///< [s] since midnight, in [0, 86400)
 
   int hour() const { return static_cast<int>(second_of_day / kSecondsPerHour); }
   /// Hours since midnight of day 0; differs whenever the hour of the day changes, across days too.
