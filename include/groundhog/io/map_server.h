@@ -1,0 +1,34 @@
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+#include <groundhog/core/occupancy_grid.h>
+
+namespace groundhog::io {
+
+/// How map_server turns pixels into occupancy (the keys of its YAML file).
+enum class MapMode { kTrinary, kScale, kRaw };
+
+struct MapMetadata {
+  std::filesystem::path image;                       ///< resolved against the YAML file's folder
+  double resolution = 0.05;                          ///< [m] per pixel
+  Eigen::Vector2d origin = Eigen::Vector2d::Zero();  ///< [m] the lower-left pixel's corner; yaw must be 0
+  bool negate = false;
+  double occupied_thresh = 0.65;  ///< occupancy above this is occupied
+  double free_thresh = 0.196;     ///< occupancy below this is free
+  MapMode mode = MapMode::kTrinary;
+};
+
+/// Reads a map_server YAML file and its image (binary or ASCII PGM with '#' comment lines, or PNG).
+/// Throws InputError naming the file, line and key for any problem.
+OccupancyGrid load_map_server(const std::filesystem::path& yaml_path);
+
+/// Reads only the YAML part.
+MapMetadata read_map_metadata(const std::filesystem::path& yaml_path);
+
+/// Turns an image's bytes into occupancy with the given metadata; `source` names the image in messages.
+OccupancyGrid decode_map_image(const std::string& bytes, const MapMetadata& metadata,
+                               const std::string& source);
+
+}  // namespace groundhog::io

@@ -1,0 +1,98 @@
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include <groundhog/core/week_time.h>
+#include <groundhog/sim/calendar_window.h>
+
+namespace groundhog::sim {
+
+/// A person of a crowd at one moment.
+struct PersonState {
+  std::uint64_t id = 0;  ///< unique within its crowd, stable while the person is present
+  Eigen::Vector2d p_W = Eigen::Vector2d::Zero();  ///< position [m]
+  Eigen::Vector2d v_W = Eigen::Vector2d::Zero();  ///< velocity [m/s]
+  double radius = 0.25;                           ///< [m]
+};
+
+/// People walking along a route while a calendar window is open.
+struct CrowdFlowConfig {
+  std::vector<Eigen::Vector2d> route;  ///< [m] polyline in the world frame, at least two points
+  CalendarWindow window;
+  double spawn_rate = 0.1;      ///< mean arrivals at the route's start (a Poisson process) [1/s]
+  double speed_mean = 1.15;     ///< walking speed [m/s] (median of the zara01 recording)
+  double speed_spread = 0.15;   ///< standard deviation of the speed [m/s]; speeds stay within mean +- 2 sd
+  double lateral_spread = 0.2;  ///< people walk up to this far left or right of the route [m]
+  double radius = 0.25;         ///< [m]: people are discs about 0.5 m across
+};
+
+/// A crowd flow whose people are a pure function of the scenario, the seed and the time, so that the
+/// simulation can skip ahead without stepping them. People spawn at the route's start during the window and
+/// walk to its end at their own speed; they do not react to anything.
+class CrowdFlow {
+ public:
+  CrowdFlow(CrowdFlowConfig config, std::uint64_t seed, WorkCalendar calendar);
+
+  /// The people present at time t [s since midnight of day 0], in increasing id order, appended to `out`
+  /// after clearing it.
+  void people_at(double t, std::vector<PersonState>& out) const;
+
+  const CrowdFlowConfig& config() const { return config_; }
+
+ private:
+  struct Walker {
+    double spawn_time;  // [s] since midnight of day 0
+    double speed;       // [m/s]
+    double lateral;     // [m], positive to the left of the route
+  };
+  const std::vector<Walker>& walkers_of_day(std::int64_t day) const;
+
+  CrowdFlowConfig config_;
+  std::uint64_t seed_;
+  WorkCalendar calendar_;
+  std::vector<double> cumulative_length_;                     // [m] along the route at each vertex
+  mutable std::map<std::int64_t, std::vector<Walker>> days_;  // a deterministic cache, filled on demand
+};
+
+/// A recorded pedestrian: samples at increasing times, in the recording's own frame.
+struct PedestrianTrack {
+  int id = 0;
+  std::vector<double> t;           ///< [s] since the start of the recording
+  std::vector<Eigen::Vector2d> p;  ///< [m] in the recording's frame
+};
+
+/// A real crowd replayed into the world: the recording rotated, scaled and moved into place, played from
+/// the window's opening each day it is open, looped while the window lasts.
+struct CrowdReplayConfig {
+  std::vector<PedestrianTrack> tracks;
+  Eigen::Vector2d offset = Eigen::Vector2d::Zero();  ///< where the recording's origin lands [m]
+  double rotation = 0.0;                             ///< [rad], applied before the offset
+  double scale = 1.0;                                ///< applied before the rotation
+  CalendarWindow window;
+  /// People outside this world rectangle [m] are left out (a recording rarely fits a map's walls).
+  Eigen::Vector2d region_min = Eigen::Vector2d::Constant(-1e9);
+  Eigen::Vector2d region_max = Eigen::Vector2d::Constant(1e9);
+  double radius = 0.25;  ///< [m]
+};
+
+/// The replayed crowd at any time, interpolating each pedestrian linearly between samples.
+class CrowdReplay {
+ public:
+  explicit CrowdReplay(CrowdReplayConfig config);
+
+  /// The people present at time t, clears `out` first; ids combine the loop count and the track id.
+  void people_at(const WeekTime& time, std::vector<PersonState>& out) const;
+
+  /// Length of one play-through of the recording [s].
+  double duration() const { return duration_; }
+
+ private:
+  CrowdReplayConfig config_;
+  double duration_ = 0.0;
+};
+
+}  // namespace groundhog::sim

@@ -1,0 +1,22 @@
+#pragma once
+
+#include <vector>
+
+#include <Eigen/Core>
+
+#include <groundhog/core/occupancy_grid.h>
+
+namespace groundhog::sim {
+
+/// An axis-aligned rectangle in the world frame [m].
+struct Rect {
+  Eigen::Vector2d min = Eigen::Vector2d::Zero();
+  Eigen::Vector2d max = Eigen::Vector2d::Zero();
+};
+
+/// Covers every cell that is not traversable (occupied or unknown) with few, disjoint, axis-aligned
+/// rectangles: greedy maximal rectangles, row by row, so that a map becomes a few hundred Box2D fixtures
+/// instead of one per pixel. Together the rectangles cover exactly the blocked cells.
+std::vector<Rect> merge_blocked_cells(const OccupancyGrid& grid);
+
+}  // namespace groundhog::sim
