@@ -16,4 +16,5 @@ configure_package_config_file(cmake/groundhogConfig.cmake.in
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/groundhogConfigVersion.cmake
   COMPATIBILITY SameMinorVersion)
 install(FILES ${PROJECT_BINARY_DIR}/groundhogConfig.cmake ${PROJECT_BINARY_DIR}/groundhogConfigVersion.cmake
+              cmake/FindOpenCVHeadless.cmake
         DESTINATION ${groundhog_cmake_dir})

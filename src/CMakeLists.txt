@@ -10,13 +10,24 @@ groundhog_module(conditioning
   DEPS groundhog::core)
 
 find_package(box2d 2.4 REQUIRED)
+find_package(yaml-cpp 0.7 REQUIRED)
 
 groundhog_module(sim
-  SOURCES sim/diff_drive.cpp
+  SOURCES sim/crowd.cpp sim/diff_drive.cpp sim/interpreter.cpp sim/odometry.cpp sim/reflexes.cpp sim/simulation.cpp sim/static_geometry.cpp sim/world.cpp
   DEPS groundhog::conditioning box2d::box2d)
 
+# OpenCV decodes map images other than PGM; see cmake/FindOpenCVHeadless.cmake for why not OpenCV's config.
+find_package(OpenCVHeadless 4 REQUIRED COMPONENTS core imgcodecs)
+
 groundhog_module(io
-  SOURCES io/atomic_file.cpp io/memory_file.cpp io/text_format.cpp
-  DEPS groundhog::sim)
+  SOURCES io/atomic_file.cpp io/map_server.cpp io/memory_file.cpp io/strict_yaml.cpp io/text_format.cpp
+          io/trajectory_file.cpp
+  DEPS groundhog::sim yaml-cpp
+  PRIVATE_DEPS yaml-cpp OpenCV::core OpenCV::imgcodecs)
+
+groundhog_module(scenario
+  SOURCES scenario/scenario.cpp
+  DEPS groundhog::sim
+  PRIVATE_DEPS groundhog::io)
 
 add_subdirectory(app)

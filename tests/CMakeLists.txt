@@ -22,11 +22,21 @@ groundhog_test(conditioning_test
   DEPS groundhog::conditioning)
 
 groundhog_test(io_test
-  SOURCES io/memory_file_test.cpp io/atomic_file_test.cpp io/text_format_test.cpp
+  SOURCES io/memory_file_test.cpp io/atomic_file_test.cpp io/text_format_test.cpp io/trajectory_file_test.cpp
+          io/map_server_test.cpp
   DEPS groundhog::io)
+
+groundhog_test(sim_test
+  SOURCES sim/crowd_test.cpp sim/static_geometry_test.cpp sim/world_test.cpp sim/interpreter_test.cpp
+          sim/reflexes_test.cpp sim/diff_drive_test.cpp sim/simulation_test.cpp
+  DEPS groundhog::sim)
 
 # The installed package works for a project of its own: install into a scratch prefix, then build a consumer.
 add_test(NAME cmake_consumer
   COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DCONSUMER_DIR=${CMAKE_CURRENT_SOURCE_DIR}/cmake_consumer
           -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cmake_consumer -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake_consumer/check.cmake)
 set_tests_properties(cmake_consumer PROPERTIES LABELS install)
+
+groundhog_test(scenario_test
+  SOURCES scenario/scenario_test.cpp
+  DEPS groundhog::scenario)

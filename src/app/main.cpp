@@ -1,10 +1,13 @@
 #include <cstdio>
 #include <exception>
+#include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
 #include <groundhog/core/input_error.h>
 #include <groundhog/core/version.h>
+#include <groundhog/scenario/scenario.h>
 
 #include "demo.h"
 
@@ -13,6 +16,22 @@ namespace {
 // Exit codes: 0 done, 2 bad input (usage, scenario, memory file), 1 anything else.
 constexpr int kExitFailure = 1;
 constexpr int kExitBadInput = 2;
+
+// Checks every file, reporting each problem; exit 2 if any file is bad.
+int validate_scenarios(const std::vector<std::string>& files) {
+  int bad = 0;
+  for (const std::string& file : files) {
+    try {
+      const groundhog::scenario::Scenario s = groundhog::scenario::load_scenario(file);
+      std::printf("%s: ok (%s: %d weekday%s, grid %d x %d cells of %.2f m)\n", file.c_str(), s.name.c_str(),
+                  s.run.days, s.run.days == 1 ? "" : "s", s.grid.cols(), s.grid.rows(), s.grid.cell_size());
+    } catch (const groundhog::InputError& e) {
+      std::fprintf(stderr, "groundhog: error: %s\n", e.what());
+      ++bad;
+    }
+  }
+  return bad == 0 ? 0 : kExitBadInput;
+}
 
 }  // namespace
 
@@ -25,6 +44,10 @@ int main(int argc, char** argv) {
   CLI::App* demo = app.add_subcommand("demo", "Replay the thesis's Fig 5.9 through the conditioning unit");
   demo->add_option("--out", demo_out, "Output directory")->capture_default_str();
 
+  std::vector<std::string> validate_files;
+  CLI::App* validate = app.add_subcommand("validate", "Check scenario files without running them");
+  validate->add_option("SCENARIO", validate_files, "Scenario files")->required()->check(CLI::ExistingFile);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -34,6 +57,7 @@ int main(int argc, char** argv) {
 
   try {
     if (*demo) return groundhog::app::run_demo(demo_out);
+    if (*validate) return validate_scenarios(validate_files);
   } catch (const groundhog::InputError& e) {
     std::fprintf(stderr, "groundhog: error: %s\n", e.what());
     return kExitBadInput;

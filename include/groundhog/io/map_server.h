@@ -7,8 +7,14 @@
 
 namespace groundhog::io {
 
-/// How map_server turns pixels into occupancy (the keys of its YAML file).
-enum class MapMode { kTrinary, kScale, kRaw };
+/// How map_server turns pixels into occupancy (the `mode` key of its YAML file). A pixel p of an image with
+/// maxval M (255 for 8-bit, 65535 for 16-bit) has occupancy (M - p) / M, or p / M with negate.
+enum class MapMode {
+  kTrinary,  ///< occupancy above occupied_thresh is occupied, below free_thresh free, else unknown
+  kScale,    ///< the same three classes here: between the thresholds is unknown, so not traversable
+  kRaw,      ///< p scaled to 0..255 is occupancy in percent: >= occupied_thresh * 100 occupied,
+             ///< <= free_thresh * 100 free, else (and above 100) unknown; negate does not apply (as nav2)
+};
 
 struct MapMetadata {
   std::filesystem::path image;                       ///< resolved against the YAML file's folder
@@ -22,6 +28,8 @@ struct MapMetadata {
 
 /// Reads a map_server YAML file and its image (binary or ASCII PGM with '#' comment lines, or PNG).
 /// Throws InputError naming the file, line and key for any problem.
+/// The image's top row becomes the grid's top row (highest y). In images with alpha, a pixel that is not
+/// fully opaque is unknown; a colour pixel is the mean of its colour channels, as in map_server.
 OccupancyGrid load_map_server(const std::filesystem::path& yaml_path);
 
 /// Reads only the YAML part.

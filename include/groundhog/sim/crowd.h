@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <map>
+#include <string>
 #include <vector>
 
 #include <Eigen/Core>
@@ -30,15 +31,21 @@ struct CrowdFlowConfig {
   double radius = 0.25;         ///< [m]: people are discs about 0.5 m across
 };
 
+/// The first thing wrong with a flow ("route must have at least two points"), or "" when it is sound.
+std::string find_problem(const CrowdFlowConfig& config);
+
 /// A crowd flow whose people are a pure function of the scenario, the seed and the time, so that the
 /// simulation can skip ahead without stepping them. People spawn at the route's start during the window and
-/// walk to its end at their own speed; they do not react to anything.
+/// walk to its end at their own speed; they do not react to anything. Those who spawned before the window
+/// closed finish their walk, past midnight too.
 class CrowdFlow {
  public:
+  /// `config` must be sound (find_problem gives "").
   CrowdFlow(CrowdFlowConfig config, std::uint64_t seed, WorkCalendar calendar);
 
   /// The people present at time t [s since midnight of day 0], in increasing id order, appended to `out`
-  /// after clearing it.
+  /// after clearing it. Ids are day * 1'000'000 + the person's arrival rank that day, so they stay far below
+  /// 2^48. Not safe to call from two threads at once (it fills a cache).
   void people_at(double t, std::vector<PersonState>& out) const;
 
   const CrowdFlowConfig& config() const { return config_; }
@@ -55,6 +62,8 @@ class CrowdFlow {
   std::uint64_t seed_;
   WorkCalendar calendar_;
   std::vector<double> cumulative_length_;                     // [m] along the route at each vertex
+  std::vector<Eigen::Vector2d> tangent_;                      // unit direction of each segment (0 if empty)
+  double longest_walk_ = 0.0;                                 // [s] the route at the slowest speed
   mutable std::map<std::int64_t, std::vector<Walker>> days_;  // a deterministic cache, filled on demand
 };
 
@@ -79,20 +88,34 @@ struct CrowdReplayConfig {
   double radius = 0.25;  ///< [m]
 };
 
+/// The first thing wrong with a replay ("tracks[3]: times must increase"), or "" when it is sound.
+std::string find_problem(const CrowdReplayConfig& config);
+
 /// The replayed crowd at any time, interpolating each pedestrian linearly between samples.
 class CrowdReplay {
  public:
+  /// `config` must be sound (find_problem gives "").
   explicit CrowdReplay(CrowdReplayConfig config);
 
-  /// The people present at time t, clears `out` first; ids combine the loop count and the track id.
+  /// The people present at time t, clears `out` first, in increasing id order. Ids combine the play count
+  /// (loops since day 0, so a new loop brings new people) and the track's rank by id:
+  /// play * track count + rank, far below 2^48.
   void people_at(const WeekTime& time, std::vector<PersonState>& out) const;
 
   /// Length of one play-through of the recording [s].
   double duration() const { return duration_; }
 
  private:
+  // A track moved into the world frame.
+  struct WorldTrack {
+    std::vector<double> t;           // [s] since the start of the recording
+    std::vector<Eigen::Vector2d> p;  // [m] world frame
+  };
+
   CrowdReplayConfig config_;
   double duration_ = 0.0;
+  std::int64_t loops_per_day_ = 1;  // more than the loops that can start in one day's window
+  std::vector<WorldTrack> tracks_;  // sorted by the recording's pedestrian id
 };
 
 }  // namespace groundhog::sim

@@ -1,0 +1,78 @@
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <set>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <Eigen/Core>
+#include <yaml-cpp/yaml.h>
+
+namespace groundhog::io {
+
+/// A YAML node read strictly: every value is checked for its type and range, every mapping refuses keys
+/// that were not read, and every problem is an InputError "file:line:column: key.path: what is wrong".
+class StrictNode {
+ public:
+  /// Parses a whole document; a syntax error is an InputError with its position.
+  static StrictNode parse(const std::string& text, const std::string& source);
+  /// Wraps a node read elsewhere; `path` names it in messages ("" for the document root).
+  StrictNode(YAML::Node node, std::string path, std::shared_ptr<const std::string> source);
+
+  const std::string& path() const { return path_; }
+  const YAML::Node& node() const { return node_; }
+  const std::string& source() const { return *source_; }
+  bool is_map() const { return node_.IsMap(); }
+  bool is_sequence() const { return node_.IsSequence(); }
+  bool is_scalar() const { return node_.IsScalar(); }
+
+  /// A problem with this node.
+  [[noreturn]] void fail(const std::string& message) const;
+
+  // Mappings. Keys that are read are remembered, so that finish() can refuse the others.
+  bool has(const std::string& key) const;
+  /// A required key; its absence is an error naming it.
+  StrictNode operator[](const std::string& key) const;
+  std::optional<StrictNode> optional(const std::string& key) const;
+  /// Refuses any key of this mapping that has not been read, naming the keys it knows.
+  void finish() const;
+
+  // Sequences.
+  std::vector<StrictNode> items() const;
+  /// A sequence of exactly n items, or between min and max.
+  std::vector<StrictNode> items(std::size_t min, std::size_t max) const;
+
+  // Scalars, checked. Numbers must be finite.
+  double as_double() const;
+  /// A number within [lo, hi], or > lo when lo_open.
+  double as_double(double lo, double hi, bool lo_open = false) const;
+  double as_positive() const;  ///< > 0
+  std::int64_t as_int(std::int64_t lo, std::int64_t hi) const;
+  bool as_bool() const;
+  std::string as_string() const;
+  /// [x, y]
+  Eigen::Vector2d as_vec2() const;
+  /// A time of day "HH:MM" or "HH:MM:SS" [s since midnight]; 24:00 is allowed as the end of a day.
+  double as_time_of_day() const;
+
+  // Shorthands for optional keys with defaults.
+  double get(const std::string& key, double fallback) const;
+  double get_positive(const std::string& key, double fallback) const;
+  double get_in(const std::string& key, double fallback, double lo, double hi) const;
+  bool get(const std::string& key, bool fallback) const;
+  std::string get(const std::string& key, const std::string& fallback) const;
+
+ private:
+  std::string child_path(const std::string& key) const;
+  std::string describe_type() const;
+
+  YAML::Node node_;
+  std::string path_;
+  std::shared_ptr<const std::string> source_;
+  std::shared_ptr<std::set<std::string>> used_ = std::make_shared<std::set<std::string>>();   // read
+  std::shared_ptr<std::set<std::string>> known_ = std::make_shared<std::set<std::string>>();  // asked for
+};
+
+}  // namespace groundhog::io

@@ -1,0 +1,53 @@
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+#include <groundhog/conditioning/conditioning_config.h>
+#include <groundhog/conditioning/grid.h>
+#include <groundhog/core/pose2.h>
+#include <groundhog/core/week_time.h>
+#include <groundhog/sim/simulation.h>
+
+namespace groundhog::scenario {
+
+/// When the run starts and how long it lasts.
+struct RunConfig {
+  Weekday start_weekday = Weekday::kMonday;
+  double start_time = 8.0 * kSecondsPerHour;  ///< [s] since midnight of the first day
+  int days = 1;                               ///< simulated weekdays
+  std::uint64_t seed = 1;                     ///< every random generator derives from it
+};
+
+/// A scenario file, read and checked: the world, the robot and its sensors, the calendar's objects, the
+/// conditioning and the run. docs/scenarios.md documents every key.
+struct Scenario {
+  std::string name;            ///< the `name` key, or the file's stem
+  std::filesystem::path file;  ///< where it was read from
+  RunConfig run;
+  sim::SimulationConfig sim;
+  bool conditioning_enabled = true;
+  conditioning::ConditioningConfig conditioning;
+  conditioning::Grid grid{{0.0, 0.0}, 0.4, 1, 1};
+  std::map<std::string, Pose2> places;  ///< named poses (the dock, errand goals)
+};
+
+/// An override of one key by its dotted path ("conditioning.enabled=false"), applied before checking.
+struct Override {
+  std::string path;   ///< "conditioning.beta.hit_left"
+  std::string value;  ///< YAML text: "false", "0.5", "[1, 2]"
+};
+/// Splits "KEY=VALUE"; throws InputError when there is no '=' or the key is empty.
+Override parse_override(const std::string& text);
+
+/// Reads a scenario file and everything it refers to (maps, trajectories, relative to the file). Any problem
+/// is an InputError "file:line:column: key.path: what is wrong".
+Scenario load_scenario(const std::filesystem::path& file, const std::vector<Override>& overrides = {});
+/// The same from text; `file` names it in messages and anchors relative paths.
+Scenario parse_scenario(const std::string& text, const std::filesystem::path& file,
+                        const std::vector<Override>& overrides = {});
+
+}  // namespace groundhog::scenario

@@ -1,0 +1,64 @@
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include <groundhog/conditioning/event.h>
+#include <groundhog/sim/interpreter.h>
+#include <groundhog/sim/odometry.h>
+#include <groundhog/sim/reflexes.h>
+#include <groundhog/sim/world.h>
+
+namespace groundhog::sim {
+
+/// Everything the simulated robot is made of, with the physics' time step.
+struct SimulationConfig {
+  WorldConfig world;
+  RobotConfig robot;
+  InterpreterConfig interpreter;
+  ReflexConfig reflexes;
+  double time_step = 1.0 / 60.0;  ///< [s]
+};
+
+/// The robot in its world: each step runs the physics, reads the sensors (the depth at its own rate),
+/// interprets them into events and lets the reflexes take over the drive when they must.
+class Simulation {
+ public:
+  Simulation(const SimulationConfig& config, std::uint64_t seed, WorkCalendar calendar, double start_time);
+
+  /// One physics step towards the wanted command (the path follower's); reflexes may override it.
+  void step(const DriveCommand& wanted);
+  /// Moves the clock ahead without physics (the robot waits); the sensors' edges start afresh.
+  void skip_to(double t);
+
+  /// Events raised in the last step.
+  std::span<const conditioning::Event> events() const { return events_; }
+  /// The pose the robot believes (odometry) and the one it has.
+  const Pose2& pose() const { return odometry_.pose(); }
+  Pose2 true_pose() const { return world_.robot_pose(); }
+  double time() const { return world_.time(); }
+  WeekTime now() const { return world_.now(); }
+  const DepthScan& last_scan() const { return scan_; }
+  bool reflex_active() const { return reflexes_.active(); }
+  /// True once after a reflex has ended.
+  bool take_reflex_finished() { return reflexes_.take_finished(); }
+
+  World& world() { return world_; }
+  const World& world() const { return world_; }
+  const SimulationConfig& config() const { return config_; }
+
+ private:
+  bool left_is_freer() const;
+
+  SimulationConfig config_;
+  World world_;
+  Odometry odometry_;
+  Interpreter interpreter_;
+  Reflexes reflexes_;
+  DepthScan scan_;
+  double next_scan_ = 0.0;  // [s]
+  std::vector<conditioning::Event> events_;
+};
+
+}  // namespace groundhog::sim

@@ -1,0 +1,104 @@
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <span>
+#include <string_view>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include <groundhog/core/pose2.h>
+#include <groundhog/core/week_time.h>
+#include <groundhog/sim/crowd.h>
+#include <groundhog/sim/diff_drive.h>
+#include <groundhog/sim/robot_config.h>
+#include <groundhog/sim/world_config.h>
+
+namespace groundhog::sim {
+
+enum class Bumper { kLeft, kFront, kRight };
+inline constexpr int kBumperCount = 3;
+
+/// One depth scan: ranges [m] from the sensor along rays spread evenly over the field of view, from the
+/// right edge (-fov/2) to the left edge (+fov/2). +inf means nothing within max_range; NaN means something
+/// nearer than min_range, which the Kinect cannot measure.
+struct DepthScan {
+  double time = 0.0;          ///< [s] since midnight of day 0
+  std::vector<double> angle;  ///< [rad] of each ray from the heading
+  std::vector<double> range;  ///< [m]
+};
+
+/// The physical world in Box2D: the static map, walls and furniture, the calendar's boxes and crowds, and
+/// the TurtleBot, stepped at a fixed time step. Deterministic for a given configuration and seed.
+/// Box2D stays behind this interface: poses and vectors are Eigen, in SI units.
+class World {
+ public:
+  /// Time t [s] counts from midnight of day 0 of the calendar; the run starts at start_time.
+  World(const WorldConfig& world, const RobotConfig& robot, std::uint64_t seed, WorkCalendar calendar,
+        double start_time, double time_step = 1.0 / 60.0);
+  ~World();
+  World(const World&) = delete;
+  World& operator=(const World&) = delete;
+
+  /// One fixed time step with the wanted command, shaped by the drive's limits.
+  void step(const DriveCommand& wanted);
+  /// Moves the clock to t >= time() without stepping physics: the robot stands still, the calendar's
+  /// objects are placed where they are at t.
+  void skip_to(double t);
+  /// Fires a named trigger ("back_at_start"): every box that advances on it moves to its next placement.
+  void fire_trigger(std::string_view name);
+
+  double time() const;
+  double time_step() const;
+  WeekTime now() const;
+  const WorkCalendar& calendar() const;
+
+  /// The robot's true pose, and the command it is executing (after shaping).
+  Pose2 robot_pose() const;
+  DriveCommand robot_command() const;
+  /// Forward speed [m/s] and turn rate [rad/s] the body actually has after the last step (zero against a
+  /// wall).
+  DriveCommand robot_velocity() const;
+  /// The wheels' positions in the world [m]: left, right.
+  std::array<Eigen::Vector2d, 2> wheel_positions() const;
+  /// Whether each wheel (left, right) is over a hazard polygon.
+  std::array<bool, 2> wheels_over_hazard() const;
+  /// Whether each bumper is pressed: a touching contact lies in its sector.
+  std::array<bool, kBumperCount> bumpers() const;
+  /// Casts the depth fan from the robot's current pose.
+  void scan_depth(DepthScan& out) const;
+
+  /// The people present now, in a fixed order.
+  std::span<const PersonState> people() const;
+  /// Boxes present now and their poses.
+  struct BoxState {
+    int index;  ///< into WorldConfig::boxes
+    Pose2 pose;
+    Eigen::Vector2d size;
+  };
+  std::vector<BoxState> boxes() const;
+
+  /// The world frame's bounding box of everything static [m] (map, walls, obstacles).
+  const Eigen::AlignedBox2d& static_bounds() const;
+  /// Number of Box2D fixtures used for the static world.
+  int static_fixture_count() const;
+
+  /// Teleports the robot (for tests and resets); its command becomes zero.
+  void set_robot_pose(const Pose2& pose);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+/// Which bumper a contact at `angle` [rad] from the heading presses, if any (the back half has none).
+std::optional<Bumper> bumper_for_angle(double angle, const BumperConfig& config);
+
+/// Whether a point lies inside a simple polygon (even-odd rule).
+bool point_in_polygon(const Eigen::Vector2d& p, std::span<const Eigen::Vector2d> polygon);
+
+}  // namespace groundhog::sim

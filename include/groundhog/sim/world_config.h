@@ -1,0 +1,56 @@
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include <groundhog/core/occupancy_grid.h>
+#include <groundhog/core/pose2.h>
+#include <groundhog/sim/calendar_window.h>
+#include <groundhog/sim/crowd.h>
+
+namespace groundhog::sim {
+
+/// A wall between two points [m], thin and two-sided.
+struct WallSegment {
+  Eigen::Vector2d a = Eigen::Vector2d::Zero();
+  Eigen::Vector2d b = Eigen::Vector2d::Zero();
+};
+
+/// Fixed furniture: a convex polygon of 3 to 8 vertices [m], counter-clockwise.
+struct ConvexObstacle {
+  std::vector<Eigen::Vector2d> vertices;
+};
+
+/// A box that comes and goes: present while its window is open, at one placement at a time. With a trigger,
+/// it moves to the next placement each time the trigger fires (the corridor experiment moves its box each
+/// time the robot is back at the start); after the last placement it stays there. An empty placement means
+/// the box is away for that turn.
+struct BoxConfig {
+  std::string name;
+  Eigen::Vector2d size = Eigen::Vector2d(0.48, 0.32);  ///< [m] along its own x and y
+  std::vector<std::optional<Pose2>> placements;        ///< at least one
+  CalendarWindow window;
+  std::string advance_on;  ///< trigger name, empty when the box never moves
+};
+
+/// Where a wheel drops: a hole or a stair edge, any simple polygon [m].
+struct HazardConfig {
+  std::string name;
+  std::vector<Eigen::Vector2d> polygon;
+};
+
+/// Everything that is not the robot.
+struct WorldConfig {
+  std::optional<OccupancyGrid> map;  ///< a map_server map: every cell that is not free is solid
+  std::vector<WallSegment> walls;
+  std::vector<ConvexObstacle> obstacles;
+  std::vector<BoxConfig> boxes;
+  std::vector<HazardConfig> hazards;
+  std::vector<CrowdFlowConfig> crowd_flows;
+  std::vector<CrowdReplayConfig> crowd_replays;
+};
+
+}  // namespace groundhog::sim

@@ -1,0 +1,511 @@
+#include <algorithm>
+#include <array>
+#include <climits>
+#include <cmath>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <system_error>
+#include <vector>
+
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <yaml-cpp/yaml.h>
+
+#include <groundhog/core/input_error.h>
+#include <groundhog/io/atomic_file.h>
+#include <groundhog/io/map_server.h>
+
+namespace groundhog::io {
+namespace {
+
+// Maps beyond this many pixels are refused as implausible: at 0.05 m a pixel that is 250 km^2, and the
+// decoded grid alone would take 100 MB.
+constexpr std::int64_t kMaxPixels = 100'000'000;
+// The netpbm limit: two bytes a sample.
+constexpr int kMaxPgmMaxval = 65535;
+// In raw mode a pixel is occupancy in percent; anything above is unknown.
+constexpr double kRawPercentMax = 100.0;
+
+// ---------------------------------------------------------------------------------------------------------
+// The YAML part.
+
+constexpr std::string_view kImage = "image";
+constexpr std::string_view kResolution = "resolution";
+constexpr std::string_view kOrigin = "origin";
+constexpr std::string_view kNegate = "negate";
+constexpr std::string_view kOccupiedThresh = "occupied_thresh";
+constexpr std::string_view kFreeThresh = "free_thresh";
+constexpr std::string_view kMode = "mode";
+constexpr std::array<std::string_view, 7> kKeys = {kImage,          kResolution, kOrigin, kNegate,
+                                                   kOccupiedThresh, kFreeThresh, kMode};
+
+// "file:line:column", 1-based (yaml-cpp counts from 0). A null mark, as an empty document has, is the start.
+std::string location(const std::string& source, const YAML::Mark& mark) {
+  const int line = mark.is_null() ? 1 : mark.line + 1;
+  const int column = mark.is_null() ? 1 : mark.column + 1;
+  return source + ":" + std::to_string(line) + ":" + std::to_string(column);
+}
+
+struct ParsedMetadata {
+  MapMetadata metadata;
+  YAML::Mark image_mark;  // where the image key's value is, for the message when the file is missing
+};
+
+class MetadataParser {
+ public:
+  MetadataParser(const YAML::Node& root, const std::filesystem::path& yaml_path)
+      : root_(root), yaml_path_(yaml_path), source_(yaml_path.string()) {}
+
+  ParsedMetadata parse() {
+    if (!root_.IsMap()) {
+      throw InputError(location(source_, root_.Mark()) +
+                       ": expected a map_server mapping with the keys image, resolution, origin, "
+                       "occupied_thresh and free_thresh");
+    }
+    collect_keys();
+    ParsedMetadata parsed;
+    MapMetadata& m = parsed.metadata;
+    const YAML::Node& image = required(kImage);
+    if (!image.IsScalar() || image.Scalar().empty()) fail(image, kImage, "must be the image's file name");
+    m.image = yaml_path_.parent_path() / image.Scalar();
+    parsed.image_mark = image.Mark();
+
+    const YAML::Node& resolution = required(kResolution);
+    m.resolution = finite_number(resolution, kResolution);
+    if (!(m.resolution > 0.0))
+      fail(resolution, kResolution, "must be > 0 [m per pixel], not " + resolution.Scalar());
+
+    m.origin = parse_origin(required(kOrigin));
+
+    if (const YAML::Node* negate = optional(kNegate)) m.negate = parse_negate(*negate);
+
+    const YAML::Node& occupied = required(kOccupiedThresh);
+    m.occupied_thresh = threshold(occupied, kOccupiedThresh);
+    const YAML::Node& free = required(kFreeThresh);
+    m.free_thresh = threshold(free, kFreeThresh);
+    if (!(m.free_thresh < m.occupied_thresh)) {
+      fail(free, kFreeThresh,
+           "must be below occupied_thresh (" + occupied.Scalar() + "), not " + free.Scalar());
+    }
+
+    if (const YAML::Node* mode = optional(kMode)) m.mode = parse_mode(*mode);
+    return parsed;
+  }
+
+ private:
+  [[noreturn]] void fail(const YAML::Node& node, std::string_view key, const std::string& what) const {
+    throw InputError(location(source_, node.Mark()) + ": " + std::string(key) + ": " + what);
+  }
+
+  // Every key of the file, checked to be known and given once.
+  void collect_keys() {
+    for (const auto& entry : root_) {
+      const YAML::Node& key = entry.first;
+      if (!key.IsScalar()) {
+        throw InputError(location(source_, key.Mark()) + ": a map_server key must be a plain name");
+      }
+      std::size_t index = 0;
+      while (index < kKeys.size() && kKeys[index] != key.Scalar()) ++index;
+      if (index == kKeys.size()) {
+        fail(key, key.Scalar(),
+             "unknown key (map_server keys are image, resolution, origin, negate, occupied_thresh, "
+             "free_thresh and mode)");
+      }
+      if (found_[index]) {
+        fail(key, key.Scalar(),
+             "given twice (first on line " + std::to_string(keys_[index].Mark().line + 1) + ")");
+      }
+      found_[index] = true;
+      keys_[index] = key;
+      values_[index] = entry.second;
+    }
+  }
+
+  std::size_t index_of(std::string_view key) const {
+    std::size_t index = 0;
+    while (kKeys[index] != key) ++index;
+    return index;
+  }
+
+  const YAML::Node* optional(std::string_view key) const {
+    const std::size_t index = index_of(key);
+    return found_[index] ? &values_[index] : nullptr;
+  }
+
+  const YAML::Node& required(std::string_view key) const {
+    const YAML::Node* node = optional(key);
+    if (node == nullptr) fail(root_, key, "missing (map_server needs it)");
+    return *node;
+  }
+
+  double finite_number(const YAML::Node& node, std::string_view key) const {
+    double value = 0.0;
+    if (!node.IsScalar() || !YAML::convert<double>::decode(node, value)) fail(node, key, "must be a number");
+    if (!std::isfinite(value)) fail(node, key, "must be finite, not " + node.Scalar());
+    return value;
+  }
+
+  double threshold(const YAML::Node& node, std::string_view key) const {
+    const double value = finite_number(node, key);
+    if (value < 0.0 || value > 1.0) fail(node, key, "must be in 0..1, not " + node.Scalar());
+    return value;
+  }
+
+  Eigen::Vector2d parse_origin(const YAML::Node& node) const {
+    if (!node.IsSequence() || node.size() != 3) fail(node, kOrigin, "must be [x, y, yaw], three numbers");
+    const double x = finite_number(node[0], kOrigin);
+    const double y = finite_number(node[1], kOrigin);
+    const double yaw = finite_number(node[2], kOrigin);
+    if (yaw != 0.0) {
+      fail(node[2], kOrigin, "rotated maps are not supported: yaw must be 0, not " + node[2].Scalar());
+    }
+    return {x, y};
+  }
+
+  // map_server reads negate as an integer, nav2 also as a boolean.
+  bool parse_negate(const YAML::Node& node) const {
+    int as_int = 0;
+    bool as_bool = false;
+    if (node.IsScalar() && YAML::convert<int>::decode(node, as_int) && (as_int == 0 || as_int == 1))
+      return as_int == 1;
+    if (node.IsScalar() && YAML::convert<bool>::decode(node, as_bool)) return as_bool;
+    fail(node, kNegate, "must be 0 or 1");
+  }
+
+  MapMode parse_mode(const YAML::Node& node) const {
+    if (node.IsScalar()) {
+      if (node.Scalar() == "trinary") return MapMode::kTrinary;
+      if (node.Scalar() == "scale") return MapMode::kScale;
+      if (node.Scalar() == "raw") return MapMode::kRaw;
+    }
+    fail(node, kMode, "must be trinary, scale or raw");
+  }
+
+  const YAML::Node& root_;
+  const std::filesystem::path& yaml_path_;
+  std::string source_;
+  std::array<bool, kKeys.size()> found_{};
+  std::array<YAML::Node, kKeys.size()> keys_;
+  std::array<YAML::Node, kKeys.size()> values_;
+};
+
+ParsedMetadata parse_metadata(const std::filesystem::path& yaml_path) {
+  const std::string text = read_file(yaml_path);
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw InputError(location(yaml_path.string(), e.mark) + ": " + e.msg);
+  }
+  return MetadataParser(root, yaml_path).parse();
+}
+
+// ---------------------------------------------------------------------------------------------------------
+// Pixels to occupancy.
+
+// The class of a grey level 0..maxval, as map_server computes it.
+Occupancy classify(int level, int maxval, const MapMetadata& m) {
+  if (m.mode == MapMode::kRaw) {
+    // As nav2: the pixel scaled to 0..255 is the occupancy in percent, and negate does not apply.
+    const double percent = std::round(level * 255.0 / maxval);
+    if (percent > kRawPercentMax) return Occupancy::kUnknown;
+    if (percent >= m.occupied_thresh * 100.0) return Occupancy::kOccupied;
+    if (percent <= m.free_thresh * 100.0) return Occupancy::kFree;
+    return Occupancy::kUnknown;
+  }
+  // (maxval - p) / maxval is map_server's (255 - p) / 255 for 8-bit images, to the last bit.
+  const double occupancy =
+      m.negate ? static_cast<double>(level) / maxval : static_cast<double>(maxval - level) / maxval;
+  if (occupancy > m.occupied_thresh) return Occupancy::kOccupied;
+  if (occupancy < m.free_thresh) return Occupancy::kFree;
+  // Scale mode would grade these; groundhog only needs to know they are not traversable.
+  return Occupancy::kUnknown;
+}
+
+// The classes of all grey levels of an image, computed once.
+std::vector<Occupancy> level_table(int maxval, const MapMetadata& m) {
+  std::vector<Occupancy> table(static_cast<std::size_t>(maxval) + 1);
+  for (int level = 0; level <= maxval; ++level)
+    table[static_cast<std::size_t>(level)] = classify(level, maxval, m);
+  return table;
+}
+
+// Cells in the grid's order for image pixels in top-row-first order.
+class CellWriter {
+ public:
+  CellWriter(int width, int height)
+      : width_(width), height_(height), cells_(static_cast<std::size_t>(width) * height) {}
+
+  void set(int column, int image_row, Occupancy value) {
+    cells_[static_cast<std::size_t>(height_ - 1 - image_row) * width_ + column] = value;
+  }
+  OccupancyGrid grid(const MapMetadata& m) && {
+    return OccupancyGrid(width_, height_, m.resolution, m.origin, std::move(cells_));
+  }
+
+ private:
+  int width_;
+  int height_;
+  std::vector<Occupancy> cells_;
+};
+
+[[noreturn]] void fail_too_large(const std::string& source, std::string_view width, std::string_view height) {
+  throw InputError(source + ": map too large: " + std::string(width) + " x " + std::string(height) +
+                   " pixels (at most " + std::to_string(kMaxPixels) + ")");
+}
+
+// ---------------------------------------------------------------------------------------------------------
+// PGM, binary (P5) and plain (P2), per the netpbm specification.
+
+class PgmReader {
+ public:
+  PgmReader(std::string_view bytes, const std::string& source) : bytes_(bytes), source_(source) {}
+
+  OccupancyGrid read(const MapMetadata& m) {
+    const bool plain = bytes_[1] == '2';
+    pos_ = 2;
+    if (pos_ < bytes_.size() && !is_space(bytes_[pos_]) && bytes_[pos_] != '#')
+      fail("bad PGM header: no whitespace after the magic number");
+    const Number width = header_number("width");
+    const Number height = header_number("height");
+    if (width.value < 1 || height.value < 1) {
+      fail("PGM width and height must be at least 1, not " + std::string(width.text) + " x " +
+           std::string(height.text));
+    }
+    if (width.value > kMaxPixels || height.value > kMaxPixels || width.value * height.value > kMaxPixels)
+      fail_too_large(source_, width.text, height.text);
+    const Number maxval = header_number("maxval");
+    if (maxval.value < 1 || maxval.value > kMaxPgmMaxval)
+      fail("PGM maxval must be in 1..65535, not " + std::string(maxval.text));
+    width_ = static_cast<int>(width.value);
+    height_ = static_cast<int>(height.value);
+    maxval_ = static_cast<int>(maxval.value);
+
+    const std::vector<Occupancy> table = level_table(maxval_, m);
+    CellWriter cells(width_, height_);
+    if (plain) {
+      read_plain_raster(table, cells);
+    } else {
+      read_binary_raster(table, cells);
+    }
+    return std::move(cells).grid(m);
+  }
+
+ private:
+  struct Number {
+    std::string_view text;
+    std::int64_t value = 0;  // saturates above kMaxPixels, so that absurd headers cannot overflow
+  };
+
+  [[noreturn]] void fail(const std::string& what) const { throw InputError(source_ + ": " + what); }
+
+  static bool is_space(char c) {
+    return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\v' || c == '\f';
+  }
+  static bool is_digit(char c) { return c >= '0' && c <= '9'; }
+
+  // From '#' through the next newline or carriage return, which it consumes.
+  void skip_comment() {
+    while (pos_ < bytes_.size() && bytes_[pos_] != '\n' && bytes_[pos_] != '\r') ++pos_;
+    if (pos_ < bytes_.size()) ++pos_;
+  }
+
+  void skip_space_and_comments() {
+    while (pos_ < bytes_.size()) {
+      if (bytes_[pos_] == '#') {
+        skip_comment();
+      } else if (is_space(bytes_[pos_])) {
+        ++pos_;
+      } else {
+        return;
+      }
+    }
+  }
+
+  // A decimal number that ends at whitespace, a comment or the end of the data; nothing if there is none.
+  std::optional<Number> number() {
+    skip_space_and_comments();
+    const std::size_t start = pos_;
+    Number n;
+    while (pos_ < bytes_.size() && is_digit(bytes_[pos_])) {
+      n.value = std::min<std::int64_t>(n.value * 10 + (bytes_[pos_] - '0'), kMaxPixels + 1);
+      ++pos_;
+    }
+    if (pos_ == start || (pos_ < bytes_.size() && !is_space(bytes_[pos_]) && bytes_[pos_] != '#'))
+      return std::nullopt;
+    n.text = bytes_.substr(start, pos_ - start);
+    return n;
+  }
+
+  Number header_number(const char* what) {
+    skip_space_and_comments();
+    if (pos_ == bytes_.size()) fail(std::string("truncated PGM header: the file ends before the ") + what);
+    const std::optional<Number> n = number();
+    if (!n) fail(std::string("bad PGM header: the ") + what + " is not a decimal number");
+    return *n;
+  }
+
+  [[noreturn]] void fail_level(std::int64_t level, std::int64_t index) const {
+    fail("PGM pixel value " + std::to_string(level) + " at image row " + std::to_string(index / width_ + 1) +
+         ", column " + std::to_string(index % width_ + 1) + " exceeds maxval " + std::to_string(maxval_));
+  }
+
+  void read_binary_raster(const std::vector<Occupancy>& table, CellWriter& cells) {
+    // Exactly one whitespace character ends the header; a comment there ends with its newline.
+    if (pos_ < bytes_.size()) {
+      if (bytes_[pos_] == '#') {
+        skip_comment();
+      } else {
+        ++pos_;
+      }
+    }
+    const std::int64_t sample_bytes = maxval_ < 256 ? 1 : 2;
+    const std::int64_t pixels = static_cast<std::int64_t>(width_) * height_;
+    const std::int64_t needed = pixels * sample_bytes;
+    const auto available = static_cast<std::int64_t>(bytes_.size() - pos_);
+    if (available < needed) {
+      fail("PGM header promises " + std::to_string(width_) + " x " + std::to_string(height_) + " pixels of " +
+           std::to_string(sample_bytes) + (sample_bytes == 1 ? " byte" : " bytes") + " (" +
+           std::to_string(needed) + " bytes) but only " + std::to_string(available) + " follow");
+    }
+    // Data beyond the raster is the next image of a multi-image file, which map_server ignores too.
+    const auto* data = reinterpret_cast<const unsigned char*>(bytes_.data() + pos_);
+    std::int64_t index = 0;
+    for (int row = 0; row < height_; ++row) {
+      for (int column = 0; column < width_; ++column, ++index) {
+        const int level =
+            sample_bytes == 1 ? data[index] : (data[2 * index] << 8) | data[2 * index + 1];  // big-endian
+        if (level > maxval_) fail_level(level, index);
+        cells.set(column, row, table[static_cast<std::size_t>(level)]);
+      }
+    }
+  }
+
+  void read_plain_raster(const std::vector<Occupancy>& table, CellWriter& cells) {
+    const std::int64_t pixels = static_cast<std::int64_t>(width_) * height_;
+    std::int64_t index = 0;
+    for (int row = 0; row < height_; ++row) {
+      for (int column = 0; column < width_; ++column, ++index) {
+        skip_space_and_comments();
+        if (pos_ == bytes_.size()) {
+          fail("PGM data ends after " + std::to_string(index) + " of " + std::to_string(pixels) + " pixels");
+        }
+        const std::optional<Number> level = number();
+        if (!level) {
+          fail("PGM pixel at image row " + std::to_string(row + 1) + ", column " +
+               std::to_string(column + 1) + " is not a decimal number");
+        }
+        if (level->value > maxval_) fail_level(level->value, index);
+        cells.set(column, row, table[static_cast<std::size_t>(level->value)]);
+      }
+    }
+  }
+
+  std::string_view bytes_;
+  const std::string& source_;
+  std::size_t pos_ = 0;
+  int width_ = 0;
+  int height_ = 0;
+  int maxval_ = 0;
+};
+
+// ---------------------------------------------------------------------------------------------------------
+// Everything else, through OpenCV.
+
+[[noreturn]] void fail_unreadable(const std::string& source) {
+  throw InputError(source + ": not an image map_server can read");
+}
+
+// A PNG names its size in its first chunk: refuse absurd sizes before OpenCV allocates them.
+void check_png_size(std::string_view bytes, const std::string& source) {
+  constexpr std::string_view kSignature("\x89PNG\r\n\x1a\n", 8);
+  constexpr std::size_t kSizeEnd = 24;  // signature, chunk length and type, then width and height
+  if (!bytes.starts_with(kSignature) || bytes.size() < kSizeEnd || bytes.substr(12, 4) != "IHDR") return;
+  const auto big_endian = [&](std::size_t at) {
+    std::uint64_t value = 0;
+    for (std::size_t k = 0; k < 4; ++k) value = (value << 8) | static_cast<unsigned char>(bytes[at + k]);
+    return value;
+  };
+  const std::uint64_t width = big_endian(16);
+  const std::uint64_t height = big_endian(20);
+  if (width * height > static_cast<std::uint64_t>(kMaxPixels))
+    fail_too_large(source, std::to_string(width), std::to_string(height));
+}
+
+template <typename Sample>
+void classify_pixels(const cv::Mat& image, const std::vector<Occupancy>& table, int maxval,
+                     CellWriter& cells) {
+  const int channels = image.channels();
+  // Grey, grey and alpha, colour (BGR), colour and alpha (BGRA).
+  const bool has_alpha = channels == 2 || channels == 4;
+  const int colours = has_alpha ? channels - 1 : channels;
+  for (int row = 0; row < image.rows; ++row) {
+    const Sample* pixel = image.ptr<Sample>(row);
+    for (int column = 0; column < image.cols; ++column, pixel += channels) {
+      // As map_server: a pixel not fully opaque is unknown, a colour pixel is the mean of its channels.
+      if (has_alpha && pixel[colours] < maxval) {
+        cells.set(column, row, Occupancy::kUnknown);
+        continue;
+      }
+      int sum = 0;
+      for (int c = 0; c < colours; ++c) sum += pixel[c];
+      cells.set(column, row, table[static_cast<std::size_t>(sum / colours)]);
+    }
+  }
+}
+
+OccupancyGrid decode_with_opencv(std::string_view bytes, const MapMetadata& m, const std::string& source) {
+  if (bytes.empty() || bytes.size() > static_cast<std::size_t>(INT_MAX)) fail_unreadable(source);
+  check_png_size(bytes, source);
+  cv::Mat image;
+  try {
+    // imdecode only reads the buffer; the Mat header just wraps it without a copy.
+    const cv::Mat buffer(1, static_cast<int>(bytes.size()), CV_8UC1, const_cast<char*>(bytes.data()));
+    image = cv::imdecode(buffer, cv::IMREAD_UNCHANGED);
+  } catch (const cv::Exception&) {
+    fail_unreadable(source);
+  }
+  const int channels = image.channels();
+  if (image.empty() || (image.depth() != CV_8U && image.depth() != CV_16U) || channels < 1 || channels > 4)
+    fail_unreadable(source);
+  if (static_cast<std::int64_t>(image.cols) * image.rows > kMaxPixels)
+    fail_too_large(source, std::to_string(image.cols), std::to_string(image.rows));
+
+  const int maxval = image.depth() == CV_8U ? 255 : 65535;
+  const std::vector<Occupancy> table = level_table(maxval, m);
+  CellWriter cells(image.cols, image.rows);
+  if (image.depth() == CV_8U) {
+    classify_pixels<std::uint8_t>(image, table, maxval, cells);
+  } else {
+    classify_pixels<std::uint16_t>(image, table, maxval, cells);
+  }
+  return std::move(cells).grid(m);
+}
+
+}  // namespace
+
+OccupancyGrid decode_map_image(const std::string& bytes, const MapMetadata& metadata,
+                               const std::string& source) {
+  if (bytes.size() >= 2 && bytes[0] == 'P' && (bytes[1] == '5' || bytes[1] == '2'))
+    return PgmReader(bytes, source).read(metadata);
+  return decode_with_opencv(bytes, metadata, source);
+}
+
+MapMetadata read_map_metadata(const std::filesystem::path& yaml_path) {
+  return parse_metadata(yaml_path).metadata;
+}
+
+OccupancyGrid load_map_server(const std::filesystem::path& yaml_path) {
+  const ParsedMetadata parsed = parse_metadata(yaml_path);
+  const std::filesystem::path& image = parsed.metadata.image;
+  std::error_code error;
+  if (!std::filesystem::exists(image, error)) {
+    throw InputError(location(yaml_path.string(), parsed.image_mark) +
+                     ": image: no such image file: " + image.string());
+  }
+  return decode_map_image(read_file(image), parsed.metadata, image.string());
+}
+
+}  // namespace groundhog::io

@@ -1,0 +1,196 @@
+#include <algorithm>
+#include <cmath>
+
+#include <groundhog/core/input_error.h>
+#include <groundhog/io/strict_yaml.h>
+#include <groundhog/io/text_format.h>
+
+namespace groundhog::io {
+namespace {
+
+std::string position(const std::string& source, const YAML::Mark& mark) {
+  if (mark.is_null()) return source;
+  return source + ":" + std::to_string(mark.line + 1) + ":" + std::to_string(mark.column + 1);
+}
+
+}  // namespace
+
+StrictNode StrictNode::parse(const std::string& text, const std::string& source) {
+  try {
+    return StrictNode(YAML::Load(text), "", std::make_shared<const std::string>(source));
+  } catch (const YAML::ParserException& e) {
+    throw InputError(position(source, e.mark) + ": YAML syntax error: " + e.msg);
+  }
+}
+
+StrictNode::StrictNode(YAML::Node node, std::string path, std::shared_ptr<const std::string> source)
+    : node_(std::move(node)), path_(std::move(path)), source_(std::move(source)) {}
+
+void StrictNode::fail(const std::string& message) const {
+  std::string where = position(*source_, node_.Mark());
+  if (!path_.empty()) where += ": " + path_;
+  throw InputError(where + ": " + message);
+}
+
+std::string StrictNode::child_path(const std::string& key) const {
+  return path_.empty() ? key : path_ + "." + key;
+}
+
+std::string StrictNode::describe_type() const {
+  if (node_.IsMap()) return "a mapping";
+  if (node_.IsSequence()) return "a list";
+  if (node_.IsNull()) return "empty";
+  return "'" + node_.Scalar() + "'";
+}
+
+bool StrictNode::has(const std::string& key) const {
+  if (!node_.IsMap()) fail("must be a mapping of keys, not " + describe_type());
+  known_->insert(key);
+  return static_cast<bool>(node_[key]);
+}
+
+StrictNode StrictNode::operator[](const std::string& key) const {
+  if (!has(key)) fail("missing required key '" + key + "'");
+  used_->insert(key);
+  return StrictNode(node_[key], child_path(key), source_);
+}
+
+std::optional<StrictNode> StrictNode::optional(const std::string& key) const {
+  if (!has(key)) return std::nullopt;
+  used_->insert(key);
+  return StrictNode(node_[key], child_path(key), source_);
+}
+
+void StrictNode::finish() const {
+  if (!node_.IsMap()) return;
+  for (const auto& item : node_) {
+    const std::string key = item.first.Scalar();
+    if (used_->count(key) != 0) continue;
+    std::string known;
+    for (const std::string& k : *known_) known += (known.empty() ? "" : ", ") + k;
+    const std::string hint = known.empty() ? "" : " (known keys: " + known + ")";
+    StrictNode(item.first, child_path(key), source_).fail("unknown key" + hint);
+  }
+}
+
+std::vector<StrictNode> StrictNode::items() const {
+  if (!node_.IsSequence()) fail("must be a list, not " + describe_type());
+  std::vector<StrictNode> out;
+  for (std::size_t i = 0; i < node_.size(); ++i) {
+    out.emplace_back(node_[i], path_ + "[" + std::to_string(i) + "]", source_);
+  }
+  return out;
+}
+
+std::vector<StrictNode> StrictNode::items(std::size_t min, std::size_t max) const {
+  std::vector<StrictNode> out = items();
+  if (out.size() < min || out.size() > max) {
+    const std::string count =
+        min == max ? std::to_string(min) : std::to_string(min) + " to " + std::to_string(max);
+    fail("must have " + count + " items, not " + std::to_string(out.size()));
+  }
+  return out;
+}
+
+double StrictNode::as_double() const {
+  if (!node_.IsScalar()) fail("must be a number, not " + describe_type());
+  const std::string& text = node_.Scalar();
+  const std::optional<double> value = parse_number<double>(text);
+  // YAML spells them .nan and .inf; from_chars reads nan and inf.
+  const bool non_finite = text.find("nan") != std::string::npos || text.find("NaN") != std::string::npos ||
+                          text.find("inf") != std::string::npos || text.find("Inf") != std::string::npos;
+  if (non_finite || (value && !std::isfinite(*value))) fail("must be a finite number, not " + text);
+  if (!value) fail("must be a number, not '" + text + "'");
+  return *value;
+}
+
+double StrictNode::as_double(double lo, double hi, bool lo_open) const {
+  const double value = as_double();
+  if (value < lo || value > hi || (lo_open && value == lo)) {
+    fail("must be in " + std::string(lo_open ? "(" : "[") + format_number(lo) + ", " + format_number(hi) +
+         "], not " + node_.Scalar());
+  }
+  return value;
+}
+
+double StrictNode::as_positive() const {
+  const double value = as_double();
+  if (!(value > 0.0)) fail("must be > 0, not " + node_.Scalar());
+  return value;
+}
+
+std::int64_t StrictNode::as_int(std::int64_t lo, std::int64_t hi) const {
+  if (!node_.IsScalar()) fail("must be a whole number, not " + describe_type());
+  const std::optional<std::int64_t> value = parse_number<std::int64_t>(node_.Scalar());
+  if (!value) fail("must be a whole number, not '" + node_.Scalar() + "'");
+  if (*value < lo || *value > hi) {
+    fail("must be in " + std::to_string(lo) + ".." + std::to_string(hi) + ", not " + node_.Scalar());
+  }
+  return *value;
+}
+
+bool StrictNode::as_bool() const {
+  if (node_.IsScalar()) {
+    const std::string& text = node_.Scalar();
+    if (text == "true") return true;
+    if (text == "false") return false;
+  }
+  fail("must be true or false, not " + describe_type());
+}
+
+std::string StrictNode::as_string() const {
+  if (!node_.IsScalar()) fail("must be a text, not " + describe_type());
+  return node_.Scalar();
+}
+
+Eigen::Vector2d StrictNode::as_vec2() const {
+  if (!node_.IsSequence() || node_.size() != 2) fail("must be a point [x, y], not " + describe_type());
+  const std::vector<StrictNode> xy = items();
+  return {xy[0].as_double(), xy[1].as_double()};
+}
+
+double StrictNode::as_time_of_day() const {
+  const std::string text = as_string();
+  const auto bad = [&] { fail("must be a time of day HH:MM or HH:MM:SS, not '" + text + "'"); };
+  std::vector<int> fields;
+  for (std::size_t start = 0; start <= text.size();) {
+    const std::size_t colon = std::min(text.find(':', start), text.size());
+    const std::optional<int> value =
+        colon - start == 2 ? parse_number<int>(text.substr(start, 2)) : std::nullopt;
+    if (!value || *value < 0) bad();
+    fields.push_back(*value);
+    start = colon + 1;
+  }
+  if (fields.size() < 2 || fields.size() > 3 || fields[1] > 59 || (fields.size() == 3 && fields[2] > 59))
+    bad();
+  const double seconds = fields[0] * 3600.0 + fields[1] * 60.0 + (fields.size() == 3 ? fields[2] : 0);
+  if (seconds > 24 * 3600.0) fail("must be a time of day between 00:00 and 24:00, not '" + text + "'");
+  return seconds;
+}
+
+double StrictNode::get(const std::string& key, double fallback) const {
+  const auto child = optional(key);
+  return child ? child->as_double() : fallback;
+}
+
+double StrictNode::get_positive(const std::string& key, double fallback) const {
+  const auto child = optional(key);
+  return child ? child->as_positive() : fallback;
+}
+
+double StrictNode::get_in(const std::string& key, double fallback, double lo, double hi) const {
+  const auto child = optional(key);
+  return child ? child->as_double(lo, hi) : fallback;
+}
+
+bool StrictNode::get(const std::string& key, bool fallback) const {
+  const auto child = optional(key);
+  return child ? child->as_bool() : fallback;
+}
+
+std::string StrictNode::get(const std::string& key, const std::string& fallback) const {
+  const auto child = optional(key);
+  return child ? child->as_string() : fallback;
+}
+
+}  // namespace groundhog::io

@@ -1,0 +1,252 @@
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <numbers>
+#include <set>
+#include <utility>
+
+#include <Eigen/Geometry>
+
+#include <groundhog/core/random.h>
+#include <groundhog/sim/crowd.h>
+
+namespace groundhog::sim {
+namespace {
+
+// Nobody walks slower than this [m/s], whatever the spread: a walker must reach the route's end.
+constexpr double kMinWalkingSpeed = 0.1;
+// Speeds are clamped to the mean +- this many standard deviations.
+constexpr double kSpeedClampSpreads = 2.0;
+// Ids of one day's walkers are day * kIdsPerDay + arrival rank.
+constexpr std::int64_t kIdsPerDay = 1'000'000;
+// A flow expecting more arrivals in one day's window is refused: the Poisson count then stays below
+// kIdsPerDay by hundreds of standard deviations.
+constexpr double kMaxExpectedArrivalsPerDay = 500'000.0;
+// Days of walkers kept in the cache: the current day, the one before and a spare.
+constexpr std::size_t kCachedDays = 3;
+// Extra time [s] scanned before the earliest spawn that can still be walking, so that rounding in the
+// scan's bound never hides a walker; whether one is present is decided exactly, on its own walked length.
+constexpr double kScanMargin = 1.0;
+
+std::int64_t day_of(double t) { return static_cast<std::int64_t>(std::floor(t / kSecondsPerDay)); }
+
+std::string find_window_problem(const CalendarWindow& window) {
+  if (!(std::isfinite(window.from) && std::isfinite(window.to) && window.from >= 0.0 &&
+        window.to <= kSecondsPerDay && window.from < window.to))
+    return "window: from and to must satisfy 0 <= from < to <= 86400";
+  return {};
+}
+
+// The median time between consecutive samples of a track, over all tracks; 0 when no track has two.
+double median_sample_spacing(const std::vector<PedestrianTrack>& tracks) {
+  std::vector<double> spacing;
+  for (const PedestrianTrack& track : tracks) {
+    for (std::size_t i = 1; i < track.t.size(); ++i) spacing.push_back(track.t[i] - track.t[i - 1]);
+  }
+  if (spacing.empty()) return 0.0;
+  const auto middle = spacing.begin() + static_cast<std::ptrdiff_t>(spacing.size() / 2);
+  std::nth_element(spacing.begin(), middle, spacing.end());
+  return *middle;
+}
+
+double recording_duration(const std::vector<PedestrianTrack>& tracks) {
+  double last = 0.0;
+  for (const PedestrianTrack& track : tracks) {
+    if (!track.t.empty()) last = std::max(last, track.t.back());
+  }
+  return last + median_sample_spacing(tracks);
+}
+
+}  // namespace
+
+std::string find_problem(const CrowdFlowConfig& c) {
+  if (c.route.size() < 2) return "route must have at least two points";
+  for (const Eigen::Vector2d& point : c.route) {
+    if (!point.allFinite()) return "route points must be finite";
+  }
+  double length = 0.0;
+  for (std::size_t i = 1; i < c.route.size(); ++i) length += (c.route[i] - c.route[i - 1]).norm();
+  if (!(length > 0.0 && std::isfinite(length))) return "route must have a length > 0";
+  if (std::string problem = find_window_problem(c.window); !problem.empty()) return problem;
+  if (!(std::isfinite(c.spawn_rate) && c.spawn_rate >= 0.0)) return "spawn_rate must be >= 0";
+  if (c.spawn_rate * (c.window.to - c.window.from) > kMaxExpectedArrivalsPerDay)
+    return "spawn_rate is too high: more than 500000 arrivals a day";
+  if (!(std::isfinite(c.speed_mean) && c.speed_mean > kMinWalkingSpeed))
+    return "speed_mean must be > 0.1 m/s";
+  if (!(std::isfinite(c.speed_spread) && c.speed_spread >= 0.0)) return "speed_spread must be >= 0";
+  if (!(std::isfinite(c.lateral_spread) && c.lateral_spread >= 0.0)) return "lateral_spread must be >= 0";
+  if (!(std::isfinite(c.radius) && c.radius > 0.0)) return "radius must be > 0";
+  return {};
+}
+
+CrowdFlow::CrowdFlow(CrowdFlowConfig config, std::uint64_t seed, WorkCalendar calendar)
+    : config_(std::move(config)), seed_(seed), calendar_(calendar) {
+  assert(find_problem(config_).empty());
+  const std::vector<Eigen::Vector2d>& route = config_.route;
+  cumulative_length_.push_back(0.0);
+  for (std::size_t i = 1; i < route.size(); ++i) {
+    const Eigen::Vector2d step = route[i] - route[i - 1];
+    const double length = step.norm();
+    cumulative_length_.push_back(cumulative_length_.back() + length);
+    tangent_.push_back(length > 0.0 ? Eigen::Vector2d(step / length) : Eigen::Vector2d::Zero());
+  }
+  const double slowest =
+      std::max(config_.speed_mean - kSpeedClampSpreads * config_.speed_spread, kMinWalkingSpeed);
+  longest_walk_ = cumulative_length_.back() / slowest;
+}
+
+const std::vector<CrowdFlow::Walker>& CrowdFlow::walkers_of_day(std::int64_t day) const {
+  const auto found = days_.find(day);
+  if (found != days_.end()) return found->second;
+
+  std::vector<Walker>& walkers = days_[day];
+  if (config_.spawn_rate <= 0.0) return walkers;
+  // The day's walkers depend on the seed and the day alone, never on which days were generated before.
+  Random draw(mix_seed(mix_seed(seed_) + static_cast<std::uint64_t>(day)));
+  const double day_start = WorkCalendar::start_of_day(day);
+  const double window_length = config_.window.to - config_.window.from;
+  walkers.reserve(static_cast<std::size_t>(config_.spawn_rate * window_length * 1.1) + 8);
+  double since_open = 0.0;  // [s] since the window opened
+  for (std::int64_t rank = 0; rank < kIdsPerDay; ++rank) {
+    since_open += draw.exponential(config_.spawn_rate);
+    if (since_open >= window_length) break;
+    const double spread = kSpeedClampSpreads * config_.speed_spread;
+    double speed = config_.speed_mean + config_.speed_spread * draw.normal();
+    speed = std::max(std::clamp(speed, config_.speed_mean - spread, config_.speed_mean + spread),
+                     kMinWalkingSpeed);
+    const double lateral = (2.0 * draw.uniform() - 1.0) * config_.lateral_spread;
+    walkers.push_back({day_start + (config_.window.from + since_open), speed, lateral});
+  }
+  return walkers;
+}
+
+void CrowdFlow::people_at(double t, std::vector<PersonState>& out) const {
+  out.clear();
+  const double route_length = cumulative_length_.back();
+  // Walkers who spawned before this have reached the route's end.
+  const double earliest = t - longest_walk_ - kScanMargin;
+  const std::int64_t last_day = day_of(t);
+  const std::int64_t first_day = std::max<std::int64_t>(0, day_of(std::max(earliest, 0.0)));
+  for (std::int64_t day = first_day; day <= last_day; ++day) {
+    if (!config_.window.on(calendar_.at(WorkCalendar::start_of_day(day)).weekday)) continue;
+    const std::vector<Walker>& walkers = walkers_of_day(day);
+    const auto spawned_before = [](const Walker& w, double time) { return w.spawn_time < time; };
+    const auto begin = std::lower_bound(walkers.begin(), walkers.end(), earliest, spawned_before);
+    const auto end = std::upper_bound(begin, walkers.end(), t,
+                                      [](double time, const Walker& w) { return time < w.spawn_time; });
+    for (auto it = begin; it != end; ++it) {
+      const double walked = (t - it->spawn_time) * it->speed;  // [m] along the route
+      if (walked >= route_length) continue;
+      // The segment the walker is on: the last vertex at or before the walked length. Empty segments
+      // are skipped because the next vertex's cumulative length is then equal, not greater.
+      const auto next_vertex = std::upper_bound(cumulative_length_.begin(), cumulative_length_.end(), walked);
+      const std::size_t segment = static_cast<std::size_t>(next_vertex - cumulative_length_.begin()) - 1;
+      const Eigen::Vector2d& tangent = tangent_[segment];
+      const Eigen::Vector2d left(-tangent.y(), tangent.x());
+      PersonState person;
+      person.id = static_cast<std::uint64_t>(day * kIdsPerDay + (it - walkers.begin()));
+      person.p_W =
+          config_.route[segment] + (walked - cumulative_length_[segment]) * tangent + it->lateral * left;
+      person.v_W = it->speed * tangent;
+      person.radius = config_.radius;
+      out.push_back(person);
+    }
+  }
+  // Keep the cache small, dropping the days farthest from this one.
+  while (days_.size() > kCachedDays) {
+    const std::int64_t oldest = days_.begin()->first;
+    const std::int64_t newest = std::prev(days_.end())->first;
+    days_.erase(last_day - oldest >= newest - last_day ? days_.begin() : std::prev(days_.end()));
+  }
+}
+
+std::string find_problem(const CrowdReplayConfig& c) {
+  bool any_sample = false;
+  std::set<int> ids;
+  for (std::size_t i = 0; i < c.tracks.size(); ++i) {
+    const PedestrianTrack& track = c.tracks[i];
+    const std::string name = "tracks[" + std::to_string(i) + "]: ";
+    if (track.t.size() != track.p.size()) return name + "needs as many times as positions";
+    if (track.t.empty()) return name + "has no samples";
+    if (!ids.insert(track.id).second) return name + "pedestrian id " + std::to_string(track.id) + " repeats";
+    for (std::size_t k = 0; k < track.t.size(); ++k) {
+      if (!(std::isfinite(track.t[k]) && track.t[k] >= 0.0)) return name + "times must be finite and >= 0";
+      if (k > 0 && !(track.t[k] > track.t[k - 1])) return name + "times must increase";
+      if (!track.p[k].allFinite()) return name + "positions must be finite";
+    }
+    any_sample = true;
+  }
+  if (!any_sample) return "a replay needs at least one track";
+  if (!(recording_duration(c.tracks) > 0.0)) return "the recording must last longer than an instant";
+  if (!c.offset.allFinite()) return "offset must be finite";
+  if (!std::isfinite(c.rotation)) return "rotation must be finite";
+  if (!(std::isfinite(c.scale) && c.scale > 0.0)) return "scale must be > 0";
+  if (std::string problem = find_window_problem(c.window); !problem.empty()) return problem;
+  if (!(c.region_min.x() <= c.region_max.x() && c.region_min.y() <= c.region_max.y()))
+    return "region_min must not exceed region_max";
+  if (!(std::isfinite(c.radius) && c.radius > 0.0)) return "radius must be > 0";
+  return {};
+}
+
+CrowdReplay::CrowdReplay(CrowdReplayConfig config) : config_(std::move(config)) {
+  assert(find_problem(config_).empty());
+  duration_ = recording_duration(config_.tracks);
+  // More than the loops that can start while the window is open, so that plays of two days never share
+  // a number.
+  loops_per_day_ =
+      static_cast<std::int64_t>(std::floor((config_.window.to - config_.window.from) / duration_)) + 1;
+
+  std::vector<const PedestrianTrack*> by_id;
+  for (const PedestrianTrack& track : config_.tracks) by_id.push_back(&track);
+  std::sort(by_id.begin(), by_id.end(), [](const auto* a, const auto* b) { return a->id < b->id; });
+  const Eigen::Matrix2d scaled_rotation =
+      config_.scale * Eigen::Rotation2Dd(config_.rotation).toRotationMatrix();
+  for (const PedestrianTrack* track : by_id) {
+    WorldTrack& world = tracks_.emplace_back();
+    world.t = track->t;
+    for (const Eigen::Vector2d& p : track->p) world.p.push_back(config_.offset + scaled_rotation * p);
+  }
+}
+
+void CrowdReplay::people_at(const WeekTime& time, std::vector<PersonState>& out) const {
+  out.clear();
+  if (!config_.window.active(time)) return;
+  const double since_open = time.second_of_day - config_.window.from;  // [s]
+  std::int64_t loop = static_cast<std::int64_t>(std::floor(since_open / duration_));
+  double playback = since_open - static_cast<double>(loop) * duration_;  // [s] into the recording
+  // Keep the loop count and the playback time consistent where the division rounds across a boundary.
+  if (playback < 0.0) {
+    --loop;
+    playback += duration_;
+  } else if (playback >= duration_) {
+    ++loop;
+    playback -= duration_;
+  }
+  const std::uint64_t play = static_cast<std::uint64_t>(time.day * loops_per_day_ + loop);
+
+  for (std::size_t rank = 0; rank < tracks_.size(); ++rank) {
+    const WorldTrack& track = tracks_[rank];
+    if (playback < track.t.front() || playback > track.t.back()) continue;
+    PersonState person;
+    if (track.t.size() == 1) {
+      person.p_W = track.p.front();
+    } else {
+      // The segment [k, k + 1] holding the playback time; the last one at the last sample.
+      const auto after = std::upper_bound(track.t.begin(), track.t.end(), playback);
+      const std::size_t k =
+          std::min(static_cast<std::size_t>(after - track.t.begin()) - 1, track.t.size() - 2);
+      const double dt = track.t[k + 1] - track.t[k];
+      const Eigen::Vector2d step = track.p[k + 1] - track.p[k];
+      person.p_W = track.p[k] + ((playback - track.t[k]) / dt) * step;
+      person.v_W = step / dt;
+    }
+    if ((person.p_W.array() < config_.region_min.array()).any() ||
+        (person.p_W.array() > config_.region_max.array()).any())
+      continue;
+    person.id = play * tracks_.size() + rank;
+    person.radius = config_.radius;
+    out.push_back(person);
+  }
+}
+
+}  // namespace groundhog::sim

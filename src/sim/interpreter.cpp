@@ -1,0 +1,75 @@
+#include <cmath>
+#include <limits>
+
+#include <groundhog/sim/interpreter.h>
+
+namespace groundhog::sim {
+
+using conditioning::EventType;
+
+double nearest_range_ahead(const DepthScan& scan, double half_angle) {
+  double nearest = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < scan.range.size(); ++i) {
+    if (std::abs(scan.angle[i]) > half_angle) continue;
+    if (std::isnan(scan.range[i])) return std::numeric_limits<double>::quiet_NaN();
+    nearest = std::min(nearest, scan.range[i]);
+  }
+  return nearest;
+}
+
+void Interpreter::raise(EventType type, const SensorFrame& frame,
+                        std::vector<conditioning::Event>& out) const {
+  out.push_back({type, frame.pose, frame.time});
+}
+
+void Interpreter::interpret(const SensorFrame& frame, std::vector<conditioning::Event>& out) {
+  constexpr std::array<EventType, kBumperCount> kHits = {EventType::kHitLeft, EventType::kHitFront,
+                                                         EventType::kHitRight};
+  for (int i = 0; i < kBumperCount; ++i) {
+    if (frame.bumpers[i] && !bumpers_[i]) raise(kHits[i], frame, out);
+    bumpers_[i] = frame.bumpers[i];
+  }
+  const bool dropped = frame.wheels_dropped[0] || frame.wheels_dropped[1];
+  if (dropped && !dropped_) raise(EventType::kDanger, frame, out);
+  dropped_ = dropped;
+  if (frame.depth != nullptr) interpret_depth(frame, out);
+}
+
+void Interpreter::interpret_depth(const SensorFrame& frame, std::vector<conditioning::Event>& out) {
+  const double range = nearest_range_ahead(*frame.depth, config_.ahead_half_angle);
+  nearest_ahead_ = range;
+  bool approach = false;
+  bool approached = false;
+  const bool measurable = std::isfinite(range);
+  if (measurable && previous_range_ && std::isfinite(*previous_range_) &&
+      std::abs(frame.velocity.omega) <= config_.max_turn_rate) {
+    const double dt = frame.t - previous_time_;
+    const double change = *previous_range_ - range;
+    if (dt > 0.0 && std::abs(change) <= config_.max_jump) {
+      const double closing = change / dt;                  // [m/s], positive when it comes closer
+      const double own = std::max(0.0, frame.velocity.v);  // what the robot's own motion explains
+      approach = range < config_.approach_distance && frame.velocity.v >= config_.approach_min_speed &&
+                 closing > 0.0 && closing <= own + config_.approach_tolerance;
+      approached = range < config_.approached_distance && closing - own >= config_.approached_margin;
+    }
+  }
+  if (!std::isnan(range)) {  // nearer than the minimum range: keep the last measurement
+    previous_range_ = range;
+    previous_time_ = frame.t;
+  }
+
+  // Each rule fires on its condition's rising edge, and again only after a quiet spell.
+  const auto edge = [&](bool condition, bool& armed, double& last_true, EventType type) {
+    if (condition) {
+      if (armed) raise(type, frame, out);
+      armed = false;
+      last_true = frame.t;
+    } else if (!armed && frame.t - last_true >= config_.rearm_time) {
+      armed = true;
+    }
+  };
+  edge(approach, approach_armed_, approach_last_true_, EventType::kApproach);
+  edge(approached, approached_armed_, approached_last_true_, EventType::kApproached);
+}
+
+}  // namespace groundhog::sim

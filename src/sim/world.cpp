@@ -1,0 +1,433 @@
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <limits>
+#include <unordered_map>
+
+#include <box2d/box2d.h>
+
+#include <groundhog/sim/static_geometry.h>
+#include <groundhog/sim/world.h>
+
+namespace groundhog::sim {
+namespace {
+
+// What a fixture belongs to, kept in its user data for the sensors.
+enum class FixtureKind : std::uintptr_t { kStatic = 1, kBox, kPerson, kRobot };
+
+b2Vec2 to_b2(const Eigen::Vector2d& p) { return {static_cast<float>(p.x()), static_cast<float>(p.y())}; }
+Eigen::Vector2d from_b2(const b2Vec2& p) { return {p.x, p.y}; }
+
+FixtureKind kind_of(b2Fixture* fixture) { return static_cast<FixtureKind>(fixture->GetUserData().pointer); }
+
+b2FixtureDef fixture_def(const b2Shape* shape, FixtureKind kind, float density = 0.0f) {
+  b2FixtureDef def;
+  def.shape = shape;
+  def.density = density;
+  def.friction = 0.3f;
+  def.restitution = 0.0f;
+  def.userData.pointer = static_cast<std::uintptr_t>(kind);
+  return def;
+}
+
+// The closest hit of a ray that is not the robot itself.
+class ClosestHit : public b2RayCastCallback {
+ public:
+  float ReportFixture(b2Fixture* fixture, const b2Vec2&, const b2Vec2&, float fraction) override {
+    if (kind_of(fixture) == FixtureKind::kRobot) return -1.0f;  // ignore, continue
+    closest = fraction;
+    return fraction;  // clip the ray to this hit
+  }
+  float closest = 1.0f;
+};
+
+// Solver iterations: Box2D's recommended values.
+constexpr int kVelocityIterations = 8;
+constexpr int kPositionIterations = 3;
+
+}  // namespace
+
+std::optional<Bumper> bumper_for_angle(double angle, const BumperConfig& config) {
+  const double a = wrap_angle(angle);
+  if (std::abs(a) <= config.front_half_width) return Bumper::kFront;
+  if (a > 0.0 && a <= config.side_limit) return Bumper::kLeft;
+  if (a < 0.0 && a >= -config.side_limit) return Bumper::kRight;
+  return std::nullopt;
+}
+
+bool point_in_polygon(const Eigen::Vector2d& p, std::span<const Eigen::Vector2d> polygon) {
+  bool inside = false;
+  const std::size_t n = polygon.size();
+  for (std::size_t i = 0, j = n - 1; i < n; j = i++) {
+    const Eigen::Vector2d& a = polygon[i];
+    const Eigen::Vector2d& b = polygon[j];
+    if ((a.y() > p.y()) != (b.y() > p.y()) &&
+        p.x() < (b.x() - a.x()) * (p.y() - a.y()) / (b.y() - a.y()) + a.x()) {
+      inside = !inside;
+    }
+  }
+  return inside;
+}
+
+struct World::Impl {
+  Impl(const WorldConfig& world, const RobotConfig& robot, std::uint64_t seed, WorkCalendar cal, double start,
+       double dt)
+      : config(world),
+        robot_config(robot),
+        drive(robot.drive),
+        calendar(cal),
+        start_time(start),
+        time_step(dt),
+        b2(b2Vec2(0.0f, 0.0f)) {
+    build_static();
+    build_robot();
+    build_boxes();
+    for (std::size_t i = 0; i < world.crowd_flows.size(); ++i) {
+      // Each flow gets its own stream, derived from the scenario's seed.
+      flows.emplace_back(world.crowd_flows[i], seed + 0x9E3779B97F4A7C15ull * (i + 1), calendar);
+    }
+    for (const CrowdReplayConfig& replay : world.crowd_replays) replays.emplace_back(replay);
+    sync_calendar_objects(false);
+  }
+
+  double now_time() const { return start_time + static_cast<double>(steps) * time_step; }
+
+  void build_static() {
+    b2BodyDef def;
+    def.type = b2_staticBody;
+    static_body = b2.CreateBody(&def);
+    bounds.setEmpty();
+    if (config.map) {
+      const OccupancyGrid& map = *config.map;
+      for (const Rect& rect : merge_blocked_cells(map)) {
+        b2PolygonShape shape;
+        const Eigen::Vector2d half = 0.5 * (rect.max - rect.min);
+        shape.SetAsBox(static_cast<float>(half.x()), static_cast<float>(half.y()),
+                       to_b2(0.5 * (rect.min + rect.max)), 0.0f);
+        add_static(shape);
+      }
+      // Beyond the map's edge is unknown, and so solid: close the map with a border.
+      const Eigen::Vector2d lo = map.origin();
+      const Eigen::Vector2d hi = map.origin() + map.size();
+      const std::array<Eigen::Vector2d, 4> corners = {lo, Eigen::Vector2d(hi.x(), lo.y()), hi,
+                                                      Eigen::Vector2d(lo.x(), hi.y())};
+      for (int i = 0; i < 4; ++i) add_wall(corners[i], corners[(i + 1) % 4]);
+    }
+    for (const WallSegment& wall : config.walls) add_wall(wall.a, wall.b);
+    for (const ConvexObstacle& obstacle : config.obstacles) {
+      std::vector<b2Vec2> points;
+      for (const Eigen::Vector2d& v : obstacle.vertices) {
+        points.push_back(to_b2(v));
+        bounds.extend(v);
+      }
+      b2PolygonShape shape;
+      shape.Set(points.data(), static_cast<int32>(points.size()));
+      add_static(shape);
+    }
+  }
+
+  void add_static(const b2Shape& shape) {
+    const b2FixtureDef def = fixture_def(&shape, FixtureKind::kStatic);
+    b2Fixture* fixture = static_body->CreateFixture(&def);
+    const b2AABB box = fixture->GetAABB(0);
+    bounds.extend(from_b2(box.lowerBound));
+    bounds.extend(from_b2(box.upperBound));
+    ++static_fixtures;
+  }
+
+  void add_wall(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    b2EdgeShape shape;
+    shape.SetTwoSided(to_b2(a), to_b2(b));
+    add_static(shape);
+  }
+
+  void build_robot() {
+    b2BodyDef def;
+    def.type = b2_dynamicBody;
+    def.position = to_b2(robot_config.start.p_W);
+    def.angle = static_cast<float>(robot_config.start.theta);
+    def.bullet = true;  // continuous collision against everything: no tunnelling at any speed
+    def.allowSleep = false;
+    robot_body = b2.CreateBody(&def);
+    b2CircleShape shape;
+    shape.m_radius = static_cast<float>(robot_config.radius);
+    const double area = kPi * robot_config.radius * robot_config.radius;
+    const b2FixtureDef fixture =
+        fixture_def(&shape, FixtureKind::kRobot, static_cast<float>(robot_config.mass / area));
+    robot_body->CreateFixture(&fixture);
+  }
+
+  void build_boxes() {
+    for (const BoxConfig& box : config.boxes) {
+      b2BodyDef def;
+      def.type = b2_staticBody;  // a box stands where it is put: the robot cannot push it away
+      def.enabled = false;
+      b2Body* body = b2.CreateBody(&def);
+      b2PolygonShape shape;
+      shape.SetAsBox(static_cast<float>(0.5 * box.size.x()), static_cast<float>(0.5 * box.size.y()));
+      const b2FixtureDef fixture = fixture_def(&shape, FixtureKind::kBox);
+      body->CreateFixture(&fixture);
+      box_bodies.push_back(body);
+      box_placement.push_back(0);
+      place_box(box_bodies.size() - 1);
+    }
+  }
+
+  void place_box(std::size_t i) {
+    const std::optional<Pose2>& placement = config.boxes[i].placements[box_placement[i]];
+    if (placement) box_bodies[i]->SetTransform(to_b2(placement->p_W), static_cast<float>(placement->theta));
+  }
+
+  // Boxes on or off by their windows. People: with `smooth`, each gets the velocity that brings it to where
+  // its crowd puts it one step later (gathered into `next_people`); otherwise all are placed where they are
+  // now.
+  void sync_calendar_objects(bool smooth) {
+    sync_boxes();
+    if (smooth) {
+      // The next step's time exactly as now_time() will give it, so that stepping and skipping agree.
+      gather_people(start_time + static_cast<double>(steps + 1) * time_step, next_people);
+      place_people(next_people, true);
+    } else {
+      gather_people(now_time(), people);
+      place_people(people, false);
+    }
+  }
+
+  void sync_boxes() {
+    const WeekTime week_time = calendar.at(now_time());
+    for (std::size_t i = 0; i < box_bodies.size(); ++i) {
+      const BoxConfig& box = config.boxes[i];
+      const bool on = box.window.active(week_time) && box.placements[box_placement[i]].has_value();
+      if (box_bodies[i]->IsEnabled() != on) box_bodies[i]->SetEnabled(on);
+    }
+  }
+
+  void gather_people(double t, std::vector<PersonState>& out) {
+    out.clear();
+    const WeekTime week_time = calendar.at(t);
+    for (std::size_t i = 0; i < flows.size(); ++i) {
+      flows[i].people_at(t, scratch);
+      append_people(i, scratch, out);
+    }
+    for (std::size_t i = 0; i < replays.size(); ++i) {
+      replays[i].people_at(week_time, scratch);
+      append_people(flows.size() + i, scratch, out);
+    }
+  }
+
+  static void append_people(std::size_t source, const std::vector<PersonState>& from,
+                            std::vector<PersonState>& out) {
+    for (PersonState person : from) {
+      // Ids unique across crowds: the crowd's index in the top bits.
+      person.id = (static_cast<std::uint64_t>(source) << 48) ^ person.id;
+      out.push_back(person);
+    }
+  }
+
+  void place_people(const std::vector<PersonState>& targets, bool smooth) {
+    std::unordered_map<std::uint64_t, b2Body*> next;
+    next.reserve(targets.size());
+    for (const PersonState& person : targets) {
+      b2Body* body = nullptr;
+      const auto it = person_bodies.find(person.id);
+      if (it != person_bodies.end()) {
+        body = it->second;
+        person_bodies.erase(it);
+      } else {
+        body = create_person(person, smooth);
+      }
+      if (smooth) {
+        const Eigen::Vector2d velocity = (person.p_W - from_b2(body->GetPosition())) / time_step;
+        body->SetLinearVelocity(to_b2(velocity));
+      } else {
+        body->SetTransform(to_b2(person.p_W), 0.0f);
+        body->SetLinearVelocity(b2Vec2(0.0f, 0.0f));
+      }
+      next.emplace(person.id, body);
+    }
+    for (auto& [id, body] : person_bodies) b2.DestroyBody(body);  // those who left
+    person_bodies = std::move(next);
+  }
+
+  b2Body* create_person(const PersonState& person, bool smooth) {
+    b2BodyDef def;
+    def.type = b2_kinematicBody;  // people walk their way: the robot cannot push them
+    def.position = to_b2(smooth ? Eigen::Vector2d(person.p_W - person.v_W * time_step) : person.p_W);
+    b2Body* body = b2.CreateBody(&def);
+    b2CircleShape shape;
+    shape.m_radius = static_cast<float>(person.radius);
+    const b2FixtureDef fixture = fixture_def(&shape, FixtureKind::kPerson);
+    body->CreateFixture(&fixture);
+    return body;
+  }
+
+  Pose2 pose() const {
+    const b2Vec2 p = robot_body->GetPosition();
+    return Pose2(p.x, p.y, wrap_angle(robot_body->GetAngle()));
+  }
+
+  WorldConfig config;
+  RobotConfig robot_config;
+  DiffDrive drive;
+  WorkCalendar calendar;
+  double start_time;
+  double time_step;
+  std::int64_t steps = 0;
+  DriveCommand command;
+
+  b2World b2;
+  b2Body* static_body = nullptr;
+  b2Body* robot_body = nullptr;
+  std::vector<b2Body*> box_bodies;
+  std::vector<std::size_t> box_placement;
+  std::vector<CrowdFlow> flows;
+  std::vector<CrowdReplay> replays;
+  std::unordered_map<std::uint64_t, b2Body*> person_bodies;
+  std::vector<PersonState> people;       // where the crowds put everyone now
+  std::vector<PersonState> next_people;  // and one step later
+  std::vector<PersonState> scratch;
+  Eigen::AlignedBox2d bounds;
+  int static_fixtures = 0;
+};
+
+World::World(const WorldConfig& world, const RobotConfig& robot, std::uint64_t seed, WorkCalendar calendar,
+             double start_time, double time_step)
+    : impl_(std::make_unique<Impl>(world, robot, seed, calendar, start_time, time_step)) {}
+
+World::~World() = default;
+
+void World::step(const DriveCommand& wanted) {
+  Impl& w = *impl_;
+  w.sync_calendar_objects(true);
+  w.command = w.drive.shape(wanted, w.command, w.time_step);
+  const float heading = w.robot_body->GetAngle();
+  const double v = w.command.v;
+  w.robot_body->SetLinearVelocity(
+      b2Vec2(static_cast<float>(v * std::cos(heading)), static_cast<float>(v * std::sin(heading))));
+  w.robot_body->SetAngularVelocity(static_cast<float>(w.command.omega));
+  w.b2.Step(static_cast<float>(w.time_step), kVelocityIterations, kPositionIterations);
+  ++w.steps;
+  std::swap(w.people, w.next_people);
+}
+
+void World::skip_to(double t) {
+  Impl& w = *impl_;
+  assert(t >= w.now_time());
+  w.start_time = t;
+  w.steps = 0;
+  w.command = {};
+  w.robot_body->SetLinearVelocity(b2Vec2(0.0f, 0.0f));
+  w.robot_body->SetAngularVelocity(0.0f);
+  w.sync_calendar_objects(false);
+}
+
+void World::fire_trigger(std::string_view name) {
+  Impl& w = *impl_;
+  for (std::size_t i = 0; i < w.box_bodies.size(); ++i) {
+    const BoxConfig& box = w.config.boxes[i];
+    if (box.advance_on.empty() || box.advance_on != name) continue;
+    if (w.box_placement[i] + 1 >= box.placements.size()) continue;
+    ++w.box_placement[i];
+    w.place_box(i);
+  }
+  w.sync_boxes();
+}
+
+double World::time() const { return impl_->now_time(); }
+double World::time_step() const { return impl_->time_step; }
+WeekTime World::now() const { return impl_->calendar.at(impl_->now_time()); }
+const WorkCalendar& World::calendar() const { return impl_->calendar; }
+Pose2 World::robot_pose() const { return impl_->pose(); }
+DriveCommand World::robot_command() const { return impl_->command; }
+
+DriveCommand World::robot_velocity() const {
+  const b2Body* body = impl_->robot_body;
+  const float heading = body->GetAngle();
+  const b2Vec2 v = body->GetLinearVelocity();
+  return {v.x * std::cos(heading) + v.y * std::sin(heading), body->GetAngularVelocity()};
+}
+
+std::array<Eigen::Vector2d, 2> World::wheel_positions() const {
+  const Pose2 pose = impl_->pose();
+  const Eigen::Vector2d left(-std::sin(pose.theta), std::cos(pose.theta));
+  const double offset = 0.5 * impl_->robot_config.drive.wheel_separation;
+  return {pose.p_W + offset * left, pose.p_W - offset * left};
+}
+
+std::array<bool, 2> World::wheels_over_hazard() const {
+  const auto wheels = wheel_positions();
+  std::array<bool, 2> over = {false, false};
+  for (const HazardConfig& hazard : impl_->config.hazards) {
+    for (int i = 0; i < 2; ++i) over[i] = over[i] || point_in_polygon(wheels[i], hazard.polygon);
+  }
+  return over;
+}
+
+std::array<bool, kBumperCount> World::bumpers() const {
+  std::array<bool, kBumperCount> pressed = {false, false, false};
+  const Pose2 pose = impl_->pose();
+  for (const b2ContactEdge* edge = impl_->robot_body->GetContactList(); edge != nullptr; edge = edge->next) {
+    b2Contact* contact = edge->contact;
+    if (!contact->IsTouching() || !contact->IsEnabled()) continue;
+    b2WorldManifold manifold;
+    contact->GetWorldManifold(&manifold);
+    for (int i = 0; i < contact->GetManifold()->pointCount; ++i) {
+      const Eigen::Vector2d toward = from_b2(manifold.points[i]) - pose.p_W;
+      const double angle = std::atan2(toward.y(), toward.x()) - pose.theta;
+      if (const auto bumper = bumper_for_angle(angle, impl_->robot_config.bumpers)) {
+        pressed[static_cast<int>(*bumper)] = true;
+      }
+    }
+  }
+  return pressed;
+}
+
+void World::scan_depth(DepthScan& out) const {
+  const DepthConfig& depth = impl_->robot_config.depth;
+  const Pose2 pose = impl_->pose();
+  const Eigen::Rotation2Dd rotation(pose.theta);
+  const Eigen::Vector2d origin = pose.p_W + rotation * depth.mount;
+  out.time = impl_->now_time();
+  out.angle.resize(depth.rays);
+  out.range.resize(depth.rays);
+  for (int i = 0; i < depth.rays; ++i) {
+    const double angle =
+        depth.rays == 1 ? 0.0 : -0.5 * depth.field_of_view + depth.field_of_view * i / (depth.rays - 1);
+    const Eigen::Vector2d end = origin + depth.max_range * Eigen::Vector2d(std::cos(pose.theta + angle),
+                                                                           std::sin(pose.theta + angle));
+    ClosestHit hit;
+    impl_->b2.RayCast(&hit, to_b2(origin), to_b2(end));
+    double range = std::numeric_limits<double>::infinity();
+    if (hit.closest < 1.0f) {
+      range = hit.closest * depth.max_range;
+      if (range < depth.min_range) range = std::numeric_limits<double>::quiet_NaN();
+    }
+    out.angle[i] = angle;
+    out.range[i] = range;
+  }
+}
+
+std::span<const PersonState> World::people() const { return impl_->people; }
+
+std::vector<World::BoxState> World::boxes() const {
+  std::vector<BoxState> out;
+  for (std::size_t i = 0; i < impl_->box_bodies.size(); ++i) {
+    const b2Body* body = impl_->box_bodies[i];
+    if (!body->IsEnabled()) continue;
+    out.push_back({static_cast<int>(i), Pose2(body->GetPosition().x, body->GetPosition().y, body->GetAngle()),
+                   impl_->config.boxes[i].size});
+  }
+  return out;
+}
+
+const Eigen::AlignedBox2d& World::static_bounds() const { return impl_->bounds; }
+int World::static_fixture_count() const { return impl_->static_fixtures; }
+
+void World::set_robot_pose(const Pose2& pose) {
+  impl_->robot_body->SetTransform(to_b2(pose.p_W), static_cast<float>(pose.theta));
+  impl_->robot_body->SetLinearVelocity(b2Vec2(0.0f, 0.0f));
+  impl_->robot_body->SetAngularVelocity(0.0f);
+  impl_->command = {};
+}
+
+}  // namespace groundhog::sim

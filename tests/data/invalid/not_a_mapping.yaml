@@ -1,0 +1,3 @@
+# error: $FILE:2:1: a scenario must be a mapping of keys (world, robot, run, ...)
+- robot
+- world

@@ -1,0 +1,6 @@
+# error: 3:13: resolution: must be a number
+image: map.pgm
+resolution: [0.05]
+origin: [0, 0, 0]
+occupied_thresh: 0.65
+free_thresh: 0.196

@@ -1,0 +1,143 @@
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <groundhog/core/input_error.h>
+#include <groundhog/scenario/scenario.h>
+
+namespace groundhog::scenario {
+namespace {
+
+namespace fs = std::filesystem;
+
+const fs::path kScenarios = fs::path(GROUNDHOG_SOURCE_DIR) / "scenarios";
+const fs::path kInvalid = fs::path(GROUNDHOG_TEST_DATA_DIR) / "invalid";
+
+std::string first_line(const fs::path& file) {
+  std::ifstream in(file);
+  std::string line;
+  std::getline(in, line);
+  return line;
+}
+
+// Every shipped scenario loads.
+TEST(Scenario, ShippedScenariosLoad) {
+  int count = 0;
+  for (const auto& entry : fs::directory_iterator(kScenarios)) {
+    if (entry.path().extension() != ".yaml") continue;
+    SCOPED_TRACE(entry.path().filename().string());
+    EXPECT_NO_THROW(load_scenario(entry.path()));
+    ++count;
+  }
+  EXPECT_GE(count, 3);
+}
+
+// The corridor reads as written: the thesis's grid, the box's three placements, the start in degrees.
+TEST(Scenario, CorridorReadsAsWritten) {
+  const Scenario s = load_scenario(kScenarios / "corridor.yaml");
+  EXPECT_EQ(s.name, "corridor");
+  EXPECT_EQ(s.run.start_weekday, Weekday::kMonday);
+  EXPECT_DOUBLE_EQ(s.run.start_time, 10 * kSecondsPerHour);
+  EXPECT_EQ(s.grid.origin(), Eigen::Vector2d(0, 0));
+  EXPECT_DOUBLE_EQ(s.grid.cell_size(), 0.4);
+  ASSERT_EQ(s.sim.world.boxes.size(), 1u);
+  const sim::BoxConfig& box = s.sim.world.boxes[0];
+  ASSERT_EQ(box.placements.size(), 3u);
+  EXPECT_DOUBLE_EQ(box.placements[1]->x(), 2.47);
+  EXPECT_EQ(box.advance_on, "back_at_start");
+  EXPECT_DOUBLE_EQ(s.sim.robot.start.theta, deg_to_rad(90.0));
+  EXPECT_EQ(s.places.count("left_goal"), 1u);
+  EXPECT_TRUE(s.conditioning_enabled);
+}
+
+// The office week uses the depot map, its crowds, the replayed recording and the hazard.
+TEST(Scenario, OfficeWeekHasItsWorld) {
+  const Scenario s = load_scenario(kScenarios / "office_week.yaml");
+  ASSERT_TRUE(s.sim.world.map.has_value());
+  EXPECT_EQ(s.sim.world.map->width(), 604);
+  EXPECT_EQ(s.sim.world.crowd_flows.size(), 1u);
+  EXPECT_NEAR(s.sim.world.crowd_flows[0].spawn_rate, 0.1, 1e-12);  // 6 a minute
+  ASSERT_EQ(s.sim.world.crowd_replays.size(), 1u);
+  EXPECT_EQ(s.sim.world.crowd_replays[0].tracks.size(), 148u);
+  EXPECT_EQ(s.sim.world.hazards.size(), 1u);
+  EXPECT_EQ(s.run.days, 5);
+  EXPECT_EQ(s.run.seed, 7u);
+}
+
+// Keys left out take the thesis's defaults.
+TEST(Scenario, DefaultsAreTheThesis) {
+  const Scenario s = parse_scenario("robot: {start: [1, 1]}\n", "inline.yaml");
+  EXPECT_EQ(s.name, "inline");
+  EXPECT_DOUBLE_EQ(s.conditioning.beta_of(conditioning::EventType::kDanger), 0.4);
+  EXPECT_DOUBLE_EQ(s.conditioning.event_distance, 0.25);
+  EXPECT_DOUBLE_EQ(s.grid.cell_size(), 0.4);
+  EXPECT_DOUBLE_EQ(s.sim.robot.radius, 0.18);
+  EXPECT_DOUBLE_EQ(s.sim.time_step, 1.0 / 60.0);
+}
+
+// An override replaces a key by its dotted path, creating the mappings it needs.
+TEST(Scenario, OverridesReplaceKeys) {
+  const Scenario s =
+      load_scenario(kScenarios / "corridor.yaml",
+                    {parse_override("conditioning.enabled=false"), parse_override("run.days=3"),
+                     parse_override("conditioning.beta.hit_left=0.5")});
+  EXPECT_FALSE(s.conditioning_enabled);
+  EXPECT_EQ(s.run.days, 3);
+  EXPECT_DOUBLE_EQ(s.conditioning.beta_of(conditioning::EventType::kHitLeft), 0.5);
+}
+
+// An override is checked like the file itself.
+TEST(Scenario, OverridesAreChecked) {
+  EXPECT_THROW(load_scenario(kScenarios / "corridor.yaml", {parse_override("conditioning.enabeld=false")}),
+               InputError);
+  EXPECT_THROW(load_scenario(kScenarios / "corridor.yaml", {parse_override("run.days=-1")}), InputError);
+  EXPECT_THROW(parse_override("no_equals_sign"), InputError);
+}
+
+// Every file in tests/data/invalid is refused with the message its first line gives.
+TEST(Scenario, RefusesEachInvalidFileWithItsMessage) {
+  int count = 0;
+  for (const auto& entry : fs::directory_iterator(kInvalid)) {
+    if (entry.path().extension() != ".yaml") continue;
+    SCOPED_TRACE(entry.path().filename().string());
+    std::string expected = first_line(entry.path());
+    ASSERT_TRUE(expected.starts_with("# error: $FILE")) << "the file must name its expected error";
+    expected = entry.path().string() + expected.substr(std::string("# error: $FILE").size());
+    try {
+      load_scenario(entry.path());
+      ADD_FAILURE() << "accepted";
+    } catch (const InputError& e) {
+      EXPECT_EQ(std::string(e.what()), expected);
+    }
+    ++count;
+  }
+  EXPECT_GE(count, 15);
+}
+
+// The complete example in docs/scenarios.md is a valid scenario.
+TEST(Scenario, DocumentedExampleIsValid) {
+  std::ifstream in(fs::path(GROUNDHOG_SOURCE_DIR) / "docs" / "scenarios.md");
+  std::stringstream doc;
+  doc << in.rdbuf();
+  const std::string text = doc.str();
+  const std::size_t heading = text.find("## A complete example");
+  ASSERT_NE(heading, std::string::npos);
+  const std::size_t start = text.find("```yaml\n", heading) + 8;
+  const std::size_t end = text.find("```", start);
+  const Scenario s = parse_scenario(text.substr(start, end - start), kScenarios / "example.yaml");
+  EXPECT_EQ(s.name, "example");
+  EXPECT_EQ(s.conditioning.keying, conditioning::LayerKeying::kWeekdayHour);
+}
+
+// A missing scenario file is an input error naming it.
+TEST(Scenario, MissingFileIsAnInputError) {
+  EXPECT_THAT(
+      [] { load_scenario("no/such/scenario.yaml"); },
+      ::testing::ThrowsMessage<InputError>(::testing::StartsWith("no/such/scenario.yaml: cannot open")));
+}
+
+}  // namespace
+}  // namespace groundhog::scenario

@@ -1,0 +1,123 @@
+#include <cmath>
+#include <limits>
+
+#include <gtest/gtest.h>
+
+#include <groundhog/sim/interpreter.h>
+
+namespace groundhog::sim {
+namespace {
+
+using conditioning::EventType;
+
+SensorFrame frame_at(double t) {
+  SensorFrame frame;
+  frame.t = t;
+  frame.time = WorkCalendar().at(t);
+  return frame;
+}
+
+DepthScan wall_scan(double t, double range) {
+  DepthScan scan;
+  scan.time = t;
+  for (int i = -2; i <= 2; ++i) {
+    scan.angle.push_back(deg_to_rad(5.0 * i));
+    scan.range.push_back(range);
+  }
+  return scan;
+}
+
+// A bumper raises its event once per press: on the rising edge, not while held.
+TEST(Interpreter, BumperPressIsARisingEdge) {
+  Interpreter interpreter;
+  std::vector<conditioning::Event> events;
+  SensorFrame frame = frame_at(100.0);
+  frame.bumpers = {false, false, true};
+  interpreter.interpret(frame, events);
+  interpreter.interpret(frame, events);
+  ASSERT_EQ(events.size(), 1u);
+  EXPECT_EQ(events[0].type, EventType::kHitRight);
+  frame.bumpers = {false, false, false};
+  interpreter.interpret(frame, events);
+  frame.bumpers = {true, false, true};
+  interpreter.interpret(frame, events);
+  ASSERT_EQ(events.size(), 3u);
+  EXPECT_EQ(events[1].type, EventType::kHitLeft);
+  EXPECT_EQ(events[2].type, EventType::kHitRight);
+}
+
+// A wheel entering a hazard raises "I am in danger", with the robot's pose and the time.
+TEST(Interpreter, WheelDropRaisesDanger) {
+  Interpreter interpreter;
+  std::vector<conditioning::Event> events;
+  SensorFrame frame = frame_at(3600.5);
+  frame.pose = Pose2(1, 2, 0.5);
+  frame.wheels_dropped = {false, true};
+  interpreter.interpret(frame, events);
+  frame.wheels_dropped = {true, true};
+  interpreter.interpret(frame, events);
+  ASSERT_EQ(events.size(), 1u);
+  EXPECT_EQ(events[0].type, EventType::kDanger);
+  EXPECT_EQ(events[0].robot.p_W, Eigen::Vector2d(1, 2));
+  EXPECT_DOUBLE_EQ(events[0].time.second_of_day, 3600.5);
+}
+
+// Driving at a wall closer than the threshold, at the speed the ranges shrink by, is "I approach something".
+TEST(Interpreter, DrivingAtAnObstacleIsApproach) {
+  Interpreter interpreter;
+  std::vector<conditioning::Event> events;
+  for (int i = 0; i < 14; ++i) {
+    const double t = 0.1 * i;
+    const DepthScan scan = wall_scan(t, 1.5 - 0.05 * i);  // closing at 0.5 m/s, under 1 m from i = 11
+    SensorFrame frame = frame_at(t);
+    frame.velocity = {0.5, 0.0};
+    frame.depth = &scan;
+    interpreter.interpret(frame, events);
+  }
+  ASSERT_EQ(events.size(), 1u);
+  EXPECT_EQ(events[0].type, EventType::kApproach);
+}
+
+// Something closing in much faster than the robot drives is "something approaches me".
+TEST(Interpreter, FastClosingIsApproached) {
+  Interpreter interpreter;
+  std::vector<conditioning::Event> events;
+  for (int i = 0; i < 10; ++i) {
+    const double t = 0.1 * i;
+    const DepthScan scan = wall_scan(t, 3.0 - 0.15 * i);  // closing at 1.5 m/s while the robot stands
+    SensorFrame frame = frame_at(t);
+    frame.depth = &scan;
+    interpreter.interpret(frame, events);
+  }
+  ASSERT_EQ(events.size(), 1u);
+  EXPECT_EQ(events[0].type, EventType::kApproached);
+}
+
+// Standing still before a still wall raises nothing; nor does turning on the spot.
+TEST(Interpreter, StillOrTurningRaisesNothing) {
+  Interpreter interpreter;
+  std::vector<conditioning::Event> events;
+  for (int i = 0; i < 20; ++i) {
+    const double t = 0.1 * i;
+    const DepthScan scan = wall_scan(t, i < 10 ? 0.8 : 0.8 - 0.1 * (i - 10));
+    SensorFrame frame = frame_at(t);
+    frame.velocity = {0.0, i < 10 ? 0.0 : 1.5};
+    frame.depth = &scan;
+    interpreter.interpret(frame, events);
+  }
+  EXPECT_TRUE(events.empty());
+}
+
+// The nearest range ahead ignores rays outside the half angle; NaN (too near) wins over any range.
+TEST(Interpreter, NearestRangeAhead) {
+  DepthScan scan;
+  scan.angle = {deg_to_rad(-25), deg_to_rad(0), deg_to_rad(25)};
+  scan.range = {0.6, 2.0, 0.7};
+  EXPECT_DOUBLE_EQ(nearest_range_ahead(scan, deg_to_rad(20)), 2.0);
+  EXPECT_DOUBLE_EQ(nearest_range_ahead(scan, deg_to_rad(30)), 0.6);
+  scan.range[1] = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_TRUE(std::isnan(nearest_range_ahead(scan, deg_to_rad(20))));
+}
+
+}  // namespace
+}  // namespace groundhog::sim

@@ -1,0 +1,77 @@
+#include <cmath>
+#include <limits>
+
+#include <gtest/gtest.h>
+
+#include <groundhog/sim/reflexes.h>
+
+namespace groundhog::sim {
+namespace {
+
+using conditioning::Event;
+using conditioning::EventType;
+
+constexpr double kFar = std::numeric_limits<double>::infinity();
+
+// Integrates a command for dt, as the drive would.
+Pose2 advance(const Pose2& p, const DriveCommand& c, double dt) {
+  return Pose2(p.x() + c.v * std::cos(p.theta) * dt, p.y() + c.v * std::sin(p.theta) * dt,
+               wrap_angle(p.theta + c.omega * dt));
+}
+
+// After a left hit the robot backs off 0.15 m, then turns right (away from the hit) by the turn angle.
+TEST(Reflexes, LeftHitBacksOffThenTurnsRight) {
+  Reflexes reflexes;
+  Pose2 pose(0, 0, 0);
+  const Event hit{EventType::kHitLeft, pose, {}};
+  reflexes.react(std::span(&hit, 1), pose, 0.0, true);
+  EXPECT_TRUE(reflexes.active());
+  double t = 0.0;
+  const double dt = 1.0 / 60.0;
+  while (reflexes.active() && t < 10.0) {
+    pose = advance(pose, reflexes.command({0.5, 0.0}, pose, t, kFar), dt);
+    t += dt;
+  }
+  EXPECT_NEAR(pose.x(), -0.15, 0.01);
+  EXPECT_NEAR(pose.theta, -deg_to_rad(45), 0.03);
+  EXPECT_TRUE(reflexes.take_finished());
+  EXPECT_FALSE(reflexes.take_finished());
+}
+
+// After a wheel drop the robot backs off and does not turn.
+TEST(Reflexes, DangerBacksOffWithoutTurning) {
+  Reflexes reflexes;
+  Pose2 pose(0, 0, 0);
+  const Event drop{EventType::kDanger, pose, {}};
+  reflexes.react(std::span(&drop, 1), pose, 0.0, true);
+  double t = 0.0;
+  while (reflexes.active() && t < 10.0) {
+    pose = advance(pose, reflexes.command({0.5, 0.0}, pose, t, kFar), 1.0 / 60.0);
+    t += 1.0 / 60.0;
+  }
+  EXPECT_NEAR(pose.x(), -0.25, 0.01);
+  EXPECT_DOUBLE_EQ(pose.theta, 0.0);
+}
+
+// Near an obstacle the wanted speed is cut down towards creep speed; far away it passes unchanged.
+TEST(Reflexes, SlowsDownNearSomethingAhead) {
+  Reflexes reflexes;
+  const Pose2 pose;
+  EXPECT_DOUBLE_EQ(reflexes.command({0.6, 0.2}, pose, 0.0, kFar).v, 0.6);
+  const double mid = reflexes.command({0.6, 0.2}, pose, 0.0, 0.625).v;
+  EXPECT_NEAR(mid, 0.1 + 0.5 * 0.5, 1e-9);
+  EXPECT_DOUBLE_EQ(reflexes.command({0.6, 0.2}, pose, 0.0, 0.3).v, 0.1);
+  // Nearer than the sensor can see: keep creeping.
+  EXPECT_DOUBLE_EQ(reflexes.command({0.6, 0.2}, pose, 0.0, std::numeric_limits<double>::quiet_NaN()).v, 0.1);
+}
+
+// Approach events start no reflex.
+TEST(Reflexes, ApproachStartsNoReflex) {
+  Reflexes reflexes;
+  const Event approach{EventType::kApproach, Pose2(), {}};
+  reflexes.react(std::span(&approach, 1), Pose2(), 0.0, true);
+  EXPECT_FALSE(reflexes.active());
+}
+
+}  // namespace
+}  // namespace groundhog::sim

@@ -1,0 +1,126 @@
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include <groundhog/conditioning/rescorla_wagner.h>
+#include <groundhog/sim/simulation.h>
+
+namespace groundhog::sim {
+namespace {
+
+using conditioning::EventType;
+
+constexpr double kNoon = 12 * kSecondsPerHour;
+
+SimulationConfig with_box_at(double bearing_deg) {
+  SimulationConfig config;
+  config.robot.start = Pose2(0, 0, 0);
+  // A narrow post 0.5 m away at the bearing, so that driving along the bearing's side touches it there.
+  BoxConfig box;
+  box.size = {0.1, 0.1};
+  const double b = deg_to_rad(bearing_deg);
+  box.placements = {Pose2(0.3 * std::cos(b), 0.3 * std::sin(b), 0.0)};
+  config.world.boxes.push_back(box);
+  return config;
+}
+
+// Steps with the command until the first event, or gives up after a simulated minute.
+std::vector<conditioning::Event> run_until_event(Simulation& sim, const DriveCommand& command) {
+  for (int i = 0; i < 3600; ++i) {
+    sim.step(command);
+    if (!sim.events().empty()) return {sim.events().begin(), sim.events().end()};
+  }
+  return {};
+}
+
+// A post at +45, 0 and -45 deg raises hit_left, hit_front and hit_right; the event position of eq. 4.2
+// lands near the post, as the thesis intends.
+TEST(Simulation, BumpersRaiseTheirEventsWhereTheObstacleIs) {
+  const struct {
+    double bearing;
+    EventType type;
+  } cases[] = {{45.0, EventType::kHitLeft}, {0.0, EventType::kHitFront}, {-45.0, EventType::kHitRight}};
+  for (const auto& c : cases) {
+    SCOPED_TRACE(c.bearing);
+    const SimulationConfig config = with_box_at(c.bearing);
+    Simulation sim(config, 1, WorkCalendar(), kNoon);
+    // Creep along the bearing: straight for 0 deg, else forward so the post comes to the side.
+    const std::vector<conditioning::Event> events = run_until_event(sim, {0.1, 0.0});
+    ASSERT_FALSE(events.empty());
+    EXPECT_EQ(events[0].type, c.type);
+    const Eigen::Vector2d at = conditioning::event_position(events[0].robot, events[0].type, {});
+    const Eigen::Vector2d post = config.world.boxes[0].placements[0]->p_W;
+    EXPECT_LT((at - post).norm(), 0.15);
+  }
+}
+
+// Driving a wheel over a hole raises "I am in danger" once, and the reflex backs the robot off.
+TEST(Simulation, WheelOverAHoleRaisesDangerAndBacksOff) {
+  SimulationConfig config;
+  config.robot.start = Pose2(0, 0, 0);
+  config.world.hazards.push_back({"hole", {{0.5, -1}, {1.5, -1}, {1.5, 1}, {0.5, 1}}});
+  Simulation sim(config, 1, WorkCalendar(), kNoon);
+  const std::vector<conditioning::Event> events = run_until_event(sim, {0.3, 0.0});
+  ASSERT_EQ(events.size(), 1u);
+  EXPECT_EQ(events[0].type, EventType::kDanger);
+  EXPECT_TRUE(sim.reflex_active());
+  const double at_drop = sim.true_pose().x();
+  for (int i = 0; i < 240 && sim.reflex_active(); ++i) sim.step({0.3, 0.0});
+  EXPECT_FALSE(sim.reflex_active());
+  EXPECT_LT(sim.true_pose().x(), at_drop - 0.2);
+  EXPECT_TRUE(sim.take_reflex_finished());
+}
+
+// Driving at a wall raises "I approach something" before the bump.
+TEST(Simulation, DrivingAtAWallIsAnApproach) {
+  SimulationConfig config;
+  config.robot.start = Pose2(0, 0, 0);
+  config.world.walls.push_back({{3, -3}, {3, 3}});
+  Simulation sim(config, 1, WorkCalendar(), kNoon);
+  const std::vector<conditioning::Event> events = run_until_event(sim, {0.4, 0.0});
+  ASSERT_FALSE(events.empty());
+  EXPECT_EQ(events[0].type, EventType::kApproach);
+  EXPECT_LT(sim.true_pose().x(), 3.0 - 0.18);
+}
+
+// A person walking at the standing robot is "something approaches me".
+TEST(Simulation, APersonWalkingAtTheRobotApproachesIt) {
+  SimulationConfig config;
+  config.robot.start = Pose2(0, 0, 0);
+  CrowdFlowConfig flow;
+  flow.route = {{4, 0}, {-4, 0}};
+  flow.spawn_rate = 0.02;
+  flow.lateral_spread = 0.0;
+  flow.speed_spread = 0.0;
+  config.world.crowd_flows.push_back(flow);
+  Simulation sim(config, 5, WorkCalendar(), kNoon);
+  std::vector<conditioning::Event> events;
+  for (int i = 0; i < 60 * 300 && events.empty(); ++i) {
+    sim.step({0.0, 0.0});
+    events.assign(sim.events().begin(), sim.events().end());
+  }
+  ASSERT_FALSE(events.empty());
+  EXPECT_EQ(events[0].type, EventType::kApproached);
+}
+
+// Exact odometry by default; seeded noise makes it drift, the same way for the same seed.
+TEST(Simulation, OdometryIsExactUnlessNoisy) {
+  SimulationConfig config;
+  config.robot.start = Pose2(0, 0, 0);
+  Simulation exact(config, 1, WorkCalendar(), kNoon);
+  for (int i = 0; i < 600; ++i) exact.step({0.5, 0.3});
+  EXPECT_EQ(exact.pose().p_W, exact.true_pose().p_W);
+
+  config.robot.odometry = {0.02, 0.02};
+  Simulation noisy(config, 1, WorkCalendar(), kNoon);
+  Simulation again(config, 1, WorkCalendar(), kNoon);
+  for (int i = 0; i < 600; ++i) {
+    noisy.step({0.5, 0.3});
+    again.step({0.5, 0.3});
+  }
+  EXPECT_GT((noisy.pose().p_W - noisy.true_pose().p_W).norm(), 1e-4);
+  EXPECT_EQ(noisy.pose().p_W, again.pose().p_W);
+}
+
+}  // namespace
+}  // namespace groundhog::sim

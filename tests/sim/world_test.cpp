@@ -1,0 +1,250 @@
+#include <cmath>
+#include <cstring>
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include <groundhog/sim/world.h>
+
+namespace groundhog::sim {
+namespace {
+
+// A robot at the origin facing +x, alone unless a test adds something.
+RobotConfig robot_at(const Pose2& start) {
+  RobotConfig robot;
+  robot.start = start;
+  return robot;
+}
+
+WorldConfig box_world(const Eigen::Vector2d& centre, const Eigen::Vector2d& size = {0.3, 0.3}) {
+  WorldConfig world;
+  BoxConfig box;
+  box.size = size;
+  box.placements = {Pose2(centre.x(), centre.y(), 0.0)};
+  world.boxes.push_back(box);
+  return world;
+}
+
+constexpr double kNoon = 12 * kSecondsPerHour;
+
+// Drives straight ahead until a bumper is pressed or time runs out; returns the bumpers at that moment.
+std::array<bool, kBumperCount> drive_until_bump(World& world, double speed, int max_steps = 600) {
+  for (int i = 0; i < max_steps; ++i) {
+    world.step({speed, 0.0});
+    const auto b = world.bumpers();
+    if (b[0] || b[1] || b[2]) return b;
+  }
+  return {false, false, false};
+}
+
+// A box straight ahead presses the front bumper only.
+TEST(World, BoxAheadPressesFrontBumper) {
+  World world(box_world({1.0, 0.0}), robot_at(Pose2(0, 0, 0)), 1, WorkCalendar(), kNoon);
+  const auto b = drive_until_bump(world, 0.3);
+  EXPECT_FALSE(b[static_cast<int>(Bumper::kLeft)]);
+  EXPECT_TRUE(b[static_cast<int>(Bumper::kFront)]);
+  EXPECT_FALSE(b[static_cast<int>(Bumper::kRight)]);
+}
+
+// A box at +45 deg from the heading presses the left bumper, at -45 deg the right one.
+TEST(World, BoxAtPlusMinus45PressesSideBumpers) {
+  for (const double side : {1.0, -1.0}) {
+    // The robot faces +y; a small box's corner touches it at 45 deg to the side.
+    const Eigen::Vector2d at(0.0 - side * 0.175 * std::sin(kPi / 4), 0.175 * std::cos(kPi / 4));
+    World world(box_world(at + Eigen::Vector2d(-side * 0.05, 0.05), {0.1, 0.1}),
+                robot_at(Pose2(0, 0, kPi / 2)), 1, WorkCalendar(), kNoon);
+    world.step({0.0, 0.0});
+    const auto b = world.bumpers();
+    SCOPED_TRACE(side > 0 ? "left" : "right");
+    EXPECT_EQ(b[static_cast<int>(Bumper::kLeft)], side > 0);
+    EXPECT_FALSE(b[static_cast<int>(Bumper::kFront)]);
+    EXPECT_EQ(b[static_cast<int>(Bumper::kRight)], side < 0);
+  }
+}
+
+// Sectors: front within +-30 deg, sides to +-90 deg, nothing behind.
+TEST(World, BumperSectors) {
+  const BumperConfig config;
+  EXPECT_EQ(bumper_for_angle(deg_to_rad(0), config), Bumper::kFront);
+  EXPECT_EQ(bumper_for_angle(deg_to_rad(29), config), Bumper::kFront);
+  EXPECT_EQ(bumper_for_angle(deg_to_rad(45), config), Bumper::kLeft);
+  EXPECT_EQ(bumper_for_angle(deg_to_rad(-45), config), Bumper::kRight);
+  EXPECT_EQ(bumper_for_angle(deg_to_rad(-89), config), Bumper::kRight);
+  EXPECT_FALSE(bumper_for_angle(deg_to_rad(135), config).has_value());
+  EXPECT_FALSE(bumper_for_angle(deg_to_rad(180), config).has_value());
+}
+
+// The robot stops against a box: its centre stays a radius away from the face.
+TEST(World, ContactStopsTheRobot) {
+  World world(box_world({1.0, 0.0}, {0.2, 1.0}), robot_at(Pose2(0, 0, 0)), 1, WorkCalendar(), kNoon);
+  for (int i = 0; i < 600; ++i) world.step({0.7, 0.0});
+  EXPECT_NEAR(world.robot_pose().x(), 0.9 - 0.18, 0.02);
+  EXPECT_NEAR(world.robot_velocity().v, 0.0, 0.02);
+}
+
+// A wheel over a hazard polygon is reported, and only that wheel.
+TEST(World, WheelOverHazard) {
+  WorldConfig config;
+  config.hazards.push_back(
+      {"hole", {{-1, 0.05}, {1, 0.05}, {1, 1}, {-1, 1}}});  // left of the robot facing +x
+  World world(config, robot_at(Pose2(0, 0, 0)), 1, WorkCalendar(), kNoon);
+  const auto over = world.wheels_over_hazard();
+  EXPECT_TRUE(over[0]);
+  EXPECT_FALSE(over[1]);
+  const auto wheels = world.wheel_positions();
+  EXPECT_NEAR(wheels[0].y(), 0.115, 1e-6);
+  EXPECT_NEAR(wheels[1].y(), -0.115, 1e-6);
+}
+
+// The depth fan's ranges match the geometry of a wall ahead: d / cos(angle), clipped to the range limits.
+TEST(World, DepthRangesMatchAWall) {
+  WorldConfig config;
+  config.walls.push_back({{2.0, -5.0}, {2.0, 5.0}});
+  RobotConfig robot = robot_at(Pose2(0, 0, 0));
+  robot.depth.mount = Eigen::Vector2d::Zero();
+  World world(config, robot, 1, WorkCalendar(), kNoon);
+  DepthScan scan;
+  world.scan_depth(scan);
+  ASSERT_EQ(scan.range.size(), 31u);
+  EXPECT_NEAR(scan.angle.front(), -deg_to_rad(28.5), 1e-9);
+  EXPECT_NEAR(scan.angle.back(), deg_to_rad(28.5), 1e-9);
+  for (std::size_t i = 0; i < scan.range.size(); ++i) {
+    EXPECT_NEAR(scan.range[i], 2.0 / std::cos(scan.angle[i]), 1e-4) << "ray " << i;
+  }
+}
+
+// Nothing within range is +inf; something nearer than the minimum range is NaN.
+TEST(World, DepthOutOfRange) {
+  WorldConfig config;
+  config.walls.push_back({{0.4, -5.0}, {0.4, 5.0}});
+  World near_world(config, robot_at(Pose2(0, 0, 0)), 1, WorkCalendar(), kNoon);
+  DepthScan scan;
+  near_world.scan_depth(scan);
+  EXPECT_TRUE(std::isnan(scan.range[15]));
+  World empty_world(WorldConfig{}, robot_at(Pose2(0, 0, 0)), 1, WorkCalendar(), kNoon);
+  empty_world.scan_depth(scan);
+  EXPECT_TRUE(std::isinf(scan.range[15]));
+}
+
+// A box is present only while its window is open: on its weekdays, from its start to its end.
+TEST(World, BoxFollowsItsWindow) {
+  WorldConfig config = box_world({3.0, 3.0});
+  config.boxes[0].window.weekdays = {false, true, false, true, false};  // Tue, Thu
+  config.boxes[0].window.from = 8 * kSecondsPerHour;
+  config.boxes[0].window.to = 12 * kSecondsPerHour;
+  World world(config, robot_at(Pose2(0, 0, 0)), 1, WorkCalendar(Weekday::kMonday), 9 * kSecondsPerHour);
+  EXPECT_TRUE(world.boxes().empty());  // Monday
+  world.skip_to(kSecondsPerDay + 7 * kSecondsPerHour + 59 * 60);
+  EXPECT_TRUE(world.boxes().empty());  // Tuesday 07:59
+  world.skip_to(kSecondsPerDay + 8 * kSecondsPerHour);
+  EXPECT_EQ(world.boxes().size(), 1u);  // Tuesday 08:00
+  world.skip_to(kSecondsPerDay + 12 * kSecondsPerHour);
+  EXPECT_TRUE(world.boxes().empty());  // Tuesday 12:00
+  world.skip_to(3 * kSecondsPerDay + 11 * kSecondsPerHour);
+  EXPECT_EQ(world.boxes().size(), 1u);  // Thursday 11:00
+}
+
+// A box that advances on a trigger moves through its placements and stays on the last.
+TEST(World, BoxAdvancesOnItsTrigger) {
+  WorldConfig config = box_world({1.45, 2.29});
+  config.boxes[0].placements.push_back(Pose2(2.47, 2.29, 0));
+  config.boxes[0].advance_on = "back_at_start";
+  World world(config, robot_at(Pose2(0, 0, 0)), 1, WorkCalendar(), kNoon);
+  world.fire_trigger("something_else");
+  EXPECT_NEAR(world.boxes()[0].pose.x(), 1.45, 1e-6);
+  world.fire_trigger("back_at_start");
+  EXPECT_NEAR(world.boxes()[0].pose.x(), 2.47, 1e-6);
+  world.fire_trigger("back_at_start");
+  EXPECT_NEAR(world.boxes()[0].pose.x(), 2.47, 1e-6);
+}
+
+// A room of walls, driven at random for two simulated hours at up to top speed: the robot never leaves it
+// and never ends up inside the furniture.
+TEST(World, LongRandomDriveNeverTunnels) {
+  WorldConfig config;
+  const std::vector<Eigen::Vector2d> corners = {{0, 0}, {6, 0}, {6, 4}, {0, 4}};
+  for (int i = 0; i < 4; ++i) config.walls.push_back({corners[i], corners[(i + 1) % 4]});
+  config.obstacles.push_back({{{2.5, 1.5}, {3.5, 1.5}, {3.5, 2.5}, {2.5, 2.5}}});
+  World world(config, robot_at(Pose2(1, 1, 0)), 7, WorkCalendar(), kNoon);
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> v(-0.7, 0.7), w(-3.1, 3.1);
+  DriveCommand command;
+  const int steps = 2 * 3600 * 60;
+  double closest_wall = 1e9;
+  for (int i = 0; i < steps; ++i) {
+    if (i % 90 == 0) command = {v(rng), w(rng)};
+    world.step(command);
+    const Pose2 p = world.robot_pose();
+    const double to_wall = std::min({p.x(), 6 - p.x(), p.y(), 4 - p.y()});
+    closest_wall = std::min(closest_wall, to_wall);
+    const bool in_block = p.x() > 2.5 && p.x() < 3.5 && p.y() > 1.5 && p.y() < 2.5;
+    ASSERT_GT(to_wall, 0.0) << "left the room at step " << i;
+    ASSERT_FALSE(in_block) << "inside the obstacle at step " << i;
+  }
+  EXPECT_GT(closest_wall, 0.18 - 0.02);  // at most Box2D's slop of penetration
+}
+
+// The same scenario and seed give the same trajectory, bit for bit.
+TEST(World, SameSeedSameTrajectory) {
+  const auto run = [] {
+    WorldConfig config = box_world({2.0, 0.3});
+    CrowdFlowConfig flow;
+    flow.route = {{-3, -1}, {3, 1}};
+    flow.spawn_rate = 0.5;
+    config.crowd_flows.push_back(flow);
+    World world(config, robot_at(Pose2(0, 0, 0.3)), 42, WorkCalendar(), kNoon);
+    std::uint64_t hash = 1469598103934665603ull;
+    for (int i = 0; i < 3000; ++i) {
+      world.step({0.5, i % 200 < 100 ? 0.4 : -0.4});
+      const Pose2 p = world.robot_pose();
+      for (double value : {p.x(), p.y(), p.theta}) {
+        std::uint64_t bits;
+        std::memcpy(&bits, &value, sizeof bits);
+        hash = (hash ^ bits) * 1099511628211ull;
+      }
+    }
+    return hash;
+  };
+  EXPECT_EQ(run(), run());
+}
+
+// The crowd is where its flow puts it, whether the world stepped to a time or skipped there.
+TEST(World, CrowdStepsAndSkipsAlike) {
+  WorldConfig config;
+  CrowdFlowConfig flow;
+  flow.route = {{0, 5}, {10, 5}, {10, 0}};
+  flow.spawn_rate = 0.5;
+  config.crowd_flows.push_back(flow);
+  const double start = kNoon;
+  World stepped(config, robot_at(Pose2(0, 0, 0)), 9, WorkCalendar(), start);
+  for (int i = 0; i < 1800; ++i) stepped.step({0.0, 0.0});
+  World skipped(config, robot_at(Pose2(0, 0, 0)), 9, WorkCalendar(), start);
+  skipped.skip_to(stepped.time());
+  ASSERT_GT(stepped.people().size(), 3u);
+  ASSERT_EQ(stepped.people().size(), skipped.people().size());
+  for (std::size_t i = 0; i < stepped.people().size(); ++i) {
+    EXPECT_EQ(stepped.people()[i].id, skipped.people()[i].id);
+    EXPECT_EQ(stepped.people()[i].p_W, skipped.people()[i].p_W);
+  }
+}
+
+// People are bodies: one walking into the standing robot pushes it and presses a bumper.
+TEST(World, PeopleBumpIntoTheRobot) {
+  WorldConfig config;
+  CrowdFlowConfig flow;
+  flow.route = {{3, 0}, {-3, 0}};  // walks straight at the robot's front
+  flow.spawn_rate = 0.01;
+  flow.lateral_spread = 0.0;
+  flow.speed_spread = 0.0;
+  config.crowd_flows.push_back(flow);
+  World world(config, robot_at(Pose2(0, 0, 0)), 3, WorkCalendar(), kNoon);
+  bool front = false;
+  for (int i = 0; i < 60 * 600 && !front; ++i) {
+    world.step({0.0, 0.0});
+    front = world.bumpers()[static_cast<int>(Bumper::kFront)];
+  }
+  EXPECT_TRUE(front);
+}
+
+}  // namespace
+}  // namespace groundhog::sim
