@@ -37,3 +37,17 @@ places:
 
 conditioning:
   grid: {origin: [0.0, 0.0], cell_size: 0.4}
+
+# Steps 1 to 11 of Fig 5.6: the goal on the left, back to the start, the goal on the right, back, the goal on
+# the left, back. Each return to the start moves the box to its next trial position.
+missions:
+  dock: start
+  route:
+    start: "10:00"
+    steps:
+      - {to: left_goal}                          # steps 1-2
+      - {to: start, trigger: back_at_start}      # steps 3-4
+      - {to: right_goal}                         # steps 5-6
+      - {to: start, trigger: back_at_start}      # steps 7-8
+      - {to: left_goal}                          # steps 9-10
+      - {to: start}                              # step 11

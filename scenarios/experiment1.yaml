@@ -31,3 +31,15 @@ places:
 
 conditioning:
   grid: {origin: [0.0, 0.0], cell_size: 0.4}
+
+# Three trials to the goal, back to the start between them; the obstacle is placed after the first return.
+missions:
+  dock: start
+  route:
+    start: "14:00"
+    steps:
+      - {to: goal}                               # trial 1
+      - {to: start, trigger: back_at_start}
+      - {to: goal}                               # trial 2
+      - {to: start, trigger: back_at_start}
+      - {to: goal}                               # trial 3

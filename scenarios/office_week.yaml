@@ -42,3 +42,13 @@ places:
   reception: [4.0, 3.0, 0]
   workshop: [22.0, 12.5, 0]
   storeroom: [21.0, 7.5, 0]
+
+# Errands every 15 minutes from 08:00 to 18:00, to each place in turn and back to the dock.
+missions:
+  dock: dock
+  timeout: 600
+  errands:
+    - to: [reception, workshop, storeroom]
+      every_minutes: 15
+      from: "08:00"
+      until: "18:00"

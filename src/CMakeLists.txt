@@ -16,8 +16,13 @@ groundhog_module(sim
   SOURCES sim/crowd.cpp sim/diff_drive.cpp sim/interpreter.cpp sim/odometry.cpp sim/reflexes.cpp sim/simulation.cpp sim/static_geometry.cpp sim/world.cpp
   DEPS groundhog::conditioning box2d::box2d)
 
-# OpenCV decodes map images other than PGM; see cmake/FindOpenCVHeadless.cmake for why not OpenCV's config.
-find_package(OpenCVHeadless 4 REQUIRED COMPONENTS core imgcodecs)
+groundhog_module(planning
+  SOURCES planning/grid_planner.cpp planning/path_follower.cpp
+  DEPS groundhog::conditioning groundhog::sim)
+
+# OpenCV decodes map images other than PGM and draws the pictures; see cmake/FindOpenCVHeadless.cmake for why
+# not OpenCV's config.
+find_package(OpenCVHeadless 4 REQUIRED COMPONENTS core imgproc imgcodecs videoio)
 
 groundhog_module(io
   SOURCES io/atomic_file.cpp io/map_server.cpp io/memory_file.cpp io/strict_yaml.cpp io/text_format.cpp
@@ -25,9 +30,20 @@ groundhog_module(io
   DEPS groundhog::sim yaml-cpp
   PRIVATE_DEPS yaml-cpp OpenCV::core OpenCV::imgcodecs)
 
+# Headless pictures: V-maps, learning curves, time-lapse videos. OpenCV stays private to it.
+groundhog_module(render
+  SOURCES render/canvas.cpp render/color_map.cpp render/image.cpp render/learning_curve.cpp render/png.cpp
+          render/time_lapse_writer.cpp render/v_map.cpp render/view_transform.cpp
+  DEPS groundhog::conditioning groundhog::sim
+  PRIVATE_DEPS OpenCV::core OpenCV::imgproc OpenCV::imgcodecs OpenCV::videoio)
+
+groundhog_module(mission
+  SOURCES mission/weekday_runner.cpp
+  DEPS groundhog::planning groundhog::sim groundhog::conditioning)
+
 groundhog_module(scenario
   SOURCES scenario/scenario.cpp
-  DEPS groundhog::sim
+  DEPS groundhog::mission
   PRIVATE_DEPS groundhog::io)
 
 add_subdirectory(app)

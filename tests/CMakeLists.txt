@@ -23,13 +23,17 @@ groundhog_test(conditioning_test
 
 groundhog_test(io_test
   SOURCES io/memory_file_test.cpp io/atomic_file_test.cpp io/text_format_test.cpp io/trajectory_file_test.cpp
-          io/map_server_test.cpp
+          io/map_server_test.cpp io/strict_yaml_test.cpp
   DEPS groundhog::io)
 
 groundhog_test(sim_test
   SOURCES sim/crowd_test.cpp sim/static_geometry_test.cpp sim/world_test.cpp sim/interpreter_test.cpp
           sim/reflexes_test.cpp sim/diff_drive_test.cpp sim/simulation_test.cpp
   DEPS groundhog::sim)
+
+groundhog_test(planning_test
+  SOURCES planning/grid_planner_test.cpp planning/path_follower_test.cpp
+  DEPS groundhog::planning)
 
 # The installed package works for a project of its own: install into a scratch prefix, then build a consumer.
 add_test(NAME cmake_consumer
@@ -40,3 +44,17 @@ set_tests_properties(cmake_consumer PROPERTIES LABELS install)
 groundhog_test(scenario_test
   SOURCES scenario/scenario_test.cpp
   DEPS groundhog::scenario)
+
+groundhog_test(render_test
+  SOURCES render/render_test.cpp
+  DEPS groundhog::render)
+
+groundhog_test(mission_test
+  SOURCES mission/weekday_runner_test.cpp
+  DEPS groundhog::mission groundhog::scenario)
+
+groundhog_test(app_test
+  SOURCES app/cli_test.cpp
+  DEPS groundhog::core)
+target_compile_definitions(app_test PRIVATE GROUNDHOG_BINARY="$<TARGET_FILE:groundhog>")
+add_dependencies(app_test groundhog)

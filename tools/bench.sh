@@ -13,3 +13,4 @@ build="$GROUNDHOG_ROOT/build-bench"
 mkdir -p "$build"
 groundhog_build "$build" -DGROUNDHOG_BUILD_TESTS=OFF -DGROUNDHOG_BUILD_BENCHMARKS=ON >/dev/null
 "$build/benchmarks/conditioning_bench" --benchmark_min_time="$min_time" "$@"
+"$build/benchmarks/planner_bench" --benchmark_min_time="$min_time" "$@"

@@ -9,7 +9,7 @@
 #include <groundhog/core/version.h>
 #include <groundhog/scenario/scenario.h>
 
-#include "demo.h"
+#include "run_command.h"
 
 namespace {
 
@@ -40,13 +40,21 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("groundhog ") + groundhog::kVersion);
   app.require_subcommand(1);
 
-  std::string demo_out = "out/demo";
-  CLI::App* demo = app.add_subcommand("demo", "Replay the thesis's Fig 5.9 through the conditioning unit");
-  demo->add_option("--out", demo_out, "Output directory")->capture_default_str();
+  groundhog::app::RunOptions run_options;
+  CLI::App* run = app.add_subcommand("run", "Run a scenario's weekdays and write the outputs");
+  run->add_option("SCENARIO", run_options.scenario, "Scenario file (YAML)")->required();
+  run->add_option("--out", run_options.out, "Output folder (default out/<scenario name>)");
+  run->add_option("--days", run_options.days, "Simulated weekdays (overrides run.days)")
+      ->check(CLI::Range(1, 100000));
+  run->add_option("--seed", run_options.seed, "Seed of every random generator (overrides seed)");
+  run->add_option("--memory-in", run_options.memory_in, "Continue from a saved memory");
+  run->add_option("--memory-out", run_options.memory_out, "Also save the learned memory here");
+  run->add_option("--set", run_options.set, "Override a scenario key: KEY=VALUE, KEY a dotted path");
+  run->add_flag("--quiet", run_options.quiet, "No progress line and no summary");
 
   std::vector<std::string> validate_files;
   CLI::App* validate = app.add_subcommand("validate", "Check scenario files without running them");
-  validate->add_option("SCENARIO", validate_files, "Scenario files")->required()->check(CLI::ExistingFile);
+  validate->add_option("SCENARIO", validate_files, "Scenario files")->required();
 
   try {
     app.parse(argc, argv);
@@ -56,7 +64,7 @@ int main(int argc, char** argv) {
   }
 
   try {
-    if (*demo) return groundhog::app::run_demo(demo_out);
+    if (*run) return groundhog::app::run_scenario(run_options);
     if (*validate) return validate_scenarios(validate_files);
   } catch (const groundhog::InputError& e) {
     std::fprintf(stderr, "groundhog: error: %s\n", e.what());

@@ -4,7 +4,6 @@
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
-#include <string>
 #include <unistd.h>
 
 #include <groundhog/core/input_error.h>
@@ -13,68 +12,69 @@
 namespace groundhog::io {
 namespace {
 
+// Bytes gathered before a write(2).
+constexpr std::size_t kBufferSize = 1 << 16;
+
 [[noreturn]] void fail(const std::filesystem::path& path, const char* what) {
   throw std::runtime_error("cannot write " + path.string() + ": " + what + ": " + std::strerror(errno));
 }
 
-// Closes the descriptor and removes the temporary file unless the write completed.
-class TemporaryFile {
- public:
-  explicit TemporaryFile(std::filesystem::path path) : path_(std::move(path)) {
-    fd_ = ::open(path_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  }
-  ~TemporaryFile() {
-    if (fd_ >= 0) ::close(fd_);
-    if (!committed_) ::unlink(path_.c_str());
-  }
-  TemporaryFile(const TemporaryFile&) = delete;
-  TemporaryFile& operator=(const TemporaryFile&) = delete;
-
-  int fd() const { return fd_; }
-  bool close() {
-    const int fd = fd_;
-    fd_ = -1;
-    return ::close(fd) == 0;
-  }
-  void commit() { committed_ = true; }
-
- private:
-  std::filesystem::path path_;
-  int fd_ = -1;
-  bool committed_ = false;
-};
-
 }  // namespace
 
-void write_file_atomically(const std::filesystem::path& path, std::string_view content) {
-  const std::filesystem::path directory = path.has_parent_path() ? path.parent_path() : ".";
-  std::filesystem::path temporary = path;
-  temporary += ".tmp." + std::to_string(::getpid());
+AtomicFileWriter::AtomicFileWriter(std::filesystem::path path) : path_(std::move(path)) {
+  temporary_ = path_;
+  temporary_ += ".tmp." + std::to_string(::getpid());
+  fd_ = ::open(temporary_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd_ < 0) fail(temporary_, "open");
+  buffer_.reserve(kBufferSize);
+}
 
-  TemporaryFile file(temporary);
-  if (file.fd() < 0) fail(temporary, "open");
-  const char* data = content.data();
-  std::size_t left = content.size();
+AtomicFileWriter::~AtomicFileWriter() {
+  if (fd_ >= 0) ::close(fd_);
+  if (!committed_) ::unlink(temporary_.c_str());
+}
+
+void AtomicFileWriter::write(std::string_view bytes) {
+  buffer_.append(bytes);
+  if (buffer_.size() >= kBufferSize) flush();
+}
+
+void AtomicFileWriter::flush() {
+  const char* data = buffer_.data();
+  std::size_t left = buffer_.size();
   while (left > 0) {
-    const ssize_t written = ::write(file.fd(), data, left);
+    const ssize_t written = ::write(fd_, data, left);
     if (written < 0) {
       if (errno == EINTR) continue;
-      fail(temporary, "write");
+      fail(temporary_, "write");
     }
     data += written;
     left -= static_cast<std::size_t>(written);
   }
-  if (::fsync(file.fd()) != 0) fail(temporary, "fsync");
-  if (!file.close()) fail(temporary, "close");
-  if (::rename(temporary.c_str(), path.c_str()) != 0) fail(path, "rename");
-  file.commit();
+  buffer_.clear();
+}
 
+void AtomicFileWriter::commit() {
+  flush();
+  if (::fsync(fd_) != 0) fail(temporary_, "fsync");
+  const int fd = fd_;
+  fd_ = -1;
+  if (::close(fd) != 0) fail(temporary_, "close");
+  if (::rename(temporary_.c_str(), path_.c_str()) != 0) fail(path_, "rename");
+  committed_ = true;
   // Make the rename itself durable.
+  const std::filesystem::path directory = path_.has_parent_path() ? path_.parent_path() : ".";
   const int dir_fd = ::open(directory.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
   if (dir_fd >= 0) {
     ::fsync(dir_fd);
     ::close(dir_fd);
   }
+}
+
+void write_file_atomically(const std::filesystem::path& path, std::string_view content) {
+  AtomicFileWriter writer(path);
+  writer.write(content);
+  writer.commit();
 }
 
 std::string read_file(const std::filesystem::path& path) {

@@ -1,5 +1,4 @@
 #include <algorithm>
-#include <array>
 #include <climits>
 #include <cmath>
 #include <cstdint>
@@ -11,11 +10,11 @@
 
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
-#include <yaml-cpp/yaml.h>
 
 #include <groundhog/core/input_error.h>
 #include <groundhog/io/atomic_file.h>
 #include <groundhog/io/map_server.h>
+#include <groundhog/io/strict_yaml.h>
 
 namespace groundhog::io {
 namespace {
@@ -31,175 +30,53 @@ constexpr double kRawPercentMax = 100.0;
 // ---------------------------------------------------------------------------------------------------------
 // The YAML part.
 
-constexpr std::string_view kImage = "image";
-constexpr std::string_view kResolution = "resolution";
-constexpr std::string_view kOrigin = "origin";
-constexpr std::string_view kNegate = "negate";
-constexpr std::string_view kOccupiedThresh = "occupied_thresh";
-constexpr std::string_view kFreeThresh = "free_thresh";
-constexpr std::string_view kMode = "mode";
-constexpr std::array<std::string_view, 7> kKeys = {kImage,          kResolution, kOrigin, kNegate,
-                                                   kOccupiedThresh, kFreeThresh, kMode};
-
-// "file:line:column", 1-based (yaml-cpp counts from 0). A null mark, as an empty document has, is the start.
-std::string location(const std::string& source, const YAML::Mark& mark) {
-  const int line = mark.is_null() ? 1 : mark.line + 1;
-  const int column = mark.is_null() ? 1 : mark.column + 1;
-  return source + ":" + std::to_string(line) + ":" + std::to_string(column);
-}
-
 struct ParsedMetadata {
   MapMetadata metadata;
-  YAML::Mark image_mark;  // where the image key's value is, for the message when the file is missing
+  StrictNode image;  // the image key's value, for the message when the file is missing
 };
 
-class MetadataParser {
- public:
-  MetadataParser(const YAML::Node& root, const std::filesystem::path& yaml_path)
-      : root_(root), yaml_path_(yaml_path), source_(yaml_path.string()) {}
-
-  ParsedMetadata parse() {
-    if (!root_.IsMap()) {
-      throw InputError(location(source_, root_.Mark()) +
-                       ": expected a map_server mapping with the keys image, resolution, origin, "
-                       "occupied_thresh and free_thresh");
-    }
-    collect_keys();
-    ParsedMetadata parsed;
-    MapMetadata& m = parsed.metadata;
-    const YAML::Node& image = required(kImage);
-    if (!image.IsScalar() || image.Scalar().empty()) fail(image, kImage, "must be the image's file name");
-    m.image = yaml_path_.parent_path() / image.Scalar();
-    parsed.image_mark = image.Mark();
-
-    const YAML::Node& resolution = required(kResolution);
-    m.resolution = finite_number(resolution, kResolution);
-    if (!(m.resolution > 0.0))
-      fail(resolution, kResolution, "must be > 0 [m per pixel], not " + resolution.Scalar());
-
-    m.origin = parse_origin(required(kOrigin));
-
-    if (const YAML::Node* negate = optional(kNegate)) m.negate = parse_negate(*negate);
-
-    const YAML::Node& occupied = required(kOccupiedThresh);
-    m.occupied_thresh = threshold(occupied, kOccupiedThresh);
-    const YAML::Node& free = required(kFreeThresh);
-    m.free_thresh = threshold(free, kFreeThresh);
-    if (!(m.free_thresh < m.occupied_thresh)) {
-      fail(free, kFreeThresh,
-           "must be below occupied_thresh (" + occupied.Scalar() + "), not " + free.Scalar());
-    }
-
-    if (const YAML::Node* mode = optional(kMode)) m.mode = parse_mode(*mode);
-    return parsed;
+// [x, y, yaw]: groundhog's grids are not rotated.
+Eigen::Vector2d read_origin(const StrictNode& node) {
+  if (!node.is_sequence() || node.node().size() != 3) node.fail("must be [x, y, yaw], three numbers");
+  const std::vector<StrictNode> xyz = node.items();
+  const double x = xyz[0].as_double();
+  const double y = xyz[1].as_double();
+  if (xyz[2].as_double() != 0.0) {
+    xyz[2].fail("rotated maps are not supported: yaw must be 0, not " + xyz[2].node().Scalar());
   }
-
- private:
-  [[noreturn]] void fail(const YAML::Node& node, std::string_view key, const std::string& what) const {
-    throw InputError(location(source_, node.Mark()) + ": " + std::string(key) + ": " + what);
-  }
-
-  // Every key of the file, checked to be known and given once.
-  void collect_keys() {
-    for (const auto& entry : root_) {
-      const YAML::Node& key = entry.first;
-      if (!key.IsScalar()) {
-        throw InputError(location(source_, key.Mark()) + ": a map_server key must be a plain name");
-      }
-      std::size_t index = 0;
-      while (index < kKeys.size() && kKeys[index] != key.Scalar()) ++index;
-      if (index == kKeys.size()) {
-        fail(key, key.Scalar(),
-             "unknown key (map_server keys are image, resolution, origin, negate, occupied_thresh, "
-             "free_thresh and mode)");
-      }
-      if (found_[index]) {
-        fail(key, key.Scalar(),
-             "given twice (first on line " + std::to_string(keys_[index].Mark().line + 1) + ")");
-      }
-      found_[index] = true;
-      keys_[index] = key;
-      values_[index] = entry.second;
-    }
-  }
-
-  std::size_t index_of(std::string_view key) const {
-    std::size_t index = 0;
-    while (kKeys[index] != key) ++index;
-    return index;
-  }
-
-  const YAML::Node* optional(std::string_view key) const {
-    const std::size_t index = index_of(key);
-    return found_[index] ? &values_[index] : nullptr;
-  }
-
-  const YAML::Node& required(std::string_view key) const {
-    const YAML::Node* node = optional(key);
-    if (node == nullptr) fail(root_, key, "missing (map_server needs it)");
-    return *node;
-  }
-
-  double finite_number(const YAML::Node& node, std::string_view key) const {
-    double value = 0.0;
-    if (!node.IsScalar() || !YAML::convert<double>::decode(node, value)) fail(node, key, "must be a number");
-    if (!std::isfinite(value)) fail(node, key, "must be finite, not " + node.Scalar());
-    return value;
-  }
-
-  double threshold(const YAML::Node& node, std::string_view key) const {
-    const double value = finite_number(node, key);
-    if (value < 0.0 || value > 1.0) fail(node, key, "must be in 0..1, not " + node.Scalar());
-    return value;
-  }
-
-  Eigen::Vector2d parse_origin(const YAML::Node& node) const {
-    if (!node.IsSequence() || node.size() != 3) fail(node, kOrigin, "must be [x, y, yaw], three numbers");
-    const double x = finite_number(node[0], kOrigin);
-    const double y = finite_number(node[1], kOrigin);
-    const double yaw = finite_number(node[2], kOrigin);
-    if (yaw != 0.0) {
-      fail(node[2], kOrigin, "rotated maps are not supported: yaw must be 0, not " + node[2].Scalar());
-    }
-    return {x, y};
-  }
-
-  // map_server reads negate as an integer, nav2 also as a boolean.
-  bool parse_negate(const YAML::Node& node) const {
-    int as_int = 0;
-    bool as_bool = false;
-    if (node.IsScalar() && YAML::convert<int>::decode(node, as_int) && (as_int == 0 || as_int == 1))
-      return as_int == 1;
-    if (node.IsScalar() && YAML::convert<bool>::decode(node, as_bool)) return as_bool;
-    fail(node, kNegate, "must be 0 or 1");
-  }
-
-  MapMode parse_mode(const YAML::Node& node) const {
-    if (node.IsScalar()) {
-      if (node.Scalar() == "trinary") return MapMode::kTrinary;
-      if (node.Scalar() == "scale") return MapMode::kScale;
-      if (node.Scalar() == "raw") return MapMode::kRaw;
-    }
-    fail(node, kMode, "must be trinary, scale or raw");
-  }
-
-  const YAML::Node& root_;
-  const std::filesystem::path& yaml_path_;
-  std::string source_;
-  std::array<bool, kKeys.size()> found_{};
-  std::array<YAML::Node, kKeys.size()> keys_;
-  std::array<YAML::Node, kKeys.size()> values_;
-};
+  return {x, y};
+}
 
 ParsedMetadata parse_metadata(const std::filesystem::path& yaml_path) {
-  const std::string text = read_file(yaml_path);
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    throw InputError(location(yaml_path.string(), e.mark) + ": " + e.msg);
+  const StrictNode root = StrictNode::parse(read_file(yaml_path), yaml_path.string());
+  if (!root.is_map()) {
+    root.fail(
+        "a map_server file must be a mapping of keys (image, resolution, origin, occupied_thresh, "
+        "free_thresh, ...)");
   }
-  return MetadataParser(root, yaml_path).parse();
+  MapMetadata m;
+  const StrictNode image = root["image"];
+  const std::string image_name = image.as_string();
+  if (image_name.empty()) image.fail("must name the image file");
+  m.image = yaml_path.parent_path() / image_name;
+  m.resolution = root["resolution"].as_positive();
+  m.origin = read_origin(root["origin"]);
+  // map_server reads negate as an integer, nav2 also as a boolean.
+  if (const auto negate = root.optional("negate")) m.negate = negate->as_flag();
+  const StrictNode occupied = root["occupied_thresh"];
+  m.occupied_thresh = occupied.as_double(0.0, 1.0);
+  const StrictNode free = root["free_thresh"];
+  m.free_thresh = free.as_double(0.0, 1.0);
+  if (!(m.free_thresh < m.occupied_thresh)) {
+    free.fail("must be below occupied_thresh (" + occupied.node().Scalar() + "), not " +
+              free.node().Scalar());
+  }
+  if (const auto mode = root.optional("mode")) {
+    m.mode = mode->as_choice<MapMode>(
+        {{"trinary", MapMode::kTrinary}, {"scale", MapMode::kScale}, {"raw", MapMode::kRaw}});
+  }
+  root.finish();
+  return {m, image};
 }
 
 // ---------------------------------------------------------------------------------------------------------
@@ -501,10 +378,7 @@ OccupancyGrid load_map_server(const std::filesystem::path& yaml_path) {
   const ParsedMetadata parsed = parse_metadata(yaml_path);
   const std::filesystem::path& image = parsed.metadata.image;
   std::error_code error;
-  if (!std::filesystem::exists(image, error)) {
-    throw InputError(location(yaml_path.string(), parsed.image_mark) +
-                     ": image: no such image file: " + image.string());
-  }
+  if (!std::filesystem::exists(image, error)) parsed.image.fail("no such image file: " + image.string());
   return decode_map_image(read_file(image), parsed.metadata, image.string());
 }
 

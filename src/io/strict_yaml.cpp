@@ -1,5 +1,6 @@
 #include <algorithm>
 #include <cmath>
+#include <map>
 
 #include <groundhog/core/input_error.h>
 #include <groundhog/io/strict_yaml.h>
@@ -43,31 +44,51 @@ std::string StrictNode::describe_type() const {
   return "'" + node_.Scalar() + "'";
 }
 
+// Done where a mapping is read rather than by a walk of the whole document at parse time: aliases can make
+// a small document a huge tree, and the reader only ever looks at what it needs.
+void StrictNode::check_keys() const {
+  if (keys_->checked) return;
+  std::map<std::string, int> first_line;
+  for (const auto& item : node_) {
+    const StrictNode key(item.first, path_, source_);
+    if (!key.is_scalar()) key.fail("a key must be a plain name, not " + key.describe_type());
+    const std::string& name = item.first.Scalar();
+    const auto [first, inserted] = first_line.emplace(name, item.first.Mark().line + 1);
+    if (!inserted) {
+      StrictNode(item.first, child_path(name), source_)
+          .fail("given twice (first on line " + std::to_string(first->second) + ")");
+    }
+  }
+  keys_->checked = true;
+}
+
 bool StrictNode::has(const std::string& key) const {
   if (!node_.IsMap()) fail("must be a mapping of keys, not " + describe_type());
-  known_->insert(key);
+  check_keys();
+  keys_->known.insert(key);
   return static_cast<bool>(node_[key]);
 }
 
 StrictNode StrictNode::operator[](const std::string& key) const {
   if (!has(key)) fail("missing required key '" + key + "'");
-  used_->insert(key);
+  keys_->used.insert(key);
   return StrictNode(node_[key], child_path(key), source_);
 }
 
 std::optional<StrictNode> StrictNode::optional(const std::string& key) const {
   if (!has(key)) return std::nullopt;
-  used_->insert(key);
+  keys_->used.insert(key);
   return StrictNode(node_[key], child_path(key), source_);
 }
 
 void StrictNode::finish() const {
   if (!node_.IsMap()) return;
+  check_keys();
   for (const auto& item : node_) {
     const std::string key = item.first.Scalar();
-    if (used_->count(key) != 0) continue;
+    if (keys_->used.count(key) != 0) continue;
     std::string known;
-    for (const std::string& k : *known_) known += (known.empty() ? "" : ", ") + k;
+    for (const std::string& k : keys_->known) known += (known.empty() ? "" : ", ") + k;
     const std::string hint = known.empty() ? "" : " (known keys: " + known + ")";
     StrictNode(item.first, child_path(key), source_).fail("unknown key" + hint);
   }
@@ -136,6 +157,27 @@ bool StrictNode::as_bool() const {
     if (text == "false") return false;
   }
   fail("must be true or false, not " + describe_type());
+}
+
+bool StrictNode::as_flag() const {
+  if (node_.IsScalar()) {
+    const std::string& text = node_.Scalar();
+    if (text == "true" || text == "1") return true;
+    if (text == "false" || text == "0") return false;
+  }
+  fail("must be 0, 1, true or false, not " + describe_type());
+}
+
+std::size_t StrictNode::choice_index(const std::vector<std::string_view>& names) const {
+  if (node_.IsScalar()) {
+    const auto match = std::find(names.begin(), names.end(), node_.Scalar());
+    if (match != names.end()) return static_cast<std::size_t>(match - names.begin());
+  }
+  std::string list;
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    list += (i == 0 ? "" : i + 1 == names.size() ? " or " : ", ") + std::string(names[i]);
+  }
+  fail("must be " + list + ", not " + describe_type());
 }
 
 std::string StrictNode::as_string() const {

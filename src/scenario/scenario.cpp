@@ -42,6 +42,10 @@ class Reader {
     if (auto reflexes = root.optional("reflexes")) s.sim.reflexes = read_reflexes(*reflexes);
     if (auto step = root.optional("time_step")) s.sim.time_step = step->as_double(0.0, 0.1, true);
     if (auto places = root.optional("places")) s.places = read_places(*places);
+    s.missions.dock = s.sim.robot.start;
+    if (auto missions = root.optional("missions")) read_missions(*missions, s);
+    if (auto planner = root.optional("planner")) s.planner = read_planner(*planner);
+    if (auto follower = root.optional("follower")) s.follower = read_follower(*follower, s.sim.robot.drive);
     const std::optional<StrictNode> conditioning = root.optional("conditioning");
     if (conditioning) read_conditioning(*conditioning, s);
     s.grid = conditioning && conditioning->has("grid") ? read_grid((*conditioning)["grid"], s)
@@ -330,6 +334,101 @@ class Reader {
     return places;
   }
 
+  static const Pose2& place(const StrictNode& node, const Scenario& s) {
+    const std::string name = node.as_string();
+    const auto it = s.places.find(name);
+    if (it == s.places.end()) {
+      std::string known;
+      for (const auto& [n, pose] : s.places) known += (known.empty() ? "" : ", ") + n;
+      node.fail("unknown place '" + name + "' (places: " + (known.empty() ? "none" : known) + ")");
+    }
+    return it->second;
+  }
+
+  static void read_missions(const StrictNode& node, Scenario& s) {
+    mission::MissionConfig& m = s.missions;
+    if (auto dock = node.optional("dock")) {
+      m.dock_place = dock->as_string();
+      m.dock = place(*dock, s);
+    } else if (const auto it = s.places.find("dock"); it != s.places.end()) {
+      m.dock = it->second;
+    }
+    m.errand_timeout = node.get_in("timeout", m.errand_timeout, 1.0, 86400.0);
+    if (auto errands = node.optional("errands")) {
+      for (const StrictNode& errand : errands->items()) read_errand(errand, s);
+      std::stable_sort(m.errands.begin(), m.errands.end(),
+                       [](const mission::Errand& a, const mission::Errand& b) { return a.start < b.start; });
+    }
+    if (auto route = node.optional("route")) {
+      if (auto start = route->optional("start")) m.route_start = start->as_time_of_day();
+      for (const StrictNode& step : (*route)["steps"].items(1, 10'000)) {
+        mission::RouteStep r;
+        const StrictNode to = step["to"];
+        r.place = to.as_string();
+        r.goal = place(to, s);
+        r.trigger = step.get("trigger", std::string());
+        if (!r.trigger.empty() && r.trigger != "back_at_start") {
+          step["trigger"].fail("unknown trigger '" + r.trigger + "' (known: back_at_start)");
+        }
+        step.finish();
+        m.route.push_back(std::move(r));
+      }
+      route->finish();
+    }
+    s.skip_idle = node.get("skip_idle", true);
+    node.finish();
+  }
+
+  // {to: PLACE, at: [times]} or {to: PLACE or [PLACES], every_minutes: N, from: TIME, until: TIME}; a list of
+  // places is visited in turn.
+  static void read_errand(const StrictNode& node, Scenario& s) {
+    const StrictNode to = node["to"];
+    std::vector<StrictNode> places = to.is_sequence() ? to.items(1, 1000) : std::vector<StrictNode>{to};
+    std::vector<double> times;
+    const auto at = node.optional("at");
+    const auto every = node.optional("every_minutes");
+    if (at && every) node.fail("give either at or every_minutes, not both");
+    if (at) {
+      for (const StrictNode& time : at->items(1, 10'000)) times.push_back(time.as_time_of_day());
+    } else if (every) {
+      const double period = every->as_double(0.1, 1440.0) * 60.0;
+      const double from = node["from"].as_time_of_day();
+      const double until = node["until"].as_time_of_day();
+      if (!(from < until)) node.fail("the errands must end after they start (from < until)");
+      for (double t = from; t < until - 1e-9; t += period) times.push_back(t);
+    } else {
+      node.fail("missing required key 'at' (or 'every_minutes' with 'from' and 'until')");
+    }
+    for (std::size_t i = 0; i < times.size(); ++i) {
+      const StrictNode& p = places[i % places.size()];
+      s.missions.errands.push_back({p.as_string(), place(p, s), times[i]});
+    }
+    node.finish();
+  }
+
+  static planning::PlannerConfig read_planner(const StrictNode& node) {
+    planning::PlannerConfig c;
+    c.resolution = node.get_in("resolution", c.resolution, 0.01, 10.0);
+    c.inflation_margin = node.get_in("inflation_margin", c.inflation_margin, 0.0, 10.0);
+    c.v_weight = node.get_in("v_weight", c.v_weight, 0.0, 1000.0);
+    c.forbid_above = node.get_in("forbid_above", c.forbid_above, 0.0, 1000.0);
+    node.finish();
+    return c;
+  }
+
+  static planning::FollowerConfig read_follower(const StrictNode& node, const sim::DriveLimits& drive) {
+    planning::FollowerConfig c;
+    c.lookahead = node.get_in("lookahead", c.lookahead, 0.05, 10.0);
+    c.max_speed = node.get_in("max_speed", std::min(c.max_speed, drive.max_speed), 0.01, drive.max_speed);
+    c.max_turn_rate = deg_to_rad(
+        node.get_in("max_turn_rate_deg", rad_to_deg(c.max_turn_rate), 1.0, rad_to_deg(drive.max_turn_rate)));
+    c.goal_tolerance = node.get_in("goal_tolerance", c.goal_tolerance, 0.01, 10.0);
+    c.rotate_in_place =
+        deg_to_rad(node.get_in("rotate_in_place_deg", rad_to_deg(c.rotate_in_place), 1.0, 180.0));
+    node.finish();
+    return c;
+  }
+
   static void read_conditioning(const StrictNode& node, Scenario& s) {
     conditioning::ConditioningConfig& c = s.conditioning;
     s.conditioning_enabled = node.get("enabled", true);
@@ -501,6 +600,23 @@ Scenario parse_scenario(const std::string& text, const std::filesystem::path& fi
   }
   if (!root.is_map()) root.fail("a scenario must be a mapping of keys (world, robot, run, ...)");
   return Reader(file).read(root);
+}
+
+mission::RunConfig run_config(const Scenario& s) {
+  mission::RunConfig c;
+  c.sim = s.sim;
+  c.missions = s.missions;
+  c.planner = s.planner;
+  c.follower = s.follower;
+  c.conditioning_enabled = s.conditioning_enabled;
+  c.conditioning = s.conditioning;
+  c.grid = s.grid;
+  c.seed = s.run.seed;
+  c.first_weekday = s.run.start_weekday;
+  c.start_time = s.run.start_time;
+  c.days = s.run.days;
+  c.skip_idle = s.skip_idle;
+  return c;
 }
 
 Scenario load_scenario(const std::filesystem::path& file, const std::vector<Override>& overrides) {

@@ -9,17 +9,14 @@ Simulation::Simulation(const SimulationConfig& config, std::uint64_t seed, WorkC
                        double start_time)
     : config_(config),
       world_(config.world, config.robot, seed, calendar, start_time, config.time_step),
-      odometry_(config.robot.odometry, mix_seed(seed ^ 0x6F646F6Dull), config.robot.start),
+      odometry_seed_(mix_seed(seed ^ 0x6F646F6Dull)),
+      odometry_(config_.robot.odometry, odometry_seed_, config.robot.start),
       interpreter_(config.interpreter),
-      reflexes_(config.reflexes),
-      next_scan_(start_time) {}
+      reflexes_(config.reflexes) {
+  skip_to(start_time);
+}
 
-void Simulation::step(const DriveCommand& wanted) {
-  const double t = world_.time();
-  const DriveCommand command = reflexes_.command(wanted, odometry_.pose(), t, interpreter_.nearest_ahead());
-  world_.step(command);
-  odometry_.update(world_.robot_pose());
-
+SensorFrame Simulation::sense() const {
   SensorFrame frame;
   frame.t = world_.time();
   frame.time = world_.now();
@@ -27,21 +24,48 @@ void Simulation::step(const DriveCommand& wanted) {
   frame.velocity = world_.robot_velocity();
   frame.bumpers = world_.bumpers();
   frame.wheels_dropped = world_.wheels_over_hazard();
-  // A scan is due every 1/rate seconds; the half step absorbs rounding of the step count.
-  if (frame.t + 0.5 * config_.time_step >= next_scan_) {
+  return frame;
+}
+
+void Simulation::interpret(SensorFrame& frame) {
+  // A scan is due at each multiple of 1/rate: the first step at or after it (half a step early counts)
+  // takes it. Tying scans to the clock keeps them where they are whether the clock stepped or skipped.
+  const double rate = config_.robot.depth.rate;
+  const double due = (frame.t + 0.5 * config_.time_step) * rate;
+  if (due >= static_cast<double>(next_scan_)) {
     world_.scan_depth(scan_);
     frame.depth = &scan_;
-    next_scan_ += 1.0 / config_.robot.depth.rate;
+    next_scan_ = static_cast<std::int64_t>(std::floor(due)) + 1;
   }
-  events_.clear();
   interpreter_.interpret(frame, events_);
+}
+
+void Simulation::step(const DriveCommand& wanted) {
+  const double t = world_.time();
+  const DriveCommand command = reflexes_.command(wanted, odometry_.pose(), t, interpreter_.nearest_ahead());
+  world_.step(command);
+  odometry_.update(world_.robot_pose());
+  SensorFrame frame = sense();
+  events_.clear();
+  interpret(frame);
   if (!events_.empty()) reflexes_.react(events_, odometry_.pose(), frame.t, left_is_freer());
 }
 
 void Simulation::skip_to(double t) {
   world_.skip_to(t);
   odometry_.update(world_.robot_pose());
-  next_scan_ = t;
+  // The sensors read the world as it is now, as they would have at the last scan before t.
+  next_scan_ = static_cast<std::int64_t>(std::ceil(t * config_.robot.depth.rate - 1e-9));
+  SensorFrame frame = sense();
+  events_.clear();
+  interpret(frame);
+}
+
+void Simulation::teleport(const Pose2& pose) {
+  world_.set_robot_pose(pose);
+  // A new stream each time, derived from the seed and the time, so that a run stays repeatable.
+  odometry_ = Odometry(config_.robot.odometry,
+                       mix_seed(odometry_seed_ ^ static_cast<std::uint64_t>(world_.time())), pose);
   events_.clear();
 }
 

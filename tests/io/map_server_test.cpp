@@ -2,10 +2,12 @@
 #include <chrono>
 #include <cstdint>
 #include <filesystem>
+#include <fstream>
 #include <functional>
 #include <iostream>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <gmock/gmock.h>
@@ -173,6 +175,20 @@ TEST(MapServer, MetadataResolvesTheImageAndDefaults) {
   EXPECT_EQ(metadata.free_thresh, 0.196);
 }
 
+// negate is read as map_server writes it (0 or 1) and as nav2 also reads it (false or true).
+TEST(MapServer, NegateIsZeroOneFalseOrTrue) {
+  const fs::path dir = fs::path(::testing::TempDir()) / "groundhog_negate";
+  fs::create_directories(dir);
+  for (const auto& [text, negate] : std::vector<std::pair<std::string, bool>>{
+           {"0", false}, {"1", true}, {"false", false}, {"true", true}}) {
+    SCOPED_TRACE(text);
+    const fs::path yaml = dir / "map.yaml";
+    std::ofstream(yaml) << "image: map.pgm\nresolution: 0.05\norigin: [0, 0, 0]\nnegate: " << text
+                        << "\noccupied_thresh: 0.65\nfree_thresh: 0.196\n";
+    EXPECT_EQ(read_map_metadata(yaml).negate, negate);
+  }
+}
+
 // negate reads dark pixels as free and light ones as occupied.
 TEST(MapServer, NegateSwapsDarkAndLight) {
   const OccupancyGrid grid = decode_file(kMaps / "grey_comments.pgm", with_mode(MapMode::kTrinary, true));
@@ -289,15 +305,17 @@ TEST(MapServer, MissingYamlFileIsNamed) {
               ::testing::StartsWith("no/such/map.yaml: cannot open"));
 }
 
-// Every file in tests/data/maps/invalid is refused with the message its first line names, after its path.
+// Every file in tests/data/maps/invalid is refused with the message its first line gives, $FILE standing
+// for its path.
 TEST(MapServer, RefusesEachInvalidYamlWithItsOwnMessage) {
+  const std::string prefix = "# error: $FILE";
   int checked = 0;
   for (const auto& entry : fs::directory_iterator(kMaps / "invalid")) {
     SCOPED_TRACE(entry.path().filename().string());
     const std::string text = read_file(entry.path());
     const std::string first_line = text.substr(0, text.find('\n'));
-    ASSERT_TRUE(first_line.starts_with("# error: ")) << "the file must name its expected error";
-    const std::string expected = entry.path().string() + ":" + first_line.substr(9);
+    ASSERT_TRUE(first_line.starts_with(prefix)) << "the file must name its expected error";
+    const std::string expected = entry.path().string() + first_line.substr(prefix.size());
     EXPECT_EQ(error_of([&] { read_map_metadata(entry.path()); }), expected);
     ++checked;
   }

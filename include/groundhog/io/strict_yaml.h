@@ -1,10 +1,13 @@
 #pragma once
 
+#include <cstdint>
+#include <initializer_list>
 #include <memory>
 #include <optional>
 #include <set>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -13,7 +16,8 @@
 namespace groundhog::io {
 
 /// A YAML node read strictly: every value is checked for its type and range, every mapping refuses keys
-/// that were not read, and every problem is an InputError "file:line:column: key.path: what is wrong".
+/// that were not read, keys that are not plain names and keys given twice, and every problem is an
+/// InputError "file:line:column: key.path: what is wrong".
 class StrictNode {
  public:
   /// Parses a whole document; a syntax error is an InputError with its position.
@@ -31,7 +35,8 @@ class StrictNode {
   /// A problem with this node.
   [[noreturn]] void fail(const std::string& message) const;
 
-  // Mappings. Keys that are read are remembered, so that finish() can refuse the others.
+  // Mappings. Keys that are read are remembered, so that finish() can refuse the others. The first look
+  // into a mapping refuses keys that are not plain names, and keys given twice (yaml-cpp keeps the first).
   bool has(const std::string& key) const;
   /// A required key; its absence is an error naming it.
   StrictNode operator[](const std::string& key) const;
@@ -51,7 +56,16 @@ class StrictNode {
   double as_positive() const;  ///< > 0
   std::int64_t as_int(std::int64_t lo, std::int64_t hi) const;
   bool as_bool() const;
+  /// true or false, or 1 or 0 as configs written for C code have it (map_server's negate).
+  bool as_flag() const;
   std::string as_string() const;
+  /// One of a few names, as the value it stands for; anything else is an error listing the names.
+  template <typename T>
+  T as_choice(std::initializer_list<std::pair<std::string_view, T>> choices) const {
+    std::vector<std::string_view> names;
+    for (const auto& choice : choices) names.push_back(choice.first);
+    return (choices.begin() + choice_index(names))->second;
+  }
   /// [x, y]
   Eigen::Vector2d as_vec2() const;
   /// A time of day "HH:MM" or "HH:MM:SS" [s since midnight]; 24:00 is allowed as the end of a day.
@@ -65,14 +79,22 @@ class StrictNode {
   std::string get(const std::string& key, const std::string& fallback) const;
 
  private:
+  // What is known of a mapping's keys, shared by the copies of a node.
+  struct Keys {
+    std::set<std::string> used;   // read
+    std::set<std::string> known;  // asked for
+    bool checked = false;         // plain names, none given twice
+  };
+
   std::string child_path(const std::string& key) const;
   std::string describe_type() const;
+  void check_keys() const;
+  std::size_t choice_index(const std::vector<std::string_view>& names) const;
 
   YAML::Node node_;
   std::string path_;
   std::shared_ptr<const std::string> source_;
-  std::shared_ptr<std::set<std::string>> used_ = std::make_shared<std::set<std::string>>();   // read
-  std::shared_ptr<std::set<std::string>> known_ = std::make_shared<std::set<std::string>>();  // asked for
+  std::shared_ptr<Keys> keys_ = std::make_shared<Keys>();
 };
 
 }  // namespace groundhog::io

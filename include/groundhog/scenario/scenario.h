@@ -10,6 +10,10 @@
 #include <groundhog/conditioning/grid.h>
 #include <groundhog/core/pose2.h>
 #include <groundhog/core/week_time.h>
+#include <groundhog/mission/mission_config.h>
+#include <groundhog/mission/weekday_runner.h>
+#include <groundhog/planning/grid_planner.h>
+#include <groundhog/planning/path_follower.h>
 #include <groundhog/sim/simulation.h>
 
 namespace groundhog::scenario {
@@ -33,7 +37,14 @@ struct Scenario {
   conditioning::ConditioningConfig conditioning;
   conditioning::Grid grid{{0.0, 0.0}, 0.4, 1, 1};
   std::map<std::string, Pose2> places;  ///< named poses (the dock, errand goals)
+  mission::MissionConfig missions;
+  planning::PlannerConfig planner;
+  planning::FollowerConfig follower;
+  bool skip_idle = true;  ///< skip ahead while the robot waits and nothing can reach it
 };
+
+/// The run the scenario describes, as the mission runner takes it.
+mission::RunConfig run_config(const Scenario& scenario);
 
 /// An override of one key by its dotted path ("conditioning.enabled=false"), applied before checking.
 struct Override {

@@ -29,8 +29,10 @@ class Simulation {
 
   /// One physics step towards the wanted command (the path follower's); reflexes may override it.
   void step(const DriveCommand& wanted);
-  /// Moves the clock ahead without physics (the robot waits); the sensors' edges start afresh.
+  /// Moves the clock ahead without physics (the robot waits).
   void skip_to(double t);
+  /// Carries the robot to a pose (a stuck robot brought back to its dock); its odometry is reset there.
+  void teleport(const Pose2& pose);
 
   /// Events raised in the last step.
   std::span<const conditioning::Event> events() const { return events_; }
@@ -50,14 +52,18 @@ class Simulation {
 
  private:
   bool left_is_freer() const;
+  void interpret(SensorFrame& frame);
+  SensorFrame sense() const;
 
   SimulationConfig config_;
   World world_;
+  std::uint64_t odometry_seed_;
   Odometry odometry_;
   Interpreter interpreter_;
   Reflexes reflexes_;
   DepthScan scan_;
-  double next_scan_ = 0.0;  // [s]
+  std::int64_t next_scan_ =
+      0;  // scans happen at whole multiples of 1/rate on the clock: the next one's index
   std::vector<conditioning::Event> events_;
 };
 

@@ -1,4 +1,4 @@
-# error: 7:1: resolution: given twice (first on line 3)
+# error: $FILE:7:1: resolution: given twice (first on line 3)
 image: map.pgm
 resolution: 0.05
 origin: [0, 0, 0]

@@ -1,1 +1,1 @@
-# error: 1:1: expected a map_server mapping with the keys image, resolution, origin, occupied_thresh and free_thresh
+# error: $FILE: a map_server file must be a mapping of keys (image, resolution, origin, occupied_thresh, free_thresh, ...)

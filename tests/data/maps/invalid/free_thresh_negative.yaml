@@ -1,4 +1,4 @@
-# error: 6:14: free_thresh: must be in 0..1, not -0.1
+# error: $FILE:6:14: free_thresh: must be in [0, 1], not -0.1
 image: map.pgm
 resolution: 0.05
 origin: [0, 0, 0]

@@ -1,4 +1,4 @@
-# error: 2:8: image: must be the image's file name
+# error: $FILE:2:8: image: must be a text, not a list
 image: [a.pgm, b.pgm]
 resolution: 0.05
 origin: [0, 0, 0]

@@ -1,4 +1,4 @@
-# error: 2:1: free_thresh: missing (map_server needs it)
+# error: $FILE:2:1: missing required key 'free_thresh'
 image: map.pgm
 resolution: 0.05
 origin: [0, 0, 0]

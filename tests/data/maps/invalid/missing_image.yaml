@@ -1,4 +1,4 @@
-# error: 2:1: image: missing (map_server needs it)
+# error: $FILE:2:1: missing required key 'image'
 resolution: 0.05
 origin: [0, 0, 0]
 occupied_thresh: 0.65

@@ -1,4 +1,4 @@
-# error: 7:7: mode: must be trinary, scale or raw
+# error: $FILE:7:7: mode: must be trinary, scale or raw, not 'binary'
 image: map.pgm
 resolution: 0.05
 origin: [0, 0, 0]

@@ -1,4 +1,4 @@
-# error: 5:9: negate: must be 0 or 1
+# error: $FILE:5:9: negate: must be 0, 1, true or false, not '2'
 image: map.pgm
 resolution: 0.05
 origin: [0, 0, 0]

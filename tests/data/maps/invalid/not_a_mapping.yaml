@@ -1,3 +1,3 @@
-# error: 2:1: expected a map_server mapping with the keys image, resolution, origin, occupied_thresh and free_thresh
+# error: $FILE:2:1: a map_server file must be a mapping of keys (image, resolution, origin, occupied_thresh, free_thresh, ...)
 - image: map.pgm
 - resolution: 0.05

@@ -1,4 +1,4 @@
-# error: 5:18: occupied_thresh: must be in 0..1, not 1.5
+# error: $FILE:5:18: occupied_thresh: must be in [0, 1], not 1.5
 image: map.pgm
 resolution: 0.05
 origin: [0, 0, 0]

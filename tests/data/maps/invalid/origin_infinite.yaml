@@ -1,4 +1,4 @@
-# error: 4:13: origin: must be finite, not .inf
+# error: $FILE:4:13: origin[1]: must be a finite number, not .inf
 image: map.pgm
 resolution: 0.05
 origin: [0, .inf, 0]

@@ -1,4 +1,4 @@
-# error: 4:23: origin: rotated maps are not supported: yaw must be 0, not 0.5
+# error: $FILE:4:23: origin[2]: rotated maps are not supported: yaw must be 0, not 0.5
 image: map.pgm
 resolution: 0.05
 origin: [-10.0, -5.0, 0.5]

@@ -1,4 +1,4 @@
-# error: 4:9: origin: must be [x, y, yaw], three numbers
+# error: $FILE:4:9: origin: must be [x, y, yaw], three numbers
 image: map.pgm
 resolution: 0.05
 origin: [1, 2]

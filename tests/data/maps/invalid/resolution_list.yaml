@@ -1,4 +1,4 @@
-# error: 3:13: resolution: must be a number
+# error: $FILE:3:13: resolution: must be a number, not a list
 image: map.pgm
 resolution: [0.05]
 origin: [0, 0, 0]

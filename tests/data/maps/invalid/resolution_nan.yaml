@@ -1,4 +1,4 @@
-# error: 3:13: resolution: must be finite, not .nan
+# error: $FILE:3:13: resolution: must be a finite number, not .nan
 image: map.pgm
 resolution: .nan
 origin: [0, 0, 0]

@@ -1,4 +1,4 @@
-# error: 3:13: resolution: must be a number
+# error: $FILE:3:13: resolution: must be a number, not 'fine'
 image: map.pgm
 resolution: fine
 origin: [0, 0, 0]

@@ -1,4 +1,4 @@
-# error: 3:13: resolution: must be > 0 [m per pixel], not 0
+# error: $FILE:3:13: resolution: must be > 0, not 0
 image: map.pgm
 resolution: 0
 origin: [0, 0, 0]

@@ -1,4 +1,4 @@
-# error: 5:16: end of sequence flow not found
+# error: $FILE:5:16: YAML syntax error: end of sequence flow not found
 image: map.pgm
 resolution: 0.05
 origin: [0, 0, 0

@@ -1,4 +1,4 @@
-# error: 6:14: free_thresh: must be below occupied_thresh (0.65), not 0.7
+# error: $FILE:6:14: free_thresh: must be below occupied_thresh (0.65), not 0.7
 image: map.pgm
 resolution: 0.05
 origin: [0, 0, 0]

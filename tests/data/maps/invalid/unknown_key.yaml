@@ -1,4 +1,4 @@
-# error: 4:1: rotation: unknown key (map_server keys are image, resolution, origin, negate, occupied_thresh, free_thresh and mode)
+# error: $FILE:4:1: rotation: unknown key (known keys: free_thresh, image, mode, negate, occupied_thresh, origin, resolution)
 image: map.pgm
 resolution: 0.05
 rotation: 0

@@ -1,0 +1,433 @@
+// GridPlanner::plan against Boost.Graph's astar_search on the same 8-connected weighted grids (250 x 250
+// and 1000 x 1000 cells of 0.1 m, open and maze-like, with learned cost on one 0.4 m cell in five), then
+// replanning after a few cells' V changed, then building the planning grid (the depot map, a 1000 x 1000
+// maze). Ends with two lines:
+//   ratio astar_vs_boost X    the median over the grids of boost time / groundhog time
+//   ratio replan_vs_fresh X   the median over the grids of replan time / fresh plan time
+// Times are the median of the repetitions (5 unless --benchmark_repetitions says otherwise), wall clock.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <limits>
+#include <map>
+#include <memory>
+#include <numbers>
+#include <random>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <benchmark/benchmark.h>
+#include <boost/graph/astar_search.hpp>
+#include <boost/graph/compressed_sparse_row_graph.hpp>
+#include <boost/property_map/property_map.hpp>
+
+#include <groundhog/conditioning/memory.h>
+#include <groundhog/core/occupancy_grid.h>
+#include <groundhog/io/map_server.h>
+#include <groundhog/planning/grid_planner.h>
+
+namespace groundhog::planning {
+namespace {
+
+constexpr double kResolution = 0.1;  // [m], the planner's default
+constexpr double kMemoryCell = 0.4;  // [m], the thesis's conditioning cell
+constexpr int kMazePitch = 4;        // maze corridors 3 cells wide between walls 1 cell thick
+constexpr int kRepetitions = 5;
+
+// ---- The grids
+
+// A maze by randomised depth-first search on a lattice of kMazePitch cells, then a tenth of the remaining
+// inner walls knocked through so that there are loops and the shortest way is not the only way.
+OccupancyGrid make_maze(int size, std::mt19937& rng) {
+  const int n = (size - 1) / kMazePitch;  // lattice cells a side
+  std::vector<Occupancy> cells(static_cast<std::size_t>(size) * size, Occupancy::kOccupied);
+  const auto open = [&](int i, int j) { cells[static_cast<std::size_t>(j) * size + i] = Occupancy::kFree; };
+  const auto open_room = [&](int x, int y) {
+    for (int j = 1; j < kMazePitch; ++j) {
+      for (int i = 1; i < kMazePitch; ++i) open(kMazePitch * x + i, kMazePitch * y + j);
+    }
+  };
+  // The wall between lattice cell (x, y) and its neighbour in direction d (0 +x, 1 +y).
+  const auto open_wall = [&](int x, int y, int d) {
+    for (int k = 1; k < kMazePitch; ++k) {
+      if (d == 0)
+        open(kMazePitch * (x + 1), kMazePitch * y + k);
+      else
+        open(kMazePitch * x + k, kMazePitch * (y + 1));
+    }
+  };
+  std::vector<std::uint8_t> seen(static_cast<std::size_t>(n) * n, 0);
+  std::vector<std::pair<int, int>> stack = {{0, 0}};
+  seen[0] = 1;
+  open_room(0, 0);
+  constexpr int kDx[4] = {1, -1, 0, 0};
+  constexpr int kDy[4] = {0, 0, 1, -1};
+  while (!stack.empty()) {
+    const auto [x, y] = stack.back();
+    int choices[4];
+    int count = 0;
+    for (int d = 0; d < 4; ++d) {
+      const int nx = x + kDx[d];
+      const int ny = y + kDy[d];
+      if (nx >= 0 && ny >= 0 && nx < n && ny < n && seen[static_cast<std::size_t>(ny) * n + nx] == 0)
+        choices[count++] = d;
+    }
+    if (count == 0) {
+      stack.pop_back();
+      continue;
+    }
+    const int d = choices[rng() % static_cast<unsigned>(count)];
+    const int nx = x + kDx[d];
+    const int ny = y + kDy[d];
+    if (d == 0 || d == 2)
+      open_wall(x, y, d == 0 ? 0 : 1);
+    else
+      open_wall(nx, ny, d == 1 ? 0 : 1);
+    seen[static_cast<std::size_t>(ny) * n + nx] = 1;
+    open_room(nx, ny);
+    stack.emplace_back(nx, ny);
+  }
+  for (int y = 0; y < n; ++y) {
+    for (int x = 0; x < n; ++x) {
+      if (x + 1 < n && rng() % 10 == 0) open_wall(x, y, 0);
+      if (y + 1 < n && rng() % 10 == 0) open_wall(x, y, 1);
+    }
+  }
+  return OccupancyGrid(size, size, kResolution, Eigen::Vector2d::Zero(), std::move(cells));
+}
+
+OccupancyGrid make_open(int size) {
+  return OccupancyGrid(size, size, kResolution, Eigen::Vector2d::Zero(),
+                       std::vector<Occupancy>(static_cast<std::size_t>(size) * size, Occupancy::kFree));
+}
+
+// One case: a grid, its learned cost (layer 0; layer 1 the same with a few cells on the path raised), a
+// planner holding each layer, and the request.
+struct Case {
+  std::string name;
+  std::unique_ptr<GridPlanner> planner;    // layer 0
+  std::unique_ptr<GridPlanner> planner_b;  // layer 1
+  std::unique_ptr<conditioning::Memory> memory;
+  Eigen::Vector2d start;
+  Eigen::Vector2d goal;
+};
+
+PlannerConfig bench_config() {
+  PlannerConfig config;
+  config.resolution = kResolution;
+  config.inflation_margin = 0.0;  // with a robot of radius 0: the planning grid is the map, cell for cell
+  return config;
+}
+
+Case make_case(int size, bool maze) {
+  std::mt19937 rng(static_cast<std::uint32_t>(1000 * size + (maze ? 1 : 0)));
+  Case c;
+  c.name = std::string(maze ? "maze_" : "open_") + std::to_string(size);
+  const OccupancyGrid map = maze ? make_maze(size, rng) : make_open(size);
+  const auto cols = static_cast<std::int32_t>(std::ceil(size * kResolution / kMemoryCell));
+  c.memory = std::make_unique<conditioning::Memory>(conditioning::Grid({0.0, 0.0}, kMemoryCell, cols, cols),
+                                                    conditioning::LayerKeying::kHourOfDay);
+  std::uniform_real_distribution<double> v(1.0, 100.0);
+  for (std::int32_t y = 0; y < cols; ++y) {
+    for (std::int32_t x = 0; x < cols; ++x) {
+      if (rng() % 5 == 0) {
+        const double value = v(rng);
+        c.memory->touch(0, {x, y}).v = value;
+        c.memory->touch(1, {x, y}).v = value;
+      }
+    }
+  }
+  const int far = maze ? kMazePitch * ((size - 1) / kMazePitch - 1) + 2 : size - 3;
+  c.start = kResolution * Eigen::Vector2d(2.5, 2.5);
+  c.goal = kResolution * Eigen::Vector2d(far + 0.5, far + 0.5);
+  c.planner = std::make_unique<GridPlanner>(map, 0.0, bench_config());
+  c.planner->set_learned_cost(*c.memory, 0);
+  // Layer 1: five cells along the path of layer 0 become V = 100.
+  const PlanResult first = c.planner->plan(c.start, c.goal);
+  if (!first.ok()) {
+    std::fprintf(stderr, "planner_bench: no path on %s\n", c.name.c_str());
+    std::abort();
+  }
+  for (int k = 1; k <= 5; ++k) {
+    const Eigen::Vector2d& p = first.path[first.path.size() * static_cast<std::size_t>(k) / 6];
+    if (const auto cell = c.memory->grid().cell_of(p)) c.memory->touch(1, *cell).v = 100.0;
+  }
+  c.planner_b = std::make_unique<GridPlanner>(map, 0.0, bench_config());
+  c.planner_b->set_learned_cost(*c.memory, 1);
+  return c;
+}
+
+// ---- Boost.Graph on the same grid
+
+// The graph a performance-minded Boost user builds for a fixed grid: compressed_sparse_row_graph, Boost's
+// static graph, with the edges and their weights built once from the planner's own cells (free cells, 8
+// neighbours, no corner cutting, weight = move length * (1 + learned cost of the cell entered)). Blocked
+// cells are vertices without edges, so that vertex and cell indices agree. grid_graph, Boost's implicit
+// grid, has no diagonal neighbours.
+struct EdgeWeight {
+  double weight;
+};
+using BoostGraph = boost::compressed_sparse_row_graph<boost::directedS, boost::no_property, EdgeWeight>;
+using Vertex = boost::graph_traits<BoostGraph>::vertex_descriptor;
+
+struct BoostCase {
+  std::string name;
+  int width = 0;
+  BoostGraph graph;
+  // Property maps, allocated once and reused: astar_search still initialises every vertex on each call.
+  std::vector<Vertex> predecessor;
+  std::vector<double> distance;
+  std::vector<double> rank;
+  std::vector<boost::default_color_type> color;
+};
+
+std::unique_ptr<BoostCase> make_boost_case(const Case& c) {
+  const GridPlanner& p = *c.planner;
+  const int w = p.width();
+  const int h = p.height();
+  std::vector<std::pair<std::size_t, std::size_t>> edges;
+  std::vector<EdgeWeight> weights;
+  const auto id = [w](int i, int j) { return static_cast<std::size_t>(j) * w + i; };
+  for (int j = 0; j < h; ++j) {
+    for (int i = 0; i < w; ++i) {
+      if (p.blocked(i, j)) continue;
+      for (int dj = -1; dj <= 1; ++dj) {
+        for (int di = -1; di <= 1; ++di) {
+          if ((di == 0 && dj == 0) || p.blocked(i + di, j + dj)) continue;  // blocked() is defined one beyond
+          if (di != 0 && dj != 0 && (p.blocked(i + di, j) || p.blocked(i, j + dj))) continue;
+          const double step = di != 0 && dj != 0 ? kResolution * std::numbers::sqrt2 : kResolution;
+          edges.emplace_back(id(i, j), id(i + di, j + dj));
+          weights.push_back({step * (1.0 + static_cast<double>(p.learned(i + di, j + dj)))});
+        }
+      }
+    }
+  }
+  auto b = std::make_unique<BoostCase>();
+  b->name = c.name;
+  b->width = w;
+  const std::size_t n = static_cast<std::size_t>(w) * h;
+  b->graph = BoostGraph(boost::edges_are_sorted, edges.begin(), edges.end(), weights.begin(), n);
+  b->predecessor.resize(n);
+  b->distance.resize(n);
+  b->rank.resize(n);
+  b->color.resize(n);
+  return b;
+}
+
+// The same octile heuristic [m] as the planner's.
+class OctileHeuristic : public boost::astar_heuristic<BoostGraph, double> {
+ public:
+  OctileHeuristic(int width, Vertex goal)
+      : width_(width), gx_(static_cast<int>(goal) % width), gy_(static_cast<int>(goal) / width) {}
+  double operator()(Vertex v) const {
+    const int dx = std::abs(static_cast<int>(v) % width_ - gx_);
+    const int dy = std::abs(static_cast<int>(v) / width_ - gy_);
+    const int lo = std::min(dx, dy);
+    return kResolution * (dx + dy - 2 * lo) + kResolution * std::numbers::sqrt2 * lo;
+  }
+
+ private:
+  int width_;
+  int gx_;
+  int gy_;
+};
+
+// Stops the search when the goal is taken from the queue, as Boost's documentation does.
+struct FoundGoal {};
+class GoalVisitor : public boost::default_astar_visitor {
+ public:
+  explicit GoalVisitor(Vertex goal) : goal_(goal) {}
+  void examine_vertex(Vertex u, const BoostGraph&) const {
+    if (u == goal_) throw FoundGoal{};
+  }
+
+ private:
+  Vertex goal_;
+};
+
+// The cost Boost finds, or infinity.
+double boost_plan(BoostCase& b, Vertex start, Vertex goal) {
+  const auto index = boost::get(boost::vertex_index, b.graph);
+  try {
+    boost::astar_search(
+        b.graph, start, OctileHeuristic(b.width, goal),
+        boost::predecessor_map(boost::make_iterator_property_map(b.predecessor.begin(), index))
+            .distance_map(boost::make_iterator_property_map(b.distance.begin(), index))
+            .rank_map(boost::make_iterator_property_map(b.rank.begin(), index))
+            .color_map(boost::make_iterator_property_map(b.color.begin(), index))
+            .weight_map(boost::get(&EdgeWeight::weight, b.graph))
+            .visitor(GoalVisitor(goal)));
+  } catch (const FoundGoal&) {
+    return b.distance[goal];
+  }
+  return std::numeric_limits<double>::infinity();
+}
+
+Vertex vertex_of(const GridPlanner& p, const Eigen::Vector2d& point) {
+  const Eigen::Vector2d q = (point - p.origin()) / p.resolution();
+  return static_cast<Vertex>(static_cast<int>(q.y()) * p.width() + static_cast<int>(q.x()));
+}
+
+// ---- Benchmarks
+
+std::vector<Case>& cases() {
+  static std::vector<Case> all;
+  return all;
+}
+
+// The Boost graph of one case at a time (they run one after another), built outside the timed loop.
+BoostCase& boost_case(const Case& c) {
+  static std::unique_ptr<BoostCase> cached;
+  if (!cached || cached->name != c.name) {
+    cached.reset();
+    cached = make_boost_case(c);
+  }
+  return *cached;
+}
+
+void BM_Groundhog(benchmark::State& state, const Case* c) {
+  std::int64_t expanded = 0;
+  for (auto _ : state) {
+    const PlanResult result = c->planner->plan(c->start, c->goal);
+    expanded = result.expanded;
+    benchmark::DoNotOptimize(result.cost);
+  }
+  state.counters["expanded"] = static_cast<double>(expanded);
+}
+
+void BM_Boost(benchmark::State& state, const Case* c) {
+  BoostCase& b = boost_case(*c);
+  const Vertex start = vertex_of(*c->planner, c->start);
+  const Vertex goal = vertex_of(*c->planner, c->goal);
+  const double ours = c->planner->plan(c->start, c->goal).cost;
+  const double theirs = boost_plan(b, start, goal);
+  if (!(std::abs(ours - theirs) <= 1e-9 * std::max(1.0, theirs))) {
+    std::fprintf(stderr, "planner_bench: %s: groundhog cost %.12f, boost cost %.12f\n", c->name.c_str(), ours,
+                 theirs);
+    std::abort();
+  }
+  for (auto _ : state) benchmark::DoNotOptimize(boost_plan(b, start, goal));
+}
+
+// Fresh: a plan on a planner that already holds the learned cost, alternately of layer 0 and layer 1.
+void BM_Fresh(benchmark::State& state, const Case* c) {
+  bool b = false;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize((b ? c->planner_b : c->planner)->plan(c->start, c->goal).cost);
+    b = !b;
+  }
+}
+
+// Replan: the V of five cells on the path changed (layer 0 to layer 1 and back): set the learned cost
+// again, then plan. GridPlanner reuses its buffers but no search work, so this is a fresh plan plus
+// set_learned_cost.
+void BM_Replan(benchmark::State& state, const Case* c) {
+  GridPlanner planner = *c->planner;
+  int layer = 0;
+  for (auto _ : state) {
+    layer = 1 - layer;
+    planner.set_learned_cost(*c->memory, layer);
+    benchmark::DoNotOptimize(planner.plan(c->start, c->goal).cost);
+  }
+  planner.set_learned_cost(*c->memory, 0);
+}
+
+// Building the planning grid with the Kobuki's radius and the default margin and resolution.
+void BM_BuildDepot(benchmark::State& state) {
+  const OccupancyGrid map = io::load_map_server(GROUNDHOG_SOURCE_DIR "/assets/maps/depot.yaml");
+  for (auto _ : state) benchmark::DoNotOptimize(GridPlanner(map, 0.18).width());
+  state.SetLabel(std::to_string(map.width()) + "x" + std::to_string(map.height()) + " map");
+}
+
+void BM_BuildMaze1000(benchmark::State& state) {
+  std::mt19937 rng(1);
+  OccupancyGrid map = make_maze(1000, rng);
+  PlannerConfig config;
+  config.resolution = map.resolution();
+  for (auto _ : state) benchmark::DoNotOptimize(GridPlanner(map, 0.18, config).width());
+}
+
+// Keeps the median time of each benchmark as the console reporter prints it.
+class MedianReporter : public benchmark::ConsoleReporter {
+ public:
+  void ReportRuns(const std::vector<Run>& runs) override {
+    ConsoleReporter::ReportRuns(runs);
+    for (const Run& run : runs) {
+      if (run.error_occurred) continue;
+      const std::string& name = run.run_name.function_name;
+      if (run.run_type == Run::RT_Aggregate && run.aggregate_name == "median") {
+        median_[name] = run.GetAdjustedRealTime();
+      } else if (run.run_type == Run::RT_Iteration) {
+        single_[name].push_back(run.GetAdjustedRealTime());
+      }
+    }
+  }
+  // [ms]; the median of the repetitions, however many ran.
+  double time(const std::string& name) {
+    if (const auto it = median_.find(name); it != median_.end()) return it->second;
+    std::vector<double>& times = single_[name];
+    if (times.empty()) return std::nan("");
+    std::sort(times.begin(), times.end());
+    const std::size_t n = times.size();
+    return n % 2 == 1 ? times[n / 2] : 0.5 * (times[n / 2 - 1] + times[n / 2]);
+  }
+
+ private:
+  std::map<std::string, double> median_;
+  std::map<std::string, std::vector<double>> single_;
+};
+
+double median(std::vector<double> values) {
+  std::erase_if(values, [](double x) { return !std::isfinite(x); });
+  if (values.empty()) return std::nan("");
+  std::sort(values.begin(), values.end());
+  const std::size_t n = values.size();
+  return n % 2 == 1 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+}
+
+int run(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  for (const int size : {250, 1000}) {
+    for (const bool maze : {false, true}) cases().push_back(make_case(size, maze));
+  }
+  const auto configure = [](benchmark::internal::Benchmark* b) {
+    b->Unit(benchmark::kMillisecond)->UseRealTime()->Repetitions(kRepetitions)->ReportAggregatesOnly(true);
+  };
+  for (const Case& c : cases()) {
+    configure(benchmark::RegisterBenchmark(("astar/groundhog/" + c.name).c_str(), BM_Groundhog, &c));
+    configure(benchmark::RegisterBenchmark(("astar/boost/" + c.name).c_str(), BM_Boost, &c));
+  }
+  for (const Case& c : cases()) {
+    configure(benchmark::RegisterBenchmark(("replan/fresh/" + c.name).c_str(), BM_Fresh, &c));
+    configure(benchmark::RegisterBenchmark(("replan/update/" + c.name).c_str(), BM_Replan, &c));
+  }
+  configure(benchmark::RegisterBenchmark("build/depot", BM_BuildDepot));
+  configure(benchmark::RegisterBenchmark("build/maze_1000_inflated", BM_BuildMaze1000));
+
+  MedianReporter reporter;
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+  std::vector<double> astar;
+  std::vector<double> replan;
+  for (const Case& c : cases()) {
+    const double ours = reporter.time("astar/groundhog/" + c.name);
+    const double theirs = reporter.time("astar/boost/" + c.name);
+    const double fresh = reporter.time("replan/fresh/" + c.name);
+    const double update = reporter.time("replan/update/" + c.name);
+    std::printf("%-10s groundhog %9.3f ms  boost %9.3f ms  x%.2f   fresh %9.3f ms  replan %9.3f ms  x%.3f\n",
+                c.name.c_str(), ours, theirs, theirs / ours, fresh, update, update / fresh);
+    astar.push_back(theirs / ours);
+    replan.push_back(update / fresh);
+  }
+  std::printf("ratio astar_vs_boost %.3f\n", median(astar));
+  std::printf("ratio replan_vs_fresh %.3f\n", median(replan));
+  benchmark::Shutdown();
+  return 0;
+}
+
+}  // namespace
+}  // namespace groundhog::planning
+
+int main(int argc, char** argv) { return groundhog::planning::run(argc, argv); }

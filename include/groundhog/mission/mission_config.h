@@ -1,0 +1,35 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <groundhog/core/pose2.h>
+
+namespace groundhog::mission {
+
+/// One errand: at a time of day, go from the dock to a place and come back.
+struct Errand {
+  std::string place;
+  Pose2 goal;
+  double start = 0.0;  ///< [s] since midnight
+};
+
+/// One leg of a scripted route: drive to a place, then fire a trigger ("back_at_start") if it names one.
+struct RouteStep {
+  std::string place;
+  Pose2 goal;
+  std::string trigger;
+};
+
+/// What the robot does each weekday: errands at given times, or a scripted route driven once a day (the
+/// thesis's hand-driven experiments).
+struct MissionConfig {
+  std::string dock_place = "dock";
+  Pose2 dock;                     ///< where the robot waits between errands
+  std::vector<Errand> errands;    ///< sorted by start time, the same every weekday
+  std::vector<RouteStep> route;   ///< driven in order from route_start
+  double route_start = 0.0;       ///< [s] since midnight
+  double errand_timeout = 600.0;  ///< an errand (or a route leg) gives up after this long [s]
+};
+
+}  // namespace groundhog::mission

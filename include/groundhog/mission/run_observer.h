@@ -1,0 +1,88 @@
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <groundhog/conditioning/event.h>
+#include <groundhog/conditioning/grid.h>
+#include <groundhog/conditioning/update.h>
+#include <groundhog/core/week_time.h>
+
+namespace groundhog::mission {
+
+/// How one errand (or route leg) ended. Expected outcomes, not errors.
+enum class ErrandStatus { kDone, kTimedOut, kNoPath };
+const char* errand_status_name(ErrandStatus status);
+
+struct ErrandRecord {
+  std::int64_t day = 0;  ///< 0-based simulated weekday
+  std::string place;
+  double start = 0.0;  ///< [s] since midnight of day 0
+  double end = 0.0;    ///< [s]
+  ErrandStatus status = ErrandStatus::kDone;
+  double distance = 0.0;  ///< driven [m]
+  double shortest = 0.0;  ///< the static map's shortest path there and back [m]; 0 if unknown
+  int bumps = 0;
+  int replans = 0;
+};
+
+/// What one simulated weekday came to.
+struct DayStats {
+  std::int64_t day = 0;  ///< 0-based
+  Weekday weekday = Weekday::kMonday;
+  int errands = 0;
+  int errands_ok = 0;
+  int timeouts = 0;
+  int bumps = 0;  ///< bumper events
+  int dangers = 0;
+  int approaches = 0;            ///< "I approach something"
+  int approached = 0;            ///< "something approaches me"
+  double distance = 0.0;         ///< driven [m]
+  double errand_time = 0.0;      ///< summed duration of the errands done [s]
+  double errand_distance = 0.0;  ///< summed driven length of the errands done [m]
+  double errand_shortest = 0.0;  ///< summed shortest length of the errands done [m]
+  int replans = 0;
+  std::int64_t updates = 0;
+  std::int64_t off_grid_events = 0;
+};
+
+/// Receives what a run does, so that front ends can log it without the core knowing about files.
+class RunObserver {
+ public:
+  virtual ~RunObserver() = default;
+  virtual void on_update(const conditioning::Update&) {}
+  /// Every event the interpreter raised; `cell` is empty when it fell off the grid.
+  virtual void on_event(const conditioning::Event&, const std::optional<conditioning::CellIndex>& /*cell*/) {}
+  virtual void on_errand(const ErrandRecord&) {}
+  virtual void on_day_end(const DayStats&) {}
+  /// Called about once per simulated second while driving, and at each skip.
+  virtual void on_progress(double /*t*/, const DayStats& /*today*/) {}
+};
+
+/// Passes everything on to several observers, in order.
+class ObserverList : public RunObserver {
+ public:
+  explicit ObserverList(std::vector<RunObserver*> observers) : observers_(std::move(observers)) {}
+  void on_update(const conditioning::Update& u) override {
+    for (RunObserver* o : observers_) o->on_update(u);
+  }
+  void on_event(const conditioning::Event& e, const std::optional<conditioning::CellIndex>& cell) override {
+    for (RunObserver* o : observers_) o->on_event(e, cell);
+  }
+  void on_errand(const ErrandRecord& r) override {
+    for (RunObserver* o : observers_) o->on_errand(r);
+  }
+  void on_day_end(const DayStats& d) override {
+    for (RunObserver* o : observers_) o->on_day_end(d);
+  }
+  void on_progress(double t, const DayStats& today) override {
+    for (RunObserver* o : observers_) o->on_progress(t, today);
+  }
+
+ private:
+  std::vector<RunObserver*> observers_;
+};
+
+}  // namespace groundhog::mission

@@ -1,0 +1,70 @@
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <memory>
+#include <optional>
+
+#include <groundhog/conditioning/conditioning_config.h>
+#include <groundhog/conditioning/memory.h>
+#include <groundhog/mission/mission_config.h>
+#include <groundhog/mission/run_observer.h>
+#include <groundhog/planning/grid_planner.h>
+#include <groundhog/planning/path_follower.h>
+#include <groundhog/sim/simulation.h>
+
+namespace groundhog::mission {
+
+/// Everything a run needs, as plain values (the scenario module fills it from a file).
+struct RunConfig {
+  sim::SimulationConfig sim;
+  MissionConfig missions;
+  planning::PlannerConfig planner;
+  planning::FollowerConfig follower;
+  bool conditioning_enabled = true;
+  conditioning::ConditioningConfig conditioning;
+  conditioning::Grid grid{{0.0, 0.0}, 0.4, 1, 1};
+  std::uint64_t seed = 1;
+  Weekday first_weekday = Weekday::kMonday;
+  double start_time = 8.0 * kSecondsPerHour;  ///< [s] since midnight of the first day
+  int days = 1;
+  /// Skip ahead while the robot waits at its dock and nothing can reach it (exact: see docs/missions.md).
+  bool skip_idle = true;
+};
+
+/// How a run ended.
+enum class RunStatus { kDone, kInterrupted };
+
+/// Runs the robot's weekdays (the loop of the thesis's Fig 4.6): it waits at its dock, runs its errands or
+/// its scripted route, and every simulated second the conditioning unit learns from the events of that
+/// second; the path planner plans over the current hour's V-map and plans again when V changes on the
+/// remaining path, after a reflex, and when the hour changes.
+class WeekdayRunner {
+ public:
+  /// `memory` continues a saved memory; its grid and keying must match the configuration's.
+  WeekdayRunner(const RunConfig& config, std::optional<conditioning::Memory> memory = std::nullopt);
+  ~WeekdayRunner();
+  WeekdayRunner(const WeekdayRunner&) = delete;
+  WeekdayRunner& operator=(const WeekdayRunner&) = delete;
+
+  /// Not owned; may be nullptr.
+  void set_observer(RunObserver* observer);
+
+  /// Runs every day. When `stop` becomes true, the run finishes the current second and returns kInterrupted.
+  RunStatus run(const std::atomic<bool>* stop = nullptr);
+
+  const conditioning::Memory& memory() const;
+  /// Simulated time [s] since midnight of day 0.
+  double time() const;
+  /// Totals over the days run so far.
+  const DayStats& totals() const;
+  /// The days completed, in order.
+  const std::vector<DayStats>& days() const;
+  const sim::Simulation& simulation() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace groundhog::mission

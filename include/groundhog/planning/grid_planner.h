@@ -1,0 +1,157 @@
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <span>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include <groundhog/conditioning/memory.h>
+#include <groundhog/core/occupancy_grid.h>
+#include <groundhog/sim/world_config.h>
+
+namespace groundhog::planning {
+
+/// The path planner's settings (docs/planning.md).
+struct PlannerConfig {
+  double resolution = 0.1;  ///< planning cell size [m], finer than the 0.4 m conditioning grid
+  double inflation_margin =
+      0.05;  ///< kept clear beyond the robot's radius [m] (nav2's inscribed radius + margin)
+  /// Extra cost of a move per unit of V/100 of the conditioning cell it enters, as a multiple of the move's
+  /// length: a cell of V = 100 costs (1 + v_weight) times its length.
+  double v_weight = 4.0;
+  /// Cells of V at or above this are forbidden unless no path exists without them; > 100 disables it.
+  double forbid_above = 101.0;
+};
+
+/// The first thing wrong with the settings ("resolution must be > 0"), or "" when they are sound.
+std::string find_problem(const PlannerConfig& config);
+
+/// What a planning request came to. Expected outcomes, not errors.
+enum class PlanStatus {
+  kOk,                  ///< a path, avoiding forbidden cells
+  kOkThroughForbidden,  ///< a path, but only through cells whose V is above the threshold
+  kStartBlocked,        ///< the start is inside an obstacle or its inflation (and no free cell is near)
+  kGoalBlocked,         ///< the goal is
+  kNoPath,              ///< start and goal are not connected
+};
+
+/// "ok", "ok_through_forbidden", "start_blocked", "goal_blocked", "no_path".
+const char* plan_status_name(PlanStatus status);
+
+struct PlanResult {
+  PlanStatus status = PlanStatus::kNoPath;
+  /// The exact start, the cell centres from the start cell to the goal cell, and the exact goal [m]
+  /// (consecutive duplicates left out). Empty unless ok().
+  std::vector<Eigen::Vector2d> path;
+  double cost = 0.0;          ///< the cost of the cell moves, start cell to goal cell [m-equivalent]
+  double length = 0.0;        ///< the length of `path` as a polyline [m]
+  std::int64_t expanded = 0;  ///< nodes expanded, over both searches when there were two, for benchmarks
+  bool ok() const { return status == PlanStatus::kOk || status == PlanStatus::kOkThroughForbidden; }
+};
+
+/// A* on an 8-connected grid with the octile heuristic and no corner cutting (a diagonal move needs both
+/// cells beside it free), optimal for its costs: moving into a cell costs the move's length (resolution or
+/// resolution * sqrt 2 [m]) times (1 + v_weight * V / 100) of the conditioning cell holding that cell's
+/// centre. Static obstacles come from an occupancy grid inflated by the robot's radius plus a margin; the
+/// learned cost comes from one hour layer of the conditioning memory. Buffers are flat arrays reused between
+/// plans, so that a plan allocates nothing once the first has run.
+class GridPlanner {
+ public:
+  /// Builds the planning grid over the map's extent at the configured resolution; a planning cell is
+  /// blocked when any map cell it covers is not free, when it reaches beyond the map, or when its centre
+  /// lies closer than robot_radius + inflation_margin [m] to a map cell that is not free or to the map's
+  /// edge. robot_radius >= 0 [m]; the config must pass find_problem.
+  GridPlanner(const OccupancyGrid& map, double robot_radius, const PlannerConfig& config = {});
+
+  /// Sets the learned cost from one layer of the memory (cells with no V cost nothing extra), replacing
+  /// the previous one; cells of V >= forbid_above become forbidden.
+  void set_learned_cost(const conditioning::Memory& memory, int layer);
+  /// Clears the learned cost and the forbidden cells.
+  void clear_learned_cost();
+
+  /// Plans from start to goal [m], world frame. A start that lies in the inflation of an obstacle but not
+  /// in the obstacle (the robot was pushed against a wall) is moved to the nearest free cell centre within
+  /// the inflation radius; the path then still begins at the exact start.
+  PlanResult plan(const Eigen::Vector2d& start, const Eigen::Vector2d& goal);
+
+  int width() const { return width_; }
+  int height() const { return height_; }
+  double resolution() const { return config_.resolution; }
+  const Eigen::Vector2d& origin() const { return origin_; }
+  /// robot_radius + inflation_margin [m].
+  double inflation_radius() const { return inflation_radius_; }
+  /// Whether a cell is statically blocked (obstacle or inflation); cells one beyond the grid count as
+  /// blocked.
+  bool blocked(int i, int j) const { return (state_[index(i, j)] & kBlockedStatic) != 0; }
+  /// Whether a cell's V is at or above forbid_above in the learned cost.
+  bool forbidden(int i, int j) const { return (state_[index(i, j)] & kForbidden) != 0; }
+  /// The extra cost factor v_weight * V / 100 of a planning cell.
+  float learned(int i, int j) const { return learned_[index(i, j)]; }
+  /// Sum of the extra cost over a path's cells, to check whether V changed on it.
+  double learned_along(std::span<const Eigen::Vector2d> path) const;
+
+ private:
+  // Each cell's state is one word: its flags (covered by a map cell that is not free or beyond the map;
+  // only within the inflation radius of one; forbidden by the learned cost), the direction it was reached
+  // from, and the stamp of the search that last reached it. One load then tells whether a neighbour is
+  // open, reached or expanded.
+  static constexpr std::uint32_t kObstacle = 1;
+  static constexpr std::uint32_t kInflated = 2;
+  static constexpr std::uint32_t kForbidden = 4;
+  static constexpr std::uint32_t kBlockedStatic = kObstacle | kInflated;
+  static constexpr std::uint32_t kFlagMask = 7;
+  static constexpr int kDirectionShift = 3;  // 3 bits: index into offsets_ of the move that reached the cell
+  static constexpr int kStampShift = 6;      // the search stamp, in the remaining 26 bits
+
+  struct QueueEntry {
+    std::uint64_t key;  // the bits of f = g + heuristic, a double >= 0: they order as f does
+    std::int32_t x;     // padded column and row of the cell
+    std::int32_t y;
+  };
+  // The search's priority queue, a radix heap over buckets_ (grid_planner.cpp).
+  class RadixQueue;
+  static constexpr int kBuckets = 65;
+
+  // Cells are stored with a one-cell blocked border, so that neighbours never need a bounds check.
+  std::int64_t index(int i, int j) const { return static_cast<std::int64_t>(j + 1) * stride_ + (i + 1); }
+  // The padded index of the cell holding a world point, or -1 when it is off the grid.
+  std::int32_t cell_at(const Eigen::Vector2d& p_W) const;
+  Eigen::Vector2d center_of(std::int32_t cell) const;
+  // The nearest cell centre within the inflation radius of p_W that is not statically blocked, or -1.
+  std::int32_t nearest_free(const Eigen::Vector2d& p_W) const;
+  // One A* search avoiding cells with any of `avoid` set; true when the goal was expanded.
+  bool search(std::int32_t start, std::int32_t goal, std::uint32_t avoid, std::int64_t& expanded);
+  void next_stamp();
+
+  PlannerConfig config_;
+  double inflation_radius_ = 0.0;
+  int width_ = 0;
+  int height_ = 0;
+  int stride_ = 0;  // width_ + 2
+  Eigen::Vector2d origin_;
+  std::vector<std::uint32_t> state_;   // padded, as above
+  std::vector<float> learned_;         // padded
+  std::vector<std::int32_t> stamped_;  // cells with a learned cost: clearing is as sparse as the memory
+  std::int64_t forbidden_count_ = 0;
+  std::array<std::int32_t, 8> offsets_{};  // +x, -x, +y, -y, then the diagonals +x+y, -x+y, +x-y, -x-y
+  // Search buffers, reused: g [m-equivalent] is valid where the cell's stamp is this search's.
+  std::vector<double> g_;
+  std::array<std::vector<QueueEntry>, kBuckets> buckets_;
+  std::vector<std::int32_t> trace_;
+  std::uint32_t stamp_ = 0;  // this search reaches cells with stamp_ and expands them with stamp_ + 1
+};
+
+/// What the path planner knows of the world: the map, the walls and the fixed furniture, drawn into one
+/// occupancy grid covering `bounds` at `resolution` [m]. Cells a wall passes through or touches (a
+/// supercover line) and cells an obstacle overlaps are occupied; with a map, a cell is occupied when any map
+/// cell it overlaps is, else unknown when any is unknown or it reaches beyond the map, else free. Without a
+/// map everything else is free. Boxes, hazards and crowds are not drawn: they are what the robot learns
+/// about.
+OccupancyGrid rasterize_static_world(const sim::WorldConfig& world, const Eigen::AlignedBox2d& bounds,
+                                     double resolution);
+
+}  // namespace groundhog::planning

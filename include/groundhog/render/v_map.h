@@ -1,0 +1,97 @@
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <string>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include <groundhog/conditioning/conditioning_config.h>
+#include <groundhog/conditioning/event.h>
+#include <groundhog/conditioning/memory.h>
+#include <groundhog/core/occupancy_grid.h>
+#include <groundhog/core/pose2.h>
+#include <groundhog/core/week_time.h>
+#include <groundhog/render/image.h>
+#include <groundhog/render/view_transform.h>
+#include <groundhog/sim/crowd.h>
+#include <groundhog/sim/world.h>
+#include <groundhog/sim/world_config.h>
+
+namespace groundhog::render {
+
+/// What a V-map shows: one hour layer of the memory over the world, at one moment (the thesis's Fig 4.3).
+/// It only refers to what it shows: the memory, world, map and spans must outlive render_v_map().
+struct VMapScene {
+  VMapScene(const conditioning::Memory& shown, int shown_layer) : memory(shown), layer(shown_layer) {}
+
+  const conditioning::Memory& memory;  ///< its grid is the conditioning grid drawn
+  int layer;                           ///< 0 .. memory.layer_count() - 1
+
+  /// Walls, convex obstacles and hazards; its map is the underlay unless `map` is given. Optional.
+  const sim::WorldConfig* world = nullptr;
+  /// The static map drawn under everything (free white, unknown light grey, occupied dark grey). Optional.
+  const OccupancyGrid* map = nullptr;
+
+  /// The calendar objects present at that time: boxes (drawn outlined at their pose) and people (circles).
+  std::span<const sim::World::BoxState> boxes;
+  std::span<const sim::PersonState> people;
+
+  /// The robot, drawn as a green disc with a line along its heading.
+  std::optional<Pose2> robot;
+  double robot_radius = 0.18;  ///< [m], the TurtleBot's 36 cm
+  /// Where the robot has been, oldest first [m]: a polyline.
+  std::span<const Eigen::Vector2d> trail;
+
+  /// Events to mark, each where conditioning::event_position puts it, one marker shape and colour a type.
+  std::span<const conditioning::Event> events;
+  /// Places the events, and its lambda_present is the top of the colour scale (100 by default).
+  conditioning::ConditioningConfig conditioning;
+
+  /// The title: "<scenario> - day <day + 1>, <weekday> <hour of the layer>:00".
+  std::string scenario_name;
+  std::int64_t day = 0;  ///< 0-based index of the simulated weekday, as WeekTime::day; shown counted from 1
+  Weekday weekday = Weekday::kMonday;
+};
+
+/// How a V-map is drawn.
+struct VMapStyle {
+  /// Scale [px/m]. 0 picks one: the map about kAutoMapWidth px across, kept within kAutoMinScale ..
+  /// kAutoMaxScale, so that the 30 m depot comes out about 1500 px wide and a 4 m corridor about 800 px.
+  double pixels_per_metre = 0.0;
+  static constexpr double kAutoMapWidth = 1240.0;  ///< [px]
+  static constexpr double kAutoMinScale = 20.0;    ///< [px/m]: a 0.4 m cell no smaller than 8 px
+  static constexpr double kAutoMaxScale = 130.0;   ///< [px/m]: a 0.4 m cell no larger than 52 px
+
+  /// The world rectangle to draw [m]. Without it: the map, walls and obstacles, or the grid when there are
+  /// none, with a few pixels of room around.
+  std::optional<Eigen::AlignedBox2d> view;
+
+  /// V is printed in each coloured cell at least this wide on screen [px].
+  int min_cell_px_for_values = 28;
+  bool show_values = true;
+  bool show_grid_lines = true;
+};
+
+/// A rendered V-map and where its parts are, so that tests and tools can probe pixels.
+struct VMapPicture {
+  Image image;
+  ViewTransform transform;  ///< world [m] to the image's pixel coordinates
+  PixelRect plot;           ///< the map area
+  PixelRect title;          ///< the title lines
+  PixelRect colour_bar;     ///< the bar itself: V = top at its top row, 0 at its bottom row
+  PixelRect legend;
+};
+
+/// Draws one hour layer of the memory: each cell coloured by V on viridis (cells with V = 0 left clear so
+/// the map shows through), V printed in cells large enough, light grey grid lines, the world's walls,
+/// obstacles and hazards, the boxes and people present, the trail, the event markers and the robot; with a
+/// title, a colour bar, a legend and a scale bar. The same scene and style always give the same pixels.
+VMapPicture render_v_map(const VMapScene& scene, const VMapStyle& style = {});
+
+/// The scale render_v_map uses for a style and a world width [m] > 0 [px/m].
+double v_map_scale(const VMapStyle& style, double world_width);
+
+}  // namespace groundhog::render

@@ -1,0 +1,179 @@
+#include "run_outputs.h"
+
+#include <cmath>
+#include <cstdio>
+
+#include <nlohmann/json.hpp>
+
+#include <groundhog/conditioning/rescorla_wagner.h>
+#include <groundhog/core/version.h>
+#include <groundhog/io/memory_file.h>
+#include <groundhog/io/text_format.h>
+
+namespace groundhog::app {
+namespace {
+
+// Decimals of V and positions in the CSV files.
+constexpr int kVDecimals = 6;
+constexpr int kPositionDecimals = 4;
+
+std::string fixed(double value, int decimals) { return io::format_fixed(value, decimals); }
+
+void append_day(std::string& row, const WeekTime& time) {
+  row += std::to_string(time.day + 1);
+  row += ',';
+  row += weekday_name(time.weekday);
+  row += ',';
+  row += clock_text(time.second_of_day);
+  row += ',';
+}
+
+void append_pose(std::string& row, const Pose2& pose) {
+  row += fixed(pose.x(), kPositionDecimals) + ',' + fixed(pose.y(), kPositionDecimals) + ',' +
+         fixed(rad_to_deg(pose.theta), 2);
+}
+
+}  // namespace
+
+std::string clock_text(double second_of_day) {
+  const int s = static_cast<int>(std::floor(second_of_day));
+  char text[16];
+  std::snprintf(text, sizeof text, "%02d:%02d:%02d", s / 3600, s / 60 % 60, s % 60);
+  return text;
+}
+
+RunOutputs::RunOutputs(const std::filesystem::path& folder, const scenario::Scenario& scenario)
+    : folder_(folder),
+      scenario_(scenario),
+      updates_(folder / "updates.csv"),
+      events_(folder / "events.csv"),
+      errands_(folder / "errands.csv"),
+      days_(folder / "days.csv") {
+  updates_.write(
+      "day,weekday,clock,hour,kind,event,cell_x,cell_y,v_before,v_after,robot_x,robot_y,robot_theta_deg,"
+      "event_x,"
+      "event_y,layer_weekday\n");
+  events_.write(
+      "day,weekday,clock,second,event,robot_x,robot_y,robot_theta_deg,event_x,event_y,cell_x,cell_y\n");
+  errands_.write("day,weekday,start,end,place,status,duration_s,distance_m,shortest_m,bumps,replans\n");
+  days_.write(
+      "day,weekday,errands,errands_ok,bumps,dangers,approaches,distance_m,approached,timeouts,mean_errand_s,"
+      "path_over_shortest,replans,updates,off_grid_events\n");
+}
+
+void RunOutputs::on_update(const conditioning::Update& u) {
+  row_.clear();
+  append_day(row_, u.time);
+  row_ += std::to_string(u.layer % kHoursPerDay) + ',' + conditioning::update_kind_name(u.kind) + ',' +
+          std::string(conditioning::event_name(u.event)) + ',' + std::to_string(u.cell.x) + ',' +
+          std::to_string(u.cell.y) + ',' + fixed(u.v_before, kVDecimals) + ',' +
+          fixed(u.v_after, kVDecimals) + ',';
+  append_pose(row_, u.robot);
+  row_ += ',';
+  if (u.event_position) {
+    row_ += fixed(u.event_position->x(), kPositionDecimals) + ',' +
+            fixed(u.event_position->y(), kPositionDecimals);
+  } else {
+    row_ += ',';
+  }
+  row_ += ',';
+  if (scenario_.conditioning.keying == conditioning::LayerKeying::kWeekdayHour) {
+    row_ += weekday_name(static_cast<Weekday>(u.layer / kHoursPerDay));
+  }
+  row_ += '\n';
+  updates_.write(row_);
+}
+
+void RunOutputs::on_event(const conditioning::Event& event,
+                          const std::optional<conditioning::CellIndex>& cell) {
+  const Eigen::Vector2d at = conditioning::event_position(event.robot, event.type, scenario_.conditioning);
+  row_.clear();
+  append_day(row_, event.time);
+  row_ += fixed(event.time.second_of_day, 3) + ',' + std::string(conditioning::event_name(event.type)) + ',';
+  append_pose(row_, event.robot);
+  row_ += ',' + fixed(at.x(), kPositionDecimals) + ',' + fixed(at.y(), kPositionDecimals) + ',';
+  if (cell)
+    row_ += std::to_string(cell->x) + ',' + std::to_string(cell->y);
+  else
+    row_ += ',';
+  row_ += '\n';
+  events_.write(row_);
+}
+
+void RunOutputs::on_errand(const mission::ErrandRecord& r) {
+  const WorkCalendar calendar(scenario_.run.start_weekday);
+  const WeekTime start = calendar.at(r.start);
+  row_.clear();
+  append_day(row_, start);
+  row_ += clock_text(calendar.at(r.end).second_of_day) + ',' + r.place + ',' +
+          mission::errand_status_name(r.status) + ',' + fixed(r.end - r.start, 1) + ',' +
+          fixed(r.distance, 3) + ',' + fixed(r.shortest, 3) + ',' + std::to_string(r.bumps) + ',' +
+          std::to_string(r.replans) + '\n';
+  errands_.write(row_);
+}
+
+void RunOutputs::on_day_end(const mission::DayStats& d) {
+  row_.clear();
+  row_ += std::to_string(d.day + 1) + ',' + std::string(weekday_name(d.weekday)) + ',' +
+          std::to_string(d.errands) + ',' + std::to_string(d.errands_ok) + ',' + std::to_string(d.bumps) +
+          ',' + std::to_string(d.dangers) + ',' + std::to_string(d.approaches) + ',' + fixed(d.distance, 3) +
+          ',' + std::to_string(d.approached) + ',' + std::to_string(d.timeouts) + ',';
+  row_ += d.errands_ok > 0 ? fixed(d.errand_time / d.errands_ok, 1) : "";
+  row_ += ',';
+  row_ += d.errand_shortest > 0.0 ? fixed(d.errand_distance / d.errand_shortest, 4) : "";
+  row_ += ',' + std::to_string(d.replans) + ',' + std::to_string(d.updates) + ',' +
+          std::to_string(d.off_grid_events) + '\n';
+  days_.write(row_);
+}
+
+void RunOutputs::commit(const mission::WeekdayRunner& runner, bool interrupted, double wall_time) {
+  const scenario::Scenario& s = scenario_;
+  const mission::DayStats& t = runner.totals();
+  nlohmann::ordered_json j;
+  j["scenario"] = s.name;
+  j["scenario_file"] = s.file.string();
+  j["version"] = kVersion;
+  j["seed"] = s.run.seed;
+  j["days"] = runner.days().size();
+  j["days_requested"] = s.run.days;
+  j["start"] = {{"weekday", std::string(weekday_name(s.run.start_weekday))},
+                {"time", clock_text(s.run.start_time)}};
+  j["interrupted"] = interrupted;
+  j["conditioning_enabled"] = s.conditioning_enabled;
+  j["grid"] = {{"origin_x", s.grid.origin().x()},
+               {"origin_y", s.grid.origin().y()},
+               {"cell_size_m", s.grid.cell_size()},
+               {"cols", s.grid.cols()},
+               {"rows", s.grid.rows()}};
+  j["keying"] =
+      s.conditioning.keying == conditioning::LayerKeying::kHourOfDay ? "hour_of_day" : "weekday_hour";
+  j["event_distance_m"] = s.conditioning.event_distance;
+  nlohmann::ordered_json beta;
+  for (conditioning::EventType type : conditioning::kAllEventTypes) {
+    beta[std::string(conditioning::event_name(type))] = s.conditioning.beta_of(type);
+  }
+  j["beta"] = beta;
+  j["alpha"] = s.conditioning.alpha;
+  j["totals"] = {{"errands", t.errands},
+                 {"errands_ok", t.errands_ok},
+                 {"timeouts", t.timeouts},
+                 {"bumps", t.bumps},
+                 {"dangers", t.dangers},
+                 {"approaches", t.approaches},
+                 {"approached", t.approached},
+                 {"distance_m", t.distance},
+                 {"replans", t.replans},
+                 {"updates", t.updates},
+                 {"off_grid_events", t.off_grid_events},
+                 {"memory_cells", runner.memory().cell_count()}};
+  j["wall_time_s"] = wall_time;
+  j["sim_time_s"] = runner.time() - s.run.start_time;
+  io::write_file_atomically(folder_ / "summary.json", j.dump(2) + "\n");
+  io::save_memory(runner.memory(), folder_ / "memory.txt");
+  updates_.commit();
+  events_.commit();
+  errands_.commit();
+  days_.commit();
+}
+
+}  // namespace groundhog::app

@@ -1,0 +1,627 @@
+#include <algorithm>
+#include <bit>
+#include <cassert>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <utility>
+
+#include <groundhog/planning/grid_planner.h>
+
+namespace groundhog::planning {
+namespace {
+
+// Slack [cells] when deciding which cells an interval covers: cells that only touch an interval's end, or
+// seem to overlap it by rounding alone, are left out (and a wall exactly on a cell edge marks both sides).
+constexpr double kEdgeSlack = 1e-9;
+
+// How many cells of `resolution` [m] cover `extent` [m]: a last partial cell counts, and there is at least
+// one.
+int cells_covering(double extent, double resolution) {
+  return std::max(1, static_cast<int>(std::ceil(extent / resolution - kEdgeSlack)));
+}
+
+// floor and ceil to int, clamped first so that far-away values cannot overflow the cast.
+int floor_clamped(double x, int lo, int hi) {
+  return static_cast<int>(std::clamp(std::floor(x), static_cast<double>(lo), static_cast<double>(hi)));
+}
+int ceil_clamped(double x, int lo, int hi) {
+  return static_cast<int>(std::clamp(std::ceil(x), static_cast<double>(lo), static_cast<double>(hi)));
+}
+
+struct Range {
+  int first = 0;
+  int last = -1;  // inclusive; last < first is empty
+};
+
+// The cells of size `cell`, counted from 0, whose interiors overlap the open interval (lo, hi), clamped to
+// [lo_limit, hi_limit] (which may lie outside 0..count-1, to tell cells beyond a grid).
+Range cells_overlapping(double lo, double hi, double cell, int lo_limit, int hi_limit) {
+  return {floor_clamped(lo / cell + kEdgeSlack, lo_limit, hi_limit),
+          ceil_clamped(hi / cell - kEdgeSlack, lo_limit, hi_limit + 1) - 1};
+}
+
+// Intervals marked on each row of a grid, kept as difference arrays: +1 where an interval starts, -1 one
+// past its end. Marking costs O(1) whatever the interval's length.
+class RowIntervals {
+ public:
+  RowIntervals(int width, int height)
+      : width_(width), diff_(static_cast<std::size_t>(width + 1) * static_cast<std::size_t>(height), 0) {}
+
+  void add(int j, int first, int last) {
+    first = std::max(first, 0);
+    last = std::min(last, width_ - 1);
+    if (first > last) return;
+    const std::size_t row = static_cast<std::size_t>(j) * static_cast<std::size_t>(width_ + 1);
+    ++diff_[row + static_cast<std::size_t>(first)];
+    --diff_[row + static_cast<std::size_t>(last) + 1];
+  }
+  /// f(i, j) for every cell some interval covers.
+  template <typename F>
+  void for_each_marked(F&& f) const {
+    const int height = static_cast<int>(diff_.size() / static_cast<std::size_t>(width_ + 1));
+    for (int j = 0; j < height; ++j) {
+      const std::size_t row = static_cast<std::size_t>(j) * static_cast<std::size_t>(width_ + 1);
+      std::int32_t depth = 0;
+      for (int i = 0; i < width_; ++i) {
+        depth += diff_[row + static_cast<std::size_t>(i)];
+        if (depth > 0) f(i, j);
+      }
+    }
+  }
+
+ private:
+  int width_;
+  std::vector<std::int32_t> diff_;
+};
+
+// Marks, on a planning grid of width x height cells of `resolution`, the cells that overlap the rectangle
+// [x0, x1] x [y0, y1] and, separately, those whose centre lies closer than `radius` to it. Coordinates are
+// relative to the grid's origin [m]. Each planning row gets one interval of each kind, so that a rectangle
+// costs O(rows it reaches) whatever its width.
+void mark_rectangle(double x0, double x1, double y0, double y1, double resolution, double radius,
+                    RowIntervals& overlap, RowIntervals& inflation, int height) {
+  const Range rows = cells_overlapping(y0, y1, resolution, -1, height);
+  int j_first = rows.first;
+  int j_last = rows.last;
+  if (radius > 0.0) {
+    // Rows whose centre (j + 0.5) * resolution lies within (y0 - radius, y1 + radius).
+    j_first = std::min(j_first, floor_clamped((y0 - radius) / resolution - 0.5, -1, height) + 1);
+    j_last = std::max(j_last, ceil_clamped((y1 + radius) / resolution - 0.5, -1, height) - 1);
+  }
+  j_first = std::max(j_first, 0);
+  j_last = std::min(j_last, height - 1);
+  const int wide = std::numeric_limits<int>::max() / 2;
+  for (int j = j_first; j <= j_last; ++j) {
+    if (j >= rows.first && j <= rows.last) {
+      const Range columns = cells_overlapping(x0, x1, resolution, -1, wide);
+      overlap.add(j, columns.first, columns.last);
+    }
+    if (radius > 0.0) {
+      const double cy = (j + 0.5) * resolution;
+      const double dy = std::max({0.0, y0 - cy, cy - y1});
+      if (dy < radius) {
+        const double half = std::sqrt(radius * radius - dy * dy);
+        // Columns whose centre lies within (x0 - half, x1 + half): closer than radius to the rectangle.
+        inflation.add(j, floor_clamped((x0 - half) / resolution - 0.5, -wide, wide) + 1,
+                      ceil_clamped((x1 + half) / resolution - 0.5, -wide, wide) - 1);
+      }
+    }
+  }
+}
+
+// Marks every cell of `cells` (width x height, of `resolution`, origin at the grid's corner) that the
+// segment a-b [m, relative to the origin] passes through or touches: for each column it crosses, the rows
+// between the segment's heights at the column's two edges.
+void mark_segment(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double resolution, int width,
+                  int height, std::vector<Occupancy>& cells) {
+  const Eigen::Vector2d u = a / resolution;
+  const Eigen::Vector2d v = b / resolution;
+  const double x_lo = std::min(u.x(), v.x());
+  const double x_hi = std::max(u.x(), v.x());
+  const int i_first = ceil_clamped(x_lo - 1.0 - kEdgeSlack, 0, width);
+  const int i_last = floor_clamped(x_hi + kEdgeSlack, -1, width - 1);
+  const double dx = v.x() - u.x();
+  for (int i = i_first; i <= i_last; ++i) {
+    double y_lo = std::min(u.y(), v.y());
+    double y_hi = std::max(u.y(), v.y());
+    if (dx != 0.0) {
+      const double s0 = std::max(static_cast<double>(i), x_lo);
+      const double s1 = std::min(static_cast<double>(i + 1), x_hi);
+      const double slope = (v.y() - u.y()) / dx;
+      const double y0 = u.y() + (s0 - u.x()) * slope;
+      const double y1 = u.y() + (s1 - u.x()) * slope;
+      y_lo = std::min(y0, y1);
+      y_hi = std::max(y0, y1);
+    }
+    const int j_first = ceil_clamped(y_lo - 1.0 - kEdgeSlack, 0, height);
+    const int j_last = floor_clamped(y_hi + kEdgeSlack, -1, height - 1);
+    for (int j = j_first; j <= j_last; ++j) {
+      cells[static_cast<std::size_t>(j) * static_cast<std::size_t>(width) + static_cast<std::size_t>(i)] =
+          Occupancy::kOccupied;
+    }
+  }
+}
+
+// Marks the cells whose centre lies inside a convex polygon [m, relative to the origin]: on each row, the
+// polygon's span at the row's centre height.
+void fill_convex(const std::vector<Eigen::Vector2d>& vertices, double resolution, int width, int height,
+                 std::vector<Occupancy>& cells) {
+  double y_min = std::numeric_limits<double>::infinity();
+  double y_max = -y_min;
+  for (const Eigen::Vector2d& p : vertices) {
+    y_min = std::min(y_min, p.y() / resolution);
+    y_max = std::max(y_max, p.y() / resolution);
+  }
+  const int j_first = ceil_clamped(y_min - 0.5, 0, height);
+  const int j_last = floor_clamped(y_max - 0.5, -1, height - 1);
+  for (int j = j_first; j <= j_last; ++j) {
+    const double yc = j + 0.5;
+    double x_lo = std::numeric_limits<double>::infinity();
+    double x_hi = -x_lo;
+    for (std::size_t k = 0; k < vertices.size(); ++k) {
+      const Eigen::Vector2d p = vertices[k] / resolution;
+      const Eigen::Vector2d q = vertices[(k + 1) % vertices.size()] / resolution;
+      if (p.y() == q.y() || yc < std::min(p.y(), q.y()) || yc > std::max(p.y(), q.y())) continue;
+      const double x = p.x() + (yc - p.y()) * (q.x() - p.x()) / (q.y() - p.y());
+      x_lo = std::min(x_lo, x);
+      x_hi = std::max(x_hi, x);
+    }
+    if (!(x_lo <= x_hi)) continue;
+    const int i_first = ceil_clamped(x_lo - 0.5, 0, width);
+    const int i_last = floor_clamped(x_hi - 0.5, -1, width - 1);
+    for (int i = i_first; i <= i_last; ++i) {
+      cells[static_cast<std::size_t>(j) * static_cast<std::size_t>(width) + static_cast<std::size_t>(i)] =
+          Occupancy::kOccupied;
+    }
+  }
+}
+
+// The map cells that each column (or row) of a new grid overlaps: `count` cells of `resolution` starting
+// `offset` [m] from the map's origin, over a map of `map_count` cells of `map_resolution`.
+struct Cover {
+  Range cells;   // clamped to the map
+  bool outside;  // part of the column reaches beyond the map
+};
+std::vector<Cover> covers(double offset, double resolution, int count, double map_resolution, int map_count) {
+  std::vector<Cover> result(static_cast<std::size_t>(count));
+  const int wide = std::numeric_limits<int>::max() / 2;
+  for (int k = 0; k < count; ++k) {
+    const double lo = offset + k * resolution;
+    const Range all = cells_overlapping(lo, lo + resolution, map_resolution, -wide, wide);
+    result[static_cast<std::size_t>(k)] = {{std::max(all.first, 0), std::min(all.last, map_count - 1)},
+                                           all.first < 0 || all.last >= map_count};
+  }
+  return result;
+}
+
+}  // namespace
+
+std::string find_problem(const PlannerConfig& config) {
+  if (!(std::isfinite(config.resolution) && config.resolution > 0.0)) return "resolution must be > 0";
+  if (!(std::isfinite(config.inflation_margin) && config.inflation_margin >= 0.0))
+    return "inflation_margin must be >= 0";
+  if (!(std::isfinite(config.v_weight) && config.v_weight >= 0.0)) return "v_weight must be >= 0";
+  if (!(config.forbid_above > 0.0)) return "forbid_above must be > 0";
+  return {};
+}
+
+const char* plan_status_name(PlanStatus status) {
+  switch (status) {
+    case PlanStatus::kOk:
+      return "ok";
+    case PlanStatus::kOkThroughForbidden:
+      return "ok_through_forbidden";
+    case PlanStatus::kStartBlocked:
+      return "start_blocked";
+    case PlanStatus::kGoalBlocked:
+      return "goal_blocked";
+    case PlanStatus::kNoPath:
+      return "no_path";
+  }
+  assert(false && "unknown PlanStatus");
+  return "unknown";
+}
+
+GridPlanner::GridPlanner(const OccupancyGrid& map, double robot_radius, const PlannerConfig& config)
+    : config_(config), inflation_radius_(robot_radius + config.inflation_margin), origin_(map.origin()) {
+  assert(find_problem(config).empty());
+  assert(std::isfinite(robot_radius) && robot_radius >= 0.0);
+  const double resolution = config_.resolution;
+  const Eigen::Vector2d extent = map.size();
+  width_ = cells_covering(extent.x(), resolution);
+  height_ = cells_covering(extent.y(), resolution);
+  assert(static_cast<std::int64_t>(width_ + 2) * (height_ + 2) < std::numeric_limits<std::int32_t>::max());
+  stride_ = width_ + 2;
+  const std::size_t padded = static_cast<std::size_t>(stride_) * static_cast<std::size_t>(height_ + 2);
+  state_.assign(padded, kObstacle);
+  learned_.assign(padded, 0.0f);
+  g_.assign(padded, 0.0);
+  offsets_ = {1, -1, stride_, -stride_, stride_ + 1, stride_ - 1, -stride_ + 1, -stride_ - 1};
+
+  // Every run of cells that are not free in a map row is one rectangle; so is the world beyond each edge
+  // of the map. Cells they overlap are obstacles, cells whose centre is within the inflation radius of one
+  // are inflated.
+  RowIntervals overlap(width_, height_);
+  RowIntervals inflation(width_, height_);
+  const auto mark = [&](double x0, double x1, double y0, double y1) {
+    mark_rectangle(x0, x1, y0, y1, resolution, inflation_radius_, overlap, inflation, height_);
+  };
+  const double map_resolution = map.resolution();
+  for (int b = 0; b < map.height(); ++b) {
+    int a = 0;
+    while (a < map.width()) {
+      if (map.traversable(a, b)) {
+        ++a;
+        continue;
+      }
+      const int run_first = a;
+      while (a < map.width() && !map.traversable(a, b)) ++a;
+      mark(run_first * map_resolution, a * map_resolution, b * map_resolution, (b + 1) * map_resolution);
+    }
+  }
+  const double far = extent.maxCoeff() + inflation_radius_ + 1.0;
+  mark(-far, 0.0, -far, extent.y() + far);
+  mark(extent.x(), extent.x() + far, -far, extent.y() + far);
+  mark(-far, extent.x() + far, -far, 0.0);
+  mark(-far, extent.x() + far, extent.y(), extent.y() + far);
+
+  for (int j = 0; j < height_; ++j) {
+    for (int i = 0; i < width_; ++i) state_[index(i, j)] = 0;
+  }
+  inflation.for_each_marked([this](int i, int j) { state_[index(i, j)] = kInflated; });
+  overlap.for_each_marked([this](int i, int j) { state_[index(i, j)] = kObstacle; });
+}
+
+void GridPlanner::set_learned_cost(const conditioning::Memory& memory, int layer) {
+  assert(layer >= 0 && layer < memory.layer_count());
+  clear_learned_cost();
+  const conditioning::Grid& grid = memory.grid();
+  const double resolution = config_.resolution;
+  memory.for_each_cell(layer, [&](conditioning::CellIndex cell, const conditioning::CellState& state) {
+    if (!(state.v > 0.0)) return;
+    const float extra = static_cast<float>(config_.v_weight * state.v / 100.0);
+    const bool forbid = state.v >= config_.forbid_above;
+    // The planning cells whose centre may lie in the cell, each then checked with the grid's own rule.
+    const Eigen::Vector2d lo = grid.origin() + grid.cell_size() * Eigen::Vector2d(cell.x, cell.y) - origin_;
+    const Eigen::Vector2d hi = lo + Eigen::Vector2d::Constant(grid.cell_size());
+    const int i_first = floor_clamped(lo.x() / resolution - 0.5, 0, width_);
+    const int i_last = ceil_clamped(hi.x() / resolution - 0.5, -1, width_ - 1);
+    const int j_first = floor_clamped(lo.y() / resolution - 0.5, 0, height_);
+    const int j_last = ceil_clamped(hi.y() / resolution - 0.5, -1, height_ - 1);
+    for (int j = j_first; j <= j_last; ++j) {
+      for (int i = i_first; i <= i_last; ++i) {
+        const Eigen::Vector2d centre = origin_ + resolution * Eigen::Vector2d(i + 0.5, j + 0.5);
+        if (grid.cell_of(centre) != cell) continue;
+        const auto k = static_cast<std::int32_t>(index(i, j));
+        learned_[k] = extra;
+        if (forbid) {
+          state_[k] |= kForbidden;
+          ++forbidden_count_;
+        }
+        stamped_.push_back(k);
+      }
+    }
+  });
+}
+
+void GridPlanner::clear_learned_cost() {
+  for (const std::int32_t k : stamped_) {
+    learned_[k] = 0.0f;
+    state_[k] &= ~kForbidden;
+  }
+  stamped_.clear();
+  forbidden_count_ = 0;
+}
+
+std::int32_t GridPlanner::cell_at(const Eigen::Vector2d& p_W) const {
+  const double fi = std::floor((p_W.x() - origin_.x()) / config_.resolution);
+  const double fj = std::floor((p_W.y() - origin_.y()) / config_.resolution);
+  if (!(fi >= 0.0 && fj >= 0.0 && fi < width_ && fj < height_)) return -1;
+  return static_cast<std::int32_t>(index(static_cast<int>(fi), static_cast<int>(fj)));
+}
+
+Eigen::Vector2d GridPlanner::center_of(std::int32_t cell) const {
+  const int i = cell % stride_ - 1;
+  const int j = cell / stride_ - 1;
+  return origin_ + config_.resolution * Eigen::Vector2d(i + 0.5, j + 0.5);
+}
+
+std::int32_t GridPlanner::nearest_free(const Eigen::Vector2d& p_W) const {
+  const double radius = inflation_radius_;
+  if (!(radius > 0.0)) return -1;
+  const double resolution = config_.resolution;
+  const Eigen::Vector2d p = (p_W - origin_) / resolution;
+  const double r = radius / resolution;
+  const int i_first = floor_clamped(p.x() - r, 0, width_);
+  const int i_last = floor_clamped(p.x() + r, -1, width_ - 1);
+  const int j_first = floor_clamped(p.y() - r, 0, height_);
+  const int j_last = floor_clamped(p.y() + r, -1, height_ - 1);
+  std::int32_t best = -1;
+  double best_d2 = radius * radius;
+  for (int j = j_first; j <= j_last; ++j) {
+    for (int i = i_first; i <= i_last; ++i) {
+      const auto k = static_cast<std::int32_t>(index(i, j));
+      if ((state_[k] & kBlockedStatic) != 0) continue;
+      const double d2 = (center_of(k) - p_W).squaredNorm();
+      if (d2 <= best_d2 && (best < 0 || d2 < best_d2)) {
+        best = k;
+        best_d2 = d2;
+      }
+    }
+  }
+  return best;
+}
+
+// A radix heap (Ahuja, Mehlhorn, Orlin and Tarjan, 1990) on the bits of f. With a consistent heuristic A*
+// takes f values out in non-decreasing order, which is all a radix heap needs; a push is O(1) and a pop
+// moves entries down a few buckets, without the unpredictable branches of a binary heap's sift-down.
+// Bucket b holds keys whose highest bit differing from `last_` is bit b - 1; bucket 0 holds keys equal to
+// it, taken last in, first out. It lives on the stack of one search, over the planner's reused buckets, so
+// that the compiler can keep its counters in registers.
+class GridPlanner::RadixQueue {
+ public:
+  explicit RadixQueue(std::array<std::vector<QueueEntry>, kBuckets>& buckets) : buckets_(buckets) {
+    for (std::vector<QueueEntry>& bucket : buckets_) bucket.clear();
+  }
+
+  bool empty() const { return size_ == 0; }
+
+  void push(QueueEntry entry) {
+    // f can come out one rounding error below the f just taken out, where exact arithmetic would give it
+    // equal: it is queued as equal, which cannot change the search beyond that rounding error.
+    entry.key = std::max(entry.key, last_);
+    const int b = bucket_of(entry.key);
+    buckets_[b].push_back(entry);
+    note(b, entry.key);
+    ++size_;
+  }
+
+  // The entry of the smallest key; the queue must not be empty.
+  QueueEntry pop() {
+    assert(size_ > 0);
+    if ((filled_ & 1) == 0) {
+      // Refill bucket 0: the lowest filled bucket's smallest key becomes last_, and its entries all move
+      // to lower buckets, those equal to it to bucket 0.
+      const int b = std::countr_zero(filled_);
+      std::vector<QueueEntry>& from = buckets_[b];
+      last_ = smallest_[b];
+      for (const QueueEntry& e : from) {
+        const int to = bucket_of(e.key);
+        buckets_[to].push_back(e);
+        note(to, e.key);
+      }
+      from.clear();
+      filled_ &= ~(std::uint64_t{1} << b);
+    }
+    std::vector<QueueEntry>& first = buckets_[0];
+    const QueueEntry e = first.back();
+    first.pop_back();
+    if (first.empty()) filled_ &= ~std::uint64_t{1};
+    --size_;
+    return e;
+  }
+
+ private:
+  int bucket_of(std::uint64_t key) const { return 64 - std::countl_zero(key ^ last_); }  // 0 when equal
+  // Bucket b has received a key: it is filled, and its smallest key is known without a scan.
+  void note(int b, std::uint64_t key) {
+    const std::uint64_t bit = std::uint64_t{1} << b;
+    smallest_[b] = (filled_ & bit) == 0 || key < smallest_[b] ? key : smallest_[b];
+    filled_ |= bit;
+  }
+
+  std::array<std::vector<QueueEntry>, kBuckets>& buckets_;
+  std::array<std::uint64_t, kBuckets> smallest_{};  // the smallest key of each filled bucket
+  std::uint64_t filled_ = 0;                        // bit b set when bucket b holds entries
+  std::uint64_t last_ = 0;                          // the key taken out last
+  std::size_t size_ = 0;
+};
+
+void GridPlanner::next_stamp() {
+  // Each search uses two stamps: reached, and expanded. Before they outgrow their bits, every cell's stamp
+  // is reset once.
+  constexpr std::uint32_t kMaxStamp = (std::uint32_t{1} << (32 - kStampShift)) - 1;
+  if (stamp_ + 3 > kMaxStamp) {
+    for (std::uint32_t& state : state_) state &= (std::uint32_t{1} << kStampShift) - 1;
+    stamp_ = 0;
+  }
+  stamp_ += 2;
+}
+
+bool GridPlanner::search(std::int32_t start, std::int32_t goal, std::uint32_t avoid, std::int64_t& expanded) {
+  next_stamp();
+  const std::uint32_t reached = stamp_;
+  const std::uint32_t closed = stamp_ + 1;
+  const double straight = config_.resolution;
+  const double diagonal = config_.resolution * std::numbers::sqrt2;
+  // Local copies: stores into the cell arrays and the queue could otherwise alias the members, which the
+  // compiler would then reload after every store.
+  const int stride = stride_;
+  const std::array<std::int32_t, 8> offsets = offsets_;
+  std::uint32_t* const states = state_.data();
+  double* const g_of = g_.data();
+  const float* const learned = learned_.data();
+  const int goal_x = goal % stride;
+  const int goal_y = goal / stride;
+  // Octile distance [m]: exact on an empty grid, so admissible and consistent when costs are >= length.
+  const auto heuristic = [=](int x, int y) {
+    const int dx = std::abs(x - goal_x);
+    const int dy = std::abs(y - goal_y);
+    const int lo = std::min(dx, dy);
+    return straight * (dx + dy - 2 * lo) + diagonal * lo;
+  };
+  static constexpr std::array<int, 8> kDx = {1, -1, 0, 0, 1, -1, 1, -1};
+  static constexpr std::array<int, 8> kDy = {0, 0, 1, -1, 1, 1, -1, -1};
+  constexpr std::uint32_t kKeepBelowStamp = (std::uint32_t{1} << kStampShift) - 1;
+
+  RadixQueue queue(buckets_);
+  g_of[start] = 0.0;
+  states[start] = (states[start] & kFlagMask) | (reached << kStampShift);
+  const int start_x = start % stride;
+  const int start_y = start / stride;
+  queue.push({std::bit_cast<std::uint64_t>(heuristic(start_x, start_y)), start_x, start_y});
+  std::int64_t count = 0;
+  bool found = false;
+  while (!queue.empty()) {
+    const QueueEntry top = queue.pop();
+    const std::int32_t cell = top.y * stride + top.x;
+    const std::uint32_t state = states[cell];
+    if ((state >> kStampShift) == closed) continue;  // a stale entry: the cell was expanded at a lower cost
+    states[cell] = (state & kKeepBelowStamp) | (closed << kStampShift);
+    ++count;
+    if (cell == goal) {
+      found = true;
+      break;
+    }
+    const double g = g_of[cell];
+    // Relaxes the move k (a compile-time constant, so that its step and direction fold away).
+    const auto relax = [&]<int k>(std::integral_constant<int, k>) {
+      const std::int32_t next = cell + offsets[k];
+      const std::uint32_t s = states[next];
+      const std::uint32_t stamp = s >> kStampShift;
+      if (stamp == closed) return;
+      const double step = k < 4 ? straight : diagonal;
+      const double next_g = g + step * (1.0 + static_cast<double>(learned[next]));
+      if (stamp == reached && next_g >= g_of[next]) return;
+      g_of[next] = next_g;
+      states[next] =
+          (s & kFlagMask) | (static_cast<std::uint32_t>(k) << kDirectionShift) | (reached << kStampShift);
+      const int x = top.x + kDx[k];
+      const int y = top.y + kDy[k];
+      queue.push({std::bit_cast<std::uint64_t>(next_g + heuristic(x, y)), x, y});
+    };
+    // A diagonal move needs the two orthogonal cells beside it open.
+    const bool px = (states[cell + offsets[0]] & avoid) == 0;
+    const bool mx = (states[cell + offsets[1]] & avoid) == 0;
+    const bool py = (states[cell + offsets[2]] & avoid) == 0;
+    const bool my = (states[cell + offsets[3]] & avoid) == 0;
+    if (px) relax(std::integral_constant<int, 0>{});
+    if (mx) relax(std::integral_constant<int, 1>{});
+    if (py) relax(std::integral_constant<int, 2>{});
+    if (my) relax(std::integral_constant<int, 3>{});
+    if (px && py && (states[cell + offsets[4]] & avoid) == 0) relax(std::integral_constant<int, 4>{});
+    if (mx && py && (states[cell + offsets[5]] & avoid) == 0) relax(std::integral_constant<int, 5>{});
+    if (px && my && (states[cell + offsets[6]] & avoid) == 0) relax(std::integral_constant<int, 6>{});
+    if (mx && my && (states[cell + offsets[7]] & avoid) == 0) relax(std::integral_constant<int, 7>{});
+  }
+  expanded += count;
+  return found;
+}
+
+PlanResult GridPlanner::plan(const Eigen::Vector2d& start, const Eigen::Vector2d& goal) {
+  PlanResult result;
+  std::int32_t start_cell = cell_at(start);
+  if (start_cell < 0 || (state_[start_cell] & kObstacle) != 0) {
+    result.status = PlanStatus::kStartBlocked;
+    return result;
+  }
+  if ((state_[start_cell] & kInflated) != 0) {
+    start_cell = nearest_free(start);
+    if (start_cell < 0) {
+      result.status = PlanStatus::kStartBlocked;
+      return result;
+    }
+  }
+  const std::int32_t goal_cell = cell_at(goal);
+  if (goal_cell < 0 || (state_[goal_cell] & kBlockedStatic) != 0) {
+    result.status = PlanStatus::kGoalBlocked;
+    return result;
+  }
+
+  bool found = false;
+  result.status = PlanStatus::kOk;
+  if (forbidden_count_ == 0) {
+    found = search(start_cell, goal_cell, kBlockedStatic, result.expanded);
+  } else {
+    // A forbidden goal cannot be reached without forbidden cells: skip the search that would prove it.
+    if ((state_[goal_cell] & kForbidden) == 0)
+      found = search(start_cell, goal_cell, kBlockedStatic | kForbidden, result.expanded);
+    if (!found) {
+      found = search(start_cell, goal_cell, kBlockedStatic, result.expanded);
+      result.status = PlanStatus::kOkThroughForbidden;
+    }
+  }
+  if (!found) {
+    result.status = PlanStatus::kNoPath;
+    return result;
+  }
+
+  trace_.clear();
+  for (std::int32_t cell = goal_cell;; cell -= offsets_[(state_[cell] >> kDirectionShift) & 7]) {
+    trace_.push_back(cell);
+    if (cell == start_cell) break;
+  }
+  result.path.reserve(trace_.size() + 2);
+  const auto append = [&result](const Eigen::Vector2d& p) {
+    if (result.path.empty() || result.path.back() != p) result.path.push_back(p);
+  };
+  append(start);
+  for (auto it = trace_.rbegin(); it != trace_.rend(); ++it) append(center_of(*it));
+  append(goal);
+  result.cost = g_[goal_cell];
+  for (std::size_t k = 1; k < result.path.size(); ++k)
+    result.length += (result.path[k] - result.path[k - 1]).norm();
+  return result;
+}
+
+double GridPlanner::learned_along(std::span<const Eigen::Vector2d> path) const {
+  double sum = 0.0;
+  for (const Eigen::Vector2d& p : path) {
+    const std::int32_t cell = cell_at(p);
+    if (cell >= 0) sum += learned_[cell];
+  }
+  return sum;
+}
+
+OccupancyGrid rasterize_static_world(const sim::WorldConfig& world, const Eigen::AlignedBox2d& bounds,
+                                     double resolution) {
+  assert(std::isfinite(resolution) && resolution > 0.0);
+  assert(!bounds.isEmpty() && bounds.min().allFinite() && bounds.max().allFinite());
+  const Eigen::Vector2d origin = bounds.min();
+  const int width = cells_covering(bounds.sizes().x(), resolution);
+  const int height = cells_covering(bounds.sizes().y(), resolution);
+  std::vector<Occupancy> cells(static_cast<std::size_t>(width) * static_cast<std::size_t>(height),
+                               Occupancy::kFree);
+
+  if (world.map) {
+    const OccupancyGrid& map = *world.map;
+    const Eigen::Vector2d offset = origin - map.origin();
+    const std::vector<Cover> columns = covers(offset.x(), resolution, width, map.resolution(), map.width());
+    const std::vector<Cover> rows = covers(offset.y(), resolution, height, map.resolution(), map.height());
+    for (int j = 0; j < height; ++j) {
+      const Cover& row = rows[static_cast<std::size_t>(j)];
+      for (int i = 0; i < width; ++i) {
+        const Cover& column = columns[static_cast<std::size_t>(i)];
+        Occupancy value = row.outside || column.outside ? Occupancy::kUnknown : Occupancy::kFree;
+        for (int b = row.cells.first; b <= row.cells.last && value != Occupancy::kOccupied; ++b) {
+          for (int a = column.cells.first; a <= column.cells.last; ++a) {
+            const Occupancy m = map.at(a, b);
+            if (m == Occupancy::kOccupied) {
+              value = m;
+              break;
+            }
+            if (m == Occupancy::kUnknown) value = m;
+          }
+        }
+        cells[static_cast<std::size_t>(j) * static_cast<std::size_t>(width) + static_cast<std::size_t>(i)] =
+            value;
+      }
+    }
+  }
+  for (const sim::WallSegment& wall : world.walls) {
+    mark_segment(wall.a - origin, wall.b - origin, resolution, width, height, cells);
+  }
+  for (const sim::ConvexObstacle& obstacle : world.obstacles) {
+    std::vector<Eigen::Vector2d> vertices;
+    vertices.reserve(obstacle.vertices.size());
+    for (const Eigen::Vector2d& p : obstacle.vertices) vertices.push_back(p - origin);
+    for (std::size_t k = 0; k < vertices.size(); ++k) {
+      mark_segment(vertices[k], vertices[(k + 1) % vertices.size()], resolution, width, height, cells);
+    }
+    fill_convex(vertices, resolution, width, height, cells);
+  }
+  return OccupancyGrid(width, height, resolution, origin, std::move(cells));
+}
+
+}  // namespace groundhog::planning

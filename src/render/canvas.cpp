@@ -1,0 +1,139 @@
+#include "canvas.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+#include <opencv2/imgproc.hpp>
+
+namespace groundhog::render::detail {
+namespace {
+
+constexpr double kFixedScale = 1 << kShift;
+
+int font_face(const TextStyle& style) {
+  return style.bold ? cv::FONT_HERSHEY_DUPLEX : cv::FONT_HERSHEY_SIMPLEX;
+}
+int font_thickness(const TextStyle& style) { return style.bold && style.scale >= 0.6 ? 2 : 1; }
+
+}  // namespace
+
+cv::Mat as_mat(Image& image) { return cv::Mat(image.height, image.width, CV_8UC3, image.bgr.data()); }
+
+cv::Scalar scalar(Bgr c) { return cv::Scalar(c.b, c.g, c.r); }
+
+Bgr mix(Bgr a, Bgr b, double t) {
+  const auto channel = [t](std::uint8_t x, std::uint8_t y) {
+    return static_cast<std::uint8_t>(std::lround(x + t * (static_cast<double>(y) - x)));
+  };
+  return {channel(a.b, b.b), channel(a.g, b.g), channel(a.r, b.r)};
+}
+
+cv::Point fixed_point(const Eigen::Vector2d& px) {
+  return {static_cast<int>(std::lround((px.x() - 0.5) * kFixedScale)),
+          static_cast<int>(std::lround((px.y() - 0.5) * kFixedScale))};
+}
+
+int fixed_length(double px) { return static_cast<int>(std::lround(px * kFixedScale)); }
+
+cv::Size text_size(const std::string& text, const TextStyle& style) {
+  int baseline = 0;
+  return cv::getTextSize(text, font_face(style), style.scale, font_thickness(style), &baseline);
+}
+
+void draw_text(cv::Mat& canvas, const std::string& text, int x, int y, const TextStyle& style, Align align) {
+  const int width = text_size(text, style).width;
+  if (align == Align::kCenter) x -= width / 2;
+  if (align == Align::kRight) x -= width;
+  cv::putText(canvas, text, {x, y}, font_face(style), style.scale, scalar(style.color), font_thickness(style),
+              cv::LINE_AA);
+}
+
+void draw_marker(cv::Mat& canvas, const Eigen::Vector2d& centre, MarkerShape shape, double radius, Bgr fill,
+                 Bgr outline, bool filled) {
+  const auto at = [&](double dx, double dy) { return fixed_point(centre + Eigen::Vector2d(dx, dy)); };
+  std::vector<cv::Point> polygon;
+  switch (shape) {
+    case MarkerShape::kCircle: {
+      const cv::Point c = fixed_point(centre);
+      if (filled) cv::circle(canvas, c, fixed_length(radius), scalar(fill), cv::FILLED, cv::LINE_AA, kShift);
+      cv::circle(canvas, c, fixed_length(radius), scalar(outline), 1, cv::LINE_AA, kShift);
+      return;
+    }
+    case MarkerShape::kSquare: {
+      const double h = 0.85 * radius;  // a square looks bigger than a circle of the same radius
+      polygon = {at(-h, -h), at(h, -h), at(h, h), at(-h, h)};
+      break;
+    }
+    case MarkerShape::kTriangleUp:
+      polygon = {at(0, -1.15 * radius), at(radius, 0.75 * radius), at(-radius, 0.75 * radius)};
+      break;
+    case MarkerShape::kTriangleDown:
+      polygon = {at(0, 1.15 * radius), at(radius, -0.75 * radius), at(-radius, -0.75 * radius)};
+      break;
+    case MarkerShape::kDiamond:
+      polygon = {at(0, -1.2 * radius), at(radius, 0), at(0, 1.2 * radius), at(-radius, 0)};
+      break;
+    case MarkerShape::kCross: {
+      // A thick X: the outline colour drawn wider underneath, the fill on top.
+      const double h = 0.9 * radius;
+      const int wide = std::max(3, static_cast<int>(std::lround(0.9 * radius)));
+      for (const auto& [colour, thickness] : {std::pair{outline, wide + 2}, std::pair{fill, wide}}) {
+        cv::line(canvas, at(-h, -h), at(h, h), scalar(colour), thickness, cv::LINE_AA, kShift);
+        cv::line(canvas, at(-h, h), at(h, -h), scalar(colour), thickness, cv::LINE_AA, kShift);
+      }
+      return;
+    }
+  }
+  if (filled) cv::fillConvexPoly(canvas, polygon, scalar(fill), cv::LINE_AA, kShift);
+  cv::polylines(canvas, polygon, true, scalar(outline), 1, cv::LINE_AA, kShift);
+}
+
+void draw_dashed_polyline(cv::Mat& canvas, std::span<const Eigen::Vector2d> points, Bgr color, int thickness,
+                          double dash, double gap) {
+  const double period = dash + gap;
+  double phase = 0.0;  // distance along the pattern at the start of the current segment
+  for (std::size_t k = 1; k < points.size(); ++k) {
+    const Eigen::Vector2d a = points[k - 1];
+    const Eigen::Vector2d d = points[k] - a;
+    const double length = d.norm();
+    if (length <= 0.0) continue;
+    const Eigen::Vector2d u = d / length;
+    double s = 0.0;
+    while (s < length) {
+      const double in_period = std::fmod(phase + s, period);
+      const double step = in_period < dash ? dash - in_period : period - in_period;
+      const double e = std::min(length, s + step);
+      if (in_period < dash) {
+        cv::line(canvas, fixed_point(a + s * u), fixed_point(a + e * u), scalar(color), thickness,
+                 cv::LINE_AA, kShift);
+      }
+      s = e;
+    }
+    phase = std::fmod(phase + length, period);
+  }
+}
+
+double nice_step(double span, int count) {
+  const double raw = span / std::max(1, count);
+  const double power = std::pow(10.0, std::floor(std::log10(raw)));
+  const double fraction = raw / power;
+  const double nice = fraction < 1.5 ? 1.0 : fraction < 3.5 ? 2.0 : fraction < 7.5 ? 5.0 : 10.0;
+  return nice * power;
+}
+
+std::string format_number(double value, int max_decimals) {
+  std::array<char, 64> buffer{};
+  std::snprintf(buffer.data(), buffer.size(), "%.*f", max_decimals, value);
+  std::string text = buffer.data();
+  if (text.find('.') != std::string::npos) {
+    while (text.back() == '0') text.pop_back();
+    if (text.back() == '.') text.pop_back();
+  }
+  if (text == "-0") text = "0";
+  return text;
+}
+
+}  // namespace groundhog::render::detail

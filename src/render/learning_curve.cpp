@@ -1,0 +1,236 @@
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include <groundhog/core/input_error.h>
+#include <groundhog/render/learning_curve.h>
+
+#include "canvas.h"
+
+namespace groundhog::render {
+namespace {
+
+using detail::Align;
+using detail::MarkerShape;
+using detail::TextStyle;
+
+// Layout [px].
+constexpr int kPlotLeft = 72;        // room for the y tick labels and the y axis label
+constexpr int kPlotTop = 60;         // the title
+constexpr int kLegendWidth = 270;    // the legend column right of the plot: "errands done (baseline)"
+constexpr int kPlotBottom = 78;      // two lines of x tick labels and the x axis label
+constexpr int kMinDayLabelGap = 44;  // x tick labels closer than this are thinned out
+constexpr double kMarkerRadius = 4.5;
+constexpr double kMinDayPxForMarkers = 9.0;   // closer days get lines only: markers would merge into a band
+constexpr double kBaselineLightening = 0.45;  // a baseline colour: this much of the way to white
+constexpr double kDash = 9.0;
+constexpr double kDashGap = 6.0;
+
+struct Series {
+  const char* name;
+  int DayRow::*field;
+  Bgr colour;
+  MarkerShape marker;
+};
+
+// Okabe-Ito colours, which colour-blind eyes tell apart.
+constexpr std::array<Series, 3> kSeries = {{
+    {"bumps", &DayRow::bumps, {0, 94, 213}, MarkerShape::kCircle},                   // vermillion
+    {"dangers", &DayRow::dangers, {167, 121, 204}, MarkerShape::kSquare},            // reddish purple
+    {"errands done", &DayRow::errands_ok, {115, 158, 0}, MarkerShape::kTriangleUp},  // bluish green
+}};
+
+const TextStyle kTitleStyle{0.7, detail::kText, true};
+const TextStyle kAxisLabelStyle{0.5, detail::kText, false};
+const TextStyle kTickStyle{0.45, detail::kText, false};
+const TextStyle kWeekdayStyle{0.4, detail::kTextMuted, false};
+const TextStyle kLegendStyle{0.45, detail::kText, false};
+
+std::vector<DayRow> sorted(std::span<const DayRow> rows) {
+  std::vector<DayRow> out(rows.begin(), rows.end());
+  std::stable_sort(out.begin(), out.end(), [](const DayRow& a, const DayRow& b) { return a.day < b.day; });
+  return out;
+}
+
+// Maps (day, count) to continuous pixel coordinates of the canvas.
+struct Axes {
+  cv::Rect plot;
+  double x_lo, x_hi;  // [day index]
+  double y_lo, y_hi;  // [count]
+
+  Eigen::Vector2d at(double day, double count) const {
+    return {plot.x + (day - x_lo) / (x_hi - x_lo) * plot.width,
+            plot.y + plot.height - (count - y_lo) / (y_hi - y_lo) * plot.height};
+  }
+};
+
+// Text turned a quarter left (reading upwards), its centre at (cx, cy).
+void draw_vertical_text(cv::Mat& canvas, const std::string& text, int cx, int cy, const TextStyle& style) {
+  const cv::Size size = detail::text_size(text, style);
+  Image strip(size.width + 4, size.height + 8, detail::kWhite);
+  cv::Mat horizontal = detail::as_mat(strip);
+  detail::draw_text(horizontal, text, 2, size.height + 2, style);
+  cv::Mat vertical;
+  cv::rotate(horizontal, vertical, cv::ROTATE_90_COUNTERCLOCKWISE);
+  const cv::Rect target(cx - vertical.cols / 2, cy - vertical.rows / 2, vertical.cols, vertical.rows);
+  const cv::Rect inside = target & cv::Rect(0, 0, canvas.cols, canvas.rows);
+  if (inside.area() <= 0) return;
+  vertical(cv::Rect(inside.x - target.x, inside.y - target.y, inside.width, inside.height))
+      .copyTo(canvas(inside));
+}
+
+void draw_series(cv::Mat& canvas, const Axes& axes, const std::vector<DayRow>& rows, const Series& series,
+                 bool baseline) {
+  if (rows.empty()) return;
+  std::vector<Eigen::Vector2d> points;
+  points.reserve(rows.size());
+  for (const DayRow& row : rows) points.push_back(axes.at(static_cast<double>(row.day), row.*series.field));
+  const Bgr colour =
+      baseline ? detail::mix(series.colour, detail::kWhite, kBaselineLightening) : series.colour;
+  if (baseline) {
+    detail::draw_dashed_polyline(canvas, points, colour, 2, kDash, kDashGap);
+  } else {
+    std::vector<cv::Point> fixed;
+    for (const Eigen::Vector2d& p : points) fixed.push_back(detail::fixed_point(p));
+    cv::polylines(canvas, fixed, false, detail::scalar(colour), 2, cv::LINE_AA, detail::kShift);
+  }
+  const double day_px = axes.plot.width / (axes.x_hi - axes.x_lo);
+  if (day_px < kMinDayPxForMarkers) return;
+  const double radius = std::min(kMarkerRadius, day_px / 3.0);
+  for (const Eigen::Vector2d& p : points) {
+    detail::draw_marker(canvas, p, series.marker, radius, baseline ? detail::kWhite : colour, colour);
+  }
+}
+
+void draw_legend_entry(cv::Mat& canvas, int x, int y, const Series& series, bool baseline) {
+  const Bgr colour =
+      baseline ? detail::mix(series.colour, detail::kWhite, kBaselineLightening) : series.colour;
+  const std::vector<Eigen::Vector2d> line = {{x + 0.5, y + 0.5}, {x + 34.5, y + 0.5}};
+  if (baseline) {
+    detail::draw_dashed_polyline(canvas, line, colour, 2, kDash, kDashGap);
+  } else {
+    cv::line(canvas, detail::fixed_point(line[0]), detail::fixed_point(line[1]), detail::scalar(colour), 2,
+             cv::LINE_AA, detail::kShift);
+  }
+  detail::draw_marker(canvas, {x + 17.5, y + 0.5}, series.marker, kMarkerRadius,
+                      baseline ? detail::kWhite : colour, colour);
+  const std::string label = std::string(series.name) + (baseline ? " (baseline)" : "");
+  detail::draw_text(canvas, label, x + 44, y + detail::text_size("A", kLegendStyle).height / 2, kLegendStyle);
+}
+
+}  // namespace
+
+Image render_learning_curve(std::span<const DayRow> days, std::span<const DayRow> baseline,
+                            const LearningCurveStyle& style) {
+  const int min_width = kPlotLeft + kLegendWidth + 100;
+  const int min_height = kPlotTop + kPlotBottom + 100;
+  if (style.width < min_width || style.height < min_height) {
+    throw InputError("learning curve: " + std::to_string(style.width) + " x " + std::to_string(style.height) +
+                     " px is too small; it needs at least " + std::to_string(min_width) + " x " +
+                     std::to_string(min_height) + " px");
+  }
+  const std::vector<DayRow> run = sorted(days);
+  const std::vector<DayRow> base = sorted(baseline);
+
+  // The x range: every day of both runs, half a day of room either side; one day still gives a range.
+  std::int64_t first = 0;
+  std::int64_t last = 0;
+  bool any = false;
+  int highest = 0;
+  for (const std::vector<DayRow>* rows : {&run, &base}) {
+    for (const DayRow& row : *rows) {
+      first = any ? std::min(first, row.day) : row.day;
+      last = any ? std::max(last, row.day) : row.day;
+      any = true;
+      for (const Series& series : kSeries) highest = std::max(highest, row.*series.field);
+    }
+  }
+  // The y range: whole counts from 0, at least 0..5 so that all zeros still draw a proper axis, with room
+  // above the highest point.
+  const double top_value = std::max(highest, 4);
+  const double step = std::max(1.0, detail::nice_step(top_value, 5));
+  const double y_hi = step * std::ceil((top_value + 0.5 * step) / step);
+
+  Image image(style.width, style.height, detail::kWhite);
+  cv::Mat canvas = detail::as_mat(image);
+  const cv::Rect plot(kPlotLeft, kPlotTop, style.width - kPlotLeft - kLegendWidth,
+                      style.height - kPlotTop - kPlotBottom);
+  const Axes axes{plot, static_cast<double>(first) - 0.5, static_cast<double>(last) + 0.5, -0.04 * y_hi,
+                  y_hi};
+
+  detail::draw_text(canvas, style.title, kPlotLeft, 34, kTitleStyle);
+
+  // Horizontal grid lines and y ticks.
+  for (double v = 0.0; v <= y_hi + 1e-9; v += step) {
+    const int y = static_cast<int>(std::lround(axes.at(0.0, v).y() - 0.5));
+    cv::line(canvas, {plot.x, y}, {plot.x + plot.width - 1, y}, detail::scalar(detail::kGridLine), 1,
+             cv::LINE_8);
+    cv::line(canvas, {plot.x - 5, y}, {plot.x, y}, detail::scalar(detail::kText), 1, cv::LINE_8);
+    detail::draw_text(canvas, detail::format_number(v, 0), plot.x - 9,
+                      y + detail::text_size("0", kTickStyle).height / 2, kTickStyle, Align::kRight);
+  }
+  // x ticks: one a day, thinned to every 2nd, 5th, 10th ... day when they would crowd.
+  const double day_px = plot.width / (axes.x_hi - axes.x_lo);
+  std::int64_t every = 1;  // 1, 2, 5, 10, 20, 50 ...
+  for (std::int64_t power = 1; static_cast<double>(every) * day_px < kMinDayLabelGap;) {
+    if (every == power) {
+      every = 2 * power;
+    } else if (every == 2 * power) {
+      every = 5 * power;
+    } else {
+      power *= 10;
+      every = power;
+    }
+  }
+  for (std::int64_t d = first; any && d <= last; ++d) {
+    const int x = static_cast<int>(std::lround(axes.at(static_cast<double>(d), 0.0).x() - 0.5));
+    const int y = plot.y + plot.height;
+    cv::line(canvas, {x, y}, {x, y + 4}, detail::scalar(detail::kText), 1, cv::LINE_8);
+    if ((d + 1) % every != 0 && every != 1) continue;
+    cv::line(canvas, {x, y}, {x, y + 7}, detail::scalar(detail::kText), 1, cv::LINE_8);
+    detail::draw_text(canvas, std::to_string(d + 1), x, y + 22, kTickStyle, Align::kCenter);
+    // The weekday under the day: from the run's row for that day, else the baseline's.
+    for (const std::vector<DayRow>* rows : {&run, &base}) {
+      const auto it = std::find_if(rows->begin(), rows->end(), [d](const DayRow& r) { return r.day == d; });
+      if (it == rows->end()) continue;
+      detail::draw_text(canvas, std::string(weekday_name(it->weekday)), x, y + 38, kWeekdayStyle,
+                        Align::kCenter);
+      break;
+    }
+  }
+  cv::rectangle(canvas, cv::Rect(plot.x, plot.y, plot.width, plot.height), detail::scalar(detail::kFrame), 1,
+                cv::LINE_8);
+  detail::draw_text(canvas, "day (weekday)", plot.x + plot.width / 2, style.height - 12, kAxisLabelStyle,
+                    Align::kCenter);
+  draw_vertical_text(canvas, "count per day", 18, plot.y + plot.height / 2, kAxisLabelStyle);
+  if (!any) {
+    detail::draw_text(canvas, "no days to plot", plot.x + plot.width / 2, plot.y + plot.height / 2,
+                      kAxisLabelStyle, Align::kCenter);
+  }
+
+  // Baseline first, so the run itself lies on top.
+  for (const Series& series : kSeries) draw_series(canvas, axes, base, series, true);
+  for (const Series& series : kSeries) draw_series(canvas, axes, run, series, false);
+
+  const int legend_x = plot.x + plot.width + 24;
+  int legend_y = plot.y + 12;
+  for (const Series& series : kSeries) {
+    draw_legend_entry(canvas, legend_x, legend_y, series, false);
+    legend_y += 24;
+  }
+  if (!base.empty()) {
+    legend_y += 8;
+    for (const Series& series : kSeries) {
+      draw_legend_entry(canvas, legend_x, legend_y, series, true);
+      legend_y += 24;
+    }
+  }
+  return image;
+}
+
+}  // namespace groundhog::render

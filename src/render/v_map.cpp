@@ -1,0 +1,569 @@
+#include <algorithm>
+#include <array>
+#include <cassert>
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include <groundhog/conditioning/rescorla_wagner.h>
+#include <groundhog/core/input_error.h>
+#include <groundhog/render/color_map.h>
+#include <groundhog/render/v_map.h>
+
+#include "canvas.h"
+
+namespace groundhog::render {
+namespace {
+
+using detail::Align;
+using detail::MarkerShape;
+using detail::TextStyle;
+
+// Layout [px].
+constexpr int kMargin = 16;        // around everything
+constexpr int kTitleHeight = 62;   // two title lines above the map
+constexpr int kPanelGap = 24;      // between the map and the colour bar and legend
+constexpr int kPanelWidth = 214;   // the colour bar and legend column
+constexpr int kFooterHeight = 44;  // the scale bar under the map
+constexpr int kViewPadding = 6;    // room around the drawn world, so walls on its edge show whole
+constexpr int kColourBarWidth = 22;
+constexpr int kLegendRow = 22;
+constexpr int kMaxPlotSide = 16384;        // larger pictures are a wrong scale, not a wish
+constexpr double kMinCellPxForGrid = 6.0;  // finer grids would be a grey wash: no lines
+constexpr double kDenseCellPx = 24.0;      // cells smaller than this get fainter lines (a whole depot)
+constexpr double kMinRobotPx = 7.0;        // the robot's radius on screen at least, so it is seen
+
+// Colours. Solid things share one dark grey; the markers take the Okabe-Ito palette, which colour-blind
+// eyes tell apart, and which stands out from viridis (no oranges, reds or pinks in it).
+constexpr Bgr kBackground = detail::kWhite;
+constexpr Bgr kFree = detail::kWhite;
+constexpr Bgr kUnknown{205, 205, 205};  // map_server's grey for unknown
+constexpr Bgr kOffMap{236, 236, 236};   // inside the view, outside the map
+constexpr Bgr kGridLineDense{226, 226, 226};
+constexpr Bgr kSolid{72, 72, 72};      // occupied map cells and obstacles
+constexpr Bgr kSolidEdge{35, 35, 35};  // obstacle outlines and walls
+constexpr double kSolidOverCell =
+    0.55;                            // a solid pixel under a V cell: this much of the grey over the colour
+constexpr Bgr kHazard{40, 40, 200};  // red
+constexpr double kHazardFill = 0.22;
+constexpr Bgr kRobot{60, 190, 40};  // the thesis's green robot
+constexpr Bgr kRobotEdge{0, 70, 0};
+constexpr Bgr kTrail{40, 140, 20};
+constexpr Bgr kBox{20, 70, 150};     // brown
+constexpr Bgr kPerson{180, 90, 20};  // dark blue
+constexpr Bgr kMarkerEdge{20, 20, 20};
+
+struct EventStyle {
+  MarkerShape shape;
+  Bgr fill;
+};
+
+// One marker a type, in the order of conditioning::kAllEventTypes.
+constexpr std::array<EventStyle, conditioning::kEventTypeCount> kEventStyles = {{
+    {MarkerShape::kTriangleUp, {0, 159, 230}},      // hit_left: orange
+    {MarkerShape::kSquare, {0, 94, 213}},           // hit_front: vermillion
+    {MarkerShape::kTriangleDown, {167, 121, 204}},  // hit_right: reddish purple
+    {MarkerShape::kDiamond, {233, 180, 86}},        // approach: sky blue
+    {MarkerShape::kCircle, {178, 114, 0}},          // approached: blue
+    {MarkerShape::kCross, {30, 20, 230}},           // danger: red
+}};
+
+const TextStyle kTitleStyle{0.75, detail::kText, true};
+const TextStyle kSubtitleStyle{0.5, detail::kTextMuted, false};
+const TextStyle kHeadingStyle{0.5, detail::kText, true};
+const TextStyle kLabelStyle{0.45, detail::kText, false};
+const TextStyle kNoteStyle{0.4, detail::kTextMuted, false};
+
+std::string two_digits(int value) {
+  std::array<char, 16> buffer{};
+  std::snprintf(buffer.data(), buffer.size(), "%02d", value);
+  return buffer.data();
+}
+
+std::string title_line(const VMapScene& scene) {
+  const int hour = scene.memory.hour_of_layer(scene.layer);
+  std::string title = scene.scenario_name.empty() ? "" : scene.scenario_name + " - ";
+  title += "day " + std::to_string(scene.day + 1) + ", " + std::string(weekday_name(scene.weekday)) + " " +
+           two_digits(hour) + ":00";
+  return title;
+}
+
+std::string subtitle_line(const VMapScene& scene, int coloured, double v_highest) {
+  const conditioning::Memory& memory = scene.memory;
+  const int hour = memory.hour_of_layer(scene.layer);
+  const std::string hours = two_digits(hour) + ":00-" + two_digits(hour + 1) + ":00";
+  std::string text = "V of layer " + std::to_string(scene.layer) + " (";
+  if (memory.keying() == conditioning::LayerKeying::kHourOfDay) {
+    text += hours + ", every weekday)";
+  } else {
+    text += std::string(weekday_name(memory.weekday_of_layer(scene.layer))) + " " + hours + ")";
+  }
+  text += "   " + std::to_string(coloured) + (coloured == 1 ? " cell" : " cells") + " with V > 0";
+  if (coloured > 0) text += ", highest " + detail::format_number(v_highest, 1);
+  return text;
+}
+
+// The world rectangle the map, walls, obstacles and hazards cover; empty when there are none.
+Eigen::AlignedBox2d static_extent(const VMapScene& scene, const OccupancyGrid* map) {
+  Eigen::AlignedBox2d box;  // empty
+  if (map != nullptr && map->width() > 0 && map->height() > 0) {
+    box.extend(map->origin());
+    box.extend(map->origin() + map->size());
+  }
+  if (scene.world != nullptr) {
+    for (const sim::WallSegment& wall : scene.world->walls) {
+      box.extend(wall.a);
+      box.extend(wall.b);
+    }
+    for (const sim::ConvexObstacle& obstacle : scene.world->obstacles) {
+      for (const Eigen::Vector2d& v : obstacle.vertices) box.extend(v);
+    }
+    for (const sim::HazardConfig& hazard : scene.world->hazards) {
+      for (const Eigen::Vector2d& v : hazard.polygon) box.extend(v);
+    }
+  }
+  return box;
+}
+
+Eigen::AlignedBox2d grid_extent(const conditioning::Grid& grid) {
+  const Eigen::Vector2d size = grid.cell_size() * Eigen::Vector2d(grid.cols(), grid.rows());
+  return {grid.origin(), grid.origin() + size};
+}
+
+// A round length [m] for the scale bar (1, 2 or 5 times a power of ten), at most a quarter of the view's
+// width.
+double scale_bar_length(double view_width) {
+  const double limit = 0.25 * view_width;
+  const double power = std::pow(10.0, std::floor(std::log10(limit)));
+  for (const double nice : {5.0, 2.0, 1.0}) {
+    if (nice * power <= limit) return nice * power;
+  }
+  return power;  // not reached: power <= limit
+}
+
+// Where each pixel column or row of the plot falls in the map's cells (-1 off the map), so the underlay is
+// one lookup a pixel.
+std::vector<int> map_indices(int pixels, double first_centre_m, double step_m, double origin_m,
+                             double resolution, int cells) {
+  std::vector<int> out(static_cast<std::size_t>(pixels));
+  for (int k = 0; k < pixels; ++k) {
+    const double f = std::floor((first_centre_m + step_m * k - origin_m) / resolution);
+    out[static_cast<std::size_t>(k)] = f >= 0.0 && f < cells ? static_cast<int>(f) : -1;
+  }
+  return out;
+}
+
+Bgr occupancy_colour(Occupancy value) {
+  switch (value) {
+    case Occupancy::kFree:
+      return kFree;
+    case Occupancy::kOccupied:
+      return kSolid;
+    case Occupancy::kUnknown:
+      return kUnknown;
+  }
+  return kUnknown;
+}
+
+// The map (or a blank background) into the plot, and the mask of solid pixels.
+void draw_underlay(cv::Mat& plot, cv::Mat& solid, const OccupancyGrid* map, const ViewTransform& local) {
+  if (map == nullptr || map->width() == 0 || map->height() == 0) {
+    plot.setTo(detail::scalar(kBackground));
+    return;
+  }
+  const double step = 1.0 / local.pixels_per_metre();
+  const Eigen::Vector2d first = local.to_world({0.5, 0.5});  // the centre of the top-left pixel
+  const std::vector<int> column_cell =
+      map_indices(plot.cols, first.x(), step, map->origin().x(), map->resolution(), map->width());
+  const std::vector<int> row_cell =
+      map_indices(plot.rows, first.y(), -step, map->origin().y(), map->resolution(), map->height());
+  for (int y = 0; y < plot.rows; ++y) {
+    auto* row = plot.ptr<cv::Vec3b>(y);
+    auto* solid_row = solid.ptr<std::uint8_t>(y);
+    const int j = row_cell[static_cast<std::size_t>(y)];
+    for (int x = 0; x < plot.cols; ++x) {
+      const int i = column_cell[static_cast<std::size_t>(x)];
+      Bgr c = kOffMap;
+      if (i >= 0 && j >= 0) {
+        const Occupancy value = map->at(i, j);
+        c = occupancy_colour(value);
+        if (value == Occupancy::kOccupied) solid_row[x] = 1;
+      }
+      row[x] = cv::Vec3b(c.b, c.g, c.r);
+    }
+  }
+}
+
+std::vector<cv::Point> fixed_polygon(const ViewTransform& local, std::span<const Eigen::Vector2d> points) {
+  std::vector<cv::Point> out;
+  out.reserve(points.size());
+  for (const Eigen::Vector2d& p : points) out.push_back(detail::fixed_point(local.to_pixel(p)));
+  return out;
+}
+
+// The pixel boundary nearest a continuous coordinate: a cell from edge a to edge b covers pixels a .. b - 1,
+// so neighbouring cells neither overlap nor leave a gap.
+int pixel_edge(double px) { return static_cast<int>(std::lround(px)); }
+
+struct CellPixels {
+  cv::Rect rect;  // clipped to the plot
+  Bgr colour;
+  double v;
+};
+
+// Fills the cells of the layer with V > 0; returns them clipped to the plot, in row-major order.
+std::vector<CellPixels> draw_cells(cv::Mat& plot, cv::Mat& coloured, const VMapScene& scene,
+                                   const ViewTransform& local, double v_max) {
+  const conditioning::Grid& grid = scene.memory.grid();
+  const cv::Rect bounds(0, 0, plot.cols, plot.rows);
+  std::vector<CellPixels> cells;
+  for (const auto& [cell, state] : scene.memory.sorted_cells(scene.layer)) {
+    if (!(state->v > 0.0)) continue;
+    const Eigen::Vector2d lo = grid.origin() + grid.cell_size() * Eigen::Vector2d(cell.x, cell.y);
+    const Eigen::Vector2d top_left = local.to_pixel({lo.x(), lo.y() + grid.cell_size()});
+    const Eigen::Vector2d bottom_right = local.to_pixel({lo.x() + grid.cell_size(), lo.y()});
+    const int x0 = pixel_edge(top_left.x());
+    const int y0 = pixel_edge(top_left.y());
+    const cv::Rect rect =
+        cv::Rect(x0, y0, pixel_edge(bottom_right.x()) - x0, pixel_edge(bottom_right.y()) - y0) & bounds;
+    if (rect.area() <= 0) continue;
+    const Bgr colour = v_color(state->v, v_max);
+    plot(rect).setTo(detail::scalar(colour));
+    coloured(rect).setTo(1);
+    cells.push_back({rect, colour, state->v});
+  }
+  return cells;
+}
+
+void draw_grid_lines(cv::Mat& plot, const conditioning::Grid& grid, const ViewTransform& local, Bgr line) {
+  const Eigen::Vector2d top_left =
+      local.to_pixel(grid.origin() + Eigen::Vector2d(0.0, grid.cell_size() * grid.rows()));
+  const Eigen::Vector2d bottom_right =
+      local.to_pixel(grid.origin() + Eigen::Vector2d(grid.cell_size() * grid.cols(), 0.0));
+  const int x_first = std::max(0, pixel_edge(top_left.x()));
+  const int x_last = std::min(plot.cols - 1, pixel_edge(bottom_right.x()));
+  const int y_first = std::max(0, pixel_edge(top_left.y()));
+  const int y_last = std::min(plot.rows - 1, pixel_edge(bottom_right.y()));
+  if (x_first > x_last || y_first > y_last) return;
+  const cv::Scalar colour = detail::scalar(line);
+  for (std::int32_t k = 0; k <= grid.cols(); ++k) {
+    const int x = pixel_edge(local.to_pixel(grid.origin() + Eigen::Vector2d(grid.cell_size() * k, 0.0)).x());
+    if (x >= 0 && x < plot.cols) cv::line(plot, {x, y_first}, {x, y_last}, colour, 1, cv::LINE_8);
+  }
+  for (std::int32_t k = 0; k <= grid.rows(); ++k) {
+    const int y = pixel_edge(local.to_pixel(grid.origin() + Eigen::Vector2d(0.0, grid.cell_size() * k)).y());
+    if (y >= 0 && y < plot.rows) cv::line(plot, {x_first, y}, {x_last, y}, colour, 1, cv::LINE_8);
+  }
+}
+
+// Solid pixels: plain grey, or the grey laid over a V cell's colour so the cell still shows.
+void apply_solid(cv::Mat& plot, const cv::Mat& solid, const cv::Mat& coloured) {
+  const cv::Vec3b grey(kSolid.b, kSolid.g, kSolid.r);
+  for (int y = 0; y < plot.rows; ++y) {
+    auto* row = plot.ptr<cv::Vec3b>(y);
+    const auto* solid_row = solid.ptr<std::uint8_t>(y);
+    const auto* coloured_row = coloured.ptr<std::uint8_t>(y);
+    for (int x = 0; x < plot.cols; ++x) {
+      if (!solid_row[x]) continue;
+      if (!coloured_row[x]) {
+        row[x] = grey;
+        continue;
+      }
+      const Bgr over = detail::mix({row[x][0], row[x][1], row[x][2]}, kSolid, kSolidOverCell);
+      row[x] = cv::Vec3b(over.b, over.g, over.r);
+    }
+  }
+}
+
+std::string v_text(double v) { return v < 1.0 ? "<1" : std::to_string(static_cast<int>(std::lround(v))); }
+
+// V in each cell large enough, in black on light colours and white on dark ones, as large as fits.
+void draw_values(cv::Mat& plot, const std::vector<CellPixels>& cells, double cell_px) {
+  for (const CellPixels& cell : cells) {
+    const std::string text = v_text(cell.v);
+    TextStyle style{0.6, luma(cell.colour) > 128.0 ? detail::kBlack : detail::kWhite, false};
+    // The largest size whose "100" fits 3/4 of the cell across and half of it up.
+    while (style.scale > 0.3) {
+      const cv::Size size = detail::text_size("100", style);
+      if (size.width <= 0.75 * cell_px && size.height <= 0.5 * cell_px) break;
+      style.scale -= 0.05;
+    }
+    const cv::Size size = detail::text_size(text, style);
+    const int cx = cell.rect.x + cell.rect.width / 2;
+    const int cy = cell.rect.y + cell.rect.height / 2;
+    detail::draw_text(plot, text, cx, cy + size.height / 2, style, Align::kCenter);
+  }
+}
+
+void draw_robot(cv::Mat& canvas, const Eigen::Vector2d& centre, double theta, double radius) {
+  const cv::Point c = detail::fixed_point(centre);
+  cv::circle(canvas, c, detail::fixed_length(radius), detail::scalar(kRobot), cv::FILLED, cv::LINE_AA,
+             detail::kShift);
+  cv::circle(canvas, c, detail::fixed_length(radius), detail::scalar(kRobotEdge), 2, cv::LINE_AA,
+             detail::kShift);
+  // Image y runs down, so the heading's y flips.
+  const Eigen::Vector2d tip = centre + 1.6 * radius * Eigen::Vector2d(std::cos(theta), -std::sin(theta));
+  cv::line(canvas, c, detail::fixed_point(tip), detail::scalar(kRobotEdge), 2, cv::LINE_AA, detail::kShift);
+}
+
+double marker_radius(double pixels_per_metre) { return std::clamp(0.07 * pixels_per_metre, 4.5, 8.0); }
+
+void draw_world(cv::Mat& plot, const VMapScene& scene, const ViewTransform& local, const VMapStyle& style,
+                const OccupancyGrid* map) {
+  cv::Mat solid(plot.rows, plot.cols, CV_8UC1, cv::Scalar(0));
+  cv::Mat coloured(plot.rows, plot.cols, CV_8UC1, cv::Scalar(0));
+  draw_underlay(plot, solid, map, local);
+  if (scene.world != nullptr) {
+    for (const sim::ConvexObstacle& obstacle : scene.world->obstacles) {
+      cv::fillConvexPoly(solid, fixed_polygon(local, obstacle.vertices), cv::Scalar(1), cv::LINE_8,
+                         detail::kShift);
+    }
+  }
+  const double v_max = scene.conditioning.lambda_present;
+  const std::vector<CellPixels> cells = draw_cells(plot, coloured, scene, local, v_max);
+  const conditioning::Grid& grid = scene.memory.grid();
+  const double cell_px = grid.cell_size() * local.pixels_per_metre();
+  if (style.show_grid_lines && cell_px >= kMinCellPxForGrid) {
+    draw_grid_lines(plot, grid, local, cell_px < kDenseCellPx ? kGridLineDense : detail::kGridLine);
+  }
+  apply_solid(plot, solid, coloured);
+
+  if (scene.world != nullptr) {
+    for (const sim::HazardConfig& hazard : scene.world->hazards) {
+      const std::vector<cv::Point> polygon = fixed_polygon(local, hazard.polygon);
+      cv::Mat tint = plot.clone();
+      cv::fillPoly(tint, std::vector<std::vector<cv::Point>>{polygon}, detail::scalar(kHazard), cv::LINE_AA,
+                   detail::kShift);
+      cv::addWeighted(tint, kHazardFill, plot, 1.0 - kHazardFill, 0.0, plot);
+      cv::polylines(plot, polygon, true, detail::scalar(kHazard), 2, cv::LINE_AA, detail::kShift);
+    }
+    for (const sim::ConvexObstacle& obstacle : scene.world->obstacles) {
+      cv::polylines(plot, fixed_polygon(local, obstacle.vertices), true, detail::scalar(kSolidEdge), 1,
+                    cv::LINE_AA, detail::kShift);
+    }
+    const int wall_px = std::max(2, static_cast<int>(std::lround(0.03 * local.pixels_per_metre())));
+    for (const sim::WallSegment& wall : scene.world->walls) {
+      cv::line(plot, detail::fixed_point(local.to_pixel(wall.a)), detail::fixed_point(local.to_pixel(wall.b)),
+               detail::scalar(kSolidEdge), wall_px, cv::LINE_AA, detail::kShift);
+    }
+  }
+  if (style.show_values && cell_px >= style.min_cell_px_for_values) draw_values(plot, cells, cell_px);
+
+  for (const sim::World::BoxState& box : scene.boxes) {
+    const Eigen::Rotation2Dd rotation(box.pose.theta);
+    std::vector<Eigen::Vector2d> corners;
+    for (const auto& [sx, sy] : {std::pair{-1, -1}, std::pair{1, -1}, std::pair{1, 1}, std::pair{-1, 1}}) {
+      corners.push_back(box.pose.p_W +
+                        rotation * Eigen::Vector2d(0.5 * sx * box.size.x(), 0.5 * sy * box.size.y()));
+    }
+    cv::polylines(plot, fixed_polygon(local, corners), true, detail::scalar(kBox), 2, cv::LINE_AA,
+                  detail::kShift);
+  }
+  for (const sim::PersonState& person : scene.people) {
+    cv::circle(plot, detail::fixed_point(local.to_pixel(person.p_W)),
+               detail::fixed_length(std::max(3.0, person.radius * local.pixels_per_metre())),
+               detail::scalar(kPerson), 2, cv::LINE_AA, detail::kShift);
+  }
+  if (scene.trail.size() >= 2) {
+    cv::polylines(plot, fixed_polygon(local, scene.trail), false, detail::scalar(kTrail), 2, cv::LINE_AA,
+                  detail::kShift);
+  }
+  const double marker = marker_radius(local.pixels_per_metre());
+  for (const conditioning::Event& event : scene.events) {
+    const EventStyle& look = kEventStyles[conditioning::index_of(event.type)];
+    const Eigen::Vector2d p_W = conditioning::event_position(event.robot, event.type, scene.conditioning);
+    detail::draw_marker(plot, local.to_pixel(p_W), look.shape, marker, look.fill, kMarkerEdge);
+  }
+  if (scene.robot) {
+    draw_robot(plot, local.to_pixel(scene.robot->p_W), scene.robot->theta,
+               std::max(kMinRobotPx, scene.robot_radius * local.pixels_per_metre()));
+  }
+}
+
+// The colour bar and its ticks, with its heading at (x, y); returns the bar's rectangle.
+PixelRect draw_colour_bar(cv::Mat& canvas, int x, int y, int bar_height, double v_max) {
+  detail::draw_text(canvas, "V, associative strength", x, y + 14, kHeadingStyle);
+  const PixelRect bar{x, y + 26, kColourBarWidth, bar_height};
+  for (int row = 0; row < bar.height; ++row) {
+    const double v = v_max * (1.0 - static_cast<double>(row) / (bar.height - 1));
+    const Bgr c = v_color(v, v_max);
+    cv::line(canvas, {bar.x, bar.y + row}, {bar.x + bar.width - 1, bar.y + row}, detail::scalar(c), 1,
+             cv::LINE_8);
+  }
+  cv::rectangle(canvas, cv::Rect(bar.x - 1, bar.y - 1, bar.width + 2, bar.height + 2),
+                detail::scalar(detail::kFrame), 1, cv::LINE_8);
+  const double step = detail::nice_step(v_max, 5);
+  for (double v = 0.0; v <= v_max + 1e-9 * v_max; v += step) {
+    const int row = bar.y + static_cast<int>(std::lround((1.0 - v / v_max) * (bar.height - 1)));
+    cv::line(canvas, {bar.x + bar.width, row}, {bar.x + bar.width + 4, row}, detail::scalar(detail::kText), 1,
+             cv::LINE_8);
+    const int half = detail::text_size("0", kLabelStyle).height / 2;
+    detail::draw_text(canvas, detail::format_number(v, 2), bar.x + bar.width + 8, row + half, kLabelStyle);
+  }
+  detail::draw_text(canvas, "V = 0: cell left clear", x, bar.y + bar.height + 20, kNoteStyle);
+  return bar;
+}
+
+int legend_height(bool hazards) {
+  const int things = 5 + (hazards ? 1 : 0);  // robot, trail, box, person, solid, hazard
+  return 20 + things * kLegendRow + 26 + conditioning::kEventTypeCount * kLegendRow;
+}
+
+// The legend, from (x, y); returns its rectangle.
+PixelRect draw_legend(cv::Mat& canvas, int x, int y, bool hazards) {
+  const PixelRect rect{x, y, kPanelWidth, legend_height(hazards)};
+  detail::draw_text(canvas, "Legend", x, y + 14, kHeadingStyle);
+  int row = y + 20;
+  const int icon_x = x + 12;  // centre of the icons
+  const int label_x = x + 32;
+  const auto label = [&](const std::string& text) {
+    const int half = detail::text_size("A", kLabelStyle).height / 2;
+    detail::draw_text(canvas, text, label_x, row + kLegendRow / 2 + half, kLabelStyle);
+    row += kLegendRow;
+  };
+  const auto centre = [&]() { return Eigen::Vector2d(icon_x + 0.5, row + kLegendRow / 2 + 0.5); };
+
+  draw_robot(canvas, centre(), 0.0, 7.0);
+  label("robot and heading");
+  {
+    const Eigen::Vector2d c = centre();
+    cv::line(canvas, detail::fixed_point(c + Eigen::Vector2d(-10, 4)),
+             detail::fixed_point(c + Eigen::Vector2d(-2, -3)), detail::scalar(kTrail), 2, cv::LINE_AA,
+             detail::kShift);
+    cv::line(canvas, detail::fixed_point(c + Eigen::Vector2d(-2, -3)),
+             detail::fixed_point(c + Eigen::Vector2d(10, 2)), detail::scalar(kTrail), 2, cv::LINE_AA,
+             detail::kShift);
+    label("trail");
+  }
+  {
+    const Eigen::Vector2d c = centre();
+    cv::rectangle(canvas, cv::Rect(icon_x - 9, static_cast<int>(c.y()) - 6, 19, 12), detail::scalar(kBox), 2,
+                  cv::LINE_AA);
+    label("box (calendar object)");
+  }
+  cv::circle(canvas, detail::fixed_point(centre()), detail::fixed_length(7.0), detail::scalar(kPerson), 2,
+             cv::LINE_AA, detail::kShift);
+  label("person");
+  {
+    const Eigen::Vector2d c = centre();
+    cv::rectangle(canvas, cv::Rect(icon_x - 9, static_cast<int>(c.y()) - 6, 19, 12), detail::scalar(kSolid),
+                  cv::FILLED);
+    label("wall, obstacle, map");
+  }
+  if (hazards) {
+    const Eigen::Vector2d c = centre();
+    const cv::Rect r(icon_x - 9, static_cast<int>(c.y()) - 6, 19, 12);
+    canvas(r).setTo(detail::scalar(detail::mix(detail::kWhite, kHazard, kHazardFill)));
+    cv::rectangle(canvas, r, detail::scalar(kHazard), 2, cv::LINE_AA);
+    label("hazard (wheel drop)");
+  }
+  row += 6;
+  detail::draw_text(canvas, "Events, where they hit", x, row + 14, kHeadingStyle);
+  row += 20;
+  for (const conditioning::EventType type : conditioning::kAllEventTypes) {
+    const EventStyle& look = kEventStyles[conditioning::index_of(type)];
+    detail::draw_marker(canvas, centre(), look.shape, 6.0, look.fill, kMarkerEdge);
+    label(std::string(conditioning::event_name(type)));
+  }
+  return rect;
+}
+
+void draw_scale_bar(cv::Mat& canvas, const PixelRect& plot, const ViewTransform& transform,
+                    const conditioning::Grid& grid) {
+  const double length = scale_bar_length(transform.view().sizes().x());
+  const int length_px = static_cast<int>(std::lround(length * transform.pixels_per_metre()));
+  const int x0 = plot.x;
+  const int y = plot.y + plot.height + 24;
+  const cv::Scalar ink = detail::scalar(detail::kText);
+  cv::line(canvas, {x0, y}, {x0 + length_px, y}, ink, 3, cv::LINE_8);
+  cv::line(canvas, {x0, y - 6}, {x0, y + 4}, ink, 1, cv::LINE_8);
+  cv::line(canvas, {x0 + length_px, y - 6}, {x0 + length_px, y + 4}, ink, 1, cv::LINE_8);
+  const std::string label = detail::format_number(length, 2) + " m";
+  detail::draw_text(canvas, label, x0 + length_px + 8, y + 5, kLabelStyle);
+  const int note_x = x0 + length_px + 8 + detail::text_size(label, kLabelStyle).width + 24;
+  const std::string note = "grid: " + detail::format_number(grid.cell_size(), 2) + " m cells, " +
+                           std::to_string(grid.cols()) + " x " + std::to_string(grid.rows());
+  detail::draw_text(canvas, note, note_x, y + 5, kNoteStyle);
+}
+
+}  // namespace
+
+double v_map_scale(const VMapStyle& style, double world_width) {
+  if (style.pixels_per_metre > 0.0) return style.pixels_per_metre;
+  return std::clamp(VMapStyle::kAutoMapWidth / world_width, VMapStyle::kAutoMinScale,
+                    VMapStyle::kAutoMaxScale);
+}
+
+VMapPicture render_v_map(const VMapScene& scene, const VMapStyle& style) {
+  const conditioning::Memory& memory = scene.memory;
+  assert(scene.layer >= 0 && scene.layer < memory.layer_count());
+  const OccupancyGrid* map = scene.map;
+  if (map == nullptr && scene.world != nullptr && scene.world->map) map = &*scene.world->map;
+
+  Eigen::AlignedBox2d view = style.view.value_or(static_extent(scene, map));
+  if (view.isEmpty() || view.sizes().minCoeff() <= 0.0) view = grid_extent(memory.grid());
+  const double ppm = v_map_scale(style, view.sizes().x());
+  if (!style.view) {
+    const double pad = kViewPadding / ppm;
+    view = Eigen::AlignedBox2d(view.min() - Eigen::Vector2d::Constant(pad),
+                               view.max() + Eigen::Vector2d::Constant(pad));
+  }
+  const double plot_w = std::ceil(view.sizes().x() * ppm - 1e-9);
+  const double plot_h = std::ceil(view.sizes().y() * ppm - 1e-9);
+  if (!(plot_w >= 1.0 && plot_h >= 1.0 && plot_w <= kMaxPlotSide && plot_h <= kMaxPlotSide)) {
+    throw InputError("V-map: a view of " + detail::format_number(view.sizes().x(), 2) + " m x " +
+                     detail::format_number(view.sizes().y(), 2) + " m at " + detail::format_number(ppm, 2) +
+                     " px/m would be " + detail::format_number(plot_w, 0) + " x " +
+                     detail::format_number(plot_h, 0) + " px; choose a scale that gives 1 to " +
+                     std::to_string(kMaxPlotSide) + " px a side");
+  }
+
+  int coloured = 0;
+  double v_highest = 0.0;
+  memory.for_each_cell(scene.layer, [&](conditioning::CellIndex, const conditioning::CellState& state) {
+    if (state.v > 0.0) ++coloured;
+    v_highest = std::max(v_highest, state.v);
+  });
+  const std::string title = title_line(scene);
+  const std::string subtitle = subtitle_line(scene, coloured, v_highest);
+
+  const bool hazards = scene.world != nullptr && !scene.world->hazards.empty();
+  VMapPicture picture;
+  picture.plot = {kMargin, kTitleHeight, static_cast<int>(plot_w), static_cast<int>(plot_h)};
+  const int bar_height = std::clamp(static_cast<int>(0.4 * plot_h), 140, 240);
+  const int panel_height = 26 + bar_height + 34 + legend_height(hazards);
+  const int panel_x = picture.plot.x + picture.plot.width + kPanelGap;
+  const int text_width = std::max(detail::text_size(title, kTitleStyle).width,
+                                  detail::text_size(subtitle, kSubtitleStyle).width);
+  const int width = std::max(panel_x + kPanelWidth + kMargin, text_width + 2 * kMargin);
+  const int height =
+      std::max(kTitleHeight + picture.plot.height + kFooterHeight, kTitleHeight + panel_height + kMargin);
+
+  picture.image = Image(width, height, kBackground);
+  cv::Mat canvas = detail::as_mat(picture.image);
+  picture.transform = ViewTransform(view, ppm, Eigen::Vector2d(picture.plot.x, picture.plot.y));
+
+  cv::Mat plot = canvas(cv::Rect(picture.plot.x, picture.plot.y, picture.plot.width, picture.plot.height));
+  draw_world(plot, scene, picture.transform.moved_to(Eigen::Vector2d::Zero()), style, map);
+  cv::rectangle(
+      canvas,
+      cv::Rect(picture.plot.x - 1, picture.plot.y - 1, picture.plot.width + 2, picture.plot.height + 2),
+      detail::scalar(detail::kFrame), 1, cv::LINE_8);
+
+  detail::draw_text(canvas, title, kMargin, 28, kTitleStyle);
+  detail::draw_text(canvas, subtitle, kMargin, 50, kSubtitleStyle);
+  picture.title = {kMargin, 8, text_width, 48};
+
+  picture.colour_bar =
+      draw_colour_bar(canvas, panel_x, kTitleHeight, bar_height, scene.conditioning.lambda_present);
+  picture.legend =
+      draw_legend(canvas, panel_x, picture.colour_bar.y + picture.colour_bar.height + 34, hazards);
+  draw_scale_bar(canvas, picture.plot, picture.transform, memory.grid());
+  return picture;
+}
+
+}  // namespace groundhog::render

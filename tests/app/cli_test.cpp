@@ -1,0 +1,223 @@
+// The groundhog command as a user runs it: exit codes, messages, and the files a run writes.
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <numbers>
+#include <set>
+#include <sstream>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+
+const fs::path kScenarios = fs::path(GROUNDHOG_SOURCE_DIR) / "scenarios";
+
+struct Result {
+  int code = -1;
+  std::string out;
+  std::string err;
+};
+
+fs::path scratch(const std::string& name) {
+  const fs::path dir = fs::path(::testing::TempDir()) / ("groundhog_cli_" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+std::string slurp(const fs::path& file) {
+  std::ifstream in(file);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// Runs the groundhog binary with arguments (already quoted where needed).
+Result groundhog(const std::string& args) {
+  // CTest runs the cases in parallel: each gets files of its own.
+  const std::string name = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+  const fs::path dir = fs::path(::testing::TempDir());
+  const fs::path out = dir / ("groundhog_cli_" + name + ".out");
+  const fs::path err = dir / ("groundhog_cli_" + name + ".err");
+  const std::string command =
+      std::string(GROUNDHOG_BINARY) + " " + args + " >" + out.string() + " 2>" + err.string() + " </dev/null";
+  const int status = std::system(command.c_str());
+  Result r;
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.out = slurp(out);
+  r.err = slurp(err);
+  return r;
+}
+
+std::vector<std::map<std::string, std::string>> read_csv(const fs::path& file) {
+  std::ifstream in(file);
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> header;
+  std::stringstream h(line);
+  for (std::string cell; std::getline(h, cell, ',');) header.push_back(cell);
+  std::vector<std::map<std::string, std::string>> rows;
+  while (std::getline(in, line)) {
+    std::map<std::string, std::string> row;
+    std::size_t start = 0;
+    for (const std::string& name : header) {
+      const std::size_t comma = std::min(line.find(',', start), line.size());
+      row[name] = line.substr(start, comma - start);
+      start = comma + 1;
+    }
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+// --version prints the version and succeeds.
+TEST(Cli, PrintsItsVersion) {
+  const Result r = groundhog("--version");
+  EXPECT_EQ(r.code, 0);
+  EXPECT_THAT(r.out, HasSubstr("groundhog 0."));
+}
+
+// No command, or an unknown option, is a usage error: exit 2.
+TEST(Cli, UsageErrorsExitTwo) {
+  EXPECT_EQ(groundhog("").code, 2);
+  EXPECT_EQ(groundhog("run " + (kScenarios / "corridor.yaml").string() + " --no-such-option").code, 2);
+  EXPECT_EQ(groundhog("run " + (kScenarios / "corridor.yaml").string() + " --days 0").code, 2);
+}
+
+// A scenario that does not exist: exit 2, the file named.
+TEST(Cli, MissingScenarioExitsTwo) {
+  const Result r = groundhog("run no/such/scenario.yaml");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_THAT(r.err, HasSubstr("no/such/scenario.yaml: cannot open"));
+}
+
+// A bad --set key or value is checked like the file: exit 2, the key named, nothing written.
+TEST(Cli, BadOverridesExitTwoAndWriteNothing) {
+  const fs::path out = scratch("bad_set") / "out";
+  const std::string scenario = (kScenarios / "corridor.yaml").string();
+  Result r = groundhog("run " + scenario + " --out " + out.string() + " --set conditioning.enabeld=false");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_THAT(r.err, HasSubstr("conditioning.enabeld: unknown key"));
+  r = groundhog("run " + scenario + " --out " + out.string() + " --set conditioning.enabled=maybe");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_THAT(r.err, HasSubstr("conditioning.enabled: must be true or false"));
+  r = groundhog("run " + scenario + " --out " + out.string() + " --set no_equals_sign");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_THAT(r.err, HasSubstr("expected KEY=VALUE"));
+  EXPECT_FALSE(fs::exists(out));
+}
+
+// validate accepts the shipped scenarios and refuses a broken one with exit 2.
+TEST(Cli, ValidateChecksFiles) {
+  const Result ok = groundhog("validate " + (kScenarios / "corridor.yaml").string() + " " +
+                              (kScenarios / "office_week.yaml").string() + " " +
+                              (kScenarios / "experiment1.yaml").string());
+  EXPECT_EQ(ok.code, 0) << ok.err;
+  const Result bad =
+      groundhog("validate " + (fs::path(GROUNDHOG_TEST_DATA_DIR) / "invalid" / "unknown_key.yaml").string());
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_THAT(bad.err, HasSubstr("unknown_key.yaml:4:1: robt: unknown key"));
+}
+
+// A corrupt memory given to --memory-in: exit 2, nothing written.
+TEST(Cli, CorruptMemoryExitsTwoAndWritesNothing) {
+  const fs::path dir = scratch("corrupt_memory");
+  std::ofstream(dir / "memory.txt") << "groundhog-memory 1\ngrid 0 0 0.4 10 10\n";
+  const Result r = groundhog("run " + (kScenarios / "corridor.yaml").string() + " --out " +
+                             (dir / "out").string() + " --memory-in " + (dir / "memory.txt").string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_THAT(r.err, HasSubstr("memory.txt:2: truncated"));
+  EXPECT_FALSE(fs::exists(dir / "out"));
+}
+
+// A two-day run writes every output; every updates.csv row obeys Rescorla-Wagner, and every event lies where
+// eq. 4.2 puts it from the robot's pose when it was sensed.
+TEST(Cli, TwoDayRunObeysTheRule) {
+  const fs::path out = scratch("two_days");
+  const Result r = groundhog("run " + (kScenarios / "experiment1.yaml").string() +
+                             " --days 2 --quiet --out " + out.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  for (const char* file :
+       {"updates.csv", "events.csv", "days.csv", "errands.csv", "summary.json", "memory.txt"}) {
+    EXPECT_TRUE(fs::exists(out / file)) << file;
+  }
+  const auto days = read_csv(out / "days.csv");
+  ASSERT_EQ(days.size(), 2u);
+  EXPECT_EQ(days[0].at("weekday"), "Mon");
+  EXPECT_EQ(days[1].at("weekday"), "Tue");
+
+  const std::map<std::string, double> beta = {{"hit_left", 0.3}, {"hit_front", 0.3},  {"hit_right", 0.3},
+                                              {"approach", 0.3}, {"approached", 0.3}, {"danger", 0.4}};
+  const std::map<std::string, double> angle = {{"hit_left", 45.0}, {"hit_right", -45.0}};
+  // events.csv: the event's position from the robot's pose at the event (eq. 4.2), and its cell.
+  std::set<std::string> event_positions;
+  for (const auto& row : read_csv(out / "events.csv")) {
+    SCOPED_TRACE(row.at("clock") + " " + row.at("event"));
+    const double theta_deg = std::stod(row.at("robot_theta_deg")) +
+                             (angle.count(row.at("event")) ? angle.at(row.at("event")) : 0.0);
+    const double theta = theta_deg * std::numbers::pi / 180.0;
+    EXPECT_NEAR(std::stod(row.at("event_x")), std::stod(row.at("robot_x")) + 0.25 * std::cos(theta), 2e-3);
+    EXPECT_NEAR(std::stod(row.at("event_y")), std::stod(row.at("robot_y")) + 0.25 * std::sin(theta), 2e-3);
+    if (!row.at("cell_x").empty()) {
+      EXPECT_EQ(std::stoi(row.at("cell_x")),
+                static_cast<int>(std::floor(std::stod(row.at("event_x")) / 0.4)));
+      EXPECT_EQ(std::stoi(row.at("cell_y")),
+                static_cast<int>(std::floor(std::stod(row.at("event_y")) / 0.4)));
+    }
+    event_positions.insert(row.at("event") + " " + row.at("event_x") + " " + row.at("event_y"));
+  }
+
+  // updates.csv: each increase is beta (100 - V) for an event of events.csv, each decrease V beta, each erase
+  // forgets a cell below 10.
+  const auto updates = read_csv(out / "updates.csv");
+  ASSERT_GT(updates.size(), 10u);
+  int increases = 0;
+  for (const auto& row : updates) {
+    SCOPED_TRACE(row.at("clock") + " " + row.at("kind") + " " + row.at("event"));
+    const double before = std::stod(row.at("v_before"));
+    const double after = std::stod(row.at("v_after"));
+    const double b = beta.at(row.at("event"));
+    if (row.at("kind") == "increase") {
+      ++increases;
+      EXPECT_NEAR(after, before + b * (100.0 - before), 2e-6);
+      EXPECT_EQ(event_positions.count(row.at("event") + " " + row.at("event_x") + " " + row.at("event_y")),
+                1u);
+      EXPECT_EQ(std::stoi(row.at("cell_x")),
+                static_cast<int>(std::floor(std::stod(row.at("event_x")) / 0.4)));
+      EXPECT_EQ(std::stoi(row.at("cell_y")),
+                static_cast<int>(std::floor(std::stod(row.at("event_y")) / 0.4)));
+    } else if (row.at("kind") == "decrease") {
+      EXPECT_NEAR(after, before * (1.0 - b), 2e-6);
+      EXPECT_TRUE(row.at("event_x").empty());
+    } else {
+      EXPECT_EQ(row.at("kind"), "erase");
+      EXPECT_LT(before, 10.0);
+      EXPECT_EQ(after, 0.0);
+    }
+  }
+  EXPECT_GT(increases, 0);
+}
+
+// A run continued from its own memory starts from what it learned.
+TEST(Cli, MemoryInContinuesLearning) {
+  const fs::path dir = scratch("memory_chain");
+  const std::string scenario = (kScenarios / "experiment1.yaml").string();
+  ASSERT_EQ(groundhog("run " + scenario + " --quiet --out " + (dir / "a").string() + " --memory-out " +
+                      (dir / "first.txt").string())
+                .code,
+            0);
+  EXPECT_EQ(slurp(dir / "first.txt"), slurp(dir / "a" / "memory.txt"));
+  const Result r = groundhog("run " + scenario + " --quiet --out " + (dir / "b").string() + " --memory-in " +
+                             (dir / "first.txt").string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(slurp(dir / "b" / "memory.txt"), slurp(dir / "first.txt"));
+}
+
+}  // namespace

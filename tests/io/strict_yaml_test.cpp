@@ -1,0 +1,134 @@
+#include <functional>
+#include <string>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <groundhog/core/input_error.h>
+#include <groundhog/io/strict_yaml.h>
+
+namespace groundhog::io {
+namespace {
+
+using ::testing::StrEq;
+using ::testing::ThrowsMessage;
+
+StrictNode parse(const std::string& text) { return StrictNode::parse(text, "t.yaml"); }
+
+// Reading the value of `key` in a one-key document with `read`.
+std::function<void()> reading(const std::string& value, const std::function<void(const StrictNode&)>& read) {
+  return [=] { read(parse("key: " + value + "\n")["key"]); };
+}
+
+// Throws an InputError with exactly this message.
+auto Refused(const std::string& message) { return ThrowsMessage<InputError>(StrEq(message)); }
+
+// A key nobody read is refused at its place, with the keys that were asked for.
+TEST(StrictYaml, UnknownKeyNamesTheKnownKeys) {
+  const StrictNode root = parse("name: a\nrobot:\n  radius: 0.2\n  sped: 1\n");
+  EXPECT_EQ(root.get("name", std::string()), "a");
+  const StrictNode robot = root["robot"];
+  EXPECT_EQ(robot.get("radius", 0.0), 0.2);
+  EXPECT_EQ(robot.get("speed", 0.5), 0.5);
+  EXPECT_THAT([&] { robot.finish(); },
+              Refused("t.yaml:4:3: robot.sped: unknown key (known keys: radius, speed)"));
+  EXPECT_NO_THROW(root.finish());
+}
+
+// A key given twice is refused at its second place, naming the line of the first, in a nested mapping too.
+TEST(StrictYaml, DuplicateKeyIsRefused) {
+  EXPECT_THAT([] { parse("a: 1\nb: 2\na: 3\n").get("b", 0.0); },
+              Refused("t.yaml:3:1: a: given twice (first on line 1)"));
+  EXPECT_THAT([] { parse("list:\n  - {x: 1, x: 2}\n")["list"].items()[0]["x"]; },
+              Refused("t.yaml:2:12: list[0].x: given twice (first on line 2)"));
+}
+
+// A mapping that is only finished, never asked for a key, still refuses a key given twice.
+TEST(StrictYaml, FinishRefusesDuplicateKeys) {
+  EXPECT_THAT([] { parse("a: 1\na: 1\n").finish(); },
+              Refused("t.yaml:2:1: a: given twice (first on line 1)"));
+}
+
+// A key must be a plain name, not a list or a mapping.
+TEST(StrictYaml, ComplexKeyIsRefused) {
+  EXPECT_THAT([] { parse("m:\n  [a, b]: 1\n")["m"].has("a"); },
+              Refused("t.yaml:2:3: m: a key must be a plain name, not a list"));
+}
+
+// A required key that is missing is named at its mapping's place.
+TEST(StrictYaml, MissingRequiredKeyIsNamed) {
+  EXPECT_THAT([] { parse("# a comment\nrobot:\n  mass: 5\n")["robot"]["radius"]; },
+              Refused("t.yaml:3:3: robot: missing required key 'radius'"));
+  EXPECT_THAT([] { parse("robot: {}\n")["world"]; }, Refused("t.yaml:1:1: missing required key 'world'"));
+}
+
+// Numbers must be finite, in every spelling YAML has for infinity and not-a-number.
+TEST(StrictYaml, NonFiniteNumbersAreRefused) {
+  const auto as_double = [](const StrictNode& node) { node.as_double(); };
+  EXPECT_THAT(reading(".nan", as_double), Refused("t.yaml:1:6: key: must be a finite number, not .nan"));
+  EXPECT_THAT(reading("-.inf", as_double), Refused("t.yaml:1:6: key: must be a finite number, not -.inf"));
+  EXPECT_THAT(reading(".Inf", as_double), Refused("t.yaml:1:6: key: must be a finite number, not .Inf"));
+  EXPECT_THAT(reading("big", as_double), Refused("t.yaml:1:6: key: must be a number, not 'big'"));
+  EXPECT_THAT(reading("[1]", as_double), Refused("t.yaml:1:6: key: must be a number, not a list"));
+}
+
+// Ranges are closed unless said open, whole numbers have theirs, and positive means above zero.
+TEST(StrictYaml, NumbersOutOfRangeAreRefused) {
+  EXPECT_EQ(parse("key: 1\n")["key"].as_double(0.0, 1.0), 1.0);
+  EXPECT_THAT(reading("1.5", [](const StrictNode& n) { n.as_double(0.0, 1.0); }),
+              Refused("t.yaml:1:6: key: must be in [0, 1], not 1.5"));
+  EXPECT_THAT(reading("0", [](const StrictNode& n) { n.as_double(0.0, 1.0, true); }),
+              Refused("t.yaml:1:6: key: must be in (0, 1], not 0"));
+  EXPECT_THAT(reading("0", [](const StrictNode& n) { n.as_positive(); }),
+              Refused("t.yaml:1:6: key: must be > 0, not 0"));
+  EXPECT_THAT(reading("11", [](const StrictNode& n) { n.as_int(1, 10); }),
+              Refused("t.yaml:1:6: key: must be in 1..10, not 11"));
+  EXPECT_THAT(reading("2.5", [](const StrictNode& n) { n.as_int(1, 10); }),
+              Refused("t.yaml:1:6: key: must be a whole number, not '2.5'"));
+}
+
+// A flag is true or false, or 1 or 0; nothing else.
+TEST(StrictYaml, FlagIsBoolOrZeroOrOne) {
+  EXPECT_TRUE(parse("key: 1\n")["key"].as_flag());
+  EXPECT_TRUE(parse("key: true\n")["key"].as_flag());
+  EXPECT_FALSE(parse("key: 0\n")["key"].as_flag());
+  EXPECT_FALSE(parse("key: false\n")["key"].as_flag());
+  EXPECT_THAT(reading("2", [](const StrictNode& n) { n.as_flag(); }),
+              Refused("t.yaml:1:6: key: must be 0, 1, true or false, not '2'"));
+}
+
+// A choice gives the value of its name and refuses any other, listing the names.
+TEST(StrictYaml, ChoiceAmongNames) {
+  const auto choose = [](const StrictNode& node) {
+    return node.as_choice<int>({{"a", 1}, {"b", 2}, {"c", 3}});
+  };
+  EXPECT_EQ(choose(parse("key: b\n")["key"]), 2);
+  EXPECT_THAT(reading("d", [&](const StrictNode& n) { choose(n); }),
+              Refused("t.yaml:1:6: key: must be a, b or c, not 'd'"));
+  EXPECT_THAT(reading("[a]", [&](const StrictNode& n) { choose(n); }),
+              Refused("t.yaml:1:6: key: must be a, b or c, not a list"));
+}
+
+// A time of day is HH:MM or HH:MM:SS up to 24:00, in seconds since midnight.
+TEST(StrictYaml, TimeOfDay) {
+  EXPECT_EQ(parse("key: \"08:30\"\n")["key"].as_time_of_day(), 8 * 3600.0 + 30 * 60.0);
+  EXPECT_EQ(parse("key: \"23:59:30\"\n")["key"].as_time_of_day(), 23 * 3600.0 + 59 * 60.0 + 30.0);
+  EXPECT_EQ(parse("key: \"24:00\"\n")["key"].as_time_of_day(), 24 * 3600.0);
+  EXPECT_THAT(reading("\"24:01\"", [](const StrictNode& n) { n.as_time_of_day(); }),
+              Refused("t.yaml:1:6: key: must be a time of day between 00:00 and 24:00, not '24:01'"));
+  EXPECT_THAT(reading("\"8:30\"", [](const StrictNode& n) { n.as_time_of_day(); }),
+              Refused("t.yaml:1:6: key: must be a time of day HH:MM or HH:MM:SS, not '8:30'"));
+  EXPECT_THAT(reading("\"12:60\"", [](const StrictNode& n) { n.as_time_of_day(); }),
+              Refused("t.yaml:1:6: key: must be a time of day HH:MM or HH:MM:SS, not '12:60'"));
+}
+
+// A syntax error names the line and column where the parser stopped.
+TEST(StrictYaml, SyntaxErrorHasItsPosition) {
+  EXPECT_THAT([] { parse("robot:\n  start: [1, 1]\n   radius: 0.2\n"); },
+              Refused("t.yaml:3:4: YAML syntax error: end of map not found"));
+  EXPECT_THAT([] { parse("a: [1, 2\nb: 3\n"); },
+              Refused("t.yaml:2:2: YAML syntax error: end of sequence flow not found"));
+}
+
+}  // namespace
+}  // namespace groundhog::io

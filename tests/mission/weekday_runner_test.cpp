@@ -1,0 +1,144 @@
+#include <filesystem>
+
+#include <gtest/gtest.h>
+
+#include <groundhog/mission/weekday_runner.h>
+#include <groundhog/scenario/scenario.h>
+
+namespace groundhog::mission {
+namespace {
+
+namespace fs = std::filesystem;
+using conditioning::EventType;
+
+const fs::path kScenarios = fs::path(GROUNDHOG_SOURCE_DIR) / "scenarios";
+
+// Keeps what a run reports.
+class Recorder : public RunObserver {
+ public:
+  void on_update(const conditioning::Update& u) override { updates.push_back(u); }
+  void on_event(const conditioning::Event& e, const std::optional<conditioning::CellIndex>& cell) override {
+    events.push_back(e);
+    event_cells.push_back(cell);
+  }
+  void on_errand(const ErrandRecord& r) override { errands.push_back(r); }
+  void on_progress(double t, const DayStats&) override {
+    if (runner != nullptr) track.emplace_back(t, runner->simulation().true_pose().p_W);
+  }
+  const WeekdayRunner* runner = nullptr;
+  std::vector<std::pair<double, Eigen::Vector2d>> track;  // the robot's position every simulated second
+  std::vector<conditioning::Update> updates;
+  std::vector<conditioning::Event> events;
+  std::vector<std::optional<conditioning::CellIndex>> event_cells;
+  std::vector<ErrandRecord> errands;
+};
+
+// Experiment 1 (5.2.1): trial 1 goes straight to the goal; in trial 2 the obstacle on the path is hit, the
+// robot backs off, plans again and arrives; trial 3's path leaves out the cell of the trial-2 hit.
+TEST(WeekdayRunner, Experiment1) {
+  const scenario::Scenario s = scenario::load_scenario(kScenarios / "experiment1.yaml");
+  WeekdayRunner runner(scenario::run_config(s));
+  Recorder recorder;
+  recorder.runner = &runner;
+  runner.set_observer(&recorder);
+  ASSERT_EQ(runner.run(), RunStatus::kDone);
+  ASSERT_EQ(recorder.errands.size(), 5u);
+  for (const ErrandRecord& r : recorder.errands) EXPECT_EQ(r.status, ErrandStatus::kDone) << r.place;
+
+  const ErrandRecord& trial1 = recorder.errands[0];
+  const ErrandRecord& trial2 = recorder.errands[2];
+  const ErrandRecord& trial3 = recorder.errands[4];
+  EXPECT_EQ(trial1.bumps, 0);
+  EXPECT_LT(trial1.distance, trial1.shortest * 1.1);  // straight
+  EXPECT_GE(trial2.bumps, 1);
+  EXPECT_GE(trial2.replans, 1);
+  EXPECT_EQ(trial3.bumps, 0);
+
+  // The cells V rose in by a hit during trial 2 are not entered in trial 3.
+  std::vector<conditioning::CellIndex> hit_cells;
+  for (const conditioning::Update& u : recorder.updates) {
+    const double t = WorkCalendar::start_of_day(u.time.day) + u.time.second_of_day;
+    if (u.kind == conditioning::UpdateKind::kIncrease && t >= trial2.start && t <= trial2.end) {
+      hit_cells.push_back(u.cell);
+    }
+  }
+  ASSERT_FALSE(hit_cells.empty());
+  int seconds_in_trial3 = 0;
+  for (const auto& [t, p] : recorder.track) {
+    if (t < trial3.start || t > trial3.end) continue;
+    ++seconds_in_trial3;
+    const auto cell = s.grid.cell_of(p);
+    for (const conditioning::CellIndex& hit : hit_cells) EXPECT_FALSE(cell == hit) << "at t = " << t;
+  }
+  EXPECT_GT(seconds_in_trial3, 3);
+}
+
+// The same run with skipping and with stepping through every wait gives the same updates. The route starts
+// at 22:58 so that it spans an hour change and the wait to midnight stays short enough to step through.
+TEST(WeekdayRunner, SkippingAheadMatchesSteppingThrough) {
+  const scenario::Scenario s = scenario::load_scenario(
+      kScenarios / "experiment1.yaml", {scenario::parse_override("run.start.time=\"22:55\""),
+                                        scenario::parse_override("missions.route.start=\"22:58\"")});
+  const auto run = [&](bool skip) {
+    scenario::Scenario copy = s;
+    copy.skip_idle = skip;
+    WeekdayRunner runner(scenario::run_config(copy));
+    Recorder recorder;
+    runner.set_observer(&recorder);
+    runner.run();
+    return recorder.updates;
+  };
+  const std::vector<conditioning::Update> skipped = run(true);
+  const std::vector<conditioning::Update> stepped = run(false);
+  ASSERT_FALSE(skipped.empty());
+  ASSERT_EQ(skipped.size(), stepped.size());
+  for (std::size_t i = 0; i < skipped.size(); ++i) {
+    SCOPED_TRACE(i);
+    EXPECT_EQ(skipped[i].kind, stepped[i].kind);
+    EXPECT_EQ(skipped[i].cell, stepped[i].cell);
+    EXPECT_EQ(skipped[i].time.day, stepped[i].time.day);
+    EXPECT_EQ(skipped[i].time.second_of_day, stepped[i].time.second_of_day);
+    EXPECT_EQ(skipped[i].v_after, stepped[i].v_after);
+  }
+}
+
+// With conditioning off nothing is learned, but events are still sensed.
+TEST(WeekdayRunner, BaselineLearnsNothing) {
+  const scenario::Scenario s = scenario::load_scenario(
+      kScenarios / "experiment1.yaml", {scenario::parse_override("conditioning.enabled=false")});
+  WeekdayRunner runner(scenario::run_config(s));
+  Recorder recorder;
+  runner.set_observer(&recorder);
+  runner.run();
+  EXPECT_TRUE(recorder.updates.empty());
+  EXPECT_EQ(runner.memory().cell_count(), 0u);
+  EXPECT_FALSE(recorder.events.empty());
+  EXPECT_GE(runner.totals().bumps, 2);  // trial 3 bumps again: nothing was learned
+}
+
+// A goal inside a wall is an errand that ends with no path, and the robot is still home afterwards.
+TEST(WeekdayRunner, UnreachableGoalIsAStatus) {
+  scenario::Scenario s = scenario::load_scenario(kScenarios / "experiment1.yaml");
+  s.missions.route.clear();
+  s.missions.errand_timeout = 20.0;
+  s.missions.errands.push_back({"wall", Pose2(0.0, 1.6, 0.0), 14.5 * kSecondsPerHour});
+  WeekdayRunner runner(scenario::run_config(s));
+  Recorder recorder;
+  runner.set_observer(&recorder);
+  runner.run();
+  ASSERT_EQ(recorder.errands.size(), 1u);
+  EXPECT_EQ(recorder.errands[0].status, ErrandStatus::kNoPath);
+  EXPECT_LT((runner.simulation().true_pose().p_W - s.missions.dock.p_W).norm(), 0.3);
+}
+
+// A stop request ends the run at the next second, with what was done so far.
+TEST(WeekdayRunner, StopsWhenAsked) {
+  const scenario::Scenario s = scenario::load_scenario(kScenarios / "experiment1.yaml");
+  WeekdayRunner runner(scenario::run_config(s));
+  std::atomic<bool> stop{true};
+  EXPECT_EQ(runner.run(&stop), RunStatus::kInterrupted);
+  EXPECT_TRUE(runner.days().empty());
+}
+
+}  // namespace
+}  // namespace groundhog::mission

@@ -1,0 +1,405 @@
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <string>
+#include <vector>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <groundhog/conditioning/memory.h>
+#include <groundhog/core/input_error.h>
+#include <groundhog/core/occupancy_grid.h>
+#include <groundhog/render/color_map.h>
+#include <groundhog/render/learning_curve.h>
+#include <groundhog/render/png.h>
+#include <groundhog/render/time_lapse_writer.h>
+#include <groundhog/render/v_map.h>
+#include <groundhog/sim/world_config.h>
+
+namespace groundhog::render {
+namespace {
+
+namespace fs = std::filesystem;
+using conditioning::CellIndex;
+using conditioning::EventType;
+using conditioning::Grid;
+using conditioning::LayerKeying;
+using conditioning::Memory;
+
+constexpr int kLayer = 10;
+constexpr Bgr kWhite{255, 255, 255};
+
+// A 4 m x 4 m grid of 0.4 m cells with a few V values at 10:00.
+Memory small_memory() {
+  Memory memory(Grid({0.0, 0.0}, 0.4, 10, 10), LayerKeying::kHourOfDay);
+  memory.touch(kLayer, {3, 4}).v = 100.0;
+  memory.touch(kLayer, {4, 5}).v = 51.0;
+  memory.touch(kLayer, {6, 5}).v = 30.0;
+  memory.touch(kLayer, {2, 2}).v = 24.99;
+  return memory;
+}
+
+Eigen::Vector2d cell_centre(const Memory& memory, CellIndex cell) { return memory.grid().center(cell); }
+
+Bgr pixel_at(const VMapPicture& picture, const Eigen::Vector2d& p_W) {
+  const Eigen::Vector2i px = picture.transform.pixel_of(p_W);
+  return picture.image.at(px.x(), px.y());
+}
+
+int channel_distance(Bgr a, Bgr b) {
+  return std::max({std::abs(a.b - b.b), std::abs(a.g - b.g), std::abs(a.r - b.r)});
+}
+
+// The corridor of the thesis's second experiment: a hall, a wall with a doorway, the box in it.
+sim::WorldConfig corridor_world() {
+  sim::WorldConfig world;
+  world.walls = {
+      {{0.0, 0.0}, {4.0, 0.0}}, {{4.0, 0.0}, {4.0, 3.8}}, {{4.0, 3.8}, {0.0, 3.8}}, {{0.0, 3.8}, {0.0, 0.0}}};
+  world.obstacles = {{{{0.0, 2.05}, {1.29, 2.05}, {1.29, 2.53}, {0.0, 2.53}}},
+                     {{{2.61, 2.05}, {4.0, 2.05}, {4.0, 2.53}, {2.61, 2.53}}}};
+  return world;
+}
+
+// The golden scene: every kind of thing a V-map draws, at a scale where V is printed in the cells.
+VMapPicture render_golden_scene() {
+  Memory memory(Grid({0.0, 0.0}, 0.4, 10, 10), LayerKeying::kHourOfDay);
+  memory.touch(kLayer, {3, 4}).v = 51.0;   // step 1 of trial 1: two hits
+  memory.touch(kLayer, {4, 5}).v = 24.99;  // step 3, after one pass (Fig 5.9)
+  memory.touch(kLayer, {6, 4}).v = 30.0;
+  memory.touch(kLayer, {6, 5}).v = 100.0;
+  memory.touch(kLayer, {5, 4}).v = 75.99;
+  const sim::WorldConfig world = corridor_world();
+  const std::vector<sim::World::BoxState> boxes = {{0, Pose2(1.95, 2.29, 0.0), {0.32, 0.48}}};
+  const std::vector<sim::PersonState> people = {{1, {3.2, 3.1}, {0.0, 0.0}, 0.25}};
+  const std::vector<Eigen::Vector2d> trail = {{1.95, 0.6}, {1.9, 1.2}, {1.7, 1.6}, {1.5, 1.75}};
+  const WeekTime ten{0, Weekday::kMonday, 10.0 * kSecondsPerHour};
+  std::vector<conditioning::Event> events;
+  for (int k = 0; k < conditioning::kEventTypeCount; ++k) {
+    events.push_back({conditioning::kAllEventTypes[k], Pose2(0.5 + 0.55 * k, 0.5, deg_to_rad(90.0)), ten});
+  }
+  VMapScene scene(memory, kLayer);
+  scene.world = &world;
+  scene.boxes = boxes;
+  scene.people = people;
+  scene.trail = trail;
+  scene.robot = Pose2(1.5, 1.75, deg_to_rad(60.0));
+  scene.events = events;
+  scene.scenario_name = "corridor";
+  VMapStyle style;
+  style.pixels_per_metre = 80.0;
+  return render_v_map(scene, style);
+}
+
+std::string read_bytes(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// Pixels whose colour is within `tolerance` of `colour`, in a whole picture.
+int count_near(const Image& image, Bgr colour, int tolerance) {
+  int count = 0;
+  for (int y = 0; y < image.height; ++y) {
+    for (int x = 0; x < image.width; ++x) count += channel_distance(image.at(x, y), colour) <= tolerance;
+  }
+  return count;
+}
+
+// The colour map starts and ends on viridis's published end colours.
+TEST(ColorMap, EndsOnViridisAnchors) {
+  EXPECT_EQ(viridis(0.0), (Bgr{84, 1, 68}));     // #440154
+  EXPECT_EQ(viridis(1.0), (Bgr{37, 231, 253}));  // #FDE725
+  EXPECT_EQ(v_color(100.0), (Bgr{37, 231, 253}));
+  EXPECT_EQ(v_color(250.0), v_color(100.0));
+  EXPECT_EQ(v_color(std::nan("")), v_color(0.0));
+}
+
+// Lightness rises with V across the whole map.
+TEST(ColorMap, LumaIncreasesWithV) {
+  for (int v = 1; v <= 100; ++v) EXPECT_GT(luma(v_color(v)), luma(v_color(v - 1))) << "V " << v;
+}
+
+// A cell with V = 100 shows the colour map's top colour at its centre (20 px cells: no value printed).
+TEST(VMap, FullCellShowsTopColour) {
+  const Memory memory = small_memory();
+  VMapStyle style;
+  style.pixels_per_metre = 50.0;
+  const VMapPicture picture = render_v_map(VMapScene(memory, kLayer), style);
+  EXPECT_EQ(pixel_at(picture, cell_centre(memory, {3, 4})), v_color(100.0));
+}
+
+// A cell with V = 0 is left clear: with no map it shows the white background.
+TEST(VMap, EmptyCellShowsBackground) {
+  const Memory memory = small_memory();
+  const VMapPicture picture = render_v_map(VMapScene(memory, kLayer));
+  EXPECT_EQ(pixel_at(picture, cell_centre(memory, {7, 7})), kWhite);
+}
+
+// A cell with V = 0 shows the map under it, exactly as with no V anywhere.
+TEST(VMap, EmptyCellShowsUnderlay) {
+  std::vector<Occupancy> cells(80 * 80, Occupancy::kFree);
+  for (int j = 40; j < 80; ++j) {
+    for (int i = 40; i < 80; ++i) cells[static_cast<std::size_t>(j) * 80 + i] = Occupancy::kUnknown;
+  }
+  const OccupancyGrid map(80, 80, 0.05, {0.0, 0.0}, cells);
+  const Memory memory = small_memory();
+  const Memory blank(memory.grid(), LayerKeying::kHourOfDay);
+  VMapScene scene(memory, kLayer);
+  scene.map = &map;
+  VMapScene blank_scene(blank, kLayer);
+  blank_scene.map = &map;
+  const VMapPicture picture = render_v_map(scene);
+  const VMapPicture reference = render_v_map(blank_scene);
+  for (const CellIndex cell : {CellIndex{1, 1}, CellIndex{7, 7}, CellIndex{2, 6}}) {
+    const Eigen::Vector2d centre = cell_centre(memory, cell);
+    EXPECT_EQ(pixel_at(picture, centre), pixel_at(reference, centre)) << cell.x << ", " << cell.y;
+  }
+  EXPECT_NE(pixel_at(picture, cell_centre(memory, {7, 7})), pixel_at(picture, cell_centre(memory, {1, 1})));
+}
+
+// V is printed in cells at least 28 px wide, and not in smaller ones.
+TEST(VMap, ValuesPrintedInLargeCellsOnly) {
+  const Memory memory = small_memory();
+  const auto dark_pixels_in_cell = [&](double pixels_per_metre) {
+    VMapStyle style;
+    style.pixels_per_metre = pixels_per_metre;
+    const VMapPicture picture = render_v_map(VMapScene(memory, kLayer), style);
+    const Eigen::Vector2d lo = memory.grid().origin() + 0.4 * Eigen::Vector2d(3, 4);
+    const Eigen::Vector2i a = picture.transform.pixel_of(lo + Eigen::Vector2d(0.05, 0.35));
+    const Eigen::Vector2i b = picture.transform.pixel_of(lo + Eigen::Vector2d(0.35, 0.05));
+    int dark = 0;
+    for (int y = a.y(); y <= b.y(); ++y) {
+      for (int x = a.x(); x <= b.x(); ++x) dark += luma(picture.image.at(x, y)) < 80.0;
+    }
+    return dark;
+  };
+  EXPECT_GT(dark_pixels_in_cell(100.0), 10);  // 40 px cells: black "100" on yellow
+  EXPECT_EQ(dark_pixels_in_cell(50.0), 0);    // 20 px cells
+}
+
+// The robot is a green disc where its pose says.
+TEST(VMap, RobotDrawnGreenWhereItIs) {
+  const Memory memory = small_memory();
+  VMapScene scene(memory, kLayer);
+  scene.robot = Pose2(2.1, 1.0, 0.0);
+  VMapStyle style;
+  style.pixels_per_metre = 50.0;
+  const VMapPicture picture = render_v_map(scene, style);
+  // Half a radius beside the centre, off the heading line.
+  const Eigen::Vector2d probe(2.1, 1.0 - 0.09);
+  const Bgr c = pixel_at(picture, probe);
+  EXPECT_GT(c.g, c.r + 60);
+  EXPECT_GT(c.g, c.b + 60);
+  EXPECT_EQ(pixel_at(render_v_map(VMapScene(memory, kLayer), style), probe), kWhite);
+}
+
+// An event is marked where conditioning::event_position puts it: a front hit 0.25 m ahead of the robot.
+TEST(VMap, EventMarkedAtItsPosition) {
+  const Memory memory = small_memory();
+  const std::vector<conditioning::Event> events = {
+      {EventType::kHitFront, Pose2(1.0, 3.0, 0.0), WeekTime{0, Weekday::kMonday, 36000.0}}};
+  VMapScene scene(memory, kLayer);
+  scene.events = events;
+  VMapStyle style;
+  style.pixels_per_metre = 50.0;
+  const Bgr c = pixel_at(render_v_map(scene, style), {1.25, 3.0});
+  EXPECT_GT(c.r, 150);  // vermillion
+  EXPECT_LT(c.b, 80);
+}
+
+// The colour bar runs from V = 0 at the bottom to 100 at the top, lighter and lighter.
+TEST(VMap, ColourBarIsMonotone) {
+  const Memory memory = small_memory();
+  const VMapPicture picture = render_v_map(VMapScene(memory, kLayer));
+  const PixelRect& bar = picture.colour_bar;
+  ASSERT_GT(bar.height, 100);
+  const int x = bar.x + bar.width / 2;
+  EXPECT_EQ(picture.image.at(x, bar.y + bar.height - 1), v_color(0.0));
+  EXPECT_EQ(picture.image.at(x, bar.y), v_color(100.0));
+  for (int y = bar.y + bar.height - 2; y >= bar.y; --y) {
+    EXPECT_GE(luma(picture.image.at(x, y)), luma(picture.image.at(x, y + 1))) << "row " << y;
+  }
+}
+
+// The title area holds text.
+TEST(VMap, TitleIsDrawn) {
+  const Memory memory = small_memory();
+  VMapScene scene(memory, kLayer);
+  scene.scenario_name = "corridor";
+  const VMapPicture picture = render_v_map(scene);
+  int ink = 0;
+  for (int y = picture.title.y; y < picture.title.y + picture.title.height; ++y) {
+    for (int x = picture.title.x; x < picture.title.x + picture.title.width; ++x) {
+      ink += picture.image.at(x, y) != kWhite;
+    }
+  }
+  EXPECT_GT(ink, 200);
+}
+
+// World to pixel and back is the identity; the view's top-left corner is the plot's top-left pixel.
+TEST(VMap, TransformRoundTrips) {
+  const Memory memory = small_memory();
+  const VMapPicture picture = render_v_map(VMapScene(memory, kLayer));
+  const Eigen::Vector2d p(1.234, 3.21);
+  EXPECT_LT((picture.transform.to_world(picture.transform.to_pixel(p)) - p).norm(), 1e-12);
+  const Eigen::AlignedBox2d& view = picture.transform.view();
+  const Eigen::Vector2d corner(view.min().x() + 1e-9, view.max().y() - 1e-9);
+  EXPECT_EQ(picture.transform.pixel_of(corner), Eigen::Vector2i(picture.plot.x, picture.plot.y));
+}
+
+// The automatic scale makes a 30 m map about 1500 px wide and a 4 m corridor about 800 px.
+TEST(VMap, AutomaticScaleFitsDepotAndCorridor) {
+  const Memory memory(Grid({0.0, 0.0}, 0.4, 76, 39), LayerKeying::kHourOfDay);
+  sim::WorldConfig depot;
+  depot.walls = {{{0.0, 0.0}, {30.2, 0.0}}, {{30.2, 0.0}, {30.2, 15.35}}};
+  VMapScene scene(memory, kLayer);
+  scene.world = &depot;
+  EXPECT_NEAR(render_v_map(scene).image.width, 1500, 100);
+  const sim::WorldConfig corridor = corridor_world();
+  scene.world = &corridor;
+  EXPECT_NEAR(render_v_map(scene).image.width, 800, 100);
+}
+
+// The same scene gives the same pixels.
+TEST(VMap, IsDeterministic) { EXPECT_EQ(render_golden_scene().image, render_golden_scene().image); }
+
+// A scale that would make a huge picture is refused with a message saying so.
+TEST(VMap, RefusesHugePictures) {
+  const Memory memory = small_memory();
+  VMapStyle style;
+  style.pixels_per_metre = 1e5;
+  EXPECT_THAT(
+      [&] { render_v_map(VMapScene(memory, kLayer), style); },
+      testing::ThrowsMessage<InputError>(testing::HasSubstr("choose a scale that gives 1 to 16384 px")));
+}
+
+// The golden scene matches tests/golden/render/v_map_corridor.png within a small tolerance (fonts and
+// anti-aliasing may differ by a grey level between OpenCV builds). GROUNDHOG_UPDATE_GOLDENS=1 makes the test
+// write the golden instead of comparing; look at the new picture before committing it.
+TEST(VMap, MatchesGolden) {
+  const fs::path golden =
+      fs::path(GROUNDHOG_SOURCE_DIR) / "tests" / "golden" / "render" / "v_map_corridor.png";
+  const Image image = render_golden_scene().image;
+  const char* update = std::getenv("GROUNDHOG_UPDATE_GOLDENS");
+  if (update != nullptr && std::string(update) == "1") {
+    std::ofstream(golden, std::ios::binary) << encode_png(image);
+    GTEST_SKIP() << "wrote " << golden.filename();
+  }
+  ASSERT_TRUE(fs::exists(golden)) << "no golden; run with GROUNDHOG_UPDATE_GOLDENS=1 to make it";
+  const Image expected = decode_png(read_bytes(golden), golden.string());
+  ASSERT_EQ(image.width, expected.width);
+  ASSERT_EQ(image.height, expected.height);
+  double total = 0.0;
+  int far = 0;
+  for (int y = 0; y < image.height; ++y) {
+    for (int x = 0; x < image.width; ++x) {
+      const Bgr a = image.at(x, y);
+      const Bgr b = expected.at(x, y);
+      total += std::abs(a.b - b.b) + std::abs(a.g - b.g) + std::abs(a.r - b.r);
+      far += channel_distance(a, b) > 40;
+    }
+  }
+  const double pixels = static_cast<double>(image.width) * image.height;
+  EXPECT_LT(total / (3.0 * pixels), 1.0);
+  EXPECT_LT(far / pixels, 0.005);
+}
+
+std::vector<DayRow> days(int count, int bumps_first) {
+  std::vector<DayRow> rows;
+  for (int d = 0; d < count; ++d) {
+    rows.push_back({d, static_cast<Weekday>(d % kWeekdayCount), std::max(0, bumps_first - 2 * d), d % 2,
+                    3 + std::min(d, 2), 5});
+  }
+  return rows;
+}
+
+// Pixels of the bumps line, solid and lightened for the baseline.
+constexpr Bgr kBumps{0, 94, 213};
+constexpr Bgr kBumpsBaseline{115, 166, 232};
+
+// One day, without and with a baseline.
+TEST(LearningCurve, RendersOneDay) {
+  const std::vector<DayRow> one = days(1, 4);
+  const Image alone = render_learning_curve(one);
+  EXPECT_EQ(alone.width, 960);
+  EXPECT_EQ(alone.height, 540);
+  EXPECT_GT(count_near(alone, kBumps, 10), 20);
+  const Image both = render_learning_curve(one, days(1, 6));
+  EXPECT_GT(count_near(both, kBumpsBaseline, 10), count_near(alone, kBumpsBaseline, 10) + 20);
+}
+
+// Five days, without and with a baseline.
+TEST(LearningCurve, RendersFiveDays) {
+  const std::vector<DayRow> five = days(5, 8);
+  const Image alone = render_learning_curve(five);
+  EXPECT_GT(count_near(alone, kBumps, 10), 100);
+  const Image both = render_learning_curve(five, days(5, 9));
+  EXPECT_GT(count_near(both, kBumpsBaseline, 10), count_near(alone, kBumpsBaseline, 10) + 100);
+  EXPECT_NE(alone, both);
+}
+
+// All zeros and no days at all still give axes, not a collapsed range.
+TEST(LearningCurve, ZerosAndNothing) {
+  std::vector<DayRow> zeros = days(3, 0);
+  for (DayRow& row : zeros) row = {row.day, row.weekday, 0, 0, 0, 0};
+  const Image image = render_learning_curve(zeros);
+  EXPECT_GT(count_near(image, kBumps, 10), 20);
+  EXPECT_FALSE(render_learning_curve({}).empty());
+}
+
+// A picture too small for its axes is refused.
+TEST(LearningCurve, RefusesTinyPictures) {
+  LearningCurveStyle style;
+  style.width = 100;
+  EXPECT_THAT([&] { render_learning_curve(days(2, 3), {}, style); },
+              testing::ThrowsMessage<InputError>(testing::HasSubstr("100 x 540 px is too small")));
+}
+
+// PNG bytes decode to the same pixels.
+TEST(Png, RoundTrips) {
+  Image image(7, 5, {10, 20, 30});
+  image.set(3, 2, {200, 100, 0});
+  const std::string bytes = encode_png(image);
+  EXPECT_EQ(bytes.substr(1, 3), "PNG");
+  EXPECT_EQ(decode_png(bytes, "memory"), image);
+}
+
+// Bytes that are no image give an error naming their source.
+TEST(Png, RejectsGarbage) {
+  EXPECT_THAT([] { decode_png("not a png", "x.png"); },
+              testing::ThrowsMessage<InputError>(testing::StartsWith("x.png: not an image")));
+}
+
+// The time-lapse writer makes a non-empty .mp4, when this OpenCV can write mp4v at all.
+TEST(TimeLapseWriter, WritesNonEmptyFile) {
+  const fs::path path = fs::path(testing::TempDir()) / "groundhog_render_time_lapse.mp4";
+  fs::remove(path);
+  const Memory memory = small_memory();
+  VMapStyle style;
+  style.pixels_per_metre = 40.0;
+  const VMapPicture first = render_v_map(VMapScene(memory, kLayer), style);
+  TimeLapseWriter writer;
+  if (!writer.open(path, first.image.width, first.image.height, 4.0)) {
+    GTEST_SKIP() << "this OpenCV cannot write mp4v videos";
+  }
+  for (int layer = 8; layer < 12; ++layer)
+    EXPECT_TRUE(writer.append(render_v_map(VMapScene(memory, layer), style).image));
+  EXPECT_EQ(writer.frame_count(), 4);
+  writer.close();
+  EXPECT_FALSE(writer.is_open());
+  EXPECT_GT(fs::file_size(path), 0u);
+  fs::remove(path);
+}
+
+// A video that cannot be written reports it, and takes no frames.
+TEST(TimeLapseWriter, FailsGracefully) {
+  TimeLapseWriter writer;
+  EXPECT_FALSE(writer.open(fs::path(testing::TempDir()) / "no such folder" / "v.mp4", 64, 48));
+  EXPECT_FALSE(writer.is_open());
+  EXPECT_FALSE(writer.append(Image(64, 48, kWhite)));
+}
+
+}  // namespace
+}  // namespace groundhog::render
