@@ -27,6 +27,11 @@ world:
         - [1.95, 2.29, 0]           # trial 3: in the middle
       advance_on: back_at_start
 
+# The thesis's experiments sensed with the bumpers only (the Kinect's events came later).
+interpreter:
+  approach_events: false
+  approached_events: false
+
 robot:
   start: [1.95, 0.6, 90]
 

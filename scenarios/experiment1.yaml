@@ -22,6 +22,11 @@ world:
         - [2.4, 1.6, 90]            # trial 3: still there
       advance_on: back_at_start
 
+# The thesis's experiments sensed with the bumpers only (the Kinect's events came later).
+interpreter:
+  approach_events: false
+  approached_events: false
+
 robot:
   start: [0.6, 1.6, 0]
 

@@ -9,6 +9,7 @@
 #include <groundhog/core/version.h>
 #include <groundhog/scenario/scenario.h>
 
+#include "render_command.h"
 #include "run_command.h"
 
 namespace {
@@ -50,7 +51,23 @@ int main(int argc, char** argv) {
   run->add_option("--memory-in", run_options.memory_in, "Continue from a saved memory");
   run->add_option("--memory-out", run_options.memory_out, "Also save the learned memory here");
   run->add_option("--set", run_options.set, "Override a scenario key: KEY=VALUE, KEY a dotted path");
+  run->add_option("--baseline", run_options.baseline,
+                  "A baseline run's days.csv, drawn with this run's in days.png");
   run->add_flag("--quiet", run_options.quiet, "No progress line and no summary");
+
+  groundhog::app::RenderOptions render_options;
+  CLI::App* render = app.add_subcommand("render", "Draw V-maps of a saved memory, without running anything");
+  render->add_option("MEMORY", render_options.memory, "A memory file (memory.txt of a run, or --memory-out)")
+      ->required();
+  render->add_option("--scenario", render_options.scenario, "The scenario the memory was learned in")
+      ->required();
+  render->add_option("--out", render_options.out, "Output folder")->required();
+  render
+      ->add_option("--hour", render_options.hours,
+                   "An hour to draw, 0..23 (repeatable; default: every hour with V)")
+      ->check(CLI::Range(0, 23));
+  render->add_option("--pixels-per-metre", render_options.pixels_per_metre, "Scale (default: fit the map)")
+      ->check(CLI::Range(0.0, 1000.0));
 
   std::vector<std::string> validate_files;
   CLI::App* validate = app.add_subcommand("validate", "Check scenario files without running them");
@@ -66,6 +83,7 @@ int main(int argc, char** argv) {
   try {
     if (*run) return groundhog::app::run_scenario(run_options);
     if (*validate) return validate_scenarios(validate_files);
+    if (*render) return groundhog::app::render_memory(render_options);
   } catch (const groundhog::InputError& e) {
     std::fprintf(stderr, "groundhog: error: %s\n", e.what());
     return kExitBadInput;

@@ -13,6 +13,7 @@
 #include <groundhog/scenario/scenario.h>
 
 #include "run_outputs.h"
+#include "run_pictures.h"
 
 namespace groundhog::app {
 namespace {
@@ -84,6 +85,8 @@ int run_scenario(const RunOptions& options) {
     }
   }
 
+  std::vector<render::DayRow> baseline;
+  if (!options.baseline.empty()) baseline = read_days_csv(options.baseline);
   if (!options.memory_out.empty()) {
     const std::filesystem::path parent = std::filesystem::path(options.memory_out).parent_path();
     if (!parent.empty() && !std::filesystem::is_directory(parent)) {
@@ -96,8 +99,9 @@ int run_scenario(const RunOptions& options) {
   std::filesystem::create_directories(folder);
   RunOutputs outputs(folder, s);
   Progress progress(s, !options.quiet && ::isatty(STDERR_FILENO) != 0);
-  mission::ObserverList observers({&outputs, &progress});
   mission::WeekdayRunner runner(scenario::run_config(s), std::move(memory));
+  RunPictures pictures(folder, s, runner);
+  mission::ObserverList observers({&outputs, &progress, &pictures});
   runner.set_observer(&observers);
 
   g_stop.store(false);
@@ -109,7 +113,9 @@ int run_scenario(const RunOptions& options) {
   progress.finish();
 
   const bool interrupted = status == mission::RunStatus::kInterrupted;
-  outputs.commit(runner, interrupted, seconds_since(started));
+  pictures.finish(runner.days(), baseline);
+  const double wall = seconds_since(started);
+  outputs.commit(runner, interrupted, wall, pictures.seconds());
   if (!options.memory_out.empty()) io::save_memory(runner.memory(), options.memory_out);
 
   const mission::DayStats& t = runner.totals();
@@ -118,7 +124,8 @@ int run_scenario(const RunOptions& options) {
                 s.name.c_str(), runner.days().size(), runner.days().size() == 1 ? "" : "s",
                 interrupted ? " (interrupted: the outputs hold what was done)" : "", t.errands_ok, t.errands,
                 t.bumps, t.dangers, runner.memory().cell_count());
-    std::printf("outputs in %s\n", folder.string().c_str());
+    std::printf("outputs in %s (%.2f s, of which pictures %.2f s)\n", folder.string().c_str(), wall,
+                pictures.seconds());
   }
   return interrupted ? 1 : 0;
 }

@@ -15,6 +15,7 @@ struct RunOptions {
   std::string memory_in;
   std::string memory_out;
   std::vector<std::string> set;  ///< KEY=VALUE overrides
+  std::string baseline;          ///< a baseline run's days.csv, drawn with this run's in days.png
   bool quiet = false;
 };
 

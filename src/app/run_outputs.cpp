@@ -126,7 +126,8 @@ void RunOutputs::on_day_end(const mission::DayStats& d) {
   days_.write(row_);
 }
 
-void RunOutputs::commit(const mission::WeekdayRunner& runner, bool interrupted, double wall_time) {
+void RunOutputs::commit(const mission::WeekdayRunner& runner, bool interrupted, double wall_time,
+                        double picture_time) {
   const scenario::Scenario& s = scenario_;
   const mission::DayStats& t = runner.totals();
   nlohmann::ordered_json j;
@@ -167,6 +168,7 @@ void RunOutputs::commit(const mission::WeekdayRunner& runner, bool interrupted, 
                  {"off_grid_events", t.off_grid_events},
                  {"memory_cells", runner.memory().cell_count()}};
   j["wall_time_s"] = wall_time;
+  j["picture_time_s"] = picture_time;
   j["sim_time_s"] = runner.time() - s.run.start_time;
   io::write_file_atomically(folder_ / "summary.json", j.dump(2) + "\n");
   io::save_memory(runner.memory(), folder_ / "memory.txt");

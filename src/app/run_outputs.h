@@ -24,8 +24,8 @@ class RunOutputs : public mission::RunObserver {
   void on_errand(const mission::ErrandRecord& record) override;
   void on_day_end(const mission::DayStats& day) override;
 
-  /// Writes summary.json and memory.txt, and commits every file.
-  void commit(const mission::WeekdayRunner& runner, bool interrupted, double wall_time);
+  /// Writes summary.json and memory.txt, and commits every file. Times are wall seconds.
+  void commit(const mission::WeekdayRunner& runner, bool interrupted, double wall_time, double picture_time);
 
  private:
   std::filesystem::path folder_;

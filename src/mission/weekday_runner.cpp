@@ -270,6 +270,12 @@ struct WeekdayRunner::Impl : conditioning::UpdateListener {
   // Jumps ahead without physics. The robot stays in its cell, so the only conditioning ticks that can do
   // anything are those at hour changes: those are run, at their exact times.
   void skip_to(double t) {
+    // The first tick after the robot came to rest may see it in a new cell: run it, then only hour changes.
+    if (next_tick <= t) {
+      sim.skip_to(next_tick);
+      record_events();
+      tick_at(next_tick);
+    }
     while (!interrupted) {
       const double next_hour = std::ceil(next_tick / kSecondsPerHour) * kSecondsPerHour;
       if (next_hour > t) break;

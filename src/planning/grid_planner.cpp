@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <optional>
 #include <utility>
 
 #include <groundhog/planning/grid_planner.h>
@@ -278,22 +279,37 @@ void GridPlanner::set_learned_cost(const conditioning::Memory& memory, int layer
   clear_learned_cost();
   const conditioning::Grid& grid = memory.grid();
   const double resolution = config_.resolution;
+  // The conditioning column of each planning column's centres, and the row of each row's, by the grid's own
+  // rule (which treats the axes apart); off the grid below is INT_MIN and above INT_MAX, so that both lists
+  // are sorted and a memory cell's planning cells are found by binary search.
+  const Eigen::Vector2d inside = grid.center({0, 0});
+  const auto conditioning_index = [](std::optional<conditioning::CellIndex> c,
+                                     std::int32_t conditioning::CellIndex::*axis, double offset) {
+    if (c) return (*c).*axis;
+    return offset < 0.0 ? std::numeric_limits<std::int32_t>::min() : std::numeric_limits<std::int32_t>::max();
+  };
+  column_cells_.resize(static_cast<std::size_t>(width_));
+  for (int i = 0; i < width_; ++i) {
+    const double x = origin_.x() + resolution * (i + 0.5);
+    column_cells_[static_cast<std::size_t>(i)] =
+        conditioning_index(grid.cell_of({x, inside.y()}), &conditioning::CellIndex::x, x - inside.x());
+  }
+  row_cells_.resize(static_cast<std::size_t>(height_));
+  for (int j = 0; j < height_; ++j) {
+    const double y = origin_.y() + resolution * (j + 0.5);
+    row_cells_[static_cast<std::size_t>(j)] =
+        conditioning_index(grid.cell_of({inside.x(), y}), &conditioning::CellIndex::y, y - inside.y());
+  }
   memory.for_each_cell(layer, [&](conditioning::CellIndex cell, const conditioning::CellState& state) {
     if (!(state.v > 0.0)) return;
     const float extra = static_cast<float>(config_.v_weight * state.v / 100.0);
     const bool forbid = state.v >= config_.forbid_above;
-    // The planning cells whose centre may lie in the cell, each then checked with the grid's own rule.
-    const Eigen::Vector2d lo = grid.origin() + grid.cell_size() * Eigen::Vector2d(cell.x, cell.y) - origin_;
-    const Eigen::Vector2d hi = lo + Eigen::Vector2d::Constant(grid.cell_size());
-    const int i_first = floor_clamped(lo.x() / resolution - 0.5, 0, width_);
-    const int i_last = ceil_clamped(hi.x() / resolution - 0.5, -1, width_ - 1);
-    const int j_first = floor_clamped(lo.y() / resolution - 0.5, 0, height_);
-    const int j_last = ceil_clamped(hi.y() / resolution - 0.5, -1, height_ - 1);
-    for (int j = j_first; j <= j_last; ++j) {
-      for (int i = i_first; i <= i_last; ++i) {
-        const Eigen::Vector2d centre = origin_ + resolution * Eigen::Vector2d(i + 0.5, j + 0.5);
-        if (grid.cell_of(centre) != cell) continue;
-        const auto k = static_cast<std::int32_t>(index(i, j));
+    const auto [i_first, i_last] = std::equal_range(column_cells_.begin(), column_cells_.end(), cell.x);
+    const auto [j_first, j_last] = std::equal_range(row_cells_.begin(), row_cells_.end(), cell.y);
+    for (auto j = j_first; j != j_last; ++j) {
+      for (auto i = i_first; i != i_last; ++i) {
+        const auto k = static_cast<std::int32_t>(
+            index(static_cast<int>(i - column_cells_.begin()), static_cast<int>(j - row_cells_.begin())));
         learned_[k] = extra;
         if (forbid) {
           state_[k] |= kForbidden;
@@ -365,8 +381,6 @@ class GridPlanner::RadixQueue {
     for (std::vector<QueueEntry>& bucket : buckets_) bucket.clear();
   }
 
-  bool empty() const { return size_ == 0; }
-
   void push(QueueEntry entry) {
     // f can come out one rounding error below the f just taken out, where exact arithmetic would give it
     // equal: it is queued as equal, which cannot change the search beyond that rounding error.
@@ -374,32 +388,34 @@ class GridPlanner::RadixQueue {
     const int b = bucket_of(entry.key);
     buckets_[b].push_back(entry);
     note(b, entry.key);
-    ++size_;
   }
 
-  // The entry of the smallest key; the queue must not be empty.
-  QueueEntry pop() {
-    assert(size_ > 0);
-    if ((filled_ & 1) == 0) {
+  // Takes out an entry of the smallest key into `out`; false when the queue is empty. Entries that
+  // stale(entry) says are useless (their cell is expanded already) are dropped when met while refilling
+  // bucket 0, rather than moved down again and taken out later.
+  template <typename Stale>
+  bool pop(QueueEntry& out, const Stale& stale) {
+    while ((filled_ & 1) == 0) {
+      if (filled_ == 0) return false;
       // Refill bucket 0: the lowest filled bucket's smallest key becomes last_, and its entries all move
       // to lower buckets, those equal to it to bucket 0.
       const int b = std::countr_zero(filled_);
       std::vector<QueueEntry>& from = buckets_[b];
       last_ = smallest_[b];
+      filled_ &= ~(std::uint64_t{1} << b);
       for (const QueueEntry& e : from) {
+        if (stale(e)) continue;
         const int to = bucket_of(e.key);
         buckets_[to].push_back(e);
         note(to, e.key);
       }
       from.clear();
-      filled_ &= ~(std::uint64_t{1} << b);
     }
     std::vector<QueueEntry>& first = buckets_[0];
-    const QueueEntry e = first.back();
+    out = first.back();
     first.pop_back();
     if (first.empty()) filled_ &= ~std::uint64_t{1};
-    --size_;
-    return e;
+    return true;
   }
 
  private:
@@ -415,7 +431,6 @@ class GridPlanner::RadixQueue {
   std::array<std::uint64_t, kBuckets> smallest_{};  // the smallest key of each filled bucket
   std::uint64_t filled_ = 0;                        // bit b set when bucket b holds entries
   std::uint64_t last_ = 0;                          // the key taken out last
-  std::size_t size_ = 0;
 };
 
 void GridPlanner::next_stamp() {
@@ -463,8 +478,11 @@ bool GridPlanner::search(std::int32_t start, std::int32_t goal, std::uint32_t av
   queue.push({std::bit_cast<std::uint64_t>(heuristic(start_x, start_y)), start_x, start_y});
   std::int64_t count = 0;
   bool found = false;
-  while (!queue.empty()) {
-    const QueueEntry top = queue.pop();
+  const auto expanded_already = [&](const QueueEntry& e) {
+    return (states[e.y * stride + e.x] >> kStampShift) == closed;
+  };
+  QueueEntry top{};
+  while (queue.pop(top, expanded_already)) {
     const std::int32_t cell = top.y * stride + top.x;
     const std::uint32_t state = states[cell];
     if ((state >> kStampShift) == closed) continue;  // a stale entry: the cell was expanded at a lower cost

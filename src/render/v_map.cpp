@@ -87,6 +87,13 @@ std::string two_digits(int value) {
 std::string title_line(const VMapScene& scene) {
   const int hour = scene.memory.hour_of_layer(scene.layer);
   std::string title = scene.scenario_name.empty() ? "" : scene.scenario_name + " - ";
+  if (scene.day < 0) {
+    // A memory drawn outside a run: only the layer's hour, and its weekday when layers have one.
+    if (scene.memory.keying() == conditioning::LayerKeying::kWeekdayHour) {
+      title += std::string(weekday_name(scene.memory.weekday_of_layer(scene.layer))) + " ";
+    }
+    return title + two_digits(hour) + ":00";
+  }
   title += "day " + std::to_string(scene.day + 1) + ", " + std::string(weekday_name(scene.weekday)) + " " +
            two_digits(hour) + ":00";
   return title;

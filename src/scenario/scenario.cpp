@@ -46,6 +46,7 @@ class Reader {
     if (auto missions = root.optional("missions")) read_missions(*missions, s);
     if (auto planner = root.optional("planner")) s.planner = read_planner(*planner);
     if (auto follower = root.optional("follower")) s.follower = read_follower(*follower, s.sim.robot.drive);
+    if (auto pictures = root.optional("pictures")) s.pictures = read_pictures(*pictures, s.run.days);
     const std::optional<StrictNode> conditioning = root.optional("conditioning");
     if (conditioning) read_conditioning(*conditioning, s);
     s.grid = conditioning && conditioning->has("grid") ? read_grid((*conditioning)["grid"], s)
@@ -292,6 +293,10 @@ class Reader {
 
   static sim::InterpreterConfig read_interpreter(const StrictNode& node) {
     sim::InterpreterConfig c;
+    c.approach_events = node.get("approach_events", c.approach_events);
+    c.approached_events = node.get("approached_events", c.approached_events);
+    if (auto scans = node.optional("consecutive_scans"))
+      c.consecutive_scans = static_cast<int>(scans->as_int(1, 100));
     c.approach_distance = node.get_positive("approach_distance", c.approach_distance);
     c.approach_min_speed = node.get_in("approach_min_speed", c.approach_min_speed, 0.0, 10.0);
     c.approach_tolerance = node.get_in("approach_tolerance", c.approach_tolerance, 0.0, 10.0);
@@ -404,6 +409,30 @@ class Reader {
       s.missions.errands.push_back({p.as_string(), place(p, s), times[i]});
     }
     node.finish();
+  }
+
+  static PictureConfig read_pictures(const StrictNode& node, int days) {
+    PictureConfig c;
+    if (auto vmaps = node.optional("vmaps")) {
+      const std::string when = vmaps->as_string();
+      if (when != "end_of_day" && when != "none")
+        vmaps->fail("must be end_of_day or none, not '" + when + "'");
+      c.vmaps_end_of_day = when == "end_of_day";
+    }
+    if (auto hours = node.optional("hours")) {
+      for (const StrictNode& hour : hours->items(1, kHoursPerDay))
+        c.hours.push_back(static_cast<int>(hour.as_int(0, 23)));
+    }
+    c.pixels_per_metre = node.get_in("pixels_per_metre", 0.0, 0.0, 1000.0);
+    c.learning_curve = node.get("learning_curve", true);
+    if (auto video = node.optional("time_lapse")) {
+      c.time_lapse_day = static_cast<int>((*video)["day"].as_int(1, std::max(1, days)));
+      c.time_lapse_period = video->get_in("every", c.time_lapse_period, 1.0, 86400.0);
+      c.time_lapse_fps = video->get_in("fps", c.time_lapse_fps, 0.1, 120.0);
+      video->finish();
+    }
+    node.finish();
+    return c;
   }
 
   static planning::PlannerConfig read_planner(const StrictNode& node) {

@@ -58,18 +58,25 @@ void Interpreter::interpret_depth(const SensorFrame& frame, std::vector<conditio
     previous_time_ = frame.t;
   }
 
-  // Each rule fires on its condition's rising edge, and again only after a quiet spell.
-  const auto edge = [&](bool condition, bool& armed, double& last_true, EventType type) {
+  // Each rule fires once its condition has held for a few scans, and again only after a quiet spell.
+  const auto edge = [&](bool condition, int& streak, bool& armed, double& last_true, EventType type) {
+    streak = condition ? streak + 1 : 0;
     if (condition) {
-      if (armed) raise(type, frame, out);
-      armed = false;
+      if (armed && streak >= config_.consecutive_scans) {
+        raise(type, frame, out);
+        armed = false;
+      }
       last_true = frame.t;
     } else if (!armed && frame.t - last_true >= config_.rearm_time) {
       armed = true;
     }
   };
-  edge(approach, approach_armed_, approach_last_true_, EventType::kApproach);
-  edge(approached, approached_armed_, approached_last_true_, EventType::kApproached);
+  if (config_.approach_events) {
+    edge(approach, approach_streak_, approach_armed_, approach_last_true_, EventType::kApproach);
+  }
+  if (config_.approached_events) {
+    edge(approached, approached_streak_, approached_armed_, approached_last_true_, EventType::kApproached);
+  }
 }
 
 }  // namespace groundhog::sim

@@ -420,6 +420,10 @@ std::vector<World::BoxState> World::boxes() const {
   return out;
 }
 
+std::optional<Pose2> World::box_placement(int index) const {
+  return impl_->config.boxes[index].placements[impl_->box_placement[index]];
+}
+
 const Eigen::AlignedBox2d& World::static_bounds() const { return impl_->bounds; }
 int World::static_fixture_count() const { return impl_->static_fixtures; }
 

@@ -58,7 +58,9 @@ TEST(WeekdayRunner, Experiment1) {
   std::vector<conditioning::CellIndex> hit_cells;
   for (const conditioning::Update& u : recorder.updates) {
     const double t = WorkCalendar::start_of_day(u.time.day) + u.time.second_of_day;
-    if (u.kind == conditioning::UpdateKind::kIncrease && t >= trial2.start && t <= trial2.end) {
+    const bool hit =
+        u.event == EventType::kHitLeft || u.event == EventType::kHitFront || u.event == EventType::kHitRight;
+    if (u.kind == conditioning::UpdateKind::kIncrease && hit && t >= trial2.start && t <= trial2.end) {
       hit_cells.push_back(u.cell);
     }
   }

@@ -57,8 +57,9 @@ struct PlanResult {
 /// cells beside it free), optimal for its costs: moving into a cell costs the move's length (resolution or
 /// resolution * sqrt 2 [m]) times (1 + v_weight * V / 100) of the conditioning cell holding that cell's
 /// centre. Static obstacles come from an occupancy grid inflated by the robot's radius plus a margin; the
-/// learned cost comes from one hour layer of the conditioning memory. Buffers are flat arrays reused between
-/// plans, so that a plan allocates nothing once the first has run.
+/// learned cost comes from one hour layer of the conditioning memory. The search runs on flat arrays kept
+/// between plans (a stamp marks what belongs to the current one, so nothing is cleared) and allocates
+/// nothing per node; see docs/planning.md.
 class GridPlanner {
  public:
   /// Builds the planning grid over the map's extent at the configured resolution; a planning cell is
@@ -133,9 +134,11 @@ class GridPlanner {
   int height_ = 0;
   int stride_ = 0;  // width_ + 2
   Eigen::Vector2d origin_;
-  std::vector<std::uint32_t> state_;   // padded, as above
-  std::vector<float> learned_;         // padded
-  std::vector<std::int32_t> stamped_;  // cells with a learned cost: clearing is as sparse as the memory
+  std::vector<std::uint32_t> state_;        // padded, as above
+  std::vector<float> learned_;              // padded
+  std::vector<std::int32_t> stamped_;       // cells with a learned cost: clearing is as sparse as the memory
+  std::vector<std::int32_t> column_cells_;  // set_learned_cost's conditioning column of each column, reused
+  std::vector<std::int32_t> row_cells_;     // and row of each row
   std::int64_t forbidden_count_ = 0;
   std::array<std::int32_t, 8> offsets_{};  // +x, -x, +y, -y, then the diagonals +x+y, -x+y, +x-y, -x-y
   // Search buffers, reused: g [m-equivalent] is valid where the cell's stamp is this search's.

@@ -52,7 +52,8 @@ struct VMapScene {
 
   /// The title: "<scenario> - day <day + 1>, <weekday> <hour of the layer>:00".
   std::string scenario_name;
-  std::int64_t day = 0;  ///< 0-based index of the simulated weekday, as WeekTime::day; shown counted from 1
+  std::int64_t day = 0;  ///< 0-based index of the simulated weekday, as WeekTime::day; shown counted from 1;
+                         ///< negative for a memory drawn outside a run (the title then gives only the hour)
   Weekday weekday = Weekday::kMonday;
 };
 

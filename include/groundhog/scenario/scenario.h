@@ -26,6 +26,17 @@ struct RunConfig {
   std::uint64_t seed = 1;                     ///< every random generator derives from it
 };
 
+/// Which pictures a run draws (docs/pictures.md).
+struct PictureConfig {
+  bool vmaps_end_of_day = true;     ///< V-maps at the end of each weekday
+  std::vector<int> hours;           ///< the hours to draw; empty: every hour that has any V
+  double pixels_per_metre = 0.0;    ///< [px/m]; 0 picks a scale that fits the map
+  bool learning_curve = true;       ///< days.png at the end of the run
+  int time_lapse_day = 0;           ///< 1-based weekday to film as a video; 0 for none
+  double time_lapse_period = 60.0;  ///< simulated time between frames [s]
+  double time_lapse_fps = 10.0;     ///< frames a second of video
+};
+
 /// A scenario file, read and checked: the world, the robot and its sensors, the calendar's objects, the
 /// conditioning and the run. docs/scenarios.md documents every key.
 struct Scenario {
@@ -41,6 +52,7 @@ struct Scenario {
   planning::PlannerConfig planner;
   planning::FollowerConfig follower;
   bool skip_idle = true;  ///< skip ahead while the robot waits and nothing can reach it
+  PictureConfig pictures;
 };
 
 /// The run the scenario describes, as the mission runner takes it.

@@ -14,6 +14,10 @@ namespace groundhog::sim {
 
 /// Thresholds of the interpreter's depth rules (docs/sensors.md explains them).
 struct InterpreterConfig {
+  bool approach_events = true;    ///< raise "I approach something" at all
+  bool approached_events = true;  ///< raise "something approaches me" at all
+  /// A depth rule fires only after its condition has held in this many consecutive scans.
+  int consecutive_scans = 2;
   /// "I approach something": the nearest obstacle ahead is nearer than this [m] ...
   double approach_distance = 1.0;
   /// ... and the robot drives forward at least this fast [m/s] ...
@@ -30,7 +34,7 @@ struct InterpreterConfig {
   /// Depth rules are skipped while the robot turns faster than this [rad/s]: rotation sweeps the fan.
   double max_turn_rate = 0.5;
   /// Range changes larger than this between two scans are a different obstacle, not a motion [m].
-  double max_jump = 0.5;
+  double max_jump = 0.3;
   /// Only rays within this angle of the heading count as "ahead" [rad].
   double ahead_half_angle = deg_to_rad(20.0);
 };
@@ -75,6 +79,8 @@ class Interpreter {
   double approached_last_true_ = 0.0;
   bool approach_armed_ = true;
   bool approached_armed_ = true;
+  int approach_streak_ = 0;  // consecutive scans in which each condition held
+  int approached_streak_ = 0;
 };
 
 /// The nearest range ahead in a scan: the smallest valid range of the rays within `half_angle` of the

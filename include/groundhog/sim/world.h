@@ -81,6 +81,8 @@ class World {
     Eigen::Vector2d size;
   };
   std::vector<BoxState> boxes() const;
+  /// Where a box stands in its current turn, whether or not its window is open (empty: away this turn).
+  std::optional<Pose2> box_placement(int index) const;
 
   /// The world frame's bounding box of everything static [m] (map, walls, obstacles).
   const Eigen::AlignedBox2d& static_bounds() const;

@@ -1,0 +1,59 @@
+#pragma once
+
+#include <array>
+#include <filesystem>
+#include <optional>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include <groundhog/mission/run_observer.h>
+#include <groundhog/mission/weekday_runner.h>
+#include <groundhog/render/learning_curve.h>
+#include <groundhog/render/time_lapse_writer.h>
+#include <groundhog/scenario/scenario.h>
+
+namespace groundhog::app {
+
+/// The pictures of a run (docs/pictures.md): at the end of each weekday a V-map for every hour that has any
+/// V (or the hours the scenario names), as vmaps/day<D>_<Weekday>_h<HH>.png, each with that hour's trail and
+/// events; days.png, the learning curve, at the end; and optionally a time-lapse video of one day.
+class RunPictures : public mission::RunObserver {
+ public:
+  RunPictures(const std::filesystem::path& folder, const scenario::Scenario& scenario,
+              const mission::WeekdayRunner& runner);
+
+  void on_event(const conditioning::Event& event,
+                const std::optional<conditioning::CellIndex>& cell) override;
+  void on_progress(double t, const mission::DayStats& today) override;
+  void on_day_end(const mission::DayStats& day) override;
+
+  /// Draws days.png from the days run, with a baseline run's days if given.
+  void finish(const std::vector<mission::DayStats>& days, const std::vector<render::DayRow>& baseline);
+
+  /// Wall time spent drawing and encoding [s].
+  double seconds() const { return seconds_; }
+
+ private:
+  void draw_hour(const mission::DayStats& day, int hour);
+  void film(double t);
+
+  std::filesystem::path folder_;
+  const scenario::Scenario& scenario_;
+  const mission::WeekdayRunner& runner_;
+  WorkCalendar calendar_;
+  // Today's trail and events, by hour.
+  std::array<std::vector<Eigen::Vector2d>, kHoursPerDay> trail_;
+  std::array<std::vector<conditioning::Event>, kHoursPerDay> events_;
+  std::array<std::optional<Pose2>, kHoursPerDay> last_pose_;
+  std::int64_t day_ = -1;
+  render::TimeLapseWriter video_;
+  double next_frame_ = 0.0;
+  bool video_failed_ = false;
+  double seconds_ = 0.0;
+};
+
+/// The rows of a days.csv file, for a baseline curve; throws InputError naming the file and line.
+std::vector<render::DayRow> read_days_csv(const std::filesystem::path& file);
+
+}  // namespace groundhog::app
