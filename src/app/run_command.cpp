@@ -32,7 +32,7 @@ double seconds_since(Clock::time_point start) {
 class Progress : public mission::RunObserver {
  public:
   Progress(const scenario::Scenario& s, bool show)
-      : show_(show), start_(Clock::now()), calendar_(s.run.start_weekday), scenario_(s) {}
+      : show_(show), start_(Clock::now()), calendar_(s.run.calendar()), scenario_(s) {}
 
   void on_progress(double t, const mission::DayStats& today) override {
     if (!show_) return;
@@ -40,8 +40,9 @@ class Progress : public mission::RunObserver {
     if (wall < 1.0 || wall - last_print_ < 0.25) return;
     last_print_ = wall;
     const WeekTime now = calendar_.at(t);
-    const double simulated = t - scenario_.run.start_time;
-    const double total = WorkCalendar::start_of_day(scenario_.run.days) - scenario_.run.start_time;
+    const double simulated = t - scenario_.run.start();
+    const double total =
+        WorkCalendar::start_of_day(scenario_.run.first_day + scenario_.run.days) - scenario_.run.start();
     const double speed = simulated / wall;
     const double left = speed > 0.0 ? (total - simulated) / speed : 0.0;
     std::fprintf(stderr, "\r%s day %lld/%d %s | errands %d/%d | bumps %d | %.0fx real time | %.0f s left   ",

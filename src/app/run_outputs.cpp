@@ -101,7 +101,7 @@ void RunOutputs::on_event(const conditioning::Event& event,
 }
 
 void RunOutputs::on_errand(const mission::ErrandRecord& r) {
-  const WorkCalendar calendar(scenario_.run.start_weekday);
+  const WorkCalendar calendar = scenario_.run.calendar();
   const WeekTime start = calendar.at(r.start);
   row_.clear();
   append_day(row_, start);
@@ -138,7 +138,8 @@ void RunOutputs::commit(const mission::WeekdayRunner& runner, bool interrupted, 
   j["days"] = runner.days().size();
   j["days_requested"] = s.run.days;
   j["start"] = {{"weekday", std::string(weekday_name(s.run.start_weekday))},
-                {"time", clock_text(s.run.start_time)}};
+                {"time", clock_text(s.run.start_time)},
+                {"day", s.run.first_day + 1}};
   j["interrupted"] = interrupted;
   j["conditioning_enabled"] = s.conditioning_enabled;
   j["grid"] = {{"origin_x", s.grid.origin().x()},
@@ -169,7 +170,7 @@ void RunOutputs::commit(const mission::WeekdayRunner& runner, bool interrupted, 
                  {"memory_cells", runner.memory().cell_count()}};
   j["wall_time_s"] = wall_time;
   j["picture_time_s"] = picture_time;
-  j["sim_time_s"] = runner.time() - s.run.start_time;
+  j["sim_time_s"] = runner.time() - s.run.start();
   io::write_file_atomically(folder_ / "summary.json", j.dump(2) + "\n");
   io::save_memory(runner.memory(), folder_ / "memory.txt");
   updates_.commit();

@@ -34,7 +34,7 @@ render::DayRow to_row(const mission::DayStats& d) {
 
 RunPictures::RunPictures(const std::filesystem::path& folder, const scenario::Scenario& scenario,
                          const mission::WeekdayRunner& runner)
-    : folder_(folder), scenario_(scenario), runner_(runner), calendar_(scenario.run.start_weekday) {
+    : folder_(folder), scenario_(scenario), runner_(runner), calendar_(scenario.run.calendar()) {
   if (scenario.pictures.vmaps_end_of_day) std::filesystem::create_directories(folder / "vmaps");
 }
 

@@ -74,7 +74,7 @@ struct WeekdayRunner::Impl : conditioning::UpdateListener {
 
   Impl(const RunConfig& c, std::optional<conditioning::Memory> memory)
       : config(c),
-        calendar(c.first_weekday),
+        calendar(c.calendar),
         sim(c.sim, c.seed, calendar, c.start_time),
         unit(c.conditioning,
              memory ? std::move(*memory) : conditioning::Memory(c.grid, c.conditioning.keying)),
@@ -351,7 +351,7 @@ struct WeekdayRunner::Impl : conditioning::UpdateListener {
     for (const Errand& errand : m.errands) {
       if (interrupted) break;
       const double at = midnight + errand.start;
-      if (at < sim.time() && day == 0 && at < config.start_time) continue;  // before the run began
+      if (at < config.start_time) continue;  // before the run began
       wait_until(at);
       if (!interrupted) run_trip(errand.place, errand.goal, true, "");
     }

@@ -71,6 +71,7 @@ class Reader {
     RunConfig run;
     if (auto start = node.optional("start")) {
       if (auto day = start->optional("weekday")) run.start_weekday = read_weekday(*day);
+      if (auto day = start->optional("day")) run.first_day = day->as_int(1, kMaxDays) - 1;
       if (auto time = start->optional("time")) {
         run.start_time = time->as_time_of_day();
         if (run.start_time >= kSecondsPerDay) time->fail("must be before 24:00");
@@ -641,8 +642,8 @@ mission::RunConfig run_config(const Scenario& s) {
   c.conditioning = s.conditioning;
   c.grid = s.grid;
   c.seed = s.run.seed;
-  c.first_weekday = s.run.start_weekday;
-  c.start_time = s.run.start_time;
+  c.calendar = s.run.calendar();
+  c.start_time = s.run.start();
   c.days = s.run.days;
   c.skip_idle = s.skip_idle;
   return c;

@@ -25,8 +25,8 @@ struct RunConfig {
   conditioning::ConditioningConfig conditioning;
   conditioning::Grid grid{{0.0, 0.0}, 0.4, 1, 1};
   std::uint64_t seed = 1;
-  Weekday first_weekday = Weekday::kMonday;
-  double start_time = 8.0 * kSecondsPerHour;  ///< [s] since midnight of the first day
+  WorkCalendar calendar;                      ///< the weekday of day 0
+  double start_time = 8.0 * kSecondsPerHour;  ///< [s] since midnight of day 0
   int days = 1;
   /// Skip ahead while the robot waits at its dock and nothing can reach it (exact: see docs/missions.md).
   bool skip_idle = true;

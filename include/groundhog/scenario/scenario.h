@@ -22,8 +22,20 @@ namespace groundhog::scenario {
 struct RunConfig {
   Weekday start_weekday = Weekday::kMonday;
   double start_time = 8.0 * kSecondsPerHour;  ///< [s] since midnight of the first day
-  int days = 1;                               ///< simulated weekdays
-  std::uint64_t seed = 1;                     ///< every random generator derives from it
+  /// The first day's index in the simulated calendar, 0-based: a run that continues another's memory can
+  /// continue its calendar too, so that crowds and days are those of one longer run.
+  std::int64_t first_day = 0;
+  int days = 1;            ///< simulated weekdays
+  std::uint64_t seed = 1;  ///< every random generator derives from it
+
+  /// The calendar whose day first_day is start_weekday.
+  WorkCalendar calendar() const {
+    const auto shift = static_cast<int>(first_day % kWeekdayCount);
+    return WorkCalendar(
+        static_cast<Weekday>((static_cast<int>(start_weekday) + kWeekdayCount - shift) % kWeekdayCount));
+  }
+  /// When the run starts [s since midnight of day 0].
+  double start() const { return WorkCalendar::start_of_day(first_day) + start_time; }
 };
 
 /// Which pictures a run draws (docs/pictures.md).
