@@ -18,8 +18,8 @@ world:
       size: [0.28, 0.12]            # about a shoe, across the path
       placements:
         - ~                         # trial 1: nothing on the way
-        - [2.4, 1.6, 90]            # trial 2: on the straight path
-        - [2.4, 1.6, 90]            # trial 3: still there
+        - [2.6, 1.8, 90]            # trial 2: on the straight path, inside one cell
+        - [2.6, 1.8, 90]            # trial 3: still there
       advance_on: back_at_start
 
 # The thesis's experiments sensed with the bumpers only (the Kinect's events came later).
@@ -28,11 +28,11 @@ interpreter:
   approached_events: false
 
 robot:
-  start: [0.6, 1.6, 0]
+  start: [0.6, 1.8, 0]
 
 places:
-  start: [0.6, 1.6, 0]
-  goal: [4.2, 1.6, 0]
+  start: [0.6, 1.8, 0]
+  goal: [4.2, 1.8, 0]
 
 conditioning:
   grid: {origin: [0.0, 0.0], cell_size: 0.4}

@@ -58,3 +58,12 @@ groundhog_test(app_test
   DEPS groundhog::core)
 target_compile_definitions(app_test PRIVATE GROUNDHOG_BINARY="$<TARGET_FILE:groundhog>")
 add_dependencies(app_test groundhog)
+
+# The experiments of the thesis and the office week, checked from their outputs (label: regression).
+add_executable(regression_test regression/regression_test.cpp)
+target_link_libraries(regression_test PRIVATE GTest::gtest_main GTest::gmock)
+target_compile_definitions(regression_test PRIVATE GROUNDHOG_BINARY="$<TARGET_FILE:groundhog>"
+                                                   GROUNDHOG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+groundhog_target_defaults(regression_test)
+add_dependencies(regression_test groundhog)
+gtest_discover_tests(regression_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS regression TIMEOUT 600)

@@ -122,9 +122,19 @@ struct WeekdayRunner::Impl : conditioning::UpdateListener {
         case EventType::kHitRight:
           ++today.bumps;
           ++leg_bumps;
+          if (config.planner.bump_radius > 0.0) {
+            planner.add_temporary_obstacle(
+                conditioning::event_position(event.robot, event.type, config.conditioning),
+                config.planner.bump_radius);
+          }
           break;
         case EventType::kDanger:
           ++today.dangers;
+          if (config.planner.bump_radius > 0.0) {  // a wheel drop marks the edge as a bump marks an obstacle
+            planner.add_temporary_obstacle(
+                conditioning::event_position(event.robot, event.type, config.conditioning),
+                config.planner.bump_radius);
+          }
           break;
         case EventType::kApproach:
           ++today.approaches;
@@ -303,6 +313,7 @@ struct WeekdayRunner::Impl : conditioning::UpdateListener {
     leg_bumps = 0;
     leg_replans = 0;
     const double deadline = sim.time() + config.missions.errand_timeout;
+    planner.clear_temporary_obstacles();  // what was bumped into on earlier trips may have gone
     Leg leg = drive_to(goal, deadline);
     if (leg == Leg::kArrived && !trigger.empty()) sim.world().fire_trigger(trigger);
     if (leg == Leg::kArrived && and_back) leg = drive_to(config.missions.dock, deadline);

@@ -225,7 +225,10 @@ const char* plan_status_name(PlanStatus status) {
 }
 
 GridPlanner::GridPlanner(const OccupancyGrid& map, double robot_radius, const PlannerConfig& config)
-    : config_(config), inflation_radius_(robot_radius + config.inflation_margin), origin_(map.origin()) {
+    : config_(config),
+      inflation_radius_(robot_radius + config.inflation_margin),
+      robot_radius_(robot_radius),
+      origin_(map.origin()) {
   assert(find_problem(config).empty());
   assert(std::isfinite(robot_radius) && robot_radius >= 0.0);
   const double resolution = config_.resolution;
@@ -300,6 +303,10 @@ void GridPlanner::set_learned_cost(const conditioning::Memory& memory, int layer
     row_cells_[static_cast<std::size_t>(j)] =
         conditioning_index(grid.cell_of({inside.x(), y}), &conditioning::CellIndex::y, y - inside.y());
   }
+  if (config_.spread_learned && robot_radius_ > 0.0) {
+    stamp_spread(memory, layer);
+    return;
+  }
   memory.for_each_cell(layer, [&](conditioning::CellIndex cell, const conditioning::CellState& state) {
     if (!(state.v > 0.0)) return;
     const float extra = static_cast<float>(config_.v_weight * state.v / 100.0);
@@ -321,6 +328,34 @@ void GridPlanner::set_learned_cost(const conditioning::Memory& memory, int layer
   });
 }
 
+void GridPlanner::stamp_spread(const conditioning::Memory& memory, int layer) {
+  const conditioning::Grid& grid = memory.grid();
+  const double r = config_.resolution;
+  memory.for_each_cell(layer, [&](conditioning::CellIndex cell, const conditioning::CellState& state) {
+    if (!(state.v > 0.0)) return;
+    const float extra = static_cast<float>(config_.v_weight * state.v / 100.0);
+    const bool forbid = state.v >= config_.forbid_above;
+    // The planning cells whose centres lie within the robot's radius of the conditioning cell's square.
+    const Eigen::Vector2d lo = grid.center(cell).array() - (0.5 * grid.cell_size() + robot_radius_);
+    const Eigen::Vector2d hi = grid.center(cell).array() + (0.5 * grid.cell_size() + robot_radius_);
+    const int i0 = std::max(0, static_cast<int>(std::ceil((lo.x() - origin_.x()) / r - 0.5)));
+    const int j0 = std::max(0, static_cast<int>(std::ceil((lo.y() - origin_.y()) / r - 0.5)));
+    const int i1 = std::min(width_ - 1, static_cast<int>(std::floor((hi.x() - origin_.x()) / r - 0.5)));
+    const int j1 = std::min(height_ - 1, static_cast<int>(std::floor((hi.y() - origin_.y()) / r - 0.5)));
+    for (int j = j0; j <= j1; ++j) {
+      for (int i = i0; i <= i1; ++i) {
+        const auto k = static_cast<std::int32_t>(index(i, j));
+        if (learned_[k] == 0.0f && (state_[k] & kForbidden) == 0) stamped_.push_back(k);
+        learned_[k] = std::max(learned_[k], extra);  // where spreads overlap, the higher cost
+        if (forbid && (state_[k] & kForbidden) == 0) {
+          state_[k] |= kForbidden;
+          ++forbidden_count_;
+        }
+      }
+    }
+  });
+}
+
 void GridPlanner::clear_learned_cost() {
   for (const std::int32_t k : stamped_) {
     learned_[k] = 0.0f;
@@ -328,6 +363,29 @@ void GridPlanner::clear_learned_cost() {
   }
   stamped_.clear();
   forbidden_count_ = 0;
+}
+
+void GridPlanner::add_temporary_obstacle(const Eigen::Vector2d& p_W, double radius) {
+  const double reach = radius + inflation_radius_;
+  const double r = config_.resolution;
+  const int i0 = static_cast<int>(std::floor((p_W.x() - reach - origin_.x()) / r));
+  const int j0 = static_cast<int>(std::floor((p_W.y() - reach - origin_.y()) / r));
+  const int i1 = static_cast<int>(std::floor((p_W.x() + reach - origin_.x()) / r));
+  const int j1 = static_cast<int>(std::floor((p_W.y() + reach - origin_.y()) / r));
+  for (int j = std::max(j0, 0); j <= std::min(j1, height_ - 1); ++j) {
+    for (int i = std::max(i0, 0); i <= std::min(i1, width_ - 1); ++i) {
+      const Eigen::Vector2d centre = origin_ + r * Eigen::Vector2d(i + 0.5, j + 0.5);
+      const auto k = static_cast<std::int32_t>(index(i, j));
+      if ((centre - p_W).norm() > reach || (state_[k] & kBumped) != 0) continue;
+      state_[k] |= kBumped;
+      bumped_.push_back(k);
+    }
+  }
+}
+
+void GridPlanner::clear_temporary_obstacles() {
+  for (const std::int32_t k : bumped_) state_[k] &= ~kBumped;
+  bumped_.clear();
 }
 
 std::int32_t GridPlanner::cell_at(const Eigen::Vector2d& p_W) const {
@@ -549,12 +607,12 @@ PlanResult GridPlanner::plan(const Eigen::Vector2d& start, const Eigen::Vector2d
 
   bool found = false;
   result.status = PlanStatus::kOk;
-  if (forbidden_count_ == 0) {
+  if (forbidden_count_ == 0 && bumped_.empty()) {
     found = search(start_cell, goal_cell, kBlockedStatic, result.expanded);
   } else {
-    // A forbidden goal cannot be reached without forbidden cells: skip the search that would prove it.
-    if ((state_[goal_cell] & kForbidden) == 0)
-      found = search(start_cell, goal_cell, kBlockedStatic | kForbidden, result.expanded);
+    // An avoided goal cannot be reached without avoided cells: skip the search that would prove it.
+    if ((state_[goal_cell] & kAvoided) == 0)
+      found = search(start_cell, goal_cell, kBlockedStatic | kAvoided, result.expanded);
     if (!found) {
       found = search(start_cell, goal_cell, kBlockedStatic, result.expanded);
       result.status = PlanStatus::kOkThroughForbidden;

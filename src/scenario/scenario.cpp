@@ -442,6 +442,7 @@ class Reader {
     c.inflation_margin = node.get_in("inflation_margin", c.inflation_margin, 0.0, 10.0);
     c.v_weight = node.get_in("v_weight", c.v_weight, 0.0, 1000.0);
     c.forbid_above = node.get_in("forbid_above", c.forbid_above, 0.0, 1000.0);
+    c.bump_radius = node.get_in("bump_radius", c.bump_radius, 0.0, 10.0);
     node.finish();
     return c;
   }

@@ -141,7 +141,7 @@ TEST(Cli, CorruptMemoryExitsTwoAndWritesNothing) {
 // eq. 4.2 puts it from the robot's pose when it was sensed.
 TEST(Cli, TwoDayRunObeysTheRule) {
   const fs::path out = scratch("two_days");
-  const Result r = groundhog("run " + (kScenarios / "experiment1.yaml").string() +
+  const Result r = groundhog("run " + (kScenarios / "corridor.yaml").string() +
                              " --days 2 --quiet --out " + out.string());
   ASSERT_EQ(r.code, 0) << r.err;
   for (const char* file :
@@ -208,7 +208,7 @@ TEST(Cli, TwoDayRunObeysTheRule) {
 // A run continued from its own memory starts from what it learned.
 TEST(Cli, MemoryInContinuesLearning) {
   const fs::path dir = scratch("memory_chain");
-  const std::string scenario = (kScenarios / "experiment1.yaml").string();
+  const std::string scenario = (kScenarios / "corridor.yaml").string();
   ASSERT_EQ(groundhog("run " + scenario + " --quiet --out " + (dir / "a").string() + " --memory-out " +
                       (dir / "first.txt").string())
                 .code,

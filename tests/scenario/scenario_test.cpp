@@ -59,7 +59,7 @@ TEST(Scenario, OfficeWeekHasItsWorld) {
   ASSERT_TRUE(s.sim.world.map.has_value());
   EXPECT_EQ(s.sim.world.map->width(), 604);
   EXPECT_EQ(s.sim.world.crowd_flows.size(), 1u);
-  EXPECT_NEAR(s.sim.world.crowd_flows[0].spawn_rate, 0.1, 1e-12);  // 6 a minute
+  EXPECT_NEAR(s.sim.world.crowd_flows[0].spawn_rate, 0.5, 1e-12);  // 30 a minute
   ASSERT_EQ(s.sim.world.crowd_replays.size(), 1u);
   EXPECT_EQ(s.sim.world.crowd_replays[0].tracks.size(), 148u);
   EXPECT_EQ(s.sim.world.hazards.size(), 1u);

@@ -18,13 +18,19 @@ namespace groundhog::planning {
 /// The path planner's settings (docs/planning.md).
 struct PlannerConfig {
   double resolution = 0.1;  ///< planning cell size [m], finer than the 0.4 m conditioning grid
-  double inflation_margin =
-      0.05;  ///< kept clear beyond the robot's radius [m] (nav2's inscribed radius + margin)
+  /// Kept clear beyond the robot's radius [m] (nav2's inscribed radius + margin).
+  double inflation_margin = 0.05;
   /// Extra cost of a move per unit of V/100 of the conditioning cell it enters, as a multiple of the move's
   /// length: a cell of V = 100 costs (1 + v_weight) times its length.
   double v_weight = 4.0;
   /// Cells of V at or above this are forbidden unless no path exists without them; > 100 disables it.
   double forbid_above = 101.0;
+  /// Radius of the temporary obstacle a bump or a wheel drop leaves where it happened, for the rest of the
+  /// errand [m] (what a navigation stack's bumper and cliff layers do); 0 leaves it out.
+  double bump_radius = 0.1;
+  /// Spread each conditioning cell's learned cost over the planning cells within the robot's radius of it,
+  /// so that the robot's body, not only its centre, keeps out of a cell it learned to avoid.
+  bool spread_learned = true;
 };
 
 /// The first thing wrong with the settings ("resolution must be > 0"), or "" when they are sound.
@@ -32,8 +38,8 @@ std::string find_problem(const PlannerConfig& config);
 
 /// What a planning request came to. Expected outcomes, not errors.
 enum class PlanStatus {
-  kOk,                  ///< a path, avoiding forbidden cells
-  kOkThroughForbidden,  ///< a path, but only through cells whose V is above the threshold
+  kOk,                  ///< a path, avoiding forbidden cells and temporary obstacles
+  kOkThroughForbidden,  ///< a path, but only through forbidden cells or temporary obstacles
   kStartBlocked,        ///< the start is inside an obstacle or its inflation (and no free cell is near)
   kGoalBlocked,         ///< the goal is
   kNoPath,              ///< start and goal are not connected
@@ -74,6 +80,12 @@ class GridPlanner {
   /// Clears the learned cost and the forbidden cells.
   void clear_learned_cost();
 
+  /// Marks a short-lived obstacle, such as what a bumper just hit: planning cells within `radius` [m] of it
+  /// plus the inflation radius are avoided, like forbidden cells, unless no path exists without them. The
+  /// learned cost is untouched: this is what the robot knows now, not what it has learned.
+  void add_temporary_obstacle(const Eigen::Vector2d& p_W, double radius);
+  void clear_temporary_obstacles();
+
   /// Plans from start to goal [m], world frame. A start that lies in the inflation of an obstacle but not
   /// in the obstacle (the robot was pushed against a wall) is moved to the nearest free cell centre within
   /// the inflation radius; the path then still begins at the exact start.
@@ -103,10 +115,12 @@ class GridPlanner {
   static constexpr std::uint32_t kObstacle = 1;
   static constexpr std::uint32_t kInflated = 2;
   static constexpr std::uint32_t kForbidden = 4;
+  static constexpr std::uint32_t kBumped = 8;  // near a temporary obstacle
   static constexpr std::uint32_t kBlockedStatic = kObstacle | kInflated;
-  static constexpr std::uint32_t kFlagMask = 7;
-  static constexpr int kDirectionShift = 3;  // 3 bits: index into offsets_ of the move that reached the cell
-  static constexpr int kStampShift = 6;      // the search stamp, in the remaining 26 bits
+  static constexpr std::uint32_t kAvoided = kForbidden | kBumped;  // avoided unless there is no other way
+  static constexpr std::uint32_t kFlagMask = 15;
+  static constexpr int kDirectionShift = 4;  // 3 bits: index into offsets_ of the move that reached the cell
+  static constexpr int kStampShift = 7;      // the search stamp, in the remaining 25 bits
 
   struct QueueEntry {
     std::uint64_t key;  // the bits of f = g + heuristic, a double >= 0: they order as f does
@@ -127,15 +141,19 @@ class GridPlanner {
   // One A* search avoiding cells with any of `avoid` set; true when the goal was expanded.
   bool search(std::int32_t start, std::int32_t goal, std::uint32_t avoid, std::int64_t& expanded);
   void next_stamp();
+  // set_learned_cost with each cell's cost spread over the robot's radius around it.
+  void stamp_spread(const conditioning::Memory& memory, int layer);
 
   PlannerConfig config_;
   double inflation_radius_ = 0.0;
+  double robot_radius_ = 0.0;
   int width_ = 0;
   int height_ = 0;
   int stride_ = 0;  // width_ + 2
   Eigen::Vector2d origin_;
   std::vector<std::uint32_t> state_;        // padded, as above
   std::vector<float> learned_;              // padded
+  std::vector<std::int32_t> bumped_;        // cells marked kBumped
   std::vector<std::int32_t> stamped_;       // cells with a learned cost: clearing is as sparse as the memory
   std::vector<std::int32_t> column_cells_;  // set_learned_cost's conditioning column of each column, reused
   std::vector<std::int32_t> row_cells_;     // and row of each row
