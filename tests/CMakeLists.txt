@@ -6,6 +6,7 @@ function(groundhog_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPS;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_DEPS} GTest::gtest_main GTest::gmock)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE GROUNDHOG_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
                                              GROUNDHOG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   groundhog_target_defaults(${name})
@@ -62,8 +63,24 @@ add_dependencies(app_test groundhog)
 # The experiments of the thesis and the office week, checked from their outputs (label: regression).
 add_executable(regression_test regression/regression_test.cpp)
 target_link_libraries(regression_test PRIVATE GTest::gtest_main GTest::gmock)
+target_include_directories(regression_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(regression_test PRIVATE GROUNDHOG_BINARY="$<TARGET_FILE:groundhog>"
                                                    GROUNDHOG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 groundhog_target_defaults(regression_test)
 add_dependencies(regression_test groundhog)
 gtest_discover_tests(regression_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS regression TIMEOUT 600)
+
+# Reliability (issue 8): repeatable runs, crash-safe saving, bad input through the binary, the fuzz corpora.
+groundhog_test(reliability_test
+  SOURCES reliability/determinism_test.cpp reliability/crash_safety_test.cpp reliability/bad_input_test.cpp
+          reliability/fuzz_regression_test.cpp reliability/groundhog_process.cpp fuzz/fuzz_entries.cpp
+  DEPS groundhog::mission groundhog::scenario groundhog::io
+  LABELS reliability)
+target_compile_definitions(reliability_test PRIVATE GROUNDHOG_BINARY="$<TARGET_FILE:groundhog>")
+add_dependencies(reliability_test groundhog)
+
+# The soak (tools/soak.sh): weeks of the office under invariant checks; built always, run by hand, not by CTest.
+add_executable(groundhog_soak reliability/soak_main.cpp)
+target_link_libraries(groundhog_soak PRIVATE groundhog::mission groundhog::scenario)
+target_compile_definitions(groundhog_soak PRIVATE GROUNDHOG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+groundhog_target_defaults(groundhog_soak)

@@ -56,27 +56,34 @@ void RunPictures::on_progress(double t, const mission::DayStats& today) {
   if (scenario_.pictures.time_lapse_day == now.day + 1) film(t);
 }
 
+render::VMapPicture RunPictures::draw(int layer, std::int64_t day, Weekday weekday,
+                                      std::span<const sim::World::BoxState> boxes,
+                                      std::span<const sim::PersonState> people, const Pose2& robot,
+                                      int hour) const {
+  render::VMapScene scene(runner_.memory(), layer);
+  scene.world = &scenario_.sim.world;
+  scene.boxes = boxes;
+  scene.people = people;
+  scene.robot = robot;
+  scene.trail = trail_[hour];
+  scene.events = events_[hour];
+  scene.conditioning = scenario_.conditioning;
+  scene.scenario_name = scenario_.name;
+  scene.day = day;
+  scene.weekday = weekday;
+  render::VMapStyle style;
+  style.pixels_per_metre = scenario_.pictures.pixels_per_metre;
+  return render::render_v_map(scene, style);
+}
+
 void RunPictures::film(double t) {
   if (video_failed_ || t < next_frame_) return;
   const Stopwatch watch(seconds_);
-  const conditioning::Memory& memory = runner_.memory();
   const sim::Simulation& sim = runner_.simulation();
   const std::vector<sim::World::BoxState> boxes = sim.world().boxes();
   const WeekTime now = calendar_.at(t);
-  render::VMapScene scene(memory, memory.layer_of(now));
-  scene.world = &scenario_.sim.world;
-  scene.boxes = boxes;
-  scene.people = sim.world().people();
-  scene.robot = sim.true_pose();
-  scene.trail = trail_[now.hour()];
-  scene.events = events_[now.hour()];
-  scene.conditioning = scenario_.conditioning;
-  scene.scenario_name = scenario_.name;
-  scene.day = now.day;
-  scene.weekday = now.weekday;
-  render::VMapStyle style;
-  style.pixels_per_metre = scenario_.pictures.pixels_per_metre;
-  const render::VMapPicture picture = render::render_v_map(scene, style);
+  const render::VMapPicture picture = draw(runner_.memory().layer_of(now), now.day, now.weekday, boxes,
+                                           sim.world().people(), sim.true_pose(), now.hour());
   if (!video_.is_open()) {
     const std::filesystem::path path = folder_ / ("day" + std::to_string(now.day + 1) + ".mp4");
     if (!video_.open(path, picture.image.width, picture.image.height, scenario_.pictures.time_lapse_fps)) {
@@ -118,23 +125,13 @@ void RunPictures::draw_hour(const mission::DayStats& day, int hour) {
     const std::optional<Pose2> at = world.box_placement(static_cast<int>(i));
     if (at && box.window.active(middle)) boxes.push_back({static_cast<int>(i), *at, box.size});
   }
-  render::VMapScene scene(memory, memory.layer_of(day.weekday, hour));
-  scene.world = &scenario_.sim.world;
-  scene.boxes = boxes;
-  scene.trail = trail_[hour];
-  scene.events = events_[hour];
-  scene.robot = last_pose_[hour] ? *last_pose_[hour] : runner_.simulation().true_pose();
-  scene.conditioning = scenario_.conditioning;
-  scene.scenario_name = scenario_.name;
-  scene.day = day.day;
-  scene.weekday = day.weekday;
-  render::VMapStyle style;
-  style.pixels_per_metre = scenario_.pictures.pixels_per_metre;
+  const render::VMapPicture picture =
+      draw(memory.layer_of(day.weekday, hour), day.day, day.weekday, boxes, {},
+           last_pose_[hour] ? *last_pose_[hour] : runner_.simulation().true_pose(), hour);
   char name[64];
   std::snprintf(name, sizeof name, "day%lld_%s_h%02d.png", static_cast<long long>(day.day + 1),
                 std::string(weekday_name(day.weekday)).c_str(), hour);
-  io::write_file_atomically(folder_ / "vmaps" / name,
-                            render::encode_png(render::render_v_map(scene, style).image));
+  io::write_file_atomically(folder_ / "vmaps" / name, render::encode_png(picture.image));
 }
 
 void RunPictures::finish(const std::vector<mission::DayStats>& days,

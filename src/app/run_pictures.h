@@ -11,6 +11,7 @@
 #include <groundhog/mission/weekday_runner.h>
 #include <groundhog/render/learning_curve.h>
 #include <groundhog/render/time_lapse_writer.h>
+#include <groundhog/render/v_map.h>
 #include <groundhog/scenario/scenario.h>
 
 namespace groundhog::app {
@@ -36,6 +37,10 @@ class RunPictures : public mission::RunObserver {
 
  private:
   void draw_hour(const mission::DayStats& day, int hour);
+  // A V-map of a layer with the trail and events of an hour of today.
+  render::VMapPicture draw(int layer, std::int64_t day, Weekday weekday,
+                           std::span<const sim::World::BoxState> boxes,
+                           std::span<const sim::PersonState> people, const Pose2& robot, int hour) const;
   void film(double t);
 
   std::filesystem::path folder_;

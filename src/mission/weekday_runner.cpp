@@ -122,19 +122,11 @@ struct WeekdayRunner::Impl : conditioning::UpdateListener {
         case EventType::kHitRight:
           ++today.bumps;
           ++leg_bumps;
-          if (config.planner.bump_radius > 0.0) {
-            planner.add_temporary_obstacle(
-                conditioning::event_position(event.robot, event.type, config.conditioning),
-                config.planner.bump_radius);
-          }
+          mark_temporary_obstacle(event);
           break;
         case EventType::kDanger:
           ++today.dangers;
-          if (config.planner.bump_radius > 0.0) {  // a wheel drop marks the edge as a bump marks an obstacle
-            planner.add_temporary_obstacle(
-                conditioning::event_position(event.robot, event.type, config.conditioning),
-                config.planner.bump_radius);
-          }
+          mark_temporary_obstacle(event);  // a wheel drop marks the edge as a bump marks an obstacle
           break;
         case EventType::kApproach:
           ++today.approaches;
@@ -149,6 +141,12 @@ struct WeekdayRunner::Impl : conditioning::UpdateListener {
       }
       second_events.push_back(event);
     }
+  }
+
+  void mark_temporary_obstacle(const conditioning::Event& event) {
+    if (config.planner.bump_radius <= 0.0) return;
+    planner.add_temporary_obstacle(conditioning::event_position(event.robot, event.type, config.conditioning),
+                                   config.planner.bump_radius);
   }
 
   // Ticks at every whole second that time has reached.

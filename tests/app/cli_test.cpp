@@ -12,7 +12,12 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "support/output_files.h"
+
 namespace {
+
+using groundhog::testing::read_csv;
+using groundhog::testing::slurp;
 
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
@@ -32,13 +37,6 @@ fs::path scratch(const std::string& name) {
   return dir;
 }
 
-std::string slurp(const fs::path& file) {
-  std::ifstream in(file);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 // Runs the groundhog binary with arguments (already quoted where needed).
 Result groundhog(const std::string& args) {
   // CTest runs the cases in parallel: each gets files of its own.
@@ -54,27 +52,6 @@ Result groundhog(const std::string& args) {
   r.out = slurp(out);
   r.err = slurp(err);
   return r;
-}
-
-std::vector<std::map<std::string, std::string>> read_csv(const fs::path& file) {
-  std::ifstream in(file);
-  std::string line;
-  std::getline(in, line);
-  std::vector<std::string> header;
-  std::stringstream h(line);
-  for (std::string cell; std::getline(h, cell, ',');) header.push_back(cell);
-  std::vector<std::map<std::string, std::string>> rows;
-  while (std::getline(in, line)) {
-    std::map<std::string, std::string> row;
-    std::size_t start = 0;
-    for (const std::string& name : header) {
-      const std::size_t comma = std::min(line.find(',', start), line.size());
-      row[name] = line.substr(start, comma - start);
-      start = comma + 1;
-    }
-    rows.push_back(row);
-  }
-  return rows;
 }
 
 // --version prints the version and succeeds.
@@ -141,8 +118,8 @@ TEST(Cli, CorruptMemoryExitsTwoAndWritesNothing) {
 // eq. 4.2 puts it from the robot's pose when it was sensed.
 TEST(Cli, TwoDayRunObeysTheRule) {
   const fs::path out = scratch("two_days");
-  const Result r = groundhog("run " + (kScenarios / "corridor.yaml").string() +
-                             " --days 2 --quiet --out " + out.string());
+  const Result r =
+      groundhog("run " + (kScenarios / "corridor.yaml").string() + " --days 2 --quiet --out " + out.string());
   ASSERT_EQ(r.code, 0) << r.err;
   for (const char* file :
        {"updates.csv", "events.csv", "days.csv", "errands.csv", "summary.json", "memory.txt"}) {

@@ -10,42 +10,19 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "support/output_files.h"
+
 namespace {
+
+using groundhog::testing::read_csv;
+using groundhog::testing::slurp;
 
 namespace fs = std::filesystem;
 
 const fs::path kScenarios = fs::path(GROUNDHOG_SOURCE_DIR) / "scenarios";
 const fs::path kGolden = fs::path(GROUNDHOG_SOURCE_DIR) / "tests" / "golden";
 
-using Row = std::map<std::string, std::string>;
-
-std::string slurp(const fs::path& file) {
-  std::ifstream in(file);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-std::vector<Row> read_csv(const fs::path& file) {
-  std::ifstream in(file);
-  std::string line;
-  std::getline(in, line);
-  std::vector<std::string> header;
-  std::stringstream h(line);
-  for (std::string cell; std::getline(h, cell, ',');) header.push_back(cell);
-  std::vector<Row> rows;
-  while (std::getline(in, line)) {
-    Row row;
-    std::size_t start = 0;
-    for (const std::string& name : header) {
-      const std::size_t comma = std::min(line.find(',', start), line.size());
-      row[name] = line.substr(start, comma - start);
-      start = comma + 1;
-    }
-    rows.push_back(row);
-  }
-  return rows;
-}
+using Row = groundhog::testing::CsvRow;
 
 // Runs a scenario into a fresh folder and returns it.
 fs::path run(const std::string& scenario, const std::string& name, const std::string& args = "") {

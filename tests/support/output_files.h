@@ -1,0 +1,46 @@
+#pragma once
+
+// Reading a run's output files back in tests.
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace groundhog::testing {
+
+/// A CSV row by column name.
+using CsvRow = std::map<std::string, std::string>;
+
+inline std::string slurp(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+/// The rows of a CSV file with a header line (the outputs have no quoted fields).
+inline std::vector<CsvRow> read_csv(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> header;
+  std::stringstream h(line);
+  for (std::string cell; std::getline(h, cell, ',');) header.push_back(cell);
+  std::vector<CsvRow> rows;
+  while (std::getline(in, line)) {
+    CsvRow row;
+    std::size_t start = 0;
+    for (const std::string& name : header) {
+      const std::size_t comma = std::min(line.find(',', start), line.size());
+      row[name] = line.substr(start, comma - start);
+      start = comma + 1;
+    }
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+}  // namespace groundhog::testing
