@@ -14,6 +14,8 @@ namespace {
 
 // Bytes gathered before a write(2).
 constexpr std::size_t kBufferSize = 1 << 16;
+// The largest input file read: a 16-bit map of the largest size the map loader accepts fits well within it.
+constexpr std::uintmax_t kMaxReadSize = std::uintmax_t{1} << 30;
 
 [[noreturn]] void fail(const std::filesystem::path& path, const char* what) {
   throw std::runtime_error("cannot write " + path.string() + ": " + what + ": " + std::strerror(errno));
@@ -81,6 +83,16 @@ std::string read_file(const std::filesystem::path& path) {
   std::error_code error;
   if (std::filesystem::is_directory(path, error))
     throw InputError(path.string() + ": is a directory, not a file");
+  // A device or a pipe could be read without end.
+  const auto status = std::filesystem::status(path, error);
+  if (!error && std::filesystem::exists(status) && !std::filesystem::is_regular_file(status)) {
+    throw InputError(path.string() + ": not a regular file");
+  }
+  const auto size = std::filesystem::file_size(path, error);
+  if (!error && size > kMaxReadSize) {
+    throw InputError(path.string() + ": too large (" + std::to_string(size >> 20) + " MiB; at most " +
+                     std::to_string(kMaxReadSize >> 20) + " MiB are read)");
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path.string() + ": cannot open: " + std::strerror(errno));
   std::ostringstream buffer;

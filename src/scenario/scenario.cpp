@@ -22,6 +22,8 @@ using io::StrictNode;
 constexpr std::int64_t kMaxDays = 100'000;
 constexpr std::int64_t kMaxRays = 1'000;
 constexpr std::int64_t kMaxGridCellsPerSide = 1'000'000;
+// The planner's dense grid costs about 20 bytes a cell: 10^8 cells is 2 GB, a 1 km x 1 km world at 0.1 m.
+constexpr double kMaxPlanningCells = 1e8;
 
 class Reader {
  public:
@@ -53,6 +55,7 @@ class Reader {
                                                        : default_grid(s, s.conditioning.event_distance);
     if (conditioning) conditioning->finish();
     root.finish();
+    check_planning_size(s, root);
     return s;
   }
 
@@ -64,6 +67,7 @@ class Reader {
       node.fail("file not found: " + path.string() +
                 (path.is_absolute() ? "" : " (relative to the scenario's folder)"));
     }
+    if (!std::filesystem::is_regular_file(resolved)) node.fail("not a regular file: " + path.string());
     return resolved;
   }
 
@@ -531,6 +535,26 @@ class Reader {
     if (cols > kMaxGridCellsPerSide || rows > kMaxGridCellsPerSide) node.fail("the grid is too large");
     node.finish();
     return conditioning::Grid(o, cell, static_cast<std::int32_t>(cols), static_cast<std::int32_t>(rows));
+  }
+
+  // The path planner keeps a dense grid over the conditioning grid and the map: refuse one that would not
+  // fit.
+  static void check_planning_size(const Scenario& s, const StrictNode& root) {
+    const conditioning::Grid& g = s.grid;
+    Eigen::AlignedBox2d box(g.origin(), g.origin() + g.cell_size() * Eigen::Vector2d(g.cols(), g.rows()));
+    if (s.sim.world.map) {
+      box.extend(s.sim.world.map->origin());
+      box.extend(s.sim.world.map->origin() + s.sim.world.map->size());
+    }
+    const Eigen::Vector2d cells = (box.sizes() / s.planner.resolution).array().ceil();
+    const double count = cells.x() * cells.y();
+    if (count > kMaxPlanningCells) {
+      root.fail("the world is too large for the path planner: its grid would have " +
+                std::to_string(static_cast<long long>(count)) + " cells of " +
+                io::format_number(s.planner.resolution) + " m, at most " +
+                std::to_string(static_cast<long long>(kMaxPlanningCells)) +
+                " fit (give planner.resolution a coarser value, or conditioning.grid a smaller size)");
+    }
   }
 
   // Everything the robot can reach or sense: the map, walls, obstacles, boxes, hazards, routes, places.
