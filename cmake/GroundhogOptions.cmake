@@ -3,10 +3,17 @@
 add_library(groundhog_build_flags INTERFACE)
 # Same floating point from build to build: no fused multiply-add contraction.
 target_compile_options(groundhog_build_flags INTERFACE -ffp-contract=off)
+# ASan and UBSan; UBSan stops at the first report. float-cast-overflow (a double out of range converted to an
+# integer) is part of clang's "undefined" but not of GCC's, so it is named to make both check the same.
 if(GROUNDHOG_SANITIZE)
   target_compile_options(groundhog_build_flags INTERFACE
-    -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
-  target_link_options(groundhog_build_flags INTERFACE -fsanitize=address,undefined)
+    -fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=undefined,float-cast-overflow
+    -fno-omit-frame-pointer)
+  target_link_options(groundhog_build_flags INTERFACE -fsanitize=address,undefined,float-cast-overflow)
+endif()
+# The fuzzers' coverage feedback needs every groundhog library instrumented, not only the fuzz targets.
+if(GROUNDHOG_BUILD_FUZZERS)
+  target_compile_options(groundhog_build_flags INTERFACE -fsanitize=fuzzer-no-link)
 endif()
 
 # Warnings stay private to each target so that consumers of the library are not forced into them.
@@ -15,6 +22,11 @@ function(groundhog_target_defaults target)
                                            -Wno-sign-conversion)
   if(GROUNDHOG_WARNINGS_AS_ERRORS)
     target_compile_options(${target} PRIVATE -Werror)
+  endif()
+  # GCC 12's -Wrestrict misfires on std::string copies once ASan instruments them (impossible sizes such as
+  # 9223372036854775810 bytes in basic_string::_M_replace); the normal build keeps the warning.
+  if(GROUNDHOG_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    target_compile_options(${target} PRIVATE -Wno-restrict)
   endif()
   target_link_libraries(${target} PRIVATE $<BUILD_INTERFACE:groundhog_build_flags>)
 endfunction()

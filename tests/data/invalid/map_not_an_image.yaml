@@ -1,0 +1,5 @@
+# error: $FILE.d/depot.png: not an image map_server can read
+robot:
+  start: [1.0, 1.0, 0]
+world:
+  map: map_not_an_image.yaml.d/map.yaml

@@ -1,0 +1,5 @@
+# error: $FILE.d/depot.pgm: map too large: 400000 x 300000 pixels (at most 100000000)
+robot:
+  start: [1.0, 1.0, 0]
+world:
+  map: map_too_large.yaml.d/map.yaml

@@ -1,0 +1,5 @@
+# error: $FILE:4:4: YAML syntax error: end of sequence flow not found
+robot:
+  start: [1.0, 1.0, 0
+run:
+  days: 2

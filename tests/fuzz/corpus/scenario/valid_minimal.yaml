@@ -1,0 +1,1 @@
+robot: {start: [1, 1]}

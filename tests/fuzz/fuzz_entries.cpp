@@ -1,0 +1,64 @@
+#include "fuzz_entries.h"
+
+#include <cmath>
+#include <stdexcept>
+
+#include <groundhog/io/map_server.h>
+#include <groundhog/io/memory_file.h>
+#include <groundhog/io/trajectory_file.h>
+#include <groundhog/scenario/scenario.h>
+
+namespace groundhog::fuzz {
+namespace {
+
+// A broken invariant: not InputError, so the fuzzer reports it as a crash and the regression test fails.
+void require(bool condition, const char* what) {
+  if (!condition) throw std::logic_error(what);
+}
+
+}  // namespace
+
+void scenario_entry(const std::string& bytes, const std::filesystem::path& anchor) {
+  const scenario::Scenario s = scenario::parse_scenario(bytes, anchor);
+  const mission::RunConfig run = scenario::run_config(s);
+  require(run.days >= 1, "a loaded scenario runs at least one day");
+  require(run.grid.cell_size() > 0.0 && std::isfinite(run.grid.cell_size()), "the grid's cell size is sound");
+  require(run.grid.origin().allFinite(), "the grid's origin is finite");
+  require(std::isfinite(run.start_time), "the start time is finite");
+}
+
+void memory_entry(const std::string& bytes) {
+  const conditioning::Memory memory = io::parse_memory(bytes, "fuzz.txt");
+  const std::string text = io::format_memory(memory);
+  const conditioning::Memory again = io::parse_memory(text, "formatted");
+  require(again == memory, "a memory saved and loaded again is the same memory");
+  require(io::format_memory(again) == text, "a memory saved twice gives the same text");
+}
+
+void map_image_entry(const std::string& bytes) {
+  io::MapMetadata metadata;
+  metadata.image = "fuzz.pgm";
+  const OccupancyGrid grid = io::decode_map_image(bytes, metadata, "fuzz.pgm");
+  require(grid.width() >= 1 && grid.height() >= 1, "a decoded map has at least one pixel");
+  require(
+      grid.cells().size() == static_cast<std::size_t>(grid.width()) * static_cast<std::size_t>(grid.height()),
+      "a decoded map has a cell for each pixel");
+}
+
+void trajectory_entry(const std::string& bytes) {
+  const std::vector<sim::PedestrianTrack> tracks = io::parse_trajectories(bytes, "fuzz.txt");
+  require(!tracks.empty(), "a loaded recording has a track");
+  for (std::size_t i = 0; i < tracks.size(); ++i) {
+    const sim::PedestrianTrack& track = tracks[i];
+    require(i == 0 || tracks[i - 1].id < track.id, "tracks are sorted by pedestrian id");
+    require(!track.t.empty() && track.t.size() == track.p.size(), "a track has as many times as positions");
+    for (std::size_t k = 0; k < track.t.size(); ++k) {
+      require(std::isfinite(track.t[k]) && track.t[k] >= 0.0, "sample times are finite and not negative");
+      // Not strictly: frame ids 2^50 apart may round to one time, which the replay refuses later.
+      require(k == 0 || track.t[k - 1] <= track.t[k], "sample times do not decrease");
+      require(track.p[k].allFinite(), "positions are finite");
+    }
+  }
+}
+
+}  // namespace groundhog::fuzz
