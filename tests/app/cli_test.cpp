@@ -114,6 +114,25 @@ TEST(Cli, CorruptMemoryExitsTwoAndWritesNothing) {
   EXPECT_FALSE(fs::exists(dir / "out"));
 }
 
+// render redraws a saved memory over its scenario, and refuses a corrupt one with exit 2, drawing nothing.
+TEST(Cli, RenderDrawsAMemoryAndRefusesACorruptOne) {
+  const fs::path dir = scratch("render");
+  const std::string scenario = (kScenarios / "corridor.yaml").string();
+  ASSERT_EQ(groundhog("run " + scenario + " --quiet --out " + (dir / "run").string()).code, 0);
+  const Result ok = groundhog("render " + (dir / "run" / "memory.txt").string() + " --scenario " + scenario +
+                              " --out " + (dir / "pictures").string());
+  EXPECT_EQ(ok.code, 0) << ok.err;
+  EXPECT_TRUE(fs::exists(dir / "pictures" / "vmap_h10.png"));
+  std::ofstream(dir / "corrupt.txt")
+      << "groundhog-memory 1\ngrid 0 0 0.4 10 10\nkeying hour_of_day\nlayer 10\n"
+         "cell 3 5 150 hit_left\nend 1\n";
+  const Result bad = groundhog("render " + (dir / "corrupt.txt").string() + " --scenario " + scenario +
+                               " --out " + (dir / "none").string());
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_THAT(bad.err, HasSubstr("corrupt.txt:5: V must be in 0..100, not 150"));
+  EXPECT_FALSE(fs::exists(dir / "none"));
+}
+
 // A two-day run writes every output; every updates.csv row obeys Rescorla-Wagner, and every event lies where
 // eq. 4.2 puts it from the robot's pose when it was sensed.
 TEST(Cli, TwoDayRunObeysTheRule) {
