@@ -527,10 +527,13 @@ class Reader {
     } else if (origin) {
       // Cover the world from the given origin.
       const Eigen::AlignedBox2d bounds = world_bounds(s);
-      cols =
-          std::max<std::int64_t>(1, static_cast<std::int64_t>(std::ceil((bounds.max().x() - o.x()) / cell)));
-      rows =
-          std::max<std::int64_t>(1, static_cast<std::int64_t>(std::ceil((bounds.max().y() - o.y()) / cell)));
+      // As doubles first: an origin far away must not overflow the integer cast.
+      const double fx = std::ceil((bounds.max().x() - o.x()) / cell);
+      const double fy = std::ceil((bounds.max().y() - o.y()) / cell);
+      if (!(fx >= 1.0 && fy >= 1.0)) node.fail("the grid's origin lies beyond the world: give its size too");
+      if (!(fx <= kMaxGridCellsPerSide && fy <= kMaxGridCellsPerSide)) node.fail("the grid is too large");
+      cols = static_cast<std::int64_t>(fx);
+      rows = static_cast<std::int64_t>(fy);
     }
     if (cols > kMaxGridCellsPerSide || rows > kMaxGridCellsPerSide) node.fail("the grid is too large");
     node.finish();
@@ -548,11 +551,10 @@ class Reader {
     }
     const Eigen::Vector2d cells = (box.sizes() / s.planner.resolution).array().ceil();
     const double count = cells.x() * cells.y();
-    if (count > kMaxPlanningCells) {
+    if (!(count <= kMaxPlanningCells)) {  // also when the count is not finite
       root.fail("the world is too large for the path planner: its grid would have " +
-                std::to_string(static_cast<long long>(count)) + " cells of " +
-                io::format_number(s.planner.resolution) + " m, at most " +
-                std::to_string(static_cast<long long>(kMaxPlanningCells)) +
+                io::format_number(count) + " cells of " + io::format_number(s.planner.resolution) +
+                " m, at most " + std::to_string(static_cast<long long>(kMaxPlanningCells)) +
                 " fit (give planner.resolution a coarser value, or conditioning.grid a smaller size)");
     }
   }

@@ -74,21 +74,15 @@ std::string refusal(const fs::path& file, const Entry& entry) {
 }
 
 // A grid origin given far from the world, without a size, is refused.
-// DISABLED: undefined behaviour (clang's UBSan: "2.5e+300 is outside the range of representable values of
-// type 'long'", src/scenario/scenario.cpp, Reader::read_grid, where cols and rows are computed from the
-// origin): the double is cast to std::int64_t before it is compared with kMaxGridCellsPerSide. On x86 the
-// cast gives INT64_MIN, std::max makes it 1, and a 1 x 3 grid that covers nothing of the world is accepted.
-TEST(FuzzFound, DISABLED_FarGridOriginIsRefused) {
+// (Found by the fuzzer: the columns were cast to an integer before the range check, undefined behaviour.)
+TEST(FuzzFound, FarGridOriginIsRefused) {
   const std::string message = refusal(kFuzz / "crashes" / "scenario" / "grid_origin_far_away.yaml", scenario);
   EXPECT_NE(message.find("conditioning.grid"), std::string::npos) << "got: '" << message << "'";
 }
 
 // A grid whose planning raster would have more cells than a double counts is refused with a sound count.
-// DISABLED: undefined behaviour (src/scenario/scenario.cpp, Reader::check_planning_size): the count is
-// infinite for 1000000 x 1000000 cells of 1e300 m, and static_cast<long long>(count) is out of range; on
-// x86 the message then says "its grid would have -9223372036854775808 cells". Compare as doubles and print
-// with io::format_number.
-TEST(FuzzFound, DISABLED_PlanningCellCountIsSound) {
+// (Found by the fuzzer: an infinite count was cast to an integer for the message.)
+TEST(FuzzFound, PlanningCellCountIsSound) {
   const std::string message =
       refusal(kFuzz / "crashes" / "scenario" / "planning_cells_overflow.yaml", scenario);
   EXPECT_NE(message.find("too large for the path planner"), std::string::npos) << "got: '" << message << "'";
