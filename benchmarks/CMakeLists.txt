@@ -1,4 +1,6 @@
 find_package(benchmark REQUIRED)
+find_package(box2d 2.4 REQUIRED)
+find_package(OpenCVHeadless 4 REQUIRED COMPONENTS core imgproc imgcodecs)
 
 # groundhog_benchmark(NAME SOURCES ... DEPS ...)
 function(groundhog_benchmark name)
@@ -9,9 +11,28 @@ function(groundhog_benchmark name)
   groundhog_target_defaults(${name})
 endfunction()
 
-groundhog_benchmark(conditioning_bench SOURCES conditioning_bench.cpp DEPS groundhog::conditioning benchmark::benchmark_main)
-groundhog_benchmark(sim_bench SOURCES sim_bench.cpp DEPS groundhog::scenario)
+# What the benchmark programs share: measuring helpers, the scenes, the mission-like drive loop and its
+# bare-Box2D twin.
+add_library(groundhog_bench_support STATIC bench_util.cpp bench_scenes.cpp comparison.cpp depth_prototype.cpp
+                                            drive_loop.cpp)
+target_link_libraries(groundhog_bench_support PUBLIC groundhog::scenario groundhog::mission PRIVATE box2d::box2d)
+target_compile_definitions(groundhog_bench_support PRIVATE GROUNDHOG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+groundhog_target_defaults(groundhog_bench_support)
+
+groundhog_benchmark(conditioning_bench SOURCES conditioning_bench.cpp DEPS groundhog::conditioning groundhog_bench_support)
+groundhog_benchmark(sim_bench SOURCES sim_bench.cpp DEPS groundhog_bench_support)
 
 # Boost.Graph's astar_search is the planner's yardstick: header-only; the component only checks it is installed.
 find_package(Boost 1.74 REQUIRED COMPONENTS graph)
 groundhog_benchmark(planner_bench SOURCES planner_bench.cpp DEPS groundhog::planning groundhog::io Boost::headers)
+groundhog_benchmark(weekday_bench SOURCES weekday_bench.cpp DEPS groundhog_bench_support)
+groundhog_benchmark(scaling_bench SOURCES scaling_bench.cpp DEPS groundhog_bench_support)
+
+# Draws the scaling CSVs as the PNG plots of docs/benchmarks/.
+add_executable(bench_plot bench_plot.cpp)
+target_link_libraries(bench_plot PRIVATE OpenCV::core OpenCV::imgproc OpenCV::imgcodecs)
+groundhog_target_defaults(bench_plot)
+
+# Every benchmark program, for tools/bench.sh to build in one go (the tool and the tests are not needed).
+add_custom_target(groundhog_benchmarks)
+add_dependencies(groundhog_benchmarks conditioning_bench planner_bench sim_bench weekday_bench scaling_bench bench_plot)

@@ -1,13 +1,23 @@
-// The once-a-second conditioning tick with 1, 10 and 1000 buffered events.
+// The once-a-second conditioning tick with 0, 1, 10 and 1000 buffered events, over the depot's extent.
+// Ends with the cost of a tick and of an event in it:
+//   figure tick_ns_0_events X ns       a tick with no event (the robot's cell lowered, if it holds V)
+//   figure tick_ns_per_event_10 X ns   a tick of 10 events over 10, and of 1000 over 1000
+#include <cstdio>
 #include <random>
+#include <string>
 #include <vector>
 
 #include <benchmark/benchmark.h>
 
 #include <groundhog/conditioning/conditioning_unit.h>
 
+#include "bench_util.h"
+#include "median_reporter.h"
+
 namespace groundhog::conditioning {
 namespace {
+
+constexpr int kRepetitions = 5;
 
 void BM_Tick(benchmark::State& state) {
   const auto event_count = static_cast<int>(state.range(0));
@@ -37,8 +47,33 @@ void BM_Tick(benchmark::State& state) {
     s = (s + 1) % kSets;
   }
   state.SetItemsProcessed(state.iterations() * event_count);
+  state.counters["cells"] = static_cast<double>(unit.memory().cell_count());
 }
-BENCHMARK(BM_Tick)->Arg(1)->Arg(10)->Arg(1000);
+BENCHMARK(BM_Tick)
+    ->Arg(0)
+    ->Arg(1)
+    ->Arg(10)
+    ->Arg(1000)
+    ->Repetitions(kRepetitions)
+    ->ReportAggregatesOnly(true)
+    ->UseRealTime();
+
+int run(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  bench::MedianReporter reporter;
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+  bench::print_figure("tick_ns_0_events", reporter.time("BM_Tick/0"), "ns");
+  bench::print_figure("tick_ns_1_event", reporter.time("BM_Tick/1"), "ns");
+  for (const int n : {10, 1000}) {
+    bench::print_figure("tick_ns_per_event_" + std::to_string(n),
+                        reporter.time("BM_Tick/" + std::to_string(n)) / n, "ns");
+  }
+  benchmark::Shutdown();
+  return 0;
+}
 
 }  // namespace
 }  // namespace groundhog::conditioning
+
+int main(int argc, char** argv) { return groundhog::conditioning::run(argc, argv); }

@@ -1,0 +1,51 @@
+// The worlds the benchmarks measure: office_week as shipped, an open floor with a crowd of a chosen size, and
+// generated buildings up to 1 km across.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include <groundhog/conditioning/memory.h>
+#include <groundhog/mission/weekday_runner.h>
+#include <groundhog/scenario/scenario.h>
+
+namespace groundhog::bench {
+
+/// The shipped scenario scenarios/office_week.yaml, read as the command line reads it.
+scenario::Scenario office_week();
+
+/// A drive for DriveLoop: the run's settings, when it starts, and the goals the robot visits in turn from
+/// the robot's start pose.
+struct DriveTask {
+  std::string name;
+  mission::RunConfig config;
+  double start_time = 0.0;  ///< [s] since midnight of day 0
+  std::vector<Eigen::Vector2d> goals;
+};
+
+/// office_week from the dock on day `day` at `time_of_day` [s]: at 08:30 through the entrance hall where
+/// the replayed zara01 crowd walks, at 12:15 past the lunch crowd's aisle.
+DriveTask office_drive(std::int64_t day, double time_of_day);
+
+/// A free 40 m x 40 m floor crossed by eight crowd flows (four along x, four along y) whose rates put
+/// `people` people on it on average, the robot driving between its corners through them. The drive starts
+/// an hour after the flows began, when the number present has settled.
+DriveTask crowd_floor(int people);
+/// The flows' speed, for working out their rates: the mean time a walker takes per metre [s/m].
+double crowd_seconds_per_metre();
+
+/// A generated building `side` metres square: rooms 10 m across with walls 0.5 m thick, a 2 m door in the
+/// middle of every wall between two rooms, and a block of furniture in each room; the map's cells are
+/// 0.5 m. The robot drives between the centres of the four rooms in the lower-left corner, whatever the
+/// size, so that what changes with the size is the world and not the errands.
+DriveTask generated_building(double side, std::uint64_t seed);
+
+/// A memory over `grid` whose every layer holds `cells_per_layer` cells (or every cell of the grid, if
+/// fewer) at random places, with V between 1 and 100 and one entry each.
+conditioning::Memory filled_memory(const conditioning::Grid& grid, conditioning::LayerKeying keying,
+                                   std::int64_t cells_per_layer, std::uint64_t seed);
+
+}  // namespace groundhog::bench

@@ -1,0 +1,53 @@
+// One drive recorded, then timed at four depths in interleaved repetitions: the full step (DriveLoop),
+// Simulation::step, World::step and bare Box2D.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "bench_scenes.h"
+#include "drive_loop.h"
+
+namespace groundhog::bench {
+
+enum Level { kFull, kSimulation, kWorld, kBox2D, kLevelCount };
+const char* level_name(Level level);
+
+struct Comparison {
+  std::string name;
+  Recording recording;
+  std::size_t steps = 0;
+  /// [s] for each level and repetition, of steps 1 to steps - 1 (the first is part of building the world);
+  /// empty for a level left out.
+  std::array<std::vector<double>, kLevelCount> seconds;
+  /// The same in CPU time of the thread [s].
+  std::array<std::vector<double>, kLevelCount> cpu_seconds;
+  /// [m] how far each replay's robot ends from the recorded drive's (0: the same motion, bit for bit).
+  std::array<double, kLevelCount> deviation{};
+  std::int64_t plans = 0;
+  std::int64_t events = 0;
+  std::int64_t arrivals = 0;
+  int static_fixtures = 0;
+  double setup_seconds = 0.0;  ///< building the first DriveLoop (world, planner) and its first step [s]
+
+  /// Median over the repetitions of one step [s], in wall and in CPU time.
+  double step_seconds(Level level) const;
+  double cpu_step_seconds(Level level) const;
+  /// Median over the repetitions of the ratio level / bare Box2D within each, in wall or CPU time.
+  double ratio(Level level) const;
+  double cpu_ratio(Level level) const;
+};
+
+/// Records `steps` steps of the task's drive, then times `repetitions` rounds of the chosen levels, each
+/// round running them in a rotating order, after one warm-up round that is not counted when `warm_up`.
+/// Every level is timed over the same steps, 1 to steps - 1, on a freshly built world.
+Comparison compare(const DriveTask& task, std::size_t steps, int repetitions,
+                   const std::vector<Level>& levels = {kFull, kSimulation, kWorld, kBox2D},
+                   bool warm_up = true);
+
+/// Median over the repetitions of (sum over the comparisons of a level's time) / (sum of bare Box2D's).
+double pooled_ratio(const std::vector<Comparison>& comparisons, Level level, bool cpu = false);
+
+}  // namespace groundhog::bench

@@ -1,0 +1,299 @@
+#include "drive_loop.h"
+
+#include <cmath>
+
+#include <box2d/box2d.h>
+
+#include <groundhog/sim/static_geometry.h>
+
+namespace groundhog::bench {
+namespace {
+
+// As World builds its bodies (src/sim/world.cpp): Box2D's recommended iterations, friction 0.3, no bounce.
+constexpr int kVelocityIterations = 8;
+constexpr int kPositionIterations = 3;
+constexpr float kFriction = 0.3f;
+
+b2Vec2 to_b2(const Eigen::Vector2d& p) { return {static_cast<float>(p.x()), static_cast<float>(p.y())}; }
+Eigen::Vector2d from_b2(const b2Vec2& p) { return {p.x, p.y}; }
+
+b2Fixture* add_fixture(b2Body* body, const b2Shape& shape, float density = 0.0f) {
+  b2FixtureDef def;
+  def.shape = &shape;
+  def.density = density;
+  def.friction = kFriction;
+  def.restitution = 0.0f;
+  return body->CreateFixture(&def);
+}
+
+// The runner's planning grid covers the conditioning grid and the map (WeekdayRunner::Impl::planning_bounds).
+Eigen::AlignedBox2d planning_bounds(const mission::RunConfig& c) {
+  const conditioning::Grid& g = c.grid;
+  Eigen::AlignedBox2d box(g.origin(), g.origin() + g.cell_size() * Eigen::Vector2d(g.cols(), g.rows()));
+  if (c.sim.world.map) {
+    box.extend(c.sim.world.map->origin());
+    box.extend(c.sim.world.map->origin() + c.sim.world.map->size());
+  }
+  return box;
+}
+
+}  // namespace
+
+double Recording::mean_people() const {
+  if (steps() == 0) return 0.0;
+  return static_cast<double>(people.size()) / static_cast<double>(steps());
+}
+
+DriveLoop::DriveLoop(const DriveTask& task, std::optional<conditioning::Memory> memory)
+    : goals_(task.goals),
+      conditioning_enabled_(task.config.conditioning_enabled),
+      grid_(task.config.grid),
+      leg_timeout_(task.config.missions.errand_timeout),
+      leg_start_(task.start_time),
+      calendar_(task.config.calendar),
+      sim_(task.config.sim, task.config.seed, calendar_, task.start_time),
+      unit_(task.config.conditioning,
+            memory ? std::move(*memory)
+                   : conditioning::Memory(task.config.grid, task.config.conditioning.keying)),
+      planner_(planning::rasterize_static_world(task.config.sim.world, planning_bounds(task.config),
+                                                task.config.planner.resolution),
+               task.config.sim.robot.radius, task.config.planner),
+      follower_(task.config.follower),
+      next_tick_(std::ceil(task.start_time)) {
+  unit_.set_listener(this);
+  last_position_ = sim_.true_pose().p_W;
+  plan();
+}
+
+DriveLoop::~DriveLoop() = default;
+
+void DriveLoop::on_update(const conditioning::Update& update) {
+  ++updates_;
+  if (update.layer != planned_layer_) return;
+  learned_dirty_ = true;
+  for (const Eigen::Vector2d& p : follower_.remaining()) {
+    if (grid_.cell_of(p) == update.cell) {
+      replan_wanted_ = true;
+      break;
+    }
+  }
+}
+
+void DriveLoop::plan() {
+  const int layer = unit_.memory().layer_of(sim_.now());
+  if (learned_dirty_ || (conditioning_enabled_ && layer != planned_layer_)) {
+    if (conditioning_enabled_) {
+      planned_layer_ = layer;
+      planner_.set_learned_cost(unit_.memory(), planned_layer_);
+    }
+    learned_dirty_ = false;
+  }
+  const planning::PlanResult result = planner_.plan(sim_.pose().p_W, goals_[goal_]);
+  ++plans_;
+  replan_wanted_ = false;
+  has_path_ = result.ok();
+  if (has_path_) follower_.set_path(result.path);
+}
+
+void DriveLoop::step(Recording* recording) {
+  const bool arrived = has_path_ && follower_.reached() && !sim_.reflex_active();
+  if (arrived || sim_.time() - leg_start_ >= leg_timeout_) {
+    arrivals_ += arrived ? 1 : 0;
+    goal_ = (goal_ + 1) % goals_.size();
+    leg_start_ = sim_.time();
+    plan();
+  }
+  const sim::DriveCommand command = has_path_ ? follower_.command(sim_.pose()) : sim::DriveCommand{};
+  const double second = next_tick_;
+  sim_.step(command);
+  const Eigen::Vector2d p = sim_.true_pose().p_W;
+  distance_ += (p - last_position_).norm();
+  last_position_ = p;
+  for (const conditioning::Event& event : sim_.events()) {
+    ++events_;
+    second_events_.push_back(event);
+  }
+  const std::int64_t hour_before = calendar_.at(next_tick_ - 1.0).absolute_hour();
+  while (sim_.time() + 1e-9 >= next_tick_) {
+    if (conditioning_enabled_) unit_.tick({calendar_.at(next_tick_), sim_.pose(), second_events_});
+    second_events_.clear();
+    next_tick_ += 1.0;
+  }
+  if (calendar_.at(next_tick_ - 1.0).absolute_hour() != hour_before) replan_wanted_ = true;
+  const bool reflex_over = sim_.take_reflex_finished();
+  if (reflex_over || (!sim_.reflex_active() && (replan_wanted_ || (!has_path_ && next_tick_ != second))))
+    plan();
+  if (recording != nullptr) {
+    recording->wanted.push_back(command);
+    recording->executed.push_back(sim_.world().robot_command());
+    record(*recording);
+  }
+}
+
+void DriveLoop::start_recording(Recording& recording) {
+  recording = Recording{};
+  slot_of_.clear();
+  present_.clear();
+  last_seen_.clear();
+  record_step_ = 0;
+  for (const sim::PersonState& person : sim_.world().people()) {
+    const auto slot = static_cast<std::uint32_t>(slot_of_.size());
+    slot_of_.emplace(person.id, slot);
+    last_seen_.push_back(0);
+    present_.push_back(slot);
+    recording.initial.push_back({slot, true, person.p_W, person.p_W, person.radius});
+  }
+  recording.people_begin.push_back(0);
+  recording.gone_begin.push_back(0);
+}
+
+void DriveLoop::record(Recording& recording) {
+  ++record_step_;
+  const double dt = sim_.config().time_step;
+  std::vector<std::uint32_t> now;
+  for (const sim::PersonState& person : sim_.world().people()) {
+    const auto [it, arrives] = slot_of_.try_emplace(person.id, static_cast<std::uint32_t>(slot_of_.size()));
+    if (arrives) last_seen_.push_back(0);
+    last_seen_[it->second] = record_step_;
+    now.push_back(it->second);
+    recording.people.push_back(
+        {it->second, arrives, person.p_W, Eigen::Vector2d(person.p_W - person.v_W * dt), person.radius});
+  }
+  for (const std::uint32_t slot : present_) {
+    if (last_seen_[slot] != record_step_) recording.gone.push_back(slot);
+  }
+  present_ = std::move(now);
+  recording.people_begin.push_back(static_cast<std::uint32_t>(recording.people.size()));
+  recording.gone_begin.push_back(static_cast<std::uint32_t>(recording.gone.size()));
+}
+
+void DriveLoop::finish_recording(Recording& recording) const {
+  recording.end_pose = sim_.true_pose();
+  recording.slots = static_cast<std::uint32_t>(slot_of_.size());
+}
+
+SimulationReplay::SimulationReplay(const DriveTask& task, const Recording& recording)
+    : recording_(recording), sim_(task.config.sim, task.config.seed, task.config.calendar, task.start_time) {}
+
+WorldReplay::WorldReplay(const DriveTask& task, const Recording& recording)
+    : recording_(recording),
+      world_(task.config.sim.world, task.config.sim.robot, task.config.seed, task.config.calendar,
+             task.start_time, task.config.sim.time_step) {
+  world_.skip_to(task.start_time);  // as Simulation's constructor does
+}
+
+BareBox2D::BareBox2D(const DriveTask& task, const Recording& recording)
+    : recording_(recording),
+      time_step_(task.config.sim.time_step),
+      world_(std::make_unique<b2World>(b2Vec2(0.0f, 0.0f))),
+      people_(recording.slots, nullptr) {
+  const sim::WorldConfig& w = task.config.sim.world;
+  const sim::RobotConfig& robot = task.config.sim.robot;
+  b2BodyDef static_def;
+  static_def.type = b2_staticBody;
+  b2Body* ground = world_->CreateBody(&static_def);
+  const auto add_edge = [&](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    b2EdgeShape edge;
+    edge.SetTwoSided(to_b2(a), to_b2(b));
+    add_fixture(ground, edge);
+    ++static_fixtures_;
+  };
+  if (w.map) {
+    for (const sim::Rect& rect : sim::merge_blocked_cells(*w.map)) {
+      b2PolygonShape shape;
+      const Eigen::Vector2d half = 0.5 * (rect.max - rect.min);
+      shape.SetAsBox(static_cast<float>(half.x()), static_cast<float>(half.y()),
+                     to_b2(0.5 * (rect.min + rect.max)), 0.0f);
+      add_fixture(ground, shape);
+      ++static_fixtures_;
+    }
+    const Eigen::Vector2d lo = w.map->origin();
+    const Eigen::Vector2d hi = lo + w.map->size();
+    const Eigen::Vector2d corners[4] = {lo, {hi.x(), lo.y()}, hi, {lo.x(), hi.y()}};
+    for (int i = 0; i < 4; ++i) add_edge(corners[i], corners[(i + 1) % 4]);
+  }
+  for (const sim::WallSegment& wall : w.walls) add_edge(wall.a, wall.b);
+  for (const sim::ConvexObstacle& obstacle : w.obstacles) {
+    std::vector<b2Vec2> points;
+    for (const Eigen::Vector2d& v : obstacle.vertices) points.push_back(to_b2(v));
+    b2PolygonShape shape;
+    shape.Set(points.data(), static_cast<int32>(points.size()));
+    add_fixture(ground, shape);
+    ++static_fixtures_;
+  }
+
+  b2BodyDef robot_def;
+  robot_def.type = b2_dynamicBody;
+  robot_def.position = to_b2(robot.start.p_W);
+  robot_def.angle = static_cast<float>(robot.start.theta);
+  robot_def.bullet = true;
+  robot_def.allowSleep = false;
+  robot_ = world_->CreateBody(&robot_def);
+  b2CircleShape disc;
+  disc.m_radius = static_cast<float>(robot.radius);
+  add_fixture(robot_, disc, static_cast<float>(robot.mass / (kPi * robot.radius * robot.radius)));
+
+  const WeekTime now = task.config.calendar.at(task.start_time);
+  for (const sim::BoxConfig& box : w.boxes) {
+    const std::optional<Pose2>& placement = box.placements.front();
+    b2BodyDef def;
+    def.type = b2_staticBody;
+    def.enabled = box.window.active(now) && placement.has_value();
+    if (placement) {
+      def.position = to_b2(placement->p_W);
+      def.angle = static_cast<float>(placement->theta);
+    }
+    b2Body* body = world_->CreateBody(&def);
+    b2PolygonShape shape;
+    shape.SetAsBox(static_cast<float>(0.5 * box.size.x()), static_cast<float>(0.5 * box.size.y()));
+    add_fixture(body, shape);
+  }
+
+  for (const Recording::Person& person : recording.initial) {
+    b2BodyDef def;
+    def.type = b2_kinematicBody;
+    def.position = to_b2(person.p_W);
+    b2Body* body = world_->CreateBody(&def);
+    b2CircleShape shape;
+    shape.m_radius = static_cast<float>(person.radius);
+    add_fixture(body, shape);
+    people_[person.slot] = body;
+  }
+}
+
+BareBox2D::~BareBox2D() = default;
+
+void BareBox2D::step(std::size_t k) {
+  const Recording& r = recording_;
+  for (std::uint32_t i = r.people_begin[k]; i < r.people_begin[k + 1]; ++i) {
+    const Recording::Person& person = r.people[i];
+    b2Body*& body = people_[person.slot];
+    if (person.arrives) {
+      b2BodyDef def;
+      def.type = b2_kinematicBody;
+      def.position = to_b2(person.from_W);
+      body = world_->CreateBody(&def);
+      b2CircleShape shape;
+      shape.m_radius = static_cast<float>(person.radius);
+      add_fixture(body, shape);
+    }
+    body->SetLinearVelocity(to_b2((person.p_W - from_b2(body->GetPosition())) / time_step_));
+  }
+  for (std::uint32_t i = r.gone_begin[k]; i < r.gone_begin[k + 1]; ++i) {
+    world_->DestroyBody(people_[r.gone[i]]);
+    people_[r.gone[i]] = nullptr;
+  }
+  const float heading = robot_->GetAngle();
+  const double v = r.executed[k].v;
+  robot_->SetLinearVelocity(
+      b2Vec2(static_cast<float>(v * std::cos(heading)), static_cast<float>(v * std::sin(heading))));
+  robot_->SetAngularVelocity(static_cast<float>(r.executed[k].omega));
+  world_->Step(static_cast<float>(time_step_), kVelocityIterations, kPositionIterations);
+}
+
+Pose2 BareBox2D::pose() const {
+  const b2Vec2 p = robot_->GetPosition();
+  return Pose2(p.x, p.y, wrap_angle(robot_->GetAngle()));
+}
+
+}  // namespace groundhog::bench

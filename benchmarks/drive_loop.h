@@ -1,0 +1,164 @@
+// The simulator's full step as the mission runner drives it, a recording of what it did, and the same
+// motion replayed at three depths: the Simulation alone, the World alone, and bare Box2D with the same
+// bodies.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <unordered_map>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include <groundhog/conditioning/conditioning_unit.h>
+#include <groundhog/mission/weekday_runner.h>
+#include <groundhog/planning/grid_planner.h>
+#include <groundhog/planning/path_follower.h>
+#include <groundhog/sim/simulation.h>
+
+#include "bench_scenes.h"
+
+class b2World;
+class b2Body;
+
+namespace groundhog::bench {
+
+/// What a drive did, step by step, for replaying it: the commands, and the people as the crowds placed
+/// them after each step (each person by a dense slot number, with the steps at which people came and went).
+struct Recording {
+  struct Person {
+    std::uint32_t slot = 0;
+    bool arrives = false;                              ///< new this step
+    Eigen::Vector2d p_W = Eigen::Vector2d::Zero();     ///< where the step brings them [m]
+    Eigen::Vector2d from_W = Eigen::Vector2d::Zero();  ///< where a newcomer's body is created [m]
+    double radius = 0.25;                              ///< [m]
+  };
+  std::vector<Person> initial;              ///< present at the start, at rest
+  std::vector<sim::DriveCommand> wanted;    ///< per step: what the follower asked for
+  std::vector<sim::DriveCommand> executed;  ///< per step: what the base did (after reflexes and limits)
+  std::vector<std::uint32_t> people_begin;  ///< per step, into `people`; one more entry than steps
+  std::vector<Person> people;
+  std::vector<std::uint32_t> gone_begin;  ///< per step, into `gone`; one more entry than steps
+  std::vector<std::uint32_t> gone;        ///< slots whose person left in that step
+  std::uint32_t slots = 0;
+  Pose2 end_pose;  ///< the robot's true pose after the last step
+
+  std::size_t steps() const { return wanted.size(); }
+  /// The mean number of people present over the steps.
+  double mean_people() const;
+};
+
+/// Per step, what WeekdayRunner does while the robot drives an errand: the follower's command,
+/// Simulation::step (physics, crowds, boxes, bumpers, wheel drop, depth at 10 Hz, the interpreter, the
+/// reflexes), the events buffered for the once-a-second conditioning tick, the tick itself, and planning
+/// (A* over the hour's V-map) at each new goal, after a reflex, when V changes on the path ahead, when the
+/// hour changes, and once a second while there is no path. Arriving at a goal starts the next one.
+class DriveLoop : conditioning::UpdateListener {
+ public:
+  /// `memory`, when given, is where the conditioning unit starts (an empty one otherwise).
+  explicit DriveLoop(const DriveTask& task, std::optional<conditioning::Memory> memory = std::nullopt);
+  ~DriveLoop() override;
+
+  /// One physics step; with a recording, appends what it did.
+  void step(Recording* recording = nullptr);
+  /// Starts a recording where the drive is now.
+  void start_recording(Recording& recording);
+  void finish_recording(Recording& recording) const;
+
+  const sim::Simulation& simulation() const { return sim_; }
+  const planning::GridPlanner& planner() const { return planner_; }
+  std::int64_t plans() const { return plans_; }
+  std::int64_t arrivals() const { return arrivals_; }
+  std::int64_t events() const { return events_; }
+  std::int64_t updates() const { return updates_; }
+  double distance() const { return distance_; }
+  const conditioning::Memory& memory() const { return unit_.memory(); }
+
+ private:
+  void on_update(const conditioning::Update& update) override;
+  void plan();
+  void record(Recording& recording);
+
+  std::vector<Eigen::Vector2d> goals_;
+  bool conditioning_enabled_;
+  conditioning::Grid grid_;
+  double leg_timeout_;  // [s] a goal not reached in this long is given up, as an errand is
+  double leg_start_;    // [s]
+  WorkCalendar calendar_;
+  sim::Simulation sim_;
+  conditioning::ConditioningUnit unit_;
+  planning::GridPlanner planner_;
+  planning::PathFollower follower_;
+  std::size_t goal_ = 0;
+  bool has_path_ = false;
+  bool replan_wanted_ = false;
+  bool learned_dirty_ = true;
+  int planned_layer_ = -1;
+  double next_tick_;
+  std::vector<conditioning::Event> second_events_;
+  Eigen::Vector2d last_position_;
+  double distance_ = 0.0;
+  std::int64_t plans_ = 0;
+  std::int64_t arrivals_ = 0;
+  std::int64_t events_ = 0;
+  std::int64_t updates_ = 0;
+  // For recordings: each person's slot, and the slots present after the last step.
+  std::unordered_map<std::uint64_t, std::uint32_t> slot_of_;
+  std::vector<std::uint32_t> present_;
+  std::vector<std::uint32_t> last_seen_;
+  std::uint32_t record_step_ = 0;
+};
+
+/// Simulation::step fed the recorded follower commands: the simulator without the mission's work.
+class SimulationReplay {
+ public:
+  SimulationReplay(const DriveTask& task, const Recording& recording);
+  void step(std::size_t k) { sim_.step(recording_.wanted[k]); }
+  Pose2 pose() const { return sim_.true_pose(); }
+  const sim::Simulation& simulation() const { return sim_; }
+
+ private:
+  const Recording& recording_;
+  sim::Simulation sim_;
+};
+
+/// World::step fed the recorded executed commands: physics with the calendar's boxes and crowds, no sensors.
+class WorldReplay {
+ public:
+  WorldReplay(const DriveTask& task, const Recording& recording);
+  void step(std::size_t k) { world_.step(recording_.executed[k]); }
+  Pose2 pose() const { return world_.robot_pose(); }
+
+ private:
+  const Recording& recording_;
+  sim::World world_;
+};
+
+/// Bare Box2D: one b2World with the bodies World builds (the map merged into rectangles by
+/// merge_blocked_cells and closed by four edges, walls, obstacles, the boxes whose window is open, the robot
+/// as a dynamic bullet circle, each person as a kinematic circle), stepped with the recorded commands and
+/// the recorded people moved as World moves them. Nothing else: no crowd computation, no sensors.
+class BareBox2D {
+ public:
+  BareBox2D(const DriveTask& task, const Recording& recording);
+  ~BareBox2D();
+  BareBox2D(const BareBox2D&) = delete;
+  BareBox2D& operator=(const BareBox2D&) = delete;
+
+  void step(std::size_t k);
+  Pose2 pose() const;
+  int static_fixtures() const { return static_fixtures_; }
+  const b2World& world() const { return *world_; }
+  const b2Body* robot() const { return robot_; }
+
+ private:
+  const Recording& recording_;
+  double time_step_;
+  std::unique_ptr<b2World> world_;
+  b2Body* robot_ = nullptr;
+  std::vector<b2Body*> people_;  // by slot
+  int static_fixtures_ = 0;
+};
+
+}  // namespace groundhog::bench

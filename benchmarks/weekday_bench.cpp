@@ -1,0 +1,180 @@
+// Whole simulated weekdays of office_week through WeekdayRunner, as `groundhog run` runs them but without
+// files or pictures: one weekday, the scenario's week of five, and wall time against the number of weekdays
+// (it should grow linearly), each run in a fresh process so that its peak memory is its own.
+//
+// Usage: weekday_bench [--quick] [--out DIR]   writes DIR/weekdays.csv (DIR defaults to docs/benchmarks)
+// Summary lines: figure weekday_wall_s, weekday_sim_per_real, weekday_peak_mib, week_wall_s, ...
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include <groundhog/mission/weekday_runner.h>
+
+#include "bench_scenes.h"
+#include "bench_util.h"
+
+namespace groundhog::bench {
+namespace {
+
+constexpr double kKiB = 1024.0;
+
+// The child: runs `days` weekdays of office_week and reports what it measured.
+int child_run(int days) {
+  report("start_kib", static_cast<double>(resident_kib()));
+  Stopwatch load;
+  mission::RunConfig config = scenario::run_config(office_week());
+  config.days = days;
+  mission::WeekdayRunner runner(config);
+  struct Driven : mission::RunObserver {
+    void on_errand(const mission::ErrandRecord& r) override { seconds += r.end - r.start; }
+    double seconds = 0.0;  // [s] simulated on errands, stepped
+  } driven;
+  runner.set_observer(&driven);
+  const double load_seconds = load.seconds();
+  const double cpu = thread_cpu_seconds();
+  Stopwatch clock;
+  runner.run();
+  const double wall = clock.seconds();
+  report("cpu_s", thread_cpu_seconds() - cpu);
+  report("driven_s", driven.seconds);
+  const mission::DayStats& totals = runner.totals();
+  report("load_s", load_seconds);
+  report("wall_s", wall);
+  report("simulated_s", runner.time() - config.start_time);
+  report("errands", totals.errands);
+  report("errands_ok", totals.errands_ok);
+  report("bumps", totals.bumps);
+  report("dangers", totals.dangers);
+  report("cells", static_cast<double>(runner.memory().cell_count()));
+  report("peak_kib", static_cast<double>(peak_resident_kib()));
+  return 0;
+}
+
+std::map<std::string, double> run_days(int days) { return run_child({"--child-run", std::to_string(days)}); }
+
+struct Fit {
+  double intercept = 0.0;  // [s]
+  double slope = 0.0;      // [s per weekday]
+  double r2 = 0.0;
+};
+
+Fit fit_line(const std::vector<double>& x, const std::vector<double>& y) {
+  const auto n = static_cast<double>(x.size());
+  double sx = 0.0, sy = 0.0, sxx = 0.0, sxy = 0.0;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    sx += x[i];
+    sy += y[i];
+    sxx += x[i] * x[i];
+    sxy += x[i] * y[i];
+  }
+  Fit f;
+  f.slope = (n * sxy - sx * sy) / (n * sxx - sx * sx);
+  f.intercept = (sy - f.slope * sx) / n;
+  double ss_res = 0.0, ss_tot = 0.0;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    const double e = y[i] - (f.intercept + f.slope * x[i]);
+    ss_res += e * e;
+    ss_tot += (y[i] - sy / n) * (y[i] - sy / n);
+  }
+  f.r2 = ss_tot > 0.0 ? 1.0 - ss_res / ss_tot : 1.0;
+  return f;
+}
+
+int run(bool quick, const std::string& out) {
+  // One weekday, several times.
+  std::vector<double> wall, cpu, step_us, load, sim_per_real, peak, start;
+  std::map<std::string, double> day;
+  for (int rep = 0; rep < (quick ? 3 : 5); ++rep) {
+    day = run_days(1);
+    wall.push_back(day["wall_s"]);
+    cpu.push_back(day["cpu_s"]);
+    step_us.push_back(1e6 * day["wall_s"] / (day["driven_s"] * 60.0));
+    load.push_back(day["load_s"]);
+    sim_per_real.push_back(day["simulated_s"] / day["wall_s"]);
+    peak.push_back(day["peak_kib"] / kKiB);
+    start.push_back(day["start_kib"] / kKiB);
+  }
+  std::printf(
+      "office_week, one weekday (07:30 to midnight, %.1f simulated hours): %.3f s wall (median of %zu), "
+      "%.0f x real time, loading and building %.3f s, peak %.1f MiB (%.1f MiB at the start), %g errands "
+      "done of %g, %g bumps, %g dangers, %g cells remembered\n",
+      day["simulated_s"] / kSecondsPerHour, median(wall), wall.size(), median(sim_per_real), median(load),
+      median(peak), median(start), day["errands_ok"], day["errands"], day["bumps"], day["dangers"],
+      day["cells"]);
+  std::printf(
+      "  %.0f simulated seconds on errands, stepped at 60 Hz: %.3f us of wall time a step, all included; "
+      "CPU time %.3f s\n",
+      day["driven_s"], median(step_us), median(cpu));
+
+  // The week the scenario describes.
+  std::vector<double> week, week_cpu;
+  std::map<std::string, double> w;
+  for (int rep = 0; rep < (quick ? 3 : 5); ++rep) {
+    w = run_days(5);
+    week.push_back(w["wall_s"]);
+    week_cpu.push_back(w["cpu_s"]);
+  }
+  std::printf(
+      "office_week, five weekdays: %.3f s wall (median of %zu), CPU time %.3f s, peak %.1f MiB, %g errands "
+      "done of %g\n",
+      median(week), week.size(), median(week_cpu), w["peak_kib"] / kKiB, w["errands_ok"], w["errands"]);
+
+  // Wall time against the number of weekdays.
+  const std::vector<int> counts =
+      quick ? std::vector<int>{1, 5, 25} : std::vector<int>{1, 5, 25, 50, 125, 250};
+  CsvWriter csv(out + "/weekdays.csv", {"days", "wall_s", "cpu_s", "simulated_h", "seconds_per_day",
+                                        "peak_mib", "cells", "errands_ok", "errands"});
+  std::vector<double> xs, ys;
+  double year = 0.0;
+  for (const int n : counts) {
+    std::map<std::string, double> r = run_days(n);
+    csv.row({static_cast<double>(n), r["wall_s"], r["cpu_s"], r["simulated_s"] / kSecondsPerHour,
+             r["wall_s"] / n, r["peak_kib"] / kKiB, r["cells"], r["errands_ok"], r["errands"]});
+    std::printf("%4d weekdays: %8.2f s wall, %.3f s a day, peak %.1f MiB, %g cells\n", n, r["wall_s"],
+                r["wall_s"] / n, r["peak_kib"] / kKiB, r["cells"]);
+    xs.push_back(n);
+    ys.push_back(r["wall_s"]);
+    if (n == 250) year = r["wall_s"];
+  }
+  const Fit fit = fit_line(xs, ys);
+  std::printf("linear fit: wall = %.3f s + %.4f s x days (R^2 = %.5f)\n", fit.intercept, fit.slope, fit.r2);
+
+  print_figure("weekday_wall_s", median(wall), "s");
+  print_figure("weekday_sim_per_real", median(sim_per_real), "x");
+  print_figure("weekday_peak_mib", median(peak), "MiB");
+  print_figure("process_start_mib", median(start), "MiB");
+  print_figure("weekday_step_us", median(step_us), "us");
+  print_figure("week_wall_s", median(week), "s");
+  print_figure("week_cpu_s", median(week_cpu), "s");
+  print_figure("weekday_fit_s_per_day", fit.slope, "s");
+  print_figure("weekday_fit_r2", fit.r2, "");
+  if (year > 0.0) {
+    print_figure("year_250_days_wall_s", year, "s");
+  } else {
+    print_figure("year_250_days_extrapolated_s", fit.intercept + 250.0 * fit.slope, "s");
+  }
+  return 0;
+}
+
+}  // namespace
+}  // namespace groundhog::bench
+
+int main(int argc, char** argv) {
+  if (argc == 3 && std::strcmp(argv[1], "--child-run") == 0)
+    return groundhog::bench::child_run(std::atoi(argv[2]));
+  bool quick = false;
+  std::string out = groundhog::bench::source_file("docs/benchmarks");
+  for (int i = 1; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--quick") == 0) {
+      quick = true;
+    } else if (std::strcmp(argv[i], "--out") == 0 && i + 1 < argc) {
+      out = argv[++i];
+    } else {
+      std::fprintf(stderr, "usage: weekday_bench [--quick] [--out DIR]\n");
+      return 2;
+    }
+  }
+  return groundhog::bench::run(quick, out);
+}
