@@ -25,8 +25,16 @@ CC=clang CXX=clang++ cmake -S "$GROUNDHOG_ROOT" -B "$build" -DCMAKE_BUILD_TYPE=R
   -DGROUNDHOG_BUILD_TESTS=OFF >"$build/configure.log" 2>&1 || { cat "$build/configure.log" >&2; exit 1; }
 cmake --build "$build" -j "$GROUNDHOG_JOBS" --target fuzzers
 
+# An input that makes the code ask for more than this is a finding (a header that lies about its size);
+# raise it to look past one that is known and not fixed yet.
+malloc_limit=${GROUNDHOG_FUZZ_MALLOC_LIMIT_MB:-2048}
 export ASAN_OPTIONS="${ASAN_OPTIONS:-halt_on_error=1:print_stacktrace=1:detect_leaks=1}"
 export UBSAN_OPTIONS="${UBSAN_OPTIONS:-halt_on_error=1:print_stacktrace=1}"
+# OpenCV's decoders (GDAL among them) write the bytes to temporary files: keep them in the build folder, and
+# keep OpenCV's own error chatter out of the logs.
+export OPENCV_TEMP_PATH="$build/tmp"
+export OPENCV_LOG_LEVEL=OFF
+mkdir -p "$OPENCV_TEMP_PATH"
 failed=()
 summary=()
 for target in "${targets[@]}"; do
@@ -36,21 +44,23 @@ for target in "${targets[@]}"; do
   corpus="$build/corpus/$target"
   crashes="$build/crashes/$target"
   mkdir -p "$corpus" "$crashes"
-  options=(-max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -malloc_limit_mb=2048 -max_len=65536
+  options=(-max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -malloc_limit_mb="$malloc_limit" -max_len=65536
            -print_final_stats=1 -artifact_prefix="$crashes/")
   [[ -f "$GROUNDHOG_ROOT/tests/fuzz/$target.dict" ]] && options+=(-dict="$GROUNDHOG_ROOT/tests/fuzz/$target.dict")
   echo "fuzzing $target for $seconds s" >&2
   log="$build/fuzz_$target.log"
   # The first folder collects what is new; the seeds are read from the second.
   status=0
+  started=$SECONDS
   (cd "$build" && "$program" "${options[@]}" "$corpus" "$seeds") >"$log" 2>&1 || status=$?
+  elapsed=$(( SECONDS - started > 0 ? SECONDS - started : 1 ))
   runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
-  summary+=("$(printf '%-11s %12s executions in %s s (%s/s), corpus %s files' "$target" "${runs:-?}" "$seconds" \
-    "$(( ${runs:-0} / seconds ))" "$(find "$corpus" -type f | wc -l)")")
+  summary+=("$(printf '%-11s %12s executions in %s s (%s/s), corpus %s files%s' "$target" "${runs:-?}" "$elapsed" \
+    "$(( ${runs:-0} / elapsed ))" "$(find "$corpus" -type f | wc -l)" "$([[ $status -ne 0 ]] && echo ', STOPPED by a finding')")")
   if [[ $status -ne 0 ]]; then
     failed+=("$target")
     echo "fuzz_$target failed (exit $status); its log: $log" >&2
-    grep -E 'ERROR|SUMMARY|Test unit written|==[0-9]+==' "$log" | head -20 >&2 || true
+    grep -E '==[0-9]+== ?ERROR|SUMMARY|Test unit written|runtime error' "$log" | head -20 >&2 || true
   fi
 done
 

@@ -292,14 +292,17 @@ class PgmReader {
 // Everything else, through OpenCV.
 
 [[noreturn]] void fail_unreadable(const std::string& source) {
-  throw InputError(source + ": not an image map_server can read");
+  throw InputError(source + ": not an image map_server can read (groundhog reads PGM and PNG)");
 }
+
+constexpr std::string_view kPngSignature("\x89PNG\r\n\x1a\n", 8);
+
+bool is_png(std::string_view bytes) { return bytes.starts_with(kPngSignature); }
 
 // A PNG names its size in its first chunk: refuse absurd sizes before OpenCV allocates them.
 void check_png_size(std::string_view bytes, const std::string& source) {
-  constexpr std::string_view kSignature("\x89PNG\r\n\x1a\n", 8);
   constexpr std::size_t kSizeEnd = 24;  // signature, chunk length and type, then width and height
-  if (!bytes.starts_with(kSignature) || bytes.size() < kSizeEnd || bytes.substr(12, 4) != "IHDR") return;
+  if (bytes.size() < kSizeEnd || bytes.substr(12, 4) != "IHDR") fail_unreadable(source);
   const auto big_endian = [&](std::size_t at) {
     std::uint64_t value = 0;
     for (std::size_t k = 0; k < 4; ++k) value = (value << 8) | static_cast<unsigned char>(bytes[at + k]);
@@ -367,7 +370,10 @@ OccupancyGrid decode_map_image(const std::string& bytes, const MapMetadata& meta
                                const std::string& source) {
   if (bytes.size() >= 2 && bytes[0] == 'P' && (bytes[1] == '5' || bytes[1] == '2'))
     return PgmReader(bytes, source).read(metadata);
-  return decode_with_opencv(bytes, metadata, source);
+  // Only PNG goes to OpenCV: its other decoders (GDCM, GDAL, ...) take foreign bytes for their formats,
+  // and some of them abort or allocate what a header claims before checking it.
+  if (is_png(bytes)) return decode_with_opencv(bytes, metadata, source);
+  fail_unreadable(source);
 }
 
 MapMetadata read_map_metadata(const std::filesystem::path& yaml_path) {

@@ -191,6 +191,12 @@ Eigen::Vector2d StrictNode::as_vec2() const {
   return {xy[0].as_double(), xy[1].as_double()};
 }
 
+Eigen::Vector2d StrictNode::as_vec2(double lo, double hi) const {
+  if (!node_.IsSequence() || node_.size() != 2) fail("must be a point [x, y], not " + describe_type());
+  const std::vector<StrictNode> xy = items();
+  return {xy[0].as_double(lo, hi), xy[1].as_double(lo, hi)};
+}
+
 double StrictNode::as_time_of_day() const {
   const std::string text = as_string();
   const auto bad = [&] { fail("must be a time of day HH:MM or HH:MM:SS, not '" + text + "'"); };
@@ -218,6 +224,11 @@ double StrictNode::get(const std::string& key, double fallback) const {
 double StrictNode::get_positive(const std::string& key, double fallback) const {
   const auto child = optional(key);
   return child ? child->as_positive() : fallback;
+}
+
+double StrictNode::get_positive(const std::string& key, double fallback, double hi) const {
+  const auto child = optional(key);
+  return child ? child->as_double(0.0, hi, true) : fallback;
 }
 
 double StrictNode::get_in(const std::string& key, double fallback, double lo, double hi) const {

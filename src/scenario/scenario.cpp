@@ -22,6 +22,8 @@ using io::StrictNode;
 constexpr std::int64_t kMaxDays = 100'000;
 constexpr std::int64_t kMaxRays = 1'000;
 constexpr std::int64_t kMaxGridCellsPerSide = 1'000'000;
+// [s] Below this the clock, start + steps * time_step, would stop advancing, and a day take 10^8 steps.
+constexpr double kMinTimeStep = 1e-4;
 // The planner's dense grid costs about 20 bytes a cell: 10^8 cells is 2 GB, a 1 km x 1 km world at 0.1 m.
 constexpr double kMaxPlanningCells = 1e8;
 
@@ -42,7 +44,7 @@ class Reader {
     if (auto sensors = root.optional("sensors")) read_sensors(*sensors, s.sim.robot);
     if (auto interpreter = root.optional("interpreter")) s.sim.interpreter = read_interpreter(*interpreter);
     if (auto reflexes = root.optional("reflexes")) s.sim.reflexes = read_reflexes(*reflexes);
-    if (auto step = root.optional("time_step")) s.sim.time_step = step->as_double(0.0, 0.1, true);
+    if (auto step = root.optional("time_step")) s.sim.time_step = step->as_double(kMinTimeStep, 0.1);
     if (auto places = root.optional("places")) s.places = read_places(*places);
     s.missions.dock = s.sim.robot.start;
     if (auto missions = root.optional("missions")) read_missions(*missions, s);
@@ -102,13 +104,21 @@ class Reader {
     }
     const std::vector<StrictNode> v = node.items();
     const double heading = v.size() == 3 ? deg_to_rad(v[2].as_double(-360.0, 360.0)) : 0.0;
-    return Pose2(v[0].as_double(), v[1].as_double(), wrap_angle(heading));
+    return Pose2(coordinate(v[0]), coordinate(v[1]), wrap_angle(heading));
   }
 
   static std::vector<Eigen::Vector2d> read_points(const StrictNode& node, std::size_t min, std::size_t max) {
     std::vector<Eigen::Vector2d> points;
-    for (const StrictNode& item : node.items(min, max)) points.push_back(item.as_vec2());
+    for (const StrictNode& item : node.items(min, max)) points.push_back(point(item));
     return points;
+  }
+
+  // A position in the world, within the range where Box2D keeps its precision.
+  static double coordinate(const StrictNode& node) {
+    return node.as_double(-sim::kMaxCoordinate, sim::kMaxCoordinate);
+  }
+  static Eigen::Vector2d point(const StrictNode& node) {
+    return node.as_vec2(-sim::kMaxCoordinate, sim::kMaxCoordinate);
   }
 
   static double polygon_area(const std::vector<Eigen::Vector2d>& p) {
@@ -134,7 +144,15 @@ class Reader {
 
   sim::WorldConfig read_world(const StrictNode& node) {
     sim::WorldConfig world;
-    if (auto map = node.optional("map")) world.map = io::load_map_server(resolve(*map));
+    if (auto map = node.optional("map")) {
+      world.map = io::load_map_server(resolve(*map));
+      const Eigen::Vector2d lo = world.map->origin();
+      const Eigen::Vector2d hi = lo + world.map->size();
+      if (!(lo.cwiseAbs().maxCoeff() <= sim::kMaxCoordinate &&
+            hi.cwiseAbs().maxCoeff() <= sim::kMaxCoordinate))
+        map->fail("the map reaches beyond " + io::format_number(sim::kMaxCoordinate) +
+                  " m of the world's origin (its origin and size)");
+    }
     if (auto walls = node.optional("walls")) {
       for (const StrictNode& wall : walls->items()) {
         const std::vector<Eigen::Vector2d> ends = read_points(wall, 2, 2);
@@ -188,6 +206,8 @@ class Reader {
     if (auto size = node.optional("size")) {
       box.size = size->as_vec2();
       if (!(box.size.x() > 0.0 && box.size.y() > 0.0)) size->fail("both sides must be > 0");
+      if (!(box.size.maxCoeff() <= sim::kMaxCoordinate))
+        size->fail("a side longer than " + io::format_number(sim::kMaxCoordinate) + " m leaves the world");
     }
     const auto pose = node.optional("pose");
     const auto placements = node.optional("placements");
@@ -216,8 +236,8 @@ class Reader {
     for (std::size_t i = 1; i < flow.route.size(); ++i) length += (flow.route[i] - flow.route[i - 1]).norm();
     if (length < 1e-6) node["route"].fail("the route has no length");
     if (auto window = node.optional("window")) flow.window = read_window(*window);
-    flow.spawn_rate = node.get_positive("per_minute", flow.spawn_rate * 60.0) / 60.0;
-    flow.speed_mean = node.get_positive("speed", flow.speed_mean);
+    flow.spawn_rate = node.get_positive("per_minute", flow.spawn_rate * 60.0, 1e6) / 60.0;
+    flow.speed_mean = node.get_positive("speed", flow.speed_mean, 10.0);
     flow.speed_spread = node.get_in("speed_sd", flow.speed_spread, 0.0, 10.0);
     flow.lateral_spread = node.get_in("lateral_spread", flow.lateral_spread, 0.0, 100.0);
     flow.radius = node.get_in("radius", flow.radius, 0.05, 2.0);
@@ -232,15 +252,15 @@ class Reader {
     io::TrajectoryTiming timing;
     if (auto step = node.optional("frame_step"))
       timing.frame_step = static_cast<int>(step->as_int(1, 1'000'000));
-    timing.frame_period = node.get_positive("frame_period", timing.frame_period);
+    timing.frame_period = node.get_positive("frame_period", timing.frame_period, 3600.0);
     replay.tracks = io::load_trajectories(resolve(node["file"]), timing);
-    if (auto offset = node.optional("offset")) replay.offset = offset->as_vec2();
+    if (auto offset = node.optional("offset")) replay.offset = point(*offset);
     replay.rotation = deg_to_rad(node.get_in("rotation_deg", 0.0, -360.0, 360.0));
-    replay.scale = node.get_positive("scale", 1.0);
+    replay.scale = node.get_positive("scale", 1.0, 1000.0);
     if (auto window = node.optional("window")) replay.window = read_window(*window);
     if (auto region = node.optional("region")) {
-      replay.region_min = (*region)["min"].as_vec2();
-      replay.region_max = (*region)["max"].as_vec2();
+      replay.region_min = point((*region)["min"]);
+      replay.region_max = point((*region)["max"]);
       if (!(replay.region_min.array() < replay.region_max.array()).all())
         region->fail("min must be below max");
       region->finish();
@@ -249,6 +269,17 @@ class Reader {
     node.get("name", std::string());
     node.finish();
     if (const std::string problem = sim::find_problem(replay); !problem.empty()) node.fail(problem);
+    // Rotation keeps distances: bound the farthest sample, scaled, plus the offset.
+    double farthest = 0.0;
+    for (const sim::PedestrianTrack& track : replay.tracks) {
+      for (const Eigen::Vector2d& p : track.p) farthest = std::max(farthest, p.norm());
+    }
+    const double reach = replay.scale * farthest + replay.offset.norm();
+    if (!(reach <= sim::kMaxCoordinate)) {
+      node.fail("the replayed tracks reach " + io::format_number(std::ceil(reach)) +
+                " m from the world's origin, beyond " + io::format_number(sim::kMaxCoordinate) +
+                " m: check scale and offset");
+    }
     return replay;
   }
 
@@ -256,12 +287,13 @@ class Reader {
     sim::RobotConfig robot;
     robot.start = read_pose(node["start"]);
     robot.radius = node.get_in("radius", robot.radius, 0.05, 2.0);
-    robot.mass = node.get_positive("mass", robot.mass);
+    robot.mass = node.get_positive("mass", robot.mass, 1000.0);
     sim::DriveLimits& d = robot.drive;
     d.max_speed = node.get_in("max_speed", d.max_speed, 0.01, 10.0);
     d.max_turn_rate = deg_to_rad(node.get_in("max_turn_rate_deg", rad_to_deg(d.max_turn_rate), 1.0, 3600.0));
-    d.max_accel = node.get_positive("max_accel", d.max_accel);
-    d.max_turn_accel = deg_to_rad(node.get_positive("max_turn_accel_deg", rad_to_deg(d.max_turn_accel)));
+    d.max_accel = node.get_positive("max_accel", d.max_accel, 100.0);
+    d.max_turn_accel =
+        deg_to_rad(node.get_positive("max_turn_accel_deg", rad_to_deg(d.max_turn_accel), 36000.0));
     d.wheel_separation = node.get_in("wheel_separation", d.wheel_separation, 0.01, 2.0 * robot.radius);
     if (auto bumpers = node.optional("bumpers")) {
       sim::BumperConfig& b = robot.bumpers;
@@ -290,7 +322,7 @@ class Reader {
       d.max_range = depth->get_in("max_range", d.max_range, 0.01, 100.0);
       if (d.min_range >= d.max_range) depth->fail("min_range must be below max_range");
       d.rate = depth->get_in("rate", d.rate, 0.01, 1000.0);
-      if (auto mount = depth->optional("mount")) d.mount = mount->as_vec2();
+      if (auto mount = depth->optional("mount")) d.mount = mount->as_vec2(-1.0, 1.0);
       depth->finish();
     }
     node.finish();
@@ -302,14 +334,15 @@ class Reader {
     c.approached_events = node.get("approached_events", c.approached_events);
     if (auto scans = node.optional("consecutive_scans"))
       c.consecutive_scans = static_cast<int>(scans->as_int(1, 100));
-    c.approach_distance = node.get_positive("approach_distance", c.approach_distance);
+    c.approach_distance = node.get_positive("approach_distance", c.approach_distance, 100.0);
     c.approach_min_speed = node.get_in("approach_min_speed", c.approach_min_speed, 0.0, 10.0);
     c.approach_tolerance = node.get_in("approach_tolerance", c.approach_tolerance, 0.0, 10.0);
-    c.approached_distance = node.get_positive("approached_distance", c.approached_distance);
-    c.approached_margin = node.get_positive("approached_margin", c.approached_margin);
+    c.approached_distance = node.get_positive("approached_distance", c.approached_distance, 100.0);
+    c.approached_margin = node.get_positive("approached_margin", c.approached_margin, 100.0);
     c.rearm_time = node.get_in("rearm_time", c.rearm_time, 0.0, 3600.0);
-    c.max_turn_rate = deg_to_rad(node.get_positive("max_turn_rate_deg", rad_to_deg(c.max_turn_rate)));
-    c.max_jump = node.get_positive("max_jump", c.max_jump);
+    c.max_turn_rate =
+        deg_to_rad(node.get_positive("max_turn_rate_deg", rad_to_deg(c.max_turn_rate), 36000.0));
+    c.max_jump = node.get_positive("max_jump", c.max_jump, 100.0);
     c.ahead_half_angle =
         deg_to_rad(node.get_in("ahead_half_angle_deg", rad_to_deg(c.ahead_half_angle), 0.0, 180.0));
     node.finish();
@@ -321,15 +354,15 @@ class Reader {
     c.back_off_distance = node.get_in("back_off_distance", c.back_off_distance, 0.0, 5.0);
     c.danger_back_off_distance =
         node.get_in("danger_back_off_distance", c.danger_back_off_distance, 0.0, 5.0);
-    c.back_off_speed = node.get_positive("back_off_speed", c.back_off_speed);
+    c.back_off_speed = node.get_positive("back_off_speed", c.back_off_speed, 10.0);
     c.turn_angle = deg_to_rad(node.get_in("turn_angle_deg", rad_to_deg(c.turn_angle), 0.0, 180.0));
-    c.turn_rate = deg_to_rad(node.get_positive("turn_rate_deg", rad_to_deg(c.turn_rate)));
+    c.turn_rate = deg_to_rad(node.get_positive("turn_rate_deg", rad_to_deg(c.turn_rate), 3600.0));
     c.slow_distance = node.get_in("slow_distance", c.slow_distance, 0.0, 100.0);
     c.stop_distance = node.get_in("stop_distance", c.stop_distance, 0.0, 100.0);
     if (c.stop_distance >= c.slow_distance && c.slow_distance > 0.0)
       node.fail("stop_distance must be below slow_distance");
     c.creep_speed = node.get_in("creep_speed", c.creep_speed, 0.0, 10.0);
-    c.timeout = node.get_positive("timeout", c.timeout);
+    c.timeout = node.get_positive("timeout", c.timeout, 86400.0);
     node.finish();
     return c;
   }
@@ -513,11 +546,11 @@ class Reader {
   }
 
   static conditioning::Grid read_grid(const StrictNode& node, const Scenario& s) {
-    const double cell = node.get_positive("cell_size", 0.4);
+    const double cell = node.get_positive("cell_size", 0.4, 100.0);
     const auto origin = node.optional("origin");
     const auto size = node.optional("size");
     conditioning::Grid fallback = default_grid(s, s.conditioning.event_distance, cell);
-    Eigen::Vector2d o = origin ? origin->as_vec2() : fallback.origin();
+    Eigen::Vector2d o = origin ? point(*origin) : fallback.origin();
     std::int64_t cols = fallback.cols();
     std::int64_t rows = fallback.rows();
     if (size) {

@@ -275,8 +275,8 @@ TEST(MapServer, RefusesEachBrokenImageWithItsOwnMessage) {
       {"over_maxval.pgm", "PGM pixel value 16 at image row 1, column 2 exceeds maxval 15"},
       {"plain_short.pgm", "PGM data ends after 5 of 6 pixels"},
       {"plain_bad_number.pgm", "PGM pixel at image row 1, column 2 is not a decimal number"},
-      {"not_an_image.png", "not an image map_server can read"},
-      {"empty.png", "not an image map_server can read"},
+      {"not_an_image.png", "not an image map_server can read (groundhog reads PGM and PNG)"},
+      {"empty.png", "not an image map_server can read (groundhog reads PGM and PNG)"},
   };
   for (const auto& [name, message] : cases) {
     SCOPED_TRACE(name);

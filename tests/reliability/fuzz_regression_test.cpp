@@ -1,6 +1,8 @@
 // The fuzz targets' seed corpora and the inputs the fuzzers found, replayed in every build: each loads or
 // is refused with an InputError, and nothing else escapes.
 #include <algorithm>
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <functional>
 #include <string>
@@ -60,8 +62,7 @@ TEST(FuzzCorpus, MapImageSeedsLoadOrAreRefused) { replay_corpus("map_image", fuz
 TEST(FuzzCorpus, TrajectorySeedsLoadOrAreRefused) { replay_corpus("trajectory", fuzz::trajectory_entry); }
 
 // ---------------------------------------------------------------------------------------------------------
-// What the fuzzers and the probes around them found: tests/fuzz/crashes/<target>/. Each is DISABLED_ until
-// src/ is fixed; the comment says where and why.
+// What the fuzzers and the probes around them found: tests/fuzz/crashes/<target>/, each kept once fixed.
 
 // The message an input is refused with, or "" when it loads.
 std::string refusal(const fs::path& file, const Entry& entry) {
@@ -80,43 +81,50 @@ TEST(FuzzFound, FarGridOriginIsRefused) {
   EXPECT_NE(message.find("conditioning.grid"), std::string::npos) << "got: '" << message << "'";
 }
 
-// A grid whose planning raster would have more cells than a double counts is refused with a sound count.
-// (Found by the fuzzer: an infinite count was cast to an integer for the message.)
+// A grid of cells too large for a double to count the planner's cells is refused with a sound message.
+// (Found by the fuzzer: an infinite count was cast to an integer for the message; now the cell size is
+// refused first.)
 TEST(FuzzFound, PlanningCellCountIsSound) {
   const std::string message =
       refusal(kFuzz / "crashes" / "scenario" / "planning_cells_overflow.yaml", scenario);
-  EXPECT_NE(message.find("too large for the path planner"), std::string::npos) << "got: '" << message << "'";
+  EXPECT_NE(message.find("conditioning.grid.cell_size"), std::string::npos) << "got: '" << message << "'";
   EXPECT_EQ(message.find("-9223372036854775808"), std::string::npos) << "got: '" << message << "'";
 }
 
-// A robot, place or wall beyond the range of float is refused.
-// DISABLED: crashes. Coordinates are checked finite as doubles only (src/scenario/scenario.cpp, read_pose and
-// StrictNode::as_vec2), but Box2D keeps floats: robot.start [1e308, 1] is accepted by `groundhog validate`,
-// and `groundhog run` aborts in b2Body::b2Body ("bd->position.IsValid()" failed, exit 134) once
-// World::Impl converts it with static_cast<float>. With assertions on, the loader already fails in
-// Reader::default_grid: lo / cell overflows to infinity, and Grid::Grid asserts origin_.allFinite(). A bound
-// on coordinates (a world within, say, 1e6 m of its origin) refuses all of these with a message.
-TEST(FuzzFound, DISABLED_RobotBeyondFloatRangeIsRefused) {
-  const std::string message =
-      refusal(kFuzz / "crashes" / "scenario" / "robot_beyond_float_range.yaml", scenario);
-  EXPECT_NE(message.find("robot.start"), std::string::npos) << "got: '" << message << "'";
+// Runs the entry on the file in a child process (gtest's death-test machinery), so that an input that still
+// crashes fails this test instead of ending the whole test program. The child succeeds when the input is
+// refused with a message that holds `expected`, and prints the message it got.
+void expect_refused_in_child(const fs::path& file, const Entry& entry, const std::string& expected) {
+  EXPECT_EXIT(
+      {
+        const std::string message = refusal(file, entry);
+        std::fprintf(stderr, "refused with: '%s'\n", message.c_str());
+        std::_Exit(message.find(expected) != std::string::npos ? 0 : 1);
+      },
+      ::testing::ExitedWithCode(0), "")
+      << file.filename();
 }
 
-// A map image whose header asks for more pixels than groundhog accepts is refused before anything is
-// allocated, in every format, as PGM and PNG are.
-// DISABLED: out of memory under the fuzzer (malloc of 3000900072 bytes). decode_map_image
-// (src/io/map_server.cpp) reads P5 and P2 itself and checks PNG headers (check_png_size), but passes every
-// other format to cv::imdecode, which allocates the whole raster before decode_with_opencv compares it with
-// kMaxPixels: a 25-byte plain PPM ("P3", 10003 x 100000 pixels) or a 70-byte BMP (32000 x 32000) makes
-// it allocate 3 GB. Where the allocation succeeds (overcommit) the file is then refused as "not an image",
-// after OpenCV printed its own errors on stderr; under a memory limit the process can die. Refusing the
-// formats map_server does not use, or reading their size first, fixes it.
-TEST(FuzzFound, DISABLED_HugeImageHeadersAreRefusedBeforeDecoding) {
+// A robot beyond the range of float is refused with a message that names it. (Found by the fuzzer: Box2D
+// aborted on the infinite float position, and at 1e308 the default grid's origin overflowed.)
+TEST(FuzzFound, RobotBeyondFloatRangeIsRefused) {
+  for (const char* file : {"robot_beyond_float_range.yaml", "robot_at_1e308.yaml"})
+    expect_refused_in_child(kFuzz / "crashes" / "scenario" / file, scenario, "robot.start");
+}
+
+// Images in formats other than PGM and PNG are refused before any decoder sees them. (Found by the fuzzer:
+// OpenCV's decoders allocated what a 25-byte PPM or a 70-byte BMP header claimed, 3 GB, before any check.)
+TEST(FuzzFound, HugeImageHeadersInOtherFormatsAreRefusedUndecoded) {
   for (const char* file : {"ppm_header_10003x100000.ppm", "bmp_header_32000x32000.bmp"}) {
-    SCOPED_TRACE(file);
-    const std::string message = refusal(kFuzz / "crashes" / "map_image" / file, fuzz::map_image_entry);
-    EXPECT_NE(message.find("map too large"), std::string::npos) << "got: '" << message << "'";
+    expect_refused_in_child(kFuzz / "crashes" / "map_image" / file, fuzz::map_image_entry, "not an image");
   }
+}
+
+// Bytes that OpenCV takes for a DICOM picture ("DICM" at offset 128) are refused as not a map. (Found by the
+// fuzzer: GDCM failed an assertion and aborted the process.)
+TEST(FuzzFound, DicomLookalikeIsRefused) {
+  expect_refused_in_child(kFuzz / "crashes" / "map_image" / "dicom_magic_gdcm_assert.bin",
+                          fuzz::map_image_entry, "not an image");
 }
 
 }  // namespace

@@ -68,12 +68,16 @@ class StrictNode {
   }
   /// [x, y]
   Eigen::Vector2d as_vec2() const;
+  /// [x, y], each in [lo, hi].
+  Eigen::Vector2d as_vec2(double lo, double hi) const;
   /// A time of day "HH:MM" or "HH:MM:SS" [s since midnight]; 24:00 is allowed as the end of a day.
   double as_time_of_day() const;
 
   // Shorthands for optional keys with defaults.
   double get(const std::string& key, double fallback) const;
   double get_positive(const std::string& key, double fallback) const;
+  /// In (0, hi].
+  double get_positive(const std::string& key, double fallback, double hi) const;
   double get_in(const std::string& key, double fallback, double lo, double hi) const;
   bool get(const std::string& key, bool fallback) const;
   std::string get(const std::string& key, const std::string& fallback) const;

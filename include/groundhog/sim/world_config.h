@@ -13,6 +13,10 @@
 
 namespace groundhog::sim {
 
+/// The world lies within this distance of its origin along each axis [m]: Box2D keeps positions as float,
+/// which still resolves a millimetre out here.
+inline constexpr double kMaxCoordinate = 1e4;
+
 /// A wall between two points [m], thin and two-sided.
 struct WallSegment {
   Eigen::Vector2d a = Eigen::Vector2d::Zero();

@@ -1,4 +1,4 @@
-# error: $FILE:6:16: conditioning.grid.cell_size: must be > 0, not 0
+# error: $FILE:6:16: conditioning.grid.cell_size: must be in (0, 100], not 0
 robot:
   start: [1.0, 1.0, 0]
 conditioning:

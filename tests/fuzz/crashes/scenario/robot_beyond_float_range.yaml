@@ -1,2 +1,2 @@
-# A robot beyond the range of float: the default grid gets an infinite origin, Box2D an infinite position.
-robot: {start: [1e308, 1]}
+# A robot just beyond the range of float: accepted, and Box2D aborts on its infinite float position.
+robot: {start: [3.5e38, 0]}

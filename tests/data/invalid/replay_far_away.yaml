@@ -1,0 +1,8 @@
+# error: $FILE:6:7: world.replays[0]: the replayed tracks reach 10245 m from the world's origin, beyond 10000 m: check scale and offset
+robot:
+  start: [1.0, 1.0, 0]
+world:
+  replays:
+    - file: replay_far_away.yaml.d/people.txt
+      offset: [9990, 0]
+      scale: 100
