@@ -1,15 +1,14 @@
 #include <algorithm>
-#include <climits>
 #include <cmath>
+#include <csetjmp>
 #include <cstdint>
+#include <cstring>
 #include <optional>
+#include <png.h>
 #include <string>
 #include <string_view>
 #include <system_error>
 #include <vector>
-
-#include <opencv2/core.hpp>
-#include <opencv2/imgcodecs.hpp>
 
 #include <groundhog/core/input_error.h>
 #include <groundhog/io/atomic_file.h>
@@ -289,7 +288,7 @@ class PgmReader {
 };
 
 // ---------------------------------------------------------------------------------------------------------
-// Everything else, through OpenCV.
+// PNG, through libpng.
 
 [[noreturn]] void fail_unreadable(const std::string& source) {
   throw InputError(source + ": not an image map_server can read (groundhog reads PGM and PNG)");
@@ -299,67 +298,107 @@ constexpr std::string_view kPngSignature("\x89PNG\r\n\x1a\n", 8);
 
 bool is_png(std::string_view bytes) { return bytes.starts_with(kPngSignature); }
 
-// A PNG names its size in its first chunk: refuse absurd sizes before OpenCV allocates them.
-void check_png_size(std::string_view bytes, const std::string& source) {
-  constexpr std::size_t kSizeEnd = 24;  // signature, chunk length and type, then width and height
-  if (bytes.size() < kSizeEnd || bytes.substr(12, 4) != "IHDR") fail_unreadable(source);
-  const auto big_endian = [&](std::size_t at) {
-    std::uint64_t value = 0;
-    for (std::size_t k = 0; k < 4; ++k) value = (value << 8) | static_cast<unsigned char>(bytes[at + k]);
-    return value;
-  };
-  const std::uint64_t width = big_endian(16);
-  const std::uint64_t height = big_endian(20);
-  if (width * height > static_cast<std::uint64_t>(kMaxPixels))
-    fail_too_large(source, std::to_string(width), std::to_string(height));
+// What libpng reads from and decodes into. libpng reports errors by longjmp, which must not skip the
+// destructor of any C++ object: everything that owns memory lives here, in the caller's frame.
+struct PngDecode {
+  std::string_view bytes;
+  std::size_t read = 0;
+  std::uint32_t width = 0;
+  std::uint32_t height = 0;
+  int channels = 0;
+  int bit_depth = 0;
+  std::vector<unsigned char> samples;  // rows top first; 16-bit samples big-endian, as in the file
+  std::vector<unsigned char*> rows;
+};
+
+void read_png_bytes(png_structp png, png_bytep out, std::size_t length) {
+  auto* decode = static_cast<PngDecode*>(png_get_io_ptr(png));
+  if (length > decode->bytes.size() - decode->read) png_error(png, "the file ends early");
+  std::memcpy(out, decode->bytes.data() + decode->read, length);
+  decode->read += length;
 }
 
-template <typename Sample>
-void classify_pixels(const cv::Mat& image, const std::vector<Occupancy>& table, int maxval,
-                     CellWriter& cells) {
-  const int channels = image.channels();
-  // Grey, grey and alpha, colour (BGR), colour and alpha (BGRA).
+[[noreturn]] void on_png_error(png_structp png, png_const_charp) { png_longjmp(png, 1); }
+void on_png_warning(png_structp, png_const_charp) {}
+
+enum class PngResult { kDecoded, kTooLarge, kBroken };
+
+// Decodes the raster with its samples as they are: palettes expanded to colour, transparency to alpha,
+// grey below 8 bits to 8, and no gamma applied (map_server compares the stored values with its thresholds).
+PngResult decode_png(PngDecode& d) {
+  png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, nullptr, on_png_error, on_png_warning);
+  if (png == nullptr) return PngResult::kBroken;
+  png_infop info = png_create_info_struct(png);
+  if (info == nullptr) {
+    png_destroy_read_struct(&png, nullptr, nullptr);
+    return PngResult::kBroken;
+  }
+  if (setjmp(png_jmpbuf(png))) {
+    png_destroy_read_struct(&png, &info, nullptr);
+    return PngResult::kBroken;
+  }
+  png_set_read_fn(png, &d, read_png_bytes);
+  png_read_info(png, info);
+  d.width = png_get_image_width(png, info);
+  d.height = png_get_image_height(png, info);
+  if (static_cast<std::uint64_t>(d.width) * d.height > static_cast<std::uint64_t>(kMaxPixels)) {
+    png_destroy_read_struct(&png, &info, nullptr);
+    return PngResult::kTooLarge;
+  }
+  const int colour_type = png_get_color_type(png, info);
+  if (colour_type == PNG_COLOR_TYPE_PALETTE) png_set_palette_to_rgb(png);
+  if (colour_type == PNG_COLOR_TYPE_GRAY && png_get_bit_depth(png, info) < 8)
+    png_set_expand_gray_1_2_4_to_8(png);
+  if (png_get_valid(png, info, PNG_INFO_tRNS) != 0) png_set_tRNS_to_alpha(png);
+  png_set_interlace_handling(png);
+  png_read_update_info(png, info);
+  d.channels = png_get_channels(png, info);
+  d.bit_depth = png_get_bit_depth(png, info);
+  const std::size_t row_bytes = png_get_rowbytes(png, info);
+  d.samples.resize(row_bytes * d.height);
+  d.rows.resize(d.height);
+  for (std::uint32_t row = 0; row < d.height; ++row) d.rows[row] = d.samples.data() + row * row_bytes;
+  png_read_image(png, d.rows.data());
+  png_read_end(png, nullptr);
+  png_destroy_read_struct(&png, &info, nullptr);
+  return PngResult::kDecoded;
+}
+
+OccupancyGrid decode_png_map(std::string_view bytes, const MapMetadata& m, const std::string& source) {
+  PngDecode d;
+  d.bytes = bytes;
+  const PngResult result = decode_png(d);
+  if (result == PngResult::kTooLarge)
+    fail_too_large(source, std::to_string(d.width), std::to_string(d.height));
+  if (result == PngResult::kBroken || d.channels < 1 || d.channels > 4 ||
+      (d.bit_depth != 8 && d.bit_depth != 16))
+    fail_unreadable(source);
+
+  const int maxval = d.bit_depth == 8 ? 255 : 65535;
+  const std::vector<Occupancy> table = level_table(maxval, m);
+  // Grey, grey and alpha, colour, colour and alpha.
+  const int channels = d.channels;
   const bool has_alpha = channels == 2 || channels == 4;
   const int colours = has_alpha ? channels - 1 : channels;
-  for (int row = 0; row < image.rows; ++row) {
-    const Sample* pixel = image.ptr<Sample>(row);
-    for (int column = 0; column < image.cols; ++column, pixel += channels) {
+  const int sample_bytes = d.bit_depth / 8;
+  const auto sample = [&](const unsigned char* at) {
+    return sample_bytes == 1 ? at[0] : (at[0] << 8) | at[1];
+  };
+  const int width = static_cast<int>(d.width);
+  const int height = static_cast<int>(d.height);
+  CellWriter cells(width, height);
+  for (int row = 0; row < height; ++row) {
+    const unsigned char* pixel = d.rows[static_cast<std::size_t>(row)];
+    for (int column = 0; column < width; ++column, pixel += channels * sample_bytes) {
       // As map_server: a pixel not fully opaque is unknown, a colour pixel is the mean of its channels.
-      if (has_alpha && pixel[colours] < maxval) {
+      if (has_alpha && sample(pixel + colours * sample_bytes) < maxval) {
         cells.set(column, row, Occupancy::kUnknown);
         continue;
       }
       int sum = 0;
-      for (int c = 0; c < colours; ++c) sum += pixel[c];
+      for (int c = 0; c < colours; ++c) sum += sample(pixel + c * sample_bytes);
       cells.set(column, row, table[static_cast<std::size_t>(sum / colours)]);
     }
-  }
-}
-
-OccupancyGrid decode_with_opencv(std::string_view bytes, const MapMetadata& m, const std::string& source) {
-  if (bytes.empty() || bytes.size() > static_cast<std::size_t>(INT_MAX)) fail_unreadable(source);
-  check_png_size(bytes, source);
-  cv::Mat image;
-  try {
-    // imdecode only reads the buffer; the Mat header just wraps it without a copy.
-    const cv::Mat buffer(1, static_cast<int>(bytes.size()), CV_8UC1, const_cast<char*>(bytes.data()));
-    image = cv::imdecode(buffer, cv::IMREAD_UNCHANGED);
-  } catch (const cv::Exception&) {
-    fail_unreadable(source);
-  }
-  const int channels = image.channels();
-  if (image.empty() || (image.depth() != CV_8U && image.depth() != CV_16U) || channels < 1 || channels > 4)
-    fail_unreadable(source);
-  if (static_cast<std::int64_t>(image.cols) * image.rows > kMaxPixels)
-    fail_too_large(source, std::to_string(image.cols), std::to_string(image.rows));
-
-  const int maxval = image.depth() == CV_8U ? 255 : 65535;
-  const std::vector<Occupancy> table = level_table(maxval, m);
-  CellWriter cells(image.cols, image.rows);
-  if (image.depth() == CV_8U) {
-    classify_pixels<std::uint8_t>(image, table, maxval, cells);
-  } else {
-    classify_pixels<std::uint16_t>(image, table, maxval, cells);
   }
   return std::move(cells).grid(m);
 }
@@ -370,9 +409,7 @@ OccupancyGrid decode_map_image(const std::string& bytes, const MapMetadata& meta
                                const std::string& source) {
   if (bytes.size() >= 2 && bytes[0] == 'P' && (bytes[1] == '5' || bytes[1] == '2'))
     return PgmReader(bytes, source).read(metadata);
-  // Only PNG goes to OpenCV: its other decoders (GDCM, GDAL, ...) take foreign bytes for their formats,
-  // and some of them abort or allocate what a header claims before checking it.
-  if (is_png(bytes)) return decode_with_opencv(bytes, metadata, source);
+  if (is_png(bytes)) return decode_png_map(bytes, metadata, source);
   fail_unreadable(source);
 }
 

@@ -263,6 +263,22 @@ TEST(MapServer, ColourPixelsAreTheMeanOfTheirChannels) {
 }
 
 // Each broken image is refused with its own message, naming the file.
+TEST(MapServer, ReadsSixteenBitPng) {
+  EXPECT_EQ(image_row(decode_file(kMaps / "images" / "grey16.png"), 0), "FO?");
+}
+
+TEST(MapServer, ReadsPalettePngWithItsTransparency) {
+  EXPECT_EQ(image_row(decode_file(kMaps / "images" / "palette_trns.png"), 0), "FO?");
+}
+
+TEST(MapServer, ReadsOneBitGreyPng) {
+  EXPECT_EQ(image_row(decode_file(kMaps / "images" / "grey1bit.png"), 0), "FOFFOOOO");
+}
+
+TEST(MapServer, ReadsGreyAndAlphaPng) {
+  EXPECT_EQ(image_row(decode_file(kMaps / "images" / "grey_alpha.png"), 0), "O?");
+}
+
 TEST(MapServer, RefusesEachBrokenImageWithItsOwnMessage) {
   const std::vector<std::pair<std::string, std::string>> cases = {
       {"lying_header.pgm", "PGM header promises 100 x 100 pixels of 1 byte (10000 bytes) but only 10 follow"},
@@ -277,6 +293,7 @@ TEST(MapServer, RefusesEachBrokenImageWithItsOwnMessage) {
       {"plain_bad_number.pgm", "PGM pixel at image row 1, column 2 is not a decimal number"},
       {"not_an_image.png", "not an image map_server can read (groundhog reads PGM and PNG)"},
       {"empty.png", "not an image map_server can read (groundhog reads PGM and PNG)"},
+      {"truncated.png", "not an image map_server can read (groundhog reads PGM and PNG)"},
   };
   for (const auto& [name, message] : cases) {
     SCOPED_TRACE(name);
