@@ -51,7 +51,8 @@ missions:
     start: "10:00"
     steps:
       - {to: left_goal}                          # steps 1-2
-      - {to: start, trigger: back_at_start}      # steps 3-4
+      # Table 5.2: step 3 met the box twice; the driver pushed on after the first bump.
+      - {to: start, trigger: back_at_start, push_on: 1}   # steps 3-4
       - {to: right_goal}                         # steps 5-6
       - {to: start, trigger: back_at_start}      # steps 7-8
       - {to: left_goal}                          # steps 9-10

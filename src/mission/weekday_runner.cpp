@@ -123,9 +123,12 @@ struct WeekdayRunner::Impl : conditioning::UpdateListener {
           ++today.bumps;
           ++leg_bumps;
           mark_temporary_obstacle(event);
+          pushing_on = leg_bumps <= leg_push_on;
+          if (leg_bumps >= leg_push_on) sim.set_turn_after_bump(true);  // later bumps: the usual reflex
           break;
         case EventType::kDanger:
           ++today.dangers;
+          pushing_on = false;
           mark_temporary_obstacle(event);  // a wheel drop marks the edge as a bump marks an obstacle
           break;
         case EventType::kApproach:
@@ -222,6 +225,11 @@ struct WeekdayRunner::Impl : conditioning::UpdateListener {
       // Plan again after a reflex, when V changed on the path or the hour changed; a robot without a path
       // tries again every second.
       const bool reflex_over = sim.take_reflex_finished();
+      if (reflex_over && pushing_on && has_path) {
+        pushing_on = false;
+        replan_wanted = false;  // as the thesis's driver did: on along the same path after backing off
+        continue;
+      }
       if (reflex_over || (!sim.reflex_active() && (replan_wanted || (!has_path && next_tick != second)))) {
         if (has_path) {
           ++today.replans;
@@ -301,7 +309,8 @@ struct WeekdayRunner::Impl : conditioning::UpdateListener {
   }
 
   // One trip: there and, for an errand, back to the dock. A robot that cannot get home is carried there.
-  void run_trip(const std::string& place, const Pose2& goal, bool and_back, const std::string& trigger) {
+  void run_trip(const std::string& place, const Pose2& goal, bool and_back, const std::string& trigger,
+                int push_on = 0) {
     ErrandRecord record;
     record.day = calendar.at(sim.time()).day;
     record.place = place;
@@ -310,9 +319,13 @@ struct WeekdayRunner::Impl : conditioning::UpdateListener {
     leg_distance = 0.0;
     leg_bumps = 0;
     leg_replans = 0;
+    leg_push_on = push_on;
+    pushing_on = false;
+    sim.set_turn_after_bump(push_on == 0);
     const double deadline = sim.time() + config.missions.errand_timeout;
     planner.clear_temporary_obstacles();  // what was bumped into on earlier trips may have gone
     Leg leg = drive_to(goal, deadline);
+    sim.set_turn_after_bump(true);
     if (leg == Leg::kArrived && !trigger.empty()) sim.world().fire_trigger(trigger);
     if (leg == Leg::kArrived && and_back) leg = drive_to(config.missions.dock, deadline);
     if (leg == Leg::kInterrupted) return;
@@ -354,7 +367,7 @@ struct WeekdayRunner::Impl : conditioning::UpdateListener {
       wait_until(midnight + m.route_start);
       for (const RouteStep& step : m.route) {
         if (interrupted) break;
-        run_trip(step.place, step.goal, false, step.trigger);
+        run_trip(step.place, step.goal, false, step.trigger, step.push_on);
       }
     }
     for (const Errand& errand : m.errands) {
@@ -409,6 +422,8 @@ struct WeekdayRunner::Impl : conditioning::UpdateListener {
   double leg_distance = 0.0;
   int leg_bumps = 0;
   int leg_replans = 0;
+  int leg_push_on = 0;      // the leg's first bumps after which the robot drives on along its path
+  bool pushing_on = false;  // the running reflex is one of those
   DayStats today;
   DayStats totals;
   std::vector<DayStats> days;

@@ -380,6 +380,7 @@ class Reader {
         if (!r.trigger.empty() && r.trigger != "back_at_start") {
           step["trigger"].fail("unknown trigger '" + r.trigger + "' (known: back_at_start)");
         }
+        if (auto push_on = step.optional("push_on")) r.push_on = static_cast<int>(push_on->as_int(0, 100));
         step.finish();
         m.route.push_back(std::move(r));
       }

@@ -104,6 +104,33 @@ TEST(WeekdayRunner, SkippingAheadMatchesSteppingThrough) {
   }
 }
 
+// A route leg with push_on drives on after its first bump and meets the box again in the same cell; the
+// same leg without it plans round the bump and meets it once.
+TEST(WeekdayRunner, PushOnMeetsTheObstacleAgain) {
+  const auto leg_hits = [](int push_on) {
+    scenario::Scenario s = scenario::load_scenario(kScenarios / "corridor.yaml");
+    s.missions.route.resize(2);  // steps 1 to 4
+    s.missions.route[1].push_on = push_on;
+    WeekdayRunner runner(scenario::run_config(s));
+    Recorder recorder;
+    runner.set_observer(&recorder);
+    runner.run();
+    std::vector<conditioning::CellIndex> cells;
+    const ErrandRecord& leg = recorder.errands.at(1);
+    for (const conditioning::Update& u : recorder.updates) {
+      const double t = WorkCalendar::start_of_day(u.time.day) + u.time.second_of_day;
+      if (u.kind == conditioning::UpdateKind::kIncrease && t >= leg.start && t <= leg.end)
+        cells.push_back(u.cell);
+    }
+    EXPECT_EQ(static_cast<int>(cells.size()), leg.bumps);
+    return cells;
+  };
+  const std::vector<conditioning::CellIndex> pushed = leg_hits(1);
+  ASSERT_EQ(pushed.size(), 2u);
+  EXPECT_TRUE(pushed[0] == pushed[1]);
+  EXPECT_EQ(leg_hits(0).size(), 1u);
+}
+
 // With conditioning off nothing is learned, but events are still sensed.
 TEST(WeekdayRunner, BaselineLearnsNothing) {
   const scenario::Scenario s = scenario::load_scenario(

@@ -71,7 +71,7 @@ class Corridor : public ::testing::Test {
 fs::path* Corridor::out_ = nullptr;
 
 // Table 5.2, trials 1 and 2: V rises within one cell of each listed centre, with the bumper the table
-// names where the geometry allows (step 7 meets the box's corner with the front bumper; see
+// names where the geometry allows (steps 5 and 7 meet the box's corner with the front bumper; see
 // docs/experiments.md).
 TEST_F(Corridor, RisesWhereTable52Says) {
   const auto updates = read_csv(*out_ / "updates.csv");
@@ -83,7 +83,7 @@ TEST_F(Corridor, RisesWhereTable52Says) {
     const char* bumper;
   } table[] = {{1, 1.40, 1.80, "hit_left"},
                {2, 1.80, 2.20, "hit_right"},
-               {3, 2.60, 1.80, "hit_right"},
+               {3, 2.60, 1.80, nullptr},
                {4, 2.60, 2.20, nullptr}};
   for (const auto& entry : table) {
     SCOPED_TRACE("leg " + std::to_string(entry.leg));
@@ -97,22 +97,29 @@ TEST_F(Corridor, RisesWhereTable52Says) {
   }
 }
 
-// Fig 5.9's rule on the cell of step 3: one return past it lowers V once per stored entry.
-TEST_F(Corridor, StepThreeCellFallsOncePerEntryOnReturn) {
+// Fig 5.9: step 3 hits one cell twice with the right bumper (30, then 51), and the first pass through it
+// afterwards lowers V once per stored entry, to 51 x 0.7 x 0.7 = 24.99.
+TEST_F(Corridor, StepThreeCellRisesTo51AndFallsTo2499) {
   const auto updates = read_csv(*out_ / "updates.csv");
   const auto legs = read_csv(*out_ / "errands.csv");
   const std::vector<Row> hits = hits_in_leg(updates, legs, 2);
-  ASSERT_FALSE(hits.empty());
-  const std::string cx = hits.back().at("cell_x");
-  const std::string cy = hits.back().at("cell_y");
-  const double peak = std::stod(hits.back().at("v_after"));
-  std::vector<double> after;
-  for (const Row& u : updates) {
-    if (u.at("kind") == "decrease" && u.at("cell_x") == cx && u.at("cell_y") == cy)
-      after.push_back(std::stod(u.at("v_after")));
+  ASSERT_EQ(hits.size(), 2u);
+  const std::string cx = hits[0].at("cell_x");
+  const std::string cy = hits[0].at("cell_y");
+  for (const Row& hit : hits) {
+    EXPECT_EQ(hit.at("event"), "hit_right");
+    EXPECT_EQ(hit.at("cell_x"), cx);
+    EXPECT_EQ(hit.at("cell_y"), cy);
   }
-  ASSERT_FALSE(after.empty());
-  EXPECT_NEAR(after.front(), peak * 0.7, 1e-4);  // one entry (the thesis's two give 51 x 0.7 x 0.7 = 24.99)
+  EXPECT_NEAR(std::stod(hits[1].at("v_after")), 51.0, 1e-4);
+  std::vector<Row> after;
+  for (const Row& u : updates) {
+    if (u.at("kind") != "increase" && u.at("cell_x") == cx && u.at("cell_y") == cy) after.push_back(u);
+  }
+  ASSERT_GE(after.size(), 2u);
+  EXPECT_EQ(after[0].at("clock"), after[1].at("clock"));  // one pass
+  EXPECT_NEAR(std::stod(after[0].at("v_after")), 35.7, 1e-4);
+  EXPECT_NEAR(std::stod(after[1].at("v_after")), 24.99, 1e-4);
 }
 
 // The corridor's final memory and every update are exactly the golden ones (tools/update-goldens.sh).

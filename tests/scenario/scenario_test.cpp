@@ -51,6 +51,9 @@ TEST(Scenario, CorridorReadsAsWritten) {
   EXPECT_DOUBLE_EQ(s.sim.robot.start.theta, deg_to_rad(90.0));
   EXPECT_EQ(s.places.count("left_goal"), 1u);
   EXPECT_TRUE(s.conditioning_enabled);
+  ASSERT_EQ(s.missions.route.size(), 6u);
+  EXPECT_EQ(s.missions.route[0].push_on, 0);
+  EXPECT_EQ(s.missions.route[1].push_on, 1);  // step 3 met the box twice
 }
 
 // The office week uses the depot map, its crowds, the replayed recording and the hazard.

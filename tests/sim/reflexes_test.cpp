@@ -38,6 +38,23 @@ TEST(Reflexes, LeftHitBacksOffThenTurnsRight) {
   EXPECT_FALSE(reflexes.take_finished());
 }
 
+// Without the turn (a driver pushing on) a bump only backs off, as the thesis's reflex does.
+TEST(Reflexes, BumpWithoutTurnOnlyBacksOff) {
+  Reflexes reflexes;
+  reflexes.set_turn_after_bump(false);
+  Pose2 pose(0, 0, 0);
+  const Event hit{EventType::kHitRight, pose, {}};
+  reflexes.react(std::span(&hit, 1), pose, 0.0, true);
+  double t = 0.0;
+  while (reflexes.active() && t < 10.0) {
+    pose = advance(pose, reflexes.command({0.5, 0.0}, pose, t, kFar), 1.0 / 60.0);
+    t += 1.0 / 60.0;
+  }
+  EXPECT_NEAR(pose.x(), -0.15, 0.01);
+  EXPECT_DOUBLE_EQ(pose.theta, 0.0);
+  EXPECT_TRUE(reflexes.take_finished());
+}
+
 // After a wheel drop the robot backs off and does not turn.
 TEST(Reflexes, DangerBacksOffWithoutTurning) {
   Reflexes reflexes;

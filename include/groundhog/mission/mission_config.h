@@ -19,6 +19,9 @@ struct RouteStep {
   std::string place;
   Pose2 goal;
   std::string trigger;
+  /// For each of the leg's first push_on bumps the reflex only backs off and the robot drives on along its
+  /// path, as the thesis's hand driver did, instead of turning away and planning round the bump.
+  int push_on = 0;
 };
 
 /// What the robot does each weekday: errands at given times, or a scripted route driven once a day (the

@@ -41,6 +41,9 @@ class Reflexes {
     finished_ = false;
     return finished;
   }
+  /// False: a bump only backs off, as the thesis's reflex does ("the robot moves back", 4.1), for a driver
+  /// who then pushes on the same way. Applies to reflexes started afterwards.
+  void set_turn_after_bump(bool turn) { turn_after_bump_ = turn; }
 
  private:
   enum class Phase { kIdle, kBackOff, kTurn };
@@ -53,6 +56,7 @@ class Reflexes {
   double turn_ = 0.0;        // [rad] to turn after it, signed
   bool finished_ = false;
   bool near_ = false;  // the last valid depth reading was within the slow-down range
+  bool turn_after_bump_ = true;
 };
 
 }  // namespace groundhog::sim
