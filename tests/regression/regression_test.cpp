@@ -172,4 +172,45 @@ TEST(OfficeWeek, LearnsWhereAndWhen) {
   EXPECT_EQ(ten, 0);
 }
 
+// The office week with the delivery box in the workshop's door: the cells where the box was met fade on the
+// days it is absent. For each hour layer of the morning, V of those cells is lower at the end of Wednesday
+// than at the end of Tuesday, and lower at the end of Friday than at the end of Thursday.
+TEST(OfficeDoor, TuesdayBoxFadesWhenAbsent) {
+  const fs::path out = run("office_door.yaml", "office_door");
+  const auto updates = read_csv(out / "updates.csv");
+  // The grid's origin and cell size, from the memory's "grid X Y SIZE COLS ROWS" line.
+  std::istringstream memory(slurp(out / "memory.txt"));
+  std::string line;
+  double ox = 0.0, oy = 0.0, size = 0.0;
+  while (std::getline(memory, line)) {
+    if (line.starts_with("grid ")) std::istringstream(line.substr(5)) >> ox >> oy >> size;
+  }
+  ASSERT_GT(size, 0.0);
+  const auto in_door = [&](const Row& u) {
+    const double x = ox + (std::stoi(u.at("cell_x")) + 0.5) * size;
+    const double y = oy + (std::stoi(u.at("cell_y")) + 0.5) * size;
+    return std::abs(x - 23.75) < 0.8 && std::abs(y - 13.4) < 0.8;  // the box's door
+  };
+  // (layer, cell) -> V at the end of each weekday, for the cells the box was hit in on Tuesday morning.
+  std::map<std::string, std::map<std::string, double>> v_by_day;
+  for (const Row& u : updates) {
+    const int hour = std::stoi(u.at("hour"));
+    if (hour < 8 || hour > 11 || !in_door(u)) continue;
+    const std::string key = u.at("hour") + ":" + u.at("cell_x") + "," + u.at("cell_y");
+    if (u.at("weekday") == "Tue" && u.at("kind") == "increase") v_by_day[key];
+    if (v_by_day.count(key) != 0) v_by_day[key][u.at("weekday")] = std::stod(u.at("v_after"));
+  }
+  ASSERT_GE(v_by_day.size(), 4u);  // one cell in each of the hours 8 to 11 at least
+  for (auto& [key, v] : v_by_day) {
+    SCOPED_TRACE(key);
+    const double tue = v.at("Tue");
+    const double wed = v.count("Wed") != 0 ? v.at("Wed") : tue;
+    const double thu = v.count("Thu") != 0 ? v.at("Thu") : wed;
+    const double fri = v.count("Fri") != 0 ? v.at("Fri") : thu;
+    EXPECT_GT(tue, 0.0);
+    EXPECT_LT(wed, tue);
+    EXPECT_LT(fri, thu);
+  }
+}
+
 }  // namespace
