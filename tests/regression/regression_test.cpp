@@ -71,7 +71,7 @@ class Corridor : public ::testing::Test {
 fs::path* Corridor::out_ = nullptr;
 
 // Table 5.2, trials 1 and 2: V rises within one cell of each listed centre, with the bumper the table
-// names where the geometry allows (step 7 meets the box's corner with the front bumper; see
+// names where the geometry allows (steps 5 and 7 meet the box's corner with the front bumper; see
 // docs/experiments.md).
 TEST_F(Corridor, RisesWhereTable52Says) {
   const auto updates = read_csv(*out_ / "updates.csv");
@@ -83,7 +83,7 @@ TEST_F(Corridor, RisesWhereTable52Says) {
     const char* bumper;
   } table[] = {{1, 1.40, 1.80, "hit_left"},
                {2, 1.80, 2.20, "hit_right"},
-               {3, 2.60, 1.80, "hit_right"},
+               {3, 2.60, 1.80, nullptr},
                {4, 2.60, 2.20, nullptr}};
   for (const auto& entry : table) {
     SCOPED_TRACE("leg " + std::to_string(entry.leg));
@@ -97,22 +97,29 @@ TEST_F(Corridor, RisesWhereTable52Says) {
   }
 }
 
-// Fig 5.9's rule on the cell of step 3: one return past it lowers V once per stored entry.
-TEST_F(Corridor, StepThreeCellFallsOncePerEntryOnReturn) {
+// Fig 5.9: step 3 hits one cell twice with the right bumper (30, then 51), and the first pass through it
+// afterwards lowers V once per stored entry, to 51 x 0.7 x 0.7 = 24.99.
+TEST_F(Corridor, StepThreeCellRisesTo51AndFallsTo2499) {
   const auto updates = read_csv(*out_ / "updates.csv");
   const auto legs = read_csv(*out_ / "errands.csv");
   const std::vector<Row> hits = hits_in_leg(updates, legs, 2);
-  ASSERT_FALSE(hits.empty());
-  const std::string cx = hits.back().at("cell_x");
-  const std::string cy = hits.back().at("cell_y");
-  const double peak = std::stod(hits.back().at("v_after"));
-  std::vector<double> after;
-  for (const Row& u : updates) {
-    if (u.at("kind") == "decrease" && u.at("cell_x") == cx && u.at("cell_y") == cy)
-      after.push_back(std::stod(u.at("v_after")));
+  ASSERT_EQ(hits.size(), 2u);
+  const std::string cx = hits[0].at("cell_x");
+  const std::string cy = hits[0].at("cell_y");
+  for (const Row& hit : hits) {
+    EXPECT_EQ(hit.at("event"), "hit_right");
+    EXPECT_EQ(hit.at("cell_x"), cx);
+    EXPECT_EQ(hit.at("cell_y"), cy);
   }
-  ASSERT_FALSE(after.empty());
-  EXPECT_NEAR(after.front(), peak * 0.7, 1e-4);  // one entry (the thesis's two give 51 x 0.7 x 0.7 = 24.99)
+  EXPECT_NEAR(std::stod(hits[1].at("v_after")), 51.0, 1e-4);
+  std::vector<Row> after;
+  for (const Row& u : updates) {
+    if (u.at("kind") != "increase" && u.at("cell_x") == cx && u.at("cell_y") == cy) after.push_back(u);
+  }
+  ASSERT_GE(after.size(), 2u);
+  EXPECT_EQ(after[0].at("clock"), after[1].at("clock"));  // one pass
+  EXPECT_NEAR(std::stod(after[0].at("v_after")), 35.7, 1e-4);
+  EXPECT_NEAR(std::stod(after[1].at("v_after")), 24.99, 1e-4);
 }
 
 // The corridor's final memory and every update are exactly the golden ones (tools/update-goldens.sh).
@@ -163,6 +170,47 @@ TEST(OfficeWeek, LearnsWhereAndWhen) {
   }
   EXPECT_GT(noon, 0);
   EXPECT_EQ(ten, 0);
+}
+
+// The office week with the delivery box in the workshop's door: the cells where the box was met fade on the
+// days it is absent. For each hour layer of the morning, V of those cells is lower at the end of Wednesday
+// than at the end of Tuesday, and lower at the end of Friday than at the end of Thursday.
+TEST(OfficeDoor, TuesdayBoxFadesWhenAbsent) {
+  const fs::path out = run("office_door.yaml", "office_door");
+  const auto updates = read_csv(out / "updates.csv");
+  // The grid's origin and cell size, from the memory's "grid X Y SIZE COLS ROWS" line.
+  std::istringstream memory(slurp(out / "memory.txt"));
+  std::string line;
+  double ox = 0.0, oy = 0.0, size = 0.0;
+  while (std::getline(memory, line)) {
+    if (line.starts_with("grid ")) std::istringstream(line.substr(5)) >> ox >> oy >> size;
+  }
+  ASSERT_GT(size, 0.0);
+  const auto in_door = [&](const Row& u) {
+    const double x = ox + (std::stoi(u.at("cell_x")) + 0.5) * size;
+    const double y = oy + (std::stoi(u.at("cell_y")) + 0.5) * size;
+    return std::abs(x - 23.75) < 0.8 && std::abs(y - 13.4) < 0.8;  // the box's door
+  };
+  // (layer, cell) -> V at the end of each weekday, for the cells the box was hit in on Tuesday morning.
+  std::map<std::string, std::map<std::string, double>> v_by_day;
+  for (const Row& u : updates) {
+    const int hour = std::stoi(u.at("hour"));
+    if (hour < 8 || hour > 11 || !in_door(u)) continue;
+    const std::string key = u.at("hour") + ":" + u.at("cell_x") + "," + u.at("cell_y");
+    if (u.at("weekday") == "Tue" && u.at("kind") == "increase") v_by_day[key];
+    if (v_by_day.count(key) != 0) v_by_day[key][u.at("weekday")] = std::stod(u.at("v_after"));
+  }
+  ASSERT_GE(v_by_day.size(), 4u);  // one cell in each of the hours 8 to 11 at least
+  for (auto& [key, v] : v_by_day) {
+    SCOPED_TRACE(key);
+    const double tue = v.at("Tue");
+    const double wed = v.count("Wed") != 0 ? v.at("Wed") : tue;
+    const double thu = v.count("Thu") != 0 ? v.at("Thu") : wed;
+    const double fri = v.count("Fri") != 0 ? v.at("Fri") : thu;
+    EXPECT_GT(tue, 0.0);
+    EXPECT_LT(wed, tue);
+    EXPECT_LT(fri, thu);
+  }
 }
 
 }  // namespace
