@@ -75,7 +75,7 @@ struct WeekdayRunner::Impl : conditioning::UpdateListener {
   Impl(const RunConfig& c, std::optional<conditioning::Memory> memory)
       : config(c),
         calendar(c.calendar),
-        sim(c.sim, c.seed, calendar, c.start_time),
+        start_of_workday(c.start_time - WorkCalendar::start_of_day(c.calendar.at(c.start_time).day)),
         unit(c.conditioning,
              memory ? std::move(*memory) : conditioning::Memory(c.grid, c.conditioning.keying)),
         planner(planning::rasterize_static_world(c.sim.world, planning_bounds(c), c.planner.resolution),
@@ -85,7 +85,23 @@ struct WeekdayRunner::Impl : conditioning::UpdateListener {
         next_tick(std::ceil(c.start_time)) {
     assert(unit.memory().grid() == c.grid);
     unit.set_listener(this);
-    last_position = sim.true_pose().p_W;
+    start_afresh(c.start_time);
+  }
+
+  // Each day starts from what the scenario defines, as after a night on the charger: the world built anew
+  // (the robot on its start pose, the boxes at their first placements), the robot's track forgotten; only
+  // the memory carries over. So a day continued from a saved memory is the day of one longer run.
+  void start_afresh(double t) {
+    sim.emplace(config.sim, config.seed, calendar, t);
+    unit.reset_robot_track();
+    follower = planning::PathFollower(config.follower);
+    planner.clear_temporary_obstacles();
+    next_tick = std::ceil(t);
+    second_events.clear();
+    planned_layer = -1;
+    learned_dirty = true;
+    replan_wanted = false;
+    last_position = sim->true_pose().p_W;
   }
 
   static Eigen::AlignedBox2d planning_bounds(const RunConfig& c) {
@@ -115,7 +131,7 @@ struct WeekdayRunner::Impl : conditioning::UpdateListener {
   }
 
   void record_events() {
-    for (const conditioning::Event& event : sim.events()) {
+    for (const conditioning::Event& event : sim->events()) {
       switch (event.type) {
         case EventType::kHitLeft:
         case EventType::kHitFront:
@@ -151,13 +167,13 @@ struct WeekdayRunner::Impl : conditioning::UpdateListener {
 
   // Ticks at every whole second that time has reached.
   void tick_due() {
-    while (sim.time() + 1e-9 >= next_tick) tick_at(next_tick);
+    while (sim->time() + 1e-9 >= next_tick) tick_at(next_tick);
   }
 
   void tick_at(double t) {
     const WeekTime now = calendar.at(t);
     if (config.conditioning_enabled) {
-      const conditioning::TickReport report = unit.tick({now, sim.pose(), second_events});
+      const conditioning::TickReport report = unit.tick({now, sim->pose(), second_events});
       today.off_grid_events += report.off_grid_events;
     }
     second_events.clear();
@@ -168,7 +184,7 @@ struct WeekdayRunner::Impl : conditioning::UpdateListener {
 
   // --- planning ---
 
-  int layer_now() const { return unit.memory().layer_of(sim.now()); }
+  int layer_now() const { return unit.memory().layer_of(sim->now()); }
 
   void refresh_learned_cost() {
     if (!config.conditioning_enabled) return;
@@ -180,7 +196,7 @@ struct WeekdayRunner::Impl : conditioning::UpdateListener {
   bool plan_to(const Pose2& goal) {
     if (learned_dirty || (config.conditioning_enabled && layer_now() != planned_layer))
       refresh_learned_cost();
-    const planning::PlanResult result = planner.plan(sim.pose().p_W, goal.p_W);
+    const planning::PlanResult result = planner.plan(sim->pose().p_W, goal.p_W);
     replan_wanted = false;
     if (!result.ok()) return false;
     follower.set_path(result.path);
@@ -198,8 +214,8 @@ struct WeekdayRunner::Impl : conditioning::UpdateListener {
   // --- driving ---
 
   void step(const sim::DriveCommand& command) {
-    sim.step(command);
-    const Eigen::Vector2d p = sim.true_pose().p_W;
+    sim->step(command);
+    const Eigen::Vector2d p = sim->true_pose().p_W;
     today.distance += (p - last_position).norm();
     leg_distance += (p - last_position).norm();
     last_position = p;
@@ -214,15 +230,15 @@ struct WeekdayRunner::Impl : conditioning::UpdateListener {
     bool has_path = plan_to(goal);
     while (true) {
       if (interrupted) return Leg::kInterrupted;
-      if (sim.time() >= deadline) return has_path ? Leg::kTimedOut : Leg::kNoPath;
-      if (has_path && follower.reached() && !sim.reflex_active()) return Leg::kArrived;
-      const sim::DriveCommand command = has_path ? follower.command(sim.pose()) : sim::DriveCommand{};
+      if (sim->time() >= deadline) return has_path ? Leg::kTimedOut : Leg::kNoPath;
+      if (has_path && follower.reached() && !sim->reflex_active()) return Leg::kArrived;
+      const sim::DriveCommand command = has_path ? follower.command(sim->pose()) : sim::DriveCommand{};
       const double second = next_tick;
       step(command);
       // Plan again after a reflex, when V changed on the path or the hour changed; a robot without a path
       // tries again every second.
-      const bool reflex_over = sim.take_reflex_finished();
-      if (reflex_over || (!sim.reflex_active() && (replan_wanted || (!has_path && next_tick != second)))) {
+      const bool reflex_over = sim->take_reflex_finished();
+      if (reflex_over || (!sim->reflex_active() && (replan_wanted || (!has_path && next_tick != second)))) {
         if (has_path) {
           ++today.replans;
           ++leg_replans;
@@ -235,26 +251,26 @@ struct WeekdayRunner::Impl : conditioning::UpdateListener {
   // Brings the robot to rest, so that waiting is standing still (both when skipping and when stepping).
   void settle(double until) {
     constexpr double kAtRest = 1e-4;  // [m/s] and [rad/s]
-    while (!interrupted && sim.time() + 1e-9 < until) {
-      const sim::DriveCommand v = sim.world().robot_velocity();
-      if (!sim.reflex_active() && std::abs(v.v) < kAtRest && std::abs(v.omega) < kAtRest) break;
+    while (!interrupted && sim->time() + 1e-9 < until) {
+      const sim::DriveCommand v = sim->world().robot_velocity();
+      if (!sim->reflex_active() && std::abs(v.v) < kAtRest && std::abs(v.omega) < kAtRest) break;
       step({0.0, 0.0});
     }
-    sim.take_reflex_finished();
+    sim->take_reflex_finished();
   }
 
   // Waits at the dock until t, skipping physics where nothing can reach the robot.
   void wait_until(double t) {
     settle(t);
-    while (!interrupted && sim.time() < t) {
-      const double busy_from = next_near_window(sim.time(), t);
-      if (config.skip_idle && busy_from > sim.time()) {
+    while (!interrupted && sim->time() < t) {
+      const double busy_from = next_near_window(sim->time(), t);
+      if (config.skip_idle && busy_from > sim->time()) {
         skip_to(busy_from);
       } else {
         // Step through while something could reach the robot, a second at a time.
-        const double until = std::min(t, std::floor(sim.time()) + 1.0);
-        while (!interrupted && sim.time() + 1e-9 < until) step({0.0, 0.0});
-        if (sim.time() + 1e-9 >= t) break;
+        const double until = std::min(t, std::floor(sim->time()) + 1.0);
+        while (!interrupted && sim->time() + 1e-9 < until) step({0.0, 0.0});
+        if (sim->time() + 1e-9 >= t) break;
       }
     }
   }
@@ -280,22 +296,22 @@ struct WeekdayRunner::Impl : conditioning::UpdateListener {
   void skip_to(double t) {
     // The first tick after the robot came to rest may see it in a new cell: run it, then only hour changes.
     if (next_tick <= t) {
-      sim.skip_to(next_tick);
+      sim->skip_to(next_tick);
       record_events();
       tick_at(next_tick);
     }
     while (!interrupted) {
       const double next_hour = std::ceil(next_tick / kSecondsPerHour) * kSecondsPerHour;
       if (next_hour > t) break;
-      sim.skip_to(next_hour);
+      sim->skip_to(next_hour);
       record_events();
       tick_at(next_hour);
     }
     if (interrupted) return;
-    sim.skip_to(t);
+    sim->skip_to(t);
     record_events();
     next_tick = std::max(next_tick, std::ceil(t));
-    last_position = sim.true_pose().p_W;
+    last_position = sim->true_pose().p_W;
     if (observer != nullptr) observer->on_progress(t, today);
     if (stop != nullptr && stop->load(std::memory_order_relaxed)) interrupted = true;
   }
@@ -303,17 +319,17 @@ struct WeekdayRunner::Impl : conditioning::UpdateListener {
   // One trip: there and, for an errand, back to the dock. A robot that cannot get home is carried there.
   void run_trip(const std::string& place, const Pose2& goal, bool and_back, const std::string& trigger) {
     ErrandRecord record;
-    record.day = calendar.at(sim.time()).day;
+    record.day = calendar.at(sim->time()).day;
     record.place = place;
-    record.start = sim.time();
-    record.shortest = shortest(sim.pose(), goal) + (and_back ? shortest(goal, config.missions.dock) : 0.0);
+    record.start = sim->time();
+    record.shortest = shortest(sim->pose(), goal) + (and_back ? shortest(goal, config.missions.dock) : 0.0);
     leg_distance = 0.0;
     leg_bumps = 0;
     leg_replans = 0;
-    const double deadline = sim.time() + config.missions.errand_timeout;
+    const double deadline = sim->time() + config.missions.errand_timeout;
     planner.clear_temporary_obstacles();  // what was bumped into on earlier trips may have gone
     Leg leg = drive_to(goal, deadline);
-    if (leg == Leg::kArrived && !trigger.empty()) sim.world().fire_trigger(trigger);
+    if (leg == Leg::kArrived && !trigger.empty()) sim->world().fire_trigger(trigger);
     if (leg == Leg::kArrived && and_back) leg = drive_to(config.missions.dock, deadline);
     if (leg == Leg::kInterrupted) return;
     record.status = leg == Leg::kArrived  ? ErrandStatus::kDone
@@ -321,14 +337,14 @@ struct WeekdayRunner::Impl : conditioning::UpdateListener {
                                           : ErrandStatus::kTimedOut;
     if (and_back && leg != Leg::kArrived) {
       // Try once more to get home, then carry the robot there.
-      if (drive_to(config.missions.dock, sim.time() + config.missions.errand_timeout) == Leg::kInterrupted)
+      if (drive_to(config.missions.dock, sim->time() + config.missions.errand_timeout) == Leg::kInterrupted)
         return;
       if (!follower.reached()) {
-        sim.teleport(config.missions.dock);
-        last_position = sim.true_pose().p_W;
+        sim->teleport(config.missions.dock);
+        last_position = sim->true_pose().p_W;
       }
     }
-    record.end = sim.time();
+    record.end = sim->time();
     record.distance = leg_distance;
     record.bumps = leg_bumps;
     record.replans = leg_replans;
@@ -345,12 +361,14 @@ struct WeekdayRunner::Impl : conditioning::UpdateListener {
   }
 
   void run_day(std::int64_t day) {
+    if (sim->time() < WorkCalendar::start_of_day(day) + start_of_workday)
+      start_afresh(WorkCalendar::start_of_day(day) + start_of_workday);
     today = DayStats{};
     today.day = day;
     today.weekday = calendar.at(WorkCalendar::start_of_day(day)).weekday;
     const double midnight = WorkCalendar::start_of_day(day);
     const MissionConfig& m = config.missions;
-    if (!m.route.empty() && midnight + m.route_start >= sim.time()) {
+    if (!m.route.empty() && midnight + m.route_start >= sim->time()) {
       wait_until(midnight + m.route_start);
       for (const RouteStep& step : m.route) {
         if (interrupted) break;
@@ -360,7 +378,7 @@ struct WeekdayRunner::Impl : conditioning::UpdateListener {
     for (const Errand& errand : m.errands) {
       if (interrupted) break;
       const double at = midnight + errand.start;
-      if (at < config.start_time) continue;  // before the run began
+      if (at < midnight + start_of_workday) continue;  // before the day began
       wait_until(at);
       if (!interrupted) run_trip(errand.place, errand.goal, true, "");
     }
@@ -390,7 +408,8 @@ struct WeekdayRunner::Impl : conditioning::UpdateListener {
 
   RunConfig config;
   WorkCalendar calendar;
-  sim::Simulation sim;
+  double start_of_workday;  // [s] since midnight: when each day of the run begins
+  std::optional<sim::Simulation> sim;
   conditioning::ConditioningUnit unit;
   planning::GridPlanner planner;
   planning::PathFollower follower;
@@ -424,15 +443,15 @@ void WeekdayRunner::set_observer(RunObserver* observer) { impl_->observer = obse
 RunStatus WeekdayRunner::run(const std::atomic<bool>* stop) {
   Impl& r = *impl_;
   r.stop = stop;
-  const std::int64_t first = r.calendar.at(r.sim.time()).day;
+  const std::int64_t first = r.calendar.at(r.sim->time()).day;
   for (std::int64_t day = first; day < first + r.config.days && !r.interrupted; ++day) r.run_day(day);
   return r.interrupted ? RunStatus::kInterrupted : RunStatus::kDone;
 }
 
 const conditioning::Memory& WeekdayRunner::memory() const { return impl_->unit.memory(); }
-double WeekdayRunner::time() const { return impl_->sim.time(); }
+double WeekdayRunner::time() const { return impl_->sim->time(); }
 const DayStats& WeekdayRunner::totals() const { return impl_->totals; }
 const std::vector<DayStats>& WeekdayRunner::days() const { return impl_->days; }
-const sim::Simulation& WeekdayRunner::simulation() const { return impl_->sim; }
+const sim::Simulation& WeekdayRunner::simulation() const { return *impl_->sim; }
 
 }  // namespace groundhog::mission

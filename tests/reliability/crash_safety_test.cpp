@@ -181,9 +181,9 @@ TEST(CrashSafety, MemoryPassesThroughARunUnchanged) {
   EXPECT_EQ(first_difference(slurp(dir / "first.txt"), slurp(dir / "second.txt")), "");
 }
 
-// Runs a scenario's Monday, then its Tuesday from Monday's memory (day 2 of the calendar, from midnight),
-// and both days in one run from the same Monday at the same time. The folders: chain/monday, chain/tuesday
-// and chain/both.
+// Runs a scenario's Monday, then its Tuesday from Monday's memory (day 2 of the calendar, at the same time of
+// day), and both days in one run from the same Monday at the same time. The folders: chain/monday,
+// chain/tuesday and chain/both.
 fs::path run_chained_and_whole(const std::string& scenario) {
   const fs::path dir = scratch("chain");
   const auto args = [&](const char* out, std::vector<std::string> extra) {
@@ -194,9 +194,8 @@ fs::path run_chained_and_whole(const std::string& scenario) {
   };
   Result r = run_groundhog(args("monday", {"--days", "1", "--memory-out", (dir / "monday.txt").string()}));
   EXPECT_EQ(r.code, 0) << r.err;
-  r = run_groundhog(args(
-      "tuesday", {"--days", "1", "--memory-in", (dir / "monday.txt").string(), "--set",
-                  "run.start.weekday=Tue", "--set", "run.start.day=2", "--set", "run.start.time=\"00:00\""}));
+  r = run_groundhog(args("tuesday", {"--days", "1", "--memory-in", (dir / "monday.txt").string(), "--set",
+                                     "run.start.weekday=Tue", "--set", "run.start.day=2"}));
   EXPECT_EQ(r.code, 0) << r.err;
   r = run_groundhog(args("both", {"--days", "2"}));
   EXPECT_EQ(r.code, 0) << r.err;
@@ -213,34 +212,17 @@ std::string day_two_rows(const fs::path& csv) {
   return rows;
 }
 
-// Why chained days are not one longer run yet, for the DISABLED_ tests below (src/mission/weekday_runner.cpp,
-// src/sim/world.cpp). The memory passes through a run exactly (MemoryPassesThroughARunUnchanged), but the
-// world's state at the end of day 1 is not carried over, so day 2 starts elsewhere:
-//  1. The robot's pose. WeekdayRunner::Impl::run_day never puts the robot back on its dock at the end of a
-//     day. experiment1's route ends at `goal`, so the two-day run starts Tuesday's route at the goal (its
-//     first leg takes 0 s) while the chained run starts at robot.start; where the last leg ends at the dock
-//     (the office week's errands), the robot stands within the follower's goal tolerance of it, not on it,
-//     and the paths of day 2 drift apart from the first errand on (its shortest length differs: 21.897 m
-//     chained against 21.764 m).
-//  2. The boxes' turns. World::fire_trigger advances a box's placement for good: on Tuesday of a two-day run
-//     of experiment1 or the corridor, the box stands at its last placement from the first trial, while the
-//     chained run starts again at placement 0.
-// To fix, a day must start from a state the memory and the scenario define (the robot on its dock, the
-// boxes at their first placement), or the run's state must be saved with the memory.
-
 // Two one-day runs of experiment 1 chained through --memory-out and --memory-in learn what one two-day run
-// learns from the same Monday at the same time. (It holds because neither Tuesday learns anything: the
-// robot keeps off the cell it learned on Monday. The tests below show the runs themselves differ.)
+// learns from the same Monday at the same time.
 TEST(CrashSafety, ChainedDaysLearnWhatOneLongerRunLearns) {
   const fs::path dir = run_chained_and_whole("experiment1.yaml");
   EXPECT_EQ(first_difference(slurp(dir / "tuesday" / "memory.txt"), slurp(dir / "both" / "memory.txt")), "")
       << "chained (left) against one two-day run (right)";
 }
 
-// The chained Tuesday of experiment 1 drives what the two-day run drives on its Tuesday.
-// DISABLED: fails, see above (1, 2). First difference: line 1 of day 2 in errands.csv, the first leg to the
-// goal takes 8.5 s chained and 0.0 s in the two-day run, which ended Monday at the goal.
-TEST(CrashSafety, DISABLED_ChainedDaysDriveWhatOneLongerRunDrives) {
+// The chained Tuesday of experiment 1 drives what the two-day run drives on its Tuesday: each day starts
+// with the robot on its start pose and the box at its first placement, whatever the day before left.
+TEST(CrashSafety, ChainedDaysDriveWhatOneLongerRunDrives) {
   const fs::path dir = run_chained_and_whole("experiment1.yaml");
   for (const char* csv : {"errands.csv", "events.csv", "updates.csv"}) {
     SCOPED_TRACE(csv);
@@ -250,9 +232,7 @@ TEST(CrashSafety, DISABLED_ChainedDaysDriveWhatOneLongerRunDrives) {
 }
 
 // Chained days of the office week learn what one two-day run learns: there, Tuesday learns.
-// DISABLED: fails, see above (1). First difference: line 8 of the memory, "cell 35 12 30 approached" chained
-// against "cell 36 12 51 hit_front hit_right" in the two-day run (seed 7).
-TEST(CrashSafety, DISABLED_ChainedOfficeDaysLearnWhatOneLongerRunLearns) {
+TEST(CrashSafety, ChainedOfficeDaysLearnWhatOneLongerRunLearns) {
   const fs::path dir = run_chained_and_whole("office_week.yaml");
   EXPECT_EQ(first_difference(slurp(dir / "tuesday" / "memory.txt"), slurp(dir / "both" / "memory.txt")), "")
       << "chained (left) against one two-day run (right)";
