@@ -33,7 +33,7 @@ world:
       offset: [0.5, 4.5]
       scale: 0.45
       window: {from: "08:00", to: "09:30"}
-      region: {min: [0.5, 6.0], max: [5.0, 8.5]}
+      region: {min: [0.5, 6.0], max: [3.5, 8.5]}   # the west of the hall: the way round it is east
 
 # The robot drives close to shelves all day: "I approach something" would mostly mean a shelf the map already
 # shows, so only people approaching it count among the depth events.
