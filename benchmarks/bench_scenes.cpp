@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 
 #include <groundhog/core/random.h>
 
@@ -31,7 +32,7 @@ conditioning::Grid grid_over(double side) {
 
 mission::RunConfig base_config(OccupancyGrid map, const Pose2& start, double side) {
   mission::RunConfig c;
-  c.sim.world.map = std::move(map);
+  c.sim.world.map = std::make_shared<const OccupancyGrid>(std::move(map));
   c.sim.robot.start = start;
   c.grid = grid_over(side);
   c.missions.dock = start;

@@ -1,6 +1,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 
 #include <Eigen/Geometry>
 
@@ -134,7 +135,8 @@ class Reader {
 
   sim::WorldConfig read_world(const StrictNode& node) {
     sim::WorldConfig world;
-    if (auto map = node.optional("map")) world.map = io::load_map_server(resolve(*map));
+    if (auto map = node.optional("map"))
+      world.map = std::make_shared<const OccupancyGrid>(io::load_map_server(resolve(*map)));
     if (auto walls = node.optional("walls")) {
       for (const StrictNode& wall : walls->items()) {
         const std::vector<Eigen::Vector2d> ends = read_points(wall, 2, 2);

@@ -1,6 +1,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <numbers>
 #include <random>
 #include <string>
@@ -715,7 +716,7 @@ TEST(RasterizeStaticWorld, ConvexObstacleMarksEveryCellItOverlaps) {
 // A 5 cm map resampled to 10 cm: a cell is occupied when any map cell in it is, else unknown when any is.
 TEST(RasterizeStaticWorld, ResamplesTheMapToACoarserGrid) {
   sim::WorldConfig world;
-  world.map = map_from_rows({"....", "...?", "....", ".#.."}, 0.05);
+  world.map = std::make_shared<const OccupancyGrid>(map_from_rows({"....", "...?", "....", ".#.."}, 0.05));
   const OccupancyGrid grid = rasterize_static_world(
       world, Eigen::AlignedBox2d(Eigen::Vector2d(0, 0), Eigen::Vector2d(0.2, 0.2)), 0.1);
   ASSERT_EQ(grid.width(), 2);
@@ -728,7 +729,8 @@ TEST(RasterizeStaticWorld, ResamplesTheMapToACoarserGrid) {
 // A 10 cm map resampled to 4 cm, offset: each cell takes the worst map cell it overlaps.
 TEST(RasterizeStaticWorld, ResamplesTheMapToAFinerGrid) {
   sim::WorldConfig world;
-  world.map = map_from_rows({"..", "#."}, 0.1);  // occupied over 0..0.1 x 0..0.1
+  world.map = std::make_shared<const OccupancyGrid>(
+      map_from_rows({"..", "#."}, 0.1));  // occupied over 0..0.1 x 0..0.1
   const OccupancyGrid grid = rasterize_static_world(
       world, Eigen::AlignedBox2d(Eigen::Vector2d(0, 0), Eigen::Vector2d(0.2, 0.2)), 0.04);
   ASSERT_EQ(grid.width(), 5);
@@ -742,7 +744,7 @@ TEST(RasterizeStaticWorld, ResamplesTheMapToAFinerGrid) {
 // Beyond a map's edge is unknown; without a map it is free.
 TEST(RasterizeStaticWorld, BeyondTheMapIsUnknown) {
   sim::WorldConfig world;
-  world.map = map_from_rows({"..", ".."}, 0.1);
+  world.map = std::make_shared<const OccupancyGrid>(map_from_rows({"..", ".."}, 0.1));
   const Eigen::AlignedBox2d bounds(Eigen::Vector2d(-0.15, 0.0), Eigen::Vector2d(0.25, 0.2));
   const OccupancyGrid grid = rasterize_static_world(world, bounds, 0.1);
   ASSERT_EQ(grid.width(), 4);

@@ -56,7 +56,7 @@ TEST(Scenario, CorridorReadsAsWritten) {
 // The office week uses the depot map, its crowds, the replayed recording and the hazard.
 TEST(Scenario, OfficeWeekHasItsWorld) {
   const Scenario s = load_scenario(kScenarios / "office_week.yaml");
-  ASSERT_TRUE(s.sim.world.map.has_value());
+  ASSERT_NE(s.sim.world.map, nullptr);
   EXPECT_EQ(s.sim.world.map->width(), 604);
   EXPECT_EQ(s.sim.world.crowd_flows.size(), 1u);
   EXPECT_NEAR(s.sim.world.crowd_flows[0].spawn_rate, 0.5, 1e-12);  // 30 a minute

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -44,7 +45,9 @@ struct HazardConfig {
 
 /// Everything that is not the robot.
 struct WorldConfig {
-  std::optional<OccupancyGrid> map;  ///< a map_server map: every cell that is not free is solid
+  /// A map_server map: every cell that is not free is solid. Shared, not copied, by the scenario, the run's
+  /// config, the simulation and the world: a map can be hundreds of MB.
+  std::shared_ptr<const OccupancyGrid> map;
   std::vector<WallSegment> walls;
   std::vector<ConvexObstacle> obstacles;
   std::vector<BoxConfig> boxes;
