@@ -55,9 +55,8 @@ DriveLoop::DriveLoop(const DriveTask& task, std::optional<conditioning::Memory> 
       unit_(task.config.conditioning,
             memory ? std::move(*memory)
                    : conditioning::Memory(task.config.grid, task.config.conditioning.keying)),
-      planner_(planning::rasterize_static_world(task.config.sim.world, planning_bounds(task.config),
-                                                task.config.planner.resolution),
-               task.config.sim.robot.radius, task.config.planner),
+      planner_(task.config.sim.world, planning_bounds(task.config), task.config.sim.robot.radius,
+               task.config.planner),
       follower_(task.config.follower),
       next_tick_(std::ceil(task.start_time)) {
   unit_.set_listener(this);

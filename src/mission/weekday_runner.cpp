@@ -78,8 +78,7 @@ struct WeekdayRunner::Impl : conditioning::UpdateListener {
         sim(c.sim, c.seed, calendar, c.start_time),
         unit(c.conditioning,
              memory ? std::move(*memory) : conditioning::Memory(c.grid, c.conditioning.keying)),
-        planner(planning::rasterize_static_world(c.sim.world, planning_bounds(c), c.planner.resolution),
-                c.sim.robot.radius, c.planner),
+        planner(c.sim.world, planning_bounds(c), c.sim.robot.radius, c.planner),
         follower(c.follower),
         near_dock(windows_near(c.missions.dock, c.sim)),
         next_tick(std::ceil(c.start_time)) {

@@ -77,11 +77,12 @@ class RowIntervals {
 };
 
 // Marks, on a planning grid of width x height cells of `resolution`, the cells that overlap the rectangle
-// [x0, x1] x [y0, y1] and, separately, those whose centre lies closer than `radius` to it. Coordinates are
-// relative to the grid's origin [m]. Each planning row gets one interval of each kind, so that a rectangle
-// costs O(rows it reaches) whatever its width.
+// [x0, x1] x [y0, y1] and, separately, those whose centre lies closer than `radius` to it, in the rows of
+// `band` only (row band.first is the intervals' row 0). Coordinates are relative to the grid's origin [m].
+// Each planning row gets one interval of each kind, so that a rectangle costs O(rows it reaches) whatever
+// its width.
 void mark_rectangle(double x0, double x1, double y0, double y1, double resolution, double radius,
-                    RowIntervals& overlap, RowIntervals& inflation, int height) {
+                    RowIntervals& overlap, RowIntervals& inflation, int height, Range band) {
   const Range rows = cells_overlapping(y0, y1, resolution, -1, height);
   int j_first = rows.first;
   int j_last = rows.last;
@@ -90,13 +91,13 @@ void mark_rectangle(double x0, double x1, double y0, double y1, double resolutio
     j_first = std::min(j_first, floor_clamped((y0 - radius) / resolution - 0.5, -1, height) + 1);
     j_last = std::max(j_last, ceil_clamped((y1 + radius) / resolution - 0.5, -1, height) - 1);
   }
-  j_first = std::max(j_first, 0);
-  j_last = std::min(j_last, height - 1);
+  j_first = std::max(j_first, band.first);
+  j_last = std::min(j_last, band.last);
   const int wide = std::numeric_limits<int>::max() / 2;
   for (int j = j_first; j <= j_last; ++j) {
     if (j >= rows.first && j <= rows.last) {
       const Range columns = cells_overlapping(x0, x1, resolution, -1, wide);
-      overlap.add(j, columns.first, columns.last);
+      overlap.add(j - band.first, columns.first, columns.last);
     }
     if (radius > 0.0) {
       const double cy = (j + 0.5) * resolution;
@@ -104,18 +105,18 @@ void mark_rectangle(double x0, double x1, double y0, double y1, double resolutio
       if (dy < radius) {
         const double half = std::sqrt(radius * radius - dy * dy);
         // Columns whose centre lies within (x0 - half, x1 + half): closer than radius to the rectangle.
-        inflation.add(j, floor_clamped((x0 - half) / resolution - 0.5, -wide, wide) + 1,
+        inflation.add(j - band.first, floor_clamped((x0 - half) / resolution - 0.5, -wide, wide) + 1,
                       ceil_clamped((x1 + half) / resolution - 0.5, -wide, wide) - 1);
       }
     }
   }
 }
 
-// Marks every cell of `cells` (width x height, of `resolution`, origin at the grid's corner) that the
-// segment a-b [m, relative to the origin] passes through or touches: for each column it crosses, the rows
-// between the segment's heights at the column's two edges.
+// Marks every cell of `cells` (the rows of `window` of a grid of width x height cells of `resolution`,
+// origin at the grid's corner) that the segment a-b [m, relative to the origin] passes through or touches:
+// for each column it crosses, the rows between the segment's heights at the column's two edges.
 void mark_segment(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double resolution, int width,
-                  int height, std::vector<Occupancy>& cells) {
+                  int height, Range window, std::vector<Occupancy>& cells) {
   const Eigen::Vector2d u = a / resolution;
   const Eigen::Vector2d v = b / resolution;
   const double x_lo = std::min(u.x(), v.x());
@@ -135,27 +136,27 @@ void mark_segment(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double res
       y_lo = std::min(y0, y1);
       y_hi = std::max(y0, y1);
     }
-    const int j_first = ceil_clamped(y_lo - 1.0 - kEdgeSlack, 0, height);
-    const int j_last = floor_clamped(y_hi + kEdgeSlack, -1, height - 1);
+    const int j_first = std::max(ceil_clamped(y_lo - 1.0 - kEdgeSlack, 0, height), window.first);
+    const int j_last = std::min(floor_clamped(y_hi + kEdgeSlack, -1, height - 1), window.last);
     for (int j = j_first; j <= j_last; ++j) {
-      cells[static_cast<std::size_t>(j) * static_cast<std::size_t>(width) + static_cast<std::size_t>(i)] =
-          Occupancy::kOccupied;
+      cells[static_cast<std::size_t>(j - window.first) * static_cast<std::size_t>(width) +
+            static_cast<std::size_t>(i)] = Occupancy::kOccupied;
     }
   }
 }
 
-// Marks the cells whose centre lies inside a convex polygon [m, relative to the origin]: on each row, the
-// polygon's span at the row's centre height.
+// Marks the cells whose centre lies inside a convex polygon [m, relative to the origin]: on each row of
+// `window`, the polygon's span at the row's centre height.
 void fill_convex(const std::vector<Eigen::Vector2d>& vertices, double resolution, int width, int height,
-                 std::vector<Occupancy>& cells) {
+                 Range window, std::vector<Occupancy>& cells) {
   double y_min = std::numeric_limits<double>::infinity();
   double y_max = -y_min;
   for (const Eigen::Vector2d& p : vertices) {
     y_min = std::min(y_min, p.y() / resolution);
     y_max = std::max(y_max, p.y() / resolution);
   }
-  const int j_first = ceil_clamped(y_min - 0.5, 0, height);
-  const int j_last = floor_clamped(y_max - 0.5, -1, height - 1);
+  const int j_first = std::max(ceil_clamped(y_min - 0.5, 0, height), window.first);
+  const int j_last = std::min(floor_clamped(y_max - 0.5, -1, height - 1), window.last);
   for (int j = j_first; j <= j_last; ++j) {
     const double yc = j + 0.5;
     double x_lo = std::numeric_limits<double>::infinity();
@@ -172,8 +173,8 @@ void fill_convex(const std::vector<Eigen::Vector2d>& vertices, double resolution
     const int i_first = ceil_clamped(x_lo - 0.5, 0, width);
     const int i_last = floor_clamped(x_hi - 0.5, -1, width - 1);
     for (int i = i_first; i <= i_last; ++i) {
-      cells[static_cast<std::size_t>(j) * static_cast<std::size_t>(width) + static_cast<std::size_t>(i)] =
-          Occupancy::kOccupied;
+      cells[static_cast<std::size_t>(j - window.first) * static_cast<std::size_t>(width) +
+            static_cast<std::size_t>(i)] = Occupancy::kOccupied;
     }
   }
 }
@@ -184,16 +185,157 @@ struct Cover {
   Range cells;   // clamped to the map
   bool outside;  // part of the column reaches beyond the map
 };
-std::vector<Cover> covers(double offset, double resolution, int count, double map_resolution, int map_count) {
-  std::vector<Cover> result(static_cast<std::size_t>(count));
+std::vector<Cover> covers(double offset, double resolution, Range new_cells, double map_resolution,
+                          int map_count) {
+  std::vector<Cover> result;
+  result.reserve(static_cast<std::size_t>(std::max(0, new_cells.last - new_cells.first + 1)));
   const int wide = std::numeric_limits<int>::max() / 2;
-  for (int k = 0; k < count; ++k) {
+  for (int k = new_cells.first; k <= new_cells.last; ++k) {
     const double lo = offset + k * resolution;
     const Range all = cells_overlapping(lo, lo + resolution, map_resolution, -wide, wide);
-    result[static_cast<std::size_t>(k)] = {{std::max(all.first, 0), std::min(all.last, map_count - 1)},
-                                           all.first < 0 || all.last >= map_count};
+    result.push_back({{std::max(all.first, 0), std::min(all.last, map_count - 1)},
+                      all.first < 0 || all.last >= map_count});
   }
   return result;
+}
+
+// The rows of `window` of rasterize_static_world's grid (origin, width x height cells of resolution) into
+// `cells`, row-major from window.first.
+void rasterize_rows(const sim::WorldConfig& world, const Eigen::Vector2d& origin, int width, int height,
+                    double resolution, Range window, std::vector<Occupancy>& cells) {
+  cells.assign(static_cast<std::size_t>(width) * static_cast<std::size_t>(window.last - window.first + 1),
+               Occupancy::kFree);
+  if (world.map) {
+    const OccupancyGrid& map = *world.map;
+    const Eigen::Vector2d offset = origin - map.origin();
+    const std::vector<Cover> columns =
+        covers(offset.x(), resolution, {0, width - 1}, map.resolution(), map.width());
+    const std::vector<Cover> rows = covers(offset.y(), resolution, window, map.resolution(), map.height());
+    for (int j = window.first; j <= window.last; ++j) {
+      const Cover& row = rows[static_cast<std::size_t>(j - window.first)];
+      for (int i = 0; i < width; ++i) {
+        const Cover& column = columns[static_cast<std::size_t>(i)];
+        Occupancy value = row.outside || column.outside ? Occupancy::kUnknown : Occupancy::kFree;
+        for (int b = row.cells.first; b <= row.cells.last && value != Occupancy::kOccupied; ++b) {
+          for (int a = column.cells.first; a <= column.cells.last; ++a) {
+            const Occupancy m = map.at(a, b);
+            if (m == Occupancy::kOccupied) {
+              value = m;
+              break;
+            }
+            if (m == Occupancy::kUnknown) value = m;
+          }
+        }
+        cells[static_cast<std::size_t>(j - window.first) * static_cast<std::size_t>(width) +
+              static_cast<std::size_t>(i)] = value;
+      }
+    }
+  }
+  for (const sim::WallSegment& wall : world.walls) {
+    mark_segment(wall.a - origin, wall.b - origin, resolution, width, height, window, cells);
+  }
+  std::vector<Eigen::Vector2d> vertices;
+  for (const sim::ConvexObstacle& obstacle : world.obstacles) {
+    vertices.clear();
+    for (const Eigen::Vector2d& p : obstacle.vertices) vertices.push_back(p - origin);
+    for (std::size_t k = 0; k < vertices.size(); ++k) {
+      mark_segment(vertices[k], vertices[(k + 1) % vertices.size()], resolution, width, height, window,
+                   cells);
+    }
+    fill_convex(vertices, resolution, width, height, window, cells);
+  }
+}
+
+// Map rows as GridPlanner::build_static reads them: straight from an occupancy grid.
+struct GridRows {
+  const OccupancyGrid& map;
+  void load(Range /*rows*/) {}
+  bool traversable(int a, int b) const { return map.traversable(a, b); }
+};
+
+// Map rows rasterized from the world a band at a time.
+struct RasterRows {
+  const sim::WorldConfig& world;
+  Eigen::Vector2d origin;
+  int width;
+  int height;
+  double resolution;
+  Range loaded{};
+  std::vector<Occupancy> cells;
+
+  void load(Range rows) {
+    loaded = rows;
+    if (rows.first <= rows.last) rasterize_rows(world, origin, width, height, resolution, rows, cells);
+  }
+  bool traversable(int a, int b) const {
+    assert(b >= loaded.first && b <= loaded.last);
+    return cells[static_cast<std::size_t>(b - loaded.first) * static_cast<std::size_t>(width) +
+                 static_cast<std::size_t>(a)] == Occupancy::kFree;
+  }
+};
+
+// Planning rows built at a time: the band's interval arrays take 8 B a cell of it.
+constexpr int kBandRows = 64;
+
+void set_bit(std::vector<std::uint64_t>& plane, std::int64_t k) {
+  plane[static_cast<std::size_t>(k >> 6)] |= std::uint64_t{1} << (k & 63);
+}
+
+// For each element of `sorted` (ascending by key(element), a padded index) inside the rectangle of padded
+// columns [x0, x1) and rows [y0, y1) of a grid of `stride` columns: f(element, x - x0, y - y0).
+template <typename T, typename Key, typename F>
+void for_each_in_rect(const std::vector<T>& sorted, Key key, int stride, int x0, int x1, int y0, int y1,
+                      F&& f) {
+  if (sorted.empty()) return;
+  for (int y = y0; y < y1; ++y) {
+    const std::int64_t lo = static_cast<std::int64_t>(y) * stride + x0;
+    const std::int64_t hi = static_cast<std::int64_t>(y) * stride + x1;
+    auto it = std::lower_bound(sorted.begin(), sorted.end(), lo,
+                               [&](const T& e, std::int64_t v) { return key(e) < v; });
+    for (; it != sorted.end() && key(*it) < hi; ++it) {
+      f(*it, static_cast<int>(key(*it) - lo), y - y0);
+    }
+  }
+}
+
+// For each element of `sorted` (ascending by key(element), a padded index of a grid of `stride` columns):
+// f(element, x, y), with one division a row rather than one an element.
+template <typename T, typename Key, typename F>
+void for_each_by_row(const std::vector<T>& sorted, Key key, int stride, F&& f) {
+  for (auto it = sorted.begin(); it != sorted.end();) {
+    const std::int64_t y = key(*it) / stride;
+    const std::int64_t row = y * stride;
+    for (; it != sorted.end() && key(*it) < row + stride; ++it) {
+      f(*it, static_cast<int>(key(*it) - row), static_cast<int>(y));
+    }
+  }
+}
+
+// The keys of the planner's sorted cell lists.
+std::int32_t cell_of(std::int32_t c) { return c; }
+constexpr auto learned_cell = [](const auto& c) { return c.cell; };
+
+// Sorts by key(element), a non-negative int32, keeping the order of equal keys (LSD radix sort, 11 bits a
+// pass): a few passes over the learned cells instead of a comparison sort's log n.
+template <typename T, typename Key>
+void radix_sort(std::vector<T>& items, Key key) {
+  constexpr int kBits = 11;
+  constexpr std::size_t kDigits = std::size_t{1} << kBits;
+  std::int32_t largest = 0;
+  for (const T& item : items) largest = std::max(largest, key(item));
+  std::vector<T> buffer(items.size());
+  std::vector<std::size_t> start(kDigits);
+  for (int shift = 0; shift < 31 && (largest >> shift) != 0; shift += kBits) {
+    std::fill(start.begin(), start.end(), 0);
+    const auto digit = [&](const T& item) {
+      return static_cast<std::size_t>((static_cast<std::uint32_t>(key(item)) >> shift) & (kDigits - 1));
+    };
+    for (const T& item : items) ++start[digit(item)];
+    std::size_t sum = 0;
+    for (std::size_t& s : start) sum += std::exchange(s, sum);
+    for (const T& item : items) buffer[start[digit(item)]++] = item;
+    items.swap(buffer);
+  }
 }
 
 }  // namespace
@@ -224,57 +366,199 @@ const char* plan_status_name(PlanStatus status) {
   return "unknown";
 }
 
+GridPlanner::Tiles::Tiles(int columns, int rows)
+    : columns_(static_cast<std::size_t>(columns)),
+      directory_(static_cast<std::size_t>(columns) * static_cast<std::size_t>(rows), nullptr) {}
+
+GridPlanner::Tiles::Tiles(const Tiles& other)
+    : columns_(other.columns_), directory_(other.directory_.size()) {
+  pool_.reserve(other.pool_.size());
+  for (std::size_t k = 0; k < directory_.size(); ++k) {
+    if (other.directory_[k] == nullptr) continue;
+    pool_.push_back(std::make_unique<Tile>(*other.directory_[k]));
+    directory_[k] = pool_.back().get();
+  }
+}
+
+GridPlanner::Tiles& GridPlanner::Tiles::operator=(const Tiles& other) {
+  if (this != &other) *this = Tiles(other);
+  return *this;
+}
+
+GridPlanner::Tile& GridPlanner::Tiles::add(int tx, int ty) {
+  Tile*& slot = directory_[static_cast<std::size_t>(ty) * columns_ + static_cast<std::size_t>(tx)];
+  assert(slot == nullptr);
+  pool_.push_back(std::make_unique<Tile>());
+  slot = pool_.back().get();
+  return *slot;
+}
+
 GridPlanner::GridPlanner(const OccupancyGrid& map, double robot_radius, const PlannerConfig& config)
     : config_(config),
       inflation_radius_(robot_radius + config.inflation_margin),
       robot_radius_(robot_radius),
       origin_(map.origin()) {
+  GridRows rows{map};
+  build_static(rows, map.width(), map.height(), map.resolution(), map.size());
+}
+
+GridPlanner::GridPlanner(const sim::WorldConfig& world, const Eigen::AlignedBox2d& bounds,
+                         double robot_radius, const PlannerConfig& config)
+    : config_(config),
+      inflation_radius_(robot_radius + config.inflation_margin),
+      robot_radius_(robot_radius),
+      origin_(bounds.min()) {
   assert(find_problem(config).empty());
-  assert(std::isfinite(robot_radius) && robot_radius >= 0.0);
+  assert(!bounds.isEmpty() && bounds.min().allFinite() && bounds.max().allFinite());
+  const double resolution = config.resolution;
+  // The grid rasterize_static_world would draw, a band of it at a time.
+  RasterRows rows{world,
+                  bounds.min(),
+                  cells_covering(bounds.sizes().x(), resolution),
+                  cells_covering(bounds.sizes().y(), resolution),
+                  resolution,
+                  {},
+                  {}};
+  build_static(rows, rows.width, rows.height, resolution,
+               resolution * Eigen::Vector2d(rows.width, rows.height));
+}
+
+template <typename Rows>
+void GridPlanner::build_static(Rows& rows, int map_width, int map_height, double map_resolution,
+                               const Eigen::Vector2d& extent) {
+  assert(find_problem(config_).empty());
+  assert(std::isfinite(robot_radius_) && robot_radius_ >= 0.0);
   const double resolution = config_.resolution;
-  const Eigen::Vector2d extent = map.size();
   width_ = cells_covering(extent.x(), resolution);
   height_ = cells_covering(extent.y(), resolution);
   assert(static_cast<std::int64_t>(width_ + 2) * (height_ + 2) < std::numeric_limits<std::int32_t>::max());
   stride_ = width_ + 2;
-  const std::size_t padded = static_cast<std::size_t>(stride_) * static_cast<std::size_t>(height_ + 2);
-  state_.assign(padded, kObstacle);
-  learned_.assign(padded, 0.0f);
-  g_.assign(padded, 0.0);
+  const std::int64_t padded = static_cast<std::int64_t>(stride_) * (height_ + 2);
+  obstacle_bits_.assign(static_cast<std::size_t>((padded + 63) / 64), 0);
+  blocked_bits_.assign(obstacle_bits_.size(), 0);
   offsets_ = {1, -1, stride_, -stride_, stride_ + 1, stride_ - 1, -stride_ + 1, -stride_ - 1};
+  tiles_ = Tiles((stride_ + kTileSide - 1) / kTileSide, (height_ + 2 + kTileSide - 1) / kTileSide);
+
+  // The one-cell border is obstacle.
+  const auto set_obstacle = [this](std::int64_t k) {
+    set_bit(obstacle_bits_, k);
+    set_bit(blocked_bits_, k);
+  };
+  for (int x = 0; x < stride_; ++x) {
+    set_obstacle(x);
+    set_obstacle(static_cast<std::int64_t>(height_ + 1) * stride_ + x);
+  }
+  for (int y = 1; y <= height_; ++y) {
+    set_obstacle(static_cast<std::int64_t>(y) * stride_);
+    set_obstacle(static_cast<std::int64_t>(y) * stride_ + stride_ - 1);
+  }
 
   // Every run of cells that are not free in a map row is one rectangle; so is the world beyond each edge
   // of the map. Cells they overlap are obstacles, cells whose centre is within the inflation radius of one
-  // are inflated.
-  RowIntervals overlap(width_, height_);
-  RowIntervals inflation(width_, height_);
-  const auto mark = [&](double x0, double x1, double y0, double y1) {
-    mark_rectangle(x0, x1, y0, y1, resolution, inflation_radius_, overlap, inflation, height_);
-  };
-  const double map_resolution = map.resolution();
-  for (int b = 0; b < map.height(); ++b) {
-    int a = 0;
-    while (a < map.width()) {
-      if (map.traversable(a, b)) {
-        ++a;
-        continue;
+  // are inflated. A band of planning rows needs only the map rows within its reach.
+  const double far = extent.maxCoeff() + inflation_radius_ + 1.0;
+  const double reach = inflation_radius_ + 2.0 * resolution;
+  for (int j0 = 0; j0 < height_; j0 += kBandRows) {
+    const Range band{j0, std::min(j0 + kBandRows, height_) - 1};
+    const int rows_in_band = band.last - band.first + 1;
+    RowIntervals overlap(width_, rows_in_band);
+    RowIntervals inflation(width_, rows_in_band);
+    const auto mark = [&](double x0, double x1, double y0, double y1) {
+      mark_rectangle(x0, x1, y0, y1, resolution, inflation_radius_, overlap, inflation, height_, band);
+    };
+    const Range map_rows{
+        floor_clamped((band.first * resolution - reach) / map_resolution, 0, map_height) - 1,
+        ceil_clamped(((band.last + 1) * resolution + reach) / map_resolution, 0, map_height)};
+    const Range needed{std::max(map_rows.first, 0), std::min(map_rows.last, map_height - 1)};
+    rows.load(needed);
+    for (int b = needed.first; b <= needed.last; ++b) {
+      int a = 0;
+      while (a < map_width) {
+        if (rows.traversable(a, b)) {
+          ++a;
+          continue;
+        }
+        const int run_first = a;
+        while (a < map_width && !rows.traversable(a, b)) ++a;
+        mark(run_first * map_resolution, a * map_resolution, b * map_resolution, (b + 1) * map_resolution);
       }
-      const int run_first = a;
-      while (a < map.width() && !map.traversable(a, b)) ++a;
-      mark(run_first * map_resolution, a * map_resolution, b * map_resolution, (b + 1) * map_resolution);
+    }
+    mark(-far, 0.0, -far, extent.y() + far);
+    mark(extent.x(), extent.x() + far, -far, extent.y() + far);
+    mark(-far, extent.x() + far, -far, 0.0);
+    mark(-far, extent.x() + far, extent.y(), extent.y() + far);
+
+    inflation.for_each_marked([&](int i, int j) { set_bit(blocked_bits_, index(i, j + band.first)); });
+    overlap.for_each_marked([&](int i, int j) {
+      set_bit(obstacle_bits_, index(i, j + band.first));
+      set_bit(blocked_bits_, index(i, j + band.first));
+    });
+  }
+}
+
+std::uint32_t GridPlanner::flags_of(std::int32_t cell) const {
+  std::uint32_t flags = bit(obstacle_bits_, cell) ? kObstacle : bit(blocked_bits_, cell) ? kInflated : 0;
+  if (std::binary_search(forbidden_.begin(), forbidden_.end(), cell)) flags |= kForbidden;
+  if (std::binary_search(bumped_.begin(), bumped_.end(), cell)) flags |= kBumped;
+  return flags;
+}
+
+GridPlanner::Tile& GridPlanner::add_tile(int tx, int ty) {
+  Tile& tile = tiles_.add(tx, ty);
+  const int x0 = tx * kTileSide;
+  const int y0 = ty * kTileSide;
+  const int x1 = std::min(x0 + kTileSide, stride_);
+  const int y1 = std::min(y0 + kTileSide, height_ + 2);
+  tile.state.fill(kObstacle);  // the part beyond the padded grid, never reached
+  tile.learned.fill(0.0f);
+  for (int y = y0; y < y1; ++y) {
+    for (int x = x0; x < x1; ++x) {
+      const std::int64_t k = static_cast<std::int64_t>(y) * stride_ + x;
+      tile.state[static_cast<std::size_t>(((y - y0) << kTileShift) | (x - x0))] =
+          bit(obstacle_bits_, k)  ? kObstacle
+          : bit(blocked_bits_, k) ? kInflated
+                                  : 0;
     }
   }
-  const double far = extent.maxCoeff() + inflation_radius_ + 1.0;
-  mark(-far, 0.0, -far, extent.y() + far);
-  mark(extent.x(), extent.x() + far, -far, extent.y() + far);
-  mark(-far, extent.x() + far, -far, 0.0);
-  mark(-far, extent.x() + far, extent.y(), extent.y() + far);
+  const auto local = [](int x, int y) { return static_cast<std::size_t>((y << kTileShift) | x); };
+  for_each_in_rect(learned_cells_, learned_cell, stride_, x0, x1, y0, y1,
+                   [&](const LearnedCell& c, int x, int y) { tile.learned[local(x, y)] = c.extra; });
+  for_each_in_rect(forbidden_, cell_of, stride_, x0, x1, y0, y1,
+                   [&](std::int32_t, int x, int y) { tile.state[local(x, y)] |= kForbidden; });
+  for_each_in_rect(bumped_, cell_of, stride_, x0, x1, y0, y1,
+                   [&](std::int32_t, int x, int y) { tile.state[local(x, y)] |= kBumped; });
+  return tile;
+}
 
-  for (int j = 0; j < height_; ++j) {
-    for (int i = 0; i < width_; ++i) state_[index(i, j)] = 0;
-  }
-  inflation.for_each_marked([this](int i, int j) { state_[index(i, j)] = kInflated; });
-  overlap.for_each_marked([this](int i, int j) { state_[index(i, j)] = kObstacle; });
+void GridPlanner::update_tile_flags(std::int32_t cell, std::uint32_t set, std::uint32_t clear) {
+  const int x = cell % stride_;
+  const int y = cell / stride_;
+  Tile* tile = tiles_.find(x >> kTileShift, y >> kTileShift);
+  if (tile == nullptr) return;
+  const auto k = static_cast<std::size_t>(((y & (kTileSide - 1)) << kTileShift) | (x & (kTileSide - 1)));
+  tile->state[k] = (tile->state[k] & ~clear) | set;
+}
+
+bool GridPlanner::forbidden(int i, int j) const {
+  return std::binary_search(forbidden_.begin(), forbidden_.end(), static_cast<std::int32_t>(index(i, j)));
+}
+
+float GridPlanner::learned(int i, int j) const {
+  const auto k = static_cast<std::int32_t>(index(i, j));
+  const auto it = std::lower_bound(learned_cells_.begin(), learned_cells_.end(), k,
+                                   [](const LearnedCell& c, std::int32_t v) { return c.cell < v; });
+  return it != learned_cells_.end() && it->cell == k ? it->extra : 0.0f;
+}
+
+std::size_t GridPlanner::allocated_bytes() const {
+  std::size_t bytes = (obstacle_bits_.capacity() + blocked_bits_.capacity()) * sizeof(std::uint64_t) +
+                      learned_cells_.capacity() * sizeof(LearnedCell) +
+                      (forbidden_.capacity() + bumped_.capacity() + column_cells_.capacity() +
+                       row_cells_.capacity() + trace_.capacity()) *
+                          sizeof(std::int32_t) +
+                      tiles_.count() * sizeof(Tile) + tiles_.directory_bytes();
+  for (const std::vector<QueueEntry>& bucket : buckets_) bytes += bucket.capacity() * sizeof(QueueEntry);
+  return bytes;
 }
 
 void GridPlanner::set_learned_cost(const conditioning::Memory& memory, int layer) {
@@ -305,26 +589,53 @@ void GridPlanner::set_learned_cost(const conditioning::Memory& memory, int layer
   }
   if (config_.spread_learned && robot_radius_ > 0.0) {
     stamp_spread(memory, layer);
-    return;
-  }
-  memory.for_each_cell(layer, [&](conditioning::CellIndex cell, const conditioning::CellState& state) {
-    if (!(state.v > 0.0)) return;
-    const float extra = static_cast<float>(config_.v_weight * state.v / 100.0);
-    const bool forbid = state.v >= config_.forbid_above;
-    const auto [i_first, i_last] = std::equal_range(column_cells_.begin(), column_cells_.end(), cell.x);
-    const auto [j_first, j_last] = std::equal_range(row_cells_.begin(), row_cells_.end(), cell.y);
-    for (auto j = j_first; j != j_last; ++j) {
-      for (auto i = i_first; i != i_last; ++i) {
-        const auto k = static_cast<std::int32_t>(
-            index(static_cast<int>(i - column_cells_.begin()), static_cast<int>(j - row_cells_.begin())));
-        learned_[k] = extra;
-        if (forbid) {
-          state_[k] |= kForbidden;
-          ++forbidden_count_;
+  } else {
+    memory.for_each_cell(layer, [&](conditioning::CellIndex cell, const conditioning::CellState& state) {
+      if (!(state.v > 0.0)) return;
+      const float extra = static_cast<float>(config_.v_weight * state.v / 100.0);
+      const bool forbid = state.v >= config_.forbid_above;
+      const auto [i_first, i_last] = std::equal_range(column_cells_.begin(), column_cells_.end(), cell.x);
+      const auto [j_first, j_last] = std::equal_range(row_cells_.begin(), row_cells_.end(), cell.y);
+      for (auto j = j_first; j != j_last; ++j) {
+        for (auto i = i_first; i != i_last; ++i) {
+          const auto k = static_cast<std::int32_t>(
+              index(static_cast<int>(i - column_cells_.begin()), static_cast<int>(j - row_cells_.begin())));
+          learned_cells_.push_back({k, extra});
+          if (forbid) forbidden_.push_back(k);
         }
-        stamped_.push_back(k);
       }
+    });
+  }
+  // One entry a cell: where spreads overlap, the higher cost.
+  radix_sort(learned_cells_, learned_cell);
+  std::size_t kept = 0;
+  for (std::size_t k = 0; k < learned_cells_.size(); ++k) {
+    if (kept > 0 && learned_cells_[kept - 1].cell == learned_cells_[k].cell) {
+      learned_cells_[kept - 1].extra = std::max(learned_cells_[kept - 1].extra, learned_cells_[k].extra);
+    } else {
+      learned_cells_[kept++] = learned_cells_[k];
     }
+  }
+  learned_cells_.resize(kept);
+  radix_sort(forbidden_, cell_of);
+  forbidden_.erase(std::unique(forbidden_.begin(), forbidden_.end()), forbidden_.end());
+  apply_learned_to_tiles(true);
+}
+
+void GridPlanner::apply_learned_to_tiles(bool set) {
+  if (tiles_.count() == 0) return;
+  const auto tile_cell = [this](int x, int y, auto&& f) {
+    if (Tile* tile = tiles_.find(x >> kTileShift, y >> kTileShift)) {
+      f(*tile, static_cast<std::size_t>(((y & (kTileSide - 1)) << kTileShift) | (x & (kTileSide - 1))));
+    }
+  };
+  for_each_by_row(learned_cells_, learned_cell, stride_, [&](const LearnedCell& c, int x, int y) {
+    tile_cell(x, y, [&](Tile& tile, std::size_t k) { tile.learned[k] = set ? c.extra : 0.0f; });
+  });
+  for_each_by_row(forbidden_, cell_of, stride_, [&](std::int32_t, int x, int y) {
+    tile_cell(x, y, [&](Tile& tile, std::size_t k) {
+      tile.state[k] = set ? tile.state[k] | kForbidden : tile.state[k] & ~kForbidden;
+    });
   });
 }
 
@@ -345,24 +656,17 @@ void GridPlanner::stamp_spread(const conditioning::Memory& memory, int layer) {
     for (int j = j0; j <= j1; ++j) {
       for (int i = i0; i <= i1; ++i) {
         const auto k = static_cast<std::int32_t>(index(i, j));
-        if (learned_[k] == 0.0f && (state_[k] & kForbidden) == 0) stamped_.push_back(k);
-        learned_[k] = std::max(learned_[k], extra);  // where spreads overlap, the higher cost
-        if (forbid && (state_[k] & kForbidden) == 0) {
-          state_[k] |= kForbidden;
-          ++forbidden_count_;
-        }
+        learned_cells_.push_back({k, extra});
+        if (forbid) forbidden_.push_back(k);
       }
     }
   });
 }
 
 void GridPlanner::clear_learned_cost() {
-  for (const std::int32_t k : stamped_) {
-    learned_[k] = 0.0f;
-    state_[k] &= ~kForbidden;
-  }
-  stamped_.clear();
-  forbidden_count_ = 0;
+  apply_learned_to_tiles(false);
+  learned_cells_.clear();
+  forbidden_.clear();
 }
 
 void GridPlanner::add_temporary_obstacle(const Eigen::Vector2d& p_W, double radius) {
@@ -375,16 +679,18 @@ void GridPlanner::add_temporary_obstacle(const Eigen::Vector2d& p_W, double radi
   for (int j = std::max(j0, 0); j <= std::min(j1, height_ - 1); ++j) {
     for (int i = std::max(i0, 0); i <= std::min(i1, width_ - 1); ++i) {
       const Eigen::Vector2d centre = origin_ + r * Eigen::Vector2d(i + 0.5, j + 0.5);
+      if ((centre - p_W).norm() > reach) continue;
       const auto k = static_cast<std::int32_t>(index(i, j));
-      if ((centre - p_W).norm() > reach || (state_[k] & kBumped) != 0) continue;
-      state_[k] |= kBumped;
       bumped_.push_back(k);
+      update_tile_flags(k, kBumped, 0);
     }
   }
+  std::sort(bumped_.begin(), bumped_.end());
+  bumped_.erase(std::unique(bumped_.begin(), bumped_.end()), bumped_.end());
 }
 
 void GridPlanner::clear_temporary_obstacles() {
-  for (const std::int32_t k : bumped_) state_[k] &= ~kBumped;
+  for (const std::int32_t k : bumped_) update_tile_flags(k, 0, kBumped);
   bumped_.clear();
 }
 
@@ -416,7 +722,7 @@ std::int32_t GridPlanner::nearest_free(const Eigen::Vector2d& p_W) const {
   for (int j = j_first; j <= j_last; ++j) {
     for (int i = i_first; i <= i_last; ++i) {
       const auto k = static_cast<std::int32_t>(index(i, j));
-      if ((state_[k] & kBlockedStatic) != 0) continue;
+      if (bit(blocked_bits_, k)) continue;
       const double d2 = (center_of(k) - p_W).squaredNorm();
       if (d2 <= best_d2 && (best < 0 || d2 < best_d2)) {
         best = k;
@@ -496,7 +802,9 @@ void GridPlanner::next_stamp() {
   // is reset once.
   constexpr std::uint32_t kMaxStamp = (std::uint32_t{1} << (32 - kStampShift)) - 1;
   if (stamp_ + 3 > kMaxStamp) {
-    for (std::uint32_t& state : state_) state &= (std::uint32_t{1} << kStampShift) - 1;
+    tiles_.for_each([](int, int, Tile& tile) {
+      for (std::uint32_t& state : tile.state) state &= (std::uint32_t{1} << kStampShift) - 1;
+    });
     stamp_ = 0;
   }
   stamp_ += 2;
@@ -508,13 +816,7 @@ bool GridPlanner::search(std::int32_t start, std::int32_t goal, std::uint32_t av
   const std::uint32_t closed = stamp_ + 1;
   const double straight = config_.resolution;
   const double diagonal = config_.resolution * std::numbers::sqrt2;
-  // Local copies: stores into the cell arrays and the queue could otherwise alias the members, which the
-  // compiler would then reload after every store.
   const int stride = stride_;
-  const std::array<std::int32_t, 8> offsets = offsets_;
-  std::uint32_t* const states = state_.data();
-  double* const g_of = g_.data();
-  const float* const learned = learned_.data();
   const int goal_x = goal % stride;
   const int goal_y = goal / stride;
   // Octile distance [m]: exact on an empty grid, so admissible and consistent when costs are >= length.
@@ -526,60 +828,91 @@ bool GridPlanner::search(std::int32_t start, std::int32_t goal, std::uint32_t av
   };
   static constexpr std::array<int, 8> kDx = {1, -1, 0, 0, 1, -1, 1, -1};
   static constexpr std::array<int, 8> kDy = {0, 0, 1, -1, 1, 1, -1, -1};
+  // The same moves within a tile.
+  static constexpr std::array<int, 8> kLocal = {
+      1, -1, kTileSide, -kTileSide, kTileSide + 1, kTileSide - 1, -kTileSide + 1, -kTileSide - 1};
+  constexpr int kMask = kTileSide - 1;
   constexpr std::uint32_t kKeepBelowStamp = (std::uint32_t{1} << kStampShift) - 1;
+  const auto local = [](int x, int y) { return ((y & kMask) << kTileShift) | (x & kMask); };
 
   RadixQueue queue(buckets_);
-  g_of[start] = 0.0;
-  states[start] = (states[start] & kFlagMask) | (reached << kStampShift);
   const int start_x = start % stride;
   const int start_y = start / stride;
+  {
+    Tile& t = tile_at(start_x, start_y);
+    const int l = local(start_x, start_y);
+    t.g[l] = 0.0;
+    t.state[l] = (t.state[l] & kFlagMask) | (reached << kStampShift);
+  }
   queue.push({std::bit_cast<std::uint64_t>(heuristic(start_x, start_y)), start_x, start_y});
   std::int64_t count = 0;
   bool found = false;
+  // Popped entries lie in tiles that exist: they were reached.
   const auto expanded_already = [&](const QueueEntry& e) {
-    return (states[e.y * stride + e.x] >> kStampShift) == closed;
+    return (tiles_.find(e.x >> kTileShift, e.y >> kTileShift)->state[local(e.x, e.y)] >> kStampShift) ==
+           closed;
   };
   QueueEntry top{};
   while (queue.pop(top, expanded_already)) {
-    const std::int32_t cell = top.y * stride + top.x;
-    const std::uint32_t state = states[cell];
+    Tile& tile = *tiles_.find(top.x >> kTileShift, top.y >> kTileShift);
+    const int cell = local(top.x, top.y);
+    const std::uint32_t state = tile.state[cell];
     if ((state >> kStampShift) == closed) continue;  // a stale entry: the cell was expanded at a lower cost
-    states[cell] = (state & kKeepBelowStamp) | (closed << kStampShift);
+    tile.state[cell] = (state & kKeepBelowStamp) | (closed << kStampShift);
     ++count;
-    if (cell == goal) {
+    if (top.x == goal_x && top.y == goal_y) {
       found = true;
       break;
     }
-    const double g = g_of[cell];
-    // Relaxes the move k (a compile-time constant, so that its step and direction fold away).
-    const auto relax = [&]<int k>(std::integral_constant<int, k>) {
-      const std::int32_t next = cell + offsets[k];
-      const std::uint32_t s = states[next];
-      const std::uint32_t stamp = s >> kStampShift;
-      if (stamp == closed) return;
-      const double step = k < 4 ? straight : diagonal;
-      const double next_g = g + step * (1.0 + static_cast<double>(learned[next]));
-      if (stamp == reached && next_g >= g_of[next]) return;
-      g_of[next] = next_g;
-      states[next] =
-          (s & kFlagMask) | (static_cast<std::uint32_t>(k) << kDirectionShift) | (reached << kStampShift);
-      const int x = top.x + kDx[k];
-      const int y = top.y + kDy[k];
-      queue.push({std::bit_cast<std::uint64_t>(next_g + heuristic(x, y)), x, y});
+    const double g = tile.g[cell];
+    // Expands the cell, with neighbour(k) giving the tile and local index of move k's cell.
+    const auto expand = [&](const auto& neighbour) {
+      // Relaxes the move k (a compile-time constant, so that its step and direction fold away).
+      const auto relax = [&]<int k>(std::integral_constant<int, k>) {
+        const auto [t, next] = neighbour(k);
+        const std::uint32_t s = t->state[next];
+        const std::uint32_t stamp = s >> kStampShift;
+        if (stamp == closed) return;
+        const double step = k < 4 ? straight : diagonal;
+        const double next_g = g + step * (1.0 + static_cast<double>(t->learned[next]));
+        if (stamp == reached && next_g >= t->g[next]) return;
+        t->g[next] = next_g;
+        t->state[next] =
+            (s & kFlagMask) | (static_cast<std::uint32_t>(k) << kDirectionShift) | (reached << kStampShift);
+        const int x = top.x + kDx[k];
+        const int y = top.y + kDy[k];
+        queue.push({std::bit_cast<std::uint64_t>(next_g + heuristic(x, y)), x, y});
+      };
+      const auto open = [&](int k) {
+        const auto [t, next] = neighbour(k);
+        return (t->state[next] & avoid) == 0;
+      };
+      // A diagonal move needs the two orthogonal cells beside it open.
+      const bool px = open(0);
+      const bool mx = open(1);
+      const bool py = open(2);
+      const bool my = open(3);
+      if (px) relax(std::integral_constant<int, 0>{});
+      if (mx) relax(std::integral_constant<int, 1>{});
+      if (py) relax(std::integral_constant<int, 2>{});
+      if (my) relax(std::integral_constant<int, 3>{});
+      if (px && py && open(4)) relax(std::integral_constant<int, 4>{});
+      if (mx && py && open(5)) relax(std::integral_constant<int, 5>{});
+      if (px && my && open(6)) relax(std::integral_constant<int, 6>{});
+      if (mx && my && open(7)) relax(std::integral_constant<int, 7>{});
     };
-    // A diagonal move needs the two orthogonal cells beside it open.
-    const bool px = (states[cell + offsets[0]] & avoid) == 0;
-    const bool mx = (states[cell + offsets[1]] & avoid) == 0;
-    const bool py = (states[cell + offsets[2]] & avoid) == 0;
-    const bool my = (states[cell + offsets[3]] & avoid) == 0;
-    if (px) relax(std::integral_constant<int, 0>{});
-    if (mx) relax(std::integral_constant<int, 1>{});
-    if (py) relax(std::integral_constant<int, 2>{});
-    if (my) relax(std::integral_constant<int, 3>{});
-    if (px && py && (states[cell + offsets[4]] & avoid) == 0) relax(std::integral_constant<int, 4>{});
-    if (mx && py && (states[cell + offsets[5]] & avoid) == 0) relax(std::integral_constant<int, 5>{});
-    if (px && my && (states[cell + offsets[6]] & avoid) == 0) relax(std::integral_constant<int, 6>{});
-    if (mx && my && (states[cell + offsets[7]] & avoid) == 0) relax(std::integral_constant<int, 7>{});
+    const int lx = top.x & kMask;
+    const int ly = top.y & kMask;
+    if (lx > 0 && lx < kMask && ly > 0 && ly < kMask) {
+      // All eight neighbours in the same tile: the common case.
+      expand([&](int k) { return std::pair<Tile*, int>(&tile, cell + kLocal[k]); });
+    } else {
+      expand([&](int k) {
+        const int x = top.x + kDx[k];
+        const int y = top.y + kDy[k];
+        return std::pair<Tile*, int>(&tile_at(x, y), local(x, y));
+      });
+    }
   }
   expanded += count;
   return found;
@@ -588,11 +921,11 @@ bool GridPlanner::search(std::int32_t start, std::int32_t goal, std::uint32_t av
 PlanResult GridPlanner::plan(const Eigen::Vector2d& start, const Eigen::Vector2d& goal) {
   PlanResult result;
   std::int32_t start_cell = cell_at(start);
-  if (start_cell < 0 || (state_[start_cell] & kObstacle) != 0) {
+  if (start_cell < 0 || bit(obstacle_bits_, start_cell)) {
     result.status = PlanStatus::kStartBlocked;
     return result;
   }
-  if ((state_[start_cell] & kInflated) != 0) {
+  if (bit(blocked_bits_, start_cell)) {
     start_cell = nearest_free(start);
     if (start_cell < 0) {
       result.status = PlanStatus::kStartBlocked;
@@ -600,18 +933,18 @@ PlanResult GridPlanner::plan(const Eigen::Vector2d& start, const Eigen::Vector2d
     }
   }
   const std::int32_t goal_cell = cell_at(goal);
-  if (goal_cell < 0 || (state_[goal_cell] & kBlockedStatic) != 0) {
+  if (goal_cell < 0 || bit(blocked_bits_, goal_cell)) {
     result.status = PlanStatus::kGoalBlocked;
     return result;
   }
 
   bool found = false;
   result.status = PlanStatus::kOk;
-  if (forbidden_count_ == 0 && bumped_.empty()) {
+  if (forbidden_.empty() && bumped_.empty()) {
     found = search(start_cell, goal_cell, kBlockedStatic, result.expanded);
   } else {
     // An avoided goal cannot be reached without avoided cells: skip the search that would prove it.
-    if ((state_[goal_cell] & kAvoided) == 0)
+    if ((flags_of(goal_cell) & kAvoided) == 0)
       found = search(start_cell, goal_cell, kBlockedStatic | kAvoided, result.expanded);
     if (!found) {
       found = search(start_cell, goal_cell, kBlockedStatic, result.expanded);
@@ -623,8 +956,17 @@ PlanResult GridPlanner::plan(const Eigen::Vector2d& start, const Eigen::Vector2d
     return result;
   }
 
+  // The goal and every cell traced back from it were reached by this search: their tiles exist.
+  const auto tile_of = [this](std::int32_t cell) -> const Tile& {
+    return *tiles_.find(cell % stride_ >> kTileShift, cell / stride_ >> kTileShift);
+  };
+  const auto local = [this](std::int32_t cell) {
+    return static_cast<std::size_t>(((cell / stride_ & (kTileSide - 1)) << kTileShift) |
+                                    (cell % stride_ & (kTileSide - 1)));
+  };
   trace_.clear();
-  for (std::int32_t cell = goal_cell;; cell -= offsets_[(state_[cell] >> kDirectionShift) & 7]) {
+  for (std::int32_t cell = goal_cell;;
+       cell -= offsets_[(tile_of(cell).state[local(cell)] >> kDirectionShift) & 7]) {
     trace_.push_back(cell);
     if (cell == start_cell) break;
   }
@@ -635,7 +977,7 @@ PlanResult GridPlanner::plan(const Eigen::Vector2d& start, const Eigen::Vector2d
   append(start);
   for (auto it = trace_.rbegin(); it != trace_.rend(); ++it) append(center_of(*it));
   append(goal);
-  result.cost = g_[goal_cell];
+  result.cost = tile_of(goal_cell).g[local(goal_cell)];
   for (std::size_t k = 1; k < result.path.size(); ++k)
     result.length += (result.path[k] - result.path[k - 1]).norm();
   return result;
@@ -645,7 +987,7 @@ double GridPlanner::learned_along(std::span<const Eigen::Vector2d> path) const {
   double sum = 0.0;
   for (const Eigen::Vector2d& p : path) {
     const std::int32_t cell = cell_at(p);
-    if (cell >= 0) sum += learned_[cell];
+    if (cell >= 0) sum += learned(cell % stride_ - 1, cell / stride_ - 1);
   }
   return sum;
 }
@@ -657,46 +999,8 @@ OccupancyGrid rasterize_static_world(const sim::WorldConfig& world, const Eigen:
   const Eigen::Vector2d origin = bounds.min();
   const int width = cells_covering(bounds.sizes().x(), resolution);
   const int height = cells_covering(bounds.sizes().y(), resolution);
-  std::vector<Occupancy> cells(static_cast<std::size_t>(width) * static_cast<std::size_t>(height),
-                               Occupancy::kFree);
-
-  if (world.map) {
-    const OccupancyGrid& map = *world.map;
-    const Eigen::Vector2d offset = origin - map.origin();
-    const std::vector<Cover> columns = covers(offset.x(), resolution, width, map.resolution(), map.width());
-    const std::vector<Cover> rows = covers(offset.y(), resolution, height, map.resolution(), map.height());
-    for (int j = 0; j < height; ++j) {
-      const Cover& row = rows[static_cast<std::size_t>(j)];
-      for (int i = 0; i < width; ++i) {
-        const Cover& column = columns[static_cast<std::size_t>(i)];
-        Occupancy value = row.outside || column.outside ? Occupancy::kUnknown : Occupancy::kFree;
-        for (int b = row.cells.first; b <= row.cells.last && value != Occupancy::kOccupied; ++b) {
-          for (int a = column.cells.first; a <= column.cells.last; ++a) {
-            const Occupancy m = map.at(a, b);
-            if (m == Occupancy::kOccupied) {
-              value = m;
-              break;
-            }
-            if (m == Occupancy::kUnknown) value = m;
-          }
-        }
-        cells[static_cast<std::size_t>(j) * static_cast<std::size_t>(width) + static_cast<std::size_t>(i)] =
-            value;
-      }
-    }
-  }
-  for (const sim::WallSegment& wall : world.walls) {
-    mark_segment(wall.a - origin, wall.b - origin, resolution, width, height, cells);
-  }
-  for (const sim::ConvexObstacle& obstacle : world.obstacles) {
-    std::vector<Eigen::Vector2d> vertices;
-    vertices.reserve(obstacle.vertices.size());
-    for (const Eigen::Vector2d& p : obstacle.vertices) vertices.push_back(p - origin);
-    for (std::size_t k = 0; k < vertices.size(); ++k) {
-      mark_segment(vertices[k], vertices[(k + 1) % vertices.size()], resolution, width, height, cells);
-    }
-    fill_convex(vertices, resolution, width, height, cells);
-  }
+  std::vector<Occupancy> cells;
+  rasterize_rows(world, origin, width, height, resolution, {0, height - 1}, cells);
   return OccupancyGrid(width, height, resolution, origin, std::move(cells));
 }
 

@@ -1,8 +1,10 @@
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <memory>
 #include <numbers>
+#include <queue>
 #include <random>
 #include <string>
 #include <vector>
@@ -98,13 +100,14 @@ double dijkstra(const GridPlanner& planner, int si, int sj, int gi, int gj, bool
   };
   std::vector<double> dist(static_cast<std::size_t>(w * h), kInf);
   std::vector<bool> done(dist.size(), false);
+  using Entry = std::pair<double, int>;  // distance, cell
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
   dist[static_cast<std::size_t>(sj * w + si)] = 0.0;
-  for (;;) {
-    int best = -1;
-    for (int k = 0; k < w * h; ++k) {
-      if (!done[k] && dist[k] < kInf && (best < 0 || dist[k] < dist[best])) best = k;
-    }
-    if (best < 0) return kInf;
+  open.emplace(0.0, sj * w + si);
+  while (!open.empty()) {
+    const int best = open.top().second;
+    open.pop();
+    if (done[best]) continue;
     done[best] = true;
     const int i = best % w;
     const int j = best / w;
@@ -116,10 +119,14 @@ double dijkstra(const GridPlanner& planner, int si, int sj, int gi, int gj, bool
         const double step = (di != 0 && dj != 0 ? 0.1 * kSqrt2 : 0.1);
         const double next = dist[best] + step * (1.0 + static_cast<double>(planner.learned(i + di, j + dj)));
         const int k = (j + dj) * w + (i + di);
-        if (next < dist[k]) dist[k] = next;
+        if (next < dist[k]) {
+          dist[k] = next;
+          open.emplace(next, k);
+        }
       }
     }
   }
+  return kInf;
 }
 
 BruteForce brute_force(const GridPlanner& planner, int si, int sj, int gi, int gj) {
@@ -157,6 +164,30 @@ double check_path(const GridPlanner& planner, const PlanResult& result) {
             (1.0 + static_cast<double>(planner.learned(c.x(), c.y())));
   }
   return cost;
+}
+
+// A memory of fine cells (fine_memory), each holding a random V with probability p.
+Memory random_memory(int w, int h, double p, std::mt19937& rng) {
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  Memory memory = fine_memory(w, h);
+  for (int j = 0; j < h; ++j) {
+    for (int i = 0; i < w; ++i) {
+      if (unit(rng) < p) memory.touch(0, {i, j}).v = 100.0 * unit(rng);
+    }
+  }
+  return memory;
+}
+
+// Plans from cell s to cell g and checks the status, the cost and the path against brute force; true when
+// there was a path.
+bool matches_brute_force(GridPlanner& planner, Eigen::Vector2i s, Eigen::Vector2i g, int trial) {
+  const PlanResult result = planner.plan(at(s.x(), s.y()), at(g.x(), g.y()));
+  const BruteForce expected = brute_force(planner, s.x(), s.y(), g.x(), g.y());
+  EXPECT_EQ(result.status, expected.status) << "trial " << trial;
+  if (!result.ok() || result.status != expected.status) return false;
+  EXPECT_NEAR(result.cost, expected.cost, 1e-9) << "trial " << trial;
+  EXPECT_NEAR(check_path(planner, result), result.cost, 1e-9) << "trial " << trial;
+  return true;
 }
 
 // ---- Status names
@@ -290,24 +321,93 @@ TEST(GridPlanner, MatchesBruteForceDijkstraOnRandomGrids) {
     }
     const double forbid_above = trial % 3 == 0 ? 60.0 : 101.0;
     GridPlanner planner(map_from_rows(rows), 0.0, exact_config(8.0 * unit(rng), forbid_above));
-    Memory memory = fine_memory(w, h);
-    for (int j = 0; j < h; ++j) {
-      for (int i = 0; i < w; ++i) {
-        if (unit(rng) < 0.3) memory.touch(0, {i, j}).v = 100.0 * unit(rng);
-      }
-    }
-    planner.set_learned_cost(memory, 0);
+    planner.set_learned_cost(random_memory(w, h, 0.3, rng), 0);
     const int si = static_cast<int>(rng() % w), sj = static_cast<int>(rng() % h);
     const int gi = static_cast<int>(rng() % w), gj = static_cast<int>(rng() % h);
-    const PlanResult result = planner.plan(at(si, sj), at(gi, gj));
-    const BruteForce expected = brute_force(planner, si, sj, gi, gj);
-    ASSERT_EQ(result.status, expected.status) << "trial " << trial;
-    if (!result.ok()) continue;
-    ++paths;
-    EXPECT_NEAR(result.cost, expected.cost, 1e-9) << "trial " << trial;
-    EXPECT_NEAR(check_path(planner, result), result.cost, 1e-9) << "trial " << trial;
+    paths += matches_brute_force(planner, {si, sj}, {gi, gj}, trial) ? 1 : 0;
   }
   EXPECT_GT(paths, 100);  // enough of the trials had a path to compare
+}
+
+// On grids of several search tiles, the planner still finds Dijkstra's optimal cost along a legal path,
+// with paths crossing from tile to tile.
+TEST(GridPlanner, MatchesDijkstraAcrossTiles) {
+  std::mt19937 rng(77);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const int w = 2 * GridPlanner::kTileSide + 23;
+  const int h = 2 * GridPlanner::kTileSide + 9;
+  int paths = 0;
+  for (int trial = 0; trial < 12; ++trial) {
+    std::vector<std::string> rows(static_cast<std::size_t>(h), std::string(static_cast<std::size_t>(w), '.'));
+    for (std::string& row : rows) {
+      for (char& c : row) c = unit(rng) < 0.25 ? '#' : '.';
+    }
+    GridPlanner planner(map_from_rows(rows), 0.0, exact_config(4.0, trial % 2 == 0 ? 60.0 : 101.0));
+    planner.set_learned_cost(random_memory(w, h, 0.2, rng), 0);
+    const int si = static_cast<int>(rng() % 20), sj = static_cast<int>(rng() % 20);
+    const int gi = w - 1 - static_cast<int>(rng() % 20), gj = h - 1 - static_cast<int>(rng() % 20);
+    paths += matches_brute_force(planner, {si, sj}, {gi, gj}, trial) ? 1 : 0;
+  }
+  EXPECT_GT(paths, 4);
+}
+
+// A short plan on a large open map allocates the few tiles it reaches, not the map: far less than the
+// 16 B a cell a dense grid would take.
+TEST(GridPlanner, SearchAllocatesOnlyTheTilesItReaches) {
+  const int side = 2000;  // 200 m of 0.1 m cells
+  const OccupancyGrid map(side, side, 0.1, Eigen::Vector2d::Zero(),
+                          std::vector<Occupancy>(static_cast<std::size_t>(side) * side, Occupancy::kFree));
+  GridPlanner planner(map, 0.18);
+  EXPECT_EQ(planner.tile_count(), 0u);
+  const PlanResult result = planner.plan({50.05, 50.05}, {52.05, 51.05});
+  ASSERT_TRUE(result.ok());
+  EXPECT_LE(planner.tile_count(), 4u);
+  const double cells = static_cast<double>(side) * side;
+  EXPECT_LT(static_cast<double>(planner.allocated_bytes()), 0.5 * cells);  // under 4 bits a cell
+}
+
+// A copy plans as the original does and keeps tiles of its own: changing it leaves the original as it was.
+TEST(GridPlanner, CopyPlansAlikeAndOwnsItsTiles) {
+  GridPlanner original(map_from_rows({"........", ".######.", "........"}), 0.0, exact_config());
+  const PlanResult before = original.plan(at(0, 0), at(7, 2));
+  GridPlanner copy = original;
+  EXPECT_EQ(copy.plan(at(0, 0), at(7, 2)).path, before.path);
+  Memory memory = fine_memory(8, 3);
+  memory.touch(0, {1, 1}).v = 100.0;
+  copy.set_learned_cost(memory, 0);
+  EXPECT_GT(copy.plan(at(0, 0), at(7, 2)).cost, before.cost - 1e-12);
+  const PlanResult again = original.plan(at(0, 0), at(7, 2));
+  EXPECT_EQ(again.path, before.path);
+  EXPECT_EQ(again.cost, before.cost);
+}
+
+// The learned cost and temporary obstacles change plans the same whether the search's tiles were
+// allocated before they were set or after; clearing them restores the first plan.
+TEST(GridPlanner, ChangesReachTilesAllocatedBefore) {
+  const std::vector<std::string> rows(90, std::string(150, '.'));
+  Memory memory = fine_memory(150, 90);
+  for (int j = 20; j < 70; ++j) memory.touch(0, {75, j}).v = 80.0;
+  PlannerConfig config = exact_config(4.0, 70.0);
+  GridPlanner early(map_from_rows(rows), 0.0, config);
+  GridPlanner late(map_from_rows(rows), 0.0, config);
+  const Eigen::Vector2d start = at(10, 45);
+  const Eigen::Vector2d goal = at(140, 45);
+  const PlanResult first = early.plan(start, goal);  // allocates the tiles along the row
+  early.set_learned_cost(memory, 0);
+  late.set_learned_cost(memory, 0);
+  early.add_temporary_obstacle(at(40, 45), 0.3);
+  late.add_temporary_obstacle(at(40, 45), 0.3);
+  const PlanResult a = early.plan(start, goal);
+  const PlanResult b = late.plan(start, goal);
+  EXPECT_EQ(a.status, PlanStatus::kOk);
+  EXPECT_EQ(a.path, b.path);
+  EXPECT_EQ(a.cost, b.cost);
+  EXPECT_GT(a.cost, first.cost);
+  early.clear_learned_cost();
+  early.clear_temporary_obstacles();
+  const PlanResult cleared = early.plan(start, goal);
+  EXPECT_EQ(cleared.path, first.path);
+  EXPECT_EQ(cleared.cost, first.cost);
 }
 
 // ---- The planning grid: resampling, the map's edge, inflation
@@ -346,9 +446,10 @@ TEST(GridPlanner, BeyondTheMapIsBlocked) {
 // multiple of the map's.
 TEST(GridPlanner, InflationMatchesBruteForce) {
   std::mt19937 rng(7);
-  std::vector<Occupancy> cells(40 * 30, Occupancy::kFree);
+  // Tall enough for the planning grid to be built in several bands of rows.
+  std::vector<Occupancy> cells(40 * 90, Occupancy::kFree);
   for (Occupancy& c : cells) c = rng() % 25 == 0 ? Occupancy::kOccupied : Occupancy::kFree;
-  const OccupancyGrid map(40, 30, 0.05, {1.0, -2.0}, cells);
+  const OccupancyGrid map(40, 90, 0.05, {1.0, -2.0}, cells);
   for (const double resolution : {0.03, 0.05, 0.07, 0.1}) {
     PlannerConfig config;
     config.resolution = resolution;
@@ -358,8 +459,8 @@ TEST(GridPlanner, InflationMatchesBruteForce) {
       for (int i = 0; i < planner.width(); ++i) {
         const Eigen::Vector2d lo = Eigen::Vector2d(i, j) * resolution;
         const Eigen::Vector2d hi = lo + Eigen::Vector2d::Constant(resolution);
-        bool overlaps = hi.x() > 2.0 + 1e-9 || hi.y() > 1.5 + 1e-9;
-        for (int b = 0; b < 30 && !overlaps; ++b) {
+        bool overlaps = hi.x() > 2.0 + 1e-9 || hi.y() > 4.5 + 1e-9;
+        for (int b = 0; b < 90 && !overlaps; ++b) {
           for (int a = 0; a < 40 && !overlaps; ++a) {
             if (map.traversable(a, b)) continue;
             overlaps = std::min(hi.x(), 0.05 * (a + 1)) - std::max(lo.x(), 0.05 * a) > 1e-9 &&
@@ -768,6 +869,38 @@ TEST(RasterizeStaticWorld, LeavesOutBoxesHazardsAndCrowds) {
   const OccupancyGrid grid =
       rasterize_static_world(world, Eigen::AlignedBox2d(Eigen::Vector2d(0, 0), Eigen::Vector2d(1, 1)), 0.1);
   EXPECT_EQ(grid.count(Occupancy::kFree), 100);
+}
+
+// Built from the world band by band, the planner is the one built from the world's whole raster: the same
+// blocked cells and the same plans, also from a start pushed into the inflation.
+TEST(GridPlanner, BuiltFromTheWorldMatchesItsRaster) {
+  sim::WorldConfig world;
+  std::mt19937 rng(5);
+  std::vector<Occupancy> cells(60 * 200, Occupancy::kFree);
+  for (Occupancy& c : cells) c = rng() % 40 == 0 ? Occupancy::kOccupied : Occupancy::kFree;
+  world.map = std::make_shared<const OccupancyGrid>(60, 200, 0.1, Eigen::Vector2d(0.3, -0.2), cells);
+  world.walls = {{{0.5, 1.0}, {5.5, 17.3}}, {{1.0, 12.0}, {4.0, 12.0}}};
+  world.obstacles.push_back({{{2.0, 6.0}, {3.1, 6.4}, {2.6, 7.5}}});
+  const Eigen::AlignedBox2d bounds(Eigen::Vector2d(0.0, -0.5), Eigen::Vector2d(6.5, 20.1));
+  const GridPlanner raster(rasterize_static_world(world, bounds, 0.1), 0.18);
+  GridPlanner banded(world, bounds, 0.18);
+  ASSERT_EQ(banded.width(), raster.width());
+  ASSERT_EQ(banded.height(), raster.height());
+  ASSERT_GT(banded.height(), 128);  // several bands
+  for (int j = -1; j <= banded.height(); ++j) {
+    for (int i = -1; i <= banded.width(); ++i)
+      ASSERT_EQ(banded.blocked(i, j), raster.blocked(i, j)) << i << ", " << j;
+  }
+  GridPlanner copy = raster;
+  const std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> requests = {
+      {{1.0, 0.5}, {5.0, 19.0}}, {{3.2, 9.9}, {1.1, 2.2}}, {{2.05, 6.0}, {4.0, 15.0}}};
+  for (const auto& [start, goal] : requests) {
+    const PlanResult a = banded.plan(start, goal);
+    const PlanResult b = copy.plan(start, goal);
+    EXPECT_EQ(a.status, b.status);
+    EXPECT_EQ(a.path, b.path);
+    EXPECT_EQ(a.cost, b.cost);
+  }
 }
 
 // The raster of the corridor world plans from the start through the doorway.

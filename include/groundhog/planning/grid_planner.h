@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <span>
 #include <string>
 #include <vector>
@@ -63,9 +64,11 @@ struct PlanResult {
 /// cells beside it free), optimal for its costs: moving into a cell costs the move's length (resolution or
 /// resolution * sqrt 2 [m]) times (1 + v_weight * V / 100) of the conditioning cell holding that cell's
 /// centre. Static obstacles come from an occupancy grid inflated by the robot's radius plus a margin; the
-/// learned cost comes from one hour layer of the conditioning memory. The search runs on flat arrays kept
-/// between plans (a stamp marks what belongs to the current one, so nothing is cleared) and allocates
-/// nothing per node; see docs/planning.md.
+/// learned cost comes from one hour layer of the conditioning memory. Memory grows with what is used, not
+/// with the map: the static obstacles are two bit planes, the learned cost is kept for the cells it
+/// stamps, and the search works in square tiles allocated when a search first reaches them and kept
+/// between plans (a stamp marks what belongs to the current one, so nothing is cleared); see
+/// docs/planning.md.
 class GridPlanner {
  public:
   /// Builds the planning grid over the map's extent at the configured resolution; a planning cell is
@@ -73,6 +76,10 @@ class GridPlanner {
   /// lies closer than robot_radius + inflation_margin [m] to a map cell that is not free or to the map's
   /// edge. robot_radius >= 0 [m]; the config must pass find_problem.
   GridPlanner(const OccupancyGrid& map, double robot_radius, const PlannerConfig& config = {});
+  /// The same planner as GridPlanner(rasterize_static_world(world, bounds, config.resolution), ...), built
+  /// band by band so that the whole raster is never held.
+  GridPlanner(const sim::WorldConfig& world, const Eigen::AlignedBox2d& bounds, double robot_radius,
+              const PlannerConfig& config = {});
 
   /// Sets the learned cost from one layer of the memory (cells with no V cost nothing extra), replacing
   /// the previous one; cells of V >= forbid_above become forbidden.
@@ -99,19 +106,25 @@ class GridPlanner {
   double inflation_radius() const { return inflation_radius_; }
   /// Whether a cell is statically blocked (obstacle or inflation); cells one beyond the grid count as
   /// blocked.
-  bool blocked(int i, int j) const { return (state_[index(i, j)] & kBlockedStatic) != 0; }
+  bool blocked(int i, int j) const { return bit(blocked_bits_, index(i, j)); }
   /// Whether a cell's V is at or above forbid_above in the learned cost.
-  bool forbidden(int i, int j) const { return (state_[index(i, j)] & kForbidden) != 0; }
+  bool forbidden(int i, int j) const;
   /// The extra cost factor v_weight * V / 100 of a planning cell.
-  float learned(int i, int j) const { return learned_[index(i, j)]; }
+  float learned(int i, int j) const;
   /// Sum of the extra cost over a path's cells, to check whether V changed on it.
   double learned_along(std::span<const Eigen::Vector2d> path) const;
 
+  /// Search tiles allocated so far (kTileSide x kTileSide cells each).
+  std::size_t tile_count() const { return tiles_.count(); }
+  /// Bytes held by the planner's own buffers: bit planes, learned cells, tiles, queue [B].
+  std::size_t allocated_bytes() const;
+  static constexpr int kTileSide = 64;  // cells a side of a search tile
+
  private:
-  // Each cell's state is one word: its flags (covered by a map cell that is not free or beyond the map;
-  // only within the inflation radius of one; forbidden by the learned cost), the direction it was reached
-  // from, and the stamp of the search that last reached it. One load then tells whether a neighbour is
-  // open, reached or expanded.
+  // Each cell's state in a tile is one word: its flags (covered by a map cell that is not free or beyond
+  // the map; only within the inflation radius of one; forbidden by the learned cost; near a temporary
+  // obstacle), the direction it was reached from, and the stamp of the search that last reached it. One
+  // load then tells whether a neighbour is open, reached or expanded.
   static constexpr std::uint32_t kObstacle = 1;
   static constexpr std::uint32_t kInflated = 2;
   static constexpr std::uint32_t kForbidden = 4;
@@ -119,8 +132,53 @@ class GridPlanner {
   static constexpr std::uint32_t kBlockedStatic = kObstacle | kInflated;
   static constexpr std::uint32_t kAvoided = kForbidden | kBumped;  // avoided unless there is no other way
   static constexpr std::uint32_t kFlagMask = 15;
-  static constexpr int kDirectionShift = 4;  // 3 bits: index into offsets_ of the move that reached the cell
+  static constexpr int kDirectionShift = 4;  // 3 bits: index of the move that reached the cell
   static constexpr int kStampShift = 7;      // the search stamp, in the remaining 25 bits
+  static constexpr int kTileShift = 6;       // log2(kTileSide)
+  static constexpr int kTileCells = kTileSide * kTileSide;
+  static_assert(kTileSide == 1 << kTileShift);
+
+  // The search's cells of one tile, row-major; g [m-equivalent] is valid where the stamp is the search's.
+  struct Tile {
+    std::array<std::uint32_t, kTileCells> state;
+    std::array<float, kTileCells> learned;
+    std::array<double, kTileCells> g;
+  };
+  // The tiles over the padded grid: a directory of pointers, null until a tile is first needed. Copies
+  // are deep; tiles never move, so pointers to them stay valid while others are added.
+  class Tiles {
+   public:
+    Tiles() = default;
+    Tiles(int columns, int rows);
+    Tiles(const Tiles& other);
+    Tiles& operator=(const Tiles& other);
+    Tiles(Tiles&&) noexcept = default;
+    Tiles& operator=(Tiles&&) noexcept = default;
+    ~Tiles() = default;
+
+    Tile* find(int tx, int ty) const { return directory_[static_cast<std::size_t>(ty) * columns_ + tx]; }
+    Tile& add(int tx, int ty);
+    std::size_t count() const { return pool_.size(); }
+    template <typename F>
+    void for_each(F&& f) const {
+      for (std::size_t k = 0; k < directory_.size(); ++k) {
+        if (directory_[k] != nullptr)
+          f(static_cast<int>(k % columns_), static_cast<int>(k / columns_), *directory_[k]);
+      }
+    }
+    std::size_t directory_bytes() const { return directory_.capacity() * sizeof(Tile*); }
+
+   private:
+    std::size_t columns_ = 0;
+    std::vector<Tile*> directory_;
+    std::vector<std::unique_ptr<Tile>> pool_;
+  };
+
+  // A planning cell with a learned cost, by padded index.
+  struct LearnedCell {
+    std::int32_t cell;
+    float extra;  // v_weight * V / 100
+  };
 
   struct QueueEntry {
     std::uint64_t key;  // the bits of f = g + heuristic, a double >= 0: they order as f does
@@ -131,8 +189,27 @@ class GridPlanner {
   class RadixQueue;
   static constexpr int kBuckets = 65;
 
-  // Cells are stored with a one-cell blocked border, so that neighbours never need a bounds check.
+  // Cells are indexed with a one-cell blocked border, so that neighbours never need a bounds check.
   std::int64_t index(int i, int j) const { return static_cast<std::int64_t>(j + 1) * stride_ + (i + 1); }
+  static bool bit(const std::vector<std::uint64_t>& plane, std::int64_t k) {
+    return ((plane[static_cast<std::size_t>(k >> 6)] >> (k & 63)) & 1) != 0;
+  }
+  // Fills the bit planes from a source of map rows (grid_planner.cpp), band by band.
+  template <typename Rows>
+  void build_static(Rows& rows, int map_width, int map_height, double map_resolution,
+                    const Eigen::Vector2d& extent);
+  // A cell's flags from the planes and the sparse lists, without a tile.
+  std::uint32_t flags_of(std::int32_t cell) const;
+  // The tile holding padded cell (x, y), allocated and filled when first needed.
+  Tile& tile_at(int x, int y) {
+    Tile* t = tiles_.find(x >> kTileShift, y >> kTileShift);
+    return t != nullptr ? *t : add_tile(x >> kTileShift, y >> kTileShift);
+  }
+  Tile& add_tile(int tx, int ty);
+  // Sets and clears flags of a cell in its tile, if it has one.
+  void update_tile_flags(std::int32_t cell, std::uint32_t set, std::uint32_t clear);
+  // Copies the learned cells and forbidden cells into the tiles there are (set), or takes them out.
+  void apply_learned_to_tiles(bool set);
   // The padded index of the cell holding a world point, or -1 when it is off the grid.
   std::int32_t cell_at(const Eigen::Vector2d& p_W) const;
   Eigen::Vector2d center_of(std::int32_t cell) const;
@@ -141,7 +218,7 @@ class GridPlanner {
   // One A* search avoiding cells with any of `avoid` set; true when the goal was expanded.
   bool search(std::int32_t start, std::int32_t goal, std::uint32_t avoid, std::int64_t& expanded);
   void next_stamp();
-  // set_learned_cost with each cell's cost spread over the robot's radius around it.
+  // set_learned_cost's cells, each cell's cost spread over the robot's radius around it.
   void stamp_spread(const conditioning::Memory& memory, int layer);
 
   PlannerConfig config_;
@@ -151,16 +228,16 @@ class GridPlanner {
   int height_ = 0;
   int stride_ = 0;  // width_ + 2
   Eigen::Vector2d origin_;
-  std::vector<std::uint32_t> state_;        // padded, as above
-  std::vector<float> learned_;              // padded
-  std::vector<std::int32_t> bumped_;        // cells marked kBumped
-  std::vector<std::int32_t> stamped_;       // cells with a learned cost: clearing is as sparse as the memory
-  std::vector<std::int32_t> column_cells_;  // set_learned_cost's conditioning column of each column, reused
-  std::vector<std::int32_t> row_cells_;     // and row of each row
-  std::int64_t forbidden_count_ = 0;
-  std::array<std::int32_t, 8> offsets_{};  // +x, -x, +y, -y, then the diagonals +x+y, -x+y, +x-y, -x-y
-  // Search buffers, reused: g [m-equivalent] is valid where the cell's stamp is this search's.
-  std::vector<double> g_;
+  std::vector<std::uint64_t> obstacle_bits_;  // padded, a bit a cell: covered by a map cell not free
+  std::vector<std::uint64_t> blocked_bits_;   // padded: obstacle or inflated
+  std::vector<LearnedCell> learned_cells_;    // sorted by cell, one entry a cell
+  std::vector<std::int32_t> forbidden_;       // sorted cells of V >= forbid_above
+  std::vector<std::int32_t> bumped_;          // sorted cells near a temporary obstacle
+  std::vector<std::int32_t> column_cells_;    // set_learned_cost's conditioning column of each column, reused
+  std::vector<std::int32_t> row_cells_;       // and row of each row
+  std::array<std::int32_t, 8> offsets_{};     // +x, -x, +y, -y, then the diagonals +x+y, -x+y, +x-y, -x-y
+  // Search buffers, reused.
+  Tiles tiles_;
   std::array<std::vector<QueueEntry>, kBuckets> buckets_;
   std::vector<std::int32_t> trace_;
   std::uint32_t stamp_ = 0;  // this search reaches cells with stamp_ and expands them with stamp_ + 1
