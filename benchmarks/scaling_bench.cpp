@@ -114,13 +114,17 @@ int child_map_parts(double side) {
   Eigen::AlignedBox2d bounds(g.origin(), g.origin() + g.cell_size() * Eigen::Vector2d(g.cols(), g.rows()));
   bounds.extend(config.sim.world.map->origin())
       .extend(config.sim.world.map->origin() + config.sim.world.map->size());
-  const OccupancyGrid raster =
-      planning::rasterize_static_world(config.sim.world, bounds, config.planner.resolution);
-  report("raster_kib", kib_now());
-  const planning::GridPlanner planner(raster, config.sim.robot.radius, config.planner);
+  planning::GridPlanner planner(config.sim.world, bounds, config.sim.robot.radius, config.planner);
   report("planner_kib", kib_now());
   report("planner_cells", static_cast<double>(planner.width()) * planner.height());
   report("peak_kib", static_cast<double>(peak_resident_kib()));
+  // What one errand adds: the last hour's learned cost (every layer is full) and the search's tiles.
+  planner.set_learned_cost(memory, memory.layer_count() - 1);
+  const planning::PlanResult plan = planner.plan(config.sim.robot.start.p_W, task.goals.front());
+  report("plan_ok", plan.ok() ? 1.0 : 0.0);
+  report("planner_used_kib", kib_now());
+  report("planner_tiles", static_cast<double>(planner.tile_count()));
+  report("planner_bytes", static_cast<double>(planner.allocated_bytes()));
   // Box2D's own share of the Simulation: the same bodies in a bare b2World, without the map's copies.
   const Recording nobody;
   const BareBox2D bare(task, nobody);
@@ -208,10 +212,11 @@ void map_scaling(bool quick, const std::string& out) {
   CsvWriter time_csv(out + "/map_scaling.csv",
                      {"side_m", "map_cells", "static_fixtures", "planner_cells", "setup_s", "full_s_per_h",
                       "box2d_s_per_h", "full_vs_box2d", "full_cpu_s_per_h", "box2d_cpu_s_per_h", "plans"});
-  CsvWriter memory_csv(out + "/map_memory.csv",
-                       {"side_m", "runner_peak_mib", "peak_before_planner_mib", "start_mib", "map_mib",
-                        "memory_mib", "memory_cells", "heap_mib", "files_mib", "simulation_mib", "box2d_mib",
-                        "raster_mib", "planner_mib", "planner_grid_mib", "planner_cells"});
+  CsvWriter memory_csv(
+      out + "/map_memory.csv",
+      {"side_m", "runner_peak_mib", "peak_before_planner_mib", "start_mib", "map_mib", "memory_mib",
+       "memory_cells", "heap_mib", "files_mib", "simulation_mib", "box2d_mib", "planner_grid_mib",
+       "planner_used_mib", "planner_bytes_mib", "planner_tiles", "planner_cells"});
   std::printf(
       "\nGenerated buildings (0.5 m map cells, 10 m rooms), %.0f simulated seconds a repetition, %d "
       "repetitions (%d from 500 m):\n",
@@ -230,15 +235,15 @@ void map_scaling(bool quick, const std::string& out) {
     time_csv.row({side, t["map_cells"], t["static_fixtures"], p["planner_cells"], t["setup_s"], full, box2d,
                   full / box2d, t["full_cpu_step_s"] * kStepsPerHour, t["box2d_cpu_step_s"] * kStepsPerHour,
                   t["plans"]});
-    const double planner =
-        (p["planner_kib"] - p["memory_kib"]) / kKiB;  // the raster and the planner's arrays
+    const double planner = (p["planner_kib"] - p["memory_kib"]) / kKiB;  // the planner as built
+    const double box2d_mib = (p["box2d_kib"] - p["planner_used_kib"]) / kKiB;
     const double before_planner = p["peak_before_planner_kib"] / kKiB;
     memory_csv.row({side, m["peak_kib"] / kKiB, before_planner, m["start_kib"] / kKiB,
                     (m["map_kib"] - m["start_kib"]) / kKiB, (m["memory_kib"] - m["map_kib"]) / kKiB,
                     m["memory_cells"], m["anon_kib"] / kKiB, m["file_kib"] / kKiB,
-                    (p["simulation_kib"] - p["map_kib"]) / kKiB, (p["box2d_kib"] - p["planner_kib"]) / kKiB,
-                    (p["raster_kib"] - p["memory_kib"]) / kKiB, (p["planner_kib"] - p["raster_kib"]) / kKiB,
-                    planner, p["planner_cells"]});
+                    (p["simulation_kib"] - p["map_kib"]) / kKiB, box2d_mib, planner,
+                    (p["planner_used_kib"] - p["memory_kib"]) / kKiB, p["planner_bytes"] / (kKiB * kKiB),
+                    p["planner_tiles"], p["planner_cells"]});
     std::printf("%6.0f %10.0f %8.0f %11.0f %8.3f | %9.2f %9.2f %8.3f | %9.1f %9.1f %9.1f %9.1f\n", side,
                 t["map_cells"], t["static_fixtures"], p["planner_cells"], t["setup_s"], full, box2d,
                 full / box2d, m["peak_kib"] / kKiB, before_planner, planner,
@@ -249,7 +254,8 @@ void map_scaling(bool quick, const std::string& out) {
       print_figure("map_1km_runner_peak_mib", m["peak_kib"] / kKiB, "MiB");
       print_figure("map_1km_planner_mib", planner, "MiB");
       print_figure("map_1km_peak_before_planner_mib", before_planner, "MiB");
-      print_figure("map_1km_box2d_mib", (p["box2d_kib"] - p["planner_kib"]) / kKiB, "MiB");
+      print_figure("map_1km_planner_used_mib", (p["planner_used_kib"] - p["memory_kib"]) / kKiB, "MiB");
+      print_figure("map_1km_box2d_mib", box2d_mib, "MiB");
       print_figure("map_1km_memory_mib", (m["memory_kib"] - m["map_kib"]) / kKiB, "MiB");
       print_figure("map_1km_memory_bytes_per_cell",
                    (m["memory_kib"] - m["map_kib"]) * kKiB / m["memory_cells"], "B");
