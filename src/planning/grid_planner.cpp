@@ -253,6 +253,23 @@ struct GridRows {
   bool traversable(int a, int b) const { return map.traversable(a, b); }
 };
 
+}  // namespace
+
+// The grid rasterize_static_world draws of the world's map, walls and obstacles.
+struct GridPlanner::WorldRaster {
+  sim::WorldConfig world;  // only the map (shared), the walls and the obstacles
+  Eigen::Vector2d origin;
+  int width;
+  int height;
+  double resolution;
+
+  void rows(Range window, std::vector<Occupancy>& cells) const {
+    rasterize_rows(world, origin, width, height, resolution, window, cells);
+  }
+};
+
+namespace {
+
 // Map rows rasterized from the world a band at a time.
 struct RasterRows {
   const sim::WorldConfig& world;
@@ -274,8 +291,10 @@ struct RasterRows {
   }
 };
 
-// Planning rows built at a time: the band's interval arrays take 8 B a cell of it.
-constexpr int kBandRows = 64;
+// Planning cells built at a time, in whole rows (at least kMinBandRows): the band's interval arrays take
+// 8 B a cell of it, 1 MiB. Few rows a band repeat more of the map rows that reach two bands.
+constexpr std::int64_t kBandCells = std::int64_t{1} << 17;
+constexpr int kMinBandRows = 16;
 
 void set_bit(std::vector<std::uint64_t>& plane, std::int64_t k) {
   plane[static_cast<std::size_t>(k >> 6)] |= std::uint64_t{1} << (k & 63);
@@ -298,45 +317,8 @@ void for_each_in_rect(const std::vector<T>& sorted, Key key, int stride, int x0,
   }
 }
 
-// For each element of `sorted` (ascending by key(element), a padded index of a grid of `stride` columns):
-// f(element, x, y), with one division a row rather than one an element.
-template <typename T, typename Key, typename F>
-void for_each_by_row(const std::vector<T>& sorted, Key key, int stride, F&& f) {
-  for (auto it = sorted.begin(); it != sorted.end();) {
-    const std::int64_t y = key(*it) / stride;
-    const std::int64_t row = y * stride;
-    for (; it != sorted.end() && key(*it) < row + stride; ++it) {
-      f(*it, static_cast<int>(key(*it) - row), static_cast<int>(y));
-    }
-  }
-}
-
-// The keys of the planner's sorted cell lists.
+// The key of the planner's sorted cell lists.
 std::int32_t cell_of(std::int32_t c) { return c; }
-constexpr auto learned_cell = [](const auto& c) { return c.cell; };
-
-// Sorts by key(element), a non-negative int32, keeping the order of equal keys (LSD radix sort, 11 bits a
-// pass): a few passes over the learned cells instead of a comparison sort's log n.
-template <typename T, typename Key>
-void radix_sort(std::vector<T>& items, Key key) {
-  constexpr int kBits = 11;
-  constexpr std::size_t kDigits = std::size_t{1} << kBits;
-  std::int32_t largest = 0;
-  for (const T& item : items) largest = std::max(largest, key(item));
-  std::vector<T> buffer(items.size());
-  std::vector<std::size_t> start(kDigits);
-  for (int shift = 0; shift < 31 && (largest >> shift) != 0; shift += kBits) {
-    std::fill(start.begin(), start.end(), 0);
-    const auto digit = [&](const T& item) {
-      return static_cast<std::size_t>((static_cast<std::uint32_t>(key(item)) >> shift) & (kDigits - 1));
-    };
-    for (const T& item : items) ++start[digit(item)];
-    std::size_t sum = 0;
-    for (std::size_t& s : start) sum += std::exchange(s, sum);
-    for (const T& item : items) buffer[start[digit(item)]++] = item;
-    items.swap(buffer);
-  }
-}
 
 }  // namespace
 
@@ -399,7 +381,7 @@ GridPlanner::GridPlanner(const OccupancyGrid& map, double robot_radius, const Pl
       robot_radius_(robot_radius),
       origin_(map.origin()) {
   GridRows rows{map};
-  build_static(rows, map.width(), map.height(), map.resolution(), map.size());
+  build_static(rows, map.width(), map.height(), map.resolution(), map.size(), true);
 }
 
 GridPlanner::GridPlanner(const sim::WorldConfig& world, const Eigen::AlignedBox2d& bounds,
@@ -411,21 +393,25 @@ GridPlanner::GridPlanner(const sim::WorldConfig& world, const Eigen::AlignedBox2
   assert(find_problem(config).empty());
   assert(!bounds.isEmpty() && bounds.min().allFinite() && bounds.max().allFinite());
   const double resolution = config.resolution;
-  // The grid rasterize_static_world would draw, a band of it at a time.
-  RasterRows rows{world,
-                  bounds.min(),
-                  cells_covering(bounds.sizes().x(), resolution),
-                  cells_covering(bounds.sizes().y(), resolution),
-                  resolution,
-                  {},
-                  {}};
-  build_static(rows, rows.width, rows.height, resolution,
-               resolution * Eigen::Vector2d(rows.width, rows.height));
+  // The grid rasterize_static_world would draw, a band of it at a time. It is kept (it shares the map), to
+  // tell obstacles from inflation at a start instead of a bit plane of obstacles.
+  sim::WorldConfig geometry;
+  geometry.map = world.map;
+  geometry.walls = world.walls;
+  geometry.obstacles = world.obstacles;
+  auto raster = std::make_shared<const WorldRaster>(
+      WorldRaster{std::move(geometry), bounds.min(), cells_covering(bounds.sizes().x(), resolution),
+                  cells_covering(bounds.sizes().y(), resolution), resolution});
+  RasterRows rows{raster->world, raster->origin, raster->width, raster->height, resolution, {}, {}};
+  build_static(rows, raster->width, raster->height, resolution,
+               resolution * Eigen::Vector2d(raster->width, raster->height), false);
+  assert(width_ == raster->width && height_ == raster->height);
+  world_ = std::move(raster);
 }
 
 template <typename Rows>
 void GridPlanner::build_static(Rows& rows, int map_width, int map_height, double map_resolution,
-                               const Eigen::Vector2d& extent) {
+                               const Eigen::Vector2d& extent, bool keep_obstacles) {
   assert(find_problem(config_).empty());
   assert(std::isfinite(robot_radius_) && robot_radius_ >= 0.0);
   const double resolution = config_.resolution;
@@ -434,14 +420,14 @@ void GridPlanner::build_static(Rows& rows, int map_width, int map_height, double
   assert(static_cast<std::int64_t>(width_ + 2) * (height_ + 2) < std::numeric_limits<std::int32_t>::max());
   stride_ = width_ + 2;
   const std::int64_t padded = static_cast<std::int64_t>(stride_) * (height_ + 2);
-  obstacle_bits_.assign(static_cast<std::size_t>((padded + 63) / 64), 0);
-  blocked_bits_.assign(obstacle_bits_.size(), 0);
+  blocked_bits_.assign(static_cast<std::size_t>((padded + 63) / 64), 0);
+  if (keep_obstacles) obstacle_bits_.assign(blocked_bits_.size(), 0);
   offsets_ = {1, -1, stride_, -stride_, stride_ + 1, stride_ - 1, -stride_ + 1, -stride_ - 1};
   tiles_ = Tiles((stride_ + kTileSide - 1) / kTileSide, (height_ + 2 + kTileSide - 1) / kTileSide);
 
   // The one-cell border is obstacle.
-  const auto set_obstacle = [this](std::int64_t k) {
-    set_bit(obstacle_bits_, k);
+  const auto set_obstacle = [this, keep_obstacles](std::int64_t k) {
+    if (keep_obstacles) set_bit(obstacle_bits_, k);
     set_bit(blocked_bits_, k);
   };
   for (int x = 0; x < stride_; ++x) {
@@ -458,8 +444,9 @@ void GridPlanner::build_static(Rows& rows, int map_width, int map_height, double
   // are inflated. A band of planning rows needs only the map rows within its reach.
   const double far = extent.maxCoeff() + inflation_radius_ + 1.0;
   const double reach = inflation_radius_ + 2.0 * resolution;
-  for (int j0 = 0; j0 < height_; j0 += kBandRows) {
-    const Range band{j0, std::min(j0 + kBandRows, height_) - 1};
+  const auto band_rows = static_cast<int>(std::max<std::int64_t>(kMinBandRows, kBandCells / (width_ + 1)));
+  for (int j0 = 0; j0 < height_; j0 += band_rows) {
+    const Range band{j0, static_cast<int>(std::min<std::int64_t>(std::int64_t{j0} + band_rows, height_)) - 1};
     const int rows_in_band = band.last - band.first + 1;
     RowIntervals overlap(width_, rows_in_band);
     RowIntervals inflation(width_, rows_in_band);
@@ -489,18 +476,24 @@ void GridPlanner::build_static(Rows& rows, int map_width, int map_height, double
     mark(-far, extent.x() + far, extent.y(), extent.y() + far);
 
     inflation.for_each_marked([&](int i, int j) { set_bit(blocked_bits_, index(i, j + band.first)); });
-    overlap.for_each_marked([&](int i, int j) {
-      set_bit(obstacle_bits_, index(i, j + band.first));
-      set_bit(blocked_bits_, index(i, j + band.first));
-    });
+    overlap.for_each_marked([&](int i, int j) { set_obstacle(index(i, j + band.first)); });
   }
 }
 
-std::uint32_t GridPlanner::flags_of(std::int32_t cell) const {
-  std::uint32_t flags = bit(obstacle_bits_, cell) ? kObstacle : bit(blocked_bits_, cell) ? kInflated : 0;
-  if (std::binary_search(forbidden_.begin(), forbidden_.end(), cell)) flags |= kForbidden;
-  if (std::binary_search(bumped_.begin(), bumped_.end(), cell)) flags |= kBumped;
-  return flags;
+bool GridPlanner::obstacle(std::int32_t cell) const {
+  if (world_ == nullptr) return bit(obstacle_bits_, cell);
+  // Built from the world: inside the grid, the obstacle cells are the raster's cells that are not free.
+  const int i = cell % stride_ - 1;
+  const int j = cell / stride_ - 1;
+  if (i < 0 || j < 0 || i >= width_ || j >= height_) return true;
+  std::vector<Occupancy> row;
+  world_->rows({j, j}, row);
+  return row[static_cast<std::size_t>(i)] != Occupancy::kFree;
+}
+
+bool GridPlanner::avoided(std::int32_t cell) const {
+  return forbidden(cell % stride_ - 1, cell / stride_ - 1) ||
+         std::binary_search(bumped_.begin(), bumped_.end(), cell);
 }
 
 GridPlanner::Tile& GridPlanner::add_tile(int tx, int ty) {
@@ -514,17 +507,21 @@ GridPlanner::Tile& GridPlanner::add_tile(int tx, int ty) {
   for (int y = y0; y < y1; ++y) {
     for (int x = x0; x < x1; ++x) {
       const std::int64_t k = static_cast<std::int64_t>(y) * stride_ + x;
+      // The search needs no more than blocked or not.
       tile.state[static_cast<std::size_t>(((y - y0) << kTileShift) | (x - x0))] =
-          bit(obstacle_bits_, k)  ? kObstacle
-          : bit(blocked_bits_, k) ? kInflated
-                                  : 0;
+          bit(blocked_bits_, k) ? kBlockedStatic : 0;
     }
   }
   const auto local = [](int x, int y) { return static_cast<std::size_t>((y << kTileShift) | x); };
-  for_each_in_rect(learned_cells_, learned_cell, stride_, x0, x1, y0, y1,
-                   [&](const LearnedCell& c, int x, int y) { tile.learned[local(x, y)] = c.extra; });
-  for_each_in_rect(forbidden_, cell_of, stride_, x0, x1, y0, y1,
-                   [&](std::int32_t, int x, int y) { tile.state[local(x, y)] |= kForbidden; });
+  for_each_stamp_at(x0, y0, [&](const Stamp& stamp) {
+    for (int y = std::max(stamp.y0, y0); y <= std::min(stamp.y1, y1 - 1); ++y) {
+      for (int x = std::max(stamp.x0, x0); x <= std::min(stamp.x1, x1 - 1); ++x) {
+        float& learned = tile.learned[local(x - x0, y - y0)];
+        learned = std::max(learned, stamp.extra);
+        if (stamp.forbid) tile.state[local(x - x0, y - y0)] |= kForbidden;
+      }
+    }
+  });
   for_each_in_rect(bumped_, cell_of, stride_, x0, x1, y0, y1,
                    [&](std::int32_t, int x, int y) { tile.state[local(x, y)] |= kBumped; });
   return tile;
@@ -539,22 +536,38 @@ void GridPlanner::update_tile_flags(std::int32_t cell, std::uint32_t set, std::u
   tile->state[k] = (tile->state[k] & ~clear) | set;
 }
 
+template <typename F>
+void GridPlanner::for_each_stamp_at(int x, int y, F&& f) const {
+  if (stamps_.empty()) return;
+  const std::size_t t =
+      static_cast<std::size_t>(y >> kTileShift) * static_cast<std::size_t>(tiles_.columns()) +
+      static_cast<std::size_t>(x >> kTileShift);
+  for (auto k = tile_first_[t]; k < tile_first_[t + 1]; ++k)
+    f(stamps_[static_cast<std::size_t>(tile_stamps_[static_cast<std::size_t>(k)])]);
+}
+
 bool GridPlanner::forbidden(int i, int j) const {
-  return std::binary_search(forbidden_.begin(), forbidden_.end(), static_cast<std::int32_t>(index(i, j)));
+  if (forbidding_ == 0) return false;
+  bool forbid = false;
+  for_each_stamp_at(i + 1, j + 1, [&](const Stamp& s) {
+    forbid = forbid || (s.forbid && i + 1 >= s.x0 && i + 1 <= s.x1 && j + 1 >= s.y0 && j + 1 <= s.y1);
+  });
+  return forbid;
 }
 
 float GridPlanner::learned(int i, int j) const {
-  const auto k = static_cast<std::int32_t>(index(i, j));
-  const auto it = std::lower_bound(learned_cells_.begin(), learned_cells_.end(), k,
-                                   [](const LearnedCell& c, std::int32_t v) { return c.cell < v; });
-  return it != learned_cells_.end() && it->cell == k ? it->extra : 0.0f;
+  float extra = 0.0f;
+  for_each_stamp_at(i + 1, j + 1, [&](const Stamp& s) {
+    if (i + 1 >= s.x0 && i + 1 <= s.x1 && j + 1 >= s.y0 && j + 1 <= s.y1) extra = std::max(extra, s.extra);
+  });
+  return extra;
 }
 
 std::size_t GridPlanner::allocated_bytes() const {
   std::size_t bytes = (obstacle_bits_.capacity() + blocked_bits_.capacity()) * sizeof(std::uint64_t) +
-                      learned_cells_.capacity() * sizeof(LearnedCell) +
-                      (forbidden_.capacity() + bumped_.capacity() + column_cells_.capacity() +
-                       row_cells_.capacity() + trace_.capacity()) *
+                      stamps_.capacity() * sizeof(Stamp) +
+                      (tile_stamps_.capacity() + tile_first_.capacity() + bumped_.capacity() +
+                       column_cells_.capacity() + row_cells_.capacity() + trace_.capacity()) *
                           sizeof(std::int32_t) +
                       tiles_.count() * sizeof(Tile) + tiles_.directory_bytes();
   for (const std::vector<QueueEntry>& bucket : buckets_) bytes += bucket.capacity() * sizeof(QueueEntry);
@@ -594,49 +607,65 @@ void GridPlanner::set_learned_cost(const conditioning::Memory& memory, int layer
       if (!(state.v > 0.0)) return;
       const float extra = static_cast<float>(config_.v_weight * state.v / 100.0);
       const bool forbid = state.v >= config_.forbid_above;
+      // The columns and the rows whose centres the cell holds: one run of each, as both lists are sorted.
       const auto [i_first, i_last] = std::equal_range(column_cells_.begin(), column_cells_.end(), cell.x);
       const auto [j_first, j_last] = std::equal_range(row_cells_.begin(), row_cells_.end(), cell.y);
-      for (auto j = j_first; j != j_last; ++j) {
-        for (auto i = i_first; i != i_last; ++i) {
-          const auto k = static_cast<std::int32_t>(
-              index(static_cast<int>(i - column_cells_.begin()), static_cast<int>(j - row_cells_.begin())));
-          learned_cells_.push_back({k, extra});
-          if (forbid) forbidden_.push_back(k);
-        }
-      }
+      add_stamp(static_cast<int>(i_first - column_cells_.begin()),
+                static_cast<int>(i_last - column_cells_.begin()) - 1,
+                static_cast<int>(j_first - row_cells_.begin()),
+                static_cast<int>(j_last - row_cells_.begin()) - 1, extra, forbid);
     });
   }
-  // One entry a cell: where spreads overlap, the higher cost.
-  radix_sort(learned_cells_, learned_cell);
-  std::size_t kept = 0;
-  for (std::size_t k = 0; k < learned_cells_.size(); ++k) {
-    if (kept > 0 && learned_cells_[kept - 1].cell == learned_cells_[k].cell) {
-      learned_cells_[kept - 1].extra = std::max(learned_cells_[kept - 1].extra, learned_cells_[k].extra);
-    } else {
-      learned_cells_[kept++] = learned_cells_[k];
-    }
-  }
-  learned_cells_.resize(kept);
-  radix_sort(forbidden_, cell_of);
-  forbidden_.erase(std::unique(forbidden_.begin(), forbidden_.end()), forbidden_.end());
-  apply_learned_to_tiles(true);
+  index_stamps();
+  apply_stamps_to_tiles(true);
 }
 
-void GridPlanner::apply_learned_to_tiles(bool set) {
-  if (tiles_.count() == 0) return;
-  const auto tile_cell = [this](int x, int y, auto&& f) {
-    if (Tile* tile = tiles_.find(x >> kTileShift, y >> kTileShift)) {
-      f(*tile, static_cast<std::size_t>(((y & (kTileSide - 1)) << kTileShift) | (x & (kTileSide - 1))));
+void GridPlanner::add_stamp(int i0, int i1, int j0, int j1, float extra, bool forbid) {
+  if (i0 > i1 || j0 > j1) return;
+  stamps_.push_back({i0 + 1, i1 + 1, j0 + 1, j1 + 1, extra, forbid});
+  forbidding_ += forbid ? 1 : 0;
+}
+
+void GridPlanner::index_stamps() {
+  const int columns = tiles_.columns();
+  const std::size_t tiles = static_cast<std::size_t>(columns) * static_cast<std::size_t>(tiles_.rows());
+  tile_first_.assign(tiles + 1, 0);
+  const auto for_each_tile = [&](const Stamp& s, auto&& f) {
+    for (int ty = s.y0 >> kTileShift; ty <= s.y1 >> kTileShift; ++ty) {
+      for (int tx = s.x0 >> kTileShift; tx <= s.x1 >> kTileShift; ++tx)
+        f(static_cast<std::size_t>(ty) * static_cast<std::size_t>(columns) + static_cast<std::size_t>(tx));
     }
   };
-  for_each_by_row(learned_cells_, learned_cell, stride_, [&](const LearnedCell& c, int x, int y) {
-    tile_cell(x, y, [&](Tile& tile, std::size_t k) { tile.learned[k] = set ? c.extra : 0.0f; });
-  });
-  for_each_by_row(forbidden_, cell_of, stride_, [&](std::int32_t, int x, int y) {
-    tile_cell(x, y, [&](Tile& tile, std::size_t k) {
-      tile.state[k] = set ? tile.state[k] | kForbidden : tile.state[k] & ~kForbidden;
+  for (const Stamp& s : stamps_) for_each_tile(s, [&](std::size_t t) { ++tile_first_[t + 1]; });
+  for (std::size_t t = 0; t < tiles; ++t) tile_first_[t + 1] += tile_first_[t];
+  tile_stamps_.resize(static_cast<std::size_t>(tile_first_[tiles]));
+  std::vector<std::int32_t> next(tile_first_.begin(), tile_first_.end() - 1);
+  for (std::size_t k = 0; k < stamps_.size(); ++k) {
+    for_each_tile(stamps_[k], [&](std::size_t t) {
+      tile_stamps_[static_cast<std::size_t>(next[t]++)] = static_cast<std::int32_t>(k);
     });
-  });
+  }
+}
+
+void GridPlanner::apply_stamps_to_tiles(bool set) {
+  if (tiles_.count() == 0) return;
+  for (const Stamp& s : stamps_) {
+    for (int y = s.y0; y <= s.y1; ++y) {
+      for (int x = s.x0; x <= s.x1; ++x) {
+        Tile* tile = tiles_.find(x >> kTileShift, y >> kTileShift);
+        if (tile == nullptr) continue;
+        const auto k =
+            static_cast<std::size_t>(((y & (kTileSide - 1)) << kTileShift) | (x & (kTileSide - 1)));
+        if (set) {
+          tile->learned[k] = std::max(tile->learned[k], s.extra);
+          if (s.forbid) tile->state[k] |= kForbidden;
+        } else {
+          tile->learned[k] = 0.0f;
+          tile->state[k] &= ~kForbidden;
+        }
+      }
+    }
+  }
 }
 
 void GridPlanner::stamp_spread(const conditioning::Memory& memory, int layer) {
@@ -653,20 +682,16 @@ void GridPlanner::stamp_spread(const conditioning::Memory& memory, int layer) {
     const int j0 = std::max(0, static_cast<int>(std::ceil((lo.y() - origin_.y()) / r - 0.5)));
     const int i1 = std::min(width_ - 1, static_cast<int>(std::floor((hi.x() - origin_.x()) / r - 0.5)));
     const int j1 = std::min(height_ - 1, static_cast<int>(std::floor((hi.y() - origin_.y()) / r - 0.5)));
-    for (int j = j0; j <= j1; ++j) {
-      for (int i = i0; i <= i1; ++i) {
-        const auto k = static_cast<std::int32_t>(index(i, j));
-        learned_cells_.push_back({k, extra});
-        if (forbid) forbidden_.push_back(k);
-      }
-    }
+    add_stamp(i0, i1, j0, j1, extra, forbid);
   });
 }
 
 void GridPlanner::clear_learned_cost() {
-  apply_learned_to_tiles(false);
-  learned_cells_.clear();
-  forbidden_.clear();
+  apply_stamps_to_tiles(false);
+  stamps_.clear();
+  tile_stamps_.clear();
+  tile_first_.clear();
+  forbidding_ = 0;
 }
 
 void GridPlanner::add_temporary_obstacle(const Eigen::Vector2d& p_W, double radius) {
@@ -921,7 +946,7 @@ bool GridPlanner::search(std::int32_t start, std::int32_t goal, std::uint32_t av
 PlanResult GridPlanner::plan(const Eigen::Vector2d& start, const Eigen::Vector2d& goal) {
   PlanResult result;
   std::int32_t start_cell = cell_at(start);
-  if (start_cell < 0 || bit(obstacle_bits_, start_cell)) {
+  if (start_cell < 0 || obstacle(start_cell)) {
     result.status = PlanStatus::kStartBlocked;
     return result;
   }
@@ -940,11 +965,11 @@ PlanResult GridPlanner::plan(const Eigen::Vector2d& start, const Eigen::Vector2d
 
   bool found = false;
   result.status = PlanStatus::kOk;
-  if (forbidden_.empty() && bumped_.empty()) {
+  if (forbidding_ == 0 && bumped_.empty()) {
     found = search(start_cell, goal_cell, kBlockedStatic, result.expanded);
   } else {
     // An avoided goal cannot be reached without avoided cells: skip the search that would prove it.
-    if ((flags_of(goal_cell) & kAvoided) == 0)
+    if (!avoided(goal_cell))
       found = search(start_cell, goal_cell, kBlockedStatic | kAvoided, result.expanded);
     if (!found) {
       found = search(start_cell, goal_cell, kBlockedStatic, result.expanded);

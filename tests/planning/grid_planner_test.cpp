@@ -166,12 +166,15 @@ double check_path(const GridPlanner& planner, const PlanResult& result) {
   return cost;
 }
 
-// A memory of fine cells (fine_memory), each holding a random V with probability p.
-Memory random_memory(int w, int h, double p, std::mt19937& rng) {
+// A memory over w x h planning cells of 0.1 m, of cells `cell` [m] wide, each holding a random V with
+// probability p.
+Memory random_memory(int w, int h, double p, std::mt19937& rng, double cell = 0.1) {
   std::uniform_real_distribution<double> unit(0.0, 1.0);
-  Memory memory = fine_memory(w, h);
-  for (int j = 0; j < h; ++j) {
-    for (int i = 0; i < w; ++i) {
+  const auto cols = static_cast<std::int32_t>(std::ceil(0.1 * w / cell - 1e-9));
+  const auto rows = static_cast<std::int32_t>(std::ceil(0.1 * h / cell - 1e-9));
+  Memory memory(Grid({0.0, 0.0}, cell, cols, rows), LayerKeying::kHourOfDay);
+  for (std::int32_t j = 0; j < rows; ++j) {
+    for (std::int32_t i = 0; i < cols; ++i) {
       if (unit(rng) < p) memory.touch(0, {i, j}).v = 100.0 * unit(rng);
     }
   }
@@ -343,7 +346,7 @@ TEST(GridPlanner, MatchesDijkstraAcrossTiles) {
       for (char& c : row) c = unit(rng) < 0.25 ? '#' : '.';
     }
     GridPlanner planner(map_from_rows(rows), 0.0, exact_config(4.0, trial % 2 == 0 ? 60.0 : 101.0));
-    planner.set_learned_cost(random_memory(w, h, 0.2, rng), 0);
+    planner.set_learned_cost(random_memory(w, h, 0.3, rng, 0.4), 0);
     const int si = static_cast<int>(rng() % 20), sj = static_cast<int>(rng() % 20);
     const int gi = w - 1 - static_cast<int>(rng() % 20), gj = h - 1 - static_cast<int>(rng() % 20);
     paths += matches_brute_force(planner, {si, sj}, {gi, gj}, trial) ? 1 : 0;
@@ -877,7 +880,7 @@ TEST(GridPlanner, BuiltFromTheWorldMatchesItsRaster) {
   sim::WorldConfig world;
   std::mt19937 rng(5);
   std::vector<Occupancy> cells(60 * 200, Occupancy::kFree);
-  for (Occupancy& c : cells) c = rng() % 40 == 0 ? Occupancy::kOccupied : Occupancy::kFree;
+  for (Occupancy& c : cells) c = rng() % 400 == 0 ? Occupancy::kOccupied : Occupancy::kFree;
   world.map = std::make_shared<const OccupancyGrid>(60, 200, 0.1, Eigen::Vector2d(0.3, -0.2), cells);
   world.walls = {{{0.5, 1.0}, {5.5, 17.3}}, {{1.0, 12.0}, {4.0, 12.0}}};
   world.obstacles.push_back({{{2.0, 6.0}, {3.1, 6.4}, {2.6, 7.5}}});
@@ -892,15 +895,23 @@ TEST(GridPlanner, BuiltFromTheWorldMatchesItsRaster) {
       ASSERT_EQ(banded.blocked(i, j), raster.blocked(i, j)) << i << ", " << j;
   }
   GridPlanner copy = raster;
-  const std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> requests = {
+  std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> requests = {
       {{1.0, 0.5}, {5.0, 19.0}}, {{3.2, 9.9}, {1.1, 2.2}}, {{2.05, 6.0}, {4.0, 15.0}}};
+  // Starts across a wall: in it (blocked), in its inflation (snapped to a free cell) and clear of it.
+  for (double y = 11.6; y < 12.4; y += 0.05) requests.push_back({{2.53, y}, {5.0, 19.0}});
+  int blocked_starts = 0;
+  int snapped_starts = 0;
   for (const auto& [start, goal] : requests) {
     const PlanResult a = banded.plan(start, goal);
     const PlanResult b = copy.plan(start, goal);
     EXPECT_EQ(a.status, b.status);
     EXPECT_EQ(a.path, b.path);
     EXPECT_EQ(a.cost, b.cost);
+    blocked_starts += a.status == PlanStatus::kStartBlocked ? 1 : 0;
+    snapped_starts += a.ok() && a.path.size() > 1 && (a.path[1] - start).norm() > 0.08 ? 1 : 0;
   }
+  EXPECT_GT(blocked_starts, 0);
+  EXPECT_GT(snapped_starts, 0);
 }
 
 // The raster of the corridor world plans from the start through the doorway.

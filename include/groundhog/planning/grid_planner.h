@@ -65,8 +65,8 @@ struct PlanResult {
 /// resolution * sqrt 2 [m]) times (1 + v_weight * V / 100) of the conditioning cell holding that cell's
 /// centre. Static obstacles come from an occupancy grid inflated by the robot's radius plus a margin; the
 /// learned cost comes from one hour layer of the conditioning memory. Memory grows with what is used, not
-/// with the map: the static obstacles are two bit planes, the learned cost is kept for the cells it
-/// stamps, and the search works in square tiles allocated when a search first reaches them and kept
+/// with the map: the static obstacles are bit planes, the learned cost is kept a conditioning cell,
+/// and the search works in square tiles allocated when a search first reaches them and kept
 /// between plans (a stamp marks what belongs to the current one, so nothing is cleared); see
 /// docs/planning.md.
 class GridPlanner {
@@ -159,6 +159,8 @@ class GridPlanner {
     Tile* find(int tx, int ty) const { return directory_[static_cast<std::size_t>(ty) * columns_ + tx]; }
     Tile& add(int tx, int ty);
     std::size_t count() const { return pool_.size(); }
+    int columns() const { return static_cast<int>(columns_); }
+    int rows() const { return columns_ == 0 ? 0 : static_cast<int>(directory_.size() / columns_); }
     template <typename F>
     void for_each(F&& f) const {
       for (std::size_t k = 0; k < directory_.size(); ++k) {
@@ -174,10 +176,14 @@ class GridPlanner {
     std::vector<std::unique_ptr<Tile>> pool_;
   };
 
-  // A planning cell with a learned cost, by padded index.
-  struct LearnedCell {
-    std::int32_t cell;
-    float extra;  // v_weight * V / 100
+  // The world's raster a planner built from the world keeps, to draw a row of it again.
+  struct WorldRaster;
+
+  // What one conditioning cell of the learned cost stamps: a rectangle of planning cells.
+  struct Stamp {
+    std::int32_t x0, x1, y0, y1;  // padded columns and rows, inclusive
+    float extra;                  // v_weight * V / 100; where stamps overlap, the highest counts
+    bool forbid;                  // V >= forbid_above
   };
 
   struct QueueEntry {
@@ -194,12 +200,15 @@ class GridPlanner {
   static bool bit(const std::vector<std::uint64_t>& plane, std::int64_t k) {
     return ((plane[static_cast<std::size_t>(k >> 6)] >> (k & 63)) & 1) != 0;
   }
-  // Fills the bit planes from a source of map rows (grid_planner.cpp), band by band.
+  // Fills the bit planes from a source of map rows (grid_planner.cpp), band by band; the obstacle plane
+  // only when asked to.
   template <typename Rows>
   void build_static(Rows& rows, int map_width, int map_height, double map_resolution,
-                    const Eigen::Vector2d& extent);
-  // A cell's flags from the planes and the sparse lists, without a tile.
-  std::uint32_t flags_of(std::int32_t cell) const;
+                    const Eigen::Vector2d& extent, bool keep_obstacles);
+  // Whether a cell is covered by a map cell that is not free (or beyond the map), not only inflated.
+  bool obstacle(std::int32_t cell) const;
+  // Whether a cell is forbidden or near a temporary obstacle, without a tile.
+  bool avoided(std::int32_t cell) const;
   // The tile holding padded cell (x, y), allocated and filled when first needed.
   Tile& tile_at(int x, int y) {
     Tile* t = tiles_.find(x >> kTileShift, y >> kTileShift);
@@ -208,8 +217,15 @@ class GridPlanner {
   Tile& add_tile(int tx, int ty);
   // Sets and clears flags of a cell in its tile, if it has one.
   void update_tile_flags(std::int32_t cell, std::uint32_t set, std::uint32_t clear);
-  // Copies the learned cells and forbidden cells into the tiles there are (set), or takes them out.
-  void apply_learned_to_tiles(bool set);
+  // Copies the stamps into the tiles there are (set), or takes them out.
+  void apply_stamps_to_tiles(bool set);
+  // Indexes stamps_ by the tiles they reach.
+  void index_stamps();
+  // f(stamp) for each stamp reaching the tile of padded cell (x, y).
+  template <typename F>
+  void for_each_stamp_at(int x, int y, F&& f) const;
+  // Adds a stamp of the planning cells [i0, i1] x [j0, j1], if there are any.
+  void add_stamp(int i0, int i1, int j0, int j1, float extra, bool forbid);
   // The padded index of the cell holding a world point, or -1 when it is off the grid.
   std::int32_t cell_at(const Eigen::Vector2d& p_W) const;
   Eigen::Vector2d center_of(std::int32_t cell) const;
@@ -228,10 +244,13 @@ class GridPlanner {
   int height_ = 0;
   int stride_ = 0;  // width_ + 2
   Eigen::Vector2d origin_;
-  std::vector<std::uint64_t> obstacle_bits_;  // padded, a bit a cell: covered by a map cell not free
-  std::vector<std::uint64_t> blocked_bits_;   // padded: obstacle or inflated
-  std::vector<LearnedCell> learned_cells_;    // sorted by cell, one entry a cell
-  std::vector<std::int32_t> forbidden_;       // sorted cells of V >= forbid_above
+  std::vector<std::uint64_t> blocked_bits_;   // padded, a bit a cell: obstacle or inflated
+  std::vector<std::uint64_t> obstacle_bits_;  // padded: covered by a map cell not free; empty with world_
+  std::shared_ptr<const WorldRaster> world_;  // the world, when built from it
+  std::vector<Stamp> stamps_;                 // the learned cost, one a conditioning cell
+  std::vector<std::int32_t> tile_stamps_;     // stamps_ indices reaching each tile, tile by tile
+  std::vector<std::int32_t> tile_first_;      // where each tile's run of tile_stamps_ starts; one more
+  std::int64_t forbidding_ = 0;               // stamps that forbid
   std::vector<std::int32_t> bumped_;          // sorted cells near a temporary obstacle
   std::vector<std::int32_t> column_cells_;    // set_learned_cost's conditioning column of each column, reused
   std::vector<std::int32_t> row_cells_;       // and row of each row
