@@ -502,7 +502,7 @@ GridPlanner::Tile& GridPlanner::add_tile(int tx, int ty) {
   const int y0 = ty * kTileSide;
   const int x1 = std::min(x0 + kTileSide, stride_);
   const int y1 = std::min(y0 + kTileSide, height_ + 2);
-  tile.state.fill(kObstacle);  // the part beyond the padded grid, never reached
+  tile.state.fill(kBlockedStatic);  // the part beyond the padded grid, never reached
   tile.learned.fill(0.0f);
   for (int y = y0; y < y1; ++y) {
     for (int x = x0; x < x1; ++x) {

@@ -65,9 +65,9 @@ struct PlanResult {
 /// resolution * sqrt 2 [m]) times (1 + v_weight * V / 100) of the conditioning cell holding that cell's
 /// centre. Static obstacles come from an occupancy grid inflated by the robot's radius plus a margin; the
 /// learned cost comes from one hour layer of the conditioning memory. Memory grows with what is used, not
-/// with the map: the static obstacles are bit planes, the learned cost is kept a conditioning cell,
-/// and the search works in square tiles allocated when a search first reaches them and kept
-/// between plans (a stamp marks what belongs to the current one, so nothing is cleared); see
+/// with the map: the static obstacles are bit planes, the learned cost is one rectangle a conditioning
+/// cell, and the search works in square tiles allocated when a search first reaches them and kept between
+/// plans (a stamp marks what belongs to the current one, so nothing is cleared); see
 /// docs/planning.md.
 class GridPlanner {
  public:
@@ -116,15 +116,15 @@ class GridPlanner {
 
   /// Search tiles allocated so far (kTileSide x kTileSide cells each).
   std::size_t tile_count() const { return tiles_.count(); }
-  /// Bytes held by the planner's own buffers: bit planes, learned cells, tiles, queue [B].
+  /// Bytes held by the planner's own buffers: bit planes, learned-cost rectangles, tiles, queue [B].
   std::size_t allocated_bytes() const;
   static constexpr int kTileSide = 64;  // cells a side of a search tile
 
  private:
-  // Each cell's state in a tile is one word: its flags (covered by a map cell that is not free or beyond
-  // the map; only within the inflation radius of one; forbidden by the learned cost; near a temporary
-  // obstacle), the direction it was reached from, and the stamp of the search that last reached it. One
-  // load then tells whether a neighbour is open, reached or expanded.
+  // Each cell's state in a tile is one word: its flags (statically blocked, as both kObstacle and kInflated;
+  // forbidden by the learned cost; near a temporary obstacle), the direction it was reached from, and the
+  // stamp of the search that last reached it. One load then tells whether a neighbour is open, reached or
+  // expanded.
   static constexpr std::uint32_t kObstacle = 1;
   static constexpr std::uint32_t kInflated = 2;
   static constexpr std::uint32_t kForbidden = 4;
@@ -234,7 +234,7 @@ class GridPlanner {
   // One A* search avoiding cells with any of `avoid` set; true when the goal was expanded.
   bool search(std::int32_t start, std::int32_t goal, std::uint32_t avoid, std::int64_t& expanded);
   void next_stamp();
-  // set_learned_cost's cells, each cell's cost spread over the robot's radius around it.
+  // set_learned_cost's stamps, each memory cell's spread over the robot's radius around it.
   void stamp_spread(const conditioning::Memory& memory, int layer);
 
   PlannerConfig config_;
