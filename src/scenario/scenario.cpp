@@ -1,6 +1,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 
 #include <Eigen/Geometry>
 
@@ -145,7 +146,7 @@ class Reader {
   sim::WorldConfig read_world(const StrictNode& node) {
     sim::WorldConfig world;
     if (auto map = node.optional("map")) {
-      world.map = io::load_map_server(resolve(*map));
+      world.map = std::make_shared<const OccupancyGrid>(io::load_map_server(resolve(*map)));
       const Eigen::Vector2d lo = world.map->origin();
       const Eigen::Vector2d hi = lo + world.map->size();
       if (!(lo.cwiseAbs().maxCoeff() <= sim::kMaxCoordinate &&
