@@ -1,6 +1,10 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# Scratch files go into this build tree, not a shared /tmp: test runs of other trees cannot collide.
+set(GROUNDHOG_TEST_TMPDIR "${CMAKE_CURRENT_BINARY_DIR}/tmp")
+file(MAKE_DIRECTORY "${GROUNDHOG_TEST_TMPDIR}")
+
 # groundhog_test(NAME SOURCES ... DEPS ...): one test executable a module, its cases registered with CTest.
 function(groundhog_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPS;LABELS" ${ARGN})
@@ -10,7 +14,8 @@ function(groundhog_test name)
   target_compile_definitions(${name} PRIVATE GROUNDHOG_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
                                              GROUNDHOG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   groundhog_target_defaults(${name})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${ARG_LABELS}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
+                       PROPERTIES LABELS "${ARG_LABELS}" ENVIRONMENT "TEST_TMPDIR=${GROUNDHOG_TEST_TMPDIR}")
 endfunction()
 
 groundhog_test(core_test
@@ -68,9 +73,10 @@ target_compile_definitions(regression_test PRIVATE GROUNDHOG_BINARY="$<TARGET_FI
                                                    GROUNDHOG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 groundhog_target_defaults(regression_test)
 add_dependencies(regression_test groundhog)
-gtest_discover_tests(regression_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS regression TIMEOUT 600)
+gtest_discover_tests(regression_test DISCOVERY_TIMEOUT 60
+                     PROPERTIES LABELS regression TIMEOUT 600 ENVIRONMENT "TEST_TMPDIR=${GROUNDHOG_TEST_TMPDIR}")
 
-# Reliability (issue 8): repeatable runs, crash-safe saving, bad input through the binary, the fuzz corpora.
+# Reliability: repeatable runs, crash-safe saving, bad input through the binary, the fuzz corpora.
 groundhog_test(reliability_test
   SOURCES reliability/determinism_test.cpp reliability/crash_safety_test.cpp reliability/bad_input_test.cpp
           reliability/fuzz_regression_test.cpp reliability/groundhog_process.cpp fuzz/fuzz_entries.cpp

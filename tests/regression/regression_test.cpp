@@ -6,6 +6,8 @@
 #include <fstream>
 #include <map>
 #include <sstream>
+#include <string>
+#include <unistd.h>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -24,15 +26,25 @@ const fs::path kGolden = fs::path(GROUNDHOG_SOURCE_DIR) / "tests" / "golden";
 
 using Row = groundhog::testing::CsvRow;
 
-// Runs a scenario into a fresh folder and returns it.
+// Runs a scenario into a fresh folder of this process and returns it: the tests of one suite run in
+// processes of their own, side by side.
 fs::path run(const std::string& scenario, const std::string& name, const std::string& args = "") {
-  const fs::path out = fs::path(::testing::TempDir()) / ("groundhog_regression_" + name);
+  const fs::path out =
+      fs::path(::testing::TempDir()) / ("groundhog_regression_" + name + "_" + std::to_string(::getpid()));
   fs::remove_all(out);
   const std::string command = std::string(GROUNDHOG_BINARY) + " run " + (kScenarios / scenario).string() +
                               " --quiet --out " + out.string() + " " + args + " </dev/null";
   EXPECT_EQ(std::system(command.c_str()), 0) << command;
   return out;
 }
+
+// Removes a run's folder at the end of a test that passed; a failed test's outputs stay to be looked at.
+struct RemovedIfPassed {
+  fs::path dir;
+  ~RemovedIfPassed() {
+    if (!::testing::Test::HasFailure()) fs::remove_all(dir);
+  }
+};
 
 int seconds(const std::string& clock) {
   return std::stoi(clock.substr(0, 2)) * 3600 + std::stoi(clock.substr(3, 2)) * 60 +
@@ -65,7 +77,10 @@ bool within_one_cell(const Row& u, double x, double y) {
 class Corridor : public ::testing::Test {
  protected:
   static void SetUpTestSuite() { out_ = new fs::path(run("corridor.yaml", "corridor")); }
-  static void TearDownTestSuite() { delete out_; }
+  static void TearDownTestSuite() {
+    fs::remove_all(*out_);
+    delete out_;
+  }
   static fs::path* out_;
 };
 fs::path* Corridor::out_ = nullptr;
@@ -131,6 +146,7 @@ TEST_F(Corridor, MatchesTheGoldens) {
 // Experiment 1: trial 1 meets nothing, trial 2 hits the foot and still arrives, trial 3 does not hit it.
 TEST(Experiment1, ThreeTrials) {
   const fs::path out = run("experiment1.yaml", "experiment1");
+  const RemovedIfPassed cleanup{out};
   const auto legs = read_csv(out / "errands.csv");
   ASSERT_EQ(legs.size(), 5u);
   for (const Row& leg : legs) EXPECT_EQ(leg.at("status"), "done");
@@ -144,6 +160,8 @@ TEST(Experiment1, ThreeTrials) {
 TEST(OfficeWeek, LearnsWhereAndWhen) {
   const fs::path learned = run("office_week.yaml", "office");
   const fs::path baseline = run("office_week.yaml", "office_baseline", "--set conditioning.enabled=false");
+  const RemovedIfPassed cleanup{learned};
+  const RemovedIfPassed cleanup_baseline{baseline};
   const auto days = read_csv(learned / "days.csv");
   const auto base = read_csv(baseline / "days.csv");
   ASSERT_EQ(days.size(), 5u);
@@ -177,6 +195,7 @@ TEST(OfficeWeek, LearnsWhereAndWhen) {
 // than at the end of Tuesday, and lower at the end of Friday than at the end of Thursday.
 TEST(OfficeDoor, TuesdayBoxFadesWhenAbsent) {
   const fs::path out = run("office_door.yaml", "office_door");
+  const RemovedIfPassed cleanup{out};
   const auto updates = read_csv(out / "updates.csv");
   // The grid's origin and cell size, from the memory's "grid X Y SIZE COLS ROWS" line.
   std::istringstream memory(slurp(out / "memory.txt"));
