@@ -13,7 +13,7 @@ endfunction()
 
 # What the benchmark programs share: measuring helpers, the scenes, the mission-like drive loop and its
 # bare-Box2D twin.
-add_library(groundhog_bench_support STATIC bench_util.cpp bench_scenes.cpp comparison.cpp depth_prototype.cpp
+add_library(groundhog_bench_support STATIC bench_util.cpp bench_scenes.cpp comparison.cpp
                                             drive_loop.cpp)
 target_link_libraries(groundhog_bench_support PUBLIC groundhog::scenario groundhog::mission PRIVATE box2d::box2d)
 target_compile_definitions(groundhog_bench_support PRIVATE GROUNDHOG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

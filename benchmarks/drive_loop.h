@@ -149,8 +149,6 @@ class BareBox2D {
   void step(std::size_t k);
   Pose2 pose() const;
   int static_fixtures() const { return static_fixtures_; }
-  const b2World& world() const { return *world_; }
-  const b2Body* robot() const { return robot_; }
 
  private:
   const Recording& recording_;

@@ -30,7 +30,6 @@
 #include "bench_scenes.h"
 #include "bench_util.h"
 #include "comparison.h"
-#include "depth_prototype.h"
 #include "drive_loop.h"
 
 namespace groundhog::bench {
@@ -100,39 +99,34 @@ double runner_step_seconds(double time_of_day, const std::string& place, int rep
   return median(per_step);
 }
 
-// The depth fan as World::scan_depth casts it and as BatchedDepthFan would, on every sixth step of a
-// recorded drive replayed in lockstep through Simulation and bare Box2D (whose robots stay bit for bit
-// together): mean time a scan of each, and how many rays agree exactly.
+// The depth fan as World::scan_depth casts it (one tree query, rays nearest first) and as
+// World::scan_depth_reference does (b2World::RayCast a ray), on every sixth step of a recorded drive replayed
+// through Simulation: mean time a scan of each, and how many rays agree exactly.
 struct DepthCheck {
   int scans = 0;
   std::int64_t rays = 0;
   std::int64_t same = 0;
-  double world_us = 0.0;    // mean per scan
-  double batched_us = 0.0;  // mean per scan
+  double world_us = 0.0;      // mean per scan
+  double reference_us = 0.0;  // mean per scan
 };
 
 DepthCheck check_depth(const DriveTask& task, const Recording& recording) {
   SimulationReplay sim(task, recording);
-  BareBox2D bare(task, recording);
-  BatchedDepthFan fan;
   sim::DepthScan a;
   sim::DepthScan b;
-  const sim::DepthConfig& depth = task.config.sim.robot.depth;
   DepthCheck c;
   double world_s = 0.0;
-  double batched_s = 0.0;
+  double reference_s = 0.0;
   for (std::size_t k = 0; k < recording.steps(); ++k) {
     sim.step(k);
-    bare.step(k);
     if (k % 6 != 5) continue;
-    const Pose2 pose = bare.pose();
-    if ((pose.p_W - sim.pose().p_W).norm() != 0.0 || pose.theta != sim.pose().theta) continue;
+    const sim::World& world = sim.simulation().world();
     Stopwatch w;
-    sim.simulation().world().scan_depth(a);
+    world.scan_depth(a);
     world_s += w.seconds();
-    Stopwatch f;
-    fan.scan(bare.world(), bare.robot(), pose, depth, b);
-    batched_s += f.seconds();
+    Stopwatch r;
+    world.scan_depth_reference(b);
+    reference_s += r.seconds();
     ++c.scans;
     for (std::size_t i = 0; i < a.range.size(); ++i) {
       ++c.rays;
@@ -141,7 +135,7 @@ DepthCheck check_depth(const DriveTask& task, const Recording& recording) {
     }
   }
   c.world_us = 1e6 * world_s / std::max(1, c.scans);
-  c.batched_us = 1e6 * batched_s / std::max(1, c.scans);
+  c.reference_us = 1e6 * reference_s / std::max(1, c.scans);
   return c;
 }
 
@@ -204,12 +198,12 @@ int run(int argc, char** argv) {
   for (std::size_t i = 0; i < comparisons.size(); ++i) {
     const DepthCheck d = check_depth(tasks[i], comparisons[i].recording);
     std::printf(
-        "depth fan prototype on %s: World::scan_depth %.2f us a scan, BatchedDepthFan %.2f us (x%.2f); "
-        "%lld of %lld rays of %d scans the same\n",
-        tasks[i].name.c_str(), d.world_us, d.batched_us, d.world_us / d.batched_us,
+        "depth fan on %s: World::scan_depth %.2f us a scan, ray by ray through b2World::RayCast %.2f us "
+        "(x%.2f); %lld of %lld rays of %d scans the same\n",
+        tasks[i].name.c_str(), d.world_us, d.reference_us, d.reference_us / d.world_us,
         static_cast<long long>(d.same), static_cast<long long>(d.rays), d.scans);
     print_figure("depth_scan_us_" + tasks[i].name, d.world_us, "us");
-    print_figure("depth_scan_batched_us_" + tasks[i].name, d.batched_us, "us");
+    print_figure("depth_scan_reference_us_" + tasks[i].name, d.reference_us, "us");
   }
   const double runner_morning = runner_step_seconds(kMorning, "reception", quick ? 3 : 7);
   const double runner_noon = runner_step_seconds(kNoon, "storeroom", quick ? 3 : 7);

@@ -41,6 +41,122 @@ class ClosestHit : public b2RayCastCallback {
   float closest = 1.0f;
 };
 
+// The rays of one depth scan as Box2D segments from one origin.
+struct FanRays {
+  b2Vec2 origin{0.0f, 0.0f};
+  std::vector<b2Vec2> ends;
+  bool wedge = false;  // narrower than half a turn: nothing wholly outside the edge rays can be hit
+};
+
+// Whether the segment p + u (q - p), u in [0, u_max], meets the box (slab test), with a slack so that
+// rounding never drops a box the fixture's own ray cast would hit.
+bool segment_meets(const b2Vec2& p, const b2Vec2& q, float u_max, const b2AABB& box) {
+  constexpr float kSlack = 1e-4f;  // [m]
+  float lo = 0.0f;
+  float hi = u_max;
+  const float d[2] = {q.x - p.x, q.y - p.y};
+  const float o[2] = {p.x, p.y};
+  const float l[2] = {box.lowerBound.x - kSlack, box.lowerBound.y - kSlack};
+  const float u[2] = {box.upperBound.x + kSlack, box.upperBound.y + kSlack};
+  for (int axis = 0; axis < 2; ++axis) {
+    if (std::abs(d[axis]) < 1e-12f) {
+      if (o[axis] < l[axis] || o[axis] > u[axis]) return false;
+      continue;
+    }
+    float t0 = (l[axis] - o[axis]) / d[axis];
+    float t1 = (u[axis] - o[axis]) / d[axis];
+    if (t0 > t1) std::swap(t0, t1);
+    lo = std::max(lo, t0);
+    hi = std::min(hi, t1);
+    if (lo > hi) return false;
+  }
+  return true;
+}
+
+// Casts a fan with one query of Box2D's tree for the fan's box instead of one walk of the tree a ray (the
+// walk dominated the step). The fixtures found are sorted by how near their boxes come to the origin and
+// each ray tries them nearest first, until the next box lies beyond its hit. Every hit is the same
+// b2Fixture::RayCast of the same segment that b2World::RayCast makes and the closest is their minimum, so
+// the fractions equal b2World::RayCast's bit for bit (World::scan_depth_reference).
+class FanCaster : public b2QueryCallback {
+ public:
+  // The closest fraction of each ray (1: no hit), ignoring the robot.
+  void cast(const b2World& world, const FanRays& rays, std::vector<float>& closest) {
+    closest.assign(rays.ends.size(), 1.0f);
+    if (rays.ends.empty()) return;
+    b2AABB fan_box;
+    fan_box.lowerBound = fan_box.upperBound = rays.origin;
+    for (const b2Vec2& end : rays.ends) {
+      fan_box.lowerBound = b2Min(fan_box.lowerBound, end);
+      fan_box.upperBound = b2Max(fan_box.upperBound, end);
+    }
+    rays_ = &rays;
+    candidates_.clear();
+    world.QueryAABB(this, fan_box);
+    std::sort(candidates_.begin(), candidates_.end(),
+              [](const Candidate& a, const Candidate& b) { return a.distance < b.distance; });
+    constexpr float kSlack = 1e-3f;  // [m]: a box this little beyond the hit is still tried
+    const b2Vec2& p = rays.origin;
+    for (std::size_t i = 0; i < rays.ends.size(); ++i) {
+      const b2Vec2& q = rays.ends[i];
+      const float length = (q - p).Length();
+      float nearest = 1.0f;
+      for (const Candidate& c : candidates_) {
+        if (c.distance > nearest * length + kSlack) break;  // this box and all later ones lie beyond
+        if (!segment_meets(p, q, nearest, c.box)) continue;
+        b2RayCastInput input;
+        input.p1 = p;
+        input.p2 = q;
+        input.maxFraction = nearest;
+        b2RayCastOutput hit;
+        if (c.fixture->RayCast(&hit, input, 0) && hit.fraction < nearest) nearest = hit.fraction;
+      }
+      closest[i] = nearest;
+    }
+  }
+
+  bool ReportFixture(b2Fixture* fixture) override {
+    if (kind_of(fixture) == FixtureKind::kRobot) return true;
+    const b2AABB& box = fixture->GetAABB(0);
+    if (rays_->wedge && outside_wedge(box)) return true;
+    const b2Vec2& p = rays_->origin;
+    const float dx = std::max({box.lowerBound.x - p.x, 0.0f, p.x - box.upperBound.x});
+    const float dy = std::max({box.lowerBound.y - p.y, 0.0f, p.y - box.upperBound.y});
+    candidates_.push_back({fixture, box, std::sqrt(dx * dx + dy * dy)});
+    return true;
+  }
+
+ private:
+  struct Candidate {
+    const b2Fixture* fixture;
+    b2AABB box;      // the fixture's own, not the tree's fattened one [m]
+    float distance;  // from the origin to the box [m]
+  };
+
+  // Whether the box lies wholly beyond the first (rightmost) or wholly beyond the last (leftmost) ray.
+  bool outside_wedge(const b2AABB& box) const {
+    constexpr float kSlack = 1e-4f;  // [m^2] of cross product, against rounding
+    const b2Vec2& p = rays_->origin;
+    const b2Vec2 right = rays_->ends.front() - p;
+    const b2Vec2 left = rays_->ends.back() - p;
+    const b2Vec2 corners[4] = {box.lowerBound,
+                               {box.upperBound.x, box.lowerBound.y},
+                               box.upperBound,
+                               {box.lowerBound.x, box.upperBound.y}};
+    bool beyond_right = true;
+    bool beyond_left = true;
+    for (const b2Vec2& corner : corners) {
+      const b2Vec2 v = corner - p;
+      beyond_right = beyond_right && b2Cross(right, v) < -kSlack;
+      beyond_left = beyond_left && b2Cross(left, v) > kSlack;
+    }
+    return beyond_right || beyond_left;
+  }
+
+  const FanRays* rays_ = nullptr;
+  std::vector<Candidate> candidates_;
+};
+
 // Solver iterations: Box2D's recommended values.
 constexpr int kVelocityIterations = 8;
 constexpr int kPositionIterations = 3;
@@ -261,6 +377,42 @@ struct World::Impl {
     return body;
   }
 
+  // The rays of a scan from the robot's current pose, their angles and the time written into `out`.
+  const FanRays& fan_rays(DepthScan& out) {
+    const DepthConfig& depth = robot_config.depth;
+    const Pose2 p = pose();
+    const Eigen::Vector2d origin = p.p_W + Eigen::Rotation2Dd(p.theta) * depth.mount;
+    const auto rays = static_cast<std::size_t>(std::max(depth.rays, 0));
+    out.time = now_time();
+    out.angle.resize(rays);
+    out.range.resize(rays);
+    scan_rays.origin = to_b2(origin);
+    scan_rays.ends.resize(rays);
+    scan_rays.wedge = depth.field_of_view < kPi;
+    for (int i = 0; i < depth.rays; ++i) {
+      const double angle =
+          depth.rays == 1 ? 0.0 : -0.5 * depth.field_of_view + depth.field_of_view * i / (depth.rays - 1);
+      const Eigen::Vector2d end =
+          origin + depth.max_range * Eigen::Vector2d(std::cos(p.theta + angle), std::sin(p.theta + angle));
+      out.angle[static_cast<std::size_t>(i)] = angle;
+      scan_rays.ends[static_cast<std::size_t>(i)] = to_b2(end);
+    }
+    return scan_rays;
+  }
+
+  // The ranges of `out` from the closest fractions in fan_closest.
+  void fan_ranges(DepthScan& out) const {
+    const DepthConfig& depth = robot_config.depth;
+    for (std::size_t i = 0; i < fan_closest.size(); ++i) {
+      double range = std::numeric_limits<double>::infinity();
+      if (fan_closest[i] < 1.0f) {
+        range = fan_closest[i] * depth.max_range;
+        if (range < depth.min_range) range = std::numeric_limits<double>::quiet_NaN();
+      }
+      out.range[i] = range;
+    }
+  }
+
   Pose2 pose() const {
     const b2Vec2 p = robot_body->GetPosition();
     return Pose2(p.x, p.y, wrap_angle(robot_body->GetAngle()));
@@ -288,6 +440,10 @@ struct World::Impl {
   std::vector<PersonState> scratch;
   Eigen::AlignedBox2d bounds;
   int static_fixtures = 0;
+  // The depth scan's scratch, kept to spare allocations.
+  FanRays scan_rays;
+  FanCaster fan_caster;
+  std::vector<float> fan_closest;
 };
 
 World::World(const WorldConfig& world, const RobotConfig& robot, std::uint64_t seed, WorkCalendar calendar,
@@ -383,28 +539,21 @@ std::array<bool, kBumperCount> World::bumpers() const {
 }
 
 void World::scan_depth(DepthScan& out) const {
-  const DepthConfig& depth = impl_->robot_config.depth;
-  const Pose2 pose = impl_->pose();
-  const Eigen::Rotation2Dd rotation(pose.theta);
-  const Eigen::Vector2d origin = pose.p_W + rotation * depth.mount;
-  out.time = impl_->now_time();
-  out.angle.resize(depth.rays);
-  out.range.resize(depth.rays);
-  for (int i = 0; i < depth.rays; ++i) {
-    const double angle =
-        depth.rays == 1 ? 0.0 : -0.5 * depth.field_of_view + depth.field_of_view * i / (depth.rays - 1);
-    const Eigen::Vector2d end = origin + depth.max_range * Eigen::Vector2d(std::cos(pose.theta + angle),
-                                                                           std::sin(pose.theta + angle));
+  Impl& w = *impl_;
+  w.fan_caster.cast(w.b2, w.fan_rays(out), w.fan_closest);
+  w.fan_ranges(out);
+}
+
+void World::scan_depth_reference(DepthScan& out) const {
+  Impl& w = *impl_;
+  const FanRays& rays = w.fan_rays(out);
+  w.fan_closest.resize(rays.ends.size());
+  for (std::size_t i = 0; i < rays.ends.size(); ++i) {
     ClosestHit hit;
-    impl_->b2.RayCast(&hit, to_b2(origin), to_b2(end));
-    double range = std::numeric_limits<double>::infinity();
-    if (hit.closest < 1.0f) {
-      range = hit.closest * depth.max_range;
-      if (range < depth.min_range) range = std::numeric_limits<double>::quiet_NaN();
-    }
-    out.angle[i] = angle;
-    out.range[i] = range;
+    w.b2.RayCast(&hit, rays.origin, rays.ends[i]);
+    w.fan_closest[i] = hit.closest;
   }
+  w.fan_ranges(out);
 }
 
 std::span<const PersonState> World::people() const { return impl_->people; }

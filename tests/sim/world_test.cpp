@@ -37,6 +37,73 @@ std::array<bool, kBumperCount> drive_until_bump(World& world, double speed, int 
   return {false, false, false};
 }
 
+// A cluttered room for the depth fan: a random map of blocked cells, closed by its border, rotated
+// obstacles, walls, two boxes and a crowd walking through, so that rays end on every kind of fixture.
+WorldConfig cluttered_world() {
+  WorldConfig config;
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const int width = 120;
+  const int height = 80;
+  std::vector<Occupancy> cells(static_cast<std::size_t>(width * height), Occupancy::kFree);
+  for (Occupancy& cell : cells) {
+    if (unit(rng) < 0.04) cell = Occupancy::kOccupied;
+  }
+  config.map = OccupancyGrid(width, height, 0.1, Eigen::Vector2d(0.0, 0.0), cells);
+  for (int i = 0; i < 12; ++i) {
+    const Eigen::Vector2d centre(1.0 + 10.0 * unit(rng), 1.0 + 6.0 * unit(rng));
+    const Eigen::Rotation2Dd turn(kPi * unit(rng));
+    ConvexObstacle obstacle;
+    for (const Eigen::Vector2d& corner : {Eigen::Vector2d(-0.2, -0.1), Eigen::Vector2d(0.2, -0.1),
+                                          Eigen::Vector2d(0.2, 0.1), Eigen::Vector2d(-0.2, 0.1)})
+      obstacle.vertices.push_back(centre + turn * corner);
+    config.obstacles.push_back(obstacle);
+  }
+  config.walls.push_back({{2.0, 2.0}, {4.0, 3.5}});
+  config.walls.push_back({{9.0, 1.0}, {9.0, 6.0}});
+  for (const Eigen::Vector2d& centre : {Eigen::Vector2d(5.0, 4.0), Eigen::Vector2d(7.5, 2.5)}) {
+    BoxConfig box;
+    box.size = {0.6, 0.4};
+    box.placements = {Pose2(centre.x(), centre.y(), 0.4)};
+    config.boxes.push_back(box);
+  }
+  CrowdFlowConfig flow;
+  flow.route = {{0.5, 4.0}, {11.5, 4.0}, {11.5, 0.5}};
+  flow.spawn_rate = 1.0;
+  flow.lateral_spread = 2.0;
+  config.crowd_flows.push_back(flow);
+  return config;
+}
+
+// Whether two scans hold the same ranges, bit for bit (NaN equal to NaN).
+bool same_ranges(const DepthScan& a, const DepthScan& b) {
+  if (a.range.size() != b.range.size() || a.angle != b.angle) return false;
+  for (std::size_t i = 0; i < a.range.size(); ++i) {
+    if (std::memcmp(&a.range[i], &b.range[i], sizeof(double)) != 0) return false;
+  }
+  return true;
+}
+
+// Scans from many poses in the cluttered room as the crowd walks; how many differ from the reference.
+int scans_differing_from_reference(const DepthConfig& depth, int poses) {
+  RobotConfig robot = robot_at(Pose2(6.0, 4.0, 0.0));
+  robot.depth = depth;
+  World world(cluttered_world(), robot, 5, WorkCalendar(), kNoon);
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<double> x(0.2, 11.8), y(0.2, 7.8), theta(-kPi, kPi);
+  DepthScan fast;
+  DepthScan reference;
+  int differing = 0;
+  for (int i = 0; i < poses; ++i) {
+    world.set_robot_pose(Pose2(x(rng), y(rng), theta(rng)));
+    world.step({0.0, 0.0});
+    world.scan_depth(fast);
+    world.scan_depth_reference(reference);
+    if (!same_ranges(fast, reference)) ++differing;
+  }
+  return differing;
+}
+
 // A box straight ahead presses the front bumper only.
 TEST(World, BoxAheadPressesFrontBumper) {
   World world(box_world({1.0, 0.0}), robot_at(Pose2(0, 0, 0)), 1, WorkCalendar(), kNoon);
@@ -124,6 +191,29 @@ TEST(World, DepthOutOfRange) {
   World empty_world(WorldConfig{}, robot_at(Pose2(0, 0, 0)), 1, WorkCalendar(), kNoon);
   empty_world.scan_depth(scan);
   EXPECT_TRUE(std::isinf(scan.range[15]));
+}
+
+// The batched fan gives exactly the ranges of casting each ray through b2World::RayCast.
+TEST(World, DepthFanEqualsRayByRayCasts) {
+  EXPECT_EQ(scans_differing_from_reference(DepthConfig(), 3000), 0);
+}
+
+// So does a fan wider than half a turn, where no fixture may be left out for lying beside the fan.
+TEST(World, WideDepthFanEqualsRayByRayCasts) {
+  DepthConfig depth;
+  depth.field_of_view = deg_to_rad(240.0);
+  depth.rays = 61;
+  EXPECT_EQ(scans_differing_from_reference(depth, 1000), 0);
+}
+
+// The cluttered room's scans hit things, so that the comparisons above are not of empty scans.
+TEST(World, ClutteredRoomScansHitThings) {
+  World world(cluttered_world(), robot_at(Pose2(6.0, 4.0, 0.0)), 5, WorkCalendar(), kNoon);
+  DepthScan scan;
+  world.scan_depth_reference(scan);
+  int hits = 0;
+  for (double range : scan.range) hits += std::isfinite(range) ? 1 : 0;
+  EXPECT_GT(hits, 10);
 }
 
 // A box is present only while its window is open: on its weekdays, from its start to its end.

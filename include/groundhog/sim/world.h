@@ -71,6 +71,9 @@ class World {
   std::array<bool, kBumperCount> bumpers() const;
   /// Casts the depth fan from the robot's current pose.
   void scan_depth(DepthScan& out) const;
+  /// The same fan cast ray by ray through b2World::RayCast: slower, the reference scan_depth must equal bit
+  /// for bit (its tests and benchmarks compare the two).
+  void scan_depth_reference(DepthScan& out) const;
 
   /// The people present now, in a fixed order.
   std::span<const PersonState> people() const;
