@@ -27,6 +27,8 @@ constexpr std::size_t kCachedDays = 3;
 // Extra time [s] scanned before the earliest spawn that can still be walking, so that rounding in the
 // scan's bound never hides a walker; whether one is present is decided exactly, on its own walked length.
 constexpr double kScanMargin = 1.0;
+// A replay's recording is cut into at most this many slices of time, each listing the tracks present in it.
+constexpr std::size_t kMaxReplaySlices = 1024;
 
 std::int64_t day_of(double t) { return static_cast<std::int64_t>(std::floor(t / kSecondsPerDay)); }
 
@@ -206,6 +208,22 @@ CrowdReplay::CrowdReplay(CrowdReplayConfig config) : config_(std::move(config)) 
     world.t = track->t;
     for (const Eigen::Vector2d& p : track->p) world.p.push_back(config_.offset + scaled_rotation * p);
   }
+  // Each slice of the recording lists, in rank order, the tracks whose time span meets it.
+  const std::size_t slices = std::clamp<std::size_t>(tracks_.size(), 1, kMaxReplaySlices);
+  slice_length_ = duration_ / static_cast<double>(slices);
+  slices_.resize(slices);
+  for (std::size_t rank = 0; rank < tracks_.size(); ++rank) {
+    const std::size_t first = slice_of(tracks_[rank].t.front());
+    const std::size_t last = slice_of(tracks_[rank].t.back());
+    for (std::size_t slice = first; slice <= last; ++slice) slices_[slice].push_back(rank);
+  }
+}
+
+std::size_t CrowdReplay::slice_of(double playback) const {
+  // Monotone in the playback time, so that a track holding a time is listed in that time's slice.
+  const double slice = std::floor(playback / slice_length_);
+  if (!(slice > 0.0)) return 0;
+  return std::min(static_cast<std::size_t>(std::min(slice, 1e9)), slices_.size() - 1);
 }
 
 void CrowdReplay::people_at(const WeekTime& time, std::vector<PersonState>& out) const {
@@ -224,7 +242,7 @@ void CrowdReplay::people_at(const WeekTime& time, std::vector<PersonState>& out)
   }
   const std::uint64_t play = static_cast<std::uint64_t>(time.day * loops_per_day_ + loop);
 
-  for (std::size_t rank = 0; rank < tracks_.size(); ++rank) {
+  for (const std::size_t rank : slices_[slice_of(playback)]) {
     const WorldTrack& track = tracks_[rank];
     if (playback < track.t.front() || playback > track.t.back()) continue;
     PersonState person;

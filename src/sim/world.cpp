@@ -2,7 +2,6 @@
 #include <cassert>
 #include <cmath>
 #include <limits>
-#include <unordered_map>
 
 #include <box2d/box2d.h>
 
@@ -340,15 +339,18 @@ struct World::Impl {
     }
   }
 
+  // Both `targets` and person_bodies are in increasing id order (each crowd gives its people so, and the
+  // crowd's index is in the top bits), so that one merge finds who stays, who came and who left.
   void place_people(const std::vector<PersonState>& targets, bool smooth) {
-    std::unordered_map<std::uint64_t, b2Body*> next;
-    next.reserve(targets.size());
+    next_person_bodies.clear();
+    auto old = person_bodies.begin();
     for (const PersonState& person : targets) {
+      assert(next_person_bodies.empty() || next_person_bodies.back().id < person.id);
+      for (; old != person_bodies.end() && old->id < person.id; ++old) left.push_back(old->body);
       b2Body* body = nullptr;
-      const auto it = person_bodies.find(person.id);
-      if (it != person_bodies.end()) {
-        body = it->second;
-        person_bodies.erase(it);
+      if (old != person_bodies.end() && old->id == person.id) {
+        body = old->body;
+        ++old;
       } else {
         body = create_person(person, smooth);
       }
@@ -359,10 +361,14 @@ struct World::Impl {
         body->SetTransform(to_b2(person.p_W), 0.0f);
         body->SetLinearVelocity(b2Vec2(0.0f, 0.0f));
       }
-      next.emplace(person.id, body);
+      next_person_bodies.push_back({person.id, body});
     }
-    for (auto& [id, body] : person_bodies) b2.DestroyBody(body);  // those who left
-    person_bodies = std::move(next);
+    for (; old != person_bodies.end(); ++old) left.push_back(old->body);
+    // Those who left go after the newcomers came, as they always did: Box2D's tree, and so the order in
+    // which it pairs fixtures, depends on the order of insertions and removals.
+    for (b2Body* body : left) b2.DestroyBody(body);
+    left.clear();
+    std::swap(person_bodies, next_person_bodies);
   }
 
   b2Body* create_person(const PersonState& person, bool smooth) {
@@ -434,7 +440,13 @@ struct World::Impl {
   std::vector<std::size_t> box_placement;
   std::vector<CrowdFlow> flows;
   std::vector<CrowdReplay> replays;
-  std::unordered_map<std::uint64_t, b2Body*> person_bodies;
+  struct PersonBody {
+    std::uint64_t id;
+    b2Body* body;
+  };
+  std::vector<PersonBody> person_bodies;  // in increasing id order
+  std::vector<PersonBody> next_person_bodies;
+  std::vector<b2Body*> left;             // scratch: the bodies of those who left
   std::vector<PersonState> people;       // where the crowds put everyone now
   std::vector<PersonState> next_people;  // and one step later
   std::vector<PersonState> scratch;

@@ -347,6 +347,45 @@ TEST(CrowdReplay, PeopleArePresentBetweenTheirFirstAndLastSample) {
   EXPECT_TRUE(people(replay, kOpen + 3.5).empty());  // after the last sample, before the loop restarts
 }
 
+// Among many tracks of scattered spans, those present at each moment are exactly the ones whose span holds
+// the playback time, in rank order, however the recording is sliced for the look-up.
+TEST(CrowdReplay, ManyTracksPresentExactlyWithinTheirSpans) {
+  CrowdReplayConfig config;
+  std::uint64_t state = 12345;
+  const auto next = [&state] {
+    state = state * 6364136223846793005ull + 1442695040888963407ull;
+    return static_cast<double>(state >> 11) / 9007199254740992.0;
+  };
+  for (int id = 0; id < 300; ++id) {
+    PedestrianTrack track;
+    track.id = 1000 - id;  // ranks run against the order of the tracks
+    double t = 600.0 * next() * next();
+    const int samples = 1 + static_cast<int>(40.0 * next());
+    for (int k = 0; k < samples; ++k) {
+      track.t.push_back(t);
+      track.p.push_back({t, static_cast<double>(id)});
+      t += 0.4;
+    }
+    config.tracks.push_back(track);
+  }
+  config.window.from = 8 * kHour;
+  config.window.to = 9 * kHour;
+  const CrowdReplay replay(config);
+  std::vector<const PedestrianTrack*> by_rank;
+  for (const PedestrianTrack& track : config.tracks) by_rank.push_back(&track);
+  std::sort(by_rank.begin(), by_rank.end(), [](const auto* a, const auto* b) { return a->id < b->id; });
+  for (double playback = 0.0; playback < replay.duration(); playback += 0.0625) {
+    std::vector<std::uint64_t> expected;
+    for (std::size_t rank = 0; rank < by_rank.size(); ++rank) {
+      if (by_rank[rank]->t.front() <= playback && playback <= by_rank[rank]->t.back())
+        expected.push_back(rank);
+    }
+    std::vector<std::uint64_t> present;
+    for (const PersonState& person : people(replay, kOpen + playback)) present.push_back(person.id % 300);
+    ASSERT_EQ(present, expected) << "at " << playback << " s into the recording";
+  }
+}
+
 // The recording loops while the window is open, and a new loop brings new people.
 TEST(CrowdReplay, LoopRestartsWithNewIds) {
   const CrowdReplay replay(two_walkers());

@@ -116,6 +116,11 @@ class CrowdReplay {
   double duration_ = 0.0;
   std::int64_t loops_per_day_ = 1;  // more than the loops that can start in one day's window
   std::vector<WorldTrack> tracks_;  // sorted by the recording's pedestrian id
+  // The recording cut into slices of equal time: each lists the ranks of the tracks whose span meets it, in
+  // increasing order, so that a look-up walks only the tracks that can be present.
+  std::size_t slice_of(double playback) const;
+  double slice_length_ = 1.0;  // [s]
+  std::vector<std::vector<std::size_t>> slices_;
 };
 
 }  // namespace groundhog::sim
