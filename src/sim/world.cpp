@@ -156,6 +156,20 @@ class FanCaster : public b2QueryCallback {
   std::vector<Candidate> candidates_;
 };
 
+// Where one step of Box2D moves a kinematic body of velocity v [m/s] from c [m] over h [s]: the float
+// operations of b2Island::Solve, translation limit included, so that a person without a body stays bit for
+// bit where its body would be and gets a body there.
+b2Vec2 kinematic_step(b2Vec2 c, b2Vec2 v, float h) {
+  const b2Vec2 translation = h * v;
+  if (b2Dot(translation, translation) > b2_maxTranslationSquared)
+    v *= b2_maxTranslation / translation.Length();
+  c += h * v;
+  return c;
+}
+
+// A person who has a body keeps it up to this much [m] beyond the reach at which it gets one.
+constexpr double kPersonBodyHysteresis = 1.0;
+
 // Solver iterations: Box2D's recommended values.
 constexpr int kVelocityIterations = 8;
 constexpr int kPositionIterations = 3;
@@ -185,6 +199,13 @@ bool point_in_polygon(const Eigen::Vector2d& p, std::span<const Eigen::Vector2d>
 }
 
 struct World::Impl {
+  // A person of the crowds, with or without a Box2D body.
+  struct PersonBody {
+    std::uint64_t id;
+    double radius;    // [m]
+    b2Vec2 position;  // [m] where its body is, or would be while it has none
+    b2Body* body;     // only while near the robot
+  };
   Impl(const WorldConfig& world, const RobotConfig& robot, std::uint64_t seed, WorkCalendar cal, double start,
        double dt)
       : config(world),
@@ -197,6 +218,8 @@ struct World::Impl {
     build_static();
     build_robot();
     build_boxes();
+    person_reach =
+        std::max(robot.depth.max_range + robot.depth.mount.norm(), robot.radius) + world.person_body_margin;
     for (std::size_t i = 0; i < world.crowd_flows.size(); ++i) {
       // Each flow gets its own stream, derived from the scenario's seed.
       flows.emplace_back(world.crowd_flows[i], seed + 0x9E3779B97F4A7C15ull * (i + 1), calendar);
@@ -346,38 +369,77 @@ struct World::Impl {
     auto old = person_bodies.begin();
     for (const PersonState& person : targets) {
       assert(next_person_bodies.empty() || next_person_bodies.back().id < person.id);
-      for (; old != person_bodies.end() && old->id < person.id; ++old) left.push_back(old->body);
-      b2Body* body = nullptr;
+      for (; old != person_bodies.end() && old->id < person.id; ++old) {
+        if (old->body != nullptr) left.push_back(old->body);
+      }
+      PersonBody entry{person.id, person.radius, b2Vec2(0.0f, 0.0f), nullptr};
       if (old != person_bodies.end() && old->id == person.id) {
-        body = old->body;
+        entry.body = old->body;
+        entry.position = old->body != nullptr ? old->body->GetPosition() : old->position;
         ++old;
       } else {
-        body = create_person(person, smooth);
+        // A newcomer starts one step back along its way, so that its first step brings it where it is.
+        entry.position = to_b2(smooth ? Eigen::Vector2d(person.p_W - person.v_W * time_step) : person.p_W);
       }
+      if (!smooth) entry.position = to_b2(person.p_W);
+      give_or_take_body(entry);
       if (smooth) {
-        const Eigen::Vector2d velocity = (person.p_W - from_b2(body->GetPosition())) / time_step;
-        body->SetLinearVelocity(to_b2(velocity));
-      } else {
-        body->SetTransform(to_b2(person.p_W), 0.0f);
-        body->SetLinearVelocity(b2Vec2(0.0f, 0.0f));
+        const b2Vec2 velocity = to_b2((person.p_W - from_b2(entry.position)) / time_step);
+        if (entry.body != nullptr) {
+          entry.body->SetLinearVelocity(velocity);
+        } else {
+          entry.position = kinematic_step(entry.position, velocity, static_cast<float>(time_step));
+        }
+      } else if (entry.body != nullptr) {
+        entry.body->SetTransform(entry.position, 0.0f);
+        entry.body->SetLinearVelocity(b2Vec2(0.0f, 0.0f));
       }
-      next_person_bodies.push_back({person.id, body});
+      next_person_bodies.push_back(entry);
     }
-    for (; old != person_bodies.end(); ++old) left.push_back(old->body);
-    // Those who left go after the newcomers came, as they always did: Box2D's tree, and so the order in
-    // which it pairs fixtures, depends on the order of insertions and removals.
-    for (b2Body* body : left) b2.DestroyBody(body);
-    left.clear();
+    for (; old != person_bodies.end(); ++old) {
+      if (old->body != nullptr) left.push_back(old->body);
+    }
+    destroy_left();
     std::swap(person_bodies, next_person_bodies);
   }
 
-  b2Body* create_person(const PersonState& person, bool smooth) {
+  // After the robot was moved by hand: bodies for the people now near it, none for those now far.
+  void refresh_person_bodies() {
+    for (PersonBody& entry : person_bodies) {
+      if (entry.body != nullptr) entry.position = entry.body->GetPosition();
+      give_or_take_body(entry);
+    }
+    destroy_left();
+  }
+
+  // A body for a person within reach of the robot, none beyond reach and the hysteresis (so that one
+  // walking along the edge does not get and lose a body every step). Bodies to destroy go to `left`.
+  void give_or_take_body(PersonBody& entry) {
+    const double reach = person_reach + entry.radius + (entry.body != nullptr ? kPersonBodyHysteresis : 0.0);
+    const Eigen::Vector2d offset = from_b2(entry.position) - from_b2(robot_body->GetPosition());
+    const bool near = offset.squaredNorm() <= reach * reach;
+    if (near && entry.body == nullptr) {
+      entry.body = create_person(entry.position, entry.radius);
+    } else if (!near && entry.body != nullptr) {
+      left.push_back(entry.body);
+      entry.body = nullptr;
+    }
+  }
+
+  // Those who left or went far go after the newcomers came, as they always did: Box2D's tree, and so the
+  // order in which it pairs fixtures, depends on the order of insertions and removals.
+  void destroy_left() {
+    for (b2Body* body : left) b2.DestroyBody(body);
+    left.clear();
+  }
+
+  b2Body* create_person(const b2Vec2& position, double radius) {
     b2BodyDef def;
     def.type = b2_kinematicBody;  // people walk their way: the robot cannot push them
-    def.position = to_b2(smooth ? Eigen::Vector2d(person.p_W - person.v_W * time_step) : person.p_W);
+    def.position = position;
     b2Body* body = b2.CreateBody(&def);
     b2CircleShape shape;
-    shape.m_radius = static_cast<float>(person.radius);
+    shape.m_radius = static_cast<float>(radius);
     const b2FixtureDef fixture = fixture_def(&shape, FixtureKind::kPerson);
     body->CreateFixture(&fixture);
     return body;
@@ -440,11 +502,7 @@ struct World::Impl {
   std::vector<std::size_t> box_placement;
   std::vector<CrowdFlow> flows;
   std::vector<CrowdReplay> replays;
-  struct PersonBody {
-    std::uint64_t id;
-    b2Body* body;
-  };
-  std::vector<PersonBody> person_bodies;  // in increasing id order
+  std::vector<PersonBody> person_bodies;  // everyone present, in increasing id order
   std::vector<PersonBody> next_person_bodies;
   std::vector<b2Body*> left;             // scratch: the bodies of those who left
   std::vector<PersonState> people;       // where the crowds put everyone now
@@ -452,6 +510,9 @@ struct World::Impl {
   std::vector<PersonState> scratch;
   Eigen::AlignedBox2d bounds;
   int static_fixtures = 0;
+  // [m] from the robot's centre within which a person's body can touch the robot or meet a depth ray,
+  // without the person's radius, plus the configured margin.
+  double person_reach = 0.0;
   // The depth scan's scratch, kept to spare allocations.
   FanRays scan_rays;
   FanCaster fan_caster;
@@ -593,6 +654,13 @@ void World::set_robot_pose(const Pose2& pose) {
   impl_->robot_body->SetLinearVelocity(b2Vec2(0.0f, 0.0f));
   impl_->robot_body->SetAngularVelocity(0.0f);
   impl_->command = {};
+  impl_->refresh_person_bodies();
+}
+
+int World::person_body_count() const {
+  int count = 0;
+  for (const Impl::PersonBody& entry : impl_->person_bodies) count += entry.body != nullptr ? 1 : 0;
+  return count;
 }
 
 }  // namespace groundhog::sim

@@ -1,5 +1,6 @@
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -316,6 +317,64 @@ TEST(World, CrowdStepsAndSkipsAlike) {
     EXPECT_EQ(stepped.people()[i].id, skipped.people()[i].id);
     EXPECT_EQ(stepped.people()[i].p_W, skipped.people()[i].p_W);
   }
+}
+
+// A long corridor with a flow walking its length past a robot standing at one end.
+WorldConfig long_crowded_corridor(double person_body_margin) {
+  WorldConfig config;
+  config.walls = {{{-2.0, -2.0}, {60.0, -2.0}}, {{-2.0, 2.0}, {60.0, 2.0}}};
+  CrowdFlowConfig flow;
+  flow.route = {{58.0, 0.0}, {-1.5, 0.0}};
+  flow.spawn_rate = 0.3;
+  flow.lateral_spread = 1.2;
+  config.crowd_flows.push_back(flow);
+  config.person_body_margin = person_body_margin;
+  return config;
+}
+
+// People far from the robot have no Box2D body; those within the depth's reach have one.
+TEST(World, OnlyPeopleNearTheRobotHaveBodies) {
+  World world(long_crowded_corridor(1.0), robot_at(Pose2(0, 0, 0)), 4, WorkCalendar(), kNoon);
+  world.skip_to(kNoon + 600.0);
+  int near = 0;
+  for (const PersonState& person : world.people()) near += person.p_W.norm() < 4.3 ? 1 : 0;
+  ASSERT_GT(world.people().size(), 10u);
+  EXPECT_GE(world.person_body_count(), near);
+  EXPECT_LT(world.person_body_count(), static_cast<int>(world.people().size()) / 2);
+}
+
+// The robot drives through the crowd walking at it: with bodies only near it, it moves and senses exactly
+// as with a body for everyone, bit for bit.
+TEST(World, BodiesOnlyNearTheRobotChangeNothing) {
+  int some_without_body = 0;  // steps
+  const auto run = [&some_without_body](double margin) {
+    World world(long_crowded_corridor(margin), robot_at(Pose2(0, 0, 0)), 4, WorkCalendar(), kNoon);
+    std::mt19937 rng(8);
+    std::uniform_real_distribution<double> v(0.0, 0.5), w(-1.0, 1.0);
+    std::vector<double> trace;
+    DepthScan scan;
+    DriveCommand command;
+    for (int i = 0; i < 60 * 240; ++i) {
+      if (i % 120 == 0) command = {v(rng), w(rng)};
+      const Pose2 pose = world.robot_pose();
+      if (pose.x() > 50.0 || std::abs(pose.y()) > 1.2) command = {-0.2, 0.0};  // keep to the corridor
+      world.step(command);
+      trace.insert(trace.end(), {world.robot_pose().x(), world.robot_pose().y(), world.robot_pose().theta});
+      some_without_body += world.person_body_count() < static_cast<int>(world.people().size()) ? 1 : 0;
+      if (i % 6 == 5) {
+        world.scan_depth(scan);
+        trace.insert(trace.end(), scan.range.begin(), scan.range.end());
+      }
+    }
+    return trace;
+  };
+  const std::vector<double> near_only = run(1.0);
+  EXPECT_GT(some_without_body, 60 * 120) << "most of the time, some people should have no body";
+  some_without_body = 0;
+  const std::vector<double> everyone = run(std::numeric_limits<double>::infinity());
+  EXPECT_EQ(some_without_body, 0);
+  ASSERT_EQ(near_only.size(), everyone.size());
+  EXPECT_EQ(std::memcmp(near_only.data(), everyone.data(), near_only.size() * sizeof(double)), 0);
 }
 
 // People are bodies: one walking into the standing robot pushes it and presses a bumper.

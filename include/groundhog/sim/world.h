@@ -77,6 +77,8 @@ class World {
 
   /// The people present now, in a fixed order.
   std::span<const PersonState> people() const;
+  /// How many of them have a Box2D body now: those near the robot (WorldConfig::person_body_margin).
+  int person_body_count() const;
   /// Boxes present now and their poses.
   struct BoxState {
     int index;  ///< into WorldConfig::boxes

@@ -51,6 +51,11 @@ struct WorldConfig {
   std::vector<HazardConfig> hazards;
   std::vector<CrowdFlowConfig> crowd_flows;
   std::vector<CrowdReplayConfig> crowd_replays;
+  /// People farther from the robot than the depth camera's reach plus their radius plus this margin [m]
+  /// have no Box2D body: they can touch nothing and no ray can reach them, and every moving body costs
+  /// Box2D's broad phase each step. They are placed exactly where their body would be once they come near.
+  /// Infinity gives everyone a body.
+  double person_body_margin = 1.0;
 };
 
 }  // namespace groundhog::sim
