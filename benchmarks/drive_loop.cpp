@@ -26,17 +26,6 @@ b2Fixture* add_fixture(b2Body* body, const b2Shape& shape, float density = 0.0f)
   return body->CreateFixture(&def);
 }
 
-// The runner's planning grid covers the conditioning grid and the map (WeekdayRunner::Impl::planning_bounds).
-Eigen::AlignedBox2d planning_bounds(const mission::RunConfig& c) {
-  const conditioning::Grid& g = c.grid;
-  Eigen::AlignedBox2d box(g.origin(), g.origin() + g.cell_size() * Eigen::Vector2d(g.cols(), g.rows()));
-  if (c.sim.world.map) {
-    box.extend(c.sim.world.map->origin());
-    box.extend(c.sim.world.map->origin() + c.sim.world.map->size());
-  }
-  return box;
-}
-
 }  // namespace
 
 double Recording::mean_people() const {
@@ -55,7 +44,7 @@ DriveLoop::DriveLoop(const DriveTask& task, std::optional<conditioning::Memory> 
       unit_(task.config.conditioning,
             memory ? std::move(*memory)
                    : conditioning::Memory(task.config.grid, task.config.conditioning.keying)),
-      planner_(planning::rasterize_static_world(task.config.sim.world, planning_bounds(task.config),
+      planner_(planning::rasterize_static_world(task.config.sim.world, mission::planning_bounds(task.config),
                                                 task.config.planner.resolution),
                task.config.sim.robot.radius, task.config.planner),
       follower_(task.config.follower),

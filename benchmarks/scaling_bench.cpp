@@ -109,13 +109,8 @@ int child_map_parts(double side) {
       filled_memory(config.grid, config.conditioning.keying, kCellsPerLayer, kMapSeed);
   report("memory_kib", kib_now());
   report("peak_before_planner_kib", static_cast<double>(peak_resident_kib()));
-  // The runner's planning bounds: the conditioning grid and the map.
-  const conditioning::Grid& g = config.grid;
-  Eigen::AlignedBox2d bounds(g.origin(), g.origin() + g.cell_size() * Eigen::Vector2d(g.cols(), g.rows()));
-  bounds.extend(config.sim.world.map->origin())
-      .extend(config.sim.world.map->origin() + config.sim.world.map->size());
-  const OccupancyGrid raster =
-      planning::rasterize_static_world(config.sim.world, bounds, config.planner.resolution);
+  const OccupancyGrid raster = planning::rasterize_static_world(
+      config.sim.world, mission::planning_bounds(config), config.planner.resolution);
   report("raster_kib", kib_now());
   const planning::GridPlanner planner(raster, config.sim.robot.radius, config.planner);
   report("planner_kib", kib_now());

@@ -68,6 +68,16 @@ const char* errand_status_name(ErrandStatus status) {
   return "?";
 }
 
+Eigen::AlignedBox2d planning_bounds(const RunConfig& c) {
+  const conditioning::Grid& g = c.grid;
+  Eigen::AlignedBox2d box(g.origin(), g.origin() + g.cell_size() * Eigen::Vector2d(g.cols(), g.rows()));
+  if (c.sim.world.map) {
+    box.extend(c.sim.world.map->origin());
+    box.extend(c.sim.world.map->origin() + c.sim.world.map->size());
+  }
+  return box;
+}
+
 struct WeekdayRunner::Impl : conditioning::UpdateListener {
   // The outcome of driving one leg.
   enum class Leg { kArrived, kTimedOut, kNoPath, kInterrupted };
@@ -86,16 +96,6 @@ struct WeekdayRunner::Impl : conditioning::UpdateListener {
     assert(unit.memory().grid() == c.grid);
     unit.set_listener(this);
     last_position = sim.true_pose().p_W;
-  }
-
-  static Eigen::AlignedBox2d planning_bounds(const RunConfig& c) {
-    const conditioning::Grid& g = c.grid;
-    Eigen::AlignedBox2d box(g.origin(), g.origin() + g.cell_size() * Eigen::Vector2d(g.cols(), g.rows()));
-    if (c.sim.world.map) {
-      box.extend(c.sim.world.map->origin());
-      box.extend(c.sim.world.map->origin() + c.sim.world.map->size());
-    }
-    return box;
   }
 
   // --- the conditioning tick, once a simulated second ---

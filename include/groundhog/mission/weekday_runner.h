@@ -5,6 +5,8 @@
 #include <memory>
 #include <optional>
 
+#include <Eigen/Geometry>
+
 #include <groundhog/conditioning/conditioning_config.h>
 #include <groundhog/conditioning/memory.h>
 #include <groundhog/mission/mission_config.h>
@@ -31,6 +33,9 @@ struct RunConfig {
   /// Skip ahead while the robot waits at its dock and nothing can reach it (exact: see docs/missions.md).
   bool skip_idle = true;
 };
+
+/// What a run's planner covers [m]: the conditioning grid and the map.
+Eigen::AlignedBox2d planning_bounds(const RunConfig& config);
 
 /// How a run ended.
 enum class RunStatus { kDone, kInterrupted };
