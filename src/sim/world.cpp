@@ -47,23 +47,39 @@ struct FanRays {
   bool wedge = false;  // narrower than half a turn: nothing wholly outside the edge rays can be hit
 };
 
-// Whether the segment p + u (q - p), u in [0, u_max], meets the box (slab test), with a slack so that
-// rounding never drops a box the fixture's own ray cast would hit.
-bool segment_meets(const b2Vec2& p, const b2Vec2& q, float u_max, const b2AABB& box) {
+// A ray's direction prepared for slab tests: the inverse of each component, infinite along an axis the ray
+// does not move along.
+struct RaySlab {
+  float inverse[2];
+  bool moves[2];
+};
+
+RaySlab ray_slab(const b2Vec2& p, const b2Vec2& q) {
+  RaySlab slab{};
+  const float d[2] = {q.x - p.x, q.y - p.y};
+  for (int axis = 0; axis < 2; ++axis) {
+    slab.moves[axis] = std::abs(d[axis]) >= 1e-12f;
+    slab.inverse[axis] = slab.moves[axis] ? 1.0f / d[axis] : 0.0f;
+  }
+  return slab;
+}
+
+// Whether the segment p + u (q - p), u in [0, u_max], meets the box, with a slack so that rounding (here and
+// in multiplying by the inverse direction) never drops a box the fixture's own ray cast would hit.
+bool segment_meets(const b2Vec2& p, const RaySlab& slab, float u_max, const b2AABB& box) {
   constexpr float kSlack = 1e-4f;  // [m]
   float lo = 0.0f;
   float hi = u_max;
-  const float d[2] = {q.x - p.x, q.y - p.y};
   const float o[2] = {p.x, p.y};
   const float l[2] = {box.lowerBound.x - kSlack, box.lowerBound.y - kSlack};
   const float u[2] = {box.upperBound.x + kSlack, box.upperBound.y + kSlack};
   for (int axis = 0; axis < 2; ++axis) {
-    if (std::abs(d[axis]) < 1e-12f) {
+    if (!slab.moves[axis]) {
       if (o[axis] < l[axis] || o[axis] > u[axis]) return false;
       continue;
     }
-    float t0 = (l[axis] - o[axis]) / d[axis];
-    float t1 = (u[axis] - o[axis]) / d[axis];
+    float t0 = (l[axis] - o[axis]) * slab.inverse[axis];
+    float t1 = (u[axis] - o[axis]) * slab.inverse[axis];
     if (t0 > t1) std::swap(t0, t1);
     lo = std::max(lo, t0);
     hi = std::min(hi, t1);
@@ -72,15 +88,19 @@ bool segment_meets(const b2Vec2& p, const b2Vec2& q, float u_max, const b2AABB& 
   return true;
 }
 
-// Casts a fan with one query of Box2D's tree for the fan's box instead of one walk of the tree a ray (the
-// walk dominated the step). The fixtures found are sorted by how near their boxes come to the origin and
-// each ray tries them nearest first, until the next box lies beyond its hit. Every hit is the same
-// b2Fixture::RayCast of the same segment that b2World::RayCast makes and the closest is their minimum, so
-// the fractions equal b2World::RayCast's bit for bit (World::scan_depth_reference).
+// Casts a fan of rays without walking Box2D's tree once a ray (the walk dominated the step). The static
+// fixtures near the fan come from one tree query over a box around it, kept while later fans stay inside
+// that box (static fixtures never move); the boxes and people are few and are taken from their bodies. The
+// fixtures whose boxes meet the fan's box and reach between its edge rays are sorted by how near they come
+// to the origin, and each ray tries them nearest first until the next box lies beyond its hit. Every hit
+// is the same b2Fixture::RayCast of the same segment that b2World::RayCast makes and the closest is their
+// minimum, so the fractions equal b2World::RayCast's bit for bit (World::scan_depth_reference).
 class FanCaster : public b2QueryCallback {
  public:
-  // The closest fraction of each ray (1: no hit), ignoring the robot.
-  void cast(const b2World& world, const FanRays& rays, std::vector<float>& closest) {
+  // The closest fraction of each ray (1: no hit); `movable` are the bodies other than the static one and
+  // the robot's.
+  void cast(const b2World& world, std::span<const b2Body* const> movable, const FanRays& rays,
+            std::vector<float>& closest) {
     closest.assign(rays.ends.size(), 1.0f);
     if (rays.ends.empty()) return;
     b2AABB fan_box;
@@ -89,9 +109,21 @@ class FanCaster : public b2QueryCallback {
       fan_box.lowerBound = b2Min(fan_box.lowerBound, end);
       fan_box.upperBound = b2Max(fan_box.upperBound, end);
     }
+    if (!cached_ || !contains(cache_box_, fan_box)) {
+      constexpr float kCacheMargin = 2.0f;  // [m] around the fan: a fan moved less stays inside
+      cache_box_.lowerBound = fan_box.lowerBound - b2Vec2(kCacheMargin, kCacheMargin);
+      cache_box_.upperBound = fan_box.upperBound + b2Vec2(kCacheMargin, kCacheMargin);
+      static_.clear();
+      world.QueryAABB(this, cache_box_);
+      cached_ = true;
+    }
     rays_ = &rays;
+    fan_box_ = fan_box;
     candidates_.clear();
-    world.QueryAABB(this, fan_box);
+    for (const b2Fixture* fixture : static_) consider(fixture);
+    for (const b2Body* body : movable) {
+      for (const b2Fixture* f = body->GetFixtureList(); f != nullptr; f = f->GetNext()) consider(f);
+    }
     std::sort(candidates_.begin(), candidates_.end(),
               [](const Candidate& a, const Candidate& b) { return a.distance < b.distance; });
     constexpr float kSlack = 1e-3f;  // [m]: a box this little beyond the hit is still tried
@@ -99,10 +131,11 @@ class FanCaster : public b2QueryCallback {
     for (std::size_t i = 0; i < rays.ends.size(); ++i) {
       const b2Vec2& q = rays.ends[i];
       const float length = (q - p).Length();
+      const RaySlab slab = ray_slab(p, q);
       float nearest = 1.0f;
       for (const Candidate& c : candidates_) {
         if (c.distance > nearest * length + kSlack) break;  // this box and all later ones lie beyond
-        if (!segment_meets(p, q, nearest, c.box)) continue;
+        if (!segment_meets(p, slab, nearest, c.box)) continue;
         b2RayCastInput input;
         input.p1 = p;
         input.p2 = q;
@@ -114,14 +147,9 @@ class FanCaster : public b2QueryCallback {
     }
   }
 
+  // The static fixtures in the cache's box.
   bool ReportFixture(b2Fixture* fixture) override {
-    if (kind_of(fixture) == FixtureKind::kRobot) return true;
-    const b2AABB& box = fixture->GetAABB(0);
-    if (rays_->wedge && outside_wedge(box)) return true;
-    const b2Vec2& p = rays_->origin;
-    const float dx = std::max({box.lowerBound.x - p.x, 0.0f, p.x - box.upperBound.x});
-    const float dy = std::max({box.lowerBound.y - p.y, 0.0f, p.y - box.upperBound.y});
-    candidates_.push_back({fixture, box, std::sqrt(dx * dx + dy * dy)});
+    if (kind_of(fixture) == FixtureKind::kStatic) static_.push_back(fixture);
     return true;
   }
 
@@ -131,6 +159,27 @@ class FanCaster : public b2QueryCallback {
     b2AABB box;      // the fixture's own, not the tree's fattened one [m]
     float distance;  // from the origin to the box [m]
   };
+
+  static bool contains(const b2AABB& outer, const b2AABB& inner) {
+    return outer.lowerBound.x <= inner.lowerBound.x && outer.lowerBound.y <= inner.lowerBound.y &&
+           inner.upperBound.x <= outer.upperBound.x && inner.upperBound.y <= outer.upperBound.y;
+  }
+
+  // A candidate if its box meets the fan's box (every ray lies in it) and reaches between the edge rays.
+  void consider(const b2Fixture* fixture) {
+    constexpr float kSlack = 1e-4f;  // [m], against rounding
+    const b2AABB& box = fixture->GetAABB(0);
+    if (box.lowerBound.x > fan_box_.upperBound.x + kSlack ||
+        box.lowerBound.y > fan_box_.upperBound.y + kSlack ||
+        box.upperBound.x < fan_box_.lowerBound.x - kSlack ||
+        box.upperBound.y < fan_box_.lowerBound.y - kSlack)
+      return;
+    if (rays_->wedge && outside_wedge(box)) return;
+    const b2Vec2& p = rays_->origin;
+    const float dx = std::max({box.lowerBound.x - p.x, 0.0f, p.x - box.upperBound.x});
+    const float dy = std::max({box.lowerBound.y - p.y, 0.0f, p.y - box.upperBound.y});
+    candidates_.push_back({fixture, box, std::sqrt(dx * dx + dy * dy)});
+  }
 
   // Whether the box lies wholly beyond the first (rightmost) or wholly beyond the last (leftmost) ray.
   bool outside_wedge(const b2AABB& box) const {
@@ -153,7 +202,11 @@ class FanCaster : public b2QueryCallback {
   }
 
   const FanRays* rays_ = nullptr;
+  b2AABB fan_box_{};
   std::vector<Candidate> candidates_;
+  bool cached_ = false;
+  b2AABB cache_box_{};
+  std::vector<const b2Fixture*> static_;  // the static fixtures whose tree boxes meet cache_box_
 };
 
 // Where one step of Box2D moves a kinematic body of velocity v [m/s] from c [m] over h [s]: the float
@@ -516,6 +569,7 @@ struct World::Impl {
   // The depth scan's scratch, kept to spare allocations.
   FanRays scan_rays;
   FanCaster fan_caster;
+  std::vector<const b2Body*> movable_bodies;  // the enabled boxes and the people's bodies
   std::vector<float> fan_closest;
 };
 
@@ -613,7 +667,14 @@ std::array<bool, kBumperCount> World::bumpers() const {
 
 void World::scan_depth(DepthScan& out) const {
   Impl& w = *impl_;
-  w.fan_caster.cast(w.b2, w.fan_rays(out), w.fan_closest);
+  w.movable_bodies.clear();
+  for (const b2Body* body : w.box_bodies) {
+    if (body->IsEnabled()) w.movable_bodies.push_back(body);
+  }
+  for (const Impl::PersonBody& person : w.person_bodies) {
+    if (person.body != nullptr) w.movable_bodies.push_back(person.body);
+  }
+  w.fan_caster.cast(w.b2, w.movable_bodies, w.fan_rays(out), w.fan_closest);
   w.fan_ranges(out);
 }
 
