@@ -135,10 +135,11 @@ class WorldReplay {
   sim::World world_;
 };
 
-/// Bare Box2D: one b2World with the bodies World builds (the map merged into rectangles by
-/// merge_blocked_cells and closed by four edges, walls, obstacles, the boxes whose window is open, the robot
-/// as a dynamic bullet circle, each person as a kinematic circle), stepped with the recorded commands and
-/// the recorded people moved as World moves them. Nothing else: no crowd computation, no sensors.
+/// Bare Box2D: one b2World with the scenario's bodies as World builds them (the map merged into rectangles
+/// by merge_blocked_cells and closed by four edges, walls, obstacles, the boxes whose window is open, the
+/// robot as a dynamic bullet circle) and a kinematic circle for every person present (World gives bodies
+/// only to those near the robot), stepped with the recorded commands and the recorded people moved as World
+/// moves them. Nothing else: no crowd computation, no sensors.
 class BareBox2D {
  public:
   BareBox2D(const DriveTask& task, const Recording& recording);

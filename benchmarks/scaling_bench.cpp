@@ -1,7 +1,7 @@
 // How the cost grows: wall time per simulated hour of driving against the size of the crowd (0 to 400
 // people on an open floor) and against the size of the map (generated buildings up to 1 km x 1 km), with
-// bare Box2D on the same bodies alongside, and peak memory against the size of the map with every hour
-// layer of the memory in use. Each map size runs in fresh processes, so that each peak is its own.
+// bare Box2D with a body for every person alongside, and peak memory against the size of the map with every
+// hour layer of the memory in use. Each map size runs in fresh processes, so that each peak is its own.
 //
 // Usage: scaling_bench [--quick] [--out DIR] [--only crowd|maps]
 // Writes DIR/crowd_scaling.csv, DIR/map_scaling.csv and DIR/map_memory.csv (DIR defaults to

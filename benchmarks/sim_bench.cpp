@@ -4,8 +4,8 @@
 // then the comparison: DriveLoop (drive_loop.h: what WeekdayRunner does per step while the robot drives,
 // with Simulation::step inside) records a drive of office_week on a Tuesday from 08:30 (the replayed
 // zara01 crowd in the entrance hall, the delivery box out) and from 12:15 (the lunch crowd); the same motion
-// is then replayed through Simulation::step alone, World::step alone and bare Box2D with the same bodies
-// (BareBox2D), repetitions of the four interleaved in one process. Ends with
+// is then replayed through Simulation::step alone, World::step alone and bare Box2D with a body for every
+// person (BareBox2D), repetitions of the four interleaved in one process. Ends with
 //   ratio sim_vs_box2d X       full step (DriveLoop) / bare b2World::Step, both drives together
 //   ratio simstep_vs_box2d X   Simulation::step / bare Box2D
 //   ratio world_vs_box2d X     World::step / bare Box2D
