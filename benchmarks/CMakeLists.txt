@@ -24,7 +24,8 @@ groundhog_benchmark(sim_bench SOURCES sim_bench.cpp DEPS groundhog_bench_support
 
 # Boost.Graph's astar_search is the planner's yardstick: header-only; the component only checks it is installed.
 find_package(Boost 1.74 REQUIRED COMPONENTS graph)
-groundhog_benchmark(planner_bench SOURCES planner_bench.cpp DEPS groundhog::planning groundhog::io Boost::headers)
+groundhog_benchmark(planner_bench SOURCES planner_bench.cpp DEPS groundhog::planning groundhog::io groundhog_bench_support
+                    Boost::headers)
 groundhog_benchmark(weekday_bench SOURCES weekday_bench.cpp DEPS groundhog_bench_support)
 groundhog_benchmark(scaling_bench SOURCES scaling_bench.cpp DEPS groundhog_bench_support)
 

@@ -28,6 +28,8 @@
 #include <groundhog/io/map_server.h>
 #include <groundhog/planning/grid_planner.h>
 
+#include "median_reporter.h"
+
 namespace groundhog::planning {
 namespace {
 
@@ -349,43 +351,8 @@ void BM_BuildMaze1000(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(GridPlanner(map, 0.18, config).width());
 }
 
-// Keeps the median time of each benchmark as the console reporter prints it.
-class MedianReporter : public benchmark::ConsoleReporter {
- public:
-  void ReportRuns(const std::vector<Run>& runs) override {
-    ConsoleReporter::ReportRuns(runs);
-    for (const Run& run : runs) {
-      if (run.error_occurred) continue;
-      const std::string& name = run.run_name.function_name;
-      if (run.run_type == Run::RT_Aggregate && run.aggregate_name == "median") {
-        median_[name] = run.GetAdjustedRealTime();
-      } else if (run.run_type == Run::RT_Iteration) {
-        single_[name].push_back(run.GetAdjustedRealTime());
-      }
-    }
-  }
-  // [ms]; the median of the repetitions, however many ran.
-  double time(const std::string& name) {
-    if (const auto it = median_.find(name); it != median_.end()) return it->second;
-    std::vector<double>& times = single_[name];
-    if (times.empty()) return std::nan("");
-    std::sort(times.begin(), times.end());
-    const std::size_t n = times.size();
-    return n % 2 == 1 ? times[n / 2] : 0.5 * (times[n / 2 - 1] + times[n / 2]);
-  }
-
- private:
-  std::map<std::string, double> median_;
-  std::map<std::string, std::vector<double>> single_;
-};
-
-double median(std::vector<double> values) {
-  std::erase_if(values, [](double x) { return !std::isfinite(x); });
-  if (values.empty()) return std::nan("");
-  std::sort(values.begin(), values.end());
-  const std::size_t n = values.size();
-  return n % 2 == 1 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
-}
+using bench::median;
+using bench::MedianReporter;
 
 int run(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
