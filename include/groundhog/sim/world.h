@@ -69,7 +69,8 @@ class World {
   std::array<bool, 2> wheels_over_hazard() const;
   /// Whether each bumper is pressed: a touching contact lies in its sector.
   std::array<bool, kBumperCount> bumpers() const;
-  /// Casts the depth fan from the robot's current pose.
+  /// Casts the depth fan from the robot's current pose. Not safe to call from two threads at once on one
+  /// World (it keeps scratch buffers and a cache of the static fixtures near the fan).
   void scan_depth(DepthScan& out) const;
   /// The same fan cast ray by ray through b2World::RayCast: slower, the reference scan_depth must equal bit
   /// for bit (its tests and benchmarks compare the two).
