@@ -13,7 +13,7 @@ endfunction()
 
 # What the benchmark programs share: measuring helpers, the scenes, the mission-like drive loop and its
 # bare-Box2D twin.
-add_library(groundhog_bench_support STATIC bench_util.cpp bench_scenes.cpp comparison.cpp depth_prototype.cpp
+add_library(groundhog_bench_support STATIC bench_util.cpp bench_scenes.cpp comparison.cpp
                                             drive_loop.cpp)
 target_link_libraries(groundhog_bench_support PUBLIC groundhog::scenario groundhog::mission PRIVATE box2d::box2d)
 target_compile_definitions(groundhog_bench_support PRIVATE GROUNDHOG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -24,7 +24,8 @@ groundhog_benchmark(sim_bench SOURCES sim_bench.cpp DEPS groundhog_bench_support
 
 # Boost.Graph's astar_search is the planner's yardstick: header-only; the component only checks it is installed.
 find_package(Boost 1.74 REQUIRED COMPONENTS graph)
-groundhog_benchmark(planner_bench SOURCES planner_bench.cpp DEPS groundhog::planning groundhog::io Boost::headers)
+groundhog_benchmark(planner_bench SOURCES planner_bench.cpp DEPS groundhog::planning groundhog::io groundhog_bench_support
+                    Boost::headers)
 groundhog_benchmark(weekday_bench SOURCES weekday_bench.cpp DEPS groundhog_bench_support)
 groundhog_benchmark(scaling_bench SOURCES scaling_bench.cpp DEPS groundhog_bench_support)
 

@@ -1,7 +1,7 @@
 // How the cost grows: wall time per simulated hour of driving against the size of the crowd (0 to 400
 // people on an open floor) and against the size of the map (generated buildings up to 1 km x 1 km), with
-// bare Box2D on the same bodies alongside, and peak memory against the size of the map with every hour
-// layer of the memory in use. Each map size runs in fresh processes, so that each peak is its own.
+// bare Box2D with a body for every person alongside, and peak memory against the size of the map with every
+// hour layer of the memory in use. Each map size runs in fresh processes, so that each peak is its own.
 //
 // Usage: scaling_bench [--quick] [--out DIR] [--only crowd|maps]
 // Writes DIR/crowd_scaling.csv, DIR/map_scaling.csv and DIR/map_memory.csv (DIR defaults to
@@ -109,12 +109,8 @@ int child_map_parts(double side) {
       filled_memory(config.grid, config.conditioning.keying, kCellsPerLayer, kMapSeed);
   report("memory_kib", kib_now());
   report("peak_before_planner_kib", static_cast<double>(peak_resident_kib()));
-  // The runner's planning bounds: the conditioning grid and the map.
-  const conditioning::Grid& g = config.grid;
-  Eigen::AlignedBox2d bounds(g.origin(), g.origin() + g.cell_size() * Eigen::Vector2d(g.cols(), g.rows()));
-  bounds.extend(config.sim.world.map->origin())
-      .extend(config.sim.world.map->origin() + config.sim.world.map->size());
-  planning::GridPlanner planner(config.sim.world, bounds, config.sim.robot.radius, config.planner);
+  planning::GridPlanner planner(config.sim.world, mission::planning_bounds(config), config.sim.robot.radius,
+                                config.planner);
   report("planner_kib", kib_now());
   report("planner_cells", static_cast<double>(planner.width()) * planner.height());
   report("peak_kib", static_cast<double>(peak_resident_kib()));

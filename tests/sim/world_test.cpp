@@ -1,5 +1,6 @@
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -35,6 +36,73 @@ std::array<bool, kBumperCount> drive_until_bump(World& world, double speed, int 
     if (b[0] || b[1] || b[2]) return b;
   }
   return {false, false, false};
+}
+
+// A cluttered room for the depth fan: a random map of blocked cells, closed by its border, rotated
+// obstacles, walls, two boxes and a crowd walking through, so that rays end on every kind of fixture.
+WorldConfig cluttered_world() {
+  WorldConfig config;
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const int width = 120;
+  const int height = 80;
+  std::vector<Occupancy> cells(static_cast<std::size_t>(width * height), Occupancy::kFree);
+  for (Occupancy& cell : cells) {
+    if (unit(rng) < 0.04) cell = Occupancy::kOccupied;
+  }
+  config.map = std::make_shared<const OccupancyGrid>(width, height, 0.1, Eigen::Vector2d(0.0, 0.0), cells);
+  for (int i = 0; i < 12; ++i) {
+    const Eigen::Vector2d centre(1.0 + 10.0 * unit(rng), 1.0 + 6.0 * unit(rng));
+    const Eigen::Rotation2Dd turn(kPi * unit(rng));
+    ConvexObstacle obstacle;
+    for (const Eigen::Vector2d& corner : {Eigen::Vector2d(-0.2, -0.1), Eigen::Vector2d(0.2, -0.1),
+                                          Eigen::Vector2d(0.2, 0.1), Eigen::Vector2d(-0.2, 0.1)})
+      obstacle.vertices.push_back(centre + turn * corner);
+    config.obstacles.push_back(obstacle);
+  }
+  config.walls.push_back({{2.0, 2.0}, {4.0, 3.5}});
+  config.walls.push_back({{9.0, 1.0}, {9.0, 6.0}});
+  for (const Eigen::Vector2d& centre : {Eigen::Vector2d(5.0, 4.0), Eigen::Vector2d(7.5, 2.5)}) {
+    BoxConfig box;
+    box.size = {0.6, 0.4};
+    box.placements = {Pose2(centre.x(), centre.y(), 0.4)};
+    config.boxes.push_back(box);
+  }
+  CrowdFlowConfig flow;
+  flow.route = {{0.5, 4.0}, {11.5, 4.0}, {11.5, 0.5}};
+  flow.spawn_rate = 1.0;
+  flow.lateral_spread = 2.0;
+  config.crowd_flows.push_back(flow);
+  return config;
+}
+
+// Whether two scans hold the same ranges, bit for bit (NaN equal to NaN).
+bool same_ranges(const DepthScan& a, const DepthScan& b) {
+  if (a.range.size() != b.range.size() || a.angle != b.angle) return false;
+  for (std::size_t i = 0; i < a.range.size(); ++i) {
+    if (std::memcmp(&a.range[i], &b.range[i], sizeof(double)) != 0) return false;
+  }
+  return true;
+}
+
+// Scans from many poses in the cluttered room as the crowd walks; how many differ from the reference.
+int scans_differing_from_reference(const DepthConfig& depth, int poses) {
+  RobotConfig robot = robot_at(Pose2(6.0, 4.0, 0.0));
+  robot.depth = depth;
+  World world(cluttered_world(), robot, 5, WorkCalendar(), kNoon);
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<double> x(0.2, 11.8), y(0.2, 7.8), theta(-kPi, kPi);
+  DepthScan fast;
+  DepthScan reference;
+  int differing = 0;
+  for (int i = 0; i < poses; ++i) {
+    world.set_robot_pose(Pose2(x(rng), y(rng), theta(rng)));
+    world.step({0.0, 0.0});
+    world.scan_depth(fast);
+    world.scan_depth_reference(reference);
+    if (!same_ranges(fast, reference)) ++differing;
+  }
+  return differing;
 }
 
 // A box straight ahead presses the front bumper only.
@@ -124,6 +192,29 @@ TEST(World, DepthOutOfRange) {
   World empty_world(WorldConfig{}, robot_at(Pose2(0, 0, 0)), 1, WorkCalendar(), kNoon);
   empty_world.scan_depth(scan);
   EXPECT_TRUE(std::isinf(scan.range[15]));
+}
+
+// The batched fan gives exactly the ranges of casting each ray through b2World::RayCast.
+TEST(World, DepthFanEqualsRayByRayCasts) {
+  EXPECT_EQ(scans_differing_from_reference(DepthConfig(), 3000), 0);
+}
+
+// So does a fan wider than half a turn, where no fixture may be left out for lying beside the fan.
+TEST(World, WideDepthFanEqualsRayByRayCasts) {
+  DepthConfig depth;
+  depth.field_of_view = deg_to_rad(240.0);
+  depth.rays = 61;
+  EXPECT_EQ(scans_differing_from_reference(depth, 1000), 0);
+}
+
+// The cluttered room's scans hit things, so that the comparisons above are not of empty scans.
+TEST(World, ClutteredRoomScansHitThings) {
+  World world(cluttered_world(), robot_at(Pose2(6.0, 4.0, 0.0)), 5, WorkCalendar(), kNoon);
+  DepthScan scan;
+  world.scan_depth_reference(scan);
+  int hits = 0;
+  for (double range : scan.range) hits += std::isfinite(range) ? 1 : 0;
+  EXPECT_GT(hits, 10);
 }
 
 // A box is present only while its window is open: on its weekdays, from its start to its end.
@@ -226,6 +317,64 @@ TEST(World, CrowdStepsAndSkipsAlike) {
     EXPECT_EQ(stepped.people()[i].id, skipped.people()[i].id);
     EXPECT_EQ(stepped.people()[i].p_W, skipped.people()[i].p_W);
   }
+}
+
+// A long corridor with a flow walking its length past a robot standing at one end.
+WorldConfig long_crowded_corridor(double person_body_margin) {
+  WorldConfig config;
+  config.walls = {{{-2.0, -2.0}, {60.0, -2.0}}, {{-2.0, 2.0}, {60.0, 2.0}}};
+  CrowdFlowConfig flow;
+  flow.route = {{58.0, 0.0}, {-1.5, 0.0}};
+  flow.spawn_rate = 0.3;
+  flow.lateral_spread = 1.2;
+  config.crowd_flows.push_back(flow);
+  config.person_body_margin = person_body_margin;
+  return config;
+}
+
+// People far from the robot have no Box2D body; those within the depth's reach have one.
+TEST(World, OnlyPeopleNearTheRobotHaveBodies) {
+  World world(long_crowded_corridor(1.0), robot_at(Pose2(0, 0, 0)), 4, WorkCalendar(), kNoon);
+  world.skip_to(kNoon + 600.0);
+  int near = 0;
+  for (const PersonState& person : world.people()) near += person.p_W.norm() < 4.3 ? 1 : 0;
+  ASSERT_GT(world.people().size(), 10u);
+  EXPECT_GE(world.person_body_count(), near);
+  EXPECT_LT(world.person_body_count(), static_cast<int>(world.people().size()) / 2);
+}
+
+// The robot drives through the crowd walking at it: with bodies only near it, it moves and senses exactly
+// as with a body for everyone, bit for bit.
+TEST(World, BodiesOnlyNearTheRobotChangeNothing) {
+  int some_without_body = 0;  // steps
+  const auto run = [&some_without_body](double margin) {
+    World world(long_crowded_corridor(margin), robot_at(Pose2(0, 0, 0)), 4, WorkCalendar(), kNoon);
+    std::mt19937 rng(8);
+    std::uniform_real_distribution<double> v(0.0, 0.5), w(-1.0, 1.0);
+    std::vector<double> trace;
+    DepthScan scan;
+    DriveCommand command;
+    for (int i = 0; i < 60 * 240; ++i) {
+      if (i % 120 == 0) command = {v(rng), w(rng)};
+      const Pose2 pose = world.robot_pose();
+      if (pose.x() > 50.0 || std::abs(pose.y()) > 1.2) command = {-0.2, 0.0};  // keep to the corridor
+      world.step(command);
+      trace.insert(trace.end(), {world.robot_pose().x(), world.robot_pose().y(), world.robot_pose().theta});
+      some_without_body += world.person_body_count() < static_cast<int>(world.people().size()) ? 1 : 0;
+      if (i % 6 == 5) {
+        world.scan_depth(scan);
+        trace.insert(trace.end(), scan.range.begin(), scan.range.end());
+      }
+    }
+    return trace;
+  };
+  const std::vector<double> near_only = run(1.0);
+  EXPECT_GT(some_without_body, 60 * 120) << "most of the time, some people should have no body";
+  some_without_body = 0;
+  const std::vector<double> everyone = run(std::numeric_limits<double>::infinity());
+  EXPECT_EQ(some_without_body, 0);
+  ASSERT_EQ(near_only.size(), everyone.size());
+  EXPECT_EQ(std::memcmp(near_only.data(), everyone.data(), near_only.size() * sizeof(double)), 0);
 }
 
 // People are bodies: one walking into the standing robot pushes it and presses a bumper.
