@@ -1,7 +1,7 @@
 # A guide robot's working week in the depot of nav2's bringup (assets/maps/depot.yaml), the week the thesis
-# aimed at: people crowd the aisle between two rows of shelves at lunch, a delivery box blocks that aisle's
-# mouth on Tuesday and Thursday mornings, real pedestrians (the UCY zara01 recording) cross the entrance hall
-# during the morning arrival, and a stair edge lies beside the way to the workshop.
+# aimed at: people crowd the aisle between two rows of shelves at lunch, a delivery box is left in the
+# workshop's door on Tuesday and Thursday mornings, real pedestrians (the UCY zara01 recording) cross the
+# entrance hall during the morning arrival, and a stair edge lies beside the way to the workshop.
 # Units: metres, seconds, headings in degrees.
 name: office_week
 seed: 7
@@ -11,10 +11,16 @@ run:
 
 world:
   map: ../assets/maps/depot.yaml
+  # A partition in front of the workshop with a door 0.84 m wide on the way there (one 0.4 m cell of the
+  # grid holds every place where a robot's centre can pass it); the other way in is round the partition's
+  # south end, 3 to 4 m longer each way.
+  obstacles:
+    - [[23.6, 11.0], [23.9, 11.0], [23.9, 12.98], [23.6, 12.98]]
+    - [[23.6, 13.82], [23.9, 13.82], [23.9, 15.3], [23.6, 15.3]]
   boxes:
     - name: delivery
       size: [0.6, 0.8]
-      pose: [14.3, 4.35, 0]         # at the mouth of the aisle between the shelf rows
+      pose: [23.75, 13.4, 0]        # left in the workshop's door, closing it
       window: {days: [Tue, Thu], from: "08:00", to: "12:00"}
   hazards:
     - name: stair edge

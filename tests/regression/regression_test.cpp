@@ -155,8 +155,8 @@ TEST(Experiment1, ThreeTrials) {
   EXPECT_EQ(legs[4].at("bumps"), "0");
 }
 
-// The office week: the lunch crowd and the arrival are learned by the hour; without conditioning they are
-// met every day.
+// The office week: the lunch crowd, the arrival and the box are learned by the hour; without conditioning
+// they are met every day.
 TEST(OfficeWeek, LearnsWhereAndWhen) {
   const fs::path learned = run("office_week.yaml", "office");
   const fs::path baseline = run("office_week.yaml", "office_baseline", "--set conditioning.enabled=false");
@@ -184,17 +184,17 @@ TEST(OfficeWeek, LearnsWhereAndWhen) {
     if (u.at("kind") != "increase" || !in_aisle(u)) continue;
     const int hour = std::stoi(u.at("hour"));
     if (hour == 12) ++noon;
-    if (hour == 10 && u.at("weekday") != "Tue" && u.at("weekday") != "Thu") ++ten;
+    if (hour == 10) ++ten;
   }
   EXPECT_GT(noon, 0);
   EXPECT_EQ(ten, 0);
 }
 
-// The office week with the delivery box in the workshop's door: the cells where the box was met fade on the
-// days it is absent. For each hour layer of the morning, V of those cells is lower at the end of Wednesday
+// The office week's delivery box, in the workshop's door: the cells where the box was met fade on the days it
+// is absent. For each hour layer of the morning, V of those cells is lower at the end of Wednesday
 // than at the end of Tuesday, and lower at the end of Friday than at the end of Thursday.
-TEST(OfficeDoor, TuesdayBoxFadesWhenAbsent) {
-  const fs::path out = run("office_door.yaml", "office_door");
+TEST(OfficeWeek, TuesdayBoxFadesWhenAbsent) {
+  const fs::path out = run("office_week.yaml", "office_box");
   const RemovedIfPassed cleanup{out};
   const auto updates = read_csv(out / "updates.csv");
   // The grid's origin and cell size, from the memory's "grid X Y SIZE COLS ROWS" line.
