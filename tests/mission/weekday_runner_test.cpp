@@ -1,4 +1,6 @@
+#include <algorithm>
 #include <filesystem>
+#include <iterator>
 
 #include <gtest/gtest.h>
 
@@ -143,6 +145,28 @@ TEST(WeekdayRunner, BaselineLearnsNothing) {
   EXPECT_EQ(runner.memory().cell_count(), 0u);
   EXPECT_FALSE(recorder.events.empty());
   EXPECT_GE(runner.totals().bumps, 2);  // trial 3 bumps again: nothing was learned
+}
+
+// Each day starts afresh: experiment 1's route ends at its goal, but Tuesday starts with the robot on its
+// start pose, and its box at its first placement, so Tuesday's first trial meets no box.
+TEST(WeekdayRunner, EachDayStartsOnTheStartPose) {
+  RunConfig config = scenario::run_config(scenario::load_scenario(kScenarios / "experiment1.yaml"));
+  config.days = 2;
+  WeekdayRunner runner(config);
+  Recorder recorder;
+  recorder.runner = &runner;
+  runner.set_observer(&recorder);
+  ASSERT_EQ(runner.run(), RunStatus::kDone);
+  ASSERT_EQ(recorder.errands.size(), 10u);
+  const double tuesday = WorkCalendar::start_of_day(1) + config.start_time;
+  const auto first_of_tuesday = std::find_if(recorder.track.begin(), recorder.track.end(),
+                                             [&](const auto& sample) { return sample.first >= tuesday; });
+  ASSERT_NE(first_of_tuesday, recorder.track.end());
+  const auto last_of_monday = std::prev(first_of_tuesday);
+  EXPECT_GT((last_of_monday->second - config.sim.robot.start.p_W).norm(), 1.0);  // Monday ended at the goal
+  // The first report comes after Tuesday's first physics step: within a step's drive of the start.
+  EXPECT_LT((first_of_tuesday->second - config.sim.robot.start.p_W).norm(), 0.02);
+  EXPECT_EQ(recorder.errands[5].bumps, 0);  // Tuesday's first trial, as Monday's
 }
 
 // A goal inside a wall is an errand that ends with no path, and the robot is still home afterwards.
