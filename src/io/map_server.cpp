@@ -355,8 +355,13 @@ PngResult decode_png(PngDecode& d) {
   d.channels = png_get_channels(png, info);
   d.bit_depth = png_get_bit_depth(png, info);
   const std::size_t row_bytes = png_get_rowbytes(png, info);
-  d.samples.resize(row_bytes * d.height);
-  d.rows.resize(d.height);
+  try {
+    d.samples.resize(row_bytes * d.height);
+    d.rows.resize(d.height);
+  } catch (...) {
+    png_destroy_read_struct(&png, &info, nullptr);
+    throw;
+  }
   for (std::uint32_t row = 0; row < d.height; ++row) d.rows[row] = d.samples.data() + row * row_bytes;
   png_read_image(png, d.rows.data());
   png_read_end(png, nullptr);

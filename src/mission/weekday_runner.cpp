@@ -110,6 +110,7 @@ struct WeekdayRunner::Impl : conditioning::UpdateListener {
     planned_layer = -1;
     learned_dirty = true;
     replan_wanted = false;
+    new_layer = false;
     last_position = sim->true_pose().p_W;
   }
 
@@ -130,6 +131,7 @@ struct WeekdayRunner::Impl : conditioning::UpdateListener {
   }
 
   void record_events() {
+    bool contact = false;  // one contact can press two bumpers: both are events, but one reflex
     for (const conditioning::Event& event : sim->events()) {
       switch (event.type) {
         case EventType::kHitLeft:
@@ -138,8 +140,7 @@ struct WeekdayRunner::Impl : conditioning::UpdateListener {
           ++today.bumps;
           ++leg_bumps;
           mark_temporary_obstacle(event);
-          pushing_on = leg_bumps <= leg_push_on;
-          if (leg_bumps >= leg_push_on) sim->set_turn_after_bump(true);  // later bumps: the usual reflex
+          contact = true;
           break;
         case EventType::kDanger:
           ++today.dangers;
@@ -158,6 +159,11 @@ struct WeekdayRunner::Impl : conditioning::UpdateListener {
         observer->on_event(event, config.grid.cell_of(at));
       }
       second_events.push_back(event);
+    }
+    if (contact) {
+      ++leg_contacts;
+      pushing_on = leg_contacts <= leg_push_on;
+      if (leg_contacts >= leg_push_on) sim->set_turn_after_bump(true);  // later bumps: the usual reflex
     }
   }
 
@@ -200,6 +206,7 @@ struct WeekdayRunner::Impl : conditioning::UpdateListener {
       refresh_learned_cost();
     const planning::PlanResult result = planner.plan(sim->pose().p_W, goal.p_W);
     replan_wanted = false;
+    new_layer = false;
     if (!result.ok()) return false;
     follower.set_path(result.path);
     return true;
@@ -224,8 +231,7 @@ struct WeekdayRunner::Impl : conditioning::UpdateListener {
     record_events();
     const std::int64_t hour_before = calendar.at(next_tick - 1.0).absolute_hour();
     tick_due();
-    if (calendar.at(next_tick - 1.0).absolute_hour() != hour_before)
-      replan_wanted = true;  // a new hour layer
+    if (calendar.at(next_tick - 1.0).absolute_hour() != hour_before) new_layer = true;
   }
 
   Leg drive_to(const Pose2& goal, double deadline) {
@@ -242,10 +248,12 @@ struct WeekdayRunner::Impl : conditioning::UpdateListener {
       const bool reflex_over = sim->take_reflex_finished();
       if (reflex_over && pushing_on && has_path) {
         pushing_on = false;
-        replan_wanted = false;  // as the thesis's driver did: on along the same path after backing off
+        replan_wanted = false;  // as the thesis's driver did: on along the same path after backing off (a new
+                                // hour's layer is still planned for)
         continue;
       }
-      if (reflex_over || (!sim->reflex_active() && (replan_wanted || (!has_path && next_tick != second)))) {
+      if (reflex_over ||
+          (!sim->reflex_active() && (replan_wanted || new_layer || (!has_path && next_tick != second)))) {
         if (has_path) {
           ++today.replans;
           ++leg_replans;
@@ -333,6 +341,7 @@ struct WeekdayRunner::Impl : conditioning::UpdateListener {
     record.shortest = shortest(sim->pose(), goal) + (and_back ? shortest(goal, config.missions.dock) : 0.0);
     leg_distance = 0.0;
     leg_bumps = 0;
+    leg_contacts = 0;
     leg_replans = 0;
     leg_push_on = push_on;
     pushing_on = false;
@@ -373,8 +382,6 @@ struct WeekdayRunner::Impl : conditioning::UpdateListener {
   }
 
   void run_day(std::int64_t day) {
-    if (sim->time() < WorkCalendar::start_of_day(day) + start_of_workday)
-      start_afresh(WorkCalendar::start_of_day(day) + start_of_workday);
     today = DayStats{};
     today.day = day;
     today.weekday = calendar.at(WorkCalendar::start_of_day(day)).weekday;
@@ -434,11 +441,13 @@ struct WeekdayRunner::Impl : conditioning::UpdateListener {
   std::vector<conditioning::Event> second_events;
   int planned_layer = -1;
   bool learned_dirty = true;
-  bool replan_wanted = false;
+  bool replan_wanted = false;  // V changed on the path ahead
+  bool new_layer = false;      // the hour changed: plan over its layer
 
   Eigen::Vector2d last_position;
   double leg_distance = 0.0;
   int leg_bumps = 0;
+  int leg_contacts = 0;  // steps of the leg in which a bumper closed
   int leg_replans = 0;
   int leg_push_on = 0;      // the leg's first bumps after which the robot drives on along its path
   bool pushing_on = false;  // the running reflex is one of those
@@ -458,7 +467,12 @@ RunStatus WeekdayRunner::run(const std::atomic<bool>* stop) {
   Impl& r = *impl_;
   r.stop = stop;
   const std::int64_t first = r.calendar.at(r.sim->time()).day;
-  for (std::int64_t day = first; day < first + r.config.days && !r.interrupted; ++day) r.run_day(day);
+  for (std::int64_t day = first; day < first + r.config.days && !r.interrupted; ++day) {
+    // Never back in time, should the day before have run past midnight.
+    if (day != first)
+      r.start_afresh(std::max(WorkCalendar::start_of_day(day) + r.start_of_workday, r.sim->time()));
+    r.run_day(day);
+  }
   return r.interrupted ? RunStatus::kInterrupted : RunStatus::kDone;
 }
 

@@ -25,6 +25,8 @@ constexpr std::int64_t kMaxRays = 1'000;
 constexpr std::int64_t kMaxGridCellsPerSide = 1'000'000;
 // [s] Below this the clock, start + steps * time_step, would stop advancing, and a day take 10^8 steps.
 constexpr double kMinTimeStep = 1e-4;
+// [m] Box2D's linear slop: it welds polygon corners closer than this.
+constexpr double kMinCornerDistance = 0.005;
 // The planner's dense grid costs about 20 bytes a cell: 10^8 cells is 2 GB, a 1 km x 1 km world at 0.1 m.
 constexpr double kMaxPlanningCells = 1e8;
 
@@ -193,6 +195,9 @@ class Reader {
     if (area < 0.0) std::reverse(v.begin(), v.end());
     if (std::abs(area) < 1e-6) node.fail("the polygon has no area");
     for (std::size_t i = 0; i < v.size(); ++i) {
+      // Box2D welds corners closer than its linear slop, and a polygon left with fewer is no polygon.
+      if ((v[(i + 1) % v.size()] - v[i]).norm() < kMinCornerDistance)
+        node.fail("the polygon's corners must be at least 5 mm apart");
       const Eigen::Vector2d e1 = v[(i + 1) % v.size()] - v[i];
       const Eigen::Vector2d e2 = v[(i + 2) % v.size()] - v[(i + 1) % v.size()];
       if (e1.x() * e2.y() - e1.y() * e2.x() <= 1e-9)
@@ -221,6 +226,13 @@ class Reader {
       }
     }
     if (box.placements.empty()) node.fail("missing required key 'pose' (or 'placements')");
+    for (const auto& placement : box.placements) {
+      if (placement &&
+          !((placement->p_W.cwiseAbs().array() + 0.5 * box.size.norm()) <= sim::kMaxCoordinate).all())
+        (pose ? *pose : *placements)
+            .fail("the box reaches beyond " + io::format_number(sim::kMaxCoordinate) +
+                  " m of the world's origin");
+    }
     if (auto window = node.optional("window")) box.window = read_window(*window);
     box.advance_on = node.get("advance_on", std::string());
     if (!box.advance_on.empty() && box.advance_on != "back_at_start") {
@@ -237,9 +249,17 @@ class Reader {
     for (std::size_t i = 1; i < flow.route.size(); ++i) length += (flow.route[i] - flow.route[i - 1]).norm();
     if (length < 1e-6) node["route"].fail("the route has no length");
     if (auto window = node.optional("window")) flow.window = read_window(*window);
-    flow.spawn_rate = node.get_positive("per_minute", flow.spawn_rate * 60.0, 1e6) / 60.0;
-    flow.speed_mean = node.get_positive("speed", flow.speed_mean, 10.0);
+    if (auto per_minute = node.optional("per_minute")) {
+      const double window_minutes = (flow.window.to - flow.window.from) / 60.0;
+      const double most = std::floor(sim::kMaxArrivalsPerWindow / window_minutes);
+      flow.spawn_rate = per_minute->as_double(0.0, most, true) / 60.0;
+    }
+    if (auto speed = node.optional("speed"))
+      flow.speed_mean = speed->as_double(sim::kMinWalkingSpeed, 10.0, true);
     flow.speed_spread = node.get_in("speed_sd", flow.speed_spread, 0.0, 10.0);
+    // Speeds are drawn within two standard deviations of the mean.
+    if (flow.speed_mean + 2.0 * flow.speed_spread > sim::kMaxPersonSpeed)
+      node.fail("speed + 2 speed_sd must not exceed " + io::format_number(sim::kMaxPersonSpeed) + " m/s");
     flow.lateral_spread = node.get_in("lateral_spread", flow.lateral_spread, 0.0, 100.0);
     flow.radius = node.get_in("radius", flow.radius, 0.05, 2.0);
     node.get("name", std::string());
@@ -253,7 +273,7 @@ class Reader {
     io::TrajectoryTiming timing;
     if (auto step = node.optional("frame_step"))
       timing.frame_step = static_cast<int>(step->as_int(1, 1'000'000));
-    timing.frame_period = node.get_positive("frame_period", timing.frame_period, 3600.0);
+    timing.frame_period = node.get_in("frame_period", timing.frame_period, 1e-3, 3600.0);
     replay.tracks = io::load_trajectories(resolve(node["file"]), timing);
     if (auto offset = node.optional("offset")) replay.offset = point(*offset);
     replay.rotation = deg_to_rad(node.get_in("rotation_deg", 0.0, -360.0, 360.0));
@@ -288,7 +308,7 @@ class Reader {
     sim::RobotConfig robot;
     robot.start = read_pose(node["start"]);
     robot.radius = node.get_in("radius", robot.radius, 0.05, 2.0);
-    robot.mass = node.get_positive("mass", robot.mass, 1000.0);
+    robot.mass = node.get_in("mass", robot.mass, 0.1, 1000.0);
     sim::DriveLimits& d = robot.drive;
     d.max_speed = node.get_in("max_speed", d.max_speed, 0.01, 10.0);
     d.max_turn_rate = deg_to_rad(node.get_in("max_turn_rate_deg", rad_to_deg(d.max_turn_rate), 1.0, 3600.0));

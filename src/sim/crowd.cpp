@@ -1,6 +1,7 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <set>
 #include <utility>
@@ -13,15 +14,12 @@
 namespace groundhog::sim {
 namespace {
 
-// Nobody walks slower than this [m/s], whatever the spread: a walker must reach the route's end.
-constexpr double kMinWalkingSpeed = 0.1;
 // Speeds are clamped to the mean +- this many standard deviations.
 constexpr double kSpeedClampSpreads = 2.0;
 // Ids of one day's walkers are day * kIdsPerDay + arrival rank.
 constexpr std::int64_t kIdsPerDay = 1'000'000;
-// A flow expecting more arrivals in one day's window is refused: the Poisson count then stays below
-// kIdsPerDay by hundreds of standard deviations.
-constexpr double kMaxExpectedArrivalsPerDay = 500'000.0;
+// kMaxArrivalsPerWindow keeps the Poisson count below kIdsPerDay by hundreds of standard deviations.
+static_assert(kMaxArrivalsPerWindow < kIdsPerDay);
 // Days of walkers kept in the cache: the current day, the one before and a spare.
 constexpr std::size_t kCachedDays = 3;
 // Extra time [s] scanned before the earliest spawn that can still be walking, so that rounding in the
@@ -71,11 +69,13 @@ std::string find_problem(const CrowdFlowConfig& c) {
   if (!(length > 0.0 && std::isfinite(length))) return "route must have a length > 0";
   if (std::string problem = find_window_problem(c.window); !problem.empty()) return problem;
   if (!(std::isfinite(c.spawn_rate) && c.spawn_rate >= 0.0)) return "spawn_rate must be >= 0";
-  if (c.spawn_rate * (c.window.to - c.window.from) > kMaxExpectedArrivalsPerDay)
+  if (c.spawn_rate * (c.window.to - c.window.from) > kMaxArrivalsPerWindow)
     return "spawn_rate is too high: more than 500000 arrivals a day";
   if (!(std::isfinite(c.speed_mean) && c.speed_mean > kMinWalkingSpeed))
     return "speed_mean must be > 0.1 m/s";
   if (!(std::isfinite(c.speed_spread) && c.speed_spread >= 0.0)) return "speed_spread must be >= 0";
+  if (!(c.speed_mean + kSpeedClampSpreads * c.speed_spread <= kMaxPersonSpeed))
+    return "speed_mean + 2 speed_spread must not exceed 10 m/s";
   if (!(std::isfinite(c.lateral_spread) && c.lateral_spread >= 0.0)) return "lateral_spread must be >= 0";
   if (!(std::isfinite(c.radius) && c.radius > 0.0)) return "radius must be > 0";
   return {};
@@ -179,10 +179,21 @@ std::string find_problem(const CrowdReplayConfig& c) {
     any_sample = true;
   }
   if (!any_sample) return "a replay needs at least one track";
-  if (!(recording_duration(c.tracks) > 0.0)) return "the recording must last longer than an instant";
+  if (!(recording_duration(c.tracks) >= 0.1)) return "the recording must last at least 0.1 s";
   if (!c.offset.allFinite()) return "offset must be finite";
   if (!std::isfinite(c.rotation)) return "rotation must be finite";
   if (!(std::isfinite(c.scale) && c.scale > 0.0)) return "scale must be > 0";
+  for (const PedestrianTrack& track : c.tracks) {
+    for (std::size_t k = 1; k < track.t.size(); ++k) {
+      const double speed = c.scale * (track.p[k] - track.p[k - 1]).norm() / (track.t[k] - track.t[k - 1]);
+      if (!(speed <= kMaxPersonSpeed)) {
+        char at[32];
+        std::snprintf(at, sizeof at, "%.3g", speed);
+        return "pedestrian " + std::to_string(track.id) + " would move at " + at +
+               " m/s, faster than 10 m/s: check scale and the frame timing";
+      }
+    }
+  }
   if (std::string problem = find_window_problem(c.window); !problem.empty()) return problem;
   if (!(c.region_min.x() <= c.region_max.x() && c.region_min.y() <= c.region_max.y()))
     return "region_min must not exceed region_max";

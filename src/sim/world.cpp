@@ -271,8 +271,9 @@ struct World::Impl {
     build_static();
     build_robot();
     build_boxes();
-    person_reach =
-        std::max(robot.depth.max_range + robot.depth.mount.norm(), robot.radius) + world.person_body_margin;
+    // Bodies are given before a step: add how much nearer robot and person can come in one.
+    person_reach = std::max(robot.depth.max_range + robot.depth.mount.norm(), robot.radius) +
+                   world.person_body_margin + (robot.drive.max_speed + kMaxPersonSpeed) * time_step;
     for (std::size_t i = 0; i < world.crowd_flows.size(); ++i) {
       // Each flow gets its own stream, derived from the scenario's seed.
       flows.emplace_back(world.crowd_flows[i], seed + 0x9E3779B97F4A7C15ull * (i + 1), calendar);

@@ -1,6 +1,4 @@
-#include <algorithm>
 #include <filesystem>
-#include <iterator>
 
 #include <gtest/gtest.h>
 
@@ -148,25 +146,26 @@ TEST(WeekdayRunner, BaselineLearnsNothing) {
 }
 
 // Each day starts afresh: experiment 1's route ends at its goal, but Tuesday starts with the robot on its
-// start pose, and its box at its first placement, so Tuesday's first trial meets no box.
+// start pose, and its box at its first placement (none), so Tuesday's first trial drives the whole way to the
+// goal and meets nothing. Also when the days begin at midnight, where Monday's end is Tuesday's start.
 TEST(WeekdayRunner, EachDayStartsOnTheStartPose) {
-  RunConfig config = scenario::run_config(scenario::load_scenario(kScenarios / "experiment1.yaml"));
-  config.days = 2;
-  WeekdayRunner runner(config);
-  Recorder recorder;
-  recorder.runner = &runner;
-  runner.set_observer(&recorder);
-  ASSERT_EQ(runner.run(), RunStatus::kDone);
-  ASSERT_EQ(recorder.errands.size(), 10u);
-  const double tuesday = WorkCalendar::start_of_day(1) + config.start_time;
-  const auto first_of_tuesday = std::find_if(recorder.track.begin(), recorder.track.end(),
-                                             [&](const auto& sample) { return sample.first >= tuesday; });
-  ASSERT_NE(first_of_tuesday, recorder.track.end());
-  const auto last_of_monday = std::prev(first_of_tuesday);
-  EXPECT_GT((last_of_monday->second - config.sim.robot.start.p_W).norm(), 1.0);  // Monday ended at the goal
-  // The first report comes after Tuesday's first physics step: within a step's drive of the start.
-  EXPECT_LT((first_of_tuesday->second - config.sim.robot.start.p_W).norm(), 0.02);
-  EXPECT_EQ(recorder.errands[5].bumps, 0);  // Tuesday's first trial, as Monday's
+  for (const double start_of_day : {14.0 * kSecondsPerHour, 0.0}) {
+    SCOPED_TRACE(start_of_day);
+    RunConfig config = scenario::run_config(scenario::load_scenario(kScenarios / "experiment1.yaml"));
+    config.days = 2;
+    config.start_time = start_of_day;
+    WeekdayRunner runner(config);
+    Recorder recorder;
+    runner.set_observer(&recorder);
+    ASSERT_EQ(runner.run(), RunStatus::kDone);
+    ASSERT_EQ(recorder.errands.size(), 10u);
+    const ErrandRecord& monday_last = recorder.errands[4];
+    const ErrandRecord& tuesday_first = recorder.errands[5];
+    EXPECT_EQ(monday_last.place, "goal");
+    EXPECT_EQ(tuesday_first.place, "goal");
+    EXPECT_GT(tuesday_first.distance, 3.0);  // from the start pose (3.47 m straight), not from the goal
+    EXPECT_EQ(tuesday_first.bumps, 0);
+  }
 }
 
 // A goal inside a wall is an errand that ends with no path, and the robot is still home afterwards.

@@ -43,7 +43,9 @@ enum class RunStatus { kDone, kInterrupted };
 /// Runs the robot's weekdays (the loop of the thesis's Fig 4.6): it waits at its dock, runs its errands or
 /// its scripted route, and every simulated second the conditioning unit learns from the events of that
 /// second; the path planner plans over the current hour's V-map and plans again when V changes on the
-/// remaining path, after a reflex, and when the hour changes.
+/// remaining path, after a reflex, and when the hour changes. Each day after the first starts afresh from
+/// the configuration (the simulation built anew: the robot on its start pose, the boxes at their first
+/// placements); only the memory carries over.
 class WeekdayRunner {
  public:
   /// `memory` continues a saved memory; its grid and keying must match the configuration's.
@@ -65,6 +67,7 @@ class WeekdayRunner {
   const DayStats& totals() const;
   /// The days completed, in order.
   const std::vector<DayStats>& days() const;
+  /// Today's simulation: the reference is valid until the next day starts, so fetch it anew each time.
   const sim::Simulation& simulation() const;
 
  private:

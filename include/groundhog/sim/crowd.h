@@ -20,6 +20,13 @@ struct PersonState {
   double radius = 0.25;                           ///< [m]
 };
 
+/// A flow expects at most this many arrivals in one day's window.
+inline constexpr double kMaxArrivalsPerWindow = 500'000.0;
+/// Nobody walks slower than this [m/s], whatever the spread: a walker must reach the route's end.
+inline constexpr double kMinWalkingSpeed = 0.1;
+/// Nobody walks or runs faster than this [m/s]: it bounds how far a person moves in a step.
+inline constexpr double kMaxPersonSpeed = 10.0;
+
 /// People walking along a route while a calendar window is open.
 struct CrowdFlowConfig {
   std::vector<Eigen::Vector2d> route;  ///< [m] polyline in the world frame, at least two points
