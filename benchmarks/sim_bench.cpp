@@ -11,7 +11,8 @@
 //   ratio world_vs_box2d X     World::step / bare Box2D
 // each the median over the repetitions of the ratio within a repetition.
 //
-// Options (before any Google Benchmark option): --quick (fewer, shorter repetitions), --profile=NAME (only
+// Options (before any Google Benchmark option): --quick (fewer runner repetitions; the comparison with bare
+// Box2D is the same in both modes), --profile=NAME (only
 // drive NAME, office_0830 or office_1215, for a profiler; see docs/benchmarks.md).
 #include <algorithm>
 #include <array>
@@ -160,7 +161,9 @@ int run(int argc, char** argv) {
     }
   }
   const std::vector<DriveTask> tasks = {office_drive(kTuesday, kMorning), office_drive(kTuesday, kNoon)};
-  const double seconds = quick ? 60.0 : 120.0;  // [s] simulated per repetition
+  // The comparison with bare Box2D takes seconds, so --quick leaves it alone: both modes measure the same
+  // drives (a shorter one would weigh the entrance hall's first minute more).
+  const double seconds = 120.0;  // [s] simulated per repetition
   const auto steps = static_cast<std::size_t>(seconds / tasks.front().config.sim.time_step);
   if (!profile.empty()) {
     for (const DriveTask& task : tasks) {
@@ -174,7 +177,7 @@ int run(int argc, char** argv) {
   if (benchmark::ReportUnrecognizedArguments(rest_argc, rest.data())) return 1;
   benchmark::RunSpecifiedBenchmarks();
 
-  const int repetitions = quick ? 9 : 31;
+  const int repetitions = 31;
   std::vector<Comparison> comparisons;
   for (const DriveTask& task : tasks) comparisons.push_back(compare(task, steps, repetitions));
 
