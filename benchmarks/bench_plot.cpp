@@ -19,6 +19,8 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "line_fit.h"
+
 namespace {
 
 constexpr int kWidth = 960;
@@ -309,17 +311,9 @@ int main(int argc, char** argv) {
     legend.emplace_back(o.hline_label, kGoal);
   }
   if (o.fit && x.size() >= 2) {
-    const std::vector<double>& y = o.series.front().y;
-    const auto n = static_cast<double>(x.size());
-    double sx = 0, sy = 0, sxx = 0, sxy = 0;
-    for (std::size_t i = 0; i < x.size(); ++i) {
-      sx += x[i];
-      sy += y[i];
-      sxx += x[i] * x[i];
-      sxy += x[i] * y[i];
-    }
-    const double b = (n * sxy - sx * sy) / (n * sxx - sx * sx);
-    const double a = (sy - b * sx) / n;
+    const groundhog::bench::LineFit fit = groundhog::bench::fit_line(x, o.series.front().y);
+    const double a = fit.intercept;
+    const double b = fit.slope;
     dashed(plot, cv::Point(px(ax.lo), py(a + b * ax.lo)) - origin,
            cv::Point(px(ax.hi), py(a + b * ax.hi)) - origin, kFitColor);
     char text[96];

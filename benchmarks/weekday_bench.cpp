@@ -14,6 +14,7 @@
 
 #include "bench_scenes.h"
 #include "bench_util.h"
+#include "line_fit.h"
 
 namespace groundhog::bench {
 namespace {
@@ -53,34 +54,6 @@ int child_run(int days) {
 }
 
 std::map<std::string, double> run_days(int days) { return run_child({"--child-run", std::to_string(days)}); }
-
-struct Fit {
-  double intercept = 0.0;  // [s]
-  double slope = 0.0;      // [s per weekday]
-  double r2 = 0.0;
-};
-
-Fit fit_line(const std::vector<double>& x, const std::vector<double>& y) {
-  const auto n = static_cast<double>(x.size());
-  double sx = 0.0, sy = 0.0, sxx = 0.0, sxy = 0.0;
-  for (std::size_t i = 0; i < x.size(); ++i) {
-    sx += x[i];
-    sy += y[i];
-    sxx += x[i] * x[i];
-    sxy += x[i] * y[i];
-  }
-  Fit f;
-  f.slope = (n * sxy - sx * sy) / (n * sxx - sx * sx);
-  f.intercept = (sy - f.slope * sx) / n;
-  double ss_res = 0.0, ss_tot = 0.0;
-  for (std::size_t i = 0; i < x.size(); ++i) {
-    const double e = y[i] - (f.intercept + f.slope * x[i]);
-    ss_res += e * e;
-    ss_tot += (y[i] - sy / n) * (y[i] - sy / n);
-  }
-  f.r2 = ss_tot > 0.0 ? 1.0 - ss_res / ss_tot : 1.0;
-  return f;
-}
 
 int run(bool quick, const std::string& out) {
   // One weekday, several times.
@@ -138,7 +111,7 @@ int run(bool quick, const std::string& out) {
     ys.push_back(r["wall_s"]);
     if (n == 250) year = r["wall_s"];
   }
-  const Fit fit = fit_line(xs, ys);
+  const LineFit fit = fit_line(xs, ys);
   std::printf("linear fit: wall = %.3f s + %.4f s x days (R^2 = %.5f)\n", fit.intercept, fit.slope, fit.r2);
 
   print_figure("weekday_wall_s", median(wall), "s");

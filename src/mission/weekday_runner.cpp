@@ -68,15 +68,16 @@ const char* errand_status_name(ErrandStatus status) {
   return "?";
 }
 
-Eigen::AlignedBox2d planning_bounds(const RunConfig& c) {
-  const conditioning::Grid& g = c.grid;
+Eigen::AlignedBox2d planning_bounds(const conditioning::Grid& g, const sim::WorldConfig& world) {
   Eigen::AlignedBox2d box(g.origin(), g.origin() + g.cell_size() * Eigen::Vector2d(g.cols(), g.rows()));
-  if (c.sim.world.map) {
-    box.extend(c.sim.world.map->origin());
-    box.extend(c.sim.world.map->origin() + c.sim.world.map->size());
+  if (world.map) {
+    box.extend(world.map->origin());
+    box.extend(world.map->origin() + world.map->size());
   }
   return box;
 }
+
+Eigen::AlignedBox2d planning_bounds(const RunConfig& c) { return planning_bounds(c.grid, c.sim.world); }
 
 struct WeekdayRunner::Impl : conditioning::UpdateListener {
   // The outcome of driving one leg.

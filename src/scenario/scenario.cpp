@@ -598,12 +598,7 @@ class Reader {
   // The path planner keeps a dense grid over the conditioning grid and the map: refuse one that would not
   // fit.
   static void check_planning_size(const Scenario& s, const StrictNode& root) {
-    const conditioning::Grid& g = s.grid;
-    Eigen::AlignedBox2d box(g.origin(), g.origin() + g.cell_size() * Eigen::Vector2d(g.cols(), g.rows()));
-    if (s.sim.world.map) {
-      box.extend(s.sim.world.map->origin());
-      box.extend(s.sim.world.map->origin() + s.sim.world.map->size());
-    }
+    const Eigen::AlignedBox2d box = mission::planning_bounds(s.grid, s.sim.world);
     const Eigen::Vector2d cells = (box.sizes() / s.planner.resolution).array().ceil();
     const double count = cells.x() * cells.y();
     if (!(count <= kMaxPlanningCells)) {  // also when the count is not finite

@@ -35,6 +35,7 @@ struct RunConfig {
 };
 
 /// What a run's planner covers [m]: the conditioning grid and the map.
+Eigen::AlignedBox2d planning_bounds(const conditioning::Grid& grid, const sim::WorldConfig& world);
 Eigen::AlignedBox2d planning_bounds(const RunConfig& config);
 
 /// How a run ended.
