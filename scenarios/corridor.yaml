@@ -44,15 +44,16 @@ conditioning:
   grid: {origin: [0.0, 0.0], cell_size: 0.4}
 
 # Steps 1 to 11 of Fig 5.6: the goal on the left, back to the start, the goal on the right, back, the goal on
-# the left, back. Each return to the start moves the box to its next trial position.
+# the left, back. Each return to the start moves the box to its next trial position. The thesis drove them by
+# hand: the shortest way, close to the corners, and through the cells of smallest V where those hold V.
 missions:
   dock: start
   route:
     start: "10:00"
+    driver: thesis
     steps:
       - {to: left_goal}                          # steps 1-2
-      # Table 5.2: step 3 met the box twice; the driver pushed on after the first bump.
-      - {to: start, trigger: back_at_start, push_on: 1}   # steps 3-4
+      - {to: start, trigger: back_at_start}      # steps 3-4
       - {to: right_goal}                         # steps 5-6
       - {to: start, trigger: back_at_start}      # steps 7-8
       - {to: left_goal}                          # steps 9-10

@@ -49,6 +49,15 @@ interpreter:
 robot:
   start: [3.0, 12.5, 0]
 
+# A guide robot's navigation beyond the thesis's (docs/conditioning.md, "Defaults that differ"): after a bump
+# it turns away, its planner marks where the bumper closed for the rest of the errand, and learned cost keeps
+# its whole body out of a cell it learned to avoid.
+reflexes:
+  turn_angle_deg: 45
+planner:
+  bump_radius: 0.1
+  spread_learned: true
+
 places:
   dock: [3.0, 12.5, 0]
   reception: [3.5, 2.0, 0]

@@ -38,7 +38,7 @@ groundhog_test(sim_test
   DEPS groundhog::sim)
 
 groundhog_test(planning_test
-  SOURCES planning/grid_planner_test.cpp planning/path_follower_test.cpp
+  SOURCES planning/grid_planner_test.cpp planning/path_follower_test.cpp planning/taut_path_test.cpp
   DEPS groundhog::planning)
 
 # The installed package works for a project of its own: install into a scratch prefix, then build a consumer.
@@ -61,7 +61,7 @@ groundhog_test(mission_test
 
 groundhog_test(app_test
   SOURCES app/cli_test.cpp
-  DEPS groundhog::core)
+  DEPS groundhog::core groundhog::io)
 target_compile_definitions(app_test PRIVATE GROUNDHOG_BINARY="$<TARGET_FILE:groundhog>")
 add_dependencies(app_test groundhog)
 

@@ -1,6 +1,8 @@
 #include "run_outputs.h"
 
+#include <cassert>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 
 #include <nlohmann/json.hpp>
@@ -28,6 +30,12 @@ void append_day(std::string& row, const WeekTime& time) {
   row += ',';
 }
 
+// Exact: a reader re-derives eq. 4.2 and the cell from these columns to the last bit.
+void append_exact_pose(std::string& row, const Pose2& pose) {
+  row += io::format_number(pose.x()) + ',' + io::format_number(pose.y()) + ',' +
+         io::format_number(rad_to_deg(pose.theta));
+}
+
 void append_pose(std::string& row, const Pose2& pose) {
   row += fixed(pose.x(), kPositionDecimals) + ',' + fixed(pose.y(), kPositionDecimals) + ',' +
          fixed(rad_to_deg(pose.theta), 2);
@@ -35,11 +43,22 @@ void append_pose(std::string& row, const Pose2& pose) {
 
 }  // namespace
 
-std::string clock_text(double second_of_day) {
-  const int s = static_cast<int>(std::floor(second_of_day));
-  char text[16];
-  std::snprintf(text, sizeof text, "%02d:%02d:%02d", s / 3600, s / 60 % 60, s % 60);
-  return text;
+std::string clock_text(double second_of_day, int decimals) {
+  assert(decimals >= 0 && decimals <= 6);
+  const double scale = std::pow(10.0, decimals);
+  // Truncated, not rounded, so that 10:59:59.9996 stays in the hour it belongs to.
+  const auto ticks = static_cast<std::int64_t>(std::floor(second_of_day * scale));
+  const auto scale_int = static_cast<std::int64_t>(scale);
+  const std::int64_t s = ticks / scale_int;
+  char text[32];
+  std::snprintf(text, sizeof text, "%02d:%02d:%02d", static_cast<int>(s / 3600),
+                static_cast<int>(s / 60 % 60), static_cast<int>(s % 60));
+  std::string out = text;
+  if (decimals > 0) {
+    std::string fraction = std::to_string(ticks % scale_int);
+    out += '.' + std::string(static_cast<std::size_t>(decimals) - fraction.size(), '0') + fraction;
+  }
+  return out;
 }
 
 RunOutputs::RunOutputs(const std::filesystem::path& folder, const scenario::Scenario& scenario)
@@ -51,10 +70,10 @@ RunOutputs::RunOutputs(const std::filesystem::path& folder, const scenario::Scen
       days_(folder / "days.csv") {
   updates_.write(
       "day,weekday,clock,hour,kind,event,cell_x,cell_y,v_before,v_after,robot_x,robot_y,robot_theta_deg,"
-      "event_x,"
-      "event_y,layer_weekday\n");
+      "event_x,event_y,layer_weekday,sensed_clock\n");
   events_.write(
-      "day,weekday,clock,second,event,robot_x,robot_y,robot_theta_deg,event_x,event_y,cell_x,cell_y\n");
+      "day,weekday,clock,second,event,robot_x,robot_y,robot_theta_deg,tick_clock,event_x,event_y,cell_x,"
+      "cell_y\n");
   errands_.write("day,weekday,start,end,place,status,duration_s,distance_m,shortest_m,bumps,replans\n");
   days_.write(
       "day,weekday,errands,errands_ok,bumps,dangers,approaches,distance_m,approached,timeouts,mean_errand_s,"
@@ -64,15 +83,14 @@ RunOutputs::RunOutputs(const std::filesystem::path& folder, const scenario::Scen
 void RunOutputs::on_update(const conditioning::Update& u) {
   row_.clear();
   append_day(row_, u.time);
-  row_ += std::to_string(u.layer % kHoursPerDay) + ',' + conditioning::update_kind_name(u.kind) + ',' +
-          std::string(conditioning::event_name(u.event)) + ',' + std::to_string(u.cell.x) + ',' +
-          std::to_string(u.cell.y) + ',' + fixed(u.v_before, kVDecimals) + ',' +
-          fixed(u.v_after, kVDecimals) + ',';
-  append_pose(row_, u.robot);
+  row_ += std::to_string(u.layer % kHoursPerDay) + ',' + conditioning::update_kind_name(u.kind) + ',';
+  if (u.event) row_ += conditioning::event_name(*u.event);
+  row_ += ',' + std::to_string(u.cell.x) + ',' + std::to_string(u.cell.y) + ',' +
+          fixed(u.v_before, kVDecimals) + ',' + fixed(u.v_after, kVDecimals) + ',';
+  append_exact_pose(row_, u.robot);
   row_ += ',';
   if (u.event_position) {
-    row_ += fixed(u.event_position->x(), kPositionDecimals) + ',' +
-            fixed(u.event_position->y(), kPositionDecimals);
+    row_ += io::format_number(u.event_position->x()) + ',' + io::format_number(u.event_position->y());
   } else {
     row_ += ',';
   }
@@ -80,20 +98,22 @@ void RunOutputs::on_update(const conditioning::Update& u) {
   if (scenario_.conditioning.keying == conditioning::LayerKeying::kWeekdayHour) {
     row_ += weekday_name(static_cast<Weekday>(u.layer / kHoursPerDay));
   }
+  row_ += ',';
+  if (u.sensed) row_ += clock_text(u.sensed->second_of_day, 3);
   row_ += '\n';
   updates_.write(row_);
 }
 
-void RunOutputs::on_event(const conditioning::Event& event,
-                          const std::optional<conditioning::CellIndex>& cell) {
-  const Eigen::Vector2d at = conditioning::event_position(event.robot, event.type, scenario_.conditioning);
+void RunOutputs::on_event(const mission::PlacedEvent& e) {
   row_.clear();
-  append_day(row_, event.time);
-  row_ += fixed(event.time.second_of_day, 3) + ',' + std::string(conditioning::event_name(event.type)) + ',';
-  append_pose(row_, event.robot);
-  row_ += ',' + fixed(at.x(), kPositionDecimals) + ',' + fixed(at.y(), kPositionDecimals) + ',';
-  if (cell)
-    row_ += std::to_string(cell->x) + ',' + std::to_string(cell->y);
+  append_day(row_, e.event.time);
+  row_ +=
+      fixed(e.event.time.second_of_day, 3) + ',' + std::string(conditioning::event_name(e.event.type)) + ',';
+  append_pose(row_, e.event.robot);
+  row_ += ',' + clock_text(e.tick.second_of_day) + ',' + fixed(e.placed.position.x(), kPositionDecimals) +
+          ',' + fixed(e.placed.position.y(), kPositionDecimals) + ',';
+  if (e.placed.cell)
+    row_ += std::to_string(e.placed.cell->x) + ',' + std::to_string(e.placed.cell->y);
   else
     row_ += ',';
   row_ += '\n';
@@ -149,6 +169,7 @@ void RunOutputs::commit(const mission::WeekdayRunner& runner, bool interrupted, 
                {"rows", s.grid.rows()}};
   j["keying"] =
       s.conditioning.keying == conditioning::LayerKeying::kHourOfDay ? "hour_of_day" : "weekday_hour";
+  j["event_pose"] = s.conditioning.event_pose == conditioning::EventPose::kTick ? "tick" : "sensed";
   j["event_distance_m"] = s.conditioning.event_distance;
   nlohmann::ordered_json beta;
   for (conditioning::EventType type : conditioning::kAllEventTypes) {

@@ -19,8 +19,7 @@ class RunOutputs : public mission::RunObserver {
   RunOutputs(const std::filesystem::path& folder, const scenario::Scenario& scenario);
 
   void on_update(const conditioning::Update& update) override;
-  void on_event(const conditioning::Event& event,
-                const std::optional<conditioning::CellIndex>& cell) override;
+  void on_event(const mission::PlacedEvent& e) override;
   void on_errand(const mission::ErrandRecord& record) override;
   void on_day_end(const mission::DayStats& day) override;
 
@@ -37,7 +36,7 @@ class RunOutputs : public mission::RunObserver {
   std::string row_;  // reused
 };
 
-/// "HH:MM:SS" of a second of the day.
-std::string clock_text(double second_of_day);
+/// "HH:MM:SS" of a second of the day, with `decimals` digits of the second after a point ("HH:MM:SS.sss").
+std::string clock_text(double second_of_day, int decimals = 0);
 
 }  // namespace groundhog::app

@@ -38,8 +38,9 @@ RunPictures::RunPictures(const std::filesystem::path& folder, const scenario::Sc
   if (scenario.pictures.vmaps_end_of_day) std::filesystem::create_directories(folder / "vmaps");
 }
 
-void RunPictures::on_event(const conditioning::Event& event, const std::optional<conditioning::CellIndex>&) {
-  events_[event.time.hour()].push_back(event);
+// Marked where the conditioning put it, in the hour of the tick that did: the layer it raised.
+void RunPictures::on_event(const mission::PlacedEvent& e) {
+  events_[e.tick.hour()].push_back({e.event.type, e.placed.position});
 }
 
 void RunPictures::on_progress(double t, const mission::DayStats& today) {

@@ -24,8 +24,7 @@ class RunPictures : public mission::RunObserver {
   RunPictures(const std::filesystem::path& folder, const scenario::Scenario& scenario,
               const mission::WeekdayRunner& runner);
 
-  void on_event(const conditioning::Event& event,
-                const std::optional<conditioning::CellIndex>& cell) override;
+  void on_event(const mission::PlacedEvent& e) override;
   void on_progress(double t, const mission::DayStats& today) override;
   void on_day_end(const mission::DayStats& day) override;
 
@@ -49,7 +48,7 @@ class RunPictures : public mission::RunObserver {
   WorkCalendar calendar_;
   // Today's trail and events, by hour.
   std::array<std::vector<Eigen::Vector2d>, kHoursPerDay> trail_;
-  std::array<std::vector<conditioning::Event>, kHoursPerDay> events_;
+  std::array<std::vector<render::EventMarker>, kHoursPerDay> events_;
   std::array<std::optional<Pose2>, kHoursPerDay> last_pose_;
   std::int64_t day_ = -1;
   render::TimeLapseWriter video_;

@@ -36,8 +36,8 @@ TickReport ConditioningUnit::tick(const TickInput& input) {
 }
 
 void ConditioningUnit::increase(const TickInput& input, const Event& event, int layer, TickReport& report) {
-  const Eigen::Vector2d position = event_position(event.robot, event.type, config_);
-  const std::optional<CellIndex> cell = memory_.grid().cell_of(position);
+  const Placement placed = place_event(event, input.robot, config_, memory_.grid());
+  const std::optional<CellIndex>& cell = placed.cell;
   if (!cell) {
     ++report.off_grid_events;
     ++off_grid_events_;
@@ -49,8 +49,8 @@ void ConditioningUnit::increase(const TickInput& input, const Event& event, int 
   if (state.count_of(event.type) < config_.max_entries_per_type) state.add_entry(event.type);
   raised_this_tick_.push_back(*cell);
   ++report.increases;
-  notify(
-      {UpdateKind::kIncrease, input.now, layer, *cell, event.type, before, state.v, input.robot, position});
+  notify({UpdateKind::kIncrease, input.now, layer, *cell, event.type, before, state.v, placed.robot,
+          placed.position, event.time});
 }
 
 void ConditioningUnit::decrease(const TickInput& input, CellIndex cell, int layer, TickReport& report) {
@@ -62,13 +62,12 @@ void ConditioningUnit::decrease(const TickInput& input, CellIndex cell, int laye
     const double before = state.v;
     state.v = rescorla_wagner(state.v, config_.alpha, config_.beta_of(type), config_.lambda_absent);
     ++report.decreases;
-    notify({UpdateKind::kDecrease, input.now, layer, cell, type, before, state.v, input.robot, std::nullopt});
+    notify({UpdateKind::kDecrease, input.now, layer, cell, type, before, state.v, input.robot, std::nullopt,
+            std::nullopt});
   }
   if (state.v < config_.erase_below) {
-    for (EventType type : state.entries()) {
-      notify({UpdateKind::kErase, input.now, layer, cell, type, state.v, config_.lambda_absent, input.robot,
-              std::nullopt});
-    }
+    notify({UpdateKind::kErase, input.now, layer, cell, std::nullopt, state.v, config_.lambda_absent,
+            input.robot, std::nullopt, std::nullopt});
     memory_.erase(layer, cell);
     ++report.erased_cells;
   }

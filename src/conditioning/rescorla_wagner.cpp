@@ -9,4 +9,11 @@ Eigen::Vector2d event_position(const Pose2& robot, EventType type, const Conditi
   return robot.p_W + config.event_distance * Eigen::Vector2d(std::cos(direction), std::sin(direction));
 }
 
+Placement place_event(const Event& event, const Pose2& tick_pose, const ConditioningConfig& config,
+                      const Grid& grid) {
+  const Pose2& robot = config.event_pose == EventPose::kTick ? tick_pose : event.robot;
+  const Eigen::Vector2d position = event_position(robot, event.type, config);
+  return {robot, position, grid.cell_of(position)};
+}
+
 }  // namespace groundhog::conditioning

@@ -6,6 +6,7 @@
 #include <groundhog/conditioning/conditioning_unit.h>
 #include <groundhog/conditioning/rescorla_wagner.h>
 #include <groundhog/mission/weekday_runner.h>
+#include <groundhog/planning/taut_path.h>
 
 namespace groundhog::mission {
 namespace {
@@ -54,6 +55,16 @@ std::vector<sim::CalendarWindow> windows_near(const Pose2& dock, const sim::Simu
   return near;
 }
 
+// The planner of the thesis's route driver: every remembered cell is avoided while a way round exists; where
+// none does, a cell's V weighs so much that the way goes through the smallest V (a cell of V = 10 costs as
+// much as 100 of its length of free floor).
+planning::PlannerConfig thesis_driver_config(const RunConfig& c) {
+  planning::PlannerConfig driver = c.planner;
+  driver.forbid_above = c.conditioning.erase_below;  // every remembered cell holds at least this
+  driver.v_weight = 1000.0;
+  return driver;
+}
+
 }  // namespace
 
 const char* errand_status_name(ErrandStatus status) {
@@ -94,6 +105,8 @@ struct WeekdayRunner::Impl : conditioning::UpdateListener {
         near_dock(windows_near(c.missions.dock, c.sim)),
         next_tick(std::ceil(c.start_time)) {
     assert(unit.memory().grid() == c.grid);
+    if (c.missions.route_driver == RouteDriver::kThesis && !c.missions.route.empty())
+      driver_planner.emplace(c.sim.world, planning_bounds(c), c.sim.robot.radius, thesis_driver_config(c));
     unit.set_listener(this);
     start_afresh(c.start_time);
   }
@@ -105,7 +118,7 @@ struct WeekdayRunner::Impl : conditioning::UpdateListener {
     sim.emplace(config.sim, config.seed, calendar, t);
     unit.reset_robot_track();
     follower = planning::PathFollower(config.follower);
-    planner.clear_temporary_obstacles();
+    clear_temporary_obstacles();
     next_tick = std::ceil(t);
     second_events.clear();
     planned_layer = -1;
@@ -132,7 +145,6 @@ struct WeekdayRunner::Impl : conditioning::UpdateListener {
   }
 
   void record_events() {
-    bool contact = false;  // one contact can press two bumpers: both are events, but one reflex
     for (const conditioning::Event& event : sim->events()) {
       switch (event.type) {
         case EventType::kHitLeft:
@@ -141,11 +153,9 @@ struct WeekdayRunner::Impl : conditioning::UpdateListener {
           ++today.bumps;
           ++leg_bumps;
           mark_temporary_obstacle(event);
-          contact = true;
           break;
         case EventType::kDanger:
           ++today.dangers;
-          pushing_on = false;
           mark_temporary_obstacle(event);  // a wheel drop marks the edge as a bump marks an obstacle
           break;
         case EventType::kApproach:
@@ -155,23 +165,21 @@ struct WeekdayRunner::Impl : conditioning::UpdateListener {
           ++today.approached;
           break;
       }
-      if (observer != nullptr) {
-        const Eigen::Vector2d at = conditioning::event_position(event.robot, event.type, config.conditioning);
-        observer->on_event(event, config.grid.cell_of(at));
-      }
       second_events.push_back(event);
-    }
-    if (contact) {
-      ++leg_contacts;
-      pushing_on = leg_contacts <= leg_push_on;
-      if (leg_contacts >= leg_push_on) sim->set_turn_after_bump(true);  // later bumps: the usual reflex
     }
   }
 
+  // Where the bumper closed, from the pose when sensed, as a navigation stack's bumper layer marks it.
   void mark_temporary_obstacle(const conditioning::Event& event) {
-    if (config.planner.bump_radius <= 0.0) return;
-    planner.add_temporary_obstacle(conditioning::event_position(event.robot, event.type, config.conditioning),
-                                   config.planner.bump_radius);
+    planning::GridPlanner& p = planner_in_use();
+    if (p.config().bump_radius <= 0.0) return;
+    p.add_temporary_obstacle(conditioning::event_position(event.robot, event.type, config.conditioning),
+                             p.config().bump_radius);
+  }
+
+  void clear_temporary_obstacles() {
+    planner.clear_temporary_obstacles();
+    if (driver_planner) driver_planner->clear_temporary_obstacles();
   }
 
   // Ticks at every whole second that time has reached.
@@ -181,6 +189,12 @@ struct WeekdayRunner::Impl : conditioning::UpdateListener {
 
   void tick_at(double t) {
     const WeekTime now = calendar.at(t);
+    if (observer != nullptr) {
+      for (const conditioning::Event& event : second_events) {
+        observer->on_event(
+            {event, now, conditioning::place_event(event, sim->pose(), config.conditioning, config.grid)});
+      }
+    }
     if (config.conditioning_enabled) {
       const conditioning::TickReport report = unit.tick({now, sim->pose(), second_events});
       today.off_grid_events += report.off_grid_events;
@@ -195,20 +209,27 @@ struct WeekdayRunner::Impl : conditioning::UpdateListener {
 
   int layer_now() const { return unit.memory().layer_of(sim->now()); }
 
+  // The route's driver plans the route's legs when the scenario has one; the path planner all else.
+  planning::GridPlanner& planner_in_use() {
+    return driving_route && driver_planner ? *driver_planner : planner;
+  }
+
   void refresh_learned_cost() {
     if (!config.conditioning_enabled) return;
     planned_layer = layer_now();
-    planner.set_learned_cost(unit.memory(), planned_layer);
+    planner_in_use().set_learned_cost(unit.memory(), planned_layer);
     learned_dirty = false;
   }
 
   bool plan_to(const Pose2& goal) {
     if (learned_dirty || (config.conditioning_enabled && layer_now() != planned_layer))
       refresh_learned_cost();
-    const planning::PlanResult result = planner.plan(sim->pose().p_W, goal.p_W);
+    planning::GridPlanner& p = planner_in_use();
+    planning::PlanResult result = p.plan(sim->pose().p_W, goal.p_W);
     replan_wanted = false;
     new_layer = false;
     if (!result.ok()) return false;
+    if (&p != &planner) result.path = planning::pull_taut(p, result.path);
     follower.set_path(result.path);
     return true;
   }
@@ -247,12 +268,6 @@ struct WeekdayRunner::Impl : conditioning::UpdateListener {
       // Plan again after a reflex, when V changed on the path or the hour changed; a robot without a path
       // tries again every second.
       const bool reflex_over = sim->take_reflex_finished();
-      if (reflex_over && pushing_on && has_path) {
-        pushing_on = false;
-        replan_wanted = false;  // as the thesis's driver did: on along the same path after backing off (a new
-                                // hour's layer is still planned for)
-        continue;
-      }
       if (reflex_over ||
           (!sim->reflex_active() && (replan_wanted || new_layer || (!has_path && next_tick != second)))) {
         if (has_path) {
@@ -333,8 +348,7 @@ struct WeekdayRunner::Impl : conditioning::UpdateListener {
   }
 
   // One trip: there and, for an errand, back to the dock. A robot that cannot get home is carried there.
-  void run_trip(const std::string& place, const Pose2& goal, bool and_back, const std::string& trigger,
-                int push_on = 0) {
+  void run_trip(const std::string& place, const Pose2& goal, bool and_back, const std::string& trigger) {
     ErrandRecord record;
     record.day = calendar.at(sim->time()).day;
     record.place = place;
@@ -342,15 +356,10 @@ struct WeekdayRunner::Impl : conditioning::UpdateListener {
     record.shortest = shortest(sim->pose(), goal) + (and_back ? shortest(goal, config.missions.dock) : 0.0);
     leg_distance = 0.0;
     leg_bumps = 0;
-    leg_contacts = 0;
     leg_replans = 0;
-    leg_push_on = push_on;
-    pushing_on = false;
-    sim->set_turn_after_bump(push_on == 0);
     const double deadline = sim->time() + config.missions.errand_timeout;
-    planner.clear_temporary_obstacles();  // what was bumped into on earlier trips may have gone
+    clear_temporary_obstacles();  // what was bumped into on earlier trips may have gone
     Leg leg = drive_to(goal, deadline);
-    sim->set_turn_after_bump(true);
     if (leg == Leg::kArrived && !trigger.empty()) sim->world().fire_trigger(trigger);
     if (leg == Leg::kArrived && and_back) leg = drive_to(config.missions.dock, deadline);
     if (leg == Leg::kInterrupted) return;
@@ -390,10 +399,14 @@ struct WeekdayRunner::Impl : conditioning::UpdateListener {
     const MissionConfig& m = config.missions;
     if (!m.route.empty() && midnight + m.route_start >= sim->time()) {
       wait_until(midnight + m.route_start);
+      driving_route = true;
+      learned_dirty = true;  // the driver's planner takes the hour's V afresh
       for (const RouteStep& step : m.route) {
         if (interrupted) break;
-        run_trip(step.place, step.goal, false, step.trigger, step.push_on);
+        run_trip(step.place, step.goal, false, step.trigger);
       }
+      driving_route = false;
+      learned_dirty = true;
     }
     for (const Errand& errand : m.errands) {
       if (interrupted) break;
@@ -432,6 +445,8 @@ struct WeekdayRunner::Impl : conditioning::UpdateListener {
   std::optional<sim::Simulation> sim;
   conditioning::ConditioningUnit unit;
   planning::GridPlanner planner;
+  std::optional<planning::GridPlanner> driver_planner;  // the thesis's route driver's, when it drives
+  bool driving_route = false;                           // a route leg is being driven
   planning::PathFollower follower;
   std::vector<sim::CalendarWindow> near_dock;
   RunObserver* observer = nullptr;
@@ -448,10 +463,7 @@ struct WeekdayRunner::Impl : conditioning::UpdateListener {
   Eigen::Vector2d last_position;
   double leg_distance = 0.0;
   int leg_bumps = 0;
-  int leg_contacts = 0;  // steps of the leg in which a bumper closed
   int leg_replans = 0;
-  int leg_push_on = 0;      // the leg's first bumps after which the robot drives on along its path
-  bool pushing_on = false;  // the running reflex is one of those
   DayStats today;
   DayStats totals;
   std::vector<DayStats> days;

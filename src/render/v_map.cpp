@@ -380,10 +380,9 @@ void draw_world(cv::Mat& plot, const VMapScene& scene, const ViewTransform& loca
                   detail::kShift);
   }
   const double marker = marker_radius(local.pixels_per_metre());
-  for (const conditioning::Event& event : scene.events) {
+  for (const EventMarker& event : scene.events) {
     const EventStyle& look = kEventStyles[conditioning::index_of(event.type)];
-    const Eigen::Vector2d p_W = conditioning::event_position(event.robot, event.type, scene.conditioning);
-    detail::draw_marker(plot, local.to_pixel(p_W), look.shape, marker, look.fill, kMarkerEdge);
+    detail::draw_marker(plot, local.to_pixel(event.p_W), look.shape, marker, look.fill, kMarkerEdge);
   }
   if (scene.robot) {
     draw_robot(plot, local.to_pixel(scene.robot->p_W), scene.robot->theta,

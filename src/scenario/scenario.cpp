@@ -425,6 +425,10 @@ class Reader {
     }
     if (auto route = node.optional("route")) {
       if (auto start = route->optional("start")) m.route_start = start->as_time_of_day();
+      if (auto driver = route->optional("driver")) {
+        m.route_driver = driver->as_choice<mission::RouteDriver>(
+            {{"planner", mission::RouteDriver::kPlanner}, {"thesis", mission::RouteDriver::kThesis}});
+      }
       for (const StrictNode& step : (*route)["steps"].items(1, 10'000)) {
         mission::RouteStep r;
         const StrictNode to = step["to"];
@@ -434,7 +438,6 @@ class Reader {
         if (!r.trigger.empty() && r.trigger != "back_at_start") {
           step["trigger"].fail("unknown trigger '" + r.trigger + "' (known: back_at_start)");
         }
-        if (auto push_on = step.optional("push_on")) r.push_on = static_cast<int>(push_on->as_int(0, 100));
         step.finish();
         m.route.push_back(std::move(r));
       }
@@ -473,12 +476,8 @@ class Reader {
 
   static PictureConfig read_pictures(const StrictNode& node, int days) {
     PictureConfig c;
-    if (auto vmaps = node.optional("vmaps")) {
-      const std::string when = vmaps->as_string();
-      if (when != "end_of_day" && when != "none")
-        vmaps->fail("must be end_of_day or none, not '" + when + "'");
-      c.vmaps_end_of_day = when == "end_of_day";
-    }
+    if (auto vmaps = node.optional("vmaps"))
+      c.vmaps_end_of_day = vmaps->as_choice<bool>({{"end_of_day", true}, {"none", false}});
     if (auto hours = node.optional("hours")) {
       for (const StrictNode& hour : hours->items(1, kHoursPerDay))
         c.hours.push_back(static_cast<int>(hour.as_int(0, 23)));
@@ -502,6 +501,7 @@ class Reader {
     c.v_weight = node.get_in("v_weight", c.v_weight, 0.0, 1000.0);
     c.forbid_above = node.get_in("forbid_above", c.forbid_above, 0.0, 1000.0);
     c.bump_radius = node.get_in("bump_radius", c.bump_radius, 0.0, 10.0);
+    c.spread_learned = node.get("spread_learned", c.spread_learned);
     node.finish();
     return c;
   }
@@ -539,14 +539,13 @@ class Reader {
     if (auto max = node.optional("max_entries_per_type"))
       c.max_entries_per_type = static_cast<int>(max->as_int(1, 2));
     if (auto keying = node.optional("keying")) {
-      const std::string k = keying->as_string();
-      if (k == "hour_of_day") {
-        c.keying = conditioning::LayerKeying::kHourOfDay;
-      } else if (k == "weekday_hour") {
-        c.keying = conditioning::LayerKeying::kWeekdayHour;
-      } else {
-        keying->fail("must be hour_of_day or weekday_hour, not '" + k + "'");
-      }
+      c.keying = keying->as_choice<conditioning::LayerKeying>(
+          {{"hour_of_day", conditioning::LayerKeying::kHourOfDay},
+           {"weekday_hour", conditioning::LayerKeying::kWeekdayHour}});
+    }
+    if (auto pose = node.optional("event_pose")) {
+      c.event_pose = pose->as_choice<conditioning::EventPose>(
+          {{"tick", conditioning::EventPose::kTick}, {"sensed", conditioning::EventPose::kSensed}});
     }
     const std::string problem = conditioning::find_problem(c);
     if (!problem.empty()) node.fail(problem);

@@ -39,7 +39,7 @@ void Reflexes::react(std::span<const conditioning::Event> events, const Pose2& p
   phase_start_ = pose;
   started_at_ = t;
   back_off_ = danger ? config_.danger_back_off_distance : config_.back_off_distance;
-  turn_ = danger || !turn_after_bump_ ? 0.0 : turn;
+  turn_ = danger ? 0.0 : turn;
 }
 
 DriveCommand Reflexes::command(const DriveCommand& wanted, const Pose2& pose, double t,

@@ -12,6 +12,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <groundhog/io/text_format.h>
+
 #include "support/output_files.h"
 
 namespace {
@@ -152,53 +154,61 @@ TEST(Cli, TwoDayRunObeysTheRule) {
   const std::map<std::string, double> beta = {{"hit_left", 0.3}, {"hit_front", 0.3},  {"hit_right", 0.3},
                                               {"approach", 0.3}, {"approached", 0.3}, {"danger", 0.4}};
   const std::map<std::string, double> angle = {{"hit_left", 45.0}, {"hit_right", -45.0}};
-  // events.csv: the event's position from the robot's pose at the event (eq. 4.2), and its cell.
-  std::set<std::string> event_positions;
-  for (const auto& row : read_csv(out / "events.csv")) {
-    SCOPED_TRACE(row.at("clock") + " " + row.at("event"));
-    const double theta_deg = std::stod(row.at("robot_theta_deg")) +
-                             (angle.count(row.at("event")) ? angle.at(row.at("event")) : 0.0);
-    const double theta = theta_deg * std::numbers::pi / 180.0;
-    EXPECT_NEAR(std::stod(row.at("event_x")), std::stod(row.at("robot_x")) + 0.25 * std::cos(theta), 2e-3);
-    EXPECT_NEAR(std::stod(row.at("event_y")), std::stod(row.at("robot_y")) + 0.25 * std::sin(theta), 2e-3);
-    if (!row.at("cell_x").empty()) {
-      EXPECT_EQ(std::stoi(row.at("cell_x")),
-                static_cast<int>(std::floor(std::stod(row.at("event_x")) / 0.4)));
-      EXPECT_EQ(std::stoi(row.at("cell_y")),
-                static_cast<int>(std::floor(std::stod(row.at("event_y")) / 0.4)));
-    }
-    event_positions.insert(row.at("event") + " " + row.at("event_x") + " " + row.at("event_y"));
-  }
 
-  // updates.csv: each increase is beta (100 - V) for an event of events.csv, each decrease V beta, each erase
-  // forgets a cell below 10.
+  // updates.csv: each increase is beta (100 - V) at eq. 4.2's point from the row's own pose, in that point's
+  // cell; each decrease is V beta; each erase forgets a cell below 10, once per cell and tick.
   const auto updates = read_csv(out / "updates.csv");
   ASSERT_GT(updates.size(), 10u);
   int increases = 0;
+  std::set<std::string> increased;  // "tick event x y", to find each event of events.csv
+  std::set<std::string> erased;
   for (const auto& row : updates) {
     SCOPED_TRACE(row.at("clock") + " " + row.at("kind") + " " + row.at("event"));
     const double before = std::stod(row.at("v_before"));
     const double after = std::stod(row.at("v_after"));
-    const double b = beta.at(row.at("event"));
     if (row.at("kind") == "increase") {
       ++increases;
+      const double b = beta.at(row.at("event"));
       EXPECT_NEAR(after, before + b * (100.0 - before), 2e-6);
-      EXPECT_EQ(event_positions.count(row.at("event") + " " + row.at("event_x") + " " + row.at("event_y")),
-                1u);
-      EXPECT_EQ(std::stoi(row.at("cell_x")),
-                static_cast<int>(std::floor(std::stod(row.at("event_x")) / 0.4)));
-      EXPECT_EQ(std::stoi(row.at("cell_y")),
-                static_cast<int>(std::floor(std::stod(row.at("event_y")) / 0.4)));
+      const double theta_deg = std::stod(row.at("robot_theta_deg")) +
+                               (angle.count(row.at("event")) ? angle.at(row.at("event")) : 0.0);
+      const double theta = theta_deg * std::numbers::pi / 180.0;
+      const double x = std::stod(row.at("event_x"));
+      const double y = std::stod(row.at("event_y"));
+      EXPECT_NEAR(x, std::stod(row.at("robot_x")) + 0.25 * std::cos(theta), 1e-9);
+      EXPECT_NEAR(y, std::stod(row.at("robot_y")) + 0.25 * std::sin(theta), 1e-9);
+      EXPECT_EQ(std::stoi(row.at("cell_x")), static_cast<int>(std::floor(x / 0.4)));
+      EXPECT_EQ(std::stoi(row.at("cell_y")), static_cast<int>(std::floor(y / 0.4)));
+      // Sensed during the second the tick read, up to the tick itself: "10:00:05.250" for 10:00:06.
+      const std::string sensed = row.at("sensed_clock");
+      ASSERT_EQ(sensed.size(), 12u);
+      EXPECT_LE(sensed, row.at("clock") + ".000");
+      increased.insert(row.at("clock") + " " + row.at("event") + " " + groundhog::io::format_fixed(x, 4) +
+                       " " + groundhog::io::format_fixed(y, 4));
     } else if (row.at("kind") == "decrease") {
-      EXPECT_NEAR(after, before * (1.0 - b), 2e-6);
+      EXPECT_NEAR(after, before * (1.0 - beta.at(row.at("event"))), 2e-6);
       EXPECT_TRUE(row.at("event_x").empty());
+      EXPECT_TRUE(row.at("sensed_clock").empty());
     } else {
       EXPECT_EQ(row.at("kind"), "erase");
+      EXPECT_TRUE(row.at("event").empty());  // it forgets every entry of the cell and layer
       EXPECT_LT(before, 10.0);
       EXPECT_EQ(after, 0.0);
+      const std::string key = row.at("clock") + " " + row.at("cell_x") + " " + row.at("cell_y");
+      EXPECT_TRUE(erased.insert(key).second) << "a second erase row for " << key;
     }
   }
   EXPECT_GT(increases, 0);
+
+  // events.csv: every event, read by the tick that placed it where updates.csv raised V.
+  const auto events = read_csv(out / "events.csv");
+  EXPECT_EQ(static_cast<int>(events.size()), increases);  // every event of the corridor lies on the grid
+  for (const auto& row : events) {
+    SCOPED_TRACE(row.at("clock") + " " + row.at("event"));
+    EXPECT_EQ(increased.count(row.at("tick_clock") + " " + row.at("event") + " " + row.at("event_x") + " " +
+                              row.at("event_y")),
+              1u);
+  }
 }
 
 // A run continued from its own memory starts from what it learned.

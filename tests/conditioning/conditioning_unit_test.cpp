@@ -202,6 +202,85 @@ TEST_F(ConditioningUnitTest, UpdatesCarryTheirContext) {
   ASSERT_TRUE(u.event_position.has_value());
   EXPECT_NEAR(u.event_position->y(), 1.25, 1e-12);
   EXPECT_EQ(u.robot.p_W, below_.p_W);
+  ASSERT_TRUE(u.sensed.has_value());
+  EXPECT_DOUBLE_EQ(u.sensed->second_of_day, 12 * kSecondsPerHour + 7);
+}
+
+// By default (the thesis's rule) an event is placed from the robot's pose at the tick that reads it: a front
+// hit sensed in cell (2, 2) facing north, read after the robot backed off into cell (2, 1), raises (2, 2).
+TEST_F(ConditioningUnitTest, EventPlacedFromTheTicksPose) {
+  const Event hit{EventType::kHitFront, below_, at(Weekday::kMonday, 12, 6.25)};
+  const Pose2 backed_off(1.0, 0.75, deg_to_rad(90.0));
+  unit_.tick({at(Weekday::kMonday, 12, 7), backed_off, std::span(&hit, 1)});
+  EXPECT_DOUBLE_EQ(v({2, 2}), 30.0);
+  EXPECT_EQ(v(hit_cell_), 0.0);
+  ASSERT_EQ(listener_.updates.size(), 1u);
+  EXPECT_EQ(listener_.updates[0].robot.p_W, backed_off.p_W);  // the pose eq. 4.2 was applied to
+  EXPECT_NEAR(listener_.updates[0].event_position->y(), 1.0, 1e-12);
+  EXPECT_DOUBLE_EQ(listener_.updates[0].sensed->second_of_day, 12 * kSecondsPerHour + 6.25);
+}
+
+// With event_pose: sensed the same event is placed from the pose when it was sensed.
+TEST(ConditioningUnit, EventPlacedFromTheSensedPoseWhenAsked) {
+  ConditioningConfig config;
+  config.event_pose = EventPose::kSensed;
+  ConditioningUnit unit(config, Memory(Grid({0.0, 0.0}, 0.4, 10, 10), LayerKeying::kHourOfDay));
+  RecordingListener listener;
+  unit.set_listener(&listener);
+  const Pose2 sensed(1.0, 1.0, deg_to_rad(90.0));
+  const Event hit{EventType::kHitFront, sensed, at(Weekday::kMonday, 12, 6.25)};
+  unit.tick({at(Weekday::kMonday, 12, 7), Pose2(1.0, 0.75, deg_to_rad(90.0)), std::span(&hit, 1)});
+  EXPECT_DOUBLE_EQ(unit.memory().v(12, {2, 3}), 30.0);
+  ASSERT_EQ(listener.updates.size(), 1u);
+  EXPECT_EQ(listener.updates[0].robot.p_W, sensed.p_W);
+}
+
+// A robot standing in a remembered cell across an hour's end gets one decrease, in the new hour's layer:
+// the tick at 10:59:59 lowers nothing in layer 10, the tick at 11:00:00 lowers layer 11 once.
+TEST_F(ConditioningUnitTest, StandingAcrossTheHourLowersOnlyTheNewLayer) {
+  Memory memory(Grid({0.0, 0.0}, 0.4, 10, 10), LayerKeying::kHourOfDay);
+  for (int layer : {10, 11}) {
+    CellState& cell = memory.touch(layer, hit_cell_);
+    cell.v = 30.0;
+    cell.add_entry(EventType::kHitFront);
+  }
+  ConditioningUnit unit(ConditioningConfig{}, std::move(memory));
+  RecordingListener listener;
+  unit.set_listener(&listener);
+  unit.tick({at(Weekday::kMonday, 10, 3598), in_hit_cell_, {}});  // entering: layer 10 30 -> 21
+  listener.updates.clear();
+  unit.tick({at(Weekday::kMonday, 10, 3599), in_hit_cell_, {}});
+  EXPECT_TRUE(listener.updates.empty());
+  unit.tick({at(Weekday::kMonday, 11, 0), in_hit_cell_, {}});
+  ASSERT_EQ(listener.updates.size(), 1u);
+  EXPECT_EQ(listener.updates[0].kind, UpdateKind::kDecrease);
+  EXPECT_EQ(listener.updates[0].layer, 11);
+  EXPECT_DOUBLE_EQ(unit.memory().v(10, hit_cell_), 21.0);
+  EXPECT_DOUBLE_EQ(unit.memory().v(11, hit_cell_), 21.0);
+}
+
+// An event sensed at 10:59:59.6 is read by the tick of 11:00:00 and raises the 11 layer, the tick's hour
+// (docs/conditioning.md).
+TEST_F(ConditioningUnitTest, EventSensedBeforeTheHourLandsInTheTicksHour) {
+  const Event hit{EventType::kHitFront, below_, at(Weekday::kMonday, 10, 3599.6)};
+  unit_.tick({at(Weekday::kMonday, 11, 0), below_, std::span(&hit, 1)});
+  EXPECT_DOUBLE_EQ(unit_.memory().v(11, hit_cell_), 30.0);
+  EXPECT_EQ(unit_.memory().v(10, hit_cell_), 0.0);
+}
+
+// An erase is one update for the cell and layer, with no event: it forgets every stored entry at once.
+TEST_F(ConditioningUnitTest, EraseIsOneUpdatePerCell) {
+  tick(at(Weekday::kMonday, 12, 0), below_, {EventType::kHitFront, EventType::kHitFront});  // 51, 2 entries
+  tick(at(Weekday::kMonday, 12, 1), in_hit_cell_);                                          // 24.99
+  tick(at(Weekday::kMonday, 12, 2), below_);
+  tick(at(Weekday::kMonday, 12, 3), in_hit_cell_);  // 12.2451
+  tick(at(Weekday::kMonday, 12, 4), below_);
+  listener_.updates.clear();
+  tick(at(Weekday::kMonday, 12, 5), in_hit_cell_);  // 8.57, 6.00: erased
+  ASSERT_EQ(listener_.updates.size(), 3u);
+  EXPECT_EQ(listener_.updates[2].kind, UpdateKind::kErase);
+  EXPECT_FALSE(listener_.updates[2].event.has_value());
+  EXPECT_EQ(unit_.memory().find(12, hit_cell_), nullptr);
 }
 
 }  // namespace

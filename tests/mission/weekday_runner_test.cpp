@@ -17,10 +17,7 @@ const fs::path kScenarios = fs::path(GROUNDHOG_SOURCE_DIR) / "scenarios";
 class Recorder : public RunObserver {
  public:
   void on_update(const conditioning::Update& u) override { updates.push_back(u); }
-  void on_event(const conditioning::Event& e, const std::optional<conditioning::CellIndex>& cell) override {
-    events.push_back(e);
-    event_cells.push_back(cell);
-  }
+  void on_event(const PlacedEvent& e) override { events.push_back(e); }
   void on_errand(const ErrandRecord& r) override { errands.push_back(r); }
   void on_progress(double t, const DayStats&) override {
     if (runner != nullptr) track.emplace_back(t, runner->simulation().true_pose().p_W);
@@ -28,8 +25,7 @@ class Recorder : public RunObserver {
   const WeekdayRunner* runner = nullptr;
   std::vector<std::pair<double, Eigen::Vector2d>> track;  // the robot's position every simulated second
   std::vector<conditioning::Update> updates;
-  std::vector<conditioning::Event> events;
-  std::vector<std::optional<conditioning::CellIndex>> event_cells;
+  std::vector<PlacedEvent> events;
   std::vector<ErrandRecord> errands;
 };
 
@@ -104,31 +100,29 @@ TEST(WeekdayRunner, SkippingAheadMatchesSteppingThrough) {
   }
 }
 
-// A route leg with push_on drives on after its first bump and meets the box again in the same cell; the
-// same leg without it plans round the bump and meets it once.
-TEST(WeekdayRunner, PushOnMeetsTheObstacleAgain) {
-  const auto leg_hits = [](int push_on) {
-    scenario::Scenario s = scenario::load_scenario(kScenarios / "corridor.yaml");
-    s.missions.route.resize(2);  // steps 1 to 4
-    s.missions.route[1].push_on = push_on;
-    WeekdayRunner runner(scenario::run_config(s));
+// The thesis's driver keeps out of a remembered cell of the hour when a way round it exists: with V in the
+// cell where the corridor's first leg met the box, the same leg does not meet it there again.
+TEST(WeekdayRunner, ThesisDriverKeepsOutOfRememberedCells) {
+  scenario::Scenario s = scenario::load_scenario(kScenarios / "corridor.yaml");
+  ASSERT_EQ(s.missions.route_driver, RouteDriver::kThesis);
+  s.missions.route.resize(1);  // steps 1-2
+  const auto first_leg = [&](std::optional<conditioning::Memory> memory) {
+    WeekdayRunner runner(scenario::run_config(s), std::move(memory));
     Recorder recorder;
+    recorder.runner = &runner;
     runner.set_observer(&recorder);
     runner.run();
-    std::vector<conditioning::CellIndex> cells;
-    const ErrandRecord& leg = recorder.errands.at(1);
-    for (const conditioning::Update& u : recorder.updates) {
-      const double t = WorkCalendar::start_of_day(u.time.day) + u.time.second_of_day;
-      if (u.kind == conditioning::UpdateKind::kIncrease && t >= leg.start && t <= leg.end)
-        cells.push_back(u.cell);
-    }
-    EXPECT_EQ(static_cast<int>(cells.size()), leg.bumps);
-    return cells;
+    return recorder;
   };
-  const std::vector<conditioning::CellIndex> pushed = leg_hits(1);
-  ASSERT_EQ(pushed.size(), 2u);
-  EXPECT_TRUE(pushed[0] == pushed[1]);
-  EXPECT_EQ(leg_hits(0).size(), 1u);
+  const Recorder fresh = first_leg(std::nullopt);
+  ASSERT_FALSE(fresh.updates.empty());
+  const conditioning::CellIndex hit = fresh.updates.front().cell;
+  conditioning::Memory memory(s.grid, s.conditioning.keying);
+  memory.touch(memory.layer_of(Weekday::kMonday, 10), hit).v = 30.0;
+  const Recorder remembered = first_leg(std::move(memory));
+  for (const conditioning::Update& u : remembered.updates)
+    EXPECT_FALSE(u.kind == conditioning::UpdateKind::kIncrease && u.cell == hit);
+  EXPECT_EQ(remembered.errands.at(0).status, ErrandStatus::kDone);
 }
 
 // With conditioning off nothing is learned, but events are still sensed.

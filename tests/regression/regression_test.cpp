@@ -1,10 +1,14 @@
 // The thesis's experiments and the office week, run through the groundhog command, checked against what
 // they must show (docs/experiments.md), with the corridor's memory and updates pinned by golden copies.
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <numbers>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <unistd.h>
@@ -64,15 +68,20 @@ std::vector<Row> hits_in_leg(const std::vector<Row>& updates, const std::vector<
   return hits;
 }
 
+struct Cell {
+  int x = 0;
+  int y = 0;
+  friend bool operator==(const Cell&, const Cell&) = default;
+};
+
 // The cell (0.4 m, origin (0, 0)) of a point of Table 5.2.
-std::pair<int, int> cell_of(double x, double y) {
+Cell cell_of(double x, double y) {
   return {static_cast<int>(std::floor(x / 0.4)), static_cast<int>(std::floor(y / 0.4))};
 }
 
-bool within_one_cell(const Row& u, double x, double y) {
-  const auto [cx, cy] = cell_of(x, y);
-  return std::abs(std::stoi(u.at("cell_x")) - cx) <= 1 && std::abs(std::stoi(u.at("cell_y")) - cy) <= 1;
-}
+Cell cell_of(const Row& u) { return {std::stoi(u.at("cell_x")), std::stoi(u.at("cell_y"))}; }
+
+bool within_one(const Cell& a, const Cell& b) { return std::abs(a.x - b.x) <= 1 && std::abs(a.y - b.y) <= 1; }
 
 class Corridor : public ::testing::Test {
  protected:
@@ -85,56 +94,119 @@ class Corridor : public ::testing::Test {
 };
 fs::path* Corridor::out_ = nullptr;
 
-// Table 5.2, trials 1 and 2: V rises within one cell of each listed centre, with the bumper the table
-// names where the geometry allows (steps 5 and 7 meet the box's corner with the front bumper; see
-// docs/experiments.md).
-TEST_F(Corridor, RisesWhereTable52Says) {
+// Table 5.2 step by step: the thesis's cell and bumper, and what the corridor does here, first hit of each
+// step's leg. Where the two differ the difference is known and explained in docs/experiments.md; a change
+// of either shows here.
+struct Step {
+  int step;                  // the thesis's step; its leg is (step + 1) / 2
+  double x, y;               // the thesis's cell centre
+  const char* bumper;        // the thesis's bumper
+  std::optional<Cell> cell;  // here; empty: no hit in the leg
+  const char* here_bumper;   // here; "" when there is no hit
+  int hits;                  // hits here in the leg
+};
+const Step kTable52[] = {
+    {1, 1.40, 1.80, "hit_left", Cell{4, 5}, "hit_front", 4},
+    {3, 1.80, 2.20, "hit_right", std::nullopt, "", 0},
+    {5, 2.60, 1.80, "hit_right", Cell{5, 5}, "hit_right", 1},
+    {7, 2.60, 2.20, "hit_left", Cell{6, 6}, "hit_left", 2},
+    {9, 2.20, 1.80, "hit_front", Cell{4, 5}, "hit_front", 2},
+};
+
+// What docs/experiments.md claims of the match: cells exact, cells within one, bumpers as the table.
+constexpr int kClaimedExact = 0;
+constexpr int kClaimedWithinOne = 4;
+constexpr int kClaimedBumpers = 3;
+
+TEST_F(Corridor, EachStepOfTable52AsDocumented) {
   const auto updates = read_csv(*out_ / "updates.csv");
   const auto legs = read_csv(*out_ / "errands.csv");
   ASSERT_EQ(legs.size(), 6u);
-  const struct {
-    std::size_t leg;  // leg 1 is steps 1-2, leg 2 steps 3-4, ...
-    double x, y;
-    const char* bumper;
-  } table[] = {{1, 1.40, 1.80, "hit_left"},
-               {2, 1.80, 2.20, "hit_right"},
-               {3, 2.60, 1.80, nullptr},
-               {4, 2.60, 2.20, nullptr}};
-  for (const auto& entry : table) {
-    SCOPED_TRACE("leg " + std::to_string(entry.leg));
-    const std::vector<Row> hits = hits_in_leg(updates, legs, entry.leg);
-    bool found = false;
-    for (const Row& u : hits) {
-      found = found || (within_one_cell(u, entry.x, entry.y) &&
-                        (entry.bumper == nullptr || u.at("event") == entry.bumper));
-    }
-    EXPECT_TRUE(found) << hits.size() << " hits in the leg";
+  for (const Step& s : kTable52) {
+    SCOPED_TRACE("step " + std::to_string(s.step));
+    const std::vector<Row> hits = hits_in_leg(updates, legs, static_cast<std::size_t>(s.step + 1) / 2);
+    EXPECT_EQ(static_cast<int>(hits.size()), s.hits);
+    if (!s.cell) continue;
+    ASSERT_FALSE(hits.empty());
+    EXPECT_EQ(cell_of(hits.front()), *s.cell);
+    EXPECT_EQ(hits.front().at("event"), s.here_bumper);
   }
 }
 
-// Fig 5.9: step 3 hits one cell twice with the right bumper (30, then 51), and the first pass through it
-// afterwards lowers V once per stored entry, to 51 x 0.7 x 0.7 = 24.99.
-TEST_F(Corridor, StepThreeCellRisesTo51AndFallsTo2499) {
+// How a corridor run's first hit of each step matches Table 5.2.
+struct Match {
+  int exact = 0;
+  int within_one = 0;
+  int bumpers = 0;
+  int hits = 0;  // in the whole route
+};
+
+Match match_table52(const fs::path& out) {
+  const auto updates = read_csv(out / "updates.csv");
+  const auto legs = read_csv(out / "errands.csv");
+  Match m;
+  for (const Row& leg : legs) m.hits += std::stoi(leg.at("bumps"));
+  for (const Step& s : kTable52) {
+    const std::vector<Row> hits = hits_in_leg(updates, legs, static_cast<std::size_t>(s.step + 1) / 2);
+    if (hits.empty()) continue;
+    const Cell thesis = cell_of(s.x, s.y);
+    m.exact += cell_of(hits.front()) == thesis ? 1 : 0;
+    m.within_one += within_one(cell_of(hits.front()), thesis) ? 1 : 0;
+    m.bumpers += hits.front().at("event") == s.bumper ? 1 : 0;
+  }
+  std::printf("Table 5.2: %d of 5 cells exact, %d within one cell, %d of 5 bumpers; %d hits\n", m.exact,
+              m.within_one, m.bumpers, m.hits);
+  return m;
+}
+
+// The match counts, reported, and no fewer than the docs claim.
+TEST_F(Corridor, MatchesTable52AsOftenAsClaimed) {
+  const Match m = match_table52(*out_);
+  RecordProperty("exact", m.exact);
+  RecordProperty("within_one", m.within_one);
+  RecordProperty("bumpers", m.bumpers);
+  EXPECT_GE(m.exact, kClaimedExact);
+  EXPECT_GE(m.within_one, kClaimedWithinOne);
+  EXPECT_GE(m.bumpers, kClaimedBumpers);
+  EXPECT_EQ(m.hits, 9);
+}
+
+// Placing events from the pose when sensed (the option) matches as often, with twice the hits.
+TEST(CorridorSensedPose, MatchesAsOftenWithMoreHits) {
+  const fs::path out = run("corridor.yaml", "corridor_sensed", "--set conditioning.event_pose=sensed");
+  const RemovedIfPassed cleanup{out};
+  const Match m = match_table52(out);
+  EXPECT_EQ(m.exact, 0);
+  EXPECT_EQ(m.within_one, 4);
+  EXPECT_EQ(m.bumpers, 3);
+  EXPECT_EQ(m.hits, 18);
+}
+
+// Fig 5.9: a cell met twice (30, then 51, two stored entries) falls to 24.99 on the next pass, one decrease
+// per stored entry in one tick, 51 x 0.7 x 0.7, and to 12.25 on the pass after. Here the cell is step 1's,
+// and the first pass comes as the robot goes round the box in the same leg (docs/experiments.md).
+TEST_F(Corridor, TwiceHitCellFallsTo2499InOnePass) {
   const auto updates = read_csv(*out_ / "updates.csv");
   const auto legs = read_csv(*out_ / "errands.csv");
-  const std::vector<Row> hits = hits_in_leg(updates, legs, 2);
-  ASSERT_EQ(hits.size(), 2u);
-  const std::string cx = hits[0].at("cell_x");
-  const std::string cy = hits[0].at("cell_y");
-  for (const Row& hit : hits) {
-    EXPECT_EQ(hit.at("event"), "hit_right");
-    EXPECT_EQ(hit.at("cell_x"), cx);
-    EXPECT_EQ(hit.at("cell_y"), cy);
-  }
-  EXPECT_NEAR(std::stod(hits[1].at("v_after")), 51.0, 1e-4);
+  const std::vector<Row> hits = hits_in_leg(updates, legs, 1);
+  const auto twice = std::find_if(hits.begin(), hits.end(), [](const Row& u) {
+    return std::abs(std::stod(u.at("v_after")) - 51.0) < 1e-4;
+  });
+  ASSERT_NE(twice, hits.end());
+  const Cell cell = cell_of(*twice);
   std::vector<Row> after;
   for (const Row& u : updates) {
-    if (u.at("kind") != "increase" && u.at("cell_x") == cx && u.at("cell_y") == cy) after.push_back(u);
+    if (u.at("kind") == "decrease" && cell_of(u) == cell &&
+        seconds(u.at("clock")) > seconds(twice->at("clock")))
+      after.push_back(u);
   }
-  ASSERT_GE(after.size(), 2u);
+  ASSERT_GE(after.size(), 4u);
   EXPECT_EQ(after[0].at("clock"), after[1].at("clock"));  // one pass
   EXPECT_NEAR(std::stod(after[0].at("v_after")), 35.7, 1e-4);
   EXPECT_NEAR(std::stod(after[1].at("v_after")), 24.99, 1e-4);
+  EXPECT_LE(seconds(after[0].at("clock")), seconds(legs.at(0).at("end")));  // still in steps 1-2
+  EXPECT_EQ(after[2].at("clock"), after[3].at("clock"));                    // the next pass
+  EXPECT_NEAR(std::stod(after[3].at("v_after")), 12.2451, 1e-4);
 }
 
 // The corridor's final memory and every update are exactly the golden ones (tools/update-goldens.sh).
@@ -143,7 +215,41 @@ TEST_F(Corridor, MatchesTheGoldens) {
   EXPECT_EQ(slurp(*out_ / "updates.csv"), slurp(kGolden / "corridor" / "updates.csv"));
 }
 
+// Every increase of a shipped scenario re-derives from its own row: eq. 4.2 from robot_x, robot_y,
+// robot_theta_deg (the tick's pose) gives event_x, event_y, and that point's cell is the row's.
+class EveryIncrease : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(EveryIncrease, RederivesFromItsOwnColumns) {
+  const fs::path out = run(GetParam(), std::string("rederive_") + fs::path(GetParam()).stem().string());
+  const RemovedIfPassed cleanup{out};
+  const groundhog::testing::GridLine grid = groundhog::testing::read_grid_line(out / "memory.txt");
+  ASSERT_GT(grid.cell_size, 0.0);
+  const std::map<std::string, double> angle = {{"hit_left", 45.0}, {"hit_right", -45.0}};
+  int increases = 0;
+  for (const Row& u : read_csv(out / "updates.csv")) {
+    if (u.at("kind") != "increase") continue;
+    ++increases;
+    SCOPED_TRACE(u.at("weekday") + " " + u.at("clock") + " " + u.at("event"));
+    const double theta =
+        (std::stod(u.at("robot_theta_deg")) + (angle.count(u.at("event")) ? angle.at(u.at("event")) : 0.0)) *
+        std::numbers::pi / 180.0;
+    const double x = std::stod(u.at("event_x"));
+    const double y = std::stod(u.at("event_y"));
+    EXPECT_NEAR(x, std::stod(u.at("robot_x")) + 0.25 * std::cos(theta), 1e-9);
+    EXPECT_NEAR(y, std::stod(u.at("robot_y")) + 0.25 * std::sin(theta), 1e-9);
+    EXPECT_EQ(std::stoi(u.at("cell_x")), static_cast<int>(std::floor((x - grid.origin_x) / grid.cell_size)));
+    EXPECT_EQ(std::stoi(u.at("cell_y")), static_cast<int>(std::floor((y - grid.origin_y) / grid.cell_size)));
+  }
+  EXPECT_GT(increases, 0);
+}
+
+INSTANTIATE_TEST_SUITE_P(ShippedScenarios, EveryIncrease,
+                         ::testing::Values("corridor.yaml", "experiment1.yaml", "office_week.yaml"),
+                         [](const auto& param_info) { return fs::path(param_info.param).stem().string(); });
+
 // Experiment 1: trial 1 meets nothing, trial 2 hits the foot and still arrives, trial 3 does not hit it.
+// With the thesis's rule the body clips the foot from the cells beside the remembered one, seven hits in
+// trial 2; with the cost spread over the robot's radius (an option), one.
 TEST(Experiment1, ThreeTrials) {
   const fs::path out = run("experiment1.yaml", "experiment1");
   const RemovedIfPassed cleanup{out};
@@ -151,36 +257,87 @@ TEST(Experiment1, ThreeTrials) {
   ASSERT_EQ(legs.size(), 5u);
   for (const Row& leg : legs) EXPECT_EQ(leg.at("status"), "done");
   EXPECT_EQ(legs[0].at("bumps"), "0");
-  EXPECT_GE(std::stoi(legs[2].at("bumps")), 1);
+  EXPECT_EQ(legs[2].at("bumps"), "7");
   EXPECT_EQ(legs[4].at("bumps"), "0");
 }
 
-// The office week: the lunch crowd, the arrival and the box are learned by the hour; without conditioning
-// they are met every day.
-TEST(OfficeWeek, LearnsWhereAndWhen) {
-  const fs::path learned = run("office_week.yaml", "office");
-  const fs::path baseline = run("office_week.yaml", "office_baseline", "--set conditioning.enabled=false");
-  const RemovedIfPassed cleanup{learned};
-  const RemovedIfPassed cleanup_baseline{baseline};
-  const auto days = read_csv(learned / "days.csv");
-  const auto base = read_csv(baseline / "days.csv");
+TEST(Experiment1, SpreadCostMeetsTheFootOnce) {
+  const fs::path out = run("experiment1.yaml", "experiment1_spread", "--set planner.spread_learned=true");
+  const RemovedIfPassed cleanup{out};
+  const auto legs = read_csv(out / "errands.csv");
+  ASSERT_EQ(legs.size(), 5u);
+  EXPECT_EQ(legs[2].at("bumps"), "1");
+  EXPECT_EQ(legs[4].at("bumps"), "0");
+}
+
+// The README's quick start shows what `groundhog run scenarios/office_week.yaml` prints first.
+TEST(Readme, QuickStartLineIsTheOfficeWeeksOwn) {
+  const fs::path out =
+      fs::path(::testing::TempDir()) / ("groundhog_regression_readme_" + std::to_string(::getpid()));
+  fs::remove_all(out);
+  const std::string command = std::string(GROUNDHOG_BINARY) + " run " +
+                              (kScenarios / "office_week.yaml").string() + " --out " + out.string() +
+                              " </dev/null 2>/dev/null";
+  std::FILE* pipe = ::popen(command.c_str(), "r");
+  ASSERT_NE(pipe, nullptr);
+  std::string printed;
+  char buffer[4096];
+  while (std::fgets(buffer, sizeof buffer, pipe) != nullptr) printed += buffer;
+  EXPECT_EQ(::pclose(pipe), 0);
+  const RemovedIfPassed cleanup{out};
+  const std::string first = printed.substr(0, printed.find('\n'));
+  ASSERT_FALSE(first.empty());
+  EXPECT_NE(slurp(fs::path(GROUNDHOG_SOURCE_DIR) / "README.md").find("\n" + first + "\n"), std::string::npos)
+      << first;
+}
+
+// The office week over its own seed and three others: each meets what docs/experiments.md claims.
+class OfficeWeek : public ::testing::TestWithParam<int> {
+ protected:
+  fs::path learned() const { return run_seed("office", ""); }
+  fs::path baseline() const { return run_seed("office_baseline", "--set conditioning.enabled=false"); }
+
+ private:
+  fs::path run_seed(const std::string& name, const std::string& args) const {
+    const std::string seed = std::to_string(GetParam());
+    return run("office_week.yaml", name + "_seed" + seed, "--seed " + seed + " " + args);
+  }
+};
+
+// The lunch crowd, the arrival and the box are learned by the hour: Friday has at most 30 % of Monday's
+// bumps; without conditioning they are met every day, Friday at least 70 % of Monday.
+TEST_P(OfficeWeek, BumpsFallOnlyWithConditioning) {
+  const fs::path out = learned();
+  const fs::path base_out = baseline();
+  const RemovedIfPassed cleanup{out};
+  const RemovedIfPassed cleanup_baseline{base_out};
+  const auto days = read_csv(out / "days.csv");
+  const auto base = read_csv(base_out / "days.csv");
   ASSERT_EQ(days.size(), 5u);
   ASSERT_EQ(base.size(), 5u);
   const int monday = std::stoi(days.front().at("bumps"));
-  const int friday = std::stoi(days.back().at("bumps"));
   EXPECT_GE(monday, 5);
-  EXPECT_LE(friday, 0.3 * monday);
+  EXPECT_LE(std::stoi(days.back().at("bumps")), 0.3 * monday);
   EXPECT_GE(std::stoi(base.back().at("bumps")), 0.7 * std::stoi(base.front().at("bumps")));
+  // The stair edge is learned on Monday: no wheel drop afterwards.
+  for (std::size_t d = 1; d < days.size(); ++d)
+    EXPECT_EQ(days[d].at("dangers"), "0") << days[d].at("weekday");
+}
 
-  // The noon layer holds the lunch aisle; the 10:00 layer does not.
-  const auto in_aisle = [](const Row& u) {
-    const double x = (std::stoi(u.at("cell_x")) + 0.5) * 0.4;
-    const double y = (std::stoi(u.at("cell_y")) + 0.5) * 0.4;
+// The noon layer holds the lunch aisle; the 10:00 layer does not.
+TEST_P(OfficeWeek, NoonLayerHoldsTheLunchAisle) {
+  const fs::path out = learned();
+  const RemovedIfPassed cleanup{out};
+  const groundhog::testing::GridLine grid = groundhog::testing::read_grid_line(out / "memory.txt");
+  ASSERT_GT(grid.cell_size, 0.0);
+  const auto in_aisle = [&](const Row& u) {
+    const double x = grid.origin_x + (std::stoi(u.at("cell_x")) + 0.5) * grid.cell_size;
+    const double y = grid.origin_y + (std::stoi(u.at("cell_y")) + 0.5) * grid.cell_size;
     return x > 12.0 && x < 24.5 && y > 3.5 && y < 6.5;
   };
   int noon = 0;
   int ten = 0;
-  for (const Row& u : read_csv(learned / "updates.csv")) {
+  for (const Row& u : read_csv(out / "updates.csv")) {
     if (u.at("kind") != "increase" || !in_aisle(u)) continue;
     const int hour = std::stoi(u.at("hour"));
     if (hour == 12) ++noon;
@@ -190,24 +347,18 @@ TEST(OfficeWeek, LearnsWhereAndWhen) {
   EXPECT_EQ(ten, 0);
 }
 
-// The office week's delivery box, in the workshop's door: the cells where the box was met fade on the days it
-// is absent. For each hour layer of the morning, V of those cells is lower at the end of Wednesday
-// than at the end of Tuesday, and lower at the end of Friday than at the end of Thursday.
-TEST(OfficeWeek, TuesdayBoxFadesWhenAbsent) {
-  const fs::path out = run("office_week.yaml", "office_box");
+// The delivery box, in the workshop's door: the cells where it was met on Tuesday morning fade on the days
+// it is absent. For each hour layer of the morning, V of those cells is lower at the end of Wednesday than
+// at the end of Tuesday, and lower at the end of Friday than at the end of Thursday.
+TEST_P(OfficeWeek, TuesdayBoxFadesWhenAbsent) {
+  const fs::path out = learned();
   const RemovedIfPassed cleanup{out};
   const auto updates = read_csv(out / "updates.csv");
-  // The grid's origin and cell size, from the memory's "grid X Y SIZE COLS ROWS" line.
-  std::istringstream memory(slurp(out / "memory.txt"));
-  std::string line;
-  double ox = 0.0, oy = 0.0, size = 0.0;
-  while (std::getline(memory, line)) {
-    if (line.starts_with("grid ")) std::istringstream(line.substr(5)) >> ox >> oy >> size;
-  }
-  ASSERT_GT(size, 0.0);
+  const groundhog::testing::GridLine grid = groundhog::testing::read_grid_line(out / "memory.txt");
+  ASSERT_GT(grid.cell_size, 0.0);
   const auto in_door = [&](const Row& u) {
-    const double x = ox + (std::stoi(u.at("cell_x")) + 0.5) * size;
-    const double y = oy + (std::stoi(u.at("cell_y")) + 0.5) * size;
+    const double x = grid.origin_x + (std::stoi(u.at("cell_x")) + 0.5) * grid.cell_size;
+    const double y = grid.origin_y + (std::stoi(u.at("cell_y")) + 0.5) * grid.cell_size;
     return std::abs(x - 23.75) < 0.8 && std::abs(y - 13.4) < 0.8;  // the box's door
   };
   // (layer, cell) -> V at the end of each weekday, for the cells the box was hit in on Tuesday morning.
@@ -231,5 +382,8 @@ TEST(OfficeWeek, TuesdayBoxFadesWhenAbsent) {
     EXPECT_LT(fri, thu);
   }
 }
+
+INSTANTIATE_TEST_SUITE_P(Seeds, OfficeWeek, ::testing::Values(7, 1, 2, 3),
+                         [](const auto& param_info) { return "seed" + std::to_string(param_info.param); });
 
 }  // namespace

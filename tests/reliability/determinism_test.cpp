@@ -122,6 +122,7 @@ sim::SimulationConfig golden_world() {
   config.robot.start = Pose2(1.0, 1.0, 0.0);
   config.robot.odometry.translation = 0.02;
   config.robot.odometry.rotation = 0.02;
+  config.reflexes.turn_angle = deg_to_rad(45.0);  // the hash's world turns after a bump, as it always has
   return config;
 }
 
@@ -134,8 +135,8 @@ sim::DriveCommand command_at(int step) {
 
 // The golden hash below, and how to refresh it: a change that moves the physics on purpose (a new Box2D, a
 // new sensor model) changes it; run
-//   GROUNDHOG_UPDATE_GOLDENS=1 build/tests/reliability_test --gtest_filter='Determinism.Golden*'
-// which prints the new value, check that the change is meant, and paste it here.
+//   GROUNDHOG_PRINT_GOLDEN_HASH=1 build/tests/reliability_test --gtest_filter='Determinism.Golden*'
+// which prints the new value (it never changes the test), check that the change is meant, and paste it here.
 constexpr std::uint64_t kGoldenHash = 0x8d0a3b315b9a3dadull;
 constexpr int kGoldenSteps = 100'000;  // 27.8 simulated minutes at 60 Hz
 
@@ -167,7 +168,7 @@ TEST(Determinism, GoldenPhysicsHash) {
   }
   ASSERT_TRUE(simulation.true_pose().p_W.allFinite());
   EXPECT_GT(events, 10) << "the run should bump, approach and be approached";
-  if (std::getenv("GROUNDHOG_UPDATE_GOLDENS") != nullptr) {
+  if (std::getenv("GROUNDHOG_PRINT_GOLDEN_HASH") != nullptr) {
     std::cout << "kGoldenHash = 0x" << std::hex << hash.value() << std::dec << "ull (" << events
               << " events)\n";
   }

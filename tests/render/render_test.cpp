@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <groundhog/conditioning/memory.h>
+#include <groundhog/conditioning/rescorla_wagner.h>
 #include <groundhog/core/input_error.h>
 #include <groundhog/core/occupancy_grid.h>
 #include <groundhog/render/color_map.h>
@@ -75,10 +76,11 @@ VMapPicture render_golden_scene() {
   const std::vector<sim::World::BoxState> boxes = {{0, Pose2(1.95, 2.29, 0.0), {0.32, 0.48}}};
   const std::vector<sim::PersonState> people = {{1, {3.2, 3.1}, {0.0, 0.0}, 0.25}};
   const std::vector<Eigen::Vector2d> trail = {{1.95, 0.6}, {1.9, 1.2}, {1.7, 1.6}, {1.5, 1.75}};
-  const WeekTime ten{0, Weekday::kMonday, 10.0 * kSecondsPerHour};
-  std::vector<conditioning::Event> events;
+  std::vector<EventMarker> events;
   for (int k = 0; k < conditioning::kEventTypeCount; ++k) {
-    events.push_back({conditioning::kAllEventTypes[k], Pose2(0.5 + 0.55 * k, 0.5, deg_to_rad(90.0)), ten});
+    const EventType type = conditioning::kAllEventTypes[k];
+    events.push_back(
+        {type, conditioning::event_position(Pose2(0.5 + 0.55 * k, 0.5, deg_to_rad(90.0)), type, {})});
   }
   VMapScene scene(memory, kLayer);
   scene.world = &world;
@@ -195,11 +197,10 @@ TEST(VMap, RobotDrawnGreenWhereItIs) {
   EXPECT_EQ(pixel_at(render_v_map(VMapScene(memory, kLayer), style), probe), kWhite);
 }
 
-// An event is marked where conditioning::event_position puts it: a front hit 0.25 m ahead of the robot.
+// An event is marked at the position it is given.
 TEST(VMap, EventMarkedAtItsPosition) {
   const Memory memory = small_memory();
-  const std::vector<conditioning::Event> events = {
-      {EventType::kHitFront, Pose2(1.0, 3.0, 0.0), WeekTime{0, Weekday::kMonday, 36000.0}}};
+  const std::vector<EventMarker> events = {{EventType::kHitFront, {1.25, 3.0}}};
   VMapScene scene(memory, kLayer);
   scene.events = events;
   VMapStyle style;
@@ -276,18 +277,16 @@ TEST(VMap, RefusesHugePictures) {
 }
 
 // The golden scene matches tests/golden/render/v_map_corridor.png within a small tolerance (fonts and
-// anti-aliasing may differ by a grey level between OpenCV builds). GROUNDHOG_UPDATE_GOLDENS=1 makes the test
-// write the golden instead of comparing; look at the new picture before committing it.
+// anti-aliasing may differ by a grey level between OpenCV builds). With GROUNDHOG_GOLDEN_OUT=DIR the test
+// also writes its picture into DIR, for tools/update-goldens.sh to compare; it never writes the golden
+// itself.
 TEST(VMap, MatchesGolden) {
   const fs::path golden =
       fs::path(GROUNDHOG_SOURCE_DIR) / "tests" / "golden" / "render" / "v_map_corridor.png";
   const Image image = render_golden_scene().image;
-  const char* update = std::getenv("GROUNDHOG_UPDATE_GOLDENS");
-  if (update != nullptr && std::string(update) == "1") {
-    std::ofstream(golden, std::ios::binary) << encode_png(image);
-    GTEST_SKIP() << "wrote " << golden.filename();
-  }
-  ASSERT_TRUE(fs::exists(golden)) << "no golden; run with GROUNDHOG_UPDATE_GOLDENS=1 to make it";
+  if (const char* out = std::getenv("GROUNDHOG_GOLDEN_OUT"); out != nullptr && *out != '\0')
+    std::ofstream(fs::path(out) / golden.filename(), std::ios::binary) << encode_png(image);
+  ASSERT_TRUE(fs::exists(golden)) << "no golden; tools/update-goldens.sh makes it";
   const Image expected = decode_png(read_bytes(golden), golden.string());
   ASSERT_EQ(image.width, expected.width);
   ASSERT_EQ(image.height, expected.height);

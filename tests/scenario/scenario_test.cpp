@@ -52,8 +52,7 @@ TEST(Scenario, CorridorReadsAsWritten) {
   EXPECT_EQ(s.places.count("left_goal"), 1u);
   EXPECT_TRUE(s.conditioning_enabled);
   ASSERT_EQ(s.missions.route.size(), 6u);
-  EXPECT_EQ(s.missions.route[0].push_on, 0);
-  EXPECT_EQ(s.missions.route[1].push_on, 1);  // step 3 met the box twice
+  EXPECT_EQ(s.missions.route_driver, mission::RouteDriver::kThesis);
 }
 
 // The office week uses the depot map, its crowds, the replayed recording and the hazard.

@@ -19,9 +19,11 @@ Pose2 advance(const Pose2& p, const DriveCommand& c, double dt) {
                wrap_angle(p.theta + c.omega * dt));
 }
 
-// After a left hit the robot backs off 0.15 m, then turns right (away from the hit) by the turn angle.
+// With a turn angle, after a left hit the robot backs off 0.15 m, then turns right (away from the hit).
 TEST(Reflexes, LeftHitBacksOffThenTurnsRight) {
-  Reflexes reflexes;
+  ReflexConfig config;
+  config.turn_angle = deg_to_rad(45.0);
+  Reflexes reflexes(config);
   Pose2 pose(0, 0, 0);
   const Event hit{EventType::kHitLeft, pose, {}};
   reflexes.react(std::span(&hit, 1), pose, 0.0, true);
@@ -38,10 +40,9 @@ TEST(Reflexes, LeftHitBacksOffThenTurnsRight) {
   EXPECT_FALSE(reflexes.take_finished());
 }
 
-// Without the turn (a driver pushing on) a bump only backs off, as the thesis's reflex does.
-TEST(Reflexes, BumpWithoutTurnOnlyBacksOff) {
+// By default a bump only backs off, as the thesis's reflex does ("the robot moves back", 4.1).
+TEST(Reflexes, BumpByDefaultOnlyBacksOff) {
   Reflexes reflexes;
-  reflexes.set_turn_after_bump(false);
   Pose2 pose(0, 0, 0);
   const Event hit{EventType::kHitRight, pose, {}};
   reflexes.react(std::span(&hit, 1), pose, 0.0, true);
@@ -55,9 +56,11 @@ TEST(Reflexes, BumpWithoutTurnOnlyBacksOff) {
   EXPECT_TRUE(reflexes.take_finished());
 }
 
-// After a wheel drop the robot backs off and does not turn.
+// After a wheel drop the robot backs off and does not turn, even with a turn angle for bumps.
 TEST(Reflexes, DangerBacksOffWithoutTurning) {
-  Reflexes reflexes;
+  ReflexConfig config;
+  config.turn_angle = deg_to_rad(45.0);
+  Reflexes reflexes(config);
   Pose2 pose(0, 0, 0);
   const Event drop{EventType::kDanger, pose, {}};
   reflexes.react(std::span(&drop, 1), pose, 0.0, true);

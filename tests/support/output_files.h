@@ -43,4 +43,21 @@ inline std::vector<CsvRow> read_csv(const std::filesystem::path& file) {
   return rows;
 }
 
+/// The conditioning grid of a saved memory, from its "grid X Y SIZE COLS ROWS" line.
+struct GridLine {
+  double origin_x = 0.0;
+  double origin_y = 0.0;
+  double cell_size = 0.0;  // 0 when the file has no grid line
+};
+
+inline GridLine read_grid_line(const std::filesystem::path& memory_file) {
+  std::istringstream memory(slurp(memory_file));
+  GridLine grid;
+  for (std::string line; std::getline(memory, line);) {
+    if (line.starts_with("grid "))
+      std::istringstream(line.substr(5)) >> grid.origin_x >> grid.origin_y >> grid.cell_size;
+  }
+  return grid;
+}
+
 }  // namespace groundhog::testing

@@ -12,6 +12,11 @@ namespace groundhog::conditioning {
 /// or one per weekday and hour.
 enum class LayerKeying { kHourOfDay, kWeekdayHour };
 
+/// Which pose eq. 4.2 places an event from: the robot's at the once-a-second tick that reads the buffer (the
+/// thesis's rule, 5.2: V is located "according to the current position of the robot"), or the robot's when
+/// the event was sensed (an improvement the thesis's limitation asks for, 6).
+enum class EventPose { kTick, kSensed };
+
 /// The Rescorla-Wagner rule and its storage, with the thesis's values as defaults (4.2-4.6).
 struct ConditioningConfig {
   double alpha = 1.0;             ///< salience of the conditioned stimulus (the place and hour), 0..1
@@ -25,6 +30,7 @@ struct ConditioningConfig {
   double erase_below = 10.0;     ///< a decrease that leaves V below this forgets the cell (V = 0)
   int max_entries_per_type = 2;  ///< the same event type is stored at most this often per cell and hour
   LayerKeying keying = LayerKeying::kHourOfDay;
+  EventPose event_pose = EventPose::kTick;
 
   double beta_of(EventType type) const { return beta[index_of(type)]; }
   double angle_of(EventType type) const { return angle[index_of(type)]; }

@@ -22,11 +22,16 @@ struct Update {
   WeekTime time;  ///< the tick's time
   int layer = 0;
   CellIndex cell;
-  EventType event = EventType::kHitFront;  ///< the event that raised V, or the stored entry that lowered it
+  /// The event that raised V, or the stored entry whose beta lowered it; empty for an erase, which forgets
+  /// every entry of the cell and layer at once.
+  std::optional<EventType> event;
   double v_before = 0.0;
   double v_after = 0.0;
-  Pose2 robot;                                    ///< the robot's pose at the tick
+  /// For an increase the pose eq. 4.2 was applied to (the tick's or the sensed one, as
+  /// ConditioningConfig::event_pose says); else the robot's pose at the tick.
+  Pose2 robot;
   std::optional<Eigen::Vector2d> event_position;  ///< [m], for increases only
+  std::optional<WeekTime> sensed;                 ///< when the event was sensed, for increases only
 };
 
 /// Receives every update, so that front ends can log them without the core knowing about files.

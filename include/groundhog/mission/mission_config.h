@@ -19,18 +19,26 @@ struct RouteStep {
   std::string place;
   Pose2 goal;
   std::string trigger;
-  /// For each of the leg's first push_on bumps the reflex only backs off and the robot drives on along its
-  /// path, as the thesis's hand driver did, instead of turning away and planning round the bump.
-  int push_on = 0;
+};
+
+/// Who drives a scripted route.
+enum class RouteDriver {
+  kPlanner,  ///< the path planner, as errands are driven
+  /// The thesis's driver at the keyboard (5.2): "the shortest path ... close to the corners", and where the
+  /// cells on the way "already have a V-value", "the cells where the V-value is the smallest". Grid paths
+  /// that avoid every remembered cell of the hour if any way does, else go through the lowest V, pulled
+  /// taut round the corners.
+  kThesis,
 };
 
 /// What the robot does each weekday: errands at given times, or a scripted route driven once a day (the
 /// thesis's hand-driven experiments).
 struct MissionConfig {
   std::string dock_place = "dock";
-  Pose2 dock;                     ///< where the robot waits between errands
-  std::vector<Errand> errands;    ///< sorted by start time, the same every weekday
-  std::vector<RouteStep> route;   ///< driven in order from route_start
+  Pose2 dock;                    ///< where the robot waits between errands
+  std::vector<Errand> errands;   ///< sorted by start time, the same every weekday
+  std::vector<RouteStep> route;  ///< driven in order from route_start
+  RouteDriver route_driver = RouteDriver::kPlanner;
   double route_start = 0.0;       ///< [s] since midnight
   double errand_timeout = 600.0;  ///< an errand (or a route leg) gives up after this long [s]
 };

@@ -7,6 +7,7 @@
 
 #include <groundhog/conditioning/event.h>
 #include <groundhog/conditioning/grid.h>
+#include <groundhog/conditioning/rescorla_wagner.h>
 #include <groundhog/conditioning/update.h>
 #include <groundhog/core/week_time.h>
 
@@ -48,13 +49,20 @@ struct DayStats {
   std::int64_t off_grid_events = 0;
 };
 
+/// An event as the tick that read it placed it.
+struct PlacedEvent {
+  conditioning::Event event;  ///< as sensed: its type, the robot's pose and the time then
+  WeekTime tick;              ///< the tick that read it from the buffer
+  conditioning::Placement placed;
+};
+
 /// Receives what a run does, so that front ends can log it without the core knowing about files.
 class RunObserver {
  public:
   virtual ~RunObserver() = default;
   virtual void on_update(const conditioning::Update&) {}
-  /// Every event the interpreter raised; `cell` is empty when it fell off the grid.
-  virtual void on_event(const conditioning::Event&, const std::optional<conditioning::CellIndex>& /*cell*/) {}
+  /// Every event the interpreter raised, at the tick that read it (also when conditioning is off).
+  virtual void on_event(const PlacedEvent&) {}
   virtual void on_errand(const ErrandRecord&) {}
   virtual void on_day_end(const DayStats&) {}
   /// Called about once per simulated second while driving, and at each skip.
@@ -68,8 +76,8 @@ class ObserverList : public RunObserver {
   void on_update(const conditioning::Update& u) override {
     for (RunObserver* o : observers_) o->on_update(u);
   }
-  void on_event(const conditioning::Event& e, const std::optional<conditioning::CellIndex>& cell) override {
-    for (RunObserver* o : observers_) o->on_event(e, cell);
+  void on_event(const PlacedEvent& e) override {
+    for (RunObserver* o : observers_) o->on_event(e);
   }
   void on_errand(const ErrandRecord& r) override {
     for (RunObserver* o : observers_) o->on_errand(r);

@@ -27,11 +27,13 @@ struct PlannerConfig {
   /// Cells of V at or above this are forbidden unless no path exists without them; > 100 disables it.
   double forbid_above = 101.0;
   /// Radius of the temporary obstacle a bump or a wheel drop leaves where it happened, for the rest of the
-  /// errand [m] (what a navigation stack's bumper and cliff layers do); 0 leaves it out.
-  double bump_radius = 0.1;
+  /// errand [m] (what a navigation stack's bumper and cliff layers do); 0, the thesis's planner, leaves it
+  /// out.
+  double bump_radius = 0.0;
   /// Spread each conditioning cell's learned cost over the planning cells within the robot's radius of it,
-  /// so that the robot's body, not only its centre, keeps out of a cell it learned to avoid.
-  bool spread_learned = true;
+  /// so that the robot's body, not only its centre, keeps out of a cell it learned to avoid. Off, the
+  /// thesis's rule: a cell's V costs a path whose centre enters it.
+  bool spread_learned = false;
 };
 
 /// The first thing wrong with the settings ("resolution must be > 0"), or "" when they are sound.
@@ -98,6 +100,7 @@ class GridPlanner {
   /// the inflation radius; the path then still begins at the exact start.
   PlanResult plan(const Eigen::Vector2d& start, const Eigen::Vector2d& goal);
 
+  const PlannerConfig& config() const { return config_; }
   int width() const { return width_; }
   int height() const { return height_; }
   double resolution() const { return config_.resolution; }
@@ -109,6 +112,8 @@ class GridPlanner {
   bool blocked(int i, int j) const { return bit(blocked_bits_, index(i, j)); }
   /// Whether a cell's V is at or above forbid_above in the learned cost.
   bool forbidden(int i, int j) const;
+  /// Whether a cell is avoided unless there is no other way: forbidden, or near a temporary obstacle.
+  bool avoided(int i, int j) const { return avoided(static_cast<std::int32_t>(index(i, j))); }
   /// The extra cost factor v_weight * V / 100 of a planning cell.
   float learned(int i, int j) const;
   /// Sum of the extra cost over a path's cells, to check whether V changed on it.

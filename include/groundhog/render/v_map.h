@@ -22,6 +22,12 @@
 
 namespace groundhog::render {
 
+/// An event to mark: its type and where it is drawn [m].
+struct EventMarker {
+  conditioning::EventType type = conditioning::EventType::kHitFront;
+  Eigen::Vector2d p_W = Eigen::Vector2d::Zero();
+};
+
 /// What a V-map shows: one hour layer of the memory over the world, at one moment (the thesis's Fig 4.3).
 /// It only refers to what it shows: the memory, world, map and spans must outlive render_v_map().
 struct VMapScene {
@@ -45,9 +51,9 @@ struct VMapScene {
   /// Where the robot has been, oldest first [m]: a polyline.
   std::span<const Eigen::Vector2d> trail;
 
-  /// Events to mark, each where conditioning::event_position puts it, one marker shape and colour a type.
-  std::span<const conditioning::Event> events;
-  /// Places the events, and its lambda_present is the top of the colour scale (100 by default).
+  /// Events to mark, one marker shape and colour a type.
+  std::span<const EventMarker> events;
+  /// Its lambda_present is the top of the colour scale (100 by default).
   conditioning::ConditioningConfig conditioning;
 
   /// The title: "<scenario> - day <day + 1>, <weekday> <hour of the layer>:00".

@@ -13,12 +13,13 @@ struct ReflexConfig {
   double back_off_distance = 0.15;         ///< after a bump [m]
   double danger_back_off_distance = 0.25;  ///< after a wheel drop [m]
   double back_off_speed = 0.15;            ///< [m/s]
-  double turn_angle = deg_to_rad(45.0);    ///< turn away from the hit side after backing off [rad]
-  double turn_rate = 1.5;                  ///< [rad/s]
-  double slow_distance = 0.9;              ///< start slowing when something ahead is nearer than this [m]
-  double stop_distance = 0.35;             ///< the speed reaches creep speed at this range [m]
-  double creep_speed = 0.1;                ///< the slowest forward speed near an obstacle [m/s]
-  double timeout = 5.0;                    ///< a reflex gives up after this long (blocked behind too) [s]
+  /// Turn away from the hit side after backing off [rad]; 0, the thesis's reflex, only backs off (4.1).
+  double turn_angle = 0.0;
+  double turn_rate = 1.5;       ///< [rad/s]
+  double slow_distance = 0.9;   ///< start slowing when something ahead is nearer than this [m]
+  double stop_distance = 0.35;  ///< the speed reaches creep speed at this range [m]
+  double creep_speed = 0.1;     ///< the slowest forward speed near an obstacle [m/s]
+  double timeout = 5.0;         ///< a reflex gives up after this long (blocked behind too) [s]
 };
 
 /// Reflexes take over the drive after a bump (stop, back off, turn away from the hit side) or a wheel drop
@@ -41,9 +42,6 @@ class Reflexes {
     finished_ = false;
     return finished;
   }
-  /// False: a bump only backs off, as the thesis's reflex does ("the robot moves back", 4.1), for a driver
-  /// who then pushes on the same way. Applies to reflexes started afterwards.
-  void set_turn_after_bump(bool turn) { turn_after_bump_ = turn; }
 
  private:
   enum class Phase { kIdle, kBackOff, kTurn };
@@ -56,7 +54,6 @@ class Reflexes {
   double turn_ = 0.0;        // [rad] to turn after it, signed
   bool finished_ = false;
   bool near_ = false;  // the last valid depth reading was within the slow-down range
-  bool turn_after_bump_ = true;
 };
 
 }  // namespace groundhog::sim

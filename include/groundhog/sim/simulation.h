@@ -45,8 +45,6 @@ class Simulation {
   bool reflex_active() const { return reflexes_.active(); }
   /// True once after a reflex has ended.
   bool take_reflex_finished() { return reflexes_.take_finished(); }
-  /// Whether the bump reflexes turn away after backing off (see Reflexes::set_turn_after_bump).
-  void set_turn_after_bump(bool turn) { reflexes_.set_turn_after_bump(turn); }
 
   World& world() { return world_; }
   const World& world() const { return world_; }
