@@ -7,6 +7,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "build_commit.h"
+
 #include <groundhog/conditioning/rescorla_wagner.h>
 #include <groundhog/core/version.h>
 #include <groundhog/io/memory_file.h>
@@ -153,7 +155,9 @@ void RunOutputs::commit(const mission::WeekdayRunner& runner, bool interrupted, 
   nlohmann::ordered_json j;
   j["scenario"] = s.name;
   j["scenario_file"] = s.file.string();
+  j["outputs_version"] = kOutputsVersion;
   j["version"] = kVersion;
+  j["commit"] = GROUNDHOG_COMMIT;
   j["seed"] = s.run.seed;
   j["days"] = runner.days().size();
   j["days_requested"] = s.run.days;
@@ -192,6 +196,7 @@ void RunOutputs::commit(const mission::WeekdayRunner& runner, bool interrupted, 
   j["wall_time_s"] = wall_time;
   j["picture_time_s"] = picture_time;
   j["sim_time_s"] = runner.time() - s.run.start();
+  io::write_file_atomically(folder_ / "resolved_scenario.yaml", s.resolved);
   io::write_file_atomically(folder_ / "summary.json", j.dump(2) + "\n");
   io::save_memory(runner.memory(), folder_ / "memory.txt");
   updates_.commit();

@@ -36,6 +36,10 @@ class RunOutputs : public mission::RunObserver {
   std::string row_;  // reused
 };
 
+/// The version of what a run writes: raised on every change of an output's columns, statuses or formats that
+/// a script reading the old ones would misread (CHANGELOG.md lists them).
+inline constexpr int kOutputsVersion = 2;
+
 /// "HH:MM:SS" of a second of the day, with `decimals` digits of the second after a point ("HH:MM:SS.sss").
 std::string clock_text(double second_of_day, int decimals = 0);
 

@@ -65,6 +65,8 @@ class Reader {
   }
 
  private:
+  // The file a node names, relative to the scenario's folder; the tree is given the absolute path, so that
+  // the resolved scenario written beside a run's outputs reads the same files from there.
   std::filesystem::path resolve(const StrictNode& node) const {
     const std::filesystem::path path = node.as_string();
     const std::filesystem::path resolved = path.is_absolute() ? path : folder_ / path;
@@ -73,6 +75,8 @@ class Reader {
                 (path.is_absolute() ? "" : " (relative to the scenario's folder)"));
     }
     if (!std::filesystem::is_regular_file(resolved)) node.fail("not a regular file: " + path.string());
+    YAML::Node in_tree = node.node();  // a handle into the tree: assigning writes through it
+    in_tree = std::filesystem::absolute(resolved).lexically_normal().string();
     return resolved;
   }
 
@@ -669,12 +673,16 @@ YAML::Node apply_overrides(YAML::Node root, const std::vector<Override>& overrid
       if (dot == std::string::npos) break;
       start = dot + 1;
     }
-    // Walk down with copies of the handles: assigning through operator[] would rebind, not descend.
+    // Walk down with copies of the handles: assigning through operator[] would rebind, not descend. A
+    // section the file leaves out is made, so that --set conditioning.beta.danger=0.5 works without one.
     std::vector<YAML::Node> chain = {root};
     for (std::size_t i = 0; i + 1 < keys.size(); ++i) {
       if (keys[i].empty()) throw InputError("--set " + o.path + ": empty key in the path");
       YAML::Node parent = chain.back();
-      if (!parent.IsMap() && !parent.IsNull()) {
+      const YAML::Node existing = parent[keys[i]];
+      if (!existing.IsDefined() || existing.IsNull()) {
+        parent[keys[i]] = YAML::Node(YAML::NodeType::Map);
+      } else if (!existing.IsMap()) {
         throw InputError("--set " + o.path + ": '" + keys[i] + "' is not a mapping in " + source);
       }
       chain.push_back(parent[keys[i]]);
@@ -684,6 +692,19 @@ YAML::Node apply_overrides(YAML::Node root, const std::vector<Override>& overrid
     parent[keys.back()] = value;
   }
   return root;
+}
+
+// The tree as read, after the overrides and with absolute file paths, as YAML that this reader takes back.
+std::string resolved_text(const YAML::Node& root, const std::filesystem::path& file,
+                          const std::vector<Override>& overrides) {
+  YAML::Emitter out;
+  out.SetSeqFormat(YAML::Flow);  // points and poses on one line; lists of mappings stay valid YAML
+  out << root;
+  std::string header = "# " + file.filename().string() + " as this run read it";
+  for (const Override& o : overrides)
+    header += (&o == &overrides.front() ? ", with --set " : " --set ") + o.path + "=" + o.value;
+  std::replace(header.begin(), header.end(), '\n', ' ');  // one comment line, whatever a value holds
+  return header + "\n" + out.c_str() + "\n";
 }
 
 }  // namespace
@@ -705,7 +726,9 @@ Scenario parse_scenario(const std::string& text, const std::filesystem::path& fi
                       std::make_shared<const std::string>(file.string()));
   }
   if (!root.is_map()) root.fail("a scenario must be a mapping of keys (world, robot, run, ...)");
-  return Reader(file).read(root);
+  Scenario s = Reader(file).read(root);
+  s.resolved = resolved_text(root.node(), file, overrides);
+  return s;
 }
 
 mission::RunConfig run_config(const Scenario& s) {

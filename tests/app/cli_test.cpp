@@ -143,7 +143,8 @@ TEST(Cli, TwoDayRunObeysTheRule) {
       groundhog("run " + (kScenarios / "corridor.yaml").string() + " --days 2 --quiet --out " + out.string());
   ASSERT_EQ(r.code, 0) << r.err;
   for (const char* file :
-       {"updates.csv", "events.csv", "days.csv", "errands.csv", "summary.json", "memory.txt"}) {
+       {"updates.csv", "events.csv", "days.csv", "errands.csv", "summary.json", "memory.txt",
+        "resolved_scenario.yaml"}) {
     EXPECT_TRUE(fs::exists(out / file)) << file;
   }
   const auto days = read_csv(out / "days.csv");
@@ -209,6 +210,26 @@ TEST(Cli, TwoDayRunObeysTheRule) {
                               row.at("event_y")),
               1u);
   }
+}
+
+// summary.json names the outputs' version, the build and the seed; resolved_scenario.yaml, run again, gives
+// the same bytes.
+TEST(Cli, ResolvedScenarioRunsTheSameRun) {
+  const fs::path dir = scratch("resolved");
+  const std::string scenario = (kScenarios / "corridor.yaml").string();
+  ASSERT_EQ(groundhog("run " + scenario + " --quiet --seed 5 --set conditioning.beta.hit_front=0.5 --out " +
+                      (dir / "a").string())
+                .code,
+            0);
+  const std::string summary = slurp(dir / "a" / "summary.json");
+  EXPECT_THAT(summary, testing::HasSubstr("\"outputs_version\": 2,"));
+  EXPECT_THAT(summary, testing::ContainsRegex("\"commit\": \"[0-9a-f]+(\\+dirty)?\""));
+  EXPECT_THAT(summary, testing::HasSubstr("\"seed\": 5,"));
+  const Result r = groundhog("run " + (dir / "a" / "resolved_scenario.yaml").string() + " --quiet --out " +
+                             (dir / "b").string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  for (const char* file : {"updates.csv", "events.csv", "days.csv", "errands.csv", "memory.txt"})
+    EXPECT_EQ(slurp(dir / "a" / file), slurp(dir / "b" / file)) << file;
 }
 
 // A run continued from its own memory starts from what it learned.

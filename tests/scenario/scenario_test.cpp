@@ -1,6 +1,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <unistd.h>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -92,6 +93,37 @@ TEST(Scenario, OverridesReplaceKeys) {
 }
 
 // An override is checked like the file itself.
+// An override may name a section the file leaves out: it is made.
+TEST(Scenario, OverrideMakesAMissingSection) {
+  const Scenario s =
+      load_scenario(kScenarios / "office_week.yaml", {parse_override("conditioning.beta.danger=0.5")});
+  EXPECT_DOUBLE_EQ(s.conditioning.beta_of(conditioning::EventType::kDanger), 0.5);
+}
+
+// An override under a key that holds a value, not a mapping, is refused naming that key.
+TEST(Scenario, OverrideUnderAValueIsRefused) {
+  EXPECT_THAT([] { load_scenario(kScenarios / "corridor.yaml", {parse_override("seed.x=1")}); },
+              testing::ThrowsMessage<InputError>(testing::HasSubstr("'seed' is not a mapping")));
+}
+
+// The resolved text loads back to the same scenario: overrides applied, file paths absolute.
+TEST(Scenario, ResolvedTextLoadsBackTheSame) {
+  const Scenario s = load_scenario(kScenarios / "office_week.yaml", {parse_override("planner.v_weight=5")});
+  EXPECT_THAT(s.resolved,
+              testing::StartsWith("# office_week.yaml as this run read it, with --set planner.v_weight=5\n"));
+  const fs::path elsewhere =
+      fs::path(::testing::TempDir()) / ("resolved_" + std::to_string(::getpid()) + ".yaml");
+  std::ofstream(elsewhere) << s.resolved;
+  const Scenario again = load_scenario(elsewhere);
+  fs::remove(elsewhere);
+  EXPECT_EQ(again.resolved.substr(again.resolved.find('\n')), s.resolved.substr(s.resolved.find('\n')));
+  EXPECT_DOUBLE_EQ(again.planner.v_weight, 5.0);
+  ASSERT_TRUE(again.sim.world.map);
+  EXPECT_EQ(again.sim.world.map->width(), s.sim.world.map->width());
+  ASSERT_EQ(again.sim.world.crowd_replays.size(), 1u);
+  EXPECT_EQ(again.sim.world.crowd_replays[0].tracks.size(), s.sim.world.crowd_replays[0].tracks.size());
+}
+
 TEST(Scenario, OverridesAreChecked) {
   EXPECT_THROW(load_scenario(kScenarios / "corridor.yaml", {parse_override("conditioning.enabeld=false")}),
                InputError);

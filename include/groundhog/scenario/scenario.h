@@ -65,6 +65,9 @@ struct Scenario {
   planning::FollowerConfig follower;
   bool skip_idle = true;  ///< skip ahead while the robot waits and nothing can reach it
   PictureConfig pictures;
+  /// The scenario as read, after the overrides, with file paths made absolute: YAML that load_scenario takes
+  /// back to this same scenario (what a run writes as resolved_scenario.yaml).
+  std::string resolved;
 };
 
 /// The run the scenario describes, as the mission runner takes it.
