@@ -33,87 +33,48 @@ double Recording::mean_people() const {
   return static_cast<double>(people.size()) / static_cast<double>(steps());
 }
 
+namespace {
+
+// The task's run, starting when the task does.
+mission::RunConfig starting_at(const DriveTask& task) {
+  mission::RunConfig config = task.config;
+  config.start_time = task.start_time;
+  return config;
+}
+
+}  // namespace
+
 DriveLoop::DriveLoop(const DriveTask& task, std::optional<conditioning::Memory> memory)
     : goals_(task.goals),
-      conditioning_enabled_(task.config.conditioning_enabled),
-      grid_(task.config.grid),
       leg_timeout_(task.config.missions.errand_timeout),
       leg_start_(task.start_time),
-      calendar_(task.config.calendar),
-      sim_(task.config.sim, task.config.seed, calendar_, task.start_time),
-      unit_(task.config.conditioning,
-            memory ? std::move(*memory)
-                   : conditioning::Memory(task.config.grid, task.config.conditioning.keying)),
-      planner_(task.config.sim.world, mission::planning_bounds(task.config), task.config.sim.robot.radius,
-               task.config.planner),
-      follower_(task.config.follower),
-      next_tick_(std::ceil(task.start_time)) {
-  unit_.set_listener(this);
-  last_position_ = sim_.true_pose().p_W;
-  plan();
+      nav_(starting_at(task), std::move(memory)) {
+  nav_.plan_to(Pose2(goals_[goal_].x(), goals_[goal_].y(), 0.0));
 }
 
 DriveLoop::~DriveLoop() = default;
 
-void DriveLoop::on_update(const conditioning::Update& update) {
-  ++updates_;
-  if (update.layer != planned_layer_) return;
-  learned_dirty_ = true;
-  for (const Eigen::Vector2d& p : follower_.remaining()) {
-    if (grid_.cell_of(p) == update.cell) {
-      replan_wanted_ = true;
-      break;
-    }
-  }
+std::int64_t DriveLoop::events() const {
+  const mission::DayStats& t = nav_.today();
+  return t.bumps + t.dangers + t.approaches + t.approached;
 }
 
-void DriveLoop::plan() {
-  const int layer = unit_.memory().layer_of(sim_.now());
-  if (learned_dirty_ || (conditioning_enabled_ && layer != planned_layer_)) {
-    if (conditioning_enabled_) {
-      planned_layer_ = layer;
-      planner_.set_learned_cost(unit_.memory(), planned_layer_);
-    }
-    learned_dirty_ = false;
-  }
-  const planning::PlanResult result = planner_.plan(sim_.pose().p_W, goals_[goal_]);
-  ++plans_;
-  replan_wanted_ = false;
-  has_path_ = result.ok();
-  if (has_path_) follower_.set_path(result.path);
+void DriveLoop::next_goal() {
+  goal_ = (goal_ + 1) % goals_.size();
+  leg_start_ = nav_.time();
+  nav_.plan_to(Pose2(goals_[goal_].x(), goals_[goal_].y(), 0.0));
 }
 
 void DriveLoop::step(Recording* recording) {
-  const bool arrived = has_path_ && follower_.reached() && !sim_.reflex_active();
-  if (arrived || sim_.time() - leg_start_ >= leg_timeout_) {
+  const bool arrived = nav_.arrived();
+  if (arrived || nav_.time() - leg_start_ >= leg_timeout_) {
     arrivals_ += arrived ? 1 : 0;
-    goal_ = (goal_ + 1) % goals_.size();
-    leg_start_ = sim_.time();
-    plan();
+    next_goal();
   }
-  const sim::DriveCommand command = has_path_ ? follower_.command(sim_.pose()) : sim::DriveCommand{};
-  const double second = next_tick_;
-  sim_.step(command);
-  const Eigen::Vector2d p = sim_.true_pose().p_W;
-  distance_ += (p - last_position_).norm();
-  last_position_ = p;
-  for (const conditioning::Event& event : sim_.events()) {
-    ++events_;
-    second_events_.push_back(event);
-  }
-  const std::int64_t hour_before = calendar_.at(next_tick_ - 1.0).absolute_hour();
-  while (sim_.time() + 1e-9 >= next_tick_) {
-    if (conditioning_enabled_) unit_.tick({calendar_.at(next_tick_), sim_.pose(), second_events_});
-    second_events_.clear();
-    next_tick_ += 1.0;
-  }
-  if (calendar_.at(next_tick_ - 1.0).absolute_hour() != hour_before) replan_wanted_ = true;
-  const bool reflex_over = sim_.take_reflex_finished();
-  if (reflex_over || (!sim_.reflex_active() && (replan_wanted_ || (!has_path_ && next_tick_ != second))))
-    plan();
+  nav_.drive_step();
   if (recording != nullptr) {
-    recording->wanted.push_back(command);
-    recording->executed.push_back(sim_.world().robot_command());
+    recording->wanted.push_back(nav_.last_command());
+    recording->executed.push_back(nav_.simulation().world().robot_command());
     record(*recording);
   }
 }
@@ -124,7 +85,7 @@ void DriveLoop::start_recording(Recording& recording) {
   present_.clear();
   last_seen_.clear();
   record_step_ = 0;
-  for (const sim::PersonState& person : sim_.world().people()) {
+  for (const sim::PersonState& person : nav_.simulation().world().people()) {
     const auto slot = static_cast<std::uint32_t>(slot_of_.size());
     slot_of_.emplace(person.id, slot);
     last_seen_.push_back(0);
@@ -137,9 +98,9 @@ void DriveLoop::start_recording(Recording& recording) {
 
 void DriveLoop::record(Recording& recording) {
   ++record_step_;
-  const double dt = sim_.config().time_step;
+  const double dt = nav_.simulation().config().time_step;
   std::vector<std::uint32_t> now;
-  for (const sim::PersonState& person : sim_.world().people()) {
+  for (const sim::PersonState& person : nav_.simulation().world().people()) {
     const auto [it, arrives] = slot_of_.try_emplace(person.id, static_cast<std::uint32_t>(slot_of_.size()));
     if (arrives) last_seen_.push_back(0);
     last_seen_[it->second] = record_step_;
@@ -156,7 +117,7 @@ void DriveLoop::record(Recording& recording) {
 }
 
 void DriveLoop::finish_recording(Recording& recording) const {
-  recording.end_pose = sim_.true_pose();
+  recording.end_pose = nav_.simulation().true_pose();
   recording.slots = static_cast<std::uint32_t>(slot_of_.size());
 }
 

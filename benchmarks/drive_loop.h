@@ -11,10 +11,7 @@
 
 #include <Eigen/Core>
 
-#include <groundhog/conditioning/conditioning_unit.h>
-#include <groundhog/mission/weekday_runner.h>
-#include <groundhog/planning/grid_planner.h>
-#include <groundhog/planning/path_follower.h>
+#include <groundhog/mission/navigator.h>
 #include <groundhog/sim/simulation.h>
 
 #include "bench_scenes.h"
@@ -49,16 +46,16 @@ struct Recording {
   double mean_people() const;
 };
 
-/// Per step, what WeekdayRunner does while the robot drives an errand: the follower's command,
-/// Simulation::step (physics, crowds, boxes, bumpers, wheel drop, depth at 10 Hz, the interpreter, the
-/// reflexes), the events buffered for the once-a-second conditioning tick, the tick itself, and planning
-/// (A* over the hour's V-map) at each new goal, after a reflex, when V changes on the path ahead, when the
-/// hour changes, and once a second while there is no path. Arriving at a goal starts the next one.
-class DriveLoop : conditioning::UpdateListener {
+/// Per step, what WeekdayRunner does while the robot drives an errand: mission::Navigator::drive_step (the
+/// follower's command, Simulation::step with physics, crowds, boxes, bumpers, wheel drop, depth at 10 Hz, the
+/// interpreter and the reflexes, the events buffered for the once-a-second conditioning tick, the tick, and
+/// planning again after a reflex, when V changes on the path ahead, when the hour changes, and once a second
+/// while there is no path). Arriving at a goal, or giving it up after the errand time-out, starts the next.
+class DriveLoop {
  public:
   /// `memory`, when given, is where the conditioning unit starts (an empty one otherwise).
   explicit DriveLoop(const DriveTask& task, std::optional<conditioning::Memory> memory = std::nullopt);
-  ~DriveLoop() override;
+  ~DriveLoop();
 
   /// One physics step; with a recording, appends what it did.
   void step(Recording* recording = nullptr);
@@ -66,43 +63,24 @@ class DriveLoop : conditioning::UpdateListener {
   void start_recording(Recording& recording);
   void finish_recording(Recording& recording) const;
 
-  const sim::Simulation& simulation() const { return sim_; }
-  const planning::GridPlanner& planner() const { return planner_; }
-  std::int64_t plans() const { return plans_; }
+  const sim::Simulation& simulation() const { return nav_.simulation(); }
+  std::int64_t plans() const { return nav_.plans(); }
   std::int64_t arrivals() const { return arrivals_; }
-  std::int64_t events() const { return events_; }
-  std::int64_t updates() const { return updates_; }
-  double distance() const { return distance_; }
-  const conditioning::Memory& memory() const { return unit_.memory(); }
+  std::int64_t events() const;
+  std::int64_t updates() const { return nav_.today().updates; }
+  double distance() const { return nav_.today().distance; }
+  const conditioning::Memory& memory() const { return nav_.memory(); }
 
  private:
-  void on_update(const conditioning::Update& update) override;
-  void plan();
+  void next_goal();
   void record(Recording& recording);
 
   std::vector<Eigen::Vector2d> goals_;
-  bool conditioning_enabled_;
-  conditioning::Grid grid_;
   double leg_timeout_;  // [s] a goal not reached in this long is given up, as an errand is
   double leg_start_;    // [s]
-  WorkCalendar calendar_;
-  sim::Simulation sim_;
-  conditioning::ConditioningUnit unit_;
-  planning::GridPlanner planner_;
-  planning::PathFollower follower_;
+  mission::Navigator nav_;
   std::size_t goal_ = 0;
-  bool has_path_ = false;
-  bool replan_wanted_ = false;
-  bool learned_dirty_ = true;
-  int planned_layer_ = -1;
-  double next_tick_;
-  std::vector<conditioning::Event> second_events_;
-  Eigen::Vector2d last_position_;
-  double distance_ = 0.0;
-  std::int64_t plans_ = 0;
   std::int64_t arrivals_ = 0;
-  std::int64_t events_ = 0;
-  std::int64_t updates_ = 0;
   // For recordings: each person's slot, and the slots present after the last step.
   std::unordered_map<std::uint64_t, std::uint32_t> slot_of_;
   std::vector<std::uint32_t> present_;

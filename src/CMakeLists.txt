@@ -41,7 +41,7 @@ groundhog_module(render
   PRIVATE_DEPS OpenCV::core OpenCV::imgproc OpenCV::imgcodecs OpenCV::videoio)
 
 groundhog_module(mission
-  SOURCES mission/weekday_runner.cpp
+  SOURCES mission/dock_watch.cpp mission/navigator.cpp mission/weekday_runner.cpp
   DEPS groundhog::planning groundhog::sim groundhog::conditioning)
 
 groundhog_module(scenario

@@ -56,7 +56,7 @@ groundhog_test(render_test
   DEPS groundhog::render)
 
 groundhog_test(mission_test
-  SOURCES mission/weekday_runner_test.cpp
+  SOURCES mission/navigator_test.cpp mission/weekday_runner_test.cpp
   DEPS groundhog::mission groundhog::scenario)
 
 groundhog_test(app_test

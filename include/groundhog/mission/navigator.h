@@ -1,0 +1,128 @@
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include <groundhog/conditioning/conditioning_unit.h>
+#include <groundhog/conditioning/memory.h>
+#include <groundhog/mission/run_config.h>
+#include <groundhog/mission/run_observer.h>
+#include <groundhog/planning/grid_planner.h>
+#include <groundhog/planning/path_follower.h>
+#include <groundhog/sim/simulation.h>
+
+namespace groundhog::mission {
+
+/// How driving to a goal ended. Expected outcomes, not errors.
+enum class DriveOutcome { kArrived, kTimedOut, kNoPath, kInterrupted };
+
+/// One robot driving in its world, the loop of the thesis's Fig 4.6: each physics step senses and
+/// interprets (Simulation), buffers the events, and at every whole second the conditioning unit reads them
+/// and the robot's pose (Algorithms 1 and 2); the path planner plans over the current hour's V-map and
+/// plans again after a reflex, when V changes on the path ahead, when the hour changes, and once a second
+/// while it has no path. What it drives through is counted in today() (bumps, dangers, approaches,
+/// distance, replans, updates, off-grid events); the caller counts errands and starts days.
+class Navigator : conditioning::UpdateListener {
+ public:
+  /// `memory` continues a saved memory; its grid and keying must match the configuration's. The world is
+  /// built at config.start_time.
+  explicit Navigator(const RunConfig& config, std::optional<conditioning::Memory> memory = std::nullopt);
+  ~Navigator() override;
+  Navigator(const Navigator&) = delete;
+  Navigator& operator=(const Navigator&) = delete;
+
+  /// Not owned; may be nullptr.
+  void set_observer(RunObserver* observer) { observer_ = observer; }
+  /// When `stop` becomes true the navigator finishes the current second and reports interrupted().
+  void set_stop(const std::atomic<bool>* stop) { stop_ = stop; }
+  bool interrupted() const { return interrupted_; }
+
+  /// Starts afresh at t [s], as after a night on the charger: the world built anew (the robot on its start
+  /// pose, the boxes at their first placements), the robot's track, path and bump marks forgotten; only the
+  /// memory carries over.
+  void start_afresh(double t);
+  /// Route legs are driven by the scenario's route driver (the thesis's, when it names one).
+  void drive_route(bool on);
+  /// Forgets the short-lived obstacles that bumps marked (what was bumped into on an earlier trip may have
+  /// gone).
+  void clear_temporary_obstacles();
+
+  /// Plans from where the robot believes it is to the goal; false when there is no path.
+  bool plan_to(const Pose2& goal);
+  /// One physics step along the path (standing still without one), with the events, ticks and the
+  /// replanning that follow it.
+  void drive_step();
+  /// The robot has reached the goal and no reflex drives it.
+  bool arrived() const { return has_path_ && follower_.reached() && !sim_->reflex_active(); }
+  /// The follower has come to the end of the last path planned (a reflex may still drive the robot).
+  bool path_end_reached() const { return follower_.reached(); }
+  /// Drives to the goal until it is reached or the clock reaches `deadline` [s].
+  DriveOutcome drive_to(const Pose2& goal, double deadline);
+  /// Stands until t [s] (or until interrupted), a physics step at a time.
+  void stand_until(double t);
+  /// Brings the robot to rest, stepping no later than `until` [s].
+  void settle(double until);
+  /// Jumps to t [s] without physics: the robot stays where it is, so the only ticks that can change
+  /// anything are the first one (the robot may have come to rest in a new cell) and those at hour changes,
+  /// which are run at their exact times.
+  void skip_to(double t);
+  /// Carries the robot to a pose (a stuck robot brought to its dock).
+  void teleport(const Pose2& pose);
+  /// The static map's shortest path length between two places [m], ignoring what was learned; 0 if none.
+  double shortest(const Pose2& from, const Pose2& to);
+
+  /// What today has come to while driving; the caller resets it at the start of a day and adds errands.
+  DayStats& today() { return today_; }
+  const DayStats& today() const { return today_; }
+  /// Plans made since construction (replans and new goals), for benchmarks.
+  std::int64_t plans() const { return plans_; }
+  /// The follower's command in the last step, before reflexes and the base's limits.
+  const sim::DriveCommand& last_command() const { return last_command_; }
+  double time() const { return sim_->time(); }
+  /// The reference is valid until the next start_afresh().
+  sim::Simulation& simulation() { return *sim_; }
+  const sim::Simulation& simulation() const { return *sim_; }
+  const conditioning::Memory& memory() const { return unit_.memory(); }
+
+ private:
+  void on_update(const conditioning::Update& update) override;
+  // One physics step with the events and ticks it brings, no planning.
+  void physics_step(const sim::DriveCommand& command);
+  void record_events();
+  void mark_temporary_obstacle(const conditioning::Event& event);
+  void tick_due();
+  void tick_at(double t);
+  void check_stop(double t);
+  int layer_now() const;
+  planning::GridPlanner& planner_in_use();
+  void refresh_learned_cost();
+
+  RunConfig config_;
+  WorkCalendar calendar_;
+  std::optional<sim::Simulation> sim_;
+  conditioning::ConditioningUnit unit_;
+  planning::GridPlanner planner_;
+  std::optional<planning::GridPlanner> driver_planner_;  // the thesis's route driver's, when it drives
+  planning::PathFollower follower_;
+  RunObserver* observer_ = nullptr;
+  const std::atomic<bool>* stop_ = nullptr;
+  bool interrupted_ = false;
+  bool driving_route_ = false;
+
+  double next_tick_;  // [s] the next whole second at which the conditioning unit ticks
+  std::vector<conditioning::Event> second_events_;
+  Pose2 goal_;
+  bool has_path_ = false;
+  int planned_layer_ = -1;
+  bool learned_dirty_ = true;
+  bool replan_wanted_ = false;  // V changed on the path ahead
+  bool new_layer_ = false;      // the hour changed: plan over its layer
+  Eigen::Vector2d last_position_;
+  sim::DriveCommand last_command_;
+  DayStats today_;
+  std::int64_t plans_ = 0;
+};
+
+}  // namespace groundhog::mission

@@ -1,0 +1,272 @@
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+
+#include <groundhog/conditioning/rescorla_wagner.h>
+#include <groundhog/mission/navigator.h>
+#include <groundhog/planning/taut_path.h>
+
+namespace groundhog::mission {
+namespace {
+
+using conditioning::EventType;
+
+// The planner of the thesis's route driver: every remembered cell is avoided while a way round exists; where
+// none does, a cell's V weighs so much that the way goes through the smallest V (a cell of V = 10 costs as
+// much as 100 of its length of free floor).
+planning::PlannerConfig thesis_driver_config(const RunConfig& c) {
+  planning::PlannerConfig driver = c.planner;
+  driver.forbid_above = c.conditioning.erase_below;  // every remembered cell holds at least this
+  driver.v_weight = 1000.0;
+  return driver;
+}
+
+}  // namespace
+
+Eigen::AlignedBox2d planning_bounds(const conditioning::Grid& g, const sim::WorldConfig& world) {
+  Eigen::AlignedBox2d box(g.origin(), g.origin() + g.cell_size() * Eigen::Vector2d(g.cols(), g.rows()));
+  if (world.map) {
+    box.extend(world.map->origin());
+    box.extend(world.map->origin() + world.map->size());
+  }
+  return box;
+}
+
+Eigen::AlignedBox2d planning_bounds(const RunConfig& c) { return planning_bounds(c.grid, c.sim.world); }
+
+Navigator::Navigator(const RunConfig& config, std::optional<conditioning::Memory> memory)
+    : config_(config),
+      calendar_(config.calendar),
+      unit_(config.conditioning,
+            memory ? std::move(*memory) : conditioning::Memory(config.grid, config.conditioning.keying)),
+      planner_(config.sim.world, planning_bounds(config), config.sim.robot.radius, config.planner),
+      follower_(config.follower),
+      next_tick_(std::ceil(config.start_time)) {
+  assert(unit_.memory().grid() == config.grid);
+  if (config.missions.route_driver == RouteDriver::kThesis && !config.missions.route.empty()) {
+    driver_planner_.emplace(config.sim.world, planning_bounds(config), config.sim.robot.radius,
+                            thesis_driver_config(config));
+  }
+  unit_.set_listener(this);
+  start_afresh(config.start_time);
+}
+
+Navigator::~Navigator() = default;
+
+void Navigator::start_afresh(double t) {
+  sim_.emplace(config_.sim, config_.seed, calendar_, t);
+  unit_.reset_robot_track();
+  follower_ = planning::PathFollower(config_.follower);
+  clear_temporary_obstacles();
+  next_tick_ = std::ceil(t);
+  second_events_.clear();
+  has_path_ = false;
+  planned_layer_ = -1;
+  learned_dirty_ = true;
+  replan_wanted_ = false;
+  new_layer_ = false;
+  last_position_ = sim_->true_pose().p_W;
+}
+
+void Navigator::drive_route(bool on) {
+  driving_route_ = on;
+  learned_dirty_ = true;  // the planner now in use takes the hour's V afresh
+}
+
+void Navigator::clear_temporary_obstacles() {
+  planner_.clear_temporary_obstacles();
+  if (driver_planner_) driver_planner_->clear_temporary_obstacles();
+}
+
+// --- the conditioning tick, once a simulated second ---
+
+void Navigator::on_update(const conditioning::Update& update) {
+  ++today_.updates;
+  if (update.layer == planned_layer_) {
+    learned_dirty_ = true;
+    for (const Eigen::Vector2d& p : follower_.remaining()) {
+      if (config_.grid.cell_of(p) == update.cell) {
+        replan_wanted_ = true;
+        break;
+      }
+    }
+  }
+  if (observer_ != nullptr) observer_->on_update(update);
+}
+
+void Navigator::record_events() {
+  for (const conditioning::Event& event : sim_->events()) {
+    switch (event.type) {
+      case EventType::kHitLeft:
+      case EventType::kHitFront:
+      case EventType::kHitRight:
+        ++today_.bumps;
+        mark_temporary_obstacle(event);
+        break;
+      case EventType::kDanger:
+        ++today_.dangers;
+        mark_temporary_obstacle(event);  // a wheel drop marks the edge as a bump marks an obstacle
+        break;
+      case EventType::kApproach:
+        ++today_.approaches;
+        break;
+      case EventType::kApproached:
+        ++today_.approached;
+        break;
+    }
+    second_events_.push_back(event);
+  }
+}
+
+// Where the bumper closed, from the pose when sensed, as a navigation stack's bumper layer marks it.
+void Navigator::mark_temporary_obstacle(const conditioning::Event& event) {
+  planning::GridPlanner& p = planner_in_use();
+  if (p.config().bump_radius <= 0.0) return;
+  p.add_temporary_obstacle(conditioning::event_position(event.robot, event.type, config_.conditioning),
+                           p.config().bump_radius);
+}
+
+// Ticks at every whole second that time has reached.
+void Navigator::tick_due() {
+  while (sim_->time() + 1e-9 >= next_tick_) tick_at(next_tick_);
+}
+
+void Navigator::tick_at(double t) {
+  const WeekTime now = calendar_.at(t);
+  if (observer_ != nullptr) {
+    for (const conditioning::Event& event : second_events_) {
+      observer_->on_event(
+          {event, now, conditioning::place_event(event, sim_->pose(), config_.conditioning, config_.grid)});
+    }
+  }
+  if (config_.conditioning_enabled) {
+    const conditioning::TickReport report = unit_.tick({now, sim_->pose(), second_events_});
+    today_.off_grid_events += report.off_grid_events;
+  }
+  second_events_.clear();
+  next_tick_ = t + 1.0;
+  check_stop(t);
+}
+
+void Navigator::check_stop(double t) {
+  if (observer_ != nullptr) observer_->on_progress(t, today_);
+  if (stop_ != nullptr && stop_->load(std::memory_order_relaxed)) interrupted_ = true;
+}
+
+// --- planning ---
+
+int Navigator::layer_now() const { return unit_.memory().layer_of(sim_->now()); }
+
+planning::GridPlanner& Navigator::planner_in_use() {
+  return driving_route_ && driver_planner_ ? *driver_planner_ : planner_;
+}
+
+void Navigator::refresh_learned_cost() {
+  if (!config_.conditioning_enabled) return;
+  planned_layer_ = layer_now();
+  planner_in_use().set_learned_cost(unit_.memory(), planned_layer_);
+  learned_dirty_ = false;
+}
+
+bool Navigator::plan_to(const Pose2& goal) {
+  goal_ = goal;
+  if (learned_dirty_ || (config_.conditioning_enabled && layer_now() != planned_layer_))
+    refresh_learned_cost();
+  planning::GridPlanner& p = planner_in_use();
+  planning::PlanResult result = p.plan(sim_->pose().p_W, goal.p_W);
+  ++plans_;
+  replan_wanted_ = false;
+  new_layer_ = false;
+  has_path_ = result.ok();
+  if (!has_path_) return false;
+  if (&p != &planner_) result.path = planning::pull_taut(p, result.path);
+  follower_.set_path(result.path);
+  return true;
+}
+
+double Navigator::shortest(const Pose2& from, const Pose2& to) {
+  planner_.clear_learned_cost();
+  const planning::PlanResult result = planner_.plan(from.p_W, to.p_W);
+  learned_dirty_ = true;  // the learned cost must be stamped again before the next plan
+  return result.ok() ? result.length : 0.0;
+}
+
+// --- driving ---
+
+void Navigator::physics_step(const sim::DriveCommand& command) {
+  last_command_ = command;
+  sim_->step(command);
+  const Eigen::Vector2d p = sim_->true_pose().p_W;
+  today_.distance += (p - last_position_).norm();
+  last_position_ = p;
+  record_events();
+  const std::int64_t hour_before = calendar_.at(next_tick_ - 1.0).absolute_hour();
+  tick_due();
+  if (calendar_.at(next_tick_ - 1.0).absolute_hour() != hour_before) new_layer_ = true;
+}
+
+void Navigator::drive_step() {
+  const double second = next_tick_;
+  physics_step(has_path_ ? follower_.command(sim_->pose()) : sim::DriveCommand{});
+  // Plan again after a reflex, when V changed on the path or the hour changed; a robot without a path tries
+  // again every second.
+  const bool reflex_over = sim_->take_reflex_finished();
+  if (reflex_over ||
+      (!sim_->reflex_active() && (replan_wanted_ || new_layer_ || (!has_path_ && next_tick_ != second)))) {
+    if (has_path_) ++today_.replans;
+    plan_to(goal_);
+  }
+}
+
+DriveOutcome Navigator::drive_to(const Pose2& goal, double deadline) {
+  plan_to(goal);
+  while (true) {
+    if (interrupted_) return DriveOutcome::kInterrupted;
+    if (sim_->time() >= deadline) return has_path_ ? DriveOutcome::kTimedOut : DriveOutcome::kNoPath;
+    if (arrived()) return DriveOutcome::kArrived;
+    drive_step();
+  }
+}
+
+void Navigator::stand_until(double t) {
+  while (!interrupted_ && sim_->time() + 1e-9 < t) physics_step({0.0, 0.0});
+}
+
+void Navigator::settle(double until) {
+  constexpr double kAtRest = 1e-4;  // [m/s] and [rad/s]
+  while (!interrupted_ && sim_->time() + 1e-9 < until) {
+    const sim::DriveCommand v = sim_->world().robot_velocity();
+    if (!sim_->reflex_active() && std::abs(v.v) < kAtRest && std::abs(v.omega) < kAtRest) break;
+    physics_step({0.0, 0.0});
+  }
+  sim_->take_reflex_finished();
+}
+
+void Navigator::skip_to(double t) {
+  // The first tick after the robot came to rest may see it in a new cell: run it, then only hour changes.
+  if (next_tick_ <= t) {
+    sim_->skip_to(next_tick_);
+    record_events();
+    tick_at(next_tick_);
+  }
+  while (!interrupted_) {
+    const double next_hour = std::ceil(next_tick_ / kSecondsPerHour) * kSecondsPerHour;
+    if (next_hour > t) break;
+    sim_->skip_to(next_hour);
+    record_events();
+    tick_at(next_hour);
+  }
+  if (interrupted_) return;
+  sim_->skip_to(t);
+  record_events();
+  next_tick_ = std::max(next_tick_, std::ceil(t));
+  last_position_ = sim_->true_pose().p_W;
+  check_stop(t);
+}
+
+void Navigator::teleport(const Pose2& pose) {
+  sim_->teleport(pose);
+  last_position_ = sim_->true_pose().p_W;
+}
+
+}  // namespace groundhog::mission
