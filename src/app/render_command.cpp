@@ -16,11 +16,9 @@ namespace groundhog::app {
 int render_memory(const RenderOptions& options) {
   const scenario::Scenario s = scenario::load_scenario(options.scenario);
   const conditioning::Memory memory = io::load_memory(options.memory);
-  if (!(memory.grid() == s.grid)) {
-    throw InputError(options.memory + ": the memory's grid (" + std::to_string(memory.grid().cols()) + " x " +
-                     std::to_string(memory.grid().rows()) + " cells) is not the scenario's (" +
-                     std::to_string(s.grid.cols()) + " x " + std::to_string(s.grid.rows()) + ")");
-  }
+  // Any keying draws: the layers are drawn as they are kept.
+  const std::string mismatch = conditioning::find_mismatch(memory, s.grid, std::nullopt);
+  if (!mismatch.empty()) throw InputError(options.memory + ": " + mismatch);
   // The layers to draw: those of the hours asked for (each weekday's, with weekday keying), else every
   // layer that has any V.
   std::vector<int> layers;

@@ -78,12 +78,8 @@ int run_scenario(const RunOptions& options) {
   std::optional<conditioning::Memory> memory;
   if (!options.memory_in.empty()) {
     memory = io::load_memory(options.memory_in);
-    if (!(memory->grid() == s.grid) || memory->keying() != s.conditioning.keying) {
-      throw InputError(options.memory_in + ": the memory's grid or keying differs from the scenario's (" +
-                       std::to_string(memory->grid().cols()) + " x " + std::to_string(memory->grid().rows()) +
-                       " cells against " + std::to_string(s.grid.cols()) + " x " +
-                       std::to_string(s.grid.rows()) + ")");
-    }
+    const std::string mismatch = conditioning::find_mismatch(*memory, s.grid, s.conditioning.keying);
+    if (!mismatch.empty()) throw InputError(options.memory_in + ": " + mismatch);
   }
 
   std::vector<render::DayRow> baseline;

@@ -63,4 +63,34 @@ std::vector<std::pair<CellIndex, const CellState*>> Memory::sorted_cells(int lay
   return out;
 }
 
+namespace {
+
+std::string describe(const Grid& g) {
+  const auto number = [](double x) {
+    std::string text = std::to_string(x);
+    text.erase(text.find_last_not_of('0') + 1);
+    if (text.back() == '.') text.pop_back();
+    return text;
+  };
+  return std::to_string(g.cols()) + " x " + std::to_string(g.rows()) + " cells from (" +
+         number(g.origin().x()) + ", " + number(g.origin().y()) + "), " + number(g.cell_size()) + " m";
+}
+
+const char* keying_name(LayerKeying keying) {
+  return keying == LayerKeying::kHourOfDay ? "hour_of_day" : "weekday_hour";
+}
+
+}  // namespace
+
+std::string find_mismatch(const Memory& memory, const Grid& grid, std::optional<LayerKeying> keying) {
+  if (!(memory.grid() == grid))
+    return "the memory's grid (" + describe(memory.grid()) + ") is not the scenario's (" + describe(grid) +
+           ")";
+  if (keying && memory.keying() != *keying) {
+    return std::string("the memory's keying (") + keying_name(memory.keying()) + ") is not the scenario's (" +
+           keying_name(*keying) + ")";
+  }
+  return {};
+}
+
 }  // namespace groundhog::conditioning

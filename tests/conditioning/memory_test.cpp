@@ -64,5 +64,19 @@ TEST(CellState, CountsEntriesByType) {
   EXPECT_EQ(state.entries().size(), 3u);
 }
 
+// A memory fits a grid that is the same in origin, cell size and extent, and, when asked, the same keying.
+TEST(Memory, FitsOnlyItsOwnGridAndKeying) {
+  const Grid grid({0.0, 0.0}, 0.4, 10, 10);
+  const Memory memory(grid, LayerKeying::kHourOfDay);
+  EXPECT_EQ(find_mismatch(memory, grid, LayerKeying::kHourOfDay), "");
+  EXPECT_EQ(find_mismatch(memory, grid, std::nullopt), "");
+  EXPECT_EQ(find_mismatch(memory, Grid({0.0, 0.0}, 0.4, 12, 10), std::nullopt),
+            "the memory's grid (10 x 10 cells from (0, 0), 0.4 m) is not the scenario's (12 x 10 cells from (0, "
+            "0), 0.4 m)");
+  EXPECT_NE(find_mismatch(memory, Grid({-0.4, 0.0}, 0.4, 10, 10), std::nullopt), "");
+  EXPECT_EQ(find_mismatch(memory, grid, LayerKeying::kWeekdayHour),
+            "the memory's keying (hour_of_day) is not the scenario's (weekday_hour)");
+}
+
 }  // namespace
 }  // namespace groundhog::conditioning

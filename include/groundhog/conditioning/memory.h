@@ -4,7 +4,9 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <span>
+#include <string>
 #include <unordered_map>
 #include <utility>
 #include <vector>
@@ -83,5 +85,9 @@ class Memory {
   LayerKeying keying_;
   std::vector<std::unordered_map<std::int64_t, CellState>> layers_;
 };
+
+/// Why a memory does not fit a scenario's grid (and, when given, keying): "the memory's grid (10 x 10 cells
+/// from (0, 0), 0.4 m) is not the scenario's (12 x 10 cells from (0, 0), 0.4 m)"; "" when it fits.
+std::string find_mismatch(const Memory& memory, const Grid& grid, std::optional<LayerKeying> keying);
 
 }  // namespace groundhog::conditioning
