@@ -24,8 +24,10 @@ if [[ $sanitize == 1 ]]; then
   export UBSAN_OPTIONS="${UBSAN_OPTIONS:-halt_on_error=1:print_stacktrace=1}"
   # Left out, and why: cmake_consumer installs the libraries and links a plain consumer project against
   # them, and instrumented static libraries need the sanitizer runtime the consumer does not link; it tests
-  # the package, not the code, and the normal run covers it.
-  exclude=(-LE '^install$')
+  # the package, not the code, and the normal run covers it. The regression runs whole scenarios for what
+  # they show, which the normal run checks; under the sanitizers the unit and reliability suites (soaks,
+  # crashes, bad input) exercise the same code in a fraction of the time.
+  exclude=(-LE '^(install|regression)$')
 else
   build="${GROUNDHOG_BUILD_DIR:-$GROUNDHOG_ROOT/build}"
 fi
