@@ -9,12 +9,18 @@ groundhog_module(conditioning
           conditioning/grid.cpp conditioning/memory.cpp conditioning/rescorla_wagner.cpp conditioning/update.cpp
   DEPS groundhog::core)
 
+# The world's plain data, apart from the engine: configs, the states a front end reads, drive commands. Its
+# headers sit in include/groundhog/sim/ beside the engine's; it links no Box2D.
+groundhog_module(sim_types
+  SOURCES sim/crowd_config.cpp
+  DEPS groundhog::core)
+
 find_package(box2d 2.4 REQUIRED)
 find_package(yaml-cpp 0.7 REQUIRED)
 
 groundhog_module(sim
   SOURCES sim/crowd.cpp sim/diff_drive.cpp sim/interpreter.cpp sim/odometry.cpp sim/reflexes.cpp sim/simulation.cpp sim/static_geometry.cpp sim/world.cpp
-  DEPS groundhog::conditioning box2d::box2d)
+  DEPS groundhog::sim_types groundhog::conditioning box2d::box2d)
 
 groundhog_module(planning
   SOURCES planning/grid_planner.cpp planning/path_follower.cpp planning/taut_path.cpp

@@ -58,7 +58,7 @@ void RunPictures::on_progress(double t, const mission::DayStats& today) {
 }
 
 render::VMapPicture RunPictures::draw(int layer, std::int64_t day, Weekday weekday,
-                                      std::span<const sim::World::BoxState> boxes,
+                                      std::span<const sim::BoxState> boxes,
                                       std::span<const sim::PersonState> people, const Pose2& robot,
                                       int hour) const {
   render::VMapScene scene(runner_.memory(), layer);
@@ -81,7 +81,7 @@ void RunPictures::film(double t) {
   if (video_failed_ || t < next_frame_) return;
   const Stopwatch watch(seconds_);
   const sim::Simulation& sim = runner_.simulation();
-  const std::vector<sim::World::BoxState> boxes = sim.world().boxes();
+  const std::vector<sim::BoxState> boxes = sim.world().boxes();
   const WeekTime now = calendar_.at(t);
   const render::VMapPicture picture = draw(runner_.memory().layer_of(now), now.day, now.weekday, boxes,
                                            sim.world().people(), sim.true_pose(), now.hour());
@@ -120,7 +120,7 @@ void RunPictures::draw_hour(const mission::DayStats& day, int hour) {
   const sim::World& world = runner_.simulation().world();
   // The boxes there during that hour of that day.
   const WeekTime middle{day.day, day.weekday, (hour + 0.5) * kSecondsPerHour};
-  std::vector<sim::World::BoxState> boxes;
+  std::vector<sim::BoxState> boxes;
   for (std::size_t i = 0; i < scenario_.sim.world.boxes.size(); ++i) {
     const sim::BoxConfig& box = scenario_.sim.world.boxes[i];
     const std::optional<Pose2> at = world.box_placement(static_cast<int>(i));

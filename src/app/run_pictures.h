@@ -37,8 +37,7 @@ class RunPictures : public mission::RunObserver {
  private:
   void draw_hour(const mission::DayStats& day, int hour);
   // A V-map of a layer with the trail and events of an hour of today.
-  render::VMapPicture draw(int layer, std::int64_t day, Weekday weekday,
-                           std::span<const sim::World::BoxState> boxes,
+  render::VMapPicture draw(int layer, std::int64_t day, Weekday weekday, std::span<const sim::BoxState> boxes,
                            std::span<const sim::PersonState> people, const Pose2& robot, int hour) const;
   void film(double t);
 

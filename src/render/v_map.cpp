@@ -360,7 +360,7 @@ void draw_world(cv::Mat& plot, const VMapScene& scene, const ViewTransform& loca
   }
   if (style.show_values && cell_px >= style.min_cell_px_for_values) draw_values(plot, cells, cell_px);
 
-  for (const sim::World::BoxState& box : scene.boxes) {
+  for (const sim::BoxState& box : scene.boxes) {
     const Eigen::Rotation2Dd rotation(box.pose.theta);
     std::vector<Eigen::Vector2d> corners;
     for (const auto& [sx, sy] : {std::pair{-1, -1}, std::pair{1, -1}, std::pair{1, 1}, std::pair{-1, 1}}) {

@@ -5,6 +5,8 @@
 
 #include <box2d/box2d.h>
 
+#include <groundhog/sim/crowd.h>
+#include <groundhog/sim/diff_drive.h>
 #include <groundhog/sim/static_geometry.h>
 #include <groundhog/sim/world.h>
 
@@ -693,7 +695,7 @@ void World::scan_depth_reference(DepthScan& out) const {
 
 std::span<const PersonState> World::people() const { return impl_->people; }
 
-std::vector<World::BoxState> World::boxes() const {
+std::vector<BoxState> World::boxes() const {
   std::vector<BoxState> out;
   for (std::size_t i = 0; i < impl_->box_bodies.size(); ++i) {
     const b2Body* body = impl_->box_bodies[i];

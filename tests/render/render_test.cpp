@@ -73,7 +73,7 @@ VMapPicture render_golden_scene() {
   memory.touch(kLayer, {6, 5}).v = 100.0;
   memory.touch(kLayer, {5, 4}).v = 75.99;
   const sim::WorldConfig world = corridor_world();
-  const std::vector<sim::World::BoxState> boxes = {{0, Pose2(1.95, 2.29, 0.0), {0.32, 0.48}}};
+  const std::vector<sim::BoxState> boxes = {{0, Pose2(1.95, 2.29, 0.0), {0.32, 0.48}}};
   const std::vector<sim::PersonState> people = {{1, {3.2, 3.1}, {0.0, 0.0}, 0.25}};
   const std::vector<Eigen::Vector2d> trail = {{1.95, 0.6}, {1.9, 1.2}, {1.7, 1.6}, {1.5, 1.75}};
   std::vector<EventMarker> events;

@@ -42,7 +42,7 @@ struct VMapScene {
   const OccupancyGrid* map = nullptr;
 
   /// The calendar objects present at that time: boxes (drawn outlined at their pose) and people (circles).
-  std::span<const sim::World::BoxState> boxes;
+  std::span<const sim::BoxState> boxes;
   std::span<const sim::PersonState> people;
 
   /// The robot, drawn as a green disc with a line along its heading.

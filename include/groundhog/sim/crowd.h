@@ -2,44 +2,15 @@
 
 #include <cstdint>
 #include <map>
-#include <string>
 #include <vector>
 
 #include <Eigen/Core>
 
 #include <groundhog/core/week_time.h>
-#include <groundhog/sim/calendar_window.h>
+#include <groundhog/sim/crowd_config.h>
+#include <groundhog/sim/person_state.h>
 
 namespace groundhog::sim {
-
-/// A person of a crowd at one moment.
-struct PersonState {
-  std::uint64_t id = 0;  ///< unique within its crowd, stable while the person is present
-  Eigen::Vector2d p_W = Eigen::Vector2d::Zero();  ///< position [m]
-  Eigen::Vector2d v_W = Eigen::Vector2d::Zero();  ///< velocity [m/s]
-  double radius = 0.25;                           ///< [m]
-};
-
-/// A flow expects at most this many arrivals in one day's window.
-inline constexpr double kMaxArrivalsPerWindow = 500'000.0;
-/// Nobody walks slower than this [m/s], whatever the spread: a walker must reach the route's end.
-inline constexpr double kMinWalkingSpeed = 0.1;
-/// Nobody walks or runs faster than this [m/s]: it bounds how far a person moves in a step.
-inline constexpr double kMaxPersonSpeed = 10.0;
-
-/// People walking along a route while a calendar window is open.
-struct CrowdFlowConfig {
-  std::vector<Eigen::Vector2d> route;  ///< [m] polyline in the world frame, at least two points
-  CalendarWindow window;
-  double spawn_rate = 0.1;      ///< mean arrivals at the route's start (a Poisson process) [1/s]
-  double speed_mean = 1.15;     ///< walking speed [m/s] (median of the zara01 recording)
-  double speed_spread = 0.15;   ///< standard deviation of the speed [m/s]; speeds stay within mean +- 2 sd
-  double lateral_spread = 0.2;  ///< people walk up to this far left or right of the route [m]
-  double radius = 0.25;         ///< [m]: people are discs about 0.5 m across
-};
-
-/// The first thing wrong with a flow ("route must have at least two points"), or "" when it is sound.
-std::string find_problem(const CrowdFlowConfig& config);
 
 /// A crowd flow whose people are a pure function of the scenario, the seed and the time, so that the
 /// simulation can skip ahead without stepping them. People spawn at the route's start during the window and
@@ -73,30 +44,6 @@ class CrowdFlow {
   double longest_walk_ = 0.0;                                 // [s] the route at the slowest speed
   mutable std::map<std::int64_t, std::vector<Walker>> days_;  // a deterministic cache, filled on demand
 };
-
-/// A recorded pedestrian: samples at increasing times, in the recording's own frame.
-struct PedestrianTrack {
-  int id = 0;
-  std::vector<double> t;           ///< [s] since the start of the recording
-  std::vector<Eigen::Vector2d> p;  ///< [m] in the recording's frame
-};
-
-/// A real crowd replayed into the world: the recording rotated, scaled and moved into place, played from
-/// the window's opening each day it is open, looped while the window lasts.
-struct CrowdReplayConfig {
-  std::vector<PedestrianTrack> tracks;
-  Eigen::Vector2d offset = Eigen::Vector2d::Zero();  ///< where the recording's origin lands [m]
-  double rotation = 0.0;                             ///< [rad], applied before the offset
-  double scale = 1.0;                                ///< applied before the rotation
-  CalendarWindow window;
-  /// People outside this world rectangle [m] are left out (a recording rarely fits a map's walls).
-  Eigen::Vector2d region_min = Eigen::Vector2d::Constant(-1e9);
-  Eigen::Vector2d region_max = Eigen::Vector2d::Constant(1e9);
-  double radius = 0.25;  ///< [m]
-};
-
-/// The first thing wrong with a replay ("tracks[3]: times must increase"), or "" when it is sound.
-std::string find_problem(const CrowdReplayConfig& config);
 
 /// The replayed crowd at any time, interpolating each pedestrian linearly between samples.
 class CrowdReplay {

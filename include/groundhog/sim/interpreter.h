@@ -7,7 +7,7 @@
 #include <groundhog/conditioning/event.h>
 #include <groundhog/core/pose2.h>
 #include <groundhog/core/week_time.h>
-#include <groundhog/sim/diff_drive.h>
+#include <groundhog/sim/drive_command.h>
 #include <groundhog/sim/world.h>
 
 namespace groundhog::sim {

@@ -4,7 +4,7 @@
 
 #include <groundhog/conditioning/event.h>
 #include <groundhog/core/pose2.h>
-#include <groundhog/sim/diff_drive.h>
+#include <groundhog/sim/drive_command.h>
 
 namespace groundhog::sim {
 

@@ -3,9 +3,17 @@
 #include <Eigen/Core>
 
 #include <groundhog/core/pose2.h>
-#include <groundhog/sim/diff_drive.h>
 
 namespace groundhog::sim {
+
+/// The Kobuki base's limits (THESIS_NOTES.md: about 0.7 m/s and 180 deg/s at the top).
+struct DriveLimits {
+  double max_speed = 0.7;                   ///< [m/s]
+  double max_turn_rate = 3.14159265358979;  ///< [rad/s]
+  double max_accel = 1.0;                   ///< [m/s^2]
+  double max_turn_accel = 6.0;              ///< [rad/s^2]
+  double wheel_separation = 0.23;           ///< [m]
+};
 
 /// The three bumpers cover the front half of the base: left, front and right sectors as on a Kobuki.
 struct BumperConfig {

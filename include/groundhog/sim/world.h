@@ -13,8 +13,10 @@
 
 #include <groundhog/core/pose2.h>
 #include <groundhog/core/week_time.h>
-#include <groundhog/sim/crowd.h>
-#include <groundhog/sim/diff_drive.h>
+#include <groundhog/sim/box_state.h>
+#include <groundhog/sim/depth_scan.h>
+#include <groundhog/sim/drive_command.h>
+#include <groundhog/sim/person_state.h>
 #include <groundhog/sim/robot_config.h>
 #include <groundhog/sim/world_config.h>
 
@@ -22,15 +24,6 @@ namespace groundhog::sim {
 
 enum class Bumper { kLeft, kFront, kRight };
 inline constexpr int kBumperCount = 3;
-
-/// One depth scan: ranges [m] from the sensor along rays spread evenly over the field of view, from the
-/// right edge (-fov/2) to the left edge (+fov/2). +inf means nothing within max_range; NaN means something
-/// nearer than min_range, which the Kinect cannot measure.
-struct DepthScan {
-  double time = 0.0;          ///< [s] since midnight of day 0
-  std::vector<double> angle;  ///< [rad] of each ray from the heading
-  std::vector<double> range;  ///< [m]
-};
 
 /// The physical world in Box2D: the static map, walls and furniture, the calendar's boxes and crowds, and
 /// the TurtleBot, stepped at a fixed time step. Deterministic for a given configuration and seed.
@@ -81,11 +74,6 @@ class World {
   /// How many of them have a Box2D body now: those near the robot (WorldConfig::person_body_margin).
   int person_body_count() const;
   /// Boxes present now and their poses.
-  struct BoxState {
-    int index;  ///< into WorldConfig::boxes
-    Pose2 pose;
-    Eigen::Vector2d size;
-  };
   std::vector<BoxState> boxes() const;
   /// Where a box stands in its current turn, whether or not its window is open (empty: away this turn).
   std::optional<Pose2> box_placement(int index) const;

@@ -10,7 +10,7 @@
 #include <groundhog/core/occupancy_grid.h>
 #include <groundhog/core/pose2.h>
 #include <groundhog/sim/calendar_window.h>
-#include <groundhog/sim/crowd.h>
+#include <groundhog/sim/crowd_config.h>
 
 namespace groundhog::sim {
 
