@@ -24,7 +24,7 @@ groundhog_module(sim
 
 groundhog_module(planning
   SOURCES planning/grid_planner.cpp planning/path_follower.cpp planning/taut_path.cpp
-  DEPS groundhog::conditioning groundhog::sim)
+  DEPS groundhog::conditioning groundhog::sim_types)
 
 # libpng decodes PNG maps (PGM is read by io itself): only what a map can be, and no image library's many
 # other decoders in every program that loads a scenario.
@@ -33,7 +33,7 @@ find_package(PNG REQUIRED)
 groundhog_module(io
   SOURCES io/atomic_file.cpp io/map_server.cpp io/memory_file.cpp io/strict_yaml.cpp io/text_format.cpp
           io/trajectory_file.cpp
-  DEPS groundhog::sim yaml-cpp
+  DEPS groundhog::conditioning groundhog::sim_types yaml-cpp
   PRIVATE_DEPS yaml-cpp PNG::PNG)
 
 # Headless pictures: V-maps, learning curves, time-lapse videos. OpenCV stays private to it; see
@@ -43,7 +43,7 @@ find_package(OpenCVHeadless 4 REQUIRED COMPONENTS core imgproc imgcodecs videoio
 groundhog_module(render
   SOURCES render/canvas.cpp render/color_map.cpp render/image.cpp render/learning_curve.cpp render/png.cpp
           render/time_lapse_writer.cpp render/v_map.cpp render/view_transform.cpp
-  DEPS groundhog::conditioning groundhog::sim
+  DEPS groundhog::conditioning groundhog::sim_types
   PRIVATE_DEPS OpenCV::core OpenCV::imgproc OpenCV::imgcodecs OpenCV::videoio)
 
 groundhog_module(mission

@@ -27,19 +27,21 @@ groundhog_test(conditioning_test
           conditioning/conditioning_unit_test.cpp conditioning/conditioning_config_test.cpp
   DEPS groundhog::conditioning)
 
+# map_server_test merges the depot's blocked cells with sim's merge_blocked_cells.
 groundhog_test(io_test
   SOURCES io/memory_file_test.cpp io/atomic_file_test.cpp io/text_format_test.cpp io/trajectory_file_test.cpp
           io/map_server_test.cpp io/strict_yaml_test.cpp
-  DEPS groundhog::io)
+  DEPS groundhog::io groundhog::sim)
 
 groundhog_test(sim_test
   SOURCES sim/crowd_test.cpp sim/static_geometry_test.cpp sim/world_test.cpp sim/interpreter_test.cpp
           sim/reflexes_test.cpp sim/diff_drive_test.cpp sim/simulation_test.cpp
   DEPS groundhog::sim)
 
+# path_follower_test drives the follower's commands through sim's DiffDrive.
 groundhog_test(planning_test
   SOURCES planning/grid_planner_test.cpp planning/path_follower_test.cpp planning/taut_path_test.cpp
-  DEPS groundhog::planning)
+  DEPS groundhog::planning groundhog::sim)
 
 # The installed package works for a project of its own: install into a scratch prefix, then build a consumer.
 add_test(NAME cmake_consumer

@@ -9,7 +9,7 @@
 #include <groundhog/core/input_error.h>
 #include <groundhog/io/atomic_file.h>
 #include <groundhog/io/trajectory_file.h>
-#include <groundhog/sim/crowd.h>
+#include <groundhog/sim/crowd_config.h>
 
 namespace groundhog::io {
 namespace {
@@ -117,7 +117,7 @@ TEST(TrajectoryFile, LoadsTheZara01Asset) {
   config.tracks = tracks;
   ASSERT_EQ(sim::find_problem(config), "");
   // Last frame 9010 at 0.4 s a step of 10, plus one sample period.
-  EXPECT_NEAR(sim::CrowdReplay(config).duration(), 360.8, 1e-9);
+  EXPECT_NEAR(sim::recording_duration(tracks), 360.8, 1e-9);
 }
 
 }  // namespace

@@ -18,6 +18,8 @@
 #include <groundhog/render/png.h>
 #include <groundhog/render/time_lapse_writer.h>
 #include <groundhog/render/v_map.h>
+#include <groundhog/sim/box_state.h>
+#include <groundhog/sim/person_state.h>
 #include <groundhog/sim/world_config.h>
 
 namespace groundhog::render {

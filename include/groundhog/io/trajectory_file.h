@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include <groundhog/sim/crowd.h>
+#include <groundhog/sim/crowd_config.h>
 
 namespace groundhog::io {
 

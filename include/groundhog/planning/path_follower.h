@@ -7,7 +7,7 @@
 #include <Eigen/Core>
 
 #include <groundhog/core/pose2.h>
-#include <groundhog/sim/diff_drive.h>
+#include <groundhog/sim/drive_command.h>
 
 namespace groundhog::planning {
 

@@ -16,8 +16,8 @@
 #include <groundhog/core/week_time.h>
 #include <groundhog/render/image.h>
 #include <groundhog/render/view_transform.h>
-#include <groundhog/sim/crowd.h>
-#include <groundhog/sim/world.h>
+#include <groundhog/sim/box_state.h>
+#include <groundhog/sim/person_state.h>
 #include <groundhog/sim/world_config.h>
 
 namespace groundhog::render {
