@@ -18,6 +18,12 @@ groundhog_module(sim_types
 find_package(box2d 2.4 REQUIRED)
 find_package(yaml-cpp 0.7 REQUIRED)
 
+# Whatever links Box2D, directly or through groundhog::sim, carries INTERFACE_GROUNDHOG_BOX2D ON: a target
+# whose GROUNDHOG_BOX2D is OFF then fails CMake's generate step ("does not match the
+# INTERFACE_GROUNDHOG_BOX2D property requirement of dependency box2d::box2d").
+set_property(TARGET box2d::box2d APPEND PROPERTY COMPATIBLE_INTERFACE_BOOL GROUNDHOG_BOX2D)
+set_property(TARGET box2d::box2d PROPERTY INTERFACE_GROUNDHOG_BOX2D ON)
+
 groundhog_module(sim
   SOURCES sim/crowd.cpp sim/diff_drive.cpp sim/interpreter.cpp sim/odometry.cpp sim/reflexes.cpp sim/simulation.cpp sim/static_geometry.cpp sim/world.cpp
   DEPS groundhog::sim_types groundhog::conditioning box2d::box2d)
@@ -54,5 +60,9 @@ groundhog_module(scenario
   SOURCES scenario/scenario.cpp
   DEPS groundhog::mission
   PRIVATE_DEPS groundhog::io)
+
+# The file formats, the pictures and the planner work on the world's plain data, never on the engine.
+set_target_properties(groundhog_sim_types groundhog_planning groundhog_io groundhog_render
+                      PROPERTIES GROUNDHOG_BOX2D OFF)
 
 add_subdirectory(app)

@@ -43,6 +43,14 @@ groundhog_test(planning_test
   SOURCES planning/grid_planner_test.cpp planning/path_follower_test.cpp planning/taut_path_test.cpp
   DEPS groundhog::planning groundhog::sim)
 
+# io, planning and render call nothing of groundhog::sim: every object of each links with its own declared
+# dependencies alone, objects no test pulls in too. (src/CMakeLists.txt keeps Box2D out of those.)
+foreach(module io planning render)
+  add_executable(plain_${module}_link architecture/plain_module_main.cpp)
+  target_link_libraries(plain_${module}_link PRIVATE "$<LINK_LIBRARY:WHOLE_ARCHIVE,groundhog::${module}>")
+  groundhog_target_defaults(plain_${module}_link)
+endforeach()
+
 # The installed package works for a project of its own: install into a scratch prefix, then build a consumer.
 add_test(NAME cmake_consumer
   COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DCONSUMER_DIR=${CMAKE_CURRENT_SOURCE_DIR}/cmake_consumer
