@@ -5,4 +5,4 @@ project(groundhog_consumer LANGUAGES CXX)
 find_package(groundhog 0.1 REQUIRED)
 
 add_executable(consumer main.cpp)
-target_link_libraries(consumer PRIVATE groundhog::io)
+target_link_libraries(consumer PRIVATE groundhog::io groundhog::sim_types)

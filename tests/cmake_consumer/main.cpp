@@ -1,10 +1,12 @@
-// Learns one hit through the installed library and prints its memory.
+// Learns one hit through the installed library and prints its memory; checks a crowd config with the plain
+// world types.
 #include <cstdio>
 #include <vector>
 
 #include <groundhog/conditioning/conditioning_unit.h>
 #include <groundhog/core/version.h>
 #include <groundhog/io/memory_file.h>
+#include <groundhog/sim/crowd_config.h>
 
 int main() {
   using namespace groundhog::conditioning;
@@ -15,5 +17,7 @@ int main() {
   const std::vector<Event> events = {{EventType::kHitFront, robot, noon}};
   unit.tick({noon, robot, events});
   std::printf("groundhog %s\n%s", groundhog::kVersion, groundhog::io::format_memory(unit.memory()).c_str());
-  return unit.memory().v(12, {3, 2}) == 30.0 ? 0 : 1;
+  const bool routeless = groundhog::sim::find_problem(groundhog::sim::CrowdFlowConfig{}) ==
+                         "route must have at least two points";
+  return unit.memory().v(12, {3, 2}) == 30.0 && routeless ? 0 : 1;
 }
