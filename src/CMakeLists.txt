@@ -9,16 +9,28 @@ groundhog_module(conditioning
           conditioning/grid.cpp conditioning/memory.cpp conditioning/rescorla_wagner.cpp conditioning/update.cpp
   DEPS groundhog::core)
 
+# The world's plain data, apart from the engine: configs, the states a front end reads, drive commands. Its
+# headers sit in include/groundhog/sim/ beside the engine's; it links no Box2D.
+groundhog_module(sim_types
+  SOURCES sim/crowd_config.cpp
+  DEPS groundhog::core)
+
 find_package(box2d 2.4 REQUIRED)
 find_package(yaml-cpp 0.7 REQUIRED)
 
+# Whatever links Box2D, directly or through groundhog::sim, carries INTERFACE_GROUNDHOG_BOX2D ON: a target
+# whose GROUNDHOG_BOX2D is OFF then fails CMake's generate step ("does not match the
+# INTERFACE_GROUNDHOG_BOX2D property requirement of dependency box2d::box2d").
+set_property(TARGET box2d::box2d APPEND PROPERTY COMPATIBLE_INTERFACE_BOOL GROUNDHOG_BOX2D)
+set_property(TARGET box2d::box2d PROPERTY INTERFACE_GROUNDHOG_BOX2D ON)
+
 groundhog_module(sim
   SOURCES sim/crowd.cpp sim/diff_drive.cpp sim/interpreter.cpp sim/odometry.cpp sim/reflexes.cpp sim/simulation.cpp sim/static_geometry.cpp sim/world.cpp
-  DEPS groundhog::conditioning box2d::box2d)
+  DEPS groundhog::sim_types groundhog::conditioning box2d::box2d)
 
 groundhog_module(planning
   SOURCES planning/grid_planner.cpp planning/path_follower.cpp planning/taut_path.cpp
-  DEPS groundhog::conditioning groundhog::sim)
+  DEPS groundhog::conditioning groundhog::sim_types)
 
 # libpng decodes PNG maps (PGM is read by io itself): only what a map can be, and no image library's many
 # other decoders in every program that loads a scenario.
@@ -27,7 +39,7 @@ find_package(PNG REQUIRED)
 groundhog_module(io
   SOURCES io/atomic_file.cpp io/map_server.cpp io/memory_file.cpp io/strict_yaml.cpp io/text_format.cpp
           io/trajectory_file.cpp
-  DEPS groundhog::sim yaml-cpp
+  DEPS groundhog::conditioning groundhog::sim_types yaml-cpp
   PRIVATE_DEPS yaml-cpp PNG::PNG)
 
 # Headless pictures: V-maps, learning curves, time-lapse videos. OpenCV stays private to it; see
@@ -37,7 +49,7 @@ find_package(OpenCVHeadless 4 REQUIRED COMPONENTS core imgproc imgcodecs videoio
 groundhog_module(render
   SOURCES render/canvas.cpp render/color_map.cpp render/image.cpp render/learning_curve.cpp render/png.cpp
           render/time_lapse_writer.cpp render/v_map.cpp render/view_transform.cpp
-  DEPS groundhog::conditioning groundhog::sim
+  DEPS groundhog::conditioning groundhog::sim_types
   PRIVATE_DEPS OpenCV::core OpenCV::imgproc OpenCV::imgcodecs OpenCV::videoio)
 
 groundhog_module(mission
@@ -48,5 +60,9 @@ groundhog_module(scenario
   SOURCES scenario/scenario.cpp
   DEPS groundhog::mission
   PRIVATE_DEPS groundhog::io)
+
+# The file formats, the pictures and the planner work on the world's plain data, never on the engine.
+set_target_properties(groundhog_sim_types groundhog_planning groundhog_io groundhog_render
+                      PROPERTIES GROUNDHOG_BOX2D OFF)
 
 add_subdirectory(app)

@@ -16,8 +16,8 @@
 #include <groundhog/core/week_time.h>
 #include <groundhog/render/image.h>
 #include <groundhog/render/view_transform.h>
-#include <groundhog/sim/crowd.h>
-#include <groundhog/sim/world.h>
+#include <groundhog/sim/box_state.h>
+#include <groundhog/sim/person_state.h>
 #include <groundhog/sim/world_config.h>
 
 namespace groundhog::render {
@@ -42,7 +42,7 @@ struct VMapScene {
   const OccupancyGrid* map = nullptr;
 
   /// The calendar objects present at that time: boxes (drawn outlined at their pose) and people (circles).
-  std::span<const sim::World::BoxState> boxes;
+  std::span<const sim::BoxState> boxes;
   std::span<const sim::PersonState> people;
 
   /// The robot, drawn as a green disc with a line along its heading.
