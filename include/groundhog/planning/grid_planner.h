@@ -12,9 +12,13 @@
 
 #include <groundhog/conditioning/memory.h>
 #include <groundhog/core/occupancy_grid.h>
+#include <groundhog/planning/world_raster.h>
 #include <groundhog/sim/world_config.h>
 
 namespace groundhog::planning {
+namespace detail {
+struct WorldRaster;
+}  // namespace detail
 
 /// The path planner's settings (docs/planning.md).
 struct PlannerConfig {
@@ -181,9 +185,6 @@ class GridPlanner {
     std::vector<std::unique_ptr<Tile>> pool_;
   };
 
-  // The world's raster a planner built from the world keeps, to draw a row of it again.
-  struct WorldRaster;
-
   // What one conditioning cell of the learned cost stamps: a rectangle of planning cells.
   struct Stamp {
     std::int32_t x0, x1, y0, y1;  // padded columns and rows, inclusive
@@ -251,29 +252,20 @@ class GridPlanner {
   Eigen::Vector2d origin_;
   std::vector<std::uint64_t> blocked_bits_;   // padded, a bit a cell: obstacle or inflated
   std::vector<std::uint64_t> obstacle_bits_;  // padded: covered by a map cell not free; empty with world_
-  std::shared_ptr<const WorldRaster> world_;  // the world, when built from it
-  std::vector<Stamp> stamps_;                 // the learned cost, one a conditioning cell
-  std::vector<std::int32_t> tile_stamps_;     // stamps_ indices reaching each tile, tile by tile
-  std::vector<std::int32_t> tile_first_;      // where each tile's run of tile_stamps_ starts; one more
-  std::int64_t forbidding_ = 0;               // stamps that forbid
-  std::vector<std::int32_t> bumped_;          // sorted cells near a temporary obstacle
-  std::vector<std::int32_t> column_cells_;    // set_learned_cost's conditioning column of each column, reused
-  std::vector<std::int32_t> row_cells_;       // and row of each row
-  std::array<std::int32_t, 8> offsets_{};     // +x, -x, +y, -y, then the diagonals +x+y, -x+y, +x-y, -x-y
+  std::shared_ptr<const detail::WorldRaster> world_;  // the world, when built from it
+  std::vector<Stamp> stamps_;                         // the learned cost, one a conditioning cell
+  std::vector<std::int32_t> tile_stamps_;             // stamps_ indices reaching each tile, tile by tile
+  std::vector<std::int32_t> tile_first_;    // where each tile's run of tile_stamps_ starts; one more
+  std::int64_t forbidding_ = 0;             // stamps that forbid
+  std::vector<std::int32_t> bumped_;        // sorted cells near a temporary obstacle
+  std::vector<std::int32_t> column_cells_;  // set_learned_cost's conditioning column of each column, reused
+  std::vector<std::int32_t> row_cells_;     // and row of each row
+  std::array<std::int32_t, 8> offsets_{};   // +x, -x, +y, -y, then the diagonals +x+y, -x+y, +x-y, -x-y
   // Search buffers, reused.
   Tiles tiles_;
   std::array<std::vector<QueueEntry>, kBuckets> buckets_;
   std::vector<std::int32_t> trace_;
   std::uint32_t stamp_ = 0;  // this search reaches cells with stamp_ and expands them with stamp_ + 1
 };
-
-/// What the path planner knows of the world: the map, the walls and the fixed furniture, drawn into one
-/// occupancy grid covering `bounds` at `resolution` [m]. Cells a wall passes through or touches (a
-/// supercover line) and cells an obstacle overlaps are occupied; with a map, a cell is occupied when any map
-/// cell it overlaps is, else unknown when any is unknown or it reaches beyond the map, else free. Without a
-/// map everything else is free. Boxes, hazards and crowds are not drawn: they are what the robot learns
-/// about.
-OccupancyGrid rasterize_static_world(const sim::WorldConfig& world, const Eigen::AlignedBox2d& bounds,
-                                     double resolution);
 
 }  // namespace groundhog::planning
