@@ -17,7 +17,9 @@ groundhog_module(sim
   DEPS groundhog::conditioning box2d::box2d)
 
 groundhog_module(planning
-  SOURCES planning/grid_planner.cpp planning/path_follower.cpp planning/taut_path.cpp planning/world_raster.cpp
+  SOURCES planning/bump_obstacles.cpp planning/grid_planner.cpp planning/grid_search.cpp planning/learned_cost.cpp
+          planning/path_follower.cpp planning/search_tiles.cpp planning/static_planes.cpp planning/taut_path.cpp
+          planning/world_raster.cpp
   DEPS groundhog::conditioning groundhog::sim)
 
 # libpng decodes PNG maps (PGM is read by io itself): only what a map can be, and no image library's many
