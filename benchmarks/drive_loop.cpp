@@ -72,7 +72,7 @@ void DriveLoop::plan() {
   if (learned_dirty_ || (conditioning_enabled_ && layer != planned_layer_)) {
     if (conditioning_enabled_) {
       planned_layer_ = layer;
-      planner_.set_learned_cost(unit_.memory(), planned_layer_);
+      planner_.set_learned_cost(unit_.memory(), planned_layer_, unit_.config().lambda_present);
     }
     learned_dirty_ = false;
   }

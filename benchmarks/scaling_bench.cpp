@@ -115,7 +115,7 @@ int child_map_parts(double side) {
   report("planner_cells", static_cast<double>(planner.width()) * planner.height());
   report("peak_kib", static_cast<double>(peak_resident_kib()));
   // What one errand adds: the last hour's learned cost (every layer is full) and the search's tiles.
-  planner.set_learned_cost(memory, memory.layer_count() - 1);
+  planner.set_learned_cost(memory, memory.layer_count() - 1, config.conditioning.lambda_present);
   const planning::PlanResult plan = planner.plan(config.sim.robot.start.p_W, task.goals.front());
   report("plan_ok", plan.ok() ? 1.0 : 0.0);
   report("planner_used_kib", kib_now());

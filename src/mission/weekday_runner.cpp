@@ -217,7 +217,7 @@ struct WeekdayRunner::Impl : conditioning::UpdateListener {
   void refresh_learned_cost() {
     if (!config.conditioning_enabled) return;
     planned_layer = layer_now();
-    planner_in_use().set_learned_cost(unit.memory(), planned_layer);
+    planner_in_use().set_learned_cost(unit.memory(), planned_layer, config.conditioning.lambda_present);
     learned_dirty = false;
   }
 
