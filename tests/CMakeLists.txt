@@ -38,7 +38,9 @@ groundhog_test(sim_test
   DEPS groundhog::sim)
 
 groundhog_test(planning_test
-  SOURCES planning/grid_planner_test.cpp planning/path_follower_test.cpp planning/taut_path_test.cpp
+  SOURCES planning/bump_obstacles_test.cpp planning/grid_planner_test.cpp planning/grid_search_test.cpp
+          planning/learned_cost_test.cpp planning/path_follower_test.cpp planning/static_planes_test.cpp
+          planning/taut_path_test.cpp planning/world_raster_test.cpp
   DEPS groundhog::planning)
 
 # The installed package works for a project of its own: install into a scratch prefix, then build a consumer.

@@ -9,24 +9,15 @@
 #include <groundhog/planning/grid_planner.h>
 #include <groundhog/planning/taut_path.h>
 
+#include "planner_test_support.h"
+
 namespace groundhog::planning {
 namespace {
 
 using conditioning::Grid;
 using conditioning::LayerKeying;
 using conditioning::Memory;
-
-// A map from rows drawn top row first: '.' free, '#' occupied; 0.1 m cells from the origin.
-OccupancyGrid map_from_rows(const std::vector<std::string>& top_first) {
-  const int height = static_cast<int>(top_first.size());
-  const int width = static_cast<int>(top_first.front().size());
-  std::vector<Occupancy> cells;
-  for (int j = 0; j < height; ++j) {
-    for (const char c : top_first[static_cast<std::size_t>(height - 1 - j)])
-      cells.push_back(c == '#' ? Occupancy::kOccupied : Occupancy::kFree);
-  }
-  return OccupancyGrid(width, height, 0.1, Eigen::Vector2d::Zero(), std::move(cells));
-}
+using test::map_from_rows;
 
 // A room 2 m square with a wall from the west edge to x = 1.2 at y 0.9..1.1: the way from the south-west to
 // the north-west bends round the wall's east end.
