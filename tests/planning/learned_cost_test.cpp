@@ -99,12 +99,18 @@ TEST(GridPlanner, LearnedAlongSumsThePathsCells) {
   EXPECT_NEAR(planner.learned_along(path), 1.0 + 0.5, 1e-7);
 }
 
+// A planner over kCorridor whose cell (4, 2), on the straight way, holds V.
+GridPlanner corridor_with_v(const PlannerConfig& config, double v) {
+  GridPlanner planner(map_from_rows(kCorridor), 0.0, config);
+  Memory memory = fine_memory(9, 5);
+  memory.touch(0, {4, 2}).v = v;
+  planner.set_learned_cost(memory, 0);
+  return planner;
+}
+
 // A V = 100 cell on the straight way costs 0.8 + 0.1 * 5 = 1.3 with v_weight 5: the 1.2 detour wins.
 TEST(GridPlanner, LearnedCostDetoursAroundAHighVCell) {
-  GridPlanner planner(map_from_rows(kCorridor), 0.0, exact_config(5.0));
-  Memory memory = fine_memory(9, 5);
-  memory.touch(0, {4, 2}).v = 100.0;
-  planner.set_learned_cost(memory, 0);
+  GridPlanner planner = corridor_with_v(exact_config(5.0), 100.0);
   const PlanResult result = planner.plan(at(0, 2), at(8, 2));
   ASSERT_EQ(result.status, PlanStatus::kOk);
   EXPECT_NEAR(result.cost, 1.2, 1e-9);
@@ -113,10 +119,7 @@ TEST(GridPlanner, LearnedCostDetoursAroundAHighVCell) {
 
 // With v_weight 3 the same cell costs 0.8 + 0.3 = 1.1, less than the detour: the path goes through it.
 TEST(GridPlanner, LearnedCostGoesThroughWhenTheDetourCostsMore) {
-  GridPlanner planner(map_from_rows(kCorridor), 0.0, exact_config(3.0));
-  Memory memory = fine_memory(9, 5);
-  memory.touch(0, {4, 2}).v = 100.0;
-  planner.set_learned_cost(memory, 0);
+  GridPlanner planner = corridor_with_v(exact_config(3.0), 100.0);
   const PlanResult result = planner.plan(at(0, 2), at(8, 2));
   ASSERT_EQ(result.status, PlanStatus::kOk);
   EXPECT_NEAR(result.cost, 1.1, 1e-9);
@@ -125,10 +128,7 @@ TEST(GridPlanner, LearnedCostGoesThroughWhenTheDetourCostsMore) {
 
 // A cell above forbid_above is avoided even when going through it would cost less.
 TEST(GridPlanner, ForbiddenCellIsAvoidedWhenThereIsAnotherWay) {
-  GridPlanner planner(map_from_rows(kCorridor), 0.0, exact_config(0.0, 50.0));
-  Memory memory = fine_memory(9, 5);
-  memory.touch(0, {4, 2}).v = 60.0;
-  planner.set_learned_cost(memory, 0);
+  GridPlanner planner = corridor_with_v(exact_config(0.0, 50.0), 60.0);
   EXPECT_TRUE(planner.forbidden(4, 2));
   const PlanResult result = planner.plan(at(0, 2), at(8, 2));
   ASSERT_EQ(result.status, PlanStatus::kOk);
