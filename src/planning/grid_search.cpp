@@ -136,16 +136,14 @@ bool GridSearch::run(std::int32_t start, std::int32_t goal, std::uint32_t avoid,
   // The same moves within a tile.
   static constexpr std::array<int, 8> kLocal = {
       1, -1, kTileSide, -kTileSide, kTileSide + 1, kTileSide - 1, -kTileSide + 1, -kTileSide - 1};
-  constexpr int kMask = kTileSide - 1;
   constexpr std::uint32_t kKeepBelowStamp = (std::uint32_t{1} << kStampShift) - 1;
-  const auto local = [](int x, int y) { return ((y & kMask) << kTileShift) | (x & kMask); };
 
   RadixQueue queue(buckets_);
   const int start_x = start % stride;
   const int start_y = start / stride;
   {
     Tile& t = tile_at(start_x, start_y, sources);
-    const int l = local(start_x, start_y);
+    const int l = tile_local(start_x, start_y);
     t.g[l] = 0.0;
     t.state[l] = (t.state[l] & kFlagMask) | (reached << kStampShift);
   }
@@ -154,13 +152,13 @@ bool GridSearch::run(std::int32_t start, std::int32_t goal, std::uint32_t avoid,
   bool found = false;
   // Popped entries lie in tiles that exist: they were reached.
   const auto expanded_already = [&](const QueueEntry& e) {
-    return (tiles_.find(e.x >> kTileShift, e.y >> kTileShift)->state[local(e.x, e.y)] >> kStampShift) ==
+    return (tiles_.find(e.x >> kTileShift, e.y >> kTileShift)->state[tile_local(e.x, e.y)] >> kStampShift) ==
            closed;
   };
   QueueEntry top{};
   while (queue.pop(top, expanded_already)) {
     Tile& tile = *tiles_.find(top.x >> kTileShift, top.y >> kTileShift);
-    const int cell = local(top.x, top.y);
+    const int cell = tile_local(top.x, top.y);
     const std::uint32_t state = tile.state[cell];
     if ((state >> kStampShift) == closed) continue;  // a stale entry: the cell was expanded at a lower cost
     tile.state[cell] = (state & kKeepBelowStamp) | (closed << kStampShift);
@@ -206,16 +204,16 @@ bool GridSearch::run(std::int32_t start, std::int32_t goal, std::uint32_t avoid,
       if (px && my && open(6)) relax(std::integral_constant<int, 6>{});
       if (mx && my && open(7)) relax(std::integral_constant<int, 7>{});
     };
-    const int lx = top.x & kMask;
-    const int ly = top.y & kMask;
-    if (lx > 0 && lx < kMask && ly > 0 && ly < kMask) {
+    const int lx = top.x & kTileMask;
+    const int ly = top.y & kTileMask;
+    if (lx > 0 && lx < kTileMask && ly > 0 && ly < kTileMask) {
       // All eight neighbours in the same tile: the common case.
       expand([&](int k) { return std::pair<Tile*, int>(&tile, cell + kLocal[k]); });
     } else {
       expand([&](int k) {
         const int x = top.x + kDx[k];
         const int y = top.y + kDy[k];
-        return std::pair<Tile*, int>(&tile_at(x, y, sources), local(x, y));
+        return std::pair<Tile*, int>(&tile_at(x, y, sources), tile_local(x, y));
       });
     }
   }
@@ -231,9 +229,8 @@ const std::vector<std::int32_t>& GridSearch::trace(std::int32_t start, std::int3
     if (cell == start) break;
     const int x = cell % stride_;
     const int y = cell / stride_;
-    cell -= offsets_[(tiles_.find_cell(x, y)->state[static_cast<std::size_t>(tile_local(x, y))] >>
-                      kDirectionShift) &
-                     7];
+    const std::uint32_t state = tiles_.find_cell(x, y)->state[static_cast<std::size_t>(tile_local(x, y))];
+    cell -= offsets_[(state >> kDirectionShift) & 7];
   }
   return trace_;
 }
