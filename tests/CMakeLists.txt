@@ -40,8 +40,11 @@ groundhog_test(sim_test
 
 # path_follower_test drives the follower's commands through sim's DiffDrive.
 groundhog_test(planning_test
-  SOURCES planning/grid_planner_test.cpp planning/path_follower_test.cpp planning/taut_path_test.cpp
+  SOURCES planning/bump_obstacles_test.cpp planning/grid_planner_test.cpp planning/grid_search_test.cpp
+          planning/learned_cost_test.cpp planning/path_follower_test.cpp planning/static_planes_test.cpp
+          planning/taut_path_test.cpp planning/world_raster_test.cpp
   DEPS groundhog::planning groundhog::sim)
+
 
 # io, planning and render call nothing of groundhog::sim: every object of each links with its own declared
 # dependencies alone, objects no test pulls in too. (src/CMakeLists.txt keeps Box2D out of those.)

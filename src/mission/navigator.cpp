@@ -164,7 +164,7 @@ planning::GridPlanner& Navigator::planner_in_use() {
 void Navigator::refresh_learned_cost() {
   if (!config_.conditioning_enabled) return;
   planned_layer_ = layer_now();
-  planner_in_use().set_learned_cost(unit_.memory(), planned_layer_);
+  planner_in_use().set_learned_cost(unit_.memory(), planned_layer_, config_.conditioning.lambda_present);
   learned_dirty_ = false;
 }
 
