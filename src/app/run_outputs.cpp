@@ -7,12 +7,12 @@
 
 #include <nlohmann/json.hpp>
 
-#include "build_commit.h"
-
 #include <groundhog/conditioning/rescorla_wagner.h>
 #include <groundhog/core/version.h>
 #include <groundhog/io/memory_file.h>
 #include <groundhog/io/text_format.h>
+
+#include "build_commit.h"
 
 namespace groundhog::app {
 namespace {

@@ -142,9 +142,8 @@ TEST(Cli, TwoDayRunObeysTheRule) {
   const Result r =
       groundhog("run " + (kScenarios / "corridor.yaml").string() + " --days 2 --quiet --out " + out.string());
   ASSERT_EQ(r.code, 0) << r.err;
-  for (const char* file :
-       {"updates.csv", "events.csv", "days.csv", "errands.csv", "summary.json", "memory.txt",
-        "resolved_scenario.yaml"}) {
+  for (const char* file : {"updates.csv", "events.csv", "days.csv", "errands.csv", "summary.json",
+                           "memory.txt", "resolved_scenario.yaml"}) {
     EXPECT_TRUE(fs::exists(out / file)) << file;
   }
   const auto days = read_csv(out / "days.csv");

@@ -70,9 +70,10 @@ TEST(Memory, FitsOnlyItsOwnGridAndKeying) {
   const Memory memory(grid, LayerKeying::kHourOfDay);
   EXPECT_EQ(find_mismatch(memory, grid, LayerKeying::kHourOfDay), "");
   EXPECT_EQ(find_mismatch(memory, grid, std::nullopt), "");
-  EXPECT_EQ(find_mismatch(memory, Grid({0.0, 0.0}, 0.4, 12, 10), std::nullopt),
-            "the memory's grid (10 x 10 cells from (0, 0), 0.4 m) is not the scenario's (12 x 10 cells from (0, "
-            "0), 0.4 m)");
+  EXPECT_EQ(
+      find_mismatch(memory, Grid({0.0, 0.0}, 0.4, 12, 10), std::nullopt),
+      "the memory's grid (10 x 10 cells from (0, 0), 0.4 m) is not the scenario's (12 x 10 cells from (0, "
+      "0), 0.4 m)");
   EXPECT_NE(find_mismatch(memory, Grid({-0.4, 0.0}, 0.4, 10, 10), std::nullopt), "");
   EXPECT_EQ(find_mismatch(memory, grid, LayerKeying::kWeekdayHour),
             "the memory's keying (hour_of_day) is not the scenario's (weekday_hour)");

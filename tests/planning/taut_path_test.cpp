@@ -17,6 +17,7 @@ namespace {
 using conditioning::Grid;
 using conditioning::LayerKeying;
 using conditioning::Memory;
+using test::exact_config;
 using test::map_from_rows;
 
 // A room 2 m square with a wall from the west edge to x = 1.2 at y 0.9..1.1: the way from the south-west to
@@ -29,12 +30,6 @@ OccupancyGrid room_with_wall() {
   return map_from_rows(rows);
 }
 
-PlannerConfig no_margin() {
-  PlannerConfig config;
-  config.inflation_margin = 0.0;
-  return config;
-}
-
 double length(const std::vector<Eigen::Vector2d>& path) {
   double sum = 0.0;
   for (std::size_t k = 1; k < path.size(); ++k) sum += (path[k] - path[k - 1]).norm();
@@ -44,7 +39,7 @@ double length(const std::vector<Eigen::Vector2d>& path) {
 // A grid path round a corner is pulled into a few straight segments, each clear, no longer than the grid
 // path, with the same ends.
 TEST(TautPath, PullsAGridPathIntoClearStraightSegments) {
-  GridPlanner planner(room_with_wall(), 0.15, no_margin());
+  GridPlanner planner(room_with_wall(), 0.15, exact_config());
   const PlanResult grid = planner.plan({0.3, 0.3}, {0.3, 1.7});
   ASSERT_TRUE(grid.ok());
   const std::vector<Eigen::Vector2d> taut = pull_taut(planner, grid.path);
@@ -62,14 +57,14 @@ TEST(TautPath, PullsAGridPathIntoClearStraightSegments) {
 
 // A segment through a blocked cell is not clear; one that only passes near it is.
 TEST(TautPath, SegmentThroughTheWallIsNotClear) {
-  GridPlanner planner(room_with_wall(), 0.15, no_margin());
+  GridPlanner planner(room_with_wall(), 0.15, exact_config());
   EXPECT_FALSE(segment_clear(planner, {0.3, 0.3}, {0.3, 1.7}, {}));
   EXPECT_TRUE(segment_clear(planner, {1.65, 0.3}, {1.65, 1.7}, {}));
 }
 
 // A shortcut may not cut through learned cost that the grid path went round.
 TEST(TautPath, DoesNotCutThroughLearnedCost) {
-  PlannerConfig config = no_margin();
+  PlannerConfig config = exact_config();
   config.forbid_above = 10.0;  // every remembered cell is avoided while a way round exists
   GridPlanner planner(map_from_rows(std::vector<std::string>(20, std::string(20, '.'))), 0.15, config);
   Memory memory(Grid({0.0, 0.0}, 0.4, 5, 5), LayerKeying::kHourOfDay);
