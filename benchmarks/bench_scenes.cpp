@@ -49,7 +49,7 @@ scenario::Scenario office_week() {
 DriveTask office_drive(std::int64_t day, double time_of_day) {
   const scenario::Scenario s = office_week();
   DriveTask task;
-  task.config = scenario::run_config(s);
+  task.config = s.run;
   task.start_time = WorkCalendar::start_of_day(day) + time_of_day;
   const auto at = [&s](const char* place) { return s.places.at(place).p_W; };
   if (time_of_day < hours(10.0)) {

@@ -38,7 +38,7 @@ namespace {
 // The task's run, starting when the task does.
 mission::RunConfig starting_at(const DriveTask& task) {
   mission::RunConfig config = task.config;
-  config.start_time = task.start_time;
+  config.start_at(task.start_time);
   return config;
 }
 
@@ -122,11 +122,12 @@ void DriveLoop::finish_recording(Recording& recording) const {
 }
 
 SimulationReplay::SimulationReplay(const DriveTask& task, const Recording& recording)
-    : recording_(recording), sim_(task.config.sim, task.config.seed, task.config.calendar, task.start_time) {}
+    : recording_(recording),
+      sim_(task.config.sim, task.config.seed, task.config.calendar(), task.start_time) {}
 
 WorldReplay::WorldReplay(const DriveTask& task, const Recording& recording)
     : recording_(recording),
-      world_(task.config.sim.world, task.config.sim.robot, task.config.seed, task.config.calendar,
+      world_(task.config.sim.world, task.config.sim.robot, task.config.seed, task.config.calendar(),
              task.start_time, task.config.sim.time_step) {
   world_.skip_to(task.start_time);  // as Simulation's constructor does
 }
@@ -182,7 +183,7 @@ BareBox2D::BareBox2D(const DriveTask& task, const Recording& recording)
   disc.m_radius = static_cast<float>(robot.radius);
   add_fixture(robot_, disc, static_cast<float>(robot.mass / (kPi * robot.radius * robot.radius)));
 
-  const WeekTime now = task.config.calendar.at(task.start_time);
+  const WeekTime now = task.config.calendar().at(task.start_time);
   for (const sim::BoxConfig& box : w.boxes) {
     const std::optional<Pose2>& placement = box.placements.front();
     b2BodyDef def;

@@ -82,7 +82,7 @@ int child_map_memory(double side) {
   // One errand near the end of the first day: drive to the next room and back, then the skip to midnight.
   mission::RunConfig& config = task.config;
   const double start = 23.0 * kSecondsPerHour;
-  config.start_time = start;
+  config.start_at(start);
   config.missions.errands = {
       {"next room", Pose2(task.goals.front().x(), task.goals.front().y(), 0.0), start + 1.0}};
   config.days = 1;
@@ -103,7 +103,7 @@ int child_map_parts(double side) {
   const DriveTask task = generated_building(side, kMapSeed);
   const mission::RunConfig& config = task.config;
   report("map_kib", kib_now());
-  const sim::Simulation simulation(config.sim, config.seed, config.calendar, task.start_time);
+  const sim::Simulation simulation(config.sim, config.seed, config.calendar(), task.start_time);
   report("simulation_kib", kib_now());
   const conditioning::Memory memory =
       filled_memory(config.grid, config.conditioning.keying, kCellsPerLayer, kMapSeed);

@@ -45,7 +45,7 @@ constexpr double kNoon = 12.25 * kSecondsPerHour;
 // One Simulation::step of office_week on Tuesday at a time of day, the robot driving a slow circle.
 void BM_OfficeStep(benchmark::State& state) {
   const DriveTask task = office_drive(kTuesday, static_cast<double>(state.range(0)) * 60.0);
-  sim::Simulation sim(task.config.sim, task.config.seed, task.config.calendar, task.start_time);
+  sim::Simulation sim(task.config.sim, task.config.seed, task.config.calendar(), task.start_time);
   for (int i = 0; i < 600; ++i) sim.step({0.3, 0.2});
   for (auto _ : state) sim.step({0.3, 0.2});
   state.counters["people"] = static_cast<double>(sim.world().people().size());
@@ -55,7 +55,7 @@ BENCHMARK(BM_OfficeStep)->Arg(8 * 60 + 30)->Arg(12 * 60 + 15)->ArgName("minute")
 // The depth fan (31 rays of 4 m), cast once; Simulation casts it every sixth step.
 void BM_DepthScan(benchmark::State& state) {
   const DriveTask task = office_drive(kTuesday, kMorning);
-  sim::Simulation sim(task.config.sim, task.config.seed, task.config.calendar, task.start_time);
+  sim::Simulation sim(task.config.sim, task.config.seed, task.config.calendar(), task.start_time);
   for (int i = 0; i < 600; ++i) sim.step({0.3, 0.2});
   sim::DepthScan scan;
   for (auto _ : state) {
@@ -68,7 +68,7 @@ BENCHMARK(BM_DepthScan);
 // The bumper scan over the robot's contacts, every step.
 void BM_Bumpers(benchmark::State& state) {
   const DriveTask task = office_drive(kTuesday, kMorning);
-  sim::Simulation sim(task.config.sim, task.config.seed, task.config.calendar, task.start_time);
+  sim::Simulation sim(task.config.sim, task.config.seed, task.config.calendar(), task.start_time);
   for (int i = 0; i < 600; ++i) sim.step({0.3, 0.2});
   for (auto _ : state) benchmark::DoNotOptimize(sim.world().bumpers());
 }
@@ -80,9 +80,9 @@ BENCHMARK(BM_Bumpers);
 // per physics step it drove (the skip to midnight afterwards costs a few ticks).
 double runner_step_seconds(double time_of_day, const std::string& place, int repetitions) {
   const scenario::Scenario s = office_week();
-  mission::RunConfig config = scenario::run_config(s);
+  mission::RunConfig config = s.run;
   config.missions.errands = {{place, s.places.at(place), time_of_day}};
-  config.start_time = WorkCalendar::start_of_day(kTuesday) + time_of_day - 1.0;
+  config.start_at(WorkCalendar::start_of_day(kTuesday) + time_of_day - 1.0);
   config.days = 1;
   struct Steps : mission::RunObserver {
     void on_errand(const mission::ErrandRecord& r) override { driven += r.end - r.start; }

@@ -25,7 +25,7 @@ constexpr double kKiB = 1024.0;
 int child_run(int days) {
   report("start_kib", static_cast<double>(resident_kib()));
   Stopwatch load;
-  mission::RunConfig config = scenario::run_config(office_week());
+  mission::RunConfig config = (office_week()).run;
   config.days = days;
   mission::WeekdayRunner runner(config);
   struct Driven : mission::RunObserver {
@@ -43,7 +43,7 @@ int child_run(int days) {
   const mission::DayStats& totals = runner.totals();
   report("load_s", load_seconds);
   report("wall_s", wall);
-  report("simulated_s", runner.time() - config.start_time);
+  report("simulated_s", runner.time() - config.start());
   report("errands", totals.errands);
   report("errands_ok", totals.errands_ok);
   report("bumps", totals.bumps);

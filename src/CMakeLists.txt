@@ -1,7 +1,7 @@
 configure_file(${PROJECT_SOURCE_DIR}/cmake/version.h.in ${PROJECT_BINARY_DIR}/include/groundhog/core/version.h @ONLY)
 
 groundhog_module(core
-  SOURCES core/input_error.cpp core/occupancy_grid.cpp core/pose2.cpp core/week_time.cpp
+  SOURCES core/config_problem.cpp core/input_error.cpp core/occupancy_grid.cpp core/pose2.cpp core/week_time.cpp
   DEPS Eigen3::Eigen)
 
 groundhog_module(conditioning
@@ -12,7 +12,7 @@ groundhog_module(conditioning
 # The world's plain data, apart from the engine: configs, the states a front end reads, drive commands. Its
 # headers sit in include/groundhog/sim/ beside the engine's; it links no Box2D.
 groundhog_module(sim_types
-  SOURCES sim/crowd_config.cpp
+  SOURCES sim/crowd_config.cpp sim/world_config.cpp
   DEPS groundhog::core)
 
 find_package(box2d 2.4 REQUIRED)
@@ -55,11 +55,11 @@ groundhog_module(render
   PRIVATE_DEPS OpenCV::core OpenCV::imgproc OpenCV::imgcodecs OpenCV::videoio)
 
 groundhog_module(mission
-  SOURCES mission/dock_watch.cpp mission/navigator.cpp mission/weekday_runner.cpp
+  SOURCES mission/dock_watch.cpp mission/navigator.cpp mission/run_config.cpp mission/weekday_runner.cpp
   DEPS groundhog::planning groundhog::sim groundhog::conditioning)
 
 groundhog_module(scenario
-  SOURCES scenario/scenario.cpp
+  SOURCES scenario/origins.cpp scenario/reader.cpp scenario/reader_world.cpp scenario/scenario.cpp
   DEPS groundhog::mission
   PRIVATE_DEPS groundhog::io)
 

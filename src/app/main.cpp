@@ -25,7 +25,8 @@ int validate_scenarios(const std::vector<std::string>& files) {
     try {
       const groundhog::scenario::Scenario s = groundhog::scenario::load_scenario(file);
       std::printf("%s: ok (%s: %d weekday%s, grid %d x %d cells of %.2f m)\n", file.c_str(), s.name.c_str(),
-                  s.run.days, s.run.days == 1 ? "" : "s", s.grid.cols(), s.grid.rows(), s.grid.cell_size());
+                  s.run.days, s.run.days == 1 ? "" : "s", s.run.grid.cols(), s.run.grid.rows(),
+                  s.run.grid.cell_size());
     } catch (const groundhog::InputError& e) {
       std::fprintf(stderr, "groundhog: error: %s\n", e.what());
       ++bad;

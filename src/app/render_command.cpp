@@ -17,7 +17,7 @@ int render_memory(const RenderOptions& options) {
   const scenario::Scenario s = scenario::load_scenario(options.scenario);
   const conditioning::Memory memory = io::load_memory(options.memory);
   // Any keying draws: the layers are drawn as they are kept.
-  const std::string mismatch = conditioning::find_mismatch(memory, s.grid, std::nullopt);
+  const std::string mismatch = conditioning::find_mismatch(memory, s.run.grid, std::nullopt);
   if (!mismatch.empty()) throw InputError(options.memory + ": " + mismatch);
   // The layers to draw: those of the hours asked for (each weekday's, with weekday keying), else every
   // layer that has any V.
@@ -33,8 +33,8 @@ int render_memory(const RenderOptions& options) {
   style.pixels_per_metre = options.pixels_per_metre;
   for (const int layer : layers) {
     render::VMapScene scene(memory, layer);
-    scene.world = &s.sim.world;
-    scene.conditioning = s.conditioning;
+    scene.world = &s.run.sim.world;
+    scene.conditioning = s.run.conditioning;
     scene.scenario_name = s.name;
     scene.day = -1;
     char name[48];

@@ -78,7 +78,7 @@ int run_scenario(const RunOptions& options) {
   std::optional<conditioning::Memory> memory;
   if (!options.memory_in.empty()) {
     memory = io::load_memory(options.memory_in);
-    const std::string mismatch = conditioning::find_mismatch(*memory, s.grid, s.conditioning.keying);
+    const std::string mismatch = conditioning::find_mismatch(*memory, s.run.grid, s.run.conditioning.keying);
     if (!mismatch.empty()) throw InputError(options.memory_in + ": " + mismatch);
   }
 
@@ -96,7 +96,7 @@ int run_scenario(const RunOptions& options) {
   std::filesystem::create_directories(folder);
   RunOutputs outputs(folder, s);
   Progress progress(s, !options.quiet && ::isatty(STDERR_FILENO) != 0);
-  mission::WeekdayRunner runner(scenario::run_config(s), std::move(memory));
+  mission::WeekdayRunner runner(s.run, std::move(memory));
   RunPictures pictures(folder, s, runner);
   mission::ObserverList observers({&outputs, &progress, &pictures});
   runner.set_observer(&observers);

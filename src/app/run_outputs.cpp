@@ -97,7 +97,7 @@ void RunOutputs::on_update(const conditioning::Update& u) {
     row_ += ',';
   }
   row_ += ',';
-  if (scenario_.conditioning.keying == conditioning::LayerKeying::kWeekdayHour) {
+  if (scenario_.run.conditioning.keying == conditioning::LayerKeying::kWeekdayHour) {
     row_ += weekday_name(static_cast<Weekday>(u.layer / kHoursPerDay));
   }
   row_ += ',';
@@ -165,22 +165,22 @@ void RunOutputs::commit(const mission::WeekdayRunner& runner, bool interrupted, 
                 {"time", clock_text(s.run.start_time)},
                 {"day", s.run.first_day + 1}};
   j["interrupted"] = interrupted;
-  j["conditioning_enabled"] = s.conditioning_enabled;
-  j["grid"] = {{"origin_x", s.grid.origin().x()},
-               {"origin_y", s.grid.origin().y()},
-               {"cell_size_m", s.grid.cell_size()},
-               {"cols", s.grid.cols()},
-               {"rows", s.grid.rows()}};
+  j["conditioning_enabled"] = s.run.conditioning_enabled;
+  j["grid"] = {{"origin_x", s.run.grid.origin().x()},
+               {"origin_y", s.run.grid.origin().y()},
+               {"cell_size_m", s.run.grid.cell_size()},
+               {"cols", s.run.grid.cols()},
+               {"rows", s.run.grid.rows()}};
   j["keying"] =
-      s.conditioning.keying == conditioning::LayerKeying::kHourOfDay ? "hour_of_day" : "weekday_hour";
-  j["event_pose"] = s.conditioning.event_pose == conditioning::EventPose::kTick ? "tick" : "sensed";
-  j["event_distance_m"] = s.conditioning.event_distance;
+      s.run.conditioning.keying == conditioning::LayerKeying::kHourOfDay ? "hour_of_day" : "weekday_hour";
+  j["event_pose"] = s.run.conditioning.event_pose == conditioning::EventPose::kTick ? "tick" : "sensed";
+  j["event_distance_m"] = s.run.conditioning.event_distance;
   nlohmann::ordered_json beta;
   for (conditioning::EventType type : conditioning::kAllEventTypes) {
-    beta[std::string(conditioning::event_name(type))] = s.conditioning.beta_of(type);
+    beta[std::string(conditioning::event_name(type))] = s.run.conditioning.beta_of(type);
   }
   j["beta"] = beta;
-  j["alpha"] = s.conditioning.alpha;
+  j["alpha"] = s.run.conditioning.alpha;
   j["totals"] = {{"errands", t.errands},
                  {"errands_ok", t.errands_ok},
                  {"timeouts", t.timeouts},

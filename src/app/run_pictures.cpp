@@ -62,13 +62,13 @@ render::VMapPicture RunPictures::draw(int layer, std::int64_t day, Weekday weekd
                                       std::span<const sim::PersonState> people, const Pose2& robot,
                                       int hour) const {
   render::VMapScene scene(runner_.memory(), layer);
-  scene.world = &scenario_.sim.world;
+  scene.world = &scenario_.run.sim.world;
   scene.boxes = boxes;
   scene.people = people;
   scene.robot = robot;
   scene.trail = trail_[hour];
   scene.events = events_[hour];
-  scene.conditioning = scenario_.conditioning;
+  scene.conditioning = scenario_.run.conditioning;
   scene.scenario_name = scenario_.name;
   scene.day = day;
   scene.weekday = weekday;
@@ -121,8 +121,8 @@ void RunPictures::draw_hour(const mission::DayStats& day, int hour) {
   // The boxes there during that hour of that day.
   const WeekTime middle{day.day, day.weekday, (hour + 0.5) * kSecondsPerHour};
   std::vector<sim::BoxState> boxes;
-  for (std::size_t i = 0; i < scenario_.sim.world.boxes.size(); ++i) {
-    const sim::BoxConfig& box = scenario_.sim.world.boxes[i];
+  for (std::size_t i = 0; i < scenario_.run.sim.world.boxes.size(); ++i) {
+    const sim::BoxConfig& box = scenario_.run.sim.world.boxes[i];
     const std::optional<Pose2> at = world.box_placement(static_cast<int>(i));
     if (at && box.window.active(middle)) boxes.push_back({static_cast<int>(i), *at, box.size});
   }
@@ -143,7 +143,7 @@ void RunPictures::finish(const std::vector<mission::DayStats>& days,
   for (const mission::DayStats& d : days) rows.push_back(to_row(d));
   render::LearningCurveStyle style;
   style.title =
-      scenario_.name + ": learning curve" + (scenario_.conditioning_enabled ? "" : " (conditioning off)");
+      scenario_.name + ": learning curve" + (scenario_.run.conditioning_enabled ? "" : " (conditioning off)");
   io::write_file_atomically(folder_ / "days.png",
                             render::encode_png(render::render_learning_curve(rows, baseline, style)));
 }

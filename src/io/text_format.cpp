@@ -1,16 +1,12 @@
 #include <array>
 #include <cassert>
 
+#include <groundhog/core/config_problem.h>
 #include <groundhog/io/text_format.h>
 
 namespace groundhog::io {
 
-std::string format_number(double value) {
-  std::array<char, 32> buffer{};
-  const auto result = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value);
-  assert(result.ec == std::errc());
-  return std::string(buffer.data(), result.ptr);
-}
+std::string format_number(double value) { return shortest_text(value); }
 
 std::string format_fixed(double value, int decimals) {
   std::array<char, 64> buffer{};

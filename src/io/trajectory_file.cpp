@@ -81,7 +81,7 @@ class Parser {
 
 std::vector<sim::PedestrianTrack> parse_trajectories(const std::string& text, const std::string& source,
                                                      const TrajectoryTiming& timing) {
-  assert(timing.frame_step > 0 && timing.frame_period > 0.0 && std::isfinite(timing.frame_period));
+  assert(!find_problem(timing));
   std::map<int, std::vector<Sample>> samples = Parser(text, source).parse();
 
   std::int64_t first_frame = std::numeric_limits<std::int64_t>::max();
@@ -106,6 +106,13 @@ std::vector<sim::PedestrianTrack> parse_trajectories(const std::string& text, co
 std::vector<sim::PedestrianTrack> load_trajectories(const std::filesystem::path& path,
                                                     const TrajectoryTiming& timing) {
   return parse_trajectories(read_file(path), path.string(), timing);
+}
+
+ConfigProblem find_problem(const TrajectoryTiming& t) {
+  return std::move(ConfigCheck()
+                       .in(t.frame_step, "frame_step", 1, 1'000'000)
+                       .in(t.frame_period, "frame_period", 1e-3, 3600.0))
+      .problem();
 }
 
 }  // namespace groundhog::io

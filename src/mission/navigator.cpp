@@ -23,32 +23,22 @@ planning::PlannerConfig thesis_driver_config(const RunConfig& c) {
 
 }  // namespace
 
-Eigen::AlignedBox2d planning_bounds(const conditioning::Grid& g, const sim::WorldConfig& world) {
-  Eigen::AlignedBox2d box(g.origin(), g.origin() + g.cell_size() * Eigen::Vector2d(g.cols(), g.rows()));
-  if (world.map) {
-    box.extend(world.map->origin());
-    box.extend(world.map->origin() + world.map->size());
-  }
-  return box;
-}
-
-Eigen::AlignedBox2d planning_bounds(const RunConfig& c) { return planning_bounds(c.grid, c.sim.world); }
-
 Navigator::Navigator(const RunConfig& config, std::optional<conditioning::Memory> memory)
     : config_(config),
-      calendar_(config.calendar),
+      calendar_(config.calendar()),
       unit_(config.conditioning,
             memory ? std::move(*memory) : conditioning::Memory(config.grid, config.conditioning.keying)),
       planner_(config.sim.world, planning_bounds(config), config.sim.robot.radius, config.planner),
       follower_(config.follower),
-      next_tick_(std::ceil(config.start_time)) {
+      next_tick_(std::ceil(config.start())) {
+  assert(!find_problem(config));
   assert(unit_.memory().grid() == config.grid);
   if (config.missions.route_driver == RouteDriver::kThesis && !config.missions.route.empty()) {
     driver_planner_.emplace(config.sim.world, planning_bounds(config), config.sim.robot.radius,
                             thesis_driver_config(config));
   }
   unit_.set_listener(this);
-  start_afresh(config.start_time);
+  start_afresh(config.start());
 }
 
 Navigator::~Navigator() = default;

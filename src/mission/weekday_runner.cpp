@@ -24,8 +24,8 @@ const char* errand_status_name(ErrandStatus status) {
 struct WeekdayRunner::Impl {
   Impl(const RunConfig& c, std::optional<conditioning::Memory> memory)
       : config(c),
-        calendar(c.calendar),
-        start_of_workday(c.start_time - WorkCalendar::start_of_day(c.calendar.at(c.start_time).day)),
+        calendar(c.calendar()),
+        start_of_workday(c.start_time),
         nav(c, std::move(memory)),
         dock(c.missions.dock, c.sim) {}
 

@@ -13,13 +13,28 @@ namespace groundhog::planning {
 
 static_assert(GridPlanner::kTileSide == detail::kTileSide);
 
-std::string find_problem(const PlannerConfig& config) {
-  if (!(std::isfinite(config.resolution) && config.resolution > 0.0)) return "resolution must be > 0";
-  if (!(std::isfinite(config.inflation_margin) && config.inflation_margin >= 0.0))
-    return "inflation_margin must be >= 0";
-  if (!(std::isfinite(config.v_weight) && config.v_weight >= 0.0)) return "v_weight must be >= 0";
-  if (!(config.forbid_above > 0.0)) return "forbid_above must be > 0";
-  return {};
+ConfigProblem find_problem(const PlannerConfig& c) {
+  return std::move(ConfigCheck()
+                       .in(c.resolution, "resolution", 0.01, 10.0)
+                       .in(c.inflation_margin, "inflation_margin", 0.0, 10.0)
+                       .in(c.v_weight, "v_weight", 0.0, 1000.0)
+                       .in(c.forbid_above, "forbid_above", 0.0, 1000.0, true)
+                       .in(c.bump_radius, "bump_radius", 0.0, 10.0))
+      .problem();
+}
+
+ConfigProblem find_problem(const PlannerConfig& c, const Eigen::AlignedBox2d& bounds) {
+  ConfigCheck check;
+  check.part(find_problem(c), "planner");
+  if (check.failed()) return std::move(check).problem();
+  const Eigen::Vector2d cells = (bounds.sizes() / c.resolution).array().ceil();
+  const double count = cells.x() * cells.y();
+  check.that(count <= kMaxPlanningCells, &c.resolution, "planner.resolution",  // also when not finite
+             "the world is too large for the path planner: its grid would have " + shortest_text(count) +
+                 " cells of " + shortest_text(c.resolution) + " m, at most " +
+                 std::to_string(static_cast<long long>(kMaxPlanningCells)) +
+                 " fit (give planner.resolution a coarser value, or conditioning.grid a smaller size)");
+  return std::move(check).problem();
 }
 
 const char* plan_status_name(PlanStatus status) {
@@ -61,7 +76,7 @@ struct GridPlanner::Impl {
 };
 
 GridPlanner::GridPlanner(const OccupancyGrid& map, double robot_radius, const PlannerConfig& config) {
-  assert(find_problem(config).empty());
+  assert(!find_problem(config));
   assert(std::isfinite(robot_radius) && robot_radius >= 0.0);
   impl_ = std::make_unique<Impl>(
       config, robot_radius,
@@ -70,7 +85,7 @@ GridPlanner::GridPlanner(const OccupancyGrid& map, double robot_radius, const Pl
 
 GridPlanner::GridPlanner(const sim::WorldConfig& world, const Eigen::AlignedBox2d& bounds,
                          double robot_radius, const PlannerConfig& config) {
-  assert(find_problem(config).empty());
+  assert(!find_problem(config));
   assert(std::isfinite(robot_radius) && robot_radius >= 0.0);
   impl_ = std::make_unique<Impl>(
       config, robot_radius,

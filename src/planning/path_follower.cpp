@@ -24,24 +24,19 @@ double closest_fraction(const Eigen::Vector2d& p, const Eigen::Vector2d& a, cons
 
 }  // namespace
 
-std::string find_problem(const FollowerConfig& config) {
-  const auto positive = [](double x) { return std::isfinite(x) && x > 0.0; };
-  if (!positive(config.lookahead)) return "lookahead must be > 0";
-  if (!positive(config.max_speed)) return "max_speed must be > 0";
-  if (!positive(config.max_turn_rate)) return "max_turn_rate must be > 0";
-  if (!(std::isfinite(config.goal_tolerance) && config.goal_tolerance >= 0.0))
-    return "goal_tolerance must be >= 0";
-  if (!positive(config.rotate_in_place)) return "rotate_in_place must be > 0";
-  if (!positive(config.approach_decel)) return "approach_decel must be > 0";
-  if (!(std::isfinite(config.min_speed_fraction) && config.min_speed_fraction > 0.0 &&
-        config.min_speed_fraction <= 1.0))
-    return "min_speed_fraction must be in (0, 1]";
-  return {};
+ConfigProblem find_problem(const FollowerConfig& c) {
+  return std::move(ConfigCheck()
+                       .in(c.lookahead, "lookahead", 0.05, 10.0)
+                       .in(c.max_speed, "max_speed", 0.01, 10.0)
+                       .degrees_in(c.max_turn_rate, "max_turn_rate_deg", 1.0, 3600.0)
+                       .in(c.goal_tolerance, "goal_tolerance", 0.01, 10.0)
+                       .degrees_in(c.rotate_in_place, "rotate_in_place_deg", 1.0, 180.0)
+                       .positive(c.approach_decel, "approach_decel", 100.0)
+                       .in(c.min_speed_fraction, "min_speed_fraction", 0.0, 1.0, true))
+      .problem();
 }
 
-PathFollower::PathFollower(const FollowerConfig& config) : config_(config) {
-  assert(find_problem(config).empty());
-}
+PathFollower::PathFollower(const FollowerConfig& config) : config_(config) { assert(!find_problem(config)); }
 
 void PathFollower::set_path(std::vector<Eigen::Vector2d> path) {
   path_ = std::move(path);

@@ -6,16 +6,20 @@
 #include <vector>
 
 #include <groundhog/sim/crowd_config.h>
+#include <groundhog/sim/world_config.h>
 
 namespace groundhog::sim {
-namespace {
+namespace {}  // namespace
 
-std::string find_window_problem(const CalendarWindow& window) {
-  if (!(std::isfinite(window.from) && std::isfinite(window.to) && window.from >= 0.0 &&
-        window.to <= kSecondsPerDay && window.from < window.to))
-    return "window: from and to must satisfy 0 <= from < to <= 86400";
-  return {};
+ConfigProblem find_problem(const CalendarWindow& w) {
+  return std::move(ConfigCheck()
+                       .in(w.from, "from", 0.0, kSecondsPerDay)
+                       .in(w.to, "to", 0.0, kSecondsPerDay)
+                       .that(w.from < w.to, &w.to, "to", "the window must end after it starts (from < to)"))
+      .problem();
 }
+
+namespace {
 
 // The median time between consecutive samples of a track, over all tracks; 0 when no track has two.
 double median_sample_spacing(const std::vector<PedestrianTrack>& tracks) {
@@ -39,65 +43,84 @@ double recording_duration(const std::vector<PedestrianTrack>& tracks) {
   return last + median_sample_spacing(tracks);
 }
 
-std::string find_problem(const CrowdFlowConfig& c) {
-  if (c.route.size() < 2) return "route must have at least two points";
-  for (const Eigen::Vector2d& point : c.route) {
-    if (!point.allFinite()) return "route points must be finite";
-  }
+ConfigProblem find_problem(const CrowdFlowConfig& c) {
+  ConfigCheck check;
+  check.that(c.route.size() >= 2, &c.route, "route", "must have at least two points");
   double length = 0.0;
-  for (std::size_t i = 1; i < c.route.size(); ++i) length += (c.route[i] - c.route[i - 1]).norm();
-  if (!(length > 0.0 && std::isfinite(length))) return "route must have a length > 0";
-  if (std::string problem = find_window_problem(c.window); !problem.empty()) return problem;
-  if (!(std::isfinite(c.spawn_rate) && c.spawn_rate >= 0.0)) return "spawn_rate must be >= 0";
-  if (c.spawn_rate * (c.window.to - c.window.from) > kMaxArrivalsPerWindow)
-    return "spawn_rate is too high: more than 500000 arrivals a day";
-  if (!(std::isfinite(c.speed_mean) && c.speed_mean > kMinWalkingSpeed))
-    return "speed_mean must be > 0.1 m/s";
-  if (!(std::isfinite(c.speed_spread) && c.speed_spread >= 0.0)) return "speed_spread must be >= 0";
-  if (!(c.speed_mean + kSpeedClampSpreads * c.speed_spread <= kMaxPersonSpeed))
-    return "speed_mean + 2 speed_spread must not exceed 10 m/s";
-  if (!(std::isfinite(c.lateral_spread) && c.lateral_spread >= 0.0)) return "lateral_spread must be >= 0";
-  if (!(std::isfinite(c.radius) && c.radius > 0.0)) return "radius must be > 0";
-  return {};
+  for (std::size_t i = 0; i < c.route.size(); ++i) {
+    check_within_world(check, c.route[i], "route[" + std::to_string(i) + "]");
+    if (i > 0) length += (c.route[i] - c.route[i - 1]).norm();
+  }
+  check.that(length >= 1e-6, &c.route, "route", "the route has no length")
+      .part(find_problem(c.window), "window")
+      .that(c.spawn_rate > 0.0, &c.spawn_rate, "spawn_rate", "must be > 0")
+      .that(c.spawn_rate * (c.window.to - c.window.from) <= kMaxArrivalsPerWindow, &c.spawn_rate,
+            "spawn_rate", "too many people: more than 500000 arrivals in the window")
+      .in(c.speed_mean, "speed_mean", kMinWalkingSpeed, kMaxPersonSpeed, true)
+      .in(c.speed_spread, "speed_spread", 0.0, kMaxPersonSpeed)
+      .that(c.speed_mean + kSpeedClampSpreads * c.speed_spread <= kMaxPersonSpeed, &c.speed_spread,
+            "speed_spread", "speed + 2 speed_sd must not exceed 10 m/s")
+      .in(c.lateral_spread, "lateral_spread", 0.0, 100.0)
+      .in(c.radius, "radius", 0.05, 2.0);
+  return std::move(check).problem();
 }
 
-std::string find_problem(const CrowdReplayConfig& c) {
+ConfigProblem find_problem(const CrowdReplayConfig& c) {
+  ConfigCheck check;
+  check_within_world(check, c.offset, "offset");
   bool any_sample = false;
   std::set<int> ids;
-  for (std::size_t i = 0; i < c.tracks.size(); ++i) {
+  for (std::size_t i = 0; i < c.tracks.size() && !check.failed(); ++i) {
     const PedestrianTrack& track = c.tracks[i];
-    const std::string name = "tracks[" + std::to_string(i) + "]: ";
-    if (track.t.size() != track.p.size()) return name + "needs as many times as positions";
-    if (track.t.empty()) return name + "has no samples";
-    if (!ids.insert(track.id).second) return name + "pedestrian id " + std::to_string(track.id) + " repeats";
-    for (std::size_t k = 0; k < track.t.size(); ++k) {
-      if (!(std::isfinite(track.t[k]) && track.t[k] >= 0.0)) return name + "times must be finite and >= 0";
-      if (k > 0 && !(track.t[k] > track.t[k - 1])) return name + "times must increase";
-      if (!track.p[k].allFinite()) return name + "positions must be finite";
+    const std::string name = "tracks[" + std::to_string(i) + "]";
+    check.that(track.t.size() == track.p.size(), &c.tracks, name, "needs as many times as positions")
+        .that(!track.t.empty(), &c.tracks, name, "has no samples")
+        .that(ids.insert(track.id).second, &c.tracks, name,
+              "pedestrian id " + std::to_string(track.id) + " repeats");
+    for (std::size_t k = 0; k < track.t.size() && !check.failed(); ++k) {
+      check
+          .that(std::isfinite(track.t[k]) && track.t[k] >= 0.0, &c.tracks, name,
+                "times must be finite and >= 0")
+          .that(k == 0 || track.t[k] > track.t[k - 1], &c.tracks, name, "times must increase")
+          .that(track.p[k].allFinite(), &c.tracks, name, "positions must be finite");
     }
     any_sample = true;
   }
-  if (!any_sample) return "a replay needs at least one track";
-  if (!(recording_duration(c.tracks) >= 0.1)) return "the recording must last at least 0.1 s";
-  if (!c.offset.allFinite()) return "offset must be finite";
-  if (!std::isfinite(c.rotation)) return "rotation must be finite";
-  if (!(std::isfinite(c.scale) && c.scale > 0.0)) return "scale must be > 0";
+  check.that(any_sample, &c.tracks, "tracks", "a replay needs at least one track")
+      .that(check.failed() || recording_duration(c.tracks) >= 0.1, &c.tracks, "tracks",
+            "the recording must last at least 0.1 s")
+      .degrees_in(c.rotation, "rotation_deg", -360.0, 360.0)
+      .in(c.scale, "scale", 0.0, 1000.0, true);
   for (const PedestrianTrack& track : c.tracks) {
-    for (std::size_t k = 1; k < track.t.size(); ++k) {
+    for (std::size_t k = 1; k < track.t.size() && !check.failed(); ++k) {
       const double speed = c.scale * (track.p[k] - track.p[k - 1]).norm() / (track.t[k] - track.t[k - 1]);
       if (!(speed <= kMaxPersonSpeed)) {
         char at[32];
         std::snprintf(at, sizeof at, "%.3g", speed);
-        return "pedestrian " + std::to_string(track.id) + " would move at " + at +
-               " m/s, faster than 10 m/s: check scale and the frame timing";
+        check.that(false, &c.scale, "scale",
+                   "pedestrian " + std::to_string(track.id) + " would move at " + at +
+                       " m/s, faster than 10 m/s: check scale and the frame timing");
       }
     }
   }
-  if (std::string problem = find_window_problem(c.window); !problem.empty()) return problem;
-  if (!(c.region_min.x() <= c.region_max.x() && c.region_min.y() <= c.region_max.y()))
-    return "region_min must not exceed region_max";
-  if (!(std::isfinite(c.radius) && c.radius > 0.0)) return "radius must be > 0";
-  return {};
+  check.part(find_problem(c.window), "window")
+      .that(c.region_min.x() < c.region_max.x() && c.region_min.y() < c.region_max.y(), &c.region_min,
+            "region_min", "min must be below max")
+      .in(c.radius, "radius", 0.05, 2.0);
+  if (!check.failed()) {
+    // Rotation keeps distances: bound the farthest sample, scaled, plus the offset.
+    double farthest = 0.0;
+    for (const PedestrianTrack& track : c.tracks) {
+      for (const Eigen::Vector2d& p : track.p) farthest = std::max(farthest, p.norm());
+    }
+    const double reach = c.scale * farthest + c.offset.norm();
+    char at[32];
+    std::snprintf(at, sizeof at, "%.0f", std::ceil(reach));
+    check.that(reach <= kMaxCoordinate, &c.scale, "scale",
+               std::string("the replayed tracks reach ") + at +
+                   " m from the world's origin, beyond 10000 m: check scale and offset");
+  }
+  return std::move(check).problem();
 }
 
 }  // namespace groundhog::sim

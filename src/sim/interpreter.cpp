@@ -79,4 +79,19 @@ void Interpreter::interpret_depth(const SensorFrame& frame, std::vector<conditio
   }
 }
 
+ConfigProblem find_problem(const InterpreterConfig& c) {
+  return std::move(ConfigCheck()
+                       .in(c.consecutive_scans, "consecutive_scans", 1, 100)
+                       .positive(c.approach_distance, "approach_distance", 100.0)
+                       .in(c.approach_min_speed, "approach_min_speed", 0.0, 10.0)
+                       .in(c.approach_tolerance, "approach_tolerance", 0.0, 10.0)
+                       .positive(c.approached_distance, "approached_distance", 100.0)
+                       .positive(c.approached_margin, "approached_margin", 100.0)
+                       .in(c.rearm_time, "rearm_time", 0.0, 3600.0)
+                       .degrees_in(c.max_turn_rate, "max_turn_rate_deg", 0.0, 36000.0, true)
+                       .positive(c.max_jump, "max_jump", 100.0)
+                       .degrees_in(c.ahead_half_angle, "ahead_half_angle_deg", 0.0, 180.0))
+      .problem();
+}
+
 }  // namespace groundhog::sim

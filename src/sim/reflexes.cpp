@@ -77,4 +77,20 @@ DriveCommand Reflexes::command(const DriveCommand& wanted, const Pose2& pose, do
   return out;
 }
 
+ConfigProblem find_problem(const ReflexConfig& c) {
+  return std::move(ConfigCheck()
+                       .in(c.back_off_distance, "back_off_distance", 0.0, 5.0)
+                       .in(c.danger_back_off_distance, "danger_back_off_distance", 0.0, 5.0)
+                       .positive(c.back_off_speed, "back_off_speed", 10.0)
+                       .degrees_in(c.turn_angle, "turn_angle_deg", 0.0, 180.0)
+                       .degrees_in(c.turn_rate, "turn_rate_deg", 0.0, 3600.0, true)
+                       .in(c.slow_distance, "slow_distance", 0.0, 100.0)
+                       .in(c.stop_distance, "stop_distance", 0.0, 100.0)
+                       .that(c.stop_distance < c.slow_distance || c.slow_distance == 0.0, &c.stop_distance,
+                             "stop_distance", "stop_distance must be below slow_distance")
+                       .in(c.creep_speed, "creep_speed", 0.0, 10.0)
+                       .positive(c.timeout, "timeout", 86400.0))
+      .problem();
+}
+
 }  // namespace groundhog::sim

@@ -80,4 +80,14 @@ bool Simulation::left_is_freer() const {
   return left >= right;
 }
 
+ConfigProblem find_problem(const SimulationConfig& c) {
+  return std::move(ConfigCheck()
+                       .part(find_problem(c.world), "world")
+                       .part(find_problem(c.robot), "robot")
+                       .part(find_problem(c.interpreter), "interpreter")
+                       .part(find_problem(c.reflexes), "reflexes")
+                       .in(c.time_step, "time_step", kMinTimeStep, 0.1))
+      .problem();
+}
+
 }  // namespace groundhog::sim

@@ -17,7 +17,7 @@ int main() {
   const std::vector<Event> events = {{EventType::kHitFront, robot, noon}};
   unit.tick({noon, robot, events});
   std::printf("groundhog %s\n%s", groundhog::kVersion, groundhog::io::format_memory(unit.memory()).c_str());
-  const bool routeless = groundhog::sim::find_problem(groundhog::sim::CrowdFlowConfig{}) ==
-                         "route must have at least two points";
+  const bool routeless = groundhog::sim::find_problem(groundhog::sim::CrowdFlowConfig{}).message() ==
+                         "route: must have at least two points";
   return unit.memory().v(12, {3, 2}) == 30.0 && routeless ? 0 : 1;
 }

@@ -10,7 +10,7 @@ namespace {
 // The defaults are the thesis's and are sound.
 TEST(ConditioningConfig, DefaultsAreTheThesis) {
   const ConditioningConfig config;
-  EXPECT_EQ(find_problem(config), "");
+  EXPECT_FALSE(find_problem(config)) << find_problem(config).message();
   EXPECT_EQ(config.alpha, 1.0);
   EXPECT_EQ(config.lambda_present, 100.0);
   EXPECT_EQ(config.lambda_absent, 0.0);
@@ -28,16 +28,16 @@ TEST(ConditioningConfig, DefaultsAreTheThesis) {
 TEST(ConditioningConfig, NamesTheBadValue) {
   ConditioningConfig config;
   config.beta[index_of(EventType::kDanger)] = 1.5;
-  EXPECT_EQ(find_problem(config), "beta.danger must be in (0, 1]");
+  EXPECT_EQ(find_problem(config).message(), "beta.danger: must be in (0, 1], not 1.5");
   config = {};
   config.alpha = std::numeric_limits<double>::quiet_NaN();
-  EXPECT_EQ(find_problem(config), "alpha must be in (0, 1]");
+  EXPECT_EQ(find_problem(config).message(), "alpha: must be in (0, 1], not nan");
   config = {};
   config.max_entries_per_type = 3;
-  EXPECT_EQ(find_problem(config), "max_entries_per_type must be 1 or 2");
+  EXPECT_EQ(find_problem(config).message(), "max_entries_per_type: must be in 1..2, not 3");
   config = {};
   config.lambda_present = 150.0;
-  EXPECT_EQ(find_problem(config), "lambda values must satisfy 0 <= lambda_absent < lambda_present <= 100");
+  EXPECT_EQ(find_problem(config).message(), "lambda_present: must be in [0, 100], not 150");
 }
 
 }  // namespace

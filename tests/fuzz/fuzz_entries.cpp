@@ -20,7 +20,7 @@ void require(bool condition, const char* what) {
 
 void scenario_entry(const std::string& bytes, const std::filesystem::path& anchor) {
   const scenario::Scenario s = scenario::parse_scenario(bytes, anchor);
-  const mission::RunConfig run = scenario::run_config(s);
+  const mission::RunConfig run = s.run;
   require(run.days >= 1, "a loaded scenario runs at least one day");
   require(run.grid.cell_size() > 0.0 && std::isfinite(run.grid.cell_size()), "the grid's cell size is sound");
   require(run.grid.origin().allFinite(), "the grid's origin is finite");

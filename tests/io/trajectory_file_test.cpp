@@ -115,7 +115,7 @@ TEST(TrajectoryFile, LoadsTheZara01Asset) {
   EXPECT_EQ(samples, 5153u);
   sim::CrowdReplayConfig config;
   config.tracks = tracks;
-  ASSERT_EQ(sim::find_problem(config), "");
+  ASSERT_FALSE(sim::find_problem(config)) << sim::find_problem(config).message();
   // Last frame 9010 at 0.4 s a step of 10, plus one sample period.
   EXPECT_NEAR(sim::recording_duration(tracks), 360.8, 1e-9);
 }

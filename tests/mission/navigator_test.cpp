@@ -12,9 +12,7 @@ namespace fs = std::filesystem;
 const fs::path kScenarios = fs::path(GROUNDHOG_SOURCE_DIR) / "scenarios";
 
 // Experiment 1's room, at 14:00 on Monday: the start at (0.6, 1.8), the goal 3.6 m east.
-RunConfig experiment1() {
-  return scenario::run_config(scenario::load_scenario(kScenarios / "experiment1.yaml"));
-}
+RunConfig experiment1() { return (scenario::load_scenario(kScenarios / "experiment1.yaml")).run; }
 
 // With nothing in the way the robot arrives, having driven about the distance to the goal.
 TEST(Navigator, DrivesToAFreeGoal) {

@@ -33,7 +33,7 @@ class Recorder : public RunObserver {
 // robot backs off, plans again and arrives; trial 3's path leaves out the cell of the trial-2 hit.
 TEST(WeekdayRunner, Experiment1) {
   const scenario::Scenario s = scenario::load_scenario(kScenarios / "experiment1.yaml");
-  WeekdayRunner runner(scenario::run_config(s));
+  WeekdayRunner runner(s.run);
   Recorder recorder;
   recorder.runner = &runner;
   runner.set_observer(&recorder);
@@ -65,7 +65,7 @@ TEST(WeekdayRunner, Experiment1) {
   for (const auto& [t, p] : recorder.track) {
     if (t < trial3.start || t > trial3.end) continue;
     ++seconds_in_trial3;
-    const auto cell = s.grid.cell_of(p);
+    const auto cell = s.run.grid.cell_of(p);
     for (const conditioning::CellIndex& hit : hit_cells) EXPECT_FALSE(cell == hit) << "at t = " << t;
   }
   EXPECT_GT(seconds_in_trial3, 3);
@@ -79,8 +79,8 @@ TEST(WeekdayRunner, SkippingAheadMatchesSteppingThrough) {
                                         scenario::parse_override("missions.route.start=\"22:58\"")});
   const auto run = [&](bool skip) {
     scenario::Scenario copy = s;
-    copy.skip_idle = skip;
-    WeekdayRunner runner(scenario::run_config(copy));
+    copy.run.skip_idle = skip;
+    WeekdayRunner runner(copy.run);
     Recorder recorder;
     runner.set_observer(&recorder);
     runner.run();
@@ -104,10 +104,10 @@ TEST(WeekdayRunner, SkippingAheadMatchesSteppingThrough) {
 // cell where the corridor's first leg met the box, the same leg does not meet it there again.
 TEST(WeekdayRunner, ThesisDriverKeepsOutOfRememberedCells) {
   scenario::Scenario s = scenario::load_scenario(kScenarios / "corridor.yaml");
-  ASSERT_EQ(s.missions.route_driver, RouteDriver::kThesis);
-  s.missions.route.resize(1);  // steps 1-2
+  ASSERT_EQ(s.run.missions.route_driver, RouteDriver::kThesis);
+  s.run.missions.route.resize(1);  // steps 1-2
   const auto first_leg = [&](std::optional<conditioning::Memory> memory) {
-    WeekdayRunner runner(scenario::run_config(s), std::move(memory));
+    WeekdayRunner runner(s.run, std::move(memory));
     Recorder recorder;
     recorder.runner = &runner;
     runner.set_observer(&recorder);
@@ -117,7 +117,7 @@ TEST(WeekdayRunner, ThesisDriverKeepsOutOfRememberedCells) {
   const Recorder fresh = first_leg(std::nullopt);
   ASSERT_FALSE(fresh.updates.empty());
   const conditioning::CellIndex hit = fresh.updates.front().cell;
-  conditioning::Memory memory(s.grid, s.conditioning.keying);
+  conditioning::Memory memory(s.run.grid, s.run.conditioning.keying);
   memory.touch(memory.layer_of(Weekday::kMonday, 10), hit).v = 30.0;
   const Recorder remembered = first_leg(std::move(memory));
   for (const conditioning::Update& u : remembered.updates)
@@ -129,7 +129,7 @@ TEST(WeekdayRunner, ThesisDriverKeepsOutOfRememberedCells) {
 TEST(WeekdayRunner, BaselineLearnsNothing) {
   const scenario::Scenario s = scenario::load_scenario(
       kScenarios / "experiment1.yaml", {scenario::parse_override("conditioning.enabled=false")});
-  WeekdayRunner runner(scenario::run_config(s));
+  WeekdayRunner runner(s.run);
   Recorder recorder;
   runner.set_observer(&recorder);
   runner.run();
@@ -145,7 +145,7 @@ TEST(WeekdayRunner, BaselineLearnsNothing) {
 TEST(WeekdayRunner, EachDayStartsOnTheStartPose) {
   for (const double start_of_day : {14.0 * kSecondsPerHour, 0.0}) {
     SCOPED_TRACE(start_of_day);
-    RunConfig config = scenario::run_config(scenario::load_scenario(kScenarios / "experiment1.yaml"));
+    RunConfig config = (scenario::load_scenario(kScenarios / "experiment1.yaml")).run;
     config.days = 2;
     config.start_time = start_of_day;
     WeekdayRunner runner(config);
@@ -165,22 +165,22 @@ TEST(WeekdayRunner, EachDayStartsOnTheStartPose) {
 // A goal inside a wall is an errand that ends with no path, and the robot is still home afterwards.
 TEST(WeekdayRunner, UnreachableGoalIsAStatus) {
   scenario::Scenario s = scenario::load_scenario(kScenarios / "experiment1.yaml");
-  s.missions.route.clear();
-  s.missions.errand_timeout = 20.0;
-  s.missions.errands.push_back({"wall", Pose2(0.0, 1.6, 0.0), 14.5 * kSecondsPerHour});
-  WeekdayRunner runner(scenario::run_config(s));
+  s.run.missions.route.clear();
+  s.run.missions.errand_timeout = 20.0;
+  s.run.missions.errands.push_back({"wall", Pose2(0.0, 1.6, 0.0), 14.5 * kSecondsPerHour});
+  WeekdayRunner runner(s.run);
   Recorder recorder;
   runner.set_observer(&recorder);
   runner.run();
   ASSERT_EQ(recorder.errands.size(), 1u);
   EXPECT_EQ(recorder.errands[0].status, ErrandStatus::kNoPath);
-  EXPECT_LT((runner.simulation().true_pose().p_W - s.missions.dock.p_W).norm(), 0.3);
+  EXPECT_LT((runner.simulation().true_pose().p_W - s.run.missions.dock.p_W).norm(), 0.3);
 }
 
 // A stop request ends the run at the next second, with what was done so far.
 TEST(WeekdayRunner, StopsWhenAsked) {
   const scenario::Scenario s = scenario::load_scenario(kScenarios / "experiment1.yaml");
-  WeekdayRunner runner(scenario::run_config(s));
+  WeekdayRunner runner(s.run);
   std::atomic<bool> stop{true};
   EXPECT_EQ(runner.run(&stop), RunStatus::kInterrupted);
   EXPECT_TRUE(runner.days().empty());

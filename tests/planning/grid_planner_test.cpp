@@ -32,19 +32,19 @@ TEST(PlanStatus, Names) {
 
 // Bad settings are named.
 TEST(PlannerConfig, FindsProblems) {
-  EXPECT_EQ(find_problem(PlannerConfig{}), "");
+  EXPECT_FALSE(find_problem(PlannerConfig{})) << find_problem(PlannerConfig{}).message();
   PlannerConfig config;
   config.resolution = 0.0;
-  EXPECT_EQ(find_problem(config), "resolution must be > 0");
+  EXPECT_EQ(find_problem(config).message(), "resolution: must be in [0.01, 10], not 0");
   config = {};
   config.inflation_margin = -0.1;
-  EXPECT_EQ(find_problem(config), "inflation_margin must be >= 0");
+  EXPECT_EQ(find_problem(config).message(), "inflation_margin: must be in [0, 10], not -0.1");
   config = {};
   config.v_weight = std::numeric_limits<double>::quiet_NaN();
-  EXPECT_EQ(find_problem(config), "v_weight must be >= 0");
+  EXPECT_EQ(find_problem(config).message(), "v_weight: must be in [0, 1000], not nan");
   config = {};
   config.forbid_above = 0.0;
-  EXPECT_EQ(find_problem(config), "forbid_above must be > 0");
+  EXPECT_EQ(find_problem(config).message(), "forbid_above: must be in (0, 1000], not 0");
 }
 
 // ---- Start and goal

@@ -204,16 +204,16 @@ TEST(PathFollower, DoesNotSkipALoop) {
 
 // Bad settings are named.
 TEST(FollowerConfig, FindsProblems) {
-  EXPECT_EQ(find_problem(FollowerConfig{}), "");
+  EXPECT_FALSE(find_problem(FollowerConfig{})) << find_problem(FollowerConfig{}).message();
   FollowerConfig config;
   config.lookahead = 0.0;
-  EXPECT_EQ(find_problem(config), "lookahead must be > 0");
+  EXPECT_EQ(find_problem(config).message(), "lookahead: must be in [0.05, 10], not 0");
   config = {};
   config.goal_tolerance = -1.0;
-  EXPECT_EQ(find_problem(config), "goal_tolerance must be >= 0");
+  EXPECT_EQ(find_problem(config).message(), "goal_tolerance: must be in [0.01, 10], not -1");
   config = {};
   config.min_speed_fraction = 1.5;
-  EXPECT_EQ(find_problem(config), "min_speed_fraction must be in (0, 1]");
+  EXPECT_EQ(find_problem(config).message(), "min_speed_fraction: must be in (0, 1], not 1.5");
 }
 
 }  // namespace

@@ -71,7 +71,7 @@ std::string run_alone(const mission::RunConfig& config) {
 TEST(Determinism, RunnersOnTwoThreadsLearnWhatOneLearnsAlone) {
   const scenario::Scenario s =
       scenario::load_scenario(scenario_path("office_week.yaml"), {scenario::parse_override("run.days=1")});
-  const mission::RunConfig config = scenario::run_config(s);
+  const mission::RunConfig config = s.run;
   const std::string alone = run_alone(config);
   ASSERT_NE(io::parse_memory(alone, "alone").cell_count(), 0u);
 

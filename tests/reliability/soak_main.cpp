@@ -64,7 +64,7 @@ class SoakChecker : public mission::RunObserver {
     if (!truth.p_W.allFinite() || !std::isfinite(truth.theta) || !believed.p_W.allFinite() ||
         !std::isfinite(believed.theta)) {
       fail(today.day, "a pose is not finite");
-    } else if (const auto& map = scenario_.sim.world.map) {
+    } else if (const auto& map = scenario_.run.sim.world.map) {
       const auto cell = map->cell_of(truth.p_W);
       if (!cell) {
         fail(today.day, "the robot is off the map at " + where(truth));
@@ -163,7 +163,7 @@ class SoakChecker : public mission::RunObserver {
 int soak(int days, const std::string& file) {
   const scenario::Scenario s =
       scenario::load_scenario(file, {scenario::parse_override("run.days=" + std::to_string(days))});
-  mission::WeekdayRunner runner(scenario::run_config(s));
+  mission::WeekdayRunner runner(s.run);
   SoakChecker checker(s, runner);
   runner.set_observer(&checker);
   std::printf("soak: %d weekdays of %s\n", days, s.name.c_str());

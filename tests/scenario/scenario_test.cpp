@@ -42,30 +42,30 @@ TEST(Scenario, CorridorReadsAsWritten) {
   EXPECT_EQ(s.name, "corridor");
   EXPECT_EQ(s.run.start_weekday, Weekday::kMonday);
   EXPECT_DOUBLE_EQ(s.run.start_time, 10 * kSecondsPerHour);
-  EXPECT_EQ(s.grid.origin(), Eigen::Vector2d(0, 0));
-  EXPECT_DOUBLE_EQ(s.grid.cell_size(), 0.4);
-  ASSERT_EQ(s.sim.world.boxes.size(), 1u);
-  const sim::BoxConfig& box = s.sim.world.boxes[0];
+  EXPECT_EQ(s.run.grid.origin(), Eigen::Vector2d(0, 0));
+  EXPECT_DOUBLE_EQ(s.run.grid.cell_size(), 0.4);
+  ASSERT_EQ(s.run.sim.world.boxes.size(), 1u);
+  const sim::BoxConfig& box = s.run.sim.world.boxes[0];
   ASSERT_EQ(box.placements.size(), 3u);
   EXPECT_DOUBLE_EQ(box.placements[1]->x(), 2.47);
   EXPECT_EQ(box.advance_on, "back_at_start");
-  EXPECT_DOUBLE_EQ(s.sim.robot.start.theta, deg_to_rad(90.0));
+  EXPECT_DOUBLE_EQ(s.run.sim.robot.start.theta, deg_to_rad(90.0));
   EXPECT_EQ(s.places.count("left_goal"), 1u);
-  EXPECT_TRUE(s.conditioning_enabled);
-  ASSERT_EQ(s.missions.route.size(), 6u);
-  EXPECT_EQ(s.missions.route_driver, mission::RouteDriver::kThesis);
+  EXPECT_TRUE(s.run.conditioning_enabled);
+  ASSERT_EQ(s.run.missions.route.size(), 6u);
+  EXPECT_EQ(s.run.missions.route_driver, mission::RouteDriver::kThesis);
 }
 
 // The office week uses the depot map, its crowds, the replayed recording and the hazard.
 TEST(Scenario, OfficeWeekHasItsWorld) {
   const Scenario s = load_scenario(kScenarios / "office_week.yaml");
-  ASSERT_NE(s.sim.world.map, nullptr);
-  EXPECT_EQ(s.sim.world.map->width(), 604);
-  EXPECT_EQ(s.sim.world.crowd_flows.size(), 1u);
-  EXPECT_NEAR(s.sim.world.crowd_flows[0].spawn_rate, 0.5, 1e-12);  // 30 a minute
-  ASSERT_EQ(s.sim.world.crowd_replays.size(), 1u);
-  EXPECT_EQ(s.sim.world.crowd_replays[0].tracks.size(), 148u);
-  EXPECT_EQ(s.sim.world.hazards.size(), 1u);
+  ASSERT_NE(s.run.sim.world.map, nullptr);
+  EXPECT_EQ(s.run.sim.world.map->width(), 604);
+  EXPECT_EQ(s.run.sim.world.crowd_flows.size(), 1u);
+  EXPECT_NEAR(s.run.sim.world.crowd_flows[0].spawn_rate, 0.5, 1e-12);  // 30 a minute
+  ASSERT_EQ(s.run.sim.world.crowd_replays.size(), 1u);
+  EXPECT_EQ(s.run.sim.world.crowd_replays[0].tracks.size(), 148u);
+  EXPECT_EQ(s.run.sim.world.hazards.size(), 1u);
   EXPECT_EQ(s.run.days, 5);
   EXPECT_EQ(s.run.seed, 7u);
 }
@@ -74,11 +74,11 @@ TEST(Scenario, OfficeWeekHasItsWorld) {
 TEST(Scenario, DefaultsAreTheThesis) {
   const Scenario s = parse_scenario("robot: {start: [1, 1]}\n", "inline.yaml");
   EXPECT_EQ(s.name, "inline");
-  EXPECT_DOUBLE_EQ(s.conditioning.beta_of(conditioning::EventType::kDanger), 0.4);
-  EXPECT_DOUBLE_EQ(s.conditioning.event_distance, 0.25);
-  EXPECT_DOUBLE_EQ(s.grid.cell_size(), 0.4);
-  EXPECT_DOUBLE_EQ(s.sim.robot.radius, 0.18);
-  EXPECT_DOUBLE_EQ(s.sim.time_step, 1.0 / 60.0);
+  EXPECT_DOUBLE_EQ(s.run.conditioning.beta_of(conditioning::EventType::kDanger), 0.4);
+  EXPECT_DOUBLE_EQ(s.run.conditioning.event_distance, 0.25);
+  EXPECT_DOUBLE_EQ(s.run.grid.cell_size(), 0.4);
+  EXPECT_DOUBLE_EQ(s.run.sim.robot.radius, 0.18);
+  EXPECT_DOUBLE_EQ(s.run.sim.time_step, 1.0 / 60.0);
 }
 
 // An override replaces a key by its dotted path, creating the mappings it needs.
@@ -87,9 +87,9 @@ TEST(Scenario, OverridesReplaceKeys) {
       load_scenario(kScenarios / "corridor.yaml",
                     {parse_override("conditioning.enabled=false"), parse_override("run.days=3"),
                      parse_override("conditioning.beta.hit_left=0.5")});
-  EXPECT_FALSE(s.conditioning_enabled);
+  EXPECT_FALSE(s.run.conditioning_enabled);
   EXPECT_EQ(s.run.days, 3);
-  EXPECT_DOUBLE_EQ(s.conditioning.beta_of(conditioning::EventType::kHitLeft), 0.5);
+  EXPECT_DOUBLE_EQ(s.run.conditioning.beta_of(conditioning::EventType::kHitLeft), 0.5);
 }
 
 // An override is checked like the file itself.
@@ -97,7 +97,7 @@ TEST(Scenario, OverridesReplaceKeys) {
 TEST(Scenario, OverrideMakesAMissingSection) {
   const Scenario s =
       load_scenario(kScenarios / "office_week.yaml", {parse_override("conditioning.beta.danger=0.5")});
-  EXPECT_DOUBLE_EQ(s.conditioning.beta_of(conditioning::EventType::kDanger), 0.5);
+  EXPECT_DOUBLE_EQ(s.run.conditioning.beta_of(conditioning::EventType::kDanger), 0.5);
 }
 
 // An override under a key that holds a value, not a mapping, is refused naming that key.
@@ -117,11 +117,12 @@ TEST(Scenario, ResolvedTextLoadsBackTheSame) {
   const Scenario again = load_scenario(elsewhere);
   fs::remove(elsewhere);
   EXPECT_EQ(again.resolved.substr(again.resolved.find('\n')), s.resolved.substr(s.resolved.find('\n')));
-  EXPECT_DOUBLE_EQ(again.planner.v_weight, 5.0);
-  ASSERT_TRUE(again.sim.world.map);
-  EXPECT_EQ(again.sim.world.map->width(), s.sim.world.map->width());
-  ASSERT_EQ(again.sim.world.crowd_replays.size(), 1u);
-  EXPECT_EQ(again.sim.world.crowd_replays[0].tracks.size(), s.sim.world.crowd_replays[0].tracks.size());
+  EXPECT_DOUBLE_EQ(again.run.planner.v_weight, 5.0);
+  ASSERT_TRUE(again.run.sim.world.map);
+  EXPECT_EQ(again.run.sim.world.map->width(), s.run.sim.world.map->width());
+  ASSERT_EQ(again.run.sim.world.crowd_replays.size(), 1u);
+  EXPECT_EQ(again.run.sim.world.crowd_replays[0].tracks.size(),
+            s.run.sim.world.crowd_replays[0].tracks.size());
 }
 
 TEST(Scenario, OverridesAreChecked) {
@@ -163,7 +164,7 @@ TEST(Scenario, DocumentedExampleIsValid) {
   const std::size_t end = text.find("```", start);
   const Scenario s = parse_scenario(text.substr(start, end - start), kScenarios / "example.yaml");
   EXPECT_EQ(s.name, "example");
-  EXPECT_EQ(s.conditioning.keying, conditioning::LayerKeying::kWeekdayHour);
+  EXPECT_EQ(s.run.conditioning.keying, conditioning::LayerKeying::kWeekdayHour);
 }
 
 // A missing scenario file is an input error naming it.

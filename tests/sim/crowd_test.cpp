@@ -274,9 +274,9 @@ TEST(CrowdFlow, WalkersFromThePreviousDayCarryOnPastMidnight) {
 // A flow with a one-point route is refused with a message.
 TEST(CrowdFlow, FindsAProblemInAOnePointRoute) {
   CrowdFlowConfig config = corner_flow();
-  EXPECT_EQ(find_problem(config), "");
+  EXPECT_FALSE(find_problem(config)) << find_problem(config).message();
   config.route = {{1.0, 1.0}};
-  EXPECT_EQ(find_problem(config), "route must have at least two points");
+  EXPECT_EQ(find_problem(config).message(), "route: must have at least two points");
 }
 
 // Two pedestrians, recorded at 1 s, in the recording's frame.
@@ -436,9 +436,9 @@ TEST(CrowdReplay, RegionClipsPeople) {
 // A track whose times do not increase is refused with a message.
 TEST(CrowdReplay, FindsAProblemInTimesThatGoBack) {
   CrowdReplayConfig config = two_walkers();
-  EXPECT_EQ(find_problem(config), "");
+  EXPECT_FALSE(find_problem(config)) << find_problem(config).message();
   config.tracks[1].t = {3.0, 1.0};
-  EXPECT_EQ(find_problem(config), "tracks[1]: times must increase");
+  EXPECT_EQ(find_problem(config).message(), "tracks[1]: times must increase");
 }
 
 }  // namespace

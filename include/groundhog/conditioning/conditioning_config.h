@@ -4,6 +4,7 @@
 #include <string>
 
 #include <groundhog/conditioning/event.h>
+#include <groundhog/core/config_problem.h>
 #include <groundhog/core/pose2.h>
 
 namespace groundhog::conditioning {
@@ -36,7 +37,7 @@ struct ConditioningConfig {
   double angle_of(EventType type) const { return angle[index_of(type)]; }
 };
 
-/// The first thing wrong with the configuration ("beta.hit_left must be in (0, 1]"), or "" when it is sound.
-std::string find_problem(const ConditioningConfig& config);
+/// The first thing wrong with the configuration (its rates, asymptotes, angles, storage), or none.
+ConfigProblem find_problem(const ConditioningConfig& config);
 
 }  // namespace groundhog::conditioning

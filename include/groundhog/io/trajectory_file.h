@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include <groundhog/core/config_problem.h>
 #include <groundhog/sim/crowd_config.h>
 
 namespace groundhog::io {
@@ -13,6 +14,9 @@ struct TrajectoryTiming {
   int frame_step = 10;
   double frame_period = 0.4;  ///< [s]
 };
+
+/// The first thing wrong with a timing (a step of 1..10^6 frames, a period of 1 ms to an hour), or none.
+ConfigProblem find_problem(const TrajectoryTiming& timing);
 
 /// Reads a trajectory file in the ETH/UCY format: one row per sample, `frame ped x y` separated by tabs or
 /// spaces, no header, x and y in metres. Tracks come out sorted by pedestrian id, samples by time; time 0 is

@@ -14,7 +14,11 @@
 
 namespace groundhog::mission {
 
-/// Everything a run needs, as plain values (the scenario module fills it from a file).
+/// The longest run [simulated weekdays]: far beyond any study, it keeps a typo from asking for absurd work.
+inline constexpr int kMaxDays = 100'000;
+
+/// Everything a run needs, as plain values: each module's config, and when the run starts and how long it
+/// lasts (the scenario module fills it from a file; find_problem checks it).
 struct RunConfig {
   sim::SimulationConfig sim;
   MissionConfig missions;
@@ -23,13 +27,28 @@ struct RunConfig {
   bool conditioning_enabled = true;
   conditioning::ConditioningConfig conditioning;
   conditioning::Grid grid{{0.0, 0.0}, 0.4, 1, 1};
-  std::uint64_t seed = 1;
-  WorkCalendar calendar;                      ///< the weekday of day 0
-  double start_time = 8.0 * kSecondsPerHour;  ///< [s] since midnight of day 0
-  int days = 1;
   /// Skip ahead while the robot waits at its dock and nothing can reach it (exact: see docs/missions.md).
   bool skip_idle = true;
+
+  Weekday start_weekday = Weekday::kMonday;   ///< the weekday of the run's first day
+  double start_time = 8.0 * kSecondsPerHour;  ///< [s] since midnight of the run's first day
+  /// The first day's index in the simulated calendar, 0-based: a run that continues another's memory can
+  /// continue its calendar too, so that crowds and days are those of one longer run.
+  std::int64_t first_day = 0;
+  int days = 1;            ///< simulated weekdays
+  std::uint64_t seed = 1;  ///< every random generator derives from it
+
+  /// The calendar whose day first_day is start_weekday.
+  WorkCalendar calendar() const;
+  /// When the run starts [s since midnight of day 0].
+  double start() const;
+  /// Makes the run start at t [s since midnight of day 0] of the same calendar.
+  void start_at(double t);
 };
+
+/// The first problem of the run's configuration, naming the field at fault; each module's find_problem
+/// checks its own part, this one what spans them (the planner's grid over the world, the places).
+ConfigProblem find_problem(const RunConfig& config);
 
 /// What a run's planner covers [m]: the conditioning grid and the map.
 Eigen::AlignedBox2d planning_bounds(const conditioning::Grid& grid, const sim::WorldConfig& world);

@@ -40,8 +40,14 @@ struct PlannerConfig {
   bool spread_learned = false;
 };
 
-/// The first thing wrong with the settings ("resolution must be > 0"), or "" when they are sound.
-std::string find_problem(const PlannerConfig& config);
+/// The most cells a planner's dense grid may have: about 20 bytes each, 10^8 cells is 2 GB, a 1 km x 1 km
+/// world at 0.1 m.
+inline constexpr double kMaxPlanningCells = 1e8;
+
+/// The first thing wrong with the settings (the resolution, the weights), or none.
+ConfigProblem find_problem(const PlannerConfig& config);
+/// The same, and whether a grid over `bounds` [m] fits kMaxPlanningCells; keys start with "planner.".
+ConfigProblem find_problem(const PlannerConfig& config, const Eigen::AlignedBox2d& bounds);
 
 /// What a planning request came to. Expected outcomes, not errors.
 enum class PlanStatus {

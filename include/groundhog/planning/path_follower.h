@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 
+#include <groundhog/core/config_problem.h>
 #include <groundhog/core/pose2.h>
 #include <groundhog/sim/drive_command.h>
 
@@ -25,8 +26,8 @@ struct FollowerConfig {
   double min_speed_fraction = 0.2;
 };
 
-/// The first thing wrong with the settings ("lookahead must be > 0"), or "" when they are sound.
-std::string find_problem(const FollowerConfig& config);
+/// The first thing wrong with the settings, or none; that the robot can drive them is the run's check.
+ConfigProblem find_problem(const FollowerConfig& config);
 
 /// Pure pursuit: steers towards the point one lookahead ahead on the path, slowing for sharp turns and at
 /// the goal; turns on the spot when the path lies behind. Paths of one point, or with repeated points, are

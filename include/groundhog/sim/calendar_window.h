@@ -2,6 +2,7 @@
 
 #include <array>
 
+#include <groundhog/core/config_problem.h>
 #include <groundhog/core/week_time.h>
 
 namespace groundhog::sim {
@@ -18,5 +19,8 @@ struct CalendarWindow {
     return on(time.weekday) && time.second_of_day >= from && time.second_of_day < to;
   }
 };
+
+/// The first thing wrong with a window: both ends within the day, from < to.
+ConfigProblem find_problem(const CalendarWindow& window);
 
 }  // namespace groundhog::sim

@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 
+#include <groundhog/core/config_problem.h>
 #include <groundhog/sim/calendar_window.h>
 
 namespace groundhog::sim {
@@ -29,8 +30,8 @@ struct CrowdFlowConfig {
   double radius = 0.25;         ///< [m]: people are discs about 0.5 m across
 };
 
-/// The first thing wrong with a flow ("route must have at least two points"), or "" when it is sound.
-std::string find_problem(const CrowdFlowConfig& config);
+/// The first thing wrong with a flow (its route, window, rate, speeds), or none.
+ConfigProblem find_problem(const CrowdFlowConfig& config);
 
 /// A recorded pedestrian: samples at increasing times, in the recording's own frame.
 struct PedestrianTrack {
@@ -56,7 +57,7 @@ struct CrowdReplayConfig {
   double radius = 0.25;  ///< [m]
 };
 
-/// The first thing wrong with a replay ("tracks[3]: times must increase"), or "" when it is sound.
-std::string find_problem(const CrowdReplayConfig& config);
+/// The first thing wrong with a replay (its tracks, placement, window), or none.
+ConfigProblem find_problem(const CrowdReplayConfig& config);
 
 }  // namespace groundhog::sim

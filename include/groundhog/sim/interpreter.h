@@ -5,6 +5,7 @@
 #include <vector>
 
 #include <groundhog/conditioning/event.h>
+#include <groundhog/core/config_problem.h>
 #include <groundhog/core/pose2.h>
 #include <groundhog/core/week_time.h>
 #include <groundhog/sim/drive_command.h>
@@ -86,5 +87,8 @@ class Interpreter {
 /// The nearest range ahead in a scan: the smallest valid range of the rays within `half_angle` of the
 /// heading; NaN if any such ray sees something nearer than the minimum range; +inf if none sees anything.
 double nearest_range_ahead(const DepthScan& scan, double half_angle);
+
+/// The first thing wrong with an interpreter's thresholds.
+ConfigProblem find_problem(const InterpreterConfig& config);
 
 }  // namespace groundhog::sim

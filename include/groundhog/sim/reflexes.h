@@ -3,6 +3,7 @@
 #include <span>
 
 #include <groundhog/conditioning/event.h>
+#include <groundhog/core/config_problem.h>
 #include <groundhog/core/pose2.h>
 #include <groundhog/sim/drive_command.h>
 
@@ -55,5 +56,8 @@ class Reflexes {
   bool finished_ = false;
   bool near_ = false;  // the last valid depth reading was within the slow-down range
 };
+
+/// The first thing wrong with the reflexes' distances, speeds and times.
+ConfigProblem find_problem(const ReflexConfig& config);
 
 }  // namespace groundhog::sim

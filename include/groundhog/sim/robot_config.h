@@ -2,6 +2,7 @@
 
 #include <Eigen/Core>
 
+#include <groundhog/core/config_problem.h>
 #include <groundhog/core/pose2.h>
 
 namespace groundhog::sim {
@@ -20,6 +21,10 @@ struct BumperConfig {
   double front_half_width = deg_to_rad(30.0);  ///< the front bumper spans +-this from the heading [rad]
   double side_limit = deg_to_rad(90.0);        ///< the side bumpers reach this far from the heading [rad]
 };
+
+/// The most rays a depth fan may have: far beyond any real sensor, it keeps a typo from asking for absurd
+/// work.
+inline constexpr int kMaxDepthRays = 1'000;
 
 /// The Kinect's depth as a fan of rays in the plane.
 struct DepthConfig {
@@ -47,5 +52,8 @@ struct RobotConfig {
   OdometryNoise odometry;
   Pose2 start;  ///< where the robot is at the start of the run (its dock)
 };
+
+/// The first thing wrong with a robot: its size, drive limits, bumpers, noise, depth sensor, start.
+ConfigProblem find_problem(const RobotConfig& config);
 
 }  // namespace groundhog::sim

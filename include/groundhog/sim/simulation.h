@@ -5,6 +5,7 @@
 #include <vector>
 
 #include <groundhog/conditioning/event.h>
+#include <groundhog/core/config_problem.h>
 #include <groundhog/sim/interpreter.h>
 #include <groundhog/sim/odometry.h>
 #include <groundhog/sim/reflexes.h>
@@ -66,5 +67,11 @@ class Simulation {
       0;  // scans happen at whole multiples of 1/rate on the clock: the next one's index
   std::vector<conditioning::Event> events_;
 };
+
+/// The smallest time step [s]: below it the clock, start + steps * time_step, would stop advancing.
+inline constexpr double kMinTimeStep = 1e-4;
+
+/// The first thing wrong with a simulation: its world, robot, interpreter, reflexes or time step.
+ConfigProblem find_problem(const SimulationConfig& config);
 
 }  // namespace groundhog::sim

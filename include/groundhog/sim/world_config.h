@@ -3,10 +3,12 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <Eigen/Core>
 
+#include <groundhog/core/config_problem.h>
 #include <groundhog/core/occupancy_grid.h>
 #include <groundhog/core/pose2.h>
 #include <groundhog/sim/calendar_window.h>
@@ -17,6 +19,13 @@ namespace groundhog::sim {
 /// The world lies within this distance of its origin along each axis [m]: Box2D keeps positions as float,
 /// which still resolves a millimetre out here.
 inline constexpr double kMaxCoordinate = 1e4;
+/// Polygon corners closer than this [m] are welded by Box2D (its linear slop), and a polygon left with fewer
+/// is no polygon; world.cpp asserts that the two agree.
+inline constexpr double kMinCornerDistance = 0.005;
+/// The most corners Box2D gives a polygon (b2_maxPolygonVertices).
+inline constexpr std::size_t kMaxPolygonVertices = 8;
+/// The trigger fired each time the robot is back at its route's start.
+inline constexpr std::string_view kBackAtStart = "back_at_start";
 
 /// A wall between two points [m], thin and two-sided.
 struct WallSegment {
@@ -64,5 +73,11 @@ struct WorldConfig {
   /// Infinity gives everyone a body.
   double person_body_margin = 1.0;
 };
+
+/// The first thing wrong with a world: shapes Box2D cannot take, anything beyond kMaxCoordinate, boxes,
+/// hazards, crowds.
+ConfigProblem find_problem(const WorldConfig& config);
+/// Adds a problem when p [m] lies beyond kMaxCoordinate on an axis, naming key[0] or key[1].
+void check_within_world(ConfigCheck& check, const Eigen::Vector2d& p, const std::string& key);
 
 }  // namespace groundhog::sim

@@ -1,4 +1,4 @@
-# error: $FILE:6:7: world.crowds[0]: speed + 2 speed_sd must not exceed 10 m/s
+# error: $FILE:8:17: world.crowds[0].speed_sd: speed + 2 speed_sd must not exceed 10 m/s
 robot:
   start: [1.0, 1.0, 0]
 world:

@@ -1,4 +1,4 @@
-# error: $FILE:8:19: world.crowds[0].per_minute: must be in (0, 8333], not 10000
+# error: $FILE:8:19: world.crowds[0].per_minute: too many people: more than 500000 arrivals in the window
 robot:
   start: [1.0, 1.0, 0]
 world:

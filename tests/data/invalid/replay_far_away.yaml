@@ -1,4 +1,4 @@
-# error: $FILE:6:7: world.replays[0]: the replayed tracks reach 10240 m from the world's origin, beyond 10000 m: check scale and offset
+# error: $FILE:8:14: world.replays[0].scale: the replayed tracks reach 10240 m from the world's origin, beyond 10000 m: check scale and offset
 robot:
   start: [1.0, 1.0, 0]
 world:
