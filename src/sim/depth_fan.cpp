@@ -1,0 +1,210 @@
+#include "depth_fan.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <Eigen/Geometry>
+
+#include "box2d_glue.h"
+
+namespace groundhog::sim::detail {
+namespace {
+
+// The closest hit of a ray that is not the robot itself.
+class ClosestHit : public b2RayCastCallback {
+ public:
+  float ReportFixture(b2Fixture* fixture, const b2Vec2&, const b2Vec2&, float fraction) override {
+    if (kind_of(fixture) == FixtureKind::kRobot) return -1.0f;  // ignore, continue
+    closest = fraction;
+    return fraction;  // clip the ray to this hit
+  }
+  float closest = 1.0f;
+};
+
+// A ray's direction prepared for slab tests: the inverse of each component, infinite along an axis the ray
+// does not move along.
+struct RaySlab {
+  float inverse[2];
+  bool moves[2];
+};
+
+RaySlab ray_slab(const b2Vec2& p, const b2Vec2& q) {
+  RaySlab slab{};
+  const float d[2] = {q.x - p.x, q.y - p.y};
+  for (int axis = 0; axis < 2; ++axis) {
+    slab.moves[axis] = std::abs(d[axis]) >= 1e-12f;
+    slab.inverse[axis] = slab.moves[axis] ? 1.0f / d[axis] : 0.0f;
+  }
+  return slab;
+}
+
+// Whether the segment p + u (q - p), u in [0, u_max], meets the box, with a slack so that rounding (here and
+// in multiplying by the inverse direction) never drops a box the fixture's own ray cast would hit.
+bool segment_meets(const b2Vec2& p, const RaySlab& slab, float u_max, const b2AABB& box) {
+  constexpr float kSlack = 1e-4f;  // [m]
+  float lo = 0.0f;
+  float hi = u_max;
+  const float o[2] = {p.x, p.y};
+  const float l[2] = {box.lowerBound.x - kSlack, box.lowerBound.y - kSlack};
+  const float u[2] = {box.upperBound.x + kSlack, box.upperBound.y + kSlack};
+  for (int axis = 0; axis < 2; ++axis) {
+    if (!slab.moves[axis]) {
+      if (o[axis] < l[axis] || o[axis] > u[axis]) return false;
+      continue;
+    }
+    float t0 = (l[axis] - o[axis]) * slab.inverse[axis];
+    float t1 = (u[axis] - o[axis]) * slab.inverse[axis];
+    if (t0 > t1) std::swap(t0, t1);
+    lo = std::max(lo, t0);
+    hi = std::min(hi, t1);
+    if (lo > hi) return false;
+  }
+  return true;
+}
+
+// Whether `inner` lies wholly in `outer`.
+bool contains(const b2AABB& outer, const b2AABB& inner) {
+  return outer.lowerBound.x <= inner.lowerBound.x && outer.lowerBound.y <= inner.lowerBound.y &&
+         inner.upperBound.x <= outer.upperBound.x && inner.upperBound.y <= outer.upperBound.y;
+}
+
+// Whether the box lies wholly beyond the first (rightmost) or wholly beyond the last (leftmost) ray. Inline:
+// it is asked of every fixture near the fan, every scan.
+inline bool outside_wedge(const FanRays& rays, const b2AABB& box) {
+  constexpr float kSlack = 1e-4f;  // [m^2] of cross product, against rounding
+  const b2Vec2& p = rays.origin;
+  const b2Vec2 right = rays.ends.front() - p;
+  const b2Vec2 left = rays.ends.back() - p;
+  const b2Vec2 corners[4] = {box.lowerBound,
+                             {box.upperBound.x, box.lowerBound.y},
+                             box.upperBound,
+                             {box.lowerBound.x, box.upperBound.y}};
+  bool beyond_right = true;
+  bool beyond_left = true;
+  for (const b2Vec2& corner : corners) {
+    const b2Vec2 v = corner - p;
+    beyond_right = beyond_right && b2Cross(right, v) < -kSlack;
+    beyond_left = beyond_left && b2Cross(left, v) > kSlack;
+  }
+  return beyond_right || beyond_left;
+}
+
+}  // namespace
+
+void FanCaster::cast(const b2World& world, std::span<const b2Body* const> movable, const FanRays& rays,
+                     std::vector<float>& closest) {
+  closest.assign(rays.ends.size(), 1.0f);
+  if (rays.ends.empty()) return;
+  b2AABB fan_box;
+  fan_box.lowerBound = fan_box.upperBound = rays.origin;
+  for (const b2Vec2& end : rays.ends) {
+    fan_box.lowerBound = b2Min(fan_box.lowerBound, end);
+    fan_box.upperBound = b2Max(fan_box.upperBound, end);
+  }
+  if (!cached_ || !contains(cache_box_, fan_box)) {
+    constexpr float kCacheMargin = 2.0f;  // [m] around the fan: a fan moved less stays inside
+    cache_box_.lowerBound = fan_box.lowerBound - b2Vec2(kCacheMargin, kCacheMargin);
+    cache_box_.upperBound = fan_box.upperBound + b2Vec2(kCacheMargin, kCacheMargin);
+    static_.clear();
+    world.QueryAABB(this, cache_box_);
+    cached_ = true;
+  }
+  candidates_.clear();
+  // A candidate if its box meets the fan's box (every ray lies in it) and reaches between the edge rays.
+  const auto consider = [&](const b2Fixture* fixture) {
+    constexpr float kSlack = 1e-4f;  // [m], against rounding
+    const b2AABB& box = fixture->GetAABB(0);
+    if (box.lowerBound.x > fan_box.upperBound.x + kSlack ||
+        box.lowerBound.y > fan_box.upperBound.y + kSlack ||
+        box.upperBound.x < fan_box.lowerBound.x - kSlack || box.upperBound.y < fan_box.lowerBound.y - kSlack)
+      return;
+    if (rays.wedge && outside_wedge(rays, box)) return;
+    const b2Vec2& p = rays.origin;
+    const float dx = std::max({box.lowerBound.x - p.x, 0.0f, p.x - box.upperBound.x});
+    const float dy = std::max({box.lowerBound.y - p.y, 0.0f, p.y - box.upperBound.y});
+    candidates_.push_back({fixture, box, std::sqrt(dx * dx + dy * dy)});
+  };
+  for (const b2Fixture* fixture : static_) consider(fixture);
+  for (const b2Body* body : movable) {
+    for (const b2Fixture* f = body->GetFixtureList(); f != nullptr; f = f->GetNext()) consider(f);
+  }
+  std::sort(candidates_.begin(), candidates_.end(),
+            [](const Candidate& a, const Candidate& b) { return a.distance < b.distance; });
+  constexpr float kSlack = 1e-3f;  // [m]: a box this little beyond the hit is still tried
+  const b2Vec2& p = rays.origin;
+  for (std::size_t i = 0; i < rays.ends.size(); ++i) {
+    const b2Vec2& q = rays.ends[i];
+    const float length = (q - p).Length();
+    const RaySlab slab = ray_slab(p, q);
+    float nearest = 1.0f;
+    for (const Candidate& c : candidates_) {
+      if (c.distance > nearest * length + kSlack) break;  // this box and all later ones lie beyond
+      if (!segment_meets(p, slab, nearest, c.box)) continue;
+      b2RayCastInput input;
+      input.p1 = p;
+      input.p2 = q;
+      input.maxFraction = nearest;
+      b2RayCastOutput hit;
+      if (c.fixture->RayCast(&hit, input, 0) && hit.fraction < nearest) nearest = hit.fraction;
+    }
+    closest[i] = nearest;
+  }
+}
+
+bool FanCaster::ReportFixture(b2Fixture* fixture) {
+  if (kind_of(fixture) == FixtureKind::kStatic) static_.push_back(fixture);
+  return true;
+}
+
+void DepthFan::scan(const b2World& world, std::span<const b2Body* const> movable, const Pose2& pose,
+                    double time, DepthScan& out) {
+  caster_.cast(world, movable, fan_rays(pose, time, out), closest_);
+  fan_ranges(out);
+}
+
+void DepthFan::scan_reference(const b2World& world, const Pose2& pose, double time, DepthScan& out) {
+  const FanRays& fan = fan_rays(pose, time, out);
+  closest_.resize(fan.ends.size());
+  for (std::size_t i = 0; i < fan.ends.size(); ++i) {
+    ClosestHit hit;
+    world.RayCast(&hit, fan.origin, fan.ends[i]);
+    closest_[i] = hit.closest;
+  }
+  fan_ranges(out);
+}
+
+// The rays of a scan from `pose`, their angles and the time written into `out`.
+const FanRays& DepthFan::fan_rays(const Pose2& pose, double time, DepthScan& out) {
+  const Eigen::Vector2d origin = pose.p_W + Eigen::Rotation2Dd(pose.theta) * depth_.mount;
+  const auto rays = static_cast<std::size_t>(std::max(depth_.rays, 0));
+  out.time = time;
+  out.angle.resize(rays);
+  out.range.resize(rays);
+  rays_.origin = to_b2(origin);
+  rays_.ends.resize(rays);
+  rays_.wedge = depth_.field_of_view < kPi;
+  for (int i = 0; i < depth_.rays; ++i) {
+    const double angle =
+        depth_.rays == 1 ? 0.0 : -0.5 * depth_.field_of_view + depth_.field_of_view * i / (depth_.rays - 1);
+    const Eigen::Vector2d end = origin + depth_.max_range * Eigen::Vector2d(std::cos(pose.theta + angle),
+                                                                            std::sin(pose.theta + angle));
+    out.angle[static_cast<std::size_t>(i)] = angle;
+    rays_.ends[static_cast<std::size_t>(i)] = to_b2(end);
+  }
+  return rays_;
+}
+
+// The ranges of `out` from the closest fractions in closest_.
+void DepthFan::fan_ranges(DepthScan& out) const {
+  for (std::size_t i = 0; i < closest_.size(); ++i) {
+    double range = std::numeric_limits<double>::infinity();
+    if (closest_[i] < 1.0f) {
+      range = closest_[i] * depth_.max_range;
+      if (range < depth_.min_range) range = std::numeric_limits<double>::quiet_NaN();
+    }
+    out.range[i] = range;
+  }
+}
+
+}  // namespace groundhog::sim::detail

@@ -1,0 +1,77 @@
+#pragma once
+
+// The depth sensor's fan of rays cast against the world's fixtures; private to the sim module. The world
+// only hands it the bodies to cast against: the fan is geometry of its own, and the hottest part of a step
+// (docs/benchmarks.md).
+
+#include <span>
+#include <vector>
+
+#include <box2d/box2d.h>
+
+#include <groundhog/core/pose2.h>
+#include <groundhog/sim/depth_scan.h>
+#include <groundhog/sim/robot_config.h>
+
+namespace groundhog::sim::detail {
+
+// The rays of one depth scan as Box2D segments from one origin.
+struct FanRays {
+  b2Vec2 origin{0.0f, 0.0f};
+  std::vector<b2Vec2> ends;
+  bool wedge = false;  // narrower than half a turn: nothing wholly outside the edge rays can be hit
+};
+
+// Casts a fan of rays without walking Box2D's tree once a ray (the walk dominated the step). The static
+// fixtures near the fan come from one tree query over a box around it, kept while later fans stay inside
+// that box (static fixtures never move); the boxes and people are few and are taken from their bodies. The
+// fixtures whose boxes meet the fan's box and reach between its edge rays are sorted by how near they come
+// to the origin, and each ray tries them nearest first until the next box lies beyond its hit. Every hit
+// is the same b2Fixture::RayCast of the same segment that b2World::RayCast makes and the closest is their
+// minimum, so the fractions equal b2World::RayCast's bit for bit (DepthFan::scan_reference).
+class FanCaster : public b2QueryCallback {
+ public:
+  // The closest fraction of each ray (1: no hit); `movable` are the bodies other than the static one and
+  // the robot's.
+  void cast(const b2World& world, std::span<const b2Body* const> movable, const FanRays& rays,
+            std::vector<float>& closest);
+
+  // The static fixtures in the cache's box.
+  bool ReportFixture(b2Fixture* fixture) override;
+
+ private:
+  struct Candidate {
+    const b2Fixture* fixture;
+    b2AABB box;      // the fixture's own, not the tree's fattened one [m]
+    float distance;  // from the origin to the box [m]
+  };
+
+  std::vector<Candidate> candidates_;
+  bool cached_ = false;
+  b2AABB cache_box_{};
+  std::vector<const b2Fixture*> static_;  // the static fixtures whose tree boxes meet cache_box_
+};
+
+// The depth scans of one robot, with their scratch kept to spare allocations.
+class DepthFan {
+ public:
+  explicit DepthFan(const DepthConfig& depth) : depth_(depth) {}
+
+  // The scan from the robot's `pose` at `time` through FanCaster; `movable` are the bodies other than the
+  // static one and the robot's.
+  void scan(const b2World& world, std::span<const b2Body* const> movable, const Pose2& pose, double time,
+            DepthScan& out);
+  // The same fan cast ray by ray through b2World::RayCast: the reference scan must equal bit for bit.
+  void scan_reference(const b2World& world, const Pose2& pose, double time, DepthScan& out);
+
+ private:
+  const FanRays& fan_rays(const Pose2& pose, double time, DepthScan& out);
+  void fan_ranges(DepthScan& out) const;
+
+  DepthConfig depth_;
+  FanRays rays_;
+  FanCaster caster_;
+  std::vector<float> closest_;
+};
+
+}  // namespace groundhog::sim::detail
