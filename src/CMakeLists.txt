@@ -39,8 +39,8 @@ groundhog_module(planning
 find_package(PNG REQUIRED)
 
 groundhog_module(io
-  SOURCES io/atomic_file.cpp io/map_server.cpp io/memory_file.cpp io/strict_yaml.cpp io/text_format.cpp
-          io/trajectory_file.cpp
+  SOURCES io/atomic_file.cpp io/days_file.cpp io/map_server.cpp io/memory_file.cpp io/strict_yaml.cpp
+          io/text_format.cpp io/trajectory_file.cpp
   DEPS groundhog::conditioning groundhog::sim_types yaml-cpp
   PRIVATE_DEPS yaml-cpp PNG::PNG)
 
@@ -55,7 +55,7 @@ groundhog_module(render
   PRIVATE_DEPS OpenCV::core OpenCV::imgproc OpenCV::imgcodecs OpenCV::videoio)
 
 groundhog_module(mission
-  SOURCES mission/dock_watch.cpp mission/navigator.cpp mission/weekday_runner.cpp
+  SOURCES mission/dock_watch.cpp mission/hour_recorder.cpp mission/navigator.cpp mission/weekday_runner.cpp
   DEPS groundhog::planning groundhog::sim groundhog::conditioning)
 
 groundhog_module(scenario

@@ -29,8 +29,8 @@ groundhog_test(conditioning_test
 
 # map_server_test merges the depot's blocked cells with sim's merge_blocked_cells.
 groundhog_test(io_test
-  SOURCES io/memory_file_test.cpp io/atomic_file_test.cpp io/text_format_test.cpp io/trajectory_file_test.cpp
-          io/map_server_test.cpp io/strict_yaml_test.cpp
+  SOURCES io/memory_file_test.cpp io/atomic_file_test.cpp io/days_file_test.cpp io/text_format_test.cpp
+          io/trajectory_file_test.cpp io/map_server_test.cpp io/strict_yaml_test.cpp
   DEPS groundhog::io groundhog::sim)
 
 groundhog_test(sim_test
@@ -69,7 +69,7 @@ groundhog_test(render_test
   DEPS groundhog::render)
 
 groundhog_test(mission_test
-  SOURCES mission/navigator_test.cpp mission/weekday_runner_test.cpp
+  SOURCES mission/hour_recorder_test.cpp mission/navigator_test.cpp mission/weekday_runner_test.cpp
   DEPS groundhog::mission groundhog::scenario)
 
 groundhog_test(app_test

@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include <groundhog/core/input_error.h>
+#include <groundhog/io/days_file.h>
 #include <groundhog/io/memory_file.h>
 #include <groundhog/mission/weekday_runner.h>
 #include <groundhog/scenario/scenario.h>
@@ -82,8 +83,8 @@ int run_scenario(const RunOptions& options) {
     if (!mismatch.empty()) throw InputError(options.memory_in + ": " + mismatch);
   }
 
-  std::vector<render::DayRow> baseline;
-  if (!options.baseline.empty()) baseline = read_days_csv(options.baseline);
+  std::vector<io::DayRecord> baseline;
+  if (!options.baseline.empty()) baseline = io::load_days(options.baseline);
   if (!options.memory_out.empty()) {
     const std::filesystem::path parent = std::filesystem::path(options.memory_out).parent_path();
     if (!parent.empty() && !std::filesystem::is_directory(parent)) {

@@ -9,6 +9,7 @@
 
 #include <groundhog/conditioning/rescorla_wagner.h>
 #include <groundhog/core/version.h>
+#include <groundhog/io/days_file.h>
 #include <groundhog/io/memory_file.h>
 #include <groundhog/io/text_format.h>
 
@@ -45,6 +46,26 @@ void append_pose(std::string& row, const Pose2& pose) {
 
 }  // namespace
 
+io::DayRecord day_record(const mission::DayStats& d) {
+  io::DayRecord r;
+  r.day = d.day;
+  r.weekday = d.weekday;
+  r.errands = d.errands;
+  r.errands_ok = d.errands_ok;
+  r.bumps = d.bumps;
+  r.dangers = d.dangers;
+  r.approaches = d.approaches;
+  r.distance = d.distance;
+  r.approached = d.approached;
+  r.timeouts = d.timeouts;
+  if (d.errands_ok > 0) r.mean_errand_time = d.errand_time / d.errands_ok;
+  if (d.errand_shortest > 0.0) r.path_over_shortest = d.errand_distance / d.errand_shortest;
+  r.replans = d.replans;
+  r.updates = d.updates;
+  r.off_grid_events = d.off_grid_events;
+  return r;
+}
+
 std::string clock_text(double second_of_day, int decimals) {
   assert(decimals >= 0 && decimals <= 6);
   const double scale = std::pow(10.0, decimals);
@@ -77,9 +98,7 @@ RunOutputs::RunOutputs(const std::filesystem::path& folder, const scenario::Scen
       "day,weekday,clock,second,event,robot_x,robot_y,robot_theta_deg,tick_clock,event_x,event_y,cell_x,"
       "cell_y\n");
   errands_.write("day,weekday,start,end,place,status,duration_s,distance_m,shortest_m,bumps,replans\n");
-  days_.write(
-      "day,weekday,errands,errands_ok,bumps,dangers,approaches,distance_m,approached,timeouts,mean_errand_s,"
-      "path_over_shortest,replans,updates,off_grid_events\n");
+  days_.write(io::kDaysHeader);
 }
 
 void RunOutputs::on_update(const conditioning::Update& u) {
@@ -134,19 +153,7 @@ void RunOutputs::on_errand(const mission::ErrandRecord& r) {
   errands_.write(row_);
 }
 
-void RunOutputs::on_day_end(const mission::DayStats& d) {
-  row_.clear();
-  row_ += std::to_string(d.day + 1) + ',' + std::string(weekday_name(d.weekday)) + ',' +
-          std::to_string(d.errands) + ',' + std::to_string(d.errands_ok) + ',' + std::to_string(d.bumps) +
-          ',' + std::to_string(d.dangers) + ',' + std::to_string(d.approaches) + ',' + fixed(d.distance, 3) +
-          ',' + std::to_string(d.approached) + ',' + std::to_string(d.timeouts) + ',';
-  row_ += d.errands_ok > 0 ? fixed(d.errand_time / d.errands_ok, 1) : "";
-  row_ += ',';
-  row_ += d.errand_shortest > 0.0 ? fixed(d.errand_distance / d.errand_shortest, 4) : "";
-  row_ += ',' + std::to_string(d.replans) + ',' + std::to_string(d.updates) + ',' +
-          std::to_string(d.off_grid_events) + '\n';
-  days_.write(row_);
-}
+void RunOutputs::on_day_end(const mission::DayStats& d) { days_.write(io::format_day(day_record(d))); }
 
 void RunOutputs::commit(const mission::WeekdayRunner& runner, bool interrupted, double wall_time,
                         double picture_time) {

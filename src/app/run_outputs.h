@@ -5,6 +5,7 @@
 #include <string>
 
 #include <groundhog/io/atomic_file.h>
+#include <groundhog/io/days_file.h>
 #include <groundhog/mission/run_observer.h>
 #include <groundhog/mission/weekday_runner.h>
 #include <groundhog/scenario/scenario.h>
@@ -39,6 +40,9 @@ class RunOutputs : public mission::RunObserver {
 /// The version of what a run writes: raised on every change of an output's columns, statuses or formats that
 /// a script reading the old ones would misread (CHANGELOG.md lists them).
 inline constexpr int kOutputsVersion = 2;
+
+/// A day as days.csv has it: its counts, and the means and ratios of its errands done.
+io::DayRecord day_record(const mission::DayStats& day);
 
 /// "HH:MM:SS" of a second of the day, with `decimals` digits of the second after a point ("HH:MM:SS.sss").
 std::string clock_text(double second_of_day, int decimals = 0);

@@ -1,12 +1,10 @@
 #pragma once
 
-#include <array>
 #include <filesystem>
-#include <optional>
 #include <vector>
 
-#include <Eigen/Core>
-
+#include <groundhog/io/days_file.h>
+#include <groundhog/mission/hour_recorder.h>
 #include <groundhog/mission/run_observer.h>
 #include <groundhog/mission/weekday_runner.h>
 #include <groundhog/render/learning_curve.h>
@@ -29,7 +27,7 @@ class RunPictures : public mission::RunObserver {
   void on_day_end(const mission::DayStats& day) override;
 
   /// Draws days.png from the days run, with a baseline run's days if given.
-  void finish(const std::vector<mission::DayStats>& days, const std::vector<render::DayRow>& baseline);
+  void finish(const std::vector<mission::DayStats>& days, const std::vector<io::DayRecord>& baseline);
 
   /// Wall time spent drawing and encoding [s].
   double seconds() const { return seconds_; }
@@ -45,18 +43,11 @@ class RunPictures : public mission::RunObserver {
   const scenario::Scenario& scenario_;
   const mission::WeekdayRunner& runner_;
   WorkCalendar calendar_;
-  // Today's trail and events, by hour.
-  std::array<std::vector<Eigen::Vector2d>, kHoursPerDay> trail_;
-  std::array<std::vector<render::EventMarker>, kHoursPerDay> events_;
-  std::array<std::optional<Pose2>, kHoursPerDay> last_pose_;
-  std::int64_t day_ = -1;
+  mission::HourRecorder hours_;
   render::TimeLapseWriter video_;
   double next_frame_ = 0.0;
   bool video_failed_ = false;
   double seconds_ = 0.0;
 };
-
-/// The rows of a days.csv file, for a baseline curve; throws InputError naming the file and line.
-std::vector<render::DayRow> read_days_csv(const std::filesystem::path& file);
 
 }  // namespace groundhog::app
