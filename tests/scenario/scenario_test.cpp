@@ -36,6 +36,97 @@ TEST(Scenario, ShippedScenariosLoad) {
   EXPECT_GE(count, 3);
 }
 
+// docs/scenarios.md has a row for every key the reader takes: each section is given an unknown key, and every
+// key its message lists as known must appear in the docs, alone or dotted ("`start.weekday`").
+TEST(Scenario, DocsNameEveryKey) {
+  std::ifstream in(fs::path(GROUNDHOG_SOURCE_DIR) / "docs" / "scenarios.md");
+  std::stringstream docs;
+  docs << in.rdbuf();
+  const std::string text = docs.str();
+  // Every section once, each with the marker where the unknown key goes in.
+  const std::string base = R"(
+name: probe #top
+run: {days: 1, start: {weekday: Mon #run.start
+  } #run
+  }
+world:
+  walls: [[[0, 0], [4, 0]]]
+  boxes: [{pose: [1, 1], window: {from: "09:00" #window
+    } #box
+    }]
+  hazards: [{polygon: [[2, 2], [3, 2], [3, 3]] #hazard
+    }]
+  crowds: [{route: [[0, 1], [4, 1]] #crowd
+    }]
+  replays: [{file: ../crowds/valid_tabs.txt, region: {min: [-9, -9], max: [9, 9] #region
+    } #replay
+    }]
+  #world
+robot: {start: [0.5, 0.5], bumpers: {side_limit_deg: 90 #bumpers
+  }, odometry_noise: {translation: 0 #odometry
+  } #robot
+  }
+sensors: {depth: {rays: 31 #depth
+  } #sensors
+  }
+interpreter: {rearm_time: 2 #interpreter
+  }
+reflexes: {timeout: 5 #reflexes
+  }
+places: {dock: [0.5, 0.5], goal: [3, 3]}
+missions:
+  errands: [{to: goal, at: ["09:00"] #errand
+    }]
+  route: {steps: [{to: goal #step
+    }] #route
+    }
+  #missions
+planner: {resolution: 0.1 #planner
+  }
+follower: {lookahead: 0.4 #follower
+  }
+conditioning:
+  grid: {cell_size: 0.4 #grid
+    }
+  #conditioning
+pictures: {time_lapse: {day: 1 #time_lapse
+  } #pictures
+  }
+)";
+  const fs::path file = kInvalid / "probe.yaml";
+  int sections = 0;
+  for (std::size_t at = base.find('#'); at != std::string::npos; at = base.find('#', at + 1)) {
+    const std::size_t end = base.find('\n', at);
+    const std::string section = base.substr(at + 1, end - at - 1);
+    SCOPED_TRACE(section);
+    std::string probe = base;
+    // The top level and block mappings take a key on a line of its own; flow mappings after a comma.
+    const bool block =
+        section == "top" || section == "world" || section == "missions" || section == "conditioning";
+    probe.replace(
+        at, end - at,
+        block ? "\n" + std::string(section == "top" ? "" : "  ") + "zz_unknown: 1" : ", zz_unknown: 1");
+    try {
+      parse_scenario(probe, file);
+      ADD_FAILURE() << "the unknown key was taken";
+    } catch (const InputError& e) {
+      const std::string message = e.what();
+      ASSERT_THAT(message, ::testing::HasSubstr("zz_unknown: unknown key (known keys: "));
+      const std::size_t open = message.find("(known keys: ") + 13;
+      std::stringstream keys(message.substr(open, message.find(')', open) - open));
+      for (std::string key; std::getline(keys, key, ',');) {
+        key.erase(0, key.find_first_not_of(' '));
+        const bool named = text.find("`" + key + "`") != std::string::npos ||
+                           text.find("`" + key + ".") != std::string::npos ||
+                           text.find("." + key + "`") != std::string::npos;
+        EXPECT_TRUE(named) << "docs/scenarios.md has no row for " << key;
+      }
+    }
+    ++sections;
+  }
+  EXPECT_GE(sections, 25);
+}
+
 // The corridor reads as written: the thesis's grid, the box's three placements, the start in degrees.
 TEST(Scenario, CorridorReadsAsWritten) {
   const Scenario s = load_scenario(kScenarios / "corridor.yaml");
