@@ -8,7 +8,7 @@ namespace groundhog::conditioning {
 
 ConditioningUnit::ConditioningUnit(const ConditioningConfig& config, Memory memory)
     : config_(config), memory_(std::move(memory)) {
-  assert(find_problem(config_).empty());
+  assert(!find_problem(config_));
   assert(memory_.keying() == config_.keying);
 }
 

@@ -30,7 +30,7 @@ std::int64_t day_of(double t) { return static_cast<std::int64_t>(std::floor(t / 
 
 CrowdFlow::CrowdFlow(CrowdFlowConfig config, std::uint64_t seed, WorkCalendar calendar)
     : config_(std::move(config)), seed_(seed), calendar_(calendar) {
-  assert(find_problem(config_).empty());
+  assert(!find_problem(config_));
   const std::vector<Eigen::Vector2d>& route = config_.route;
   cumulative_length_.push_back(0.0);
   for (std::size_t i = 1; i < route.size(); ++i) {
@@ -110,7 +110,7 @@ void CrowdFlow::people_at(double t, std::vector<PersonState>& out) const {
 }
 
 CrowdReplay::CrowdReplay(CrowdReplayConfig config) : config_(std::move(config)) {
-  assert(find_problem(config_).empty());
+  assert(!find_problem(config_));
   duration_ = recording_duration(config_.tracks);
   // More than the loops that can start while the window is open, so that plays of two days never share
   // a number.

@@ -243,7 +243,7 @@ TEST(Scenario, RefusesEachInvalidFileWithItsMessage) {
   EXPECT_GE(count, 15);
 }
 
-// The complete example in docs/scenarios.md is a valid scenario.
+// The complete example in docs/scenarios.md is a valid scenario, and its robot has errands to run.
 TEST(Scenario, DocumentedExampleIsValid) {
   std::ifstream in(fs::path(GROUNDHOG_SOURCE_DIR) / "docs" / "scenarios.md");
   std::stringstream doc;
@@ -256,6 +256,7 @@ TEST(Scenario, DocumentedExampleIsValid) {
   const Scenario s = parse_scenario(text.substr(start, end - start), kScenarios / "example.yaml");
   EXPECT_EQ(s.name, "example");
   EXPECT_EQ(s.run.conditioning.keying, conditioning::LayerKeying::kWeekdayHour);
+  EXPECT_EQ(s.run.missions.errands.size(), 11u);
 }
 
 // A missing scenario file is an input error naming it.
