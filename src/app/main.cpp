@@ -1,3 +1,4 @@
+#include <chrono>
 #include <cstdio>
 #include <exception>
 #include <string>
@@ -9,6 +10,7 @@
 #include <groundhog/core/version.h>
 #include <groundhog/scenario/scenario.h>
 
+#include "map_report.h"
 #include "render_command.h"
 #include "run_command.h"
 
@@ -23,10 +25,14 @@ int validate_scenarios(const std::vector<std::string>& files) {
   int bad = 0;
   for (const std::string& file : files) {
     try {
+      const auto start = std::chrono::steady_clock::now();
       const groundhog::scenario::Scenario s = groundhog::scenario::load_scenario(file);
-      std::printf("%s: ok (%s: %d weekday%s, grid %d x %d cells of %.2f m)\n", file.c_str(), s.name.c_str(),
-                  s.run.days, s.run.days == 1 ? "" : "s", s.run.grid.cols(), s.run.grid.rows(),
-                  s.run.grid.cell_size());
+      const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      std::printf("%s: ok (%s: %d weekday%s, grid %d x %d cells of %.2f m; read in %.2f s)\n", file.c_str(),
+                  s.name.c_str(), s.run.days, s.run.days == 1 ? "" : "s", s.run.grid.cols(),
+                  s.run.grid.rows(), s.run.grid.cell_size(), seconds);
+      if (s.run.sim.world.map)
+        std::printf("  %s\n", groundhog::app::describe_map(*s.run.sim.world.map).c_str());
     } catch (const groundhog::InputError& e) {
       std::fprintf(stderr, "groundhog: error: %s\n", e.what());
       ++bad;

@@ -13,6 +13,7 @@
 #include <groundhog/mission/weekday_runner.h>
 #include <groundhog/scenario/scenario.h>
 
+#include "map_report.h"
 #include "run_outputs.h"
 #include "run_pictures.h"
 
@@ -75,6 +76,10 @@ int run_scenario(const RunOptions& options) {
   if (options.days) overrides.push_back({"run.days", std::to_string(*options.days)});
   if (options.seed) overrides.push_back({"seed", std::to_string(*options.seed)});
   const scenario::Scenario s = scenario::load_scenario(options.scenario, overrides);
+  if (!options.quiet && s.run.sim.world.map) {
+    std::fprintf(stderr, "groundhog: %s, read in %.2f s\n", describe_map(*s.run.sim.world.map).c_str(),
+                 seconds_since(started));
+  }
 
   std::optional<conditioning::Memory> memory;
   if (!options.memory_in.empty()) {

@@ -50,4 +50,9 @@ std::vector<Rect> merge_blocked_cells(const OccupancyGrid& grid) {
   return rects;
 }
 
+MapSummary summarize_map(const OccupancyGrid& map) {
+  return {map.count(Occupancy::kFree), map.count(Occupancy::kOccupied), map.count(Occupancy::kUnknown),
+          merge_blocked_cells(map).size()};
+}
+
 }  // namespace groundhog::sim

@@ -99,6 +99,9 @@ TEST(Cli, ValidateChecksFiles) {
                               (kScenarios / "office_week.yaml").string() + " " +
                               (kScenarios / "experiment1.yaml").string());
   EXPECT_EQ(ok.code, 0) << ok.err;
+  // The office week's map, as the depot's image holds it.
+  EXPECT_THAT(ok.out, HasSubstr("  map: 604 x 307 px of 0.05 m (30.2 x 15.35 m from (0, 0)): 96.8 % free, "
+                                "3.2 % occupied, 0.0 % unknown, solid as 1322 rectangles\n"));
   const Result bad =
       groundhog("validate " + (fs::path(GROUNDHOG_TEST_DATA_DIR) / "invalid" / "unknown_key.yaml").string());
   EXPECT_EQ(bad.code, 2);
@@ -209,6 +212,26 @@ TEST(Cli, TwoDayRunObeysTheRule) {
                               row.at("event_y")),
               1u);
   }
+}
+
+// summary.json says what the map held: its size and cells by kind, which add up to the whole image.
+TEST(Cli, SummaryDescribesTheMap) {
+  const fs::path dir = scratch("map_summary");
+  fs::create_directories(dir);
+  const fs::path map = fs::path(GROUNDHOG_TEST_DATA_DIR) / "maps" / "grey_comments.yaml";
+  std::ofstream(dir / "map.yaml") << "robot: {start: [0, 3]}\nworld: {map: " << map.string() << "}\n";
+  const Result r =
+      groundhog("run " + (dir / "map.yaml").string() + " --quiet --out " + (dir / "out").string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string summary = slurp(dir / "out" / "summary.json");
+  EXPECT_THAT(summary, HasSubstr("\"map\": {\n    \"width_px\": "));
+  const auto field = [&](const std::string& name) {
+    const std::size_t at = summary.find("\"" + name + "\": ");
+    return at == std::string::npos ? -1L : std::stol(summary.substr(at + name.size() + 4));
+  };
+  EXPECT_GT(field("solid_rectangles"), 0);
+  EXPECT_EQ(field("free_cells") + field("occupied_cells") + field("unknown_cells"),
+            field("width_px") * field("height_px"));
 }
 
 // summary.json names the outputs' version, the build and the seed; resolved_scenario.yaml, run again, gives

@@ -55,6 +55,16 @@ std::vector<int> coverage(const OccupancyGrid& grid, const std::vector<Rect>& re
 }
 
 // A grid with no blocked cell needs no rectangle.
+// A map's summary counts its cells by kind and the rectangles that make its blocked cells solid.
+TEST(StaticGeometry, SummaryCountsCellsAndRectangles) {
+  const MapSummary summary = summarize_map(grid_from_rows({{F, F, O}, {U, U, O}, {F, F, F}}));
+  EXPECT_EQ(summary.free, 5);
+  EXPECT_EQ(summary.occupied, 2);
+  EXPECT_EQ(summary.unknown, 2);
+  // The blocked cells, an L of unknown and occupied, take two rectangles.
+  EXPECT_EQ(summary.solid_rectangles, 2u);
+}
+
 TEST(StaticGeometry, FreeGridHasNoRectangles) {
   const OccupancyGrid grid(5, 4, 0.05, Eigen::Vector2d::Zero(), std::vector<Occupancy>(20, F));
   EXPECT_TRUE(merge_blocked_cells(grid).empty());

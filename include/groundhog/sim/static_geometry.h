@@ -1,5 +1,7 @@
 #pragma once
 
+#include <cstddef>
+#include <cstdint>
 #include <vector>
 
 #include <Eigen/Core>
@@ -18,5 +20,15 @@ struct Rect {
 /// rectangles: greedy maximal rectangles, row by row, so that a map becomes a few hundred Box2D fixtures
 /// instead of one per pixel. Together the rectangles cover exactly the blocked cells.
 std::vector<Rect> merge_blocked_cells(const OccupancyGrid& grid);
+
+/// What a map holds, the first thing to check on a new one: its cells by kind, and how many rectangles make
+/// its blocked cells solid (each a Box2D fixture; the world adds four edges round the map).
+struct MapSummary {
+  std::int64_t free = 0;
+  std::int64_t occupied = 0;
+  std::int64_t unknown = 0;
+  std::size_t solid_rectangles = 0;
+};
+MapSummary summarize_map(const OccupancyGrid& map);
 
 }  // namespace groundhog::sim
