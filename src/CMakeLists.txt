@@ -57,6 +57,7 @@ groundhog_module(render
 
 groundhog_module(mission
   SOURCES mission/dock_watch.cpp mission/hour_recorder.cpp mission/navigator.cpp mission/run_config.cpp
+          mission/trip_watch.cpp
           mission/weekday_runner.cpp
   DEPS groundhog::planning groundhog::sim groundhog::conditioning)
 

@@ -69,7 +69,8 @@ groundhog_test(render_test
   DEPS groundhog::render)
 
 groundhog_test(mission_test
-  SOURCES mission/hour_recorder_test.cpp mission/navigator_test.cpp mission/weekday_runner_test.cpp
+  SOURCES mission/hour_recorder_test.cpp mission/navigator_test.cpp mission/trip_watch_test.cpp
+          mission/weekday_runner_test.cpp
   DEPS groundhog::mission groundhog::scenario)
 
 groundhog_test(app_test

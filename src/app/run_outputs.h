@@ -39,7 +39,7 @@ class RunOutputs : public mission::RunObserver {
 
 /// The version of what a run writes: raised on every change of an output's columns, statuses or formats that
 /// a script reading the old ones would misread (CHANGELOG.md lists them).
-inline constexpr int kOutputsVersion = 2;
+inline constexpr int kOutputsVersion = 3;
 
 /// A day as days.csv has it: its counts, and the means and ratios of its errands done.
 io::DayRecord day_record(const mission::DayStats& day);

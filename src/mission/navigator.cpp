@@ -30,6 +30,7 @@ Navigator::Navigator(const RunConfig& config, std::optional<conditioning::Memory
             memory ? std::move(*memory) : conditioning::Memory(config.grid, config.conditioning.keying)),
       planner_(config.sim.world, planning_bounds(config), config.sim.robot.radius, config.planner),
       follower_(config.follower),
+      trip_(config.missions),
       next_tick_(std::ceil(config.start())) {
   assert(!find_problem(config));
   assert(unit_.memory().grid() == config.grid);
@@ -123,12 +124,14 @@ void Navigator::tick_due() {
 
 void Navigator::tick_at(double t) {
   const WeekTime now = calendar_.at(t);
-  if (observer_ != nullptr) {
-    for (const conditioning::Event& event : second_events_) {
-      observer_->on_event(
-          {event, now, conditioning::place_event(event, sim_->pose(), config_.conditioning, config_.grid)});
-    }
+  placed_.clear();
+  for (const conditioning::Event& event : second_events_) {
+    const conditioning::Placement placed =
+        conditioning::place_event(event, sim_->pose(), config_.conditioning, config_.grid);
+    if (placed.cell) placed_.emplace_back(event.type, *placed.cell);
+    if (observer_ != nullptr) observer_->on_event({event, now, placed});
   }
+  trip_.on_tick(t, sim_->true_pose().p_W, placed_);
   if (config_.conditioning_enabled) {
     const conditioning::TickReport report = unit_.tick({now, sim_->pose(), second_events_});
     today_.off_grid_events += report.off_grid_events;

@@ -17,6 +17,10 @@ const char* errand_status_name(ErrandStatus status) {
       return "timed_out";
     case ErrandStatus::kNoPath:
       return "no_path";
+    case ErrandStatus::kStuck:
+      return "stuck";
+    case ErrandStatus::kHurtRepeatedly:
+      return "hurt_repeatedly";
   }
   return "?";
 }
@@ -56,13 +60,14 @@ struct WeekdayRunner::Impl {
     const DayStats before = today;  // the trip's counts are what it adds
     const double deadline = nav.time() + config.missions.errand_timeout;
     nav.clear_temporary_obstacles();  // what was bumped into on earlier trips may have gone
+    nav.begin_trip();
     DriveOutcome outcome = nav.drive_to(goal, deadline);
     if (outcome == DriveOutcome::kArrived && !trigger.empty()) nav.simulation().world().fire_trigger(trigger);
     if (outcome == DriveOutcome::kArrived && and_back) outcome = nav.drive_to(config.missions.dock, deadline);
     if (outcome == DriveOutcome::kInterrupted) return;
     record.status = outcome == DriveOutcome::kArrived  ? ErrandStatus::kDone
                     : outcome == DriveOutcome::kNoPath ? ErrandStatus::kNoPath
-                                                       : ErrandStatus::kTimedOut;
+                                                       : nav.why_timed_out();
     if (and_back && outcome != DriveOutcome::kArrived) {
       // Try once more to get home, then carry the robot there.
       const DriveOutcome home =

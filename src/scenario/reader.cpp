@@ -311,6 +311,9 @@ void Reader::read_missions(const StrictNode& node, Scenario& s) {
     m.dock = it->second;
   }
   number(node, "timeout", m.errand_timeout);
+  number(node, "stuck_window", m.stuck_window);
+  number(node, "stuck_distance", m.stuck_distance);
+  whole(node, "hurt_repeatedly", m.hurt_repeatedly);
   if (auto errands = node.optional("errands")) {
     for (const StrictNode& errand : errands->items()) read_errand(errand, s);
     std::stable_sort(m.errands.begin(), m.errands.end(),

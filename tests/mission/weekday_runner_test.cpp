@@ -1,4 +1,5 @@
 #include <filesystem>
+#include <tuple>
 
 #include <gtest/gtest.h>
 
@@ -184,6 +185,25 @@ TEST(WeekdayRunner, StopsWhenAsked) {
   std::atomic<bool> stop{true};
   EXPECT_EQ(runner.run(&stop), RunStatus::kInterrupted);
   EXPECT_TRUE(runner.days().empty());
+}
+
+// A leg that runs out of time says why: a robot that can only crawl, 0.3 m a minute, is stuck; one given
+// too little time while it drives on is timed out.
+TEST(WeekdayRunner, TimeOutsSayWhy) {
+  for (const auto& [speed, timeout, expected] :
+       {std::tuple{0.005, 200.0, ErrandStatus::kStuck}, std::tuple{0.7, 5.0, ErrandStatus::kTimedOut}}) {
+    SCOPED_TRACE(errand_status_name(expected));
+    scenario::Scenario s = scenario::load_scenario(kScenarios / "experiment1.yaml");
+    s.run.sim.robot.drive.max_speed = speed;
+    s.run.follower.max_speed = speed;
+    s.run.missions.errand_timeout = timeout;
+    WeekdayRunner runner(s.run);
+    Recorder recorder;
+    runner.set_observer(&recorder);
+    ASSERT_EQ(runner.run(), RunStatus::kDone);
+    ASSERT_FALSE(recorder.errands.empty());
+    EXPECT_EQ(recorder.errands.front().status, expected);
+  }
 }
 
 }  // namespace

@@ -41,6 +41,12 @@ struct MissionConfig {
   RouteDriver route_driver = RouteDriver::kPlanner;
   double route_start = 0.0;       ///< [s] since midnight
   double errand_timeout = 600.0;  ///< an errand (or a route leg) gives up after this long [s]
+  /// A trip that times out is `stuck` when the robot stayed within stuck_distance [m] of where it ended over
+  /// its last stuck_window [s] ...
+  double stuck_window = 60.0;
+  double stuck_distance = 0.5;
+  /// ... and `hurt_repeatedly`, first, when more than this many events of one kind fell in one cell.
+  int hurt_repeatedly = 5;
 };
 
 }  // namespace groundhog::mission

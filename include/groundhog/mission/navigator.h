@@ -9,6 +9,7 @@
 #include <groundhog/conditioning/memory.h>
 #include <groundhog/mission/run_config.h>
 #include <groundhog/mission/run_observer.h>
+#include <groundhog/mission/trip_watch.h>
 #include <groundhog/planning/grid_planner.h>
 #include <groundhog/planning/path_follower.h>
 #include <groundhog/sim/simulation.h>
@@ -70,6 +71,10 @@ class Navigator : conditioning::UpdateListener {
   void skip_to(double t);
   /// Carries the robot to a pose (a stuck robot brought to its dock).
   void teleport(const Pose2& pose);
+  /// A trip starts (an errand, a route leg): what it goes through is watched from here.
+  void begin_trip() { trip_.begin(); }
+  /// Why the trip begun last, having run out of time, did (TripWatch::why_timed_out).
+  ErrandStatus why_timed_out() const { return trip_.why_timed_out(); }
   /// The static map's shortest path length between two places [m], ignoring what was learned; 0 if none.
   double shortest(const Pose2& from, const Pose2& to);
 
@@ -106,6 +111,8 @@ class Navigator : conditioning::UpdateListener {
   planning::GridPlanner planner_;
   std::optional<planning::GridPlanner> driver_planner_;  // the thesis's route driver's, when it drives
   planning::PathFollower follower_;
+  TripWatch trip_;
+  std::vector<std::pair<conditioning::EventType, conditioning::CellIndex>> placed_;  // this tick's events
   RunObserver* observer_ = nullptr;
   const std::atomic<bool>* stop_ = nullptr;
   bool interrupted_ = false;

@@ -13,8 +13,9 @@
 
 namespace groundhog::mission {
 
-/// How one errand (or route leg) ended. Expected outcomes, not errors.
-enum class ErrandStatus { kDone, kTimedOut, kNoPath };
+/// How one errand (or route leg) ended. Expected outcomes, not errors. A time-out says why: hurt again and
+/// again in one place, stuck where it stood, or still under way (kTimedOut).
+enum class ErrandStatus { kDone, kTimedOut, kNoPath, kStuck, kHurtRepeatedly };
 const char* errand_status_name(ErrandStatus status);
 
 struct ErrandRecord {
