@@ -32,7 +32,7 @@ int validate_scenarios(const std::vector<std::string>& files) {
                   s.name.c_str(), s.run.days, s.run.days == 1 ? "" : "s", s.run.grid.cols(),
                   s.run.grid.rows(), s.run.grid.cell_size(), seconds);
       if (s.run.sim.world.map)
-        std::printf("  %s\n", groundhog::app::describe_map(*s.run.sim.world.map).c_str());
+        std::printf("  %s\n", groundhog::app::describe_map(s.run.sim.world).c_str());
     } catch (const groundhog::InputError& e) {
       std::fprintf(stderr, "groundhog: error: %s\n", e.what());
       ++bad;

@@ -16,8 +16,9 @@ std::string percent(std::int64_t part, std::int64_t whole) {
 
 }  // namespace
 
-std::string describe_map(const OccupancyGrid& map) {
-  const sim::MapSummary m = sim::summarize_map(map);
+std::string describe_map(const sim::WorldConfig& world) {
+  const OccupancyGrid& map = *world.map;
+  const sim::MapSummary m = sim::summarize_map(map, world.unknown_space == sim::UnknownSpace::kSolid);
   const std::int64_t cells = static_cast<std::int64_t>(map.width()) * map.height();
   // Six digits: a size of 604 px x 0.05 m reads 30.2, not 30.200000000000003.
   const auto n = [](double x) {
@@ -32,8 +33,9 @@ std::string describe_map(const OccupancyGrid& map) {
          std::to_string(m.solid_rectangles) + " rectangles";
 }
 
-nlohmann::ordered_json map_json(const OccupancyGrid& map) {
-  const sim::MapSummary m = sim::summarize_map(map);
+nlohmann::ordered_json map_json(const sim::WorldConfig& world) {
+  const OccupancyGrid& map = *world.map;
+  const sim::MapSummary m = sim::summarize_map(map, world.unknown_space == sim::UnknownSpace::kSolid);
   return {{"width_px", map.width()},
           {"height_px", map.height()},
           {"resolution_m", map.resolution()},

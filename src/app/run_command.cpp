@@ -77,7 +77,7 @@ int run_scenario(const RunOptions& options) {
   if (options.seed) overrides.push_back({"seed", std::to_string(*options.seed)});
   const scenario::Scenario s = scenario::load_scenario(options.scenario, overrides);
   if (!options.quiet && s.run.sim.world.map) {
-    std::fprintf(stderr, "groundhog: %s, read in %.2f s\n", describe_map(*s.run.sim.world.map).c_str(),
+    std::fprintf(stderr, "groundhog: %s, read in %.2f s\n", describe_map(s.run.sim.world).c_str(),
                  seconds_since(started));
   }
 

@@ -179,7 +179,7 @@ void RunOutputs::commit(const mission::WeekdayRunner& runner, bool interrupted, 
                {"cell_size_m", s.run.grid.cell_size()},
                {"cols", s.run.grid.cols()},
                {"rows", s.run.grid.rows()}};
-  if (s.run.sim.world.map) j["map"] = map_json(*s.run.sim.world.map);
+  if (s.run.sim.world.map) j["map"] = map_json(s.run.sim.world);
   j["keying"] =
       s.run.conditioning.keying == conditioning::LayerKeying::kHourOfDay ? "hour_of_day" : "weekday_hour";
   j["event_pose"] = s.run.conditioning.event_pose == conditioning::EventPose::kTick ? "tick" : "sensed";

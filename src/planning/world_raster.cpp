@@ -108,6 +108,8 @@ void rasterize_rows(const sim::WorldConfig& world, const Eigen::Vector2d& origin
                Occupancy::kFree);
   if (world.map) {
     const OccupancyGrid& map = *world.map;
+    // The planner keeps out of unknown space unless the scenario makes it free floor.
+    const bool unknown_blocks = world.unknown_space != sim::UnknownSpace::kFree;
     const Eigen::Vector2d offset = origin - map.origin();
     const std::vector<Cover> columns =
         covers(offset.x(), resolution, {0, width - 1}, map.resolution(), map.width());
@@ -124,7 +126,7 @@ void rasterize_rows(const sim::WorldConfig& world, const Eigen::Vector2d& origin
               value = m;
               break;
             }
-            if (m == Occupancy::kUnknown) value = m;
+            if (m == Occupancy::kUnknown && unknown_blocks) value = m;
           }
         }
         cells[static_cast<std::size_t>(j - window.first) * static_cast<std::size_t>(width) +

@@ -31,6 +31,12 @@ void Reader::read_world(const StrictNode& node, sim::WorldConfig& world) {
     world.map = std::make_shared<const OccupancyGrid>(io::load_map_server(resolve(*map)));
     origins_.field(world.map, *map);
   }
+  if (auto unknown = node.optional("unknown_space")) {
+    world.unknown_space =
+        unknown->as_choice<sim::UnknownSpace>({{"solid", sim::UnknownSpace::kSolid},
+                                               {"free", sim::UnknownSpace::kFree},
+                                               {"planner_only", sim::UnknownSpace::kPlannerOnly}});
+  }
   if (auto walls = node.optional("walls")) {
     const std::vector<StrictNode> items = walls->items();
     world.walls.resize(items.size());

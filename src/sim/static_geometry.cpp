@@ -4,7 +4,7 @@
 
 namespace groundhog::sim {
 
-std::vector<Rect> merge_blocked_cells(const OccupancyGrid& grid) {
+std::vector<Rect> merge_blocked_cells(const OccupancyGrid& grid, bool unknown_blocks) {
   const int width = grid.width();
   const int height = grid.height();
   const auto at = [width](int i, int j) { return static_cast<std::size_t>(j) * width + i; };
@@ -15,7 +15,9 @@ std::vector<Rect> merge_blocked_cells(const OccupancyGrid& grid) {
   for (int j = 0; j < height; ++j) {
     std::int32_t run = 0;
     for (int i = width - 1; i >= 0; --i) {
-      run = grid.traversable(i, j) ? 0 : run + 1;
+      const Occupancy cell = grid.at(i, j);
+      const bool blocked = cell == Occupancy::kOccupied || (unknown_blocks && cell == Occupancy::kUnknown);
+      run = blocked ? run + 1 : 0;
       blocked_run[at(i, j)] = run;
     }
   }
@@ -50,9 +52,9 @@ std::vector<Rect> merge_blocked_cells(const OccupancyGrid& grid) {
   return rects;
 }
 
-MapSummary summarize_map(const OccupancyGrid& map) {
+MapSummary summarize_map(const OccupancyGrid& map, bool unknown_blocks) {
   return {map.count(Occupancy::kFree), map.count(Occupancy::kOccupied), map.count(Occupancy::kUnknown),
-          merge_blocked_cells(map).size()};
+          merge_blocked_cells(map, unknown_blocks).size()};
 }
 
 }  // namespace groundhog::sim

@@ -74,7 +74,7 @@ struct World::Impl {
     bounds.setEmpty();
     if (config.map) {
       const OccupancyGrid& map = *config.map;
-      for (const Rect& rect : merge_blocked_cells(map)) {
+      for (const Rect& rect : merge_blocked_cells(map, config.unknown_space == UnknownSpace::kSolid)) {
         b2PolygonShape shape;
         const Eigen::Vector2d half = 0.5 * (rect.max - rect.min);
         shape.SetAsBox(static_cast<float>(half.x()), static_cast<float>(half.y()),

@@ -205,6 +205,24 @@ TEST(RasterizeStaticWorld, BeyondTheMapIsUnknown) {
   EXPECT_EQ(rasterize_static_world(world, bounds, 0.1).count(Occupancy::kFree), 8);
 }
 
+// A map's unknown cells keep the planner out unless the scenario makes them free floor; beyond the map's
+// edge stays unknown whatever it says.
+TEST(RasterizeStaticWorld, UnknownSpaceIsFreeOnlyWhenTheWorldSaysSo) {
+  sim::WorldConfig world;
+  world.map = std::make_shared<const OccupancyGrid>(map_from_rows({"?.", ".#"}, 0.1));
+  const Eigen::AlignedBox2d bounds(Eigen::Vector2d(0.0, 0.0), Eigen::Vector2d(0.3, 0.2));
+  for (const auto& [space, unknown] : {std::pair{sim::UnknownSpace::kSolid, Occupancy::kUnknown},
+                                       std::pair{sim::UnknownSpace::kPlannerOnly, Occupancy::kUnknown},
+                                       std::pair{sim::UnknownSpace::kFree, Occupancy::kFree}}) {
+    world.unknown_space = space;
+    const OccupancyGrid grid = rasterize_static_world(world, bounds, 0.1);
+    ASSERT_EQ(grid.width(), 3);
+    EXPECT_EQ(grid.at(0, 1), unknown);
+    EXPECT_EQ(grid.at(1, 0), Occupancy::kOccupied);
+    EXPECT_EQ(grid.at(2, 0), Occupancy::kUnknown);  // beyond the map
+  }
+}
+
 // Boxes, hazards and crowds are what the robot learns about: not drawn.
 TEST(RasterizeStaticWorld, LeavesOutBoxesHazardsAndCrowds) {
   sim::WorldConfig world;

@@ -127,6 +127,17 @@ pictures: {time_lapse: {day: 1 #time_lapse
   EXPECT_GE(sections, 25);
 }
 
+// world.unknown_space names what a map's unknown cells are; anything else is refused by name.
+TEST(Scenario, ReadsUnknownSpace) {
+  const std::string text = "robot: {start: [0, 0]}\nworld: {unknown_space: planner_only}\n";
+  EXPECT_EQ(parse_scenario(text, "u.yaml").run.sim.world.unknown_space, sim::UnknownSpace::kPlannerOnly);
+  EXPECT_EQ(parse_scenario("robot: {start: [0, 0]}\n", "u.yaml").run.sim.world.unknown_space,
+            sim::UnknownSpace::kSolid);
+  EXPECT_THAT([] { parse_scenario("robot: {start: [0, 0]}\nworld: {unknown_space: grey}\n", "u.yaml"); },
+              ::testing::ThrowsMessage<InputError>(
+                  ::testing::HasSubstr("u.yaml:2:24: world.unknown_space: must be")));
+}
+
 // The corridor reads as written: the thesis's grid, the box's three placements, the start in degrees.
 TEST(Scenario, CorridorReadsAsWritten) {
   const Scenario s = load_scenario(kScenarios / "corridor.yaml");

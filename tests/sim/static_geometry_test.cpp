@@ -54,7 +54,6 @@ std::vector<int> coverage(const OccupancyGrid& grid, const std::vector<Rect>& re
   return count;
 }
 
-// A grid with no blocked cell needs no rectangle.
 // A map's summary counts its cells by kind and the rectangles that make its blocked cells solid.
 TEST(StaticGeometry, SummaryCountsCellsAndRectangles) {
   const MapSummary summary = summarize_map(grid_from_rows({{F, F, O}, {U, U, O}, {F, F, F}}));
@@ -65,6 +64,16 @@ TEST(StaticGeometry, SummaryCountsCellsAndRectangles) {
   EXPECT_EQ(summary.solid_rectangles, 2u);
 }
 
+// With unknown space passable, only the occupied cells become solid.
+TEST(StaticGeometry, UnknownCellsPassWhenAsked) {
+  const OccupancyGrid grid = grid_from_rows({{U, U, O}, {F, U, O}});
+  const std::vector<Rect> rects = merge_blocked_cells(grid, false);
+  std::vector<int> expected(6, 0);
+  expected[2] = expected[5] = 1;  // the occupied column on the right
+  EXPECT_EQ(coverage(grid, rects), expected);
+}
+
+// A grid with no blocked cell needs no rectangle.
 TEST(StaticGeometry, FreeGridHasNoRectangles) {
   const OccupancyGrid grid(5, 4, 0.05, Eigen::Vector2d::Zero(), std::vector<Occupancy>(20, F));
   EXPECT_TRUE(merge_blocked_cells(grid).empty());

@@ -1,6 +1,7 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <memory>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -106,6 +107,32 @@ int scans_differing_from_reference(const DepthConfig& depth, int poses) {
 }
 
 // A box straight ahead presses the front bumper only.
+// A band of unknown space across a map, 1 m ahead: solid, the robot bumps into it; free or planner-only, it
+// drives through to the map's edge (the planner's keeping out is the planner's own test).
+TEST(World, UnknownSpaceIsSolidOnlyWhenTheWorldSaysSo) {
+  const int width = 40;
+  const int height = 20;
+  std::vector<Occupancy> cells(static_cast<std::size_t>(width * height), Occupancy::kFree);
+  for (int j = 0; j < height; ++j) {
+    for (int i = 20; i < 24; ++i) cells[static_cast<std::size_t>(j * width + i)] = Occupancy::kUnknown;
+  }
+  WorldConfig config;
+  config.map = std::make_shared<const OccupancyGrid>(width, height, 0.1, Eigen::Vector2d(0.0, 0.0), cells);
+  for (const UnknownSpace space : {UnknownSpace::kSolid, UnknownSpace::kFree, UnknownSpace::kPlannerOnly}) {
+    SCOPED_TRACE(static_cast<int>(space));
+    config.unknown_space = space;
+    World world(config, robot_at(Pose2(1.0, 1.0, 0.0)), 1, WorkCalendar(), kNoon);
+    const auto b = drive_until_bump(world, 0.3, 1200);
+    ASSERT_TRUE(b[static_cast<int>(Bumper::kFront)]);
+    const double x = world.robot_pose().p_W.x();
+    if (space == UnknownSpace::kSolid) {
+      EXPECT_LT(x, 2.0);  // against the band
+    } else {
+      EXPECT_GT(x, 3.5);  // against the map's edge
+    }
+  }
+}
+
 TEST(World, BoxAheadPressesFrontBumper) {
   World world(box_world({1.0, 0.0}), robot_at(Pose2(0, 0, 0)), 1, WorkCalendar(), kNoon);
   const auto b = drive_until_bump(world, 0.3);

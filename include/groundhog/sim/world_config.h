@@ -56,11 +56,20 @@ struct HazardConfig {
   std::vector<Eigen::Vector2d> polygon;
 };
 
+/// What a map's unknown cells (a SLAM map's grey: never seen) are, as nav2's costmaps offer it.
+enum class UnknownSpace {
+  kSolid,        ///< walls for the robot, the depth camera and the planner (nav2: unknown as lethal)
+  kFree,         ///< free floor for all (nav2: track_unknown_space false)
+  kPlannerOnly,  ///< free for the robot and the camera, but the planner keeps out (unknown_cost_value lethal)
+};
+
 /// Everything that is not the robot.
 struct WorldConfig {
   /// A map_server map: every cell that is not free is solid. Shared, not copied, by the scenario, the run's
   /// config, the simulation and the world: a map can be hundreds of MB.
   std::shared_ptr<const OccupancyGrid> map;
+  /// The map's unknown cells; beyond the map's edge stays solid whatever this says.
+  UnknownSpace unknown_space = UnknownSpace::kSolid;
   std::vector<WallSegment> walls;
   std::vector<ConvexObstacle> obstacles;
   std::vector<BoxConfig> boxes;
