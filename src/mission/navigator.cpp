@@ -217,6 +217,7 @@ DriveOutcome Navigator::drive_to(const Pose2& goal, double deadline) {
     if (interrupted_) return DriveOutcome::kInterrupted;
     if (sim_->time() >= deadline) return has_path_ ? DriveOutcome::kTimedOut : DriveOutcome::kNoPath;
     if (arrived()) return DriveOutcome::kArrived;
+    if (config_.missions.give_up_when_hurt && trip_.hurt_repeatedly()) return DriveOutcome::kHurtRepeatedly;
     drive_step();
   }
 }

@@ -20,7 +20,7 @@ void TripWatch::on_tick(double t, const Eigen::Vector2d& position,
 }
 
 ErrandStatus TripWatch::why_timed_out() const {
-  if (most_hurts_ > hurt_repeatedly_) return ErrandStatus::kHurtRepeatedly;
+  if (hurt_repeatedly()) return ErrandStatus::kHurtRepeatedly;
   if (recent_.empty() || recent_.back().first - recent_.front().first < stuck_window_)
     return ErrandStatus::kTimedOut;
   const Eigen::Vector2d& end = recent_.back().second;

@@ -65,11 +65,13 @@ struct WeekdayRunner::Impl {
     if (outcome == DriveOutcome::kArrived && !trigger.empty()) nav.simulation().world().fire_trigger(trigger);
     if (outcome == DriveOutcome::kArrived && and_back) outcome = nav.drive_to(config.missions.dock, deadline);
     if (outcome == DriveOutcome::kInterrupted) return;
-    record.status = outcome == DriveOutcome::kArrived  ? ErrandStatus::kDone
-                    : outcome == DriveOutcome::kNoPath ? ErrandStatus::kNoPath
-                                                       : nav.why_timed_out();
+    record.status = outcome == DriveOutcome::kArrived          ? ErrandStatus::kDone
+                    : outcome == DriveOutcome::kNoPath         ? ErrandStatus::kNoPath
+                    : outcome == DriveOutcome::kHurtRepeatedly ? ErrandStatus::kHurtRepeatedly
+                                                               : nav.why_timed_out();
     if (and_back && outcome != DriveOutcome::kArrived) {
-      // Try once more to get home, then carry the robot there.
+      // Try once more to get home, watched afresh, then carry the robot there.
+      nav.begin_trip();
       const DriveOutcome home =
           nav.drive_to(config.missions.dock, nav.time() + config.missions.errand_timeout);
       if (home == DriveOutcome::kInterrupted) return;

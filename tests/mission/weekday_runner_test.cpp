@@ -206,5 +206,31 @@ TEST(WeekdayRunner, TimeOutsSayWhy) {
   }
 }
 
+// A memoryless robot in experiment 1 replans the same line into the box after every back-off until the
+// time-out: hurt again and again in one place. Given up when hurt repeatedly, the leg stops at its sixth
+// bump in that cell and the robot heads on.
+TEST(WeekdayRunner, GivesUpATripHurtRepeatedly) {
+  for (const bool give_up : {false, true}) {
+    SCOPED_TRACE(give_up);
+    scenario::Scenario s = scenario::load_scenario(kScenarios / "experiment1.yaml");
+    s.run.conditioning_enabled = false;
+    s.run.missions.give_up_when_hurt = give_up;
+    WeekdayRunner runner(s.run);
+    Recorder recorder;
+    runner.set_observer(&recorder);
+    ASSERT_EQ(runner.run(), RunStatus::kDone);
+    ASSERT_EQ(recorder.errands.size(), 5u);
+    const ErrandRecord& trial2 = recorder.errands[2];
+    EXPECT_EQ(trial2.status, ErrandStatus::kHurtRepeatedly);
+    if (give_up) {
+      EXPECT_EQ(trial2.bumps, 6);
+      EXPECT_LT(trial2.end - trial2.start, 60.0);
+    } else {
+      EXPECT_GT(trial2.bumps, 100);
+      EXPECT_NEAR(trial2.end - trial2.start, s.run.missions.errand_timeout, 0.02);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace groundhog::mission

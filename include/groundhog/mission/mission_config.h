@@ -47,6 +47,10 @@ struct MissionConfig {
   double stuck_distance = 0.5;
   /// ... and `hurt_repeatedly`, first, when more than this many events of one kind fell in one cell.
   int hurt_repeatedly = 5;
+  /// Give a trip up as soon as it is hurt repeatedly, rather than repeat the same hurt until the time-out:
+  /// the robot then heads home (a reflex and a replan that lead back into one place would go on for ever).
+  /// Off, the thesis's robot, which has no such rule.
+  bool give_up_when_hurt = false;
 };
 
 }  // namespace groundhog::mission

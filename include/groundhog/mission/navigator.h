@@ -17,7 +17,13 @@
 namespace groundhog::mission {
 
 /// How driving to a goal ended. Expected outcomes, not errors.
-enum class DriveOutcome { kArrived, kTimedOut, kNoPath, kInterrupted };
+enum class DriveOutcome {
+  kArrived,
+  kTimedOut,
+  kNoPath,
+  kHurtRepeatedly,  ///< given up: the same hurt again and again in one place (MissionConfig)
+  kInterrupted,
+};
 
 /// One robot driving in its world, the loop of the thesis's Fig 4.6: each physics step senses and
 /// interprets (Simulation), buffers the events, and at every whole second the conditioning unit reads them
@@ -59,7 +65,8 @@ class Navigator : conditioning::UpdateListener {
   bool arrived() const { return has_path_ && follower_.reached() && !sim_->reflex_active(); }
   /// The follower has come to the end of the last path planned (a reflex may still drive the robot).
   bool path_end_reached() const { return follower_.reached(); }
-  /// Drives to the goal until it is reached or the clock reaches `deadline` [s].
+  /// Drives to the goal until it is reached, the clock reaches `deadline` [s], or (as the missions say) the
+  /// trip has been hurt repeatedly.
   DriveOutcome drive_to(const Pose2& goal, double deadline);
   /// Stands until t [s] (or until interrupted), a physics step at a time.
   void stand_until(double t);
