@@ -261,6 +261,8 @@ void Reader::read_interpreter(const StrictNode& node, sim::InterpreterConfig& c)
   degrees(node, "max_turn_rate_deg", c.max_turn_rate);
   number(node, "max_jump", c.max_jump);
   degrees(node, "ahead_half_angle_deg", c.ahead_half_angle);
+  flag(node, "ignore_mapped", c.ignore_mapped);
+  number(node, "mapped_tolerance", c.mapped_tolerance);
   node.finish();
 }
 

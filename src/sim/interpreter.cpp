@@ -1,3 +1,4 @@
+#include <cassert>
 #include <cmath>
 #include <limits>
 
@@ -13,6 +14,24 @@ double nearest_range_ahead(const DepthScan& scan, double half_angle) {
     if (std::abs(scan.angle[i]) > half_angle) continue;
     if (std::isnan(scan.range[i])) return std::numeric_limits<double>::quiet_NaN();
     nearest = std::min(nearest, scan.range[i]);
+  }
+  return nearest;
+}
+
+double nearest_unmapped_ahead(const DepthScan& scan, const DepthScan& mapped, double half_angle,
+                              double tolerance) {
+  assert(scan.range.size() == mapped.range.size());
+  double nearest = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < scan.range.size(); ++i) {
+    if (std::abs(scan.angle[i]) > half_angle) continue;
+    const double r = scan.range[i];
+    const double m = mapped.range[i];
+    // Alike: both too near, both beyond reach, or within the tolerance.
+    const bool explained =
+        (std::isnan(r) && std::isnan(m)) || (std::isinf(r) && std::isinf(m)) || std::abs(r - m) <= tolerance;
+    if (explained) continue;
+    if (std::isnan(r)) return std::numeric_limits<double>::quiet_NaN();
+    nearest = std::min(nearest, r);
   }
   return nearest;
 }
@@ -36,8 +55,12 @@ void Interpreter::interpret(const SensorFrame& frame, std::vector<conditioning::
 }
 
 void Interpreter::interpret_depth(const SensorFrame& frame, std::vector<conditioning::Event>& out) {
-  const double range = nearest_range_ahead(*frame.depth, config_.ahead_half_angle);
-  nearest_ahead_ = range;
+  // The reflexes slow down for anything ahead; the rules may look only at what the map does not show.
+  nearest_ahead_ = nearest_range_ahead(*frame.depth, config_.ahead_half_angle);
+  const double range = frame.mapped != nullptr
+                           ? nearest_unmapped_ahead(*frame.depth, *frame.mapped, config_.ahead_half_angle,
+                                                    config_.mapped_tolerance)
+                           : nearest_ahead_;
   bool approach = false;
   bool approached = false;
   const bool measurable = std::isfinite(range);
@@ -90,7 +113,8 @@ ConfigProblem find_problem(const InterpreterConfig& c) {
                        .in(c.rearm_time, "rearm_time", 0.0, 3600.0)
                        .degrees_in(c.max_turn_rate, "max_turn_rate_deg", 0.0, 36000.0, true)
                        .positive(c.max_jump, "max_jump", 100.0)
-                       .degrees_in(c.ahead_half_angle, "ahead_half_angle_deg", 0.0, 180.0))
+                       .degrees_in(c.ahead_half_angle, "ahead_half_angle_deg", 0.0, 180.0)
+                       .in(c.mapped_tolerance, "mapped_tolerance", 0.0, 10.0))
       .problem();
 }
 

@@ -35,6 +35,10 @@ void Simulation::interpret(SensorFrame& frame) {
   if (due >= static_cast<double>(next_scan_)) {
     world_.scan_depth(scan_);
     frame.depth = &scan_;
+    if (config_.interpreter.ignore_mapped) {
+      world_.scan_static_depth(mapped_);
+      frame.mapped = &mapped_;
+    }
     next_scan_ = static_cast<std::int64_t>(std::floor(due)) + 1;
   }
   interpreter_.interpret(frame, events_);

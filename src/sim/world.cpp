@@ -300,6 +300,11 @@ void World::scan_depth(DepthScan& out) const {
   w.depth_fan.scan(w.b2, w.movable_bodies, w.pose(), w.now_time(), out);
 }
 
+void World::scan_static_depth(DepthScan& out) const {
+  Impl& w = *impl_;
+  w.depth_fan.scan(w.b2, {}, w.pose(), w.now_time(), out);
+}
+
 void World::scan_depth_reference(DepthScan& out) const {
   Impl& w = *impl_;
   w.depth_fan.scan_reference(w.b2, w.pose(), w.now_time(), out);

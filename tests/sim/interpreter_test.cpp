@@ -27,6 +27,23 @@ DepthScan wall_scan(double t, double range) {
   return scan;
 }
 
+// The nearest return the map does not explain: rays alike within the tolerance, both too near or both
+// beyond reach, are the map's; a nearer unmapped return is what counts.
+TEST(Interpreter, NearestUnmappedAheadSkipsWhatTheMapExplains) {
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+  DepthScan scan = wall_scan(0.0, 2.0);
+  DepthScan mapped = wall_scan(0.0, 2.0);
+  scan.range = {2.0, 2.1, kInf, kNaN, 2.0};
+  mapped.range = {2.05, 2.0, kInf, kNaN, 2.0};
+  EXPECT_EQ(nearest_unmapped_ahead(scan, mapped, deg_to_rad(20.0), 0.15), kInf);
+  scan.range[1] = 1.2;  // something in front of the wall
+  EXPECT_EQ(nearest_unmapped_ahead(scan, mapped, deg_to_rad(20.0), 0.15), 1.2);
+  EXPECT_EQ(nearest_unmapped_ahead(scan, mapped, deg_to_rad(2.0), 0.15), kInf);  // that ray is not ahead
+  scan.range[2] = kNaN;  // too near where the map has nothing
+  EXPECT_TRUE(std::isnan(nearest_unmapped_ahead(scan, mapped, deg_to_rad(20.0), 0.15)));
+}
+
 // A bumper raises its event once per press: on the rising edge, not while held.
 TEST(Interpreter, BumperPressIsARisingEdge) {
   Interpreter interpreter;

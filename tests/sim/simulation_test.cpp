@@ -83,6 +83,29 @@ TEST(Simulation, DrivingAtAWallIsAnApproach) {
   EXPECT_LT(sim.true_pose().x(), 3.0 - 0.18);
 }
 
+// Ignoring what the map explains, driving at a wall raises nothing until the bumper; a box the map does not
+// show, in the same place, is still an approach.
+TEST(Simulation, IgnoringTheMapAWallIsNoApproachButABoxIs) {
+  SimulationConfig config;
+  config.robot.start = Pose2(0, 0, 0);
+  config.interpreter.ignore_mapped = true;
+  config.world.walls.push_back({{3, -3}, {3, 3}});
+  Simulation walled(config, 1, WorkCalendar(), kNoon);
+  const std::vector<conditioning::Event> at_wall = run_until_event(walled, {0.4, 0.0});
+  ASSERT_FALSE(at_wall.empty());
+  EXPECT_EQ(at_wall[0].type, EventType::kHitFront);
+
+  config.world.walls.clear();
+  BoxConfig box;
+  box.size = {0.2, 6.0};
+  box.placements = {Pose2(3.1, 0.0, 0.0)};
+  config.world.boxes.push_back(box);
+  Simulation boxed(config, 1, WorkCalendar(), kNoon);
+  const std::vector<conditioning::Event> at_box = run_until_event(boxed, {0.4, 0.0});
+  ASSERT_FALSE(at_box.empty());
+  EXPECT_EQ(at_box[0].type, EventType::kApproach);
+}
+
 // A person walking at the standing robot is "something approaches me".
 TEST(Simulation, APersonWalkingAtTheRobotApproachesIt) {
   SimulationConfig config;

@@ -38,6 +38,11 @@ struct InterpreterConfig {
   double max_jump = 0.3;
   /// Only rays within this angle of the heading count as "ahead" [rad].
   double ahead_half_angle = deg_to_rad(20.0);
+  /// The depth rules look only at what the static map does not explain: a ray whose range is within
+  /// mapped_tolerance [m] of the same ray cast on the static world alone (the map, walls, furniture) is the
+  /// map, not something approaching. Off, the thesis's rule: any return counts.
+  bool ignore_mapped = false;
+  double mapped_tolerance = 0.15;
 };
 
 /// What the robot senses at one moment, as the interpreter reads it.
@@ -49,6 +54,9 @@ struct SensorFrame {
   std::array<bool, kBumperCount> bumpers{};
   std::array<bool, 2> wheels_dropped{};  ///< left, right
   const DepthScan* depth = nullptr;      ///< a new scan, or nullptr when none arrived this step
+  /// The same rays cast on the static world alone, with a scan when the interpreter ignores what the map
+  /// explains; else nullptr.
+  const DepthScan* mapped = nullptr;
 };
 
 /// The interpreter unit (4.1): turns sensor data into the thesis's events. Bumpers and wheel drop raise an
@@ -87,6 +95,10 @@ class Interpreter {
 /// The nearest range ahead in a scan: the smallest valid range of the rays within `half_angle` of the
 /// heading; NaN if any such ray sees something nearer than the minimum range; +inf if none sees anything.
 double nearest_range_ahead(const DepthScan& scan, double half_angle);
+/// The same over the rays the static world does not explain: those whose range is not within `tolerance`
+/// [m] of `mapped`'s (the same rays on the static world alone), both nothing within range counting as alike.
+double nearest_unmapped_ahead(const DepthScan& scan, const DepthScan& mapped, double half_angle,
+                              double tolerance);
 
 /// The first thing wrong with an interpreter's thresholds.
 ConfigProblem find_problem(const InterpreterConfig& config);

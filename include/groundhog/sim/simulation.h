@@ -63,6 +63,7 @@ class Simulation {
   Interpreter interpreter_;
   Reflexes reflexes_;
   DepthScan scan_;
+  DepthScan mapped_;  // the scan's rays on the static world alone, when the interpreter asks for them
   std::int64_t next_scan_ =
       0;  // scans happen at whole multiples of 1/rate on the clock: the next one's index
   std::vector<conditioning::Event> events_;

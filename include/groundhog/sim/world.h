@@ -65,6 +65,9 @@ class World {
   /// Casts the depth fan from the robot's current pose. Not safe to call from two threads at once on one
   /// World (it keeps scratch buffers and a cache of the static fixtures near the fan).
   void scan_depth(DepthScan& out) const;
+  /// The same rays cast on the static world alone (the map, its border, walls and furniture): what the map
+  /// explains of a scan.
+  void scan_static_depth(DepthScan& out) const;
   /// The same fan cast ray by ray through b2World::RayCast: slower, the reference scan_depth must equal bit
   /// for bit (its tests and benchmarks compare the two).
   void scan_depth_reference(DepthScan& out) const;
