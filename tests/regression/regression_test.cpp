@@ -291,6 +291,28 @@ TEST(Readme, QuickStartLineIsTheOfficeWeeksOwn) {
       << first;
 }
 
+// docs/sensors.md: on the depot's map, with "I approach something" on and no learning, the shelves the map
+// shows raise about 200 approaches a day; looking only at what the map does not explain, a handful.
+TEST(OfficeWeekDepth, IgnoringTheMapLeavesAHandfulOfApproaches) {
+  const std::string common =
+      "--set interpreter.approach_events=true --set conditioning.enabled=false "
+      "--set pictures.vmaps=none --set pictures.learning_curve=false ";
+  const fs::path all = run("office_week.yaml", "depth_all", common + "--set interpreter.ignore_mapped=false");
+  const fs::path unmapped =
+      run("office_week.yaml", "depth_unmapped", common + "--set interpreter.ignore_mapped=true");
+  const RemovedIfPassed cleanup_all{all};
+  const RemovedIfPassed cleanup_unmapped{unmapped};
+  const auto days_all = read_csv(all / "days.csv");
+  const auto days_unmapped = read_csv(unmapped / "days.csv");
+  ASSERT_EQ(days_all.size(), 5u);
+  ASSERT_EQ(days_unmapped.size(), 5u);
+  for (std::size_t d = 0; d < 5; ++d) {
+    SCOPED_TRACE(d);
+    EXPECT_GE(std::stoi(days_all[d].at("approaches")), 150);
+    EXPECT_LE(std::stoi(days_unmapped[d].at("approaches")), 10);
+  }
+}
+
 // The office week over its own seed and three others: each meets what docs/experiments.md claims.
 class OfficeWeek : public ::testing::TestWithParam<int> {
  protected:
