@@ -84,7 +84,8 @@ add_executable(regression_test regression/regression_test.cpp)
 target_link_libraries(regression_test PRIVATE GTest::gtest_main GTest::gmock)
 target_include_directories(regression_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(regression_test PRIVATE GROUNDHOG_BINARY="$<TARGET_FILE:groundhog>"
-                                                   GROUNDHOG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+                                                   GROUNDHOG_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                                   GROUNDHOG_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 groundhog_target_defaults(regression_test)
 add_dependencies(regression_test groundhog)
 gtest_discover_tests(regression_test DISCOVERY_TIMEOUT 60

@@ -102,6 +102,11 @@ TEST(Cli, ValidateChecksFiles) {
   // The office week's map, as the depot's image holds it.
   EXPECT_THAT(ok.out, HasSubstr("  map: 604 x 307 px of 0.05 m (30.2 x 15.35 m from (0, 0)): 96.8 % free, "
                                 "3.2 % occupied, 0.0 % unknown, solid as 1322 rectangles\n"));
+  // The Cartographer room, as assets/README.md gives its cells.
+  const Result room = groundhog(
+      "validate " + (fs::path(GROUNDHOG_TEST_DATA_DIR) / "scenarios" / "ekumen_errands.yaml").string());
+  EXPECT_EQ(room.code, 0) << room.err;
+  EXPECT_THAT(room.out, HasSubstr("36.3 % free, 4.4 % occupied, 59.3 % unknown"));
   const Result bad =
       groundhog("validate " + (fs::path(GROUNDHOG_TEST_DATA_DIR) / "invalid" / "unknown_key.yaml").string());
   EXPECT_EQ(bad.code, 2);

@@ -313,6 +313,25 @@ TEST(OfficeWeekDepth, IgnoringTheMapLeavesAHandfulOfApproaches) {
   }
 }
 
+// docs/sensors.md: on a real SLAM map with nobody in it, a day of errands raises no depth event of either
+// kind once the rules ignore what the map explains; by the thesis's rule the map itself raises dozens.
+TEST(RealMapDepth, NobodyThereRaisesNoDepthEvent) {
+  const std::string scenario =
+      (fs::path(GROUNDHOG_TEST_DATA_DIR) / "scenarios" / "ekumen_errands.yaml").string();
+  const fs::path all = run(scenario, "ekumen_all");
+  const fs::path unmapped = run(scenario, "ekumen_unmapped", "--set interpreter.ignore_mapped=true");
+  const RemovedIfPassed cleanup_all{all};
+  const RemovedIfPassed cleanup_unmapped{unmapped};
+  const auto day_all = read_csv(all / "days.csv");
+  const auto day_unmapped = read_csv(unmapped / "days.csv");
+  ASSERT_EQ(day_all.size(), 1u);
+  ASSERT_EQ(day_unmapped.size(), 1u);
+  EXPECT_GE(std::stoi(day_all[0].at("approaches")) + std::stoi(day_all[0].at("approached")), 50);
+  EXPECT_EQ(day_unmapped[0].at("approaches"), "0");
+  EXPECT_EQ(day_unmapped[0].at("approached"), "0");
+  EXPECT_EQ(day_unmapped[0].at("errands_ok"), day_unmapped[0].at("errands"));
+}
+
 // The office week over its own seed and three others: each meets what docs/experiments.md claims.
 class OfficeWeek : public ::testing::TestWithParam<int> {
  protected:
