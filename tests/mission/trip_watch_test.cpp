@@ -20,7 +20,7 @@ double standing(double) { return 3.0; }
 double crawling(double t) { return 0.02 * t; }  // 1.2 m a minute: slow, but under way
 double rocking(double t) { return 3.0 + 0.4 * (static_cast<int>(t) % 2); }
 
-// The defaults docs/missions.md gives: more than 5 events in one cell, 0.5 m over the last 60 s.
+// The defaults docs/missions.md gives: 5 events in one cell, 0.5 m over the last 60 s.
 TEST(TripWatch, DefaultsAreTheDocumentedOnes) {
   const MissionConfig config;
   EXPECT_EQ(config.hurt_repeatedly, 5);
@@ -59,12 +59,12 @@ TEST(TripWatch, ShortTripIsTimedOut) {
   EXPECT_EQ(watch.why_timed_out(), ErrandStatus::kTimedOut);
 }
 
-// Six bumps in one cell are hurt again and again, even when the robot also ends stuck; five are not.
+// Five bumps in one cell are hurt again and again, even when the robot also ends stuck; four are not.
 TEST(TripWatch, MoreThanFiveEventsInOneCellIsHurtRepeatedly) {
   TripWatch watch{MissionConfig{}};
   watch.begin();
   const std::vector<Placed> bump = {{EventType::kHitFront, {4, 2}}};
-  for (int i = 0; i < 5; ++i) watch.on_tick(i, {3.0, 0.0}, bump);
+  for (int i = 0; i < 4; ++i) watch.on_tick(i, {3.0, 0.0}, bump);
   drive(watch, 5.0, 100.0, standing);
   EXPECT_EQ(watch.why_timed_out(), ErrandStatus::kStuck);
   watch.on_tick(101.0, {3.0, 0.0}, bump);

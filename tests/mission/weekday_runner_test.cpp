@@ -207,7 +207,7 @@ TEST(WeekdayRunner, TimeOutsSayWhy) {
 }
 
 // A memoryless robot in experiment 1 replans the same line into the box after every back-off until the
-// time-out: hurt again and again in one place. Given up when hurt repeatedly, the leg stops at its sixth
+// time-out: hurt again and again in one place. Given up when hurt repeatedly, the leg stops at its fifth
 // bump in that cell and the robot heads on.
 TEST(WeekdayRunner, GivesUpATripHurtRepeatedly) {
   for (const bool give_up : {false, true}) {
@@ -223,7 +223,7 @@ TEST(WeekdayRunner, GivesUpATripHurtRepeatedly) {
     const ErrandRecord& trial2 = recorder.errands[2];
     EXPECT_EQ(trial2.status, ErrandStatus::kHurtRepeatedly);
     if (give_up) {
-      EXPECT_EQ(trial2.bumps, 6);
+      EXPECT_EQ(trial2.bumps, 5);
       EXPECT_LT(trial2.end - trial2.start, 60.0);
     } else {
       EXPECT_GT(trial2.bumps, 100);

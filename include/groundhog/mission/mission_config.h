@@ -45,7 +45,7 @@ struct MissionConfig {
   /// its last stuck_window [s] ...
   double stuck_window = 60.0;
   double stuck_distance = 0.5;
-  /// ... and `hurt_repeatedly`, first, when more than this many events of one kind fell in one cell.
+  /// ... and `hurt_repeatedly`, first, when this many events of one kind fell in one cell.
   int hurt_repeatedly = 5;
   /// Give a trip up as soon as it is hurt repeatedly, rather than repeat the same hurt until the time-out:
   /// the robot then heads home (a reflex and a replan that lead back into one place would go on for ever).

@@ -30,10 +30,10 @@ class TripWatch {
   /// The tick at t [s]: the robot's true position [m] and the cells the tick's events were placed in.
   void on_tick(double t, const Eigen::Vector2d& position,
                std::span<const std::pair<conditioning::EventType, conditioning::CellIndex>> placed);
-  /// More than `hurt_repeatedly` events of one kind have fallen in one cell on this trip.
-  bool hurt_repeatedly() const { return most_hurts_ > hurt_repeatedly_; }
-  /// Why a trip that ran out of time did: kHurtRepeatedly when more than `hurt_repeatedly` events of one
-  /// kind fell in one cell, else kStuck when the robot stayed within `stuck_distance` of where it ended over
+  /// `hurt_repeatedly` events of one kind have fallen in one cell on this trip.
+  bool hurt_repeatedly() const { return most_hurts_ >= hurt_repeatedly_; }
+  /// Why a trip that ran out of time did: kHurtRepeatedly when `hurt_repeatedly` events of one kind fell
+  /// in one cell, else kStuck when the robot stayed within `stuck_distance` of where it ended over
   /// the last `stuck_window` (MissionConfig), else kTimedOut.
   ErrandStatus why_timed_out() const;
 
