@@ -111,7 +111,7 @@ void RunPictures::draw_hour(const mission::DayStats& day, int hour) {
   const std::vector<sim::BoxState> boxes = hours_.boxes(hour);
   // A robot not seen in that hour is drawn where it is now.
   const render::VMapPicture picture =
-      draw(runner_.memory().layer_of(day.weekday, hour), day.day, day.weekday, boxes, {},
+      draw(runner_.memory().layer_of(day.weekday, hour), day.day, day.weekday, boxes, hours_.people(hour),
            hours_.last_pose(hour).value_or(runner_.simulation().true_pose()), hour);
   char name[64];
   std::snprintf(name, sizeof name, "day%lld_%s_h%02d.png", static_cast<long long>(day.day + 1),

@@ -13,6 +13,8 @@ void HourRecorder::on_progress(double t, const DayStats& today, const sim::Simul
   std::vector<Eigen::Vector2d>& trail = trail_[hour];
   if (trail.empty() || (trail.back() - pose.p_W).norm() > kTrailStep) trail.push_back(pose.p_W);
   last_pose_[hour] = pose;
+  const std::span<const sim::PersonState> people = sim.world().people();
+  people_[hour].assign(people.begin(), people.end());
 
   const std::vector<sim::BoxConfig>& configs = sim.config().world.boxes;
   boxes_.clear();
@@ -27,6 +29,7 @@ void HourRecorder::on_day_end() {
   for (auto& points : trail_) points.clear();
   for (auto& events : events_) events.clear();
   last_pose_.fill(std::nullopt);
+  for (auto& people : people_) people.clear();
 }
 
 std::vector<sim::BoxState> HourRecorder::boxes(int hour) const {

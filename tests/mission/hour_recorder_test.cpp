@@ -147,5 +147,25 @@ TEST_F(HourRecorderTest, LastTickAtMidnightBelongsToToday) {
   EXPECT_EQ(hours.boxes(9).size(), 1u);
 }
 
+// An hour keeps the people in the world when the robot was last seen in it, until the day ends.
+TEST(HourRecorder, KeepsThePeopleOfTheRobotsLastMomentInAnHour) {
+  sim::SimulationConfig config;
+  sim::CrowdFlowConfig flow;
+  flow.route = {{-5.0, 1.0}, {5.0, 1.0}};
+  flow.spawn_rate = 2.0;
+  config.world.crowd_flows.push_back(flow);
+  sim::Simulation sim{config, 3, WorkCalendar(), tuesday_at(12.0)};
+  for (int i = 0; i < 600; ++i) sim.step({0.0, 0.0});
+  HourRecorder hours;
+  hours.on_progress(sim.time(), tuesday(), sim);
+  const std::span<const sim::PersonState> now = sim.world().people();
+  ASSERT_FALSE(now.empty());
+  ASSERT_EQ(hours.people(12).size(), now.size());
+  for (std::size_t i = 0; i < now.size(); ++i) EXPECT_EQ(hours.people(12)[i].p_W, now[i].p_W);
+  EXPECT_TRUE(hours.people(11).empty());
+  hours.on_day_end();
+  EXPECT_TRUE(hours.people(12).empty());
+}
+
 }  // namespace
 }  // namespace groundhog::mission

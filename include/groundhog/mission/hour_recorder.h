@@ -13,6 +13,7 @@
 #include <groundhog/mission/run_observer.h>
 #include <groundhog/sim/box_state.h>
 #include <groundhog/sim/calendar_window.h>
+#include <groundhog/sim/person_state.h>
 #include <groundhog/sim/simulation.h>
 
 namespace groundhog::mission {
@@ -40,6 +41,8 @@ class HourRecorder {
   std::span<const PlacedEvent> events(int hour) const { return events_[hour]; }
   /// The robot's true pose when last seen in an hour of today; none if it was not seen then.
   const std::optional<Pose2>& last_pose(int hour) const { return last_pose_[hour]; }
+  /// The people in the world at that moment, as the picture of the hour shows them with the robot.
+  std::span<const sim::PersonState> people(int hour) const { return people_[hour]; }
   /// The boxes there during an hour of today: those whose window is open at the middle of the hour, where
   /// they stood when the robot was last seen (a trigger may have moved a box on to its next placement).
   std::vector<sim::BoxState> boxes(int hour) const;
@@ -54,6 +57,7 @@ class HourRecorder {
   std::array<std::vector<Eigen::Vector2d>, kHoursPerDay> trail_;
   std::array<std::vector<PlacedEvent>, kHoursPerDay> events_;
   std::array<std::optional<Pose2>, kHoursPerDay> last_pose_;
+  std::array<std::vector<sim::PersonState>, kHoursPerDay> people_;
   std::int64_t day_ = 0;
   Weekday weekday_ = Weekday::kMonday;
   std::vector<PlacedBox> boxes_;
