@@ -31,8 +31,7 @@ int validate_scenarios(const std::vector<std::string>& files) {
       std::printf("%s: ok (%s: %d weekday%s, grid %d x %d cells of %.2f m; read in %.2f s)\n", file.c_str(),
                   s.name.c_str(), s.run.days, s.run.days == 1 ? "" : "s", s.run.grid.cols(),
                   s.run.grid.rows(), s.run.grid.cell_size(), seconds);
-      if (s.run.sim.world.map)
-        std::printf("  %s\n", groundhog::app::describe_map(s.run.sim.world).c_str());
+      if (s.run.sim.world.map) std::printf("  %s\n", groundhog::app::describe_map(s.run.sim.world).c_str());
     } catch (const groundhog::InputError& e) {
       std::fprintf(stderr, "groundhog: error: %s\n", e.what());
       ++bad;
