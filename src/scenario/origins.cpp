@@ -1,15 +1,19 @@
 #include "origins.h"
 
+#include <functional>
+
 namespace groundhog::scenario::detail {
 
 std::optional<io::StrictNode> Origins::innermost_section(const void* field) const {
   const auto* at = static_cast<const std::byte*>(field);
+  // std::less orders any two pointers; the built-in < need not for unrelated objects.
+  const std::less<const std::byte*> before;
   std::optional<io::StrictNode> found;
   std::ptrdiff_t smallest = 0;
   for (const auto& [span, node] : sections_) {
-    if (span.first > at) break;
-    const std::ptrdiff_t size = span.second - span.first;
-    if (at < span.second && (!found || size < smallest)) {
+    if (before(at, span.first)) break;
+    const std::ptrdiff_t size = span.second - span.first;  // within one section: defined
+    if (before(at, span.second) && (!found || size < smallest)) {
       found = node;
       smallest = size;
     }
