@@ -107,20 +107,22 @@ TEST(WeekdayRunner, ThesisDriverKeepsOutOfRememberedCells) {
   scenario::Scenario s = scenario::load_scenario(kScenarios / "corridor.yaml");
   ASSERT_EQ(s.run.missions.route_driver, RouteDriver::kThesis);
   s.run.missions.route.resize(1);  // steps 1-2
-  const auto first_leg = [&](std::optional<conditioning::Memory> memory) {
-    WeekdayRunner runner(s.run, std::move(memory));
+  // The memory by pointer: GCC's -Wmaybe-uninitialized misreads an empty optional<Memory> moved into the
+  // runner under the sanitizers' optimisation.
+  const auto first_leg = [&](const conditioning::Memory* memory) {
+    WeekdayRunner runner = memory != nullptr ? WeekdayRunner(s.run, *memory) : WeekdayRunner(s.run);
     Recorder recorder;
     recorder.runner = &runner;
     runner.set_observer(&recorder);
     runner.run();
     return recorder;
   };
-  const Recorder fresh = first_leg(std::nullopt);
+  const Recorder fresh = first_leg(nullptr);
   ASSERT_FALSE(fresh.updates.empty());
   const conditioning::CellIndex hit = fresh.updates.front().cell;
   conditioning::Memory memory(s.run.grid, s.run.conditioning.keying);
   memory.touch(memory.layer_of(Weekday::kMonday, 10), hit).v = 30.0;
-  const Recorder remembered = first_leg(std::move(memory));
+  const Recorder remembered = first_leg(&memory);
   for (const conditioning::Update& u : remembered.updates)
     EXPECT_FALSE(u.kind == conditioning::UpdateKind::kIncrease && u.cell == hit);
   EXPECT_EQ(remembered.errands.at(0).status, ErrandStatus::kDone);
