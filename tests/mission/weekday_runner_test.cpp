@@ -189,16 +189,18 @@ TEST(WeekdayRunner, StopsWhenAsked) {
   EXPECT_TRUE(runner.days().empty());
 }
 
-// A leg that runs out of time says why: a robot that can only crawl, 0.3 m a minute, is stuck; one given
-// too little time while it drives on is timed out.
+// A leg that runs out of time says why: a robot that can only crawl, 0.6 m a minute, is stuck when its
+// stuck distance is 1 m; one given too little time while it drives on is timed out.
 TEST(WeekdayRunner, TimeOutsSayWhy) {
   for (const auto& [speed, timeout, expected] :
-       {std::tuple{0.005, 200.0, ErrandStatus::kStuck}, std::tuple{0.7, 5.0, ErrandStatus::kTimedOut}}) {
+       {std::tuple{0.01, 200.0, ErrandStatus::kStuck}, std::tuple{0.7, 5.0, ErrandStatus::kTimedOut}}) {
     SCOPED_TRACE(errand_status_name(expected));
     scenario::Scenario s = scenario::load_scenario(kScenarios / "experiment1.yaml");
     s.run.sim.robot.drive.max_speed = speed;
     s.run.follower.max_speed = speed;
     s.run.missions.errand_timeout = timeout;
+    s.run.missions.stuck_distance = 1.0;
+    ASSERT_FALSE(mission::find_problem(s.run)) << mission::find_problem(s.run).message();
     WeekdayRunner runner(s.run);
     Recorder recorder;
     runner.set_observer(&recorder);
