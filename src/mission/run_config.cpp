@@ -44,7 +44,8 @@ void RunConfig::start_at(double t) {
 ConfigProblem find_problem(const RunConfig& c) {
   const sim::DriveLimits& drive = c.sim.robot.drive;
   ConfigCheck check;
-  check.part(sim::find_problem(c.sim), "sim")
+  // The simulation's parts (world, robot, interpreter, reflexes, time_step) are the file's own sections.
+  check.part(sim::find_problem(c.sim), "")
       .part(find_problem(c.missions), "missions")
       .part(planning::find_problem(c.follower), "follower")
       // The follower asks no more of the base than it can give.

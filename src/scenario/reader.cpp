@@ -108,12 +108,7 @@ Scenario Reader::read(const StrictNode& root) {
   ConfigCheck places;
   for (const auto& [name, pose] : s.places) sim::check_within_world(places, pose.p_W, "places." + name);
   if (places.failed()) origins_.fail(places.problem(), root);
-  if (const ConfigProblem problem = mission::find_problem(run)) {
-    ConfigProblem in_file = problem;
-    // The run's keys name its sections as the file does.
-    if (in_file.key.starts_with("sim.")) in_file.key.erase(0, 4);
-    origins_.fail(in_file, root);
-  }
+  if (const ConfigProblem problem = mission::find_problem(run)) origins_.fail(problem, root);
   if (const ConfigProblem problem = find_problem(s.pictures, run.days)) origins_.fail(problem, root);
   return s;
 }
@@ -147,11 +142,13 @@ void Reader::degrees(const StrictNode& parent, const std::string& key, double& f
   }
 }
 
+void Reader::whole(const StrictNode& node, int& field) {
+  field = static_cast<int>(node.as_int(std::numeric_limits<int>::min(), std::numeric_limits<int>::max()));
+  origins_.field(field, node);
+}
+
 void Reader::whole(const StrictNode& parent, const std::string& key, int& field) {
-  if (auto node = parent.optional(key)) {
-    field = static_cast<int>(node->as_int(std::numeric_limits<int>::min(), std::numeric_limits<int>::max()));
-    origins_.field(field, *node);
-  }
+  if (auto node = parent.optional(key)) whole(*node, field);
 }
 
 void Reader::flag(const StrictNode& parent, const std::string& key, bool& field) {
@@ -382,17 +379,12 @@ void Reader::read_pictures(const StrictNode& node, PictureConfig& c) {
   if (auto hours = node.optional("hours")) {
     const std::vector<StrictNode> items = hours->items(1, kHoursPerDay);
     c.hours.resize(items.size());
-    for (std::size_t i = 0; i < items.size(); ++i) {
-      c.hours[i] = static_cast<int>(items[i].as_int(INT32_MIN, INT32_MAX));
-      origins_.field(c.hours[i], items[i]);
-    }
+    for (std::size_t i = 0; i < items.size(); ++i) whole(items[i], c.hours[i]);
   }
   number(node, "pixels_per_metre", c.pixels_per_metre);
   flag(node, "learning_curve", c.learning_curve);
   if (auto video = node.optional("time_lapse")) {
-    const StrictNode day = (*video)["day"];
-    c.time_lapse_day = static_cast<int>(day.as_int(INT32_MIN, INT32_MAX));
-    origins_.field(c.time_lapse_day, day);
+    whole((*video)["day"], c.time_lapse_day);  // required
     number(*video, "every", c.time_lapse_period);
     number(*video, "fps", c.time_lapse_fps);
     video->finish();

@@ -52,6 +52,7 @@ class Reader {
   void number(const io::StrictNode& parent, const std::string& key, double& field);
   void degrees(const io::StrictNode& parent, const std::string& key, double& field);
   void whole(const io::StrictNode& parent, const std::string& key, int& field);
+  void whole(const io::StrictNode& node, int& field);
   void flag(const io::StrictNode& parent, const std::string& key, bool& field);
   void point(const io::StrictNode& node, Eigen::Vector2d& p);
   void points(const io::StrictNode& node, std::size_t min, std::size_t max,

@@ -8,32 +8,36 @@ namespace groundhog::sim {
 
 using conditioning::EventType;
 
-double nearest_range_ahead(const DepthScan& scan, double half_angle) {
+namespace {
+
+// The nearest range among the rays ahead that `skip` does not leave out; NaN when one of them is too near.
+template <typename Skip>
+double nearest_ahead(const DepthScan& scan, double half_angle, Skip skip) {
   double nearest = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < scan.range.size(); ++i) {
-    if (std::abs(scan.angle[i]) > half_angle) continue;
+    if (std::abs(scan.angle[i]) > half_angle || skip(i)) continue;
     if (std::isnan(scan.range[i])) return std::numeric_limits<double>::quiet_NaN();
     nearest = std::min(nearest, scan.range[i]);
   }
   return nearest;
 }
 
+}  // namespace
+
+double nearest_range_ahead(const DepthScan& scan, double half_angle) {
+  return nearest_ahead(scan, half_angle, [](std::size_t) { return false; });
+}
+
 double nearest_unmapped_ahead(const DepthScan& scan, const DepthScan& mapped, double half_angle,
                               double tolerance) {
   assert(scan.range.size() == mapped.range.size());
-  double nearest = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i < scan.range.size(); ++i) {
-    if (std::abs(scan.angle[i]) > half_angle) continue;
+  return nearest_ahead(scan, half_angle, [&](std::size_t i) {
     const double r = scan.range[i];
     const double m = mapped.range[i];
     // Alike: both too near, both beyond reach, or within the tolerance.
-    const bool explained =
-        (std::isnan(r) && std::isnan(m)) || (std::isinf(r) && std::isinf(m)) || std::abs(r - m) <= tolerance;
-    if (explained) continue;
-    if (std::isnan(r)) return std::numeric_limits<double>::quiet_NaN();
-    nearest = std::min(nearest, r);
-  }
-  return nearest;
+    return (std::isnan(r) && std::isnan(m)) || (std::isinf(r) && std::isinf(m)) ||
+           std::abs(r - m) <= tolerance;
+  });
 }
 
 void Interpreter::raise(EventType type, const SensorFrame& frame,
