@@ -1,6 +1,7 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <span>
 
 #include <groundhog/conditioning/rescorla_wagner.h>
 #include <groundhog/mission/navigator.h>
@@ -55,6 +56,7 @@ void Navigator::start_afresh(double t) {
   planned_layer_ = -1;
   learned_dirty_ = true;
   replan_wanted_ = false;
+  path_touched_ = false;
   new_layer_ = false;
   last_position_ = sim_->true_pose().p_W;
 }
@@ -77,7 +79,7 @@ void Navigator::on_update(const conditioning::Update& update) {
     learned_dirty_ = true;
     for (const Eigen::Vector2d& p : follower_.remaining()) {
       if (config_.grid.cell_of(p) == update.cell) {
-        replan_wanted_ = true;
+        (config_.missions.replan_hysteresis > 0.0 ? path_touched_ : replan_wanted_) = true;
         break;
       }
     }
@@ -173,8 +175,23 @@ bool Navigator::plan_to(const Pose2& goal) {
   has_path_ = result.ok();
   if (!has_path_) return false;
   if (&p != &planner_) result.path = planning::pull_taut(p, result.path);
-  follower_.set_path(result.path);
+  if (config_.missions.replan_hysteresis > 0.0) {
+    // The cost of each tail of the path, to compare the path ahead with itself later.
+    cost_ahead_.assign(result.path.size(), 0.0);
+    for (std::size_t k = result.path.size() - 1; k-- > 0;)
+      cost_ahead_[k] = cost_ahead_[k + 1] + p.cost_along(std::span(result.path).subspan(k, 2));
+  }
+  path_touched_ = false;
+  follower_.set_path(std::move(result.path));
   return true;
+}
+
+bool Navigator::path_ahead_rose() {
+  const std::span<const Eigen::Vector2d> ahead = follower_.remaining();
+  if (ahead.empty()) return false;
+  if (learned_dirty_) refresh_learned_cost();
+  const double planned = cost_ahead_[cost_ahead_.size() - ahead.size()];
+  return planner_in_use().cost_along(ahead) > planned * (1.0 + config_.missions.replan_hysteresis);
 }
 
 double Navigator::shortest(const Pose2& from, const Pose2& to) {
@@ -201,9 +218,13 @@ void Navigator::physics_step(const sim::DriveCommand& command) {
 void Navigator::drive_step() {
   const double second = next_tick_;
   physics_step(has_path_ ? follower_.command(sim_->pose()) : sim::DriveCommand{});
-  // Plan again after a reflex, when V changed on the path or the hour changed; a robot without a path tries
-  // again every second.
+  // Plan again after a reflex, when V changed on the path (by more than the hysteresis) or the hour changed;
+  // a robot without a path tries again every second.
   const bool reflex_over = sim_->take_reflex_finished();
+  if (path_touched_ && !sim_->reflex_active()) {
+    path_touched_ = false;
+    replan_wanted_ = path_ahead_rose();
+  }
   if (reflex_over ||
       (!sim_->reflex_active() && (replan_wanted_ || new_layer_ || (!has_path_ && next_tick_ != second)))) {
     if (has_path_) ++today_.replans;

@@ -10,7 +10,8 @@ ConfigProblem find_problem(const MissionConfig& m) {
   check.in(m.errand_timeout, "timeout", 1.0, kSecondsPerDay)
       .in(m.stuck_window, "stuck_window", 1.0, kSecondsPerDay)
       .in(m.stuck_distance, "stuck_distance", 0.0, 100.0)
-      .in(m.hurt_repeatedly, "hurt_repeatedly", 1, 1'000'000);
+      .in(m.hurt_repeatedly, "hurt_repeatedly", 1, 1'000'000)
+      .in(m.replan_hysteresis, "replan_hysteresis", 0.0, 100.0);
   for (std::size_t i = 0; i < m.errands.size(); ++i) {
     check.in(m.errands[i].start, "errands[" + std::to_string(i) + "].at", 0.0, kSecondsPerDay);
   }

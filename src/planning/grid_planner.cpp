@@ -187,14 +187,24 @@ bool GridPlanner::avoided(int i, int j) const {
 }
 float GridPlanner::learned(int i, int j) const { return impl_->learned.extra(i, j); }
 
-double GridPlanner::learned_along(std::span<const Eigen::Vector2d> path) const {
+double GridPlanner::cost_along(std::span<const Eigen::Vector2d> path) const {
   const detail::StaticPlanes& planes = impl_->planes;
-  double sum = 0.0;
-  for (const Eigen::Vector2d& p : path) {
-    const std::int32_t cell = planes.cell_at(p);
-    if (cell >= 0) sum += impl_->learned.extra(cell % planes.stride() - 1, cell / planes.stride() - 1);
+  const double step = planes.resolution();
+  double cost = 0.0;
+  for (std::size_t k = 1; k < path.size(); ++k) {
+    const Eigen::Vector2d d = path[k] - path[k - 1];
+    const double length = d.norm();
+    // Sampled at the middles of pieces no longer than a cell, so that a taut path's long legs are costed
+    // by every cell they cross, as A*'s moves are.
+    const int pieces = std::max(1, static_cast<int>(std::ceil(length / step - 1e-9)));
+    for (int n = 0; n < pieces; ++n) {
+      const std::int32_t cell = planes.cell_at(path[k - 1] + d * ((n + 0.5) / pieces));
+      const double extra =
+          cell >= 0 ? impl_->learned.extra(cell % planes.stride() - 1, cell / planes.stride() - 1) : 0.0;
+      cost += length / pieces * (1.0 + extra);
+    }
   }
-  return sum;
+  return cost;
 }
 
 std::size_t GridPlanner::tile_count() const { return impl_->search.tiles().count(); }

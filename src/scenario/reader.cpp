@@ -314,6 +314,7 @@ void Reader::read_missions(const StrictNode& node, Scenario& s) {
   number(node, "stuck_distance", m.stuck_distance);
   whole(node, "hurt_repeatedly", m.hurt_repeatedly);
   flag(node, "give_up_when_hurt", m.give_up_when_hurt);
+  number(node, "replan_hysteresis", m.replan_hysteresis);
   if (auto errands = node.optional("errands")) {
     for (const StrictNode& errand : errands->items()) read_errand(errand, s);
     std::stable_sort(m.errands.begin(), m.errands.end(),

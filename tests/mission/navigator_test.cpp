@@ -54,6 +54,47 @@ TEST(Navigator, ABumpIsLearnedAndReplannedAround) {
   EXPECT_GT(nav.memory().cell_count(), 0u);
 }
 
+// Experiment 1's room with V = 30 in every cell of the 14:00 layer: the robot drives through remembered
+// cells all the way, each lowered as it enters it. It starts half a minute past the hour, which is not a
+// change of hour to plan for.
+Navigator through_remembered_cells(double replan_hysteresis) {
+  RunConfig config = experiment1();
+  config.start_time += 30.0;
+  config.missions.replan_hysteresis = replan_hysteresis;
+  conditioning::Memory memory(config.grid, config.conditioning.keying);
+  const int layer = memory.layer_of(Weekday::kMonday, 14);
+  for (std::int64_t k = 0; k < config.grid.cell_count(); ++k) {
+    conditioning::CellState& cell = memory.touch(layer, config.grid.from_linear(k));
+    cell.v = 30.0;
+    cell.add_entry(conditioning::EventType::kHitFront);
+  }
+  return Navigator(config, std::move(memory));
+}
+
+// Without hysteresis every fall of V on the path ahead plans again; with it, V falling never does.
+TEST(Navigator, ReplanHysteresisKeepsAPathThatGotCheaper) {
+  Navigator eager = through_remembered_cells(0.0);
+  Navigator steady = through_remembered_cells(0.2);
+  const Pose2 goal(4.2, 1.8, 0.0);
+  EXPECT_EQ(eager.drive_to(goal, eager.time() + 60.0), DriveOutcome::kArrived);
+  EXPECT_EQ(steady.drive_to(goal, steady.time() + 60.0), DriveOutcome::kArrived);
+  EXPECT_GE(eager.today().updates, 5);
+  EXPECT_GE(eager.today().replans, 3);
+  EXPECT_EQ(steady.today().replans, 0);
+  EXPECT_EQ(steady.today().updates, eager.today().updates);
+}
+
+// With hysteresis, V rising on the path ahead by more than it still plans again: a bump on the way.
+TEST(Navigator, ReplanHysteresisStillReplansWhenThePathGetsDearer) {
+  RunConfig config = experiment1();
+  config.missions.replan_hysteresis = 0.2;
+  config.sim.world.boxes.at(0).placements = {Pose2(2.6, 1.8, deg_to_rad(90.0))};
+  Navigator nav(config);
+  EXPECT_EQ(nav.drive_to(Pose2(4.2, 1.8, 0.0), nav.time() + 120.0), DriveOutcome::kArrived);
+  EXPECT_GE(nav.today().bumps, 1);
+  EXPECT_GE(nav.today().replans, 1);
+}
+
 // Skipping ahead runs the ticks at hour changes only: standing in a remembered cell from 14:00 to 16:00
 // lowers it twice, once in the 15 layer and once in the 16 layer.
 TEST(Navigator, SkippingTicksAtHourChanges) {

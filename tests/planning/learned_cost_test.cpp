@@ -88,15 +88,22 @@ TEST(GridPlanner, SpreadLearnedCostReachesTheRobotsRadius) {
   }
 }
 
-// learned_along sums the extra cost of the cells of a path's points.
-TEST(GridPlanner, LearnedAlongSumsThePathsCells) {
+// cost_along charges each cell a path crosses its length times (1 + its extra cost), as A* does.
+TEST(GridPlanner, CostAlongChargesEveryCellCrossed) {
   GridPlanner planner(map_from_rows({".....", "....."}), 0.0, exact_config(2.0));
   Memory memory = fine_memory(5, 2);
   memory.touch(0, {2, 0}).v = 50.0;
   memory.touch(0, {3, 0}).v = 25.0;
   planner.set_learned_cost(memory, 0);
-  const std::vector<Eigen::Vector2d> path = {at(1, 0), at(2, 0), at(3, 0), at(3, 1), {-1.0, 0.0}};
-  EXPECT_NEAR(planner.learned_along(path), 1.0 + 0.5, 1e-7);
+  const double r = planner.resolution();
+  // One straight leg from the left edge of cell 0 to the right edge of cell 4 along row 0: cells 2 and 3
+  // cost 2 and 1.5 times their length.
+  const Eigen::Vector2d half(0.5 * r, 0.0);
+  const std::vector<Eigen::Vector2d> leg = {at(0, 0) - half, at(4, 0) + half};
+  EXPECT_NEAR(planner.cost_along(leg), r * (1.0 + 1.0 + 2.0 + 1.5 + 1.0), 1e-6);
+  // Free row 1 costs its length.
+  const std::vector<Eigen::Vector2d> free_row = {at(0, 1) - half, at(4, 1) + half};
+  EXPECT_NEAR(planner.cost_along(free_row), 5.0 * r, 1e-6);
 }
 
 // A planner over kCorridor whose cell (4, 2), on the straight way, holds V.

@@ -51,6 +51,11 @@ struct MissionConfig {
   /// the robot then heads home (a reflex and a replan that lead back into one place would go on for ever).
   /// Off, the thesis's robot, which has no such rule.
   bool give_up_when_hurt = false;
+  /// When V changes on the path ahead: 0 plans again at once (each second while the robot learns there);
+  /// above 0 re-costs the path ahead over the hour's V and plans again only when that cost has risen by more
+  /// than this fraction since the path was planned [1], so that V falling on it, or rising a little, keeps
+  /// the robot on its way (what a navigation stack's replanning threshold does).
+  double replan_hysteresis = 0.0;
 };
 
 }  // namespace groundhog::mission

@@ -28,9 +28,10 @@ enum class DriveOutcome {
 /// One robot driving in its world, the loop of the thesis's Fig 4.6: each physics step senses and
 /// interprets (Simulation), buffers the events, and at every whole second the conditioning unit reads them
 /// and the robot's pose (Algorithms 1 and 2); the path planner plans over the current hour's V-map and
-/// plans again after a reflex, when V changes on the path ahead, when the hour changes, and once a second
-/// while it has no path. What it drives through is counted in today() (bumps, dangers, approaches,
-/// distance, replans, updates, off-grid events); the caller counts errands and starts days.
+/// plans again after a reflex, when V changes on the path ahead (MissionConfig::replan_hysteresis), when the
+/// hour changes, and once a second while it has no path. What it drives through is counted in today() (bumps,
+/// dangers, approaches, distance, replans, updates, off-grid events); the caller counts errands and starts
+/// days.
 class Navigator : conditioning::UpdateListener {
  public:
   /// `memory` continues a saved memory; its grid and keying must match the configuration's. The world is
@@ -110,6 +111,8 @@ class Navigator : conditioning::UpdateListener {
   int layer_now() const;
   planning::GridPlanner& planner_in_use();
   void refresh_learned_cost();
+  // Whether the path ahead costs more than replan_hysteresis above what it cost when planned.
+  bool path_ahead_rose();
 
   RunConfig config_;
   WorkCalendar calendar_;
@@ -131,8 +134,10 @@ class Navigator : conditioning::UpdateListener {
   bool has_path_ = false;
   int planned_layer_ = -1;
   bool learned_dirty_ = true;
-  bool replan_wanted_ = false;  // V changed on the path ahead
-  bool new_layer_ = false;      // the hour changed: plan over its layer
+  bool replan_wanted_ = false;      // V changed on the path ahead
+  bool path_touched_ = false;       // ... and the hysteresis decides whether that is worth a new plan
+  std::vector<double> cost_ahead_;  // [m-equivalent] of each tail of the path, when planned
+  bool new_layer_ = false;          // the hour changed: plan over its layer
   Eigen::Vector2d last_position_;
   sim::DriveCommand last_command_;
   DayStats today_;

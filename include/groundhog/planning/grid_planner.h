@@ -134,8 +134,10 @@ class GridPlanner {
   bool avoided(int i, int j) const;
   /// The extra cost factor v_weight * V / lambda_present of a planning cell.
   float learned(int i, int j) const;
-  /// Sum of the extra cost over a path's cells, to check whether V changed on it.
-  double learned_along(std::span<const Eigen::Vector2d> path) const;
+  /// The cost of a polyline [m-equivalent] under the learned cost now: each piece of it, a cell long at
+  /// most, costs its length times (1 + the extra cost of the cell holding its middle), as A*'s moves do.
+  /// Static obstacles and avoided cells are not counted: this measures how V changed on a planned path.
+  double cost_along(std::span<const Eigen::Vector2d> path) const;
 
   /// Search tiles allocated so far (kTileSide x kTileSide cells each).
   std::size_t tile_count() const;
