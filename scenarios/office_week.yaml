@@ -68,7 +68,7 @@ places:
 missions:
   dock: dock
   timeout: 600
-  give_up_when_hurt: true  # a trip hurt 5 times in one cell heads home instead of going on
+  give_up_when_hurt: true  # a trip hurt 5 times in one cell is given up, the robot carried home
   errands:
     - to: [reception, storeroom, workshop]
       every_minutes: 15

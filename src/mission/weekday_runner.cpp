@@ -70,8 +70,8 @@ struct WeekdayRunner::Impl {
                     : outcome == DriveOutcome::kHurtRepeatedly ? ErrandStatus::kHurtRepeatedly
                                                                : nav.why_timed_out();
     if (and_back && outcome != DriveOutcome::kArrived) {
-      // Try once more to get home, watched afresh, then carry the robot there.
-      nav.begin_trip();
+      // Try once more to get home, then carry the robot there. The watch goes on: a trip given up as hurt
+      // repeatedly is not driven home through more of the same, it is carried at once.
       const DriveOutcome home =
           nav.drive_to(config.missions.dock, nav.time() + config.missions.errand_timeout);
       if (home == DriveOutcome::kInterrupted) return;

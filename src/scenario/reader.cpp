@@ -255,6 +255,7 @@ void Reader::read_interpreter(const StrictNode& node, sim::InterpreterConfig& c)
   number(node, "approached_distance", c.approached_distance);
   number(node, "approached_margin", c.approached_margin);
   number(node, "rearm_time", c.rearm_time);
+  number(node, "bump_rearm_time", c.bump_rearm_time);
   degrees(node, "max_turn_rate_deg", c.max_turn_rate);
   number(node, "max_jump", c.max_jump);
   degrees(node, "ahead_half_angle_deg", c.ahead_half_angle);

@@ -48,13 +48,17 @@ void Interpreter::raise(EventType type, const SensorFrame& frame,
 void Interpreter::interpret(const SensorFrame& frame, std::vector<conditioning::Event>& out) {
   constexpr std::array<EventType, kBumperCount> kHits = {EventType::kHitLeft, EventType::kHitFront,
                                                          EventType::kHitRight};
+  // A press raises its event when the switch was released long enough before; a release is noted.
+  const auto edge = [&](bool now, bool& was, double& released, EventType type) {
+    if (now && !was && frame.t - released >= config_.bump_rearm_time) raise(type, frame, out);
+    if (!now && was) released = frame.t;
+    was = now;
+  };
   for (int i = 0; i < kBumperCount; ++i) {
-    if (frame.bumpers[i] && !bumpers_[i]) raise(kHits[i], frame, out);
-    bumpers_[i] = frame.bumpers[i];
+    const auto k = static_cast<std::size_t>(i);
+    edge(frame.bumpers[k], bumpers_[k], bumper_released_[k], kHits[k]);
   }
-  const bool dropped = frame.wheels_dropped[0] || frame.wheels_dropped[1];
-  if (dropped && !dropped_) raise(EventType::kDanger, frame, out);
-  dropped_ = dropped;
+  edge(frame.wheels_dropped[0] || frame.wheels_dropped[1], dropped_, drop_released_, EventType::kDanger);
   if (frame.depth != nullptr) interpret_depth(frame, out);
 }
 
@@ -118,7 +122,8 @@ ConfigProblem find_problem(const InterpreterConfig& c) {
                        .degrees_in(c.max_turn_rate, "max_turn_rate_deg", 0.0, 36000.0, true)
                        .positive(c.max_jump, "max_jump", 100.0)
                        .degrees_in(c.ahead_half_angle, "ahead_half_angle_deg", 0.0, 180.0)
-                       .in(c.mapped_tolerance, "mapped_tolerance", 0.0, 10.0))
+                       .in(c.mapped_tolerance, "mapped_tolerance", 0.0, 10.0)
+                       .in(c.bump_rearm_time, "bump_rearm_time", 0.0, 3600.0))
       .problem();
 }
 

@@ -236,5 +236,66 @@ TEST(WeekdayRunner, GivesUpATripHurtRepeatedly) {
   }
 }
 
+// Counts the depth events of a run, and those raised with no person and no box within the camera's reach
+// of the robot (plus what either may have moved in the second before the tick that reads the event).
+class DepthEventWitness : public RunObserver {
+ public:
+  DepthEventWitness(const WeekdayRunner& runner, double reach) : runner_(runner), reach_(reach) {}
+  void on_event(const PlacedEvent& e) override {
+    if (e.event.type != EventType::kApproach && e.event.type != EventType::kApproached) return;
+    ++depth_events;
+    const sim::World& world = runner_.simulation().world();
+    const Eigen::Vector2d robot = runner_.simulation().true_pose().p_W;
+    bool near = false;
+    for (const sim::PersonState& p : world.people())
+      near = near || (p.p_W - robot).norm() < reach_ + p.radius;
+    for (const sim::BoxState& b : world.boxes())
+      near = near || (b.pose.p_W - robot).norm() < reach_ + 0.5 * b.size.norm();
+    if (!near) ++unexplained;
+  }
+  int depth_events = 0;
+  int unexplained = 0;
+
+ private:
+  const WeekdayRunner& runner_;
+  double reach_;  // [m]
+};
+
+// gdc_week's Tuesday on a real SLAM map, learning off: the pallet in the morning, the arrival, the lunch
+// crowd. A margin of 1.5 m: a person walks about that far in the second before the tick.
+RunConfig gdc_tuesday() {
+  RunConfig config = scenario::load_scenario(kScenarios / "gdc_week.yaml").run;
+  config.start_weekday = Weekday::kTuesday;
+  config.days = 1;
+  config.conditioning_enabled = false;
+  return config;
+}
+
+// With ignore_mapped, "I approach something" and "something approaches me" come only where a person or
+// a box is within the camera's reach.
+TEST(WeekdayRunner, DepthEventsOnARealMapOnlyNearPeopleOrBoxes) {
+  const RunConfig config = gdc_tuesday();
+  WeekdayRunner runner(config);
+  DepthEventWitness witness(runner, config.sim.robot.depth.max_range + 1.5);
+  runner.set_observer(&witness);
+  ASSERT_EQ(runner.run(), RunStatus::kDone);
+  EXPECT_GT(witness.depth_events, 0);
+  EXPECT_EQ(witness.unexplained, 0);
+}
+
+// The same day with nobody and nothing in the world but the map: no depth event at all.
+TEST(WeekdayRunner, DepthEventsOnARealMapNoneWithNobodyThere) {
+  RunConfig config = gdc_tuesday();
+  config.sim.world.boxes.clear();
+  config.sim.world.crowd_flows.clear();
+  config.sim.world.crowd_replays.clear();
+  WeekdayRunner runner(config);
+  DepthEventWitness witness(runner, config.sim.robot.depth.max_range + 1.5);
+  runner.set_observer(&witness);
+  ASSERT_EQ(runner.run(), RunStatus::kDone);
+  EXPECT_EQ(witness.depth_events, 0);
+  EXPECT_EQ(runner.totals().errands_ok, runner.totals().errands);
+}
+
 }  // namespace
 }  // namespace groundhog::mission

@@ -244,7 +244,8 @@ TEST_P(EveryIncrease, RederivesFromItsOwnColumns) {
 }
 
 INSTANTIATE_TEST_SUITE_P(ShippedScenarios, EveryIncrease,
-                         ::testing::Values("corridor.yaml", "experiment1.yaml", "office_week.yaml"),
+                         ::testing::Values("corridor.yaml", "experiment1.yaml", "office_week.yaml",
+                                           "gdc_week.yaml"),
                          [](const auto& param_info) { return fs::path(param_info.param).stem().string(); });
 
 // Experiment 1: trial 1 meets nothing, trial 2 hits the foot and still arrives, trial 3 does not hit it.
@@ -290,6 +291,53 @@ TEST(Readme, QuickStartLineIsTheOfficeWeeksOwn) {
   EXPECT_NE(slurp(fs::path(GROUNDHOG_SOURCE_DIR) / "README.md").find("\n" + first + "\n"), std::string::npos)
       << first;
 }
+
+// The most events of one kind placed in one conditioning cell during one errand of a run, from its
+// errands.csv and events.csv.
+int most_of_a_kind_in_a_cell(const fs::path& out) {
+  const auto events = read_csv(out / "events.csv");
+  int most = 0;
+  for (const Row& errand : read_csv(out / "errands.csv")) {
+    const int from = seconds(errand.at("start"));
+    const int to = seconds(errand.at("end"));
+    std::map<std::string, int> count;
+    for (const Row& e : events) {
+      const int t = seconds(e.at("clock"));
+      if (e.at("day") != errand.at("day") || t < from || t > to) continue;
+      most = std::max(most, ++count[e.at("event") + " " + e.at("cell_x") + "," + e.at("cell_y")]);
+    }
+  }
+  return most;
+}
+
+// docs/experiments.md, real worlds: learning on, a kind of hurt falls from Monday to Friday and stays below
+// the memoryless baseline's on Tuesday to Friday.
+void expect_falls_below_baseline(const std::vector<Row>& days, const std::vector<Row>& base,
+                                 const std::string& kind) {
+  ASSERT_EQ(days.size(), 5u);
+  ASSERT_EQ(base.size(), 5u);
+  EXPECT_LT(std::stoi(days[4].at(kind)), std::stoi(days[0].at(kind))) << kind << ", Friday against Monday";
+  for (std::size_t d = 1; d < 5; ++d) {
+    EXPECT_LT(std::stoi(days[d].at(kind)), std::stoi(base[d].at(kind)))
+        << kind << " on " << days[d].at("weekday") << ", against the baseline";
+  }
+}
+
+// A week of a scenario with learning on and its memoryless baseline, for a seed.
+class WeekAgainstBaseline : public ::testing::TestWithParam<int> {
+ protected:
+  virtual std::string scenario() const = 0;
+  fs::path learned() const { return run_seed("learned", ""); }
+  fs::path baseline() const { return run_seed("baseline", "--set conditioning.enabled=false"); }
+
+ private:
+  fs::path run_seed(const std::string& name, const std::string& args) const {
+    const std::string seed = std::to_string(GetParam());
+    const std::string stem = fs::path(scenario()).stem().string();
+    return run(scenario(), stem + "_" + name + "_seed" + seed,
+               "--seed " + seed + " --set pictures.vmaps=none --set pictures.learning_curve=false " + args);
+  }
+};
 
 // docs/sensors.md: on the depot's map, with "I approach something" on and no learning, the shelves the map
 // shows raise about 200 approaches a day; looking only at what the map does not explain, a handful.
@@ -423,6 +471,78 @@ TEST_P(OfficeWeek, TuesdayBoxFadesWhenAbsent) {
     EXPECT_LT(fri, thu);
   }
 }
+
+// Real worlds (docs/experiments.md): bumps and wheel drops fall from Monday to Friday and stay below the
+// memoryless week's on Tuesday to Friday.
+TEST_P(OfficeWeek, HurtFallsBelowTheMemorylessWeek) {
+  const fs::path out = learned();
+  const fs::path base_out = baseline();
+  const RemovedIfPassed cleanup{out};
+  const RemovedIfPassed cleanup_baseline{base_out};
+  const auto days = read_csv(out / "days.csv");
+  const auto base = read_csv(base_out / "days.csv");
+  expect_falls_below_baseline(days, base, "bumps");
+  expect_falls_below_baseline(days, base, "dangers");
+}
+
+// No errand of the office week meets one hurt more than five times in one cell.
+TEST_P(OfficeWeek, NoErrandHurtMoreThanFiveTimesInOneCell) {
+  const fs::path out = learned();
+  const RemovedIfPassed cleanup{out};
+  EXPECT_LE(most_of_a_kind_in_a_cell(out), 5);
+}
+
+// Real worlds (docs/experiments.md): gdc_week, a week on a real floor mapped by laser SLAM.
+class GdcWeek : public WeekAgainstBaseline {
+ protected:
+  std::string scenario() const override { return "gdc_week.yaml"; }
+};
+
+// Bumps and wheel drops fall from Monday to Friday and stay below the memoryless week's on Tuesday to
+// Friday.
+TEST_P(GdcWeek, HurtFallsBelowTheMemorylessWeek) {
+  const fs::path out = learned();
+  const fs::path base_out = baseline();
+  const RemovedIfPassed cleanup{out};
+  const RemovedIfPassed cleanup_baseline{base_out};
+  const auto days = read_csv(out / "days.csv");
+  const auto base = read_csv(base_out / "days.csv");
+  expect_falls_below_baseline(days, base, "bumps");
+  expect_falls_below_baseline(days, base, "dangers");
+}
+
+// No errand meets one hurt more than five times in one cell, and every errand is done.
+TEST_P(GdcWeek, NoErrandHurtMoreThanFiveTimesInOneCell) {
+  const fs::path out = learned();
+  const RemovedIfPassed cleanup{out};
+  EXPECT_LE(most_of_a_kind_in_a_cell(out), 5);
+  for (const Row& day : read_csv(out / "days.csv")) EXPECT_EQ(day.at("errands_ok"), day.at("errands"));
+}
+
+INSTANTIATE_TEST_SUITE_P(Seeds, GdcWeek, ::testing::Values(11, 1, 4),
+                         [](const auto& param_info) { return "seed" + std::to_string(param_info.param); });
+
+// Real worlds: a small flat with a cat in its only door and drifting odometry (tests/data/scenarios).
+class NoisyFlat : public WeekAgainstBaseline {
+ protected:
+  std::string scenario() const override {
+    return (fs::path(GROUNDHOG_TEST_DATA_DIR) / "scenarios" / "flat_noisy.yaml").string();
+  }
+};
+
+// Bumps fall from Monday to Friday and stay below the memoryless week's on Tuesday to Friday; no errand
+// meets one hurt more than five times in one cell.
+TEST_P(NoisyFlat, BumpsFallBelowTheMemorylessWeek) {
+  const fs::path out = learned();
+  const fs::path base_out = baseline();
+  const RemovedIfPassed cleanup{out};
+  const RemovedIfPassed cleanup_baseline{base_out};
+  expect_falls_below_baseline(read_csv(out / "days.csv"), read_csv(base_out / "days.csv"), "bumps");
+  EXPECT_LE(most_of_a_kind_in_a_cell(out), 5);
+}
+
+INSTANTIATE_TEST_SUITE_P(Seeds, NoisyFlat, ::testing::Values(1, 2, 3, 4),
+                         [](const auto& param_info) { return "seed" + std::to_string(param_info.param); });
 
 INSTANTIATE_TEST_SUITE_P(Seeds, OfficeWeek, ::testing::Values(7, 1, 2, 3),
                          [](const auto& param_info) { return "seed" + std::to_string(param_info.param); });

@@ -63,6 +63,33 @@ TEST(Interpreter, BumperPressIsARisingEdge) {
   EXPECT_EQ(events[2].type, EventType::kHitRight);
 }
 
+// Presses of a bumper, or drops of a wheel, flickering every 0.1 s over a second.
+std::vector<conditioning::Event> flickering(double bump_rearm_time) {
+  InterpreterConfig config;
+  config.bump_rearm_time = bump_rearm_time;
+  Interpreter interpreter(config);
+  std::vector<conditioning::Event> events;
+  for (int k = 0; k < 10; ++k) {
+    SensorFrame frame = frame_at(100.0 + 0.1 * k);
+    const bool on = k % 2 == 0;
+    frame.bumpers = {on, false, false};
+    frame.wheels_dropped = {on, false};
+    interpreter.interpret(frame, events);
+  }
+  return events;
+}
+
+// By the thesis's rule every press is an event; with a re-arm time a flickering contact is one press.
+TEST(Interpreter, BumpRearmTimeMakesAFlickerOnePress) {
+  EXPECT_EQ(flickering(0.0).size(), 10u);  // five presses of the left bumper, five drops
+  const std::vector<conditioning::Event> debounced = flickering(0.5);
+  ASSERT_EQ(debounced.size(), 2u);
+  EXPECT_EQ(debounced[0].type, EventType::kHitLeft);
+  EXPECT_EQ(debounced[1].type, EventType::kDanger);
+  // Released for longer than the re-arm time, each press counts again.
+  EXPECT_EQ(flickering(0.05).size(), 10u);
+}
+
 // A wheel entering a hazard raises "I am in danger", with the robot's pose and the time.
 TEST(Interpreter, WheelDropRaisesDanger) {
   Interpreter interpreter;

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <array>
+#include <limits>
 #include <optional>
 #include <vector>
 
@@ -43,6 +44,11 @@ struct InterpreterConfig {
   /// map, not something approaching. Off, the thesis's rule: any return counts.
   bool ignore_mapped = false;
   double mapped_tolerance = 0.15;
+  /// A bumper's press, or a wheel drop, raises its event only when that bumper or the wheel drop has been
+  /// released this long before [s], so that a contact that flickers as a person keeps pushing, or a wheel
+  /// that lifts and drops again while the robot backs off, is one event (a switch's debounce). 0, the
+  /// thesis's rule: every press.
+  double bump_rearm_time = 0.0;
 };
 
 /// What the robot senses at one moment, as the interpreter reads it.
@@ -81,6 +87,10 @@ class Interpreter {
   InterpreterConfig config_;
   std::array<bool, kBumperCount> bumpers_{};
   bool dropped_ = false;
+  // [s] when each bumper and the wheel drop were last released; long ago at first.
+  static constexpr double kLongAgo = -std::numeric_limits<double>::infinity();
+  std::array<double, kBumperCount> bumper_released_{kLongAgo, kLongAgo, kLongAgo};
+  double drop_released_ = kLongAgo;
   std::optional<double> previous_range_;  // [m] nearest ahead in the previous scan
   double previous_time_ = 0.0;            // [s]
   double nearest_ahead_ = 0.0;
