@@ -18,6 +18,30 @@ int font_face(const TextStyle& style) {
 }
 int font_thickness(const TextStyle& style) { return style.bold && style.scale >= 0.6 ? 2 : 1; }
 
+// The corners of a marker's polygon in fixed point; for the cross, its two strokes' ends; none for a circle.
+std::vector<cv::Point> marker_outline(const Eigen::Vector2d& centre, MarkerShape shape, double radius) {
+  const auto at = [&](double dx, double dy) { return fixed_point(centre + Eigen::Vector2d(dx, dy)); };
+  switch (shape) {
+    case MarkerShape::kCircle:
+      return {};
+    case MarkerShape::kSquare: {
+      const double h = 0.85 * radius;  // a square looks bigger than a circle of the same radius
+      return {at(-h, -h), at(h, -h), at(h, h), at(-h, h)};
+    }
+    case MarkerShape::kTriangleUp:
+      return {at(0, -1.15 * radius), at(radius, 0.75 * radius), at(-radius, 0.75 * radius)};
+    case MarkerShape::kTriangleDown:
+      return {at(0, 1.15 * radius), at(radius, -0.75 * radius), at(-radius, -0.75 * radius)};
+    case MarkerShape::kDiamond:
+      return {at(0, -1.2 * radius), at(radius, 0), at(0, 1.2 * radius), at(-radius, 0)};
+    case MarkerShape::kCross: {
+      const double h = 0.9 * radius;
+      return {at(-h, -h), at(h, h), at(-h, h), at(h, -h)};
+    }
+  }
+  return {};
+}
+
 }  // namespace
 
 cv::Mat as_mat(Image& image) { return cv::Mat(image.height, image.width, CV_8UC3, image.bgr.data()); }
@@ -51,41 +75,39 @@ void draw_text(cv::Mat& canvas, const std::string& text, int x, int y, const Tex
               cv::LINE_AA);
 }
 
+void draw_hollow_marker(cv::Mat& canvas, const Eigen::Vector2d& centre, MarkerShape shape, double radius,
+                        Bgr colour, Bgr halo) {
+  const std::vector<cv::Point> polygon = marker_outline(centre, shape, radius);
+  for (const auto& [ink, thickness] : {std::pair{halo, 3}, std::pair{colour, 2}}) {
+    if (shape == MarkerShape::kCircle) {
+      cv::circle(canvas, fixed_point(centre), fixed_length(radius), scalar(ink), thickness, cv::LINE_AA,
+                 kShift);
+    } else if (shape == MarkerShape::kCross) {
+      cv::line(canvas, polygon[0], polygon[1], scalar(ink), thickness, cv::LINE_AA, kShift);
+      cv::line(canvas, polygon[2], polygon[3], scalar(ink), thickness, cv::LINE_AA, kShift);
+    } else {
+      cv::polylines(canvas, polygon, true, scalar(ink), thickness, cv::LINE_AA, kShift);
+    }
+  }
+}
+
 void draw_marker(cv::Mat& canvas, const Eigen::Vector2d& centre, MarkerShape shape, double radius, Bgr fill,
                  Bgr outline, bool filled) {
-  const auto at = [&](double dx, double dy) { return fixed_point(centre + Eigen::Vector2d(dx, dy)); };
-  std::vector<cv::Point> polygon;
-  switch (shape) {
-    case MarkerShape::kCircle: {
-      const cv::Point c = fixed_point(centre);
-      if (filled) cv::circle(canvas, c, fixed_length(radius), scalar(fill), cv::FILLED, cv::LINE_AA, kShift);
-      cv::circle(canvas, c, fixed_length(radius), scalar(outline), 1, cv::LINE_AA, kShift);
-      return;
+  if (shape == MarkerShape::kCircle) {
+    const cv::Point c = fixed_point(centre);
+    if (filled) cv::circle(canvas, c, fixed_length(radius), scalar(fill), cv::FILLED, cv::LINE_AA, kShift);
+    cv::circle(canvas, c, fixed_length(radius), scalar(outline), 1, cv::LINE_AA, kShift);
+    return;
+  }
+  const std::vector<cv::Point> polygon = marker_outline(centre, shape, radius);
+  if (shape == MarkerShape::kCross) {
+    // A thick X: the outline colour drawn wider underneath, the fill on top.
+    const int wide = std::max(3, static_cast<int>(std::lround(0.9 * radius)));
+    for (const auto& [colour, thickness] : {std::pair{outline, wide + 2}, std::pair{fill, wide}}) {
+      cv::line(canvas, polygon[0], polygon[1], scalar(colour), thickness, cv::LINE_AA, kShift);
+      cv::line(canvas, polygon[2], polygon[3], scalar(colour), thickness, cv::LINE_AA, kShift);
     }
-    case MarkerShape::kSquare: {
-      const double h = 0.85 * radius;  // a square looks bigger than a circle of the same radius
-      polygon = {at(-h, -h), at(h, -h), at(h, h), at(-h, h)};
-      break;
-    }
-    case MarkerShape::kTriangleUp:
-      polygon = {at(0, -1.15 * radius), at(radius, 0.75 * radius), at(-radius, 0.75 * radius)};
-      break;
-    case MarkerShape::kTriangleDown:
-      polygon = {at(0, 1.15 * radius), at(radius, -0.75 * radius), at(-radius, -0.75 * radius)};
-      break;
-    case MarkerShape::kDiamond:
-      polygon = {at(0, -1.2 * radius), at(radius, 0), at(0, 1.2 * radius), at(-radius, 0)};
-      break;
-    case MarkerShape::kCross: {
-      // A thick X: the outline colour drawn wider underneath, the fill on top.
-      const double h = 0.9 * radius;
-      const int wide = std::max(3, static_cast<int>(std::lround(0.9 * radius)));
-      for (const auto& [colour, thickness] : {std::pair{outline, wide + 2}, std::pair{fill, wide}}) {
-        cv::line(canvas, at(-h, -h), at(h, h), scalar(colour), thickness, cv::LINE_AA, kShift);
-        cv::line(canvas, at(-h, h), at(h, -h), scalar(colour), thickness, cv::LINE_AA, kShift);
-      }
-      return;
-    }
+    return;
   }
   if (filled) cv::fillConvexPoly(canvas, polygon, scalar(fill), cv::LINE_AA, kShift);
   cv::polylines(canvas, polygon, true, scalar(outline), 1, cv::LINE_AA, kShift);

@@ -54,6 +54,12 @@ enum class MarkerShape { kCircle, kSquare, kTriangleUp, kTriangleDown, kDiamond,
 void draw_marker(cv::Mat& canvas, const Eigen::Vector2d& centre, MarkerShape shape, double radius, Bgr fill,
                  Bgr outline, bool filled = true);
 
+/// The outline of a marker of about `radius` px around a centre in continuous pixel coordinates: a stroke
+/// of `colour` on a thin `halo`, so that it shows on light and dark ground alike and what is under its middle
+/// stays in sight.
+void draw_hollow_marker(cv::Mat& canvas, const Eigen::Vector2d& centre, MarkerShape shape, double radius,
+                        Bgr colour, Bgr halo);
+
 /// A polyline [continuous px] of dashes `dash` px long with `gap` px between them, the pattern carried on
 /// across vertices.
 void draw_dashed_polyline(cv::Mat& canvas, std::span<const Eigen::Vector2d> points, Bgr color, int thickness,

@@ -53,6 +53,12 @@ constexpr double kHazardFill = 0.22;
 constexpr Bgr kRobot{60, 190, 40};  // the thesis's green robot
 constexpr Bgr kRobotEdge{0, 70, 0};
 constexpr Bgr kTrail{40, 140, 20};
+constexpr double kTrailOpacity = 0.6;  // a V cell under the trail still shows its colour, tinted
+// A V cell's rim, kept clear of the trail and the markers: a sixteenth of its width, 2 px at least so it
+// shows on a whole depot's 16 px cells, 3 px at most so that a marker crossing it keeps its shape.
+constexpr double kRimFraction = 1.0 / 16.0;
+constexpr int kMinRimPx = 2;
+constexpr int kMaxRimPx = 3;
 constexpr Bgr kBox{20, 70, 150};     // brown
 constexpr Bgr kPerson{180, 90, 20};  // dark blue
 constexpr Bgr kMarkerEdge{20, 20, 20};
@@ -317,7 +323,43 @@ void draw_robot(cv::Mat& canvas, const Eigen::Vector2d& centre, double theta, do
   cv::line(canvas, c, detail::fixed_point(tip), detail::scalar(kRobotEdge), 2, cv::LINE_AA, detail::kShift);
 }
 
-double marker_radius(double pixels_per_metre) { return std::clamp(0.07 * pixels_per_metre, 4.5, 8.0); }
+double marker_radius(double pixels_per_metre) { return std::clamp(0.08 * pixels_per_metre, 5.0, 8.0); }
+
+int trail_thickness(double pixels_per_metre) {
+  return std::clamp(static_cast<int>(std::lround(0.02 * pixels_per_metre)), 1, 2);
+}
+
+// The trail, blended over what is under it; where it crosses itself it is no darker than once.
+void draw_trail(cv::Mat& plot, const ViewTransform& local, std::span<const Eigen::Vector2d> trail) {
+  if (trail.size() < 2) return;
+  cv::Mat coverage(plot.rows, plot.cols, CV_8UC1, cv::Scalar(0));
+  cv::polylines(coverage, fixed_polygon(local, trail), false, cv::Scalar(255),
+                trail_thickness(local.pixels_per_metre()), cv::LINE_AA, detail::kShift);
+  for (int y = 0; y < plot.rows; ++y) {
+    auto* row = plot.ptr<cv::Vec3b>(y);
+    const auto* cover_row = coverage.ptr<std::uint8_t>(y);
+    for (int x = 0; x < plot.cols; ++x) {
+      if (cover_row[x] == 0) continue;
+      const Bgr over =
+          detail::mix({row[x][0], row[x][1], row[x][2]}, kTrail, kTrailOpacity * cover_row[x] / 255.0);
+      row[x] = cv::Vec3b(over.b, over.g, over.r);
+    }
+  }
+}
+
+// The rim of each V cell: where the trail and the markers give way, so that every cell with V > 0 keeps
+// its colour however busy the hour was.
+cv::Mat cell_rims(const cv::Mat& plot, const std::vector<CellPixels>& cells, double cell_px) {
+  const int rim = std::clamp(static_cast<int>(std::lround(kRimFraction * cell_px)), kMinRimPx, kMaxRimPx);
+  cv::Mat rims(plot.rows, plot.cols, CV_8UC1, cv::Scalar(0));
+  for (const CellPixels& cell : cells) {
+    rims(cell.rect).setTo(1);
+    const cv::Rect inner(cell.rect.x + rim, cell.rect.y + rim, cell.rect.width - 2 * rim,
+                         cell.rect.height - 2 * rim);
+    if (inner.width > 0 && inner.height > 0) rims(inner).setTo(0);
+  }
+  return rims;
+}
 
 void draw_world(cv::Mat& plot, const VMapScene& scene, const ViewTransform& local, const VMapStyle& style,
                 const OccupancyGrid* map) {
@@ -375,15 +417,16 @@ void draw_world(cv::Mat& plot, const VMapScene& scene, const ViewTransform& loca
                detail::fixed_length(std::max(3.0, person.radius * local.pixels_per_metre())),
                detail::scalar(kPerson), 2, cv::LINE_AA, detail::kShift);
   }
-  if (scene.trail.size() >= 2) {
-    cv::polylines(plot, fixed_polygon(local, scene.trail), false, detail::scalar(kTrail), 2, cv::LINE_AA,
-                  detail::kShift);
-  }
+  // The trail and the markers mostly lie on V cells (an event raises the cell it is placed in): they are
+  // drawn see-through and hollow, and give way to the cells' rims. Only the robot is drawn over all.
+  const cv::Mat under = plot.clone();
+  draw_trail(plot, local, scene.trail);
   const double marker = marker_radius(local.pixels_per_metre());
   for (const EventMarker& event : scene.events) {
     const EventStyle& look = kEventStyles[conditioning::index_of(event.type)];
-    detail::draw_marker(plot, local.to_pixel(event.p_W), look.shape, marker, look.fill, kMarkerEdge);
+    detail::draw_hollow_marker(plot, local.to_pixel(event.p_W), look.shape, marker, look.fill, kMarkerEdge);
   }
+  under.copyTo(plot, cell_rims(plot, cells, cell_px));
   if (scene.robot) {
     draw_robot(plot, local.to_pixel(scene.robot->p_W), scene.robot->theta,
                std::max(kMinRobotPx, scene.robot_radius * local.pixels_per_metre()));
@@ -437,12 +480,11 @@ PixelRect draw_legend(cv::Mat& canvas, int x, int y, bool hazards) {
   label("robot and heading");
   {
     const Eigen::Vector2d c = centre();
+    const cv::Scalar ink = detail::scalar(detail::mix(detail::kWhite, kTrail, kTrailOpacity));
     cv::line(canvas, detail::fixed_point(c + Eigen::Vector2d(-10, 4)),
-             detail::fixed_point(c + Eigen::Vector2d(-2, -3)), detail::scalar(kTrail), 2, cv::LINE_AA,
-             detail::kShift);
+             detail::fixed_point(c + Eigen::Vector2d(-2, -3)), ink, 2, cv::LINE_AA, detail::kShift);
     cv::line(canvas, detail::fixed_point(c + Eigen::Vector2d(-2, -3)),
-             detail::fixed_point(c + Eigen::Vector2d(10, 2)), detail::scalar(kTrail), 2, cv::LINE_AA,
-             detail::kShift);
+             detail::fixed_point(c + Eigen::Vector2d(10, 2)), ink, 2, cv::LINE_AA, detail::kShift);
     label("trail");
   }
   {
@@ -472,7 +514,7 @@ PixelRect draw_legend(cv::Mat& canvas, int x, int y, bool hazards) {
   row += 20;
   for (const conditioning::EventType type : conditioning::kAllEventTypes) {
     const EventStyle& look = kEventStyles[conditioning::index_of(type)];
-    detail::draw_marker(canvas, centre(), look.shape, 6.0, look.fill, kMarkerEdge);
+    detail::draw_hollow_marker(canvas, centre(), look.shape, 6.0, look.fill, kMarkerEdge);
     label(std::string(conditioning::event_name(type)));
   }
   return rect;

@@ -199,7 +199,25 @@ TEST(VMap, RobotDrawnGreenWhereItIs) {
   EXPECT_EQ(pixel_at(render_v_map(VMapScene(memory, kLayer), style), probe), kWhite);
 }
 
-// An event is marked at the position it is given.
+// A person present is a blue ring of its radius, the cell under its middle left in sight.
+TEST(VMap, PersonDrawnAsRingOfItsRadius) {
+  const Memory memory = small_memory();
+  const Eigen::Vector2d c = cell_centre(memory, {3, 4});
+  const std::vector<sim::PersonState> people = {{7, c, {0.0, 0.0}, 0.25}};
+  VMapScene scene(memory, kLayer);
+  scene.people = people;
+  VMapStyle style;
+  style.pixels_per_metre = 50.0;
+  const VMapPicture picture = render_v_map(scene, style);
+  constexpr Bgr kPersonBlue{180, 90, 20};
+  for (const Eigen::Vector2d& side : {Eigen::Vector2d(0.25, 0.0), Eigen::Vector2d(0.0, -0.25)}) {
+    EXPECT_LE(channel_distance(pixel_at(picture, c + side), kPersonBlue), 40);
+  }
+  EXPECT_EQ(pixel_at(picture, c), v_color(100.0));
+}
+
+// An event is marked at the position it is given: a hollow square of vermillion around it, and nowhere
+// else.
 TEST(VMap, EventMarkedAtItsPosition) {
   const Memory memory = small_memory();
   const std::vector<EventMarker> events = {{EventType::kHitFront, {1.25, 3.0}}};
@@ -207,9 +225,104 @@ TEST(VMap, EventMarkedAtItsPosition) {
   scene.events = events;
   VMapStyle style;
   style.pixels_per_metre = 50.0;
-  const Bgr c = pixel_at(render_v_map(scene, style), {1.25, 3.0});
-  EXPECT_GT(c.r, 150);  // vermillion
-  EXPECT_LT(c.b, 80);
+  const VMapPicture picture = render_v_map(scene, style);
+  const Eigen::Vector2i at = picture.transform.pixel_of({1.25, 3.0});
+  constexpr Bgr kVermillion{0, 94, 213};
+  int near = 0;
+  int in_plot = 0;
+  const PixelRect& plot = picture.plot;
+  for (int y = plot.y; y < plot.y + plot.height; ++y) {
+    for (int x = plot.x; x < plot.x + plot.width; ++x) {
+      if (channel_distance(picture.image.at(x, y), kVermillion) > 30) continue;
+      ++in_plot;
+      near += std::abs(x - at.x()) <= 8 && std::abs(y - at.y()) <= 8;
+    }
+  }
+  EXPECT_GT(near, 15);
+  EXPECT_EQ(in_plot, near);
+  EXPECT_EQ(pixel_at(picture, {1.25, 3.0}), kWhite);  // hollow: its middle shows what is under it
+}
+
+// The share of a cell's pixels [1] that show its colour exactly but for rounding, probed through the
+// picture's transform: pixels whose centre lies inside the cell.
+double share_showing(const VMapPicture& picture, const Memory& memory, CellIndex cell, Bgr colour) {
+  const double size = memory.grid().cell_size();
+  const Eigen::Vector2d lo = memory.grid().origin() + size * Eigen::Vector2d(cell.x, cell.y);
+  const Eigen::Vector2i a = picture.transform.pixel_of({lo.x(), lo.y() + size});
+  const Eigen::Vector2i b = picture.transform.pixel_of({lo.x() + size, lo.y()});
+  int inside = 0;
+  int showing = 0;
+  for (int y = a.y(); y <= b.y(); ++y) {
+    for (int x = a.x(); x <= b.x(); ++x) {
+      const Eigen::Vector2d p = picture.transform.to_world({x + 0.5, y + 0.5});
+      if (p.x() < lo.x() || p.x() >= lo.x() + size || p.y() < lo.y() || p.y() >= lo.y() + size) continue;
+      ++inside;
+      showing += channel_distance(picture.image.at(x, y), colour) <= 2;
+    }
+  }
+  return inside == 0 ? 0.0 : static_cast<double>(showing) / inside;
+}
+
+// Every cell with V > 0 keeps its colour on a tenth of its pixels or more, under a trail that sweeps the
+// whole grid and markers of every type on its middle, corners and edges: at a whole depot's scale (16 px
+// cells) and at the corridor's (52 px cells, V printed).
+TEST(VMap, BusyHourHidesNoCell) {
+  Memory memory(Grid({0.0, 0.0}, 0.4, 10, 10), LayerKeying::kHourOfDay);
+  std::vector<CellIndex> cells;
+  for (int j = 1; j < 9; ++j) {
+    for (int i = 1; i < 9; i += 1 + (j % 2)) {
+      memory.touch(kLayer, {i, j}).v = 2.0 + 98.0 * static_cast<double>(cells.size() % 13) / 12.0;
+      cells.push_back({i, j});
+    }
+  }
+  // Back and forth across the grid, a centimetre apart: wherever the robot can be, it has been.
+  std::vector<Eigen::Vector2d> trail;
+  for (int k = 0; k <= 400; ++k) {
+    const double y = 0.01 * k;
+    trail.emplace_back(k % 2 == 0 ? 0.0 : 4.0, y);
+    trail.emplace_back(k % 2 == 0 ? 4.0 : 0.0, y);
+  }
+  std::vector<EventMarker> events;
+  for (const CellIndex cell : cells) {
+    const Eigen::Vector2d c = cell_centre(memory, cell);
+    int k = 0;
+    for (const double dx : {-0.18, 0.0, 0.18}) {
+      for (const double dy : {-0.18, 0.0, 0.18}) {
+        events.push_back(
+            {conditioning::kAllEventTypes[k++ % conditioning::kEventTypeCount], c + Eigen::Vector2d(dx, dy)});
+      }
+    }
+  }
+  VMapScene scene(memory, kLayer);
+  scene.trail = trail;
+  scene.events = events;
+  for (const double pixels_per_metre : {41.0, 130.0}) {
+    VMapStyle style;
+    style.pixels_per_metre = pixels_per_metre;
+    const VMapPicture picture = render_v_map(scene, style);
+    for (const CellIndex cell : cells) {
+      const Bgr colour = v_color(memory.find(kLayer, cell)->v);
+      EXPECT_GE(share_showing(picture, memory, cell, colour), 0.1)
+          << "cell " << cell.x << ", " << cell.y << " at " << pixels_per_metre << " px/m";
+    }
+  }
+}
+
+// The trail and the markers still show: the trail tints what it crosses, a marker's stroke keeps its
+// colour.
+TEST(VMap, TrailAndMarkersStillShowOverCells) {
+  const Memory memory = small_memory();
+  const Eigen::Vector2d c = cell_centre(memory, {3, 4});
+  const std::vector<Eigen::Vector2d> trail = {c - Eigen::Vector2d(1.0, 0.0), c + Eigen::Vector2d(1.0, 0.0)};
+  const std::vector<EventMarker> events = {{EventType::kHitFront, c + Eigen::Vector2d(0.0, 0.08)}};
+  VMapScene scene(memory, kLayer);
+  scene.trail = trail;
+  scene.events = events;
+  VMapStyle style;
+  style.pixels_per_metre = 100.0;
+  const VMapPicture picture = render_v_map(scene, style);
+  EXPECT_NE(pixel_at(picture, c), v_color(100.0));             // tinted by the trail
+  EXPECT_GT(count_near(picture.image, {0, 94, 213}, 10), 20);  // the marker's vermillion stroke
 }
 
 // The colour bar runs from V = 0 at the bottom to 100 at the top, lighter and lighter.
