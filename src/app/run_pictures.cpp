@@ -27,7 +27,7 @@ class Stopwatch {
 };
 
 render::DayRow to_row(const io::DayRecord& d) {
-  return {d.day, d.weekday, d.bumps, d.dangers, d.errands_ok, d.errands};
+  return {d.day, d.weekday, d.bumps, d.dangers, d.errands_ok, d.errands, d.timeouts};
 }
 
 }  // namespace
@@ -130,8 +130,9 @@ void RunPictures::finish(const std::vector<mission::DayStats>& days,
   render::LearningCurveStyle style;
   style.title =
       scenario_.name + ": learning curve" + (scenario_.run.conditioning_enabled ? "" : " (conditioning off)");
-  io::write_file_atomically(folder_ / "days.png",
-                            render::encode_png(render::render_learning_curve(rows, baseline_rows, style)));
+  io::write_file_atomically(
+      folder_ / "days.png",
+      render::encode_png(render::render_learning_curve(rows, baseline_rows, style).image));
 }
 
 }  // namespace groundhog::app

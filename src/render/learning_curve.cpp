@@ -1,6 +1,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -20,10 +21,13 @@ using detail::MarkerShape;
 using detail::TextStyle;
 
 // Layout [px].
-constexpr int kPlotLeft = 72;        // room for the y tick labels and the y axis label
-constexpr int kPlotTop = 60;         // the title
-constexpr int kLegendWidth = 270;    // the legend column right of the plot: "errands done (baseline)"
-constexpr int kPlotBottom = 78;      // two lines of x tick labels and the x axis label
+constexpr int kPlotLeft = 72;         // room for the y tick labels and the y axis labels
+constexpr int kPlotTop = 60;          // the title
+constexpr int kLegendWidth = 270;     // the legend column right of the panels: "errands done (baseline)"
+constexpr int kPlotBottom = 78;       // two lines of x tick labels and the x axis label
+constexpr int kPanelGap = 22;         // between panels: the top tick label of one clear of the panel above
+constexpr int kMinPanelHeight = 110;  // a legend of two series and their baselines
+constexpr int kLegendRow = 24;
 constexpr int kMinDayLabelGap = 44;  // x tick labels closer than this are thinned out
 constexpr double kMarkerRadius = 4.5;
 constexpr double kMinDayPxForMarkers = 9.0;   // closer days get lines only: markers would merge into a band
@@ -39,10 +43,27 @@ struct Series {
 };
 
 // Okabe-Ito colours, which colour-blind eyes tell apart.
-constexpr std::array<Series, 3> kSeries = {{
-    {"bumps", &DayRow::bumps, {0, 94, 213}, MarkerShape::kCircle},                   // vermillion
-    {"dangers", &DayRow::dangers, {167, 121, 204}, MarkerShape::kSquare},            // reddish purple
+constexpr std::array<Series, 1> kBumps = {{
+    {"bumps", &DayRow::bumps, {0, 94, 213}, MarkerShape::kCircle},  // vermillion
+}};
+constexpr std::array<Series, 1> kDangers = {{
+    {"dangers", &DayRow::dangers, {167, 121, 204}, MarkerShape::kSquare},  // reddish purple
+}};
+constexpr std::array<Series, 2> kErrands = {{
     {"errands done", &DayRow::errands_ok, {115, 158, 0}, MarkerShape::kTriangleUp},  // bluish green
+    {"time-outs", &DayRow::timeouts, {0, 159, 230}, MarkerShape::kDiamond},          // orange
+}};
+
+// One panel a kind of count, each with its own scale: a day of 1,600 dangers must not flatten the bumps.
+struct PanelSpec {
+  const char* name;
+  const char* axis_label;
+  std::span<const Series> series;
+};
+const std::array<PanelSpec, 3> kPanels = {{
+    {"bumps", "bumps / day", kBumps},
+    {"dangers", "dangers / day", kDangers},
+    {"errands", "errands / day", kErrands},
 }};
 
 const TextStyle kTitleStyle{0.7, detail::kText, true};
@@ -125,10 +146,11 @@ void draw_legend_entry(cv::Mat& canvas, int x, int y, const Series& series, bool
 
 }  // namespace
 
-Image render_learning_curve(std::span<const DayRow> days, std::span<const DayRow> baseline,
-                            const LearningCurveStyle& style) {
+LearningCurvePicture render_learning_curve(std::span<const DayRow> days, std::span<const DayRow> baseline,
+                                           const LearningCurveStyle& style) {
+  const int panels = static_cast<int>(kPanels.size());
   const int min_width = kPlotLeft + kLegendWidth + 100;
-  const int min_height = kPlotTop + kPlotBottom + 100;
+  const int min_height = kPlotTop + kPlotBottom + panels * kMinPanelHeight + (panels - 1) * kPanelGap;
   if (style.width < min_width || style.height < min_height) {
     throw InputError("learning curve: " + std::to_string(style.width) + " x " + std::to_string(style.height) +
                      " px is too small; it needs at least " + std::to_string(min_width) + " x " +
@@ -141,41 +163,25 @@ Image render_learning_curve(std::span<const DayRow> days, std::span<const DayRow
   std::int64_t first = 0;
   std::int64_t last = 0;
   bool any = false;
-  int highest = 0;
   for (const std::vector<DayRow>* rows : {&run, &base}) {
     for (const DayRow& row : *rows) {
       first = any ? std::min(first, row.day) : row.day;
       last = any ? std::max(last, row.day) : row.day;
       any = true;
-      for (const Series& series : kSeries) highest = std::max(highest, row.*series.field);
     }
   }
-  // The y range: whole counts from 0, at least 0..5 so that all zeros still draw a proper axis, with room
-  // above the highest point.
-  const double top_value = std::max(highest, 4);
-  const double step = std::max(1.0, detail::nice_step(top_value, 5));
-  const double y_hi = step * std::ceil((top_value + 0.5 * step) / step);
 
-  Image image(style.width, style.height, detail::kWhite);
-  cv::Mat canvas = detail::as_mat(image);
-  const cv::Rect plot(kPlotLeft, kPlotTop, style.width - kPlotLeft - kLegendWidth,
-                      style.height - kPlotTop - kPlotBottom);
-  const Axes axes{plot, static_cast<double>(first) - 0.5, static_cast<double>(last) + 0.5, -0.04 * y_hi,
-                  y_hi};
-
+  LearningCurvePicture picture;
+  picture.image = Image(style.width, style.height, detail::kWhite);
+  cv::Mat canvas = detail::as_mat(picture.image);
   detail::draw_text(canvas, style.title, kPlotLeft, 34, kTitleStyle);
 
-  // Horizontal grid lines and y ticks.
-  for (double v = 0.0; v <= y_hi + 1e-9; v += step) {
-    const int y = static_cast<int>(std::lround(axes.at(0.0, v).y() - 0.5));
-    cv::line(canvas, {plot.x, y}, {plot.x + plot.width - 1, y}, detail::scalar(detail::kGridLine), 1,
-             cv::LINE_8);
-    cv::line(canvas, {plot.x - 5, y}, {plot.x, y}, detail::scalar(detail::kText), 1, cv::LINE_8);
-    detail::draw_text(canvas, detail::format_number(v, 0), plot.x - 9,
-                      y + detail::text_size("0", kTickStyle).height / 2, kTickStyle, Align::kRight);
-  }
+  const int plot_width = style.width - kPlotLeft - kLegendWidth;
+  const int panel_height = (style.height - kPlotTop - kPlotBottom - (panels - 1) * kPanelGap) / panels;
+  const double x_lo = static_cast<double>(first) - 0.5;
+  const double x_hi = static_cast<double>(last) + 0.5;
   // x ticks: one a day, thinned to every 2nd, 5th, 10th ... day when they would crowd.
-  const double day_px = plot.width / (axes.x_hi - axes.x_lo);
+  const double day_px = plot_width / (x_hi - x_lo);
   std::int64_t every = 1;  // 1, 2, 5, 10, 20, 50 ...
   for (std::int64_t power = 1; static_cast<double>(every) * day_px < kMinDayLabelGap;) {
     if (every == power) {
@@ -187,12 +193,76 @@ Image render_learning_curve(std::span<const DayRow> days, std::span<const DayRow
       every = power;
     }
   }
+  const auto labelled = [every](std::int64_t d) { return every == 1 || (d + 1) % every == 0; };
+
+  for (int k = 0; k < panels; ++k) {
+    const PanelSpec& spec = kPanels[static_cast<std::size_t>(k)];
+    const cv::Rect plot(kPlotLeft, kPlotTop + k * (panel_height + kPanelGap), plot_width, panel_height);
+
+    // The y range: whole counts from 0, at least 0..5 so that all zeros still draw a proper axis, with
+    // room above the highest point of either run.
+    int highest = 0;
+    for (const std::vector<DayRow>* rows : {&run, &base}) {
+      for (const DayRow& row : *rows) {
+        for (const Series& series : spec.series) highest = std::max(highest, row.*series.field);
+      }
+    }
+    const double top_value = std::max(highest, 4);
+    const double step = std::max(1.0, detail::nice_step(top_value, 4));
+    const double y_hi = step * std::ceil((top_value + 0.5 * step) / step);
+    const Axes axes{plot, x_lo, x_hi, -0.04 * y_hi, y_hi};
+    picture.panels.push_back({spec.name, {plot.x, plot.y, plot.width, plot.height}, axes.y_lo, axes.y_hi});
+
+    // Grid lines: a row a y tick, a column a labelled day, so the panels read across one another.
+    for (double v = 0.0; v <= y_hi + 1e-9; v += step) {
+      const int y = static_cast<int>(std::lround(axes.at(0.0, v).y() - 0.5));
+      cv::line(canvas, {plot.x, y}, {plot.x + plot.width - 1, y}, detail::scalar(detail::kGridLine), 1,
+               cv::LINE_8);
+      cv::line(canvas, {plot.x - 5, y}, {plot.x, y}, detail::scalar(detail::kText), 1, cv::LINE_8);
+      detail::draw_text(canvas, detail::format_number(v, 0), plot.x - 9,
+                        y + detail::text_size("0", kTickStyle).height / 2, kTickStyle, Align::kRight);
+    }
+    for (std::int64_t d = first; any && d <= last; ++d) {
+      const int x = static_cast<int>(std::lround(axes.at(static_cast<double>(d), 0.0).x() - 0.5));
+      const int y = plot.y + plot.height;
+      if (labelled(d)) {
+        cv::line(canvas, {x, plot.y}, {x, y - 1}, detail::scalar(detail::kGridLine), 1, cv::LINE_8);
+      }
+      cv::line(canvas, {x, y}, {x, y + (labelled(d) ? 7 : 4)}, detail::scalar(detail::kText), 1, cv::LINE_8);
+    }
+    cv::rectangle(canvas, plot, detail::scalar(detail::kFrame), 1, cv::LINE_8);
+    draw_vertical_text(canvas, spec.axis_label, 18, plot.y + plot.height / 2, kAxisLabelStyle);
+    if (!any) {
+      detail::draw_text(canvas, "no days to plot", plot.x + plot.width / 2, plot.y + plot.height / 2,
+                        kAxisLabelStyle, Align::kCenter);
+    }
+
+    // Baseline first, so the run itself lies on top.
+    for (const Series& series : spec.series) draw_series(canvas, axes, base, series, true);
+    for (const Series& series : spec.series) draw_series(canvas, axes, run, series, false);
+
+    const int legend_x = plot.x + plot.width + 24;
+    int legend_y = plot.y + 14;
+    for (const Series& series : spec.series) {
+      draw_legend_entry(canvas, legend_x, legend_y, series, false);
+      legend_y += kLegendRow;
+    }
+    if (!base.empty()) {
+      legend_y += 8;
+      for (const Series& series : spec.series) {
+        draw_legend_entry(canvas, legend_x, legend_y, series, true);
+        legend_y += kLegendRow;
+      }
+    }
+  }
+
+  // The day axis, under the last panel: each day's number and weekday.
+  const PixelRect& bottom = picture.panels.back().plot;
+  const Axes day_axis{{bottom.x, bottom.y, bottom.width, bottom.height}, x_lo, x_hi, 0.0, 1.0};
   for (std::int64_t d = first; any && d <= last; ++d) {
-    const int x = static_cast<int>(std::lround(axes.at(static_cast<double>(d), 0.0).x() - 0.5));
-    const int y = plot.y + plot.height;
-    cv::line(canvas, {x, y}, {x, y + 4}, detail::scalar(detail::kText), 1, cv::LINE_8);
-    if ((d + 1) % every != 0 && every != 1) continue;
-    cv::line(canvas, {x, y}, {x, y + 7}, detail::scalar(detail::kText), 1, cv::LINE_8);
+    if (!labelled(d)) continue;
+    const int x = static_cast<int>(std::lround(day_axis.at(static_cast<double>(d), 0.0).x() - 0.5));
+    const int y = bottom.y + bottom.height;
     detail::draw_text(canvas, std::to_string(d + 1), x, y + 22, kTickStyle, Align::kCenter);
     // The weekday under the day: from the run's row for that day, else the baseline's.
     for (const std::vector<DayRow>* rows : {&run, &base}) {
@@ -203,34 +273,9 @@ Image render_learning_curve(std::span<const DayRow> days, std::span<const DayRow
       break;
     }
   }
-  cv::rectangle(canvas, cv::Rect(plot.x, plot.y, plot.width, plot.height), detail::scalar(detail::kFrame), 1,
-                cv::LINE_8);
-  detail::draw_text(canvas, "day (weekday)", plot.x + plot.width / 2, style.height - 12, kAxisLabelStyle,
+  detail::draw_text(canvas, "day (weekday)", bottom.x + bottom.width / 2, style.height - 12, kAxisLabelStyle,
                     Align::kCenter);
-  draw_vertical_text(canvas, "count per day", 18, plot.y + plot.height / 2, kAxisLabelStyle);
-  if (!any) {
-    detail::draw_text(canvas, "no days to plot", plot.x + plot.width / 2, plot.y + plot.height / 2,
-                      kAxisLabelStyle, Align::kCenter);
-  }
-
-  // Baseline first, so the run itself lies on top.
-  for (const Series& series : kSeries) draw_series(canvas, axes, base, series, true);
-  for (const Series& series : kSeries) draw_series(canvas, axes, run, series, false);
-
-  const int legend_x = plot.x + plot.width + 24;
-  int legend_y = plot.y + 12;
-  for (const Series& series : kSeries) {
-    draw_legend_entry(canvas, legend_x, legend_y, series, false);
-    legend_y += 24;
-  }
-  if (!base.empty()) {
-    legend_y += 8;
-    for (const Series& series : kSeries) {
-      draw_legend_entry(canvas, legend_x, legend_y, series, true);
-      legend_y += 24;
-    }
-  }
-  return image;
+  return picture;
 }
 
 }  // namespace groundhog::render

@@ -424,51 +424,138 @@ std::vector<DayRow> days(int count, int bumps_first) {
   std::vector<DayRow> rows;
   for (int d = 0; d < count; ++d) {
     rows.push_back({d, static_cast<Weekday>(d % kWeekdayCount), std::max(0, bumps_first - 2 * d), d % 2,
-                    3 + std::min(d, 2), 5});
+                    3 + std::min(d, 2), 5, 2 - std::min(d, 2)});
   }
   return rows;
 }
 
-// Pixels of the bumps line, solid and lightened for the baseline.
+// Pixels of the lines, solid and lightened for the baseline.
 constexpr Bgr kBumps{0, 94, 213};
 constexpr Bgr kBumpsBaseline{115, 166, 232};
+constexpr Bgr kDangers{167, 121, 204};
+constexpr Bgr kTimeouts{0, 159, 230};
+
+const LearningCurvePanel& panel_named(const LearningCurvePicture& picture, const std::string& name) {
+  for (const LearningCurvePanel& panel : picture.panels) {
+    if (panel.name == name) return panel;
+  }
+  ADD_FAILURE() << "no panel " << name;
+  return picture.panels.front();
+}
+
+// The rows of a panel's plot that hold a pixel near a colour: the first and the last, or -1, -1.
+std::pair<int, int> rows_with(const Image& image, const PixelRect& plot, Bgr colour) {
+  int top = -1;
+  int bottom = -1;
+  for (int y = plot.y + 1; y < plot.y + plot.height - 1; ++y) {
+    for (int x = plot.x + 1; x < plot.x + plot.width - 1; ++x) {
+      if (channel_distance(image.at(x, y), colour) > 10) continue;
+      if (top < 0) top = y;
+      bottom = y;
+    }
+  }
+  return {top, bottom};
+}
+
+// Pixels near a colour inside a panel's plot.
+int count_in(const Image& image, const PixelRect& plot, Bgr colour) {
+  int count = 0;
+  for (int y = plot.y; y < plot.y + plot.height; ++y) {
+    for (int x = plot.x; x < plot.x + plot.width; ++x)
+      count += channel_distance(image.at(x, y), colour) <= 10;
+  }
+  return count;
+}
 
 // One day, without and with a baseline.
 TEST(LearningCurve, RendersOneDay) {
   const std::vector<DayRow> one = days(1, 4);
-  const Image alone = render_learning_curve(one);
+  const Image alone = render_learning_curve(one).image;
   EXPECT_EQ(alone.width, 960);
-  EXPECT_EQ(alone.height, 540);
+  EXPECT_EQ(alone.height, 760);
   EXPECT_GT(count_near(alone, kBumps, 10), 20);
-  const Image both = render_learning_curve(one, days(1, 6));
+  const Image both = render_learning_curve(one, days(1, 6)).image;
   EXPECT_GT(count_near(both, kBumpsBaseline, 10), count_near(alone, kBumpsBaseline, 10) + 20);
 }
 
 // Five days, without and with a baseline.
 TEST(LearningCurve, RendersFiveDays) {
   const std::vector<DayRow> five = days(5, 8);
-  const Image alone = render_learning_curve(five);
+  const Image alone = render_learning_curve(five).image;
   EXPECT_GT(count_near(alone, kBumps, 10), 100);
-  const Image both = render_learning_curve(five, days(5, 9));
+  const Image both = render_learning_curve(five, days(5, 9)).image;
   EXPECT_GT(count_near(both, kBumpsBaseline, 10), count_near(alone, kBumpsBaseline, 10) + 100);
   EXPECT_NE(alone, both);
 }
 
-// All zeros and no days at all still give axes, not a collapsed range.
-TEST(LearningCurve, ZerosAndNothing) {
-  std::vector<DayRow> zeros = days(3, 0);
-  for (DayRow& row : zeros) row = {row.day, row.weekday, 0, 0, 0, 0};
-  const Image image = render_learning_curve(zeros);
-  EXPECT_GT(count_near(image, kBumps, 10), 20);
-  EXPECT_FALSE(render_learning_curve({}).empty());
+// The panels are stacked top to bottom, bumps, dangers, errands, over the same days, apart.
+TEST(LearningCurve, StacksOnePanelPerKind) {
+  const LearningCurvePicture picture = render_learning_curve(days(5, 8));
+  ASSERT_EQ(picture.panels.size(), 3u);
+  EXPECT_EQ(picture.panels[0].name, "bumps");
+  EXPECT_EQ(picture.panels[1].name, "dangers");
+  EXPECT_EQ(picture.panels[2].name, "errands");
+  for (std::size_t k = 1; k < picture.panels.size(); ++k) {
+    const PixelRect& above = picture.panels[k - 1].plot;
+    const PixelRect& below = picture.panels[k].plot;
+    EXPECT_EQ(below.x, above.x);
+    EXPECT_EQ(below.width, above.width);
+    EXPECT_GT(below.y, above.y + above.height);
+    EXPECT_GT(below.height, 150);
+  }
 }
 
-// A picture too small for its axes is refused.
+// Each panel has a scale of its own: bumps of 10 to 40 a day span most of their panel's height beside
+// dangers a hundred times as many, and so do the dangers in theirs.
+TEST(LearningCurve, EachPanelHasItsOwnScale) {
+  std::vector<DayRow> rows;
+  for (int d = 0; d < 4; ++d)
+    rows.push_back({d, static_cast<Weekday>(d), 10 * (d + 1), 1000 * (d + 1), 40, 40, 0});
+  const LearningCurvePicture picture = render_learning_curve(rows);
+  for (const auto& [name, colour] : {std::pair{"bumps", kBumps}, std::pair{"dangers", kDangers}}) {
+    const LearningCurvePanel& panel = panel_named(picture, name);
+    const auto [top, bottom] = rows_with(picture.image, panel.plot, colour);
+    ASSERT_GE(top, 0) << name;
+    EXPECT_GT(bottom - top, 0.5 * panel.plot.height) << name;
+  }
+  EXPECT_EQ(panel_named(picture, "bumps").y_top, 50.0);
+  EXPECT_EQ(panel_named(picture, "dangers").y_top, 5000.0);
+}
+
+// Time-outs are drawn in the errands panel, at their own count, and nowhere else.
+TEST(LearningCurve, DrawsTimeouts) {
+  std::vector<DayRow> rows = days(5, 8);
+  const LearningCurvePicture picture = render_learning_curve(rows);
+  const LearningCurvePanel& errands = panel_named(picture, "errands");
+  EXPECT_GT(count_in(picture.image, errands.plot, kTimeouts), 100);
+  EXPECT_EQ(count_in(picture.image, panel_named(picture, "bumps").plot, kTimeouts), 0);
+  // 2, 1, 0, 0, 0 time-outs: the first day's marker in the upper half of a 0..5 panel, above the last's.
+  const auto [top, bottom] = rows_with(picture.image, errands.plot, kTimeouts);
+  EXPECT_LT(top, errands.plot.y + errands.plot.height * (1.0 - 2.0 / errands.y_top) + 6);
+  EXPECT_GT(bottom, errands.plot.y + errands.plot.height - 12);
+}
+
+// All zeros and no days at all still give axes, not a collapsed range, in every panel.
+TEST(LearningCurve, ZerosAndNothing) {
+  std::vector<DayRow> zeros = days(3, 0);
+  for (DayRow& row : zeros) row = {row.day, row.weekday, 0, 0, 0, 0, 0};
+  const LearningCurvePicture picture = render_learning_curve(zeros);
+  EXPECT_GT(count_near(picture.image, kBumps, 10), 20);
+  for (const LearningCurvePanel& panel : picture.panels) {
+    EXPECT_EQ(panel.y_top, 5.0) << panel.name;
+    EXPECT_LT(panel.y_bottom, 0.0) << panel.name;
+  }
+  const LearningCurvePicture nothing = render_learning_curve({});
+  EXPECT_FALSE(nothing.image.empty());
+  EXPECT_EQ(nothing.panels.size(), 3u);
+}
+
+// A picture too small for its panels is refused.
 TEST(LearningCurve, RefusesTinyPictures) {
   LearningCurveStyle style;
   style.width = 100;
   EXPECT_THAT([&] { render_learning_curve(days(2, 3), {}, style); },
-              testing::ThrowsMessage<InputError>(testing::HasSubstr("100 x 540 px is too small")));
+              testing::ThrowsMessage<InputError>(testing::HasSubstr("100 x 760 px is too small")));
 }
 
 // PNG bytes decode to the same pixels.
