@@ -73,3 +73,7 @@ planner:
   bump_radius: 0.1
   spread_learned: true
   forbid_above: 50   # a cell hurt twice in an hour (V 51) is kept out of while another way exists
+
+# The V-maps show the south wing, where the week happens.
+pictures:
+  view: {min: [-21.0, -14.5], max: [26.5, -1.5]}

@@ -31,6 +31,7 @@ int render_memory(const RenderOptions& options) {
   std::filesystem::create_directories(options.out);
   render::VMapStyle style;
   style.pixels_per_metre = options.pixels_per_metre;
+  style.view = s.pictures.view;
   for (const int layer : layers) {
     render::VMapScene scene(memory, layer);
     scene.world = &s.run.sim.world;

@@ -66,6 +66,7 @@ render::VMapPicture RunPictures::draw(int layer, std::int64_t day, Weekday weekd
   scene.weekday = weekday;
   render::VMapStyle style;
   style.pixels_per_metre = scenario_.pictures.pixels_per_metre;
+  style.view = scenario_.pictures.view;
   return render::render_v_map(scene, style);
 }
 

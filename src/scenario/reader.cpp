@@ -384,6 +384,11 @@ void Reader::read_pictures(const StrictNode& node, PictureConfig& c) {
     for (std::size_t i = 0; i < items.size(); ++i) whole(items[i], c.hours[i]);
   }
   number(node, "pixels_per_metre", c.pixels_per_metre);
+  if (auto view = node.optional("view")) {
+    c.view.emplace((*view)["min"].as_vec2(), (*view)["max"].as_vec2());
+    origins_.field(*c.view, *view);
+    view->finish();
+  }
   flag(node, "learning_curve", c.learning_curve);
   if (auto video = node.optional("time_lapse")) {
     whole((*video)["day"], c.time_lapse_day);  // required

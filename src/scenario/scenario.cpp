@@ -96,6 +96,10 @@ ConfigProblem find_problem(const PictureConfig& c, int days) {
   ConfigCheck check;
   for (std::size_t i = 0; i < c.hours.size(); ++i)
     check.in(c.hours[i], "hours[" + std::to_string(i) + "]", 0, 23);
+  if (c.view) {
+    const Eigen::Vector2d size = c.view->sizes();
+    check.that(size.x() > 0.0 && size.y() > 0.0, &*c.view, "view", "max must lie above and right of min");
+  }
   return std::move(check.in(c.pixels_per_metre, "pixels_per_metre", 0.0, 1000.0)
                        .in(c.time_lapse_day, "time_lapse.day", 0, days)
                        .in(c.time_lapse_period, "time_lapse.every", 1.0, kSecondsPerDay)

@@ -138,6 +138,16 @@ TEST(Scenario, ReadsUnknownSpace) {
                   ::testing::HasSubstr("u.yaml:2:24: world.unknown_space: must be")));
 }
 
+// pictures.view is the world rectangle the V-maps show; without it they show everything.
+TEST(Scenario, ReadsThePicturesView) {
+  const std::string text = "robot: {start: [0, 0]}\npictures: {view: {min: [-2, 1], max: [5, 4.5]}}\n";
+  const Scenario s = parse_scenario(text, "v.yaml");
+  ASSERT_TRUE(s.pictures.view.has_value());
+  EXPECT_EQ(s.pictures.view->min(), Eigen::Vector2d(-2, 1));
+  EXPECT_EQ(s.pictures.view->max(), Eigen::Vector2d(5, 4.5));
+  EXPECT_FALSE(parse_scenario("robot: {start: [0, 0]}\n", "v.yaml").pictures.view.has_value());
+}
+
 // The corridor reads as written: the thesis's grid, the box's three placements, the start in degrees.
 TEST(Scenario, CorridorReadsAsWritten) {
   const Scenario s = load_scenario(kScenarios / "corridor.yaml");

@@ -2,8 +2,11 @@
 
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
+
+#include <Eigen/Geometry>
 
 #include <groundhog/core/config_problem.h>
 #include <groundhog/core/pose2.h>
@@ -13,9 +16,11 @@ namespace groundhog::scenario {
 
 /// Which pictures a run draws (docs/pictures.md).
 struct PictureConfig {
-  bool vmaps_end_of_day = true;     ///< V-maps at the end of each weekday
-  std::vector<int> hours;           ///< the hours to draw; empty: every hour that has any V
-  double pixels_per_metre = 0.0;    ///< [px/m]; 0 picks a scale that fits the map
+  bool vmaps_end_of_day = true;   ///< V-maps at the end of each weekday
+  std::vector<int> hours;         ///< the hours to draw; empty: every hour that has any V
+  double pixels_per_metre = 0.0;  ///< [px/m]; 0 picks a scale that fits the map
+  /// The world rectangle the V-maps show [m]; none: the whole map and world.
+  std::optional<Eigen::AlignedBox2d> view;
   bool learning_curve = true;       ///< days.png at the end of the run
   int time_lapse_day = 0;           ///< 1-based weekday to film as a video; 0 for none
   double time_lapse_period = 60.0;  ///< simulated time between frames [s]
