@@ -283,18 +283,36 @@ TEST(WeekdayRunner, DepthEventsOnARealMapOnlyNearPeopleOrBoxes) {
   EXPECT_EQ(witness.unexplained, 0);
 }
 
-// The same day with nobody and nothing in the world but the map: no depth event at all.
-TEST(WeekdayRunner, DepthEventsOnARealMapNoneWithNobodyThere) {
+// gdc_week's Tuesday with nobody and nothing in the world but the map.
+RunConfig gdc_tuesday_empty(bool ignore_mapped) {
   RunConfig config = gdc_tuesday();
   config.sim.world.boxes.clear();
   config.sim.world.crowd_flows.clear();
   config.sim.world.crowd_replays.clear();
+  config.sim.interpreter.ignore_mapped = ignore_mapped;
+  return config;
+}
+
+// With nobody there: no depth event at all, and every errand done.
+TEST(WeekdayRunner, DepthEventsOnARealMapNoneWithNobodyThere) {
+  const RunConfig config = gdc_tuesday_empty(true);
   WeekdayRunner runner(config);
   DepthEventWitness witness(runner, config.sim.robot.depth.max_range + 1.5);
   runner.set_observer(&witness);
   ASSERT_EQ(runner.run(), RunStatus::kDone);
   EXPECT_EQ(witness.depth_events, 0);
   EXPECT_EQ(runner.totals().errands_ok, runner.totals().errands);
+}
+
+// By the thesis's rule, any return counts: the map's speckle and the robot's own motion past it raise
+// hundreds of depth events on the same empty day (docs/experiments.md).
+TEST(WeekdayRunner, DepthEventsOnARealMapByTheThesissRuleComeFromTheMap) {
+  const RunConfig config = gdc_tuesday_empty(false);
+  WeekdayRunner runner(config);
+  DepthEventWitness witness(runner, config.sim.robot.depth.max_range + 1.5);
+  runner.set_observer(&witness);
+  ASSERT_EQ(runner.run(), RunStatus::kDone);
+  EXPECT_GE(witness.unexplained, 100);
 }
 
 }  // namespace

@@ -271,6 +271,33 @@ TEST(Experiment1, SpreadCostMeetsTheFootOnce) {
   EXPECT_EQ(legs[4].at("bumps"), "0");
 }
 
+// What a command prints on its standard output.
+std::string printed_by(const std::string& command) {
+  std::FILE* pipe = ::popen((command + " </dev/null").c_str(), "r");
+  EXPECT_NE(pipe, nullptr);
+  if (pipe == nullptr) return "";
+  std::string printed;
+  char buffer[4096];
+  while (std::fgets(buffer, sizeof buffer, pipe) != nullptr) printed += buffer;
+  EXPECT_EQ(::pclose(pipe), 0) << command;
+  return printed;
+}
+
+// docs/experiments.md: on the real floor, unknown space kept out of by the planner only leaves Box2D
+// 16,489 rectangles of the map's solid cells; with unknown space solid, 24,150.
+TEST(GdcMap, UnknownSpaceForThePlannerOnlyMakesFewerRectangles) {
+  const std::string validate = std::string(GROUNDHOG_BINARY) + " validate ";
+  EXPECT_THAT(printed_by(validate + (kScenarios / "gdc_week.yaml").string()),
+              ::testing::HasSubstr("solid as 16489 rectangles"));
+  const fs::path solid = fs::path(::testing::TempDir()) /
+                         ("groundhog_regression_gdc_solid_" + std::to_string(::getpid()) + ".yaml");
+  std::ofstream(solid) << "robot: {start: [-7.4, -8.5]}\nworld: {map: "
+                       << (kScenarios.parent_path() / "assets" / "maps" / "utexas_gdc_3.yaml").string()
+                       << ", unknown_space: solid}\n";
+  EXPECT_THAT(printed_by(validate + solid.string()), ::testing::HasSubstr("solid as 24150 rectangles"));
+  fs::remove(solid);
+}
+
 // The README's quick start shows what `groundhog run scenarios/office_week.yaml` prints first.
 TEST(Readme, QuickStartLineIsTheOfficeWeeksOwn) {
   const fs::path out =
