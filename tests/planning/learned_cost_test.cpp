@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -104,6 +105,37 @@ TEST(GridPlanner, CostAlongChargesEveryCellCrossed) {
   // Free row 1 costs its length.
   const std::vector<Eigen::Vector2d> free_row = {at(0, 1) - half, at(4, 1) + half};
   EXPECT_NEAR(planner.cost_along(free_row), 5.0 * r, 1e-6);
+}
+
+// A one-cell gap between two remembered cells is no way through: with spread_learned and the TurtleBot's
+// radius, the gap's planning cells cost what its neighbours cost, and a path across the row of cells goes
+// round its east end, not through the gap; without it, it takes the gap.
+TEST(GridPlanner, SpreadLearnedClosesAOneCellGap) {
+  const OccupancyGrid map(60, 32, 0.1, {0.0, 0.0}, std::vector<Occupancy>(60 * 32, Occupancy::kFree));
+  Memory memory(Grid({0.0, 0.0}, 0.4, 15, 8), LayerKeying::kHourOfDay);
+  for (int x = 1; x <= 8; ++x) {
+    if (x != 4) memory.touch(0, {x, 4}).v = 100.0;  // a row of remembered cells with a gap at x = 4
+  }
+  const Eigen::Vector2d below(1.8, 0.6);
+  const Eigen::Vector2d above(1.8, 2.8);
+  const auto crosses_gap = [](const PlanResult& r) {
+    return std::any_of(r.path.begin(), r.path.end(), [](const Eigen::Vector2d& p) {
+      return p.x() > 1.6 && p.x() < 2.0 && p.y() > 1.6 && p.y() < 2.0;
+    });
+  };
+  PlannerConfig config = exact_config(10.0);
+  GridPlanner centre_rule(map, 0.18, config);
+  centre_rule.set_learned_cost(memory, 0);
+  const PlanResult through = centre_rule.plan(below, above);
+  ASSERT_TRUE(through.ok());
+  EXPECT_TRUE(crosses_gap(through));
+  config.spread_learned = true;
+  GridPlanner spread(map, 0.18, config);
+  spread.set_learned_cost(memory, 0);
+  for (int i = 16; i <= 19; ++i) EXPECT_EQ(spread.learned(i, 18), 10.0f) << i;  // the gap's cells
+  const PlanResult round = spread.plan(below, above);
+  ASSERT_TRUE(round.ok());
+  EXPECT_FALSE(crosses_gap(round));
 }
 
 // A planner over kCorridor whose cell (4, 2), on the straight way, holds V.
