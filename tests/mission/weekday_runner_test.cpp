@@ -1,4 +1,6 @@
+#include <algorithm>
 #include <filesystem>
+#include <map>
 #include <tuple>
 
 #include <gtest/gtest.h>
@@ -236,6 +238,44 @@ TEST(WeekdayRunner, GivesUpATripHurtRepeatedly) {
   }
 }
 
+// The most events of one kind placed in one conditioning cell.
+int most_in_one_cell(const std::vector<PlacedEvent>& events) {
+  std::map<std::pair<EventType, std::pair<int, int>>, int> count;
+  int most = 0;
+  for (const PlacedEvent& e : events) {
+    if (!e.placed.cell) continue;
+    most = std::max(most, ++count[{e.event.type, {e.placed.cell->x, e.placed.cell->y}}]);
+  }
+  return most;
+}
+
+// A slanted approach to a stair strip beside a lane (tests/data/scenarios/stair_lane.yaml), with no memory
+// to learn from: the wheel drops, the back-off lifts it, the same line is planned again and it drops again,
+// a hundred times and more in one cell until the time-out. Given up when hurt repeatedly, the errand stops at
+// the fifth drop in that cell and the robot is carried home.
+TEST(WeekdayRunner, NoWheelDropLivelockBesideAStairStrip) {
+  for (const bool give_up : {false, true}) {
+    SCOPED_TRACE(give_up);
+    RunConfig config =
+        scenario::load_scenario(fs::path(GROUNDHOG_TEST_DATA_DIR) / "scenarios" / "stair_lane.yaml").run;
+    config.conditioning_enabled = false;
+    config.missions.give_up_when_hurt = give_up;
+    WeekdayRunner runner(config);
+    Recorder recorder;
+    runner.set_observer(&recorder);
+    ASSERT_EQ(runner.run(), RunStatus::kDone);
+    ASSERT_EQ(recorder.errands.size(), 1u);
+    EXPECT_EQ(recorder.errands[0].status, ErrandStatus::kHurtRepeatedly);
+    if (give_up) {
+      EXPECT_EQ(most_in_one_cell(recorder.events), 5);
+      EXPECT_LT(recorder.errands[0].end - recorder.errands[0].start, 120.0);
+    } else {
+      EXPECT_GT(most_in_one_cell(recorder.events), 100);
+      EXPECT_NEAR(recorder.errands[0].end - recorder.errands[0].start, config.missions.errand_timeout, 30.0);
+    }
+  }
+}
+
 // Counts the depth events of a run, and those raised with no person and no box within the camera's reach
 // of the robot (plus what either may have moved in the second before the tick that reads the event).
 class DepthEventWitness : public RunObserver {
@@ -271,16 +311,27 @@ RunConfig gdc_tuesday() {
   return config;
 }
 
-// With ignore_mapped, "I approach something" and "something approaches me" come only where a person or
-// a box is within the camera's reach.
-TEST(WeekdayRunner, DepthEventsOnARealMapOnlyNearPeopleOrBoxes) {
-  const RunConfig config = gdc_tuesday();
+// What a day's depth events came to, as DepthEventWitness counts them.
+struct DepthDay {
+  int depth_events = 0;
+  int unexplained = 0;
+  DayStats totals;
+};
+
+DepthDay witness_day(const RunConfig& config) {
   WeekdayRunner runner(config);
   DepthEventWitness witness(runner, config.sim.robot.depth.max_range + 1.5);
   runner.set_observer(&witness);
-  ASSERT_EQ(runner.run(), RunStatus::kDone);
-  EXPECT_GT(witness.depth_events, 0);
-  EXPECT_EQ(witness.unexplained, 0);
+  EXPECT_EQ(runner.run(), RunStatus::kDone);
+  return {witness.depth_events, witness.unexplained, runner.totals()};
+}
+
+// With ignore_mapped, "I approach something" and "something approaches me" come only where a person or
+// a box is within the camera's reach.
+TEST(WeekdayRunner, DepthEventsOnARealMapOnlyNearPeopleOrBoxes) {
+  const DepthDay day = witness_day(gdc_tuesday());
+  EXPECT_GT(day.depth_events, 0);
+  EXPECT_EQ(day.unexplained, 0);
 }
 
 // gdc_week's Tuesday with nobody and nothing in the world but the map.
@@ -295,24 +346,15 @@ RunConfig gdc_tuesday_empty(bool ignore_mapped) {
 
 // With nobody there: no depth event at all, and every errand done.
 TEST(WeekdayRunner, DepthEventsOnARealMapNoneWithNobodyThere) {
-  const RunConfig config = gdc_tuesday_empty(true);
-  WeekdayRunner runner(config);
-  DepthEventWitness witness(runner, config.sim.robot.depth.max_range + 1.5);
-  runner.set_observer(&witness);
-  ASSERT_EQ(runner.run(), RunStatus::kDone);
-  EXPECT_EQ(witness.depth_events, 0);
-  EXPECT_EQ(runner.totals().errands_ok, runner.totals().errands);
+  const DepthDay day = witness_day(gdc_tuesday_empty(true));
+  EXPECT_EQ(day.depth_events, 0);
+  EXPECT_EQ(day.totals.errands_ok, day.totals.errands);
 }
 
 // By the thesis's rule, any return counts: the map's speckle and the robot's own motion past it raise
 // hundreds of depth events on the same empty day (docs/experiments.md).
 TEST(WeekdayRunner, DepthEventsOnARealMapByTheThesissRuleComeFromTheMap) {
-  const RunConfig config = gdc_tuesday_empty(false);
-  WeekdayRunner runner(config);
-  DepthEventWitness witness(runner, config.sim.robot.depth.max_range + 1.5);
-  runner.set_observer(&witness);
-  ASSERT_EQ(runner.run(), RunStatus::kDone);
-  EXPECT_GE(witness.unexplained, 100);
+  EXPECT_GE(witness_day(gdc_tuesday_empty(false)).unexplained, 100);
 }
 
 }  // namespace

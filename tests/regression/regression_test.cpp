@@ -357,6 +357,32 @@ class WeekAgainstBaseline : public ::testing::TestWithParam<int> {
   fs::path learned() const { return run_seed("learned", ""); }
   fs::path baseline() const { return run_seed("baseline", "--set conditioning.enabled=false"); }
 
+  // The days of both weeks; their folders go when the test has passed.
+  struct BothWeeks {
+    RemovedIfPassed learned_dir;
+    RemovedIfPassed baseline_dir;
+    std::vector<Row> days;
+    std::vector<Row> base;
+  };
+  BothWeeks both_weeks() const {
+    const fs::path out = learned();
+    const fs::path base_out = baseline();
+    return {{out}, {base_out}, read_csv(out / "days.csv"), read_csv(base_out / "days.csv")};
+  }
+
+  // Each kind of hurt falls from Monday to Friday and stays below the baseline's on Tuesday to Friday.
+  void expect_hurt_falls_below_baseline(std::initializer_list<const char*> kinds) const {
+    const BothWeeks weeks = both_weeks();
+    for (const char* kind : kinds) expect_falls_below_baseline(weeks.days, weeks.base, kind);
+  }
+  // No errand of the learned week meets one hurt more than five times in one cell; returns its days.
+  std::vector<Row> expect_at_most_five_of_a_kind_in_a_cell() const {
+    const fs::path out = learned();
+    const RemovedIfPassed cleanup{out};
+    EXPECT_LE(most_of_a_kind_in_a_cell(out), 5);
+    return read_csv(out / "days.csv");
+  }
+
  private:
   fs::path run_seed(const std::string& name, const std::string& args) const {
     const std::string seed = std::to_string(GetParam());
@@ -408,27 +434,17 @@ TEST(RealMapDepth, NobodyThereRaisesNoDepthEvent) {
 }
 
 // The office week over its own seed and three others: each meets what docs/experiments.md claims.
-class OfficeWeek : public ::testing::TestWithParam<int> {
+class OfficeWeek : public WeekAgainstBaseline {
  protected:
-  fs::path learned() const { return run_seed("office", ""); }
-  fs::path baseline() const { return run_seed("office_baseline", "--set conditioning.enabled=false"); }
-
- private:
-  fs::path run_seed(const std::string& name, const std::string& args) const {
-    const std::string seed = std::to_string(GetParam());
-    return run("office_week.yaml", name + "_seed" + seed, "--seed " + seed + " " + args);
-  }
+  std::string scenario() const override { return "office_week.yaml"; }
 };
 
 // The lunch crowd, the arrival and the box are learned by the hour: Friday has at most 30 % of Monday's
 // bumps; without conditioning they are met every day, Friday at least 70 % of Monday.
 TEST_P(OfficeWeek, BumpsFallOnlyWithConditioning) {
-  const fs::path out = learned();
-  const fs::path base_out = baseline();
-  const RemovedIfPassed cleanup{out};
-  const RemovedIfPassed cleanup_baseline{base_out};
-  const auto days = read_csv(out / "days.csv");
-  const auto base = read_csv(base_out / "days.csv");
+  const BothWeeks weeks = both_weeks();
+  const std::vector<Row>& days = weeks.days;
+  const std::vector<Row>& base = weeks.base;
   ASSERT_EQ(days.size(), 5u);
   ASSERT_EQ(base.size(), 5u);
   const int monday = std::stoi(days.front().at("bumps"));
@@ -502,22 +518,11 @@ TEST_P(OfficeWeek, TuesdayBoxFadesWhenAbsent) {
 // Real worlds (docs/experiments.md): bumps and wheel drops fall from Monday to Friday and stay below the
 // memoryless week's on Tuesday to Friday.
 TEST_P(OfficeWeek, HurtFallsBelowTheMemorylessWeek) {
-  const fs::path out = learned();
-  const fs::path base_out = baseline();
-  const RemovedIfPassed cleanup{out};
-  const RemovedIfPassed cleanup_baseline{base_out};
-  const auto days = read_csv(out / "days.csv");
-  const auto base = read_csv(base_out / "days.csv");
-  expect_falls_below_baseline(days, base, "bumps");
-  expect_falls_below_baseline(days, base, "dangers");
+  expect_hurt_falls_below_baseline({"bumps", "dangers"});
 }
 
 // No errand of the office week meets one hurt more than five times in one cell.
-TEST_P(OfficeWeek, NoErrandHurtMoreThanFiveTimesInOneCell) {
-  const fs::path out = learned();
-  const RemovedIfPassed cleanup{out};
-  EXPECT_LE(most_of_a_kind_in_a_cell(out), 5);
-}
+TEST_P(OfficeWeek, NoErrandHurtMoreThanFiveTimesInOneCell) { expect_at_most_five_of_a_kind_in_a_cell(); }
 
 // Real worlds (docs/experiments.md): gdc_week, a week on a real floor mapped by laser SLAM.
 class GdcWeek : public WeekAgainstBaseline {
@@ -527,23 +532,12 @@ class GdcWeek : public WeekAgainstBaseline {
 
 // Bumps and wheel drops fall from Monday to Friday and stay below the memoryless week's on Tuesday to
 // Friday.
-TEST_P(GdcWeek, HurtFallsBelowTheMemorylessWeek) {
-  const fs::path out = learned();
-  const fs::path base_out = baseline();
-  const RemovedIfPassed cleanup{out};
-  const RemovedIfPassed cleanup_baseline{base_out};
-  const auto days = read_csv(out / "days.csv");
-  const auto base = read_csv(base_out / "days.csv");
-  expect_falls_below_baseline(days, base, "bumps");
-  expect_falls_below_baseline(days, base, "dangers");
-}
+TEST_P(GdcWeek, HurtFallsBelowTheMemorylessWeek) { expect_hurt_falls_below_baseline({"bumps", "dangers"}); }
 
 // No errand meets one hurt more than five times in one cell, and every errand is done.
 TEST_P(GdcWeek, NoErrandHurtMoreThanFiveTimesInOneCell) {
-  const fs::path out = learned();
-  const RemovedIfPassed cleanup{out};
-  EXPECT_LE(most_of_a_kind_in_a_cell(out), 5);
-  for (const Row& day : read_csv(out / "days.csv")) EXPECT_EQ(day.at("errands_ok"), day.at("errands"));
+  for (const Row& day : expect_at_most_five_of_a_kind_in_a_cell())
+    EXPECT_EQ(day.at("errands_ok"), day.at("errands")) << day.at("weekday");
 }
 
 INSTANTIATE_TEST_SUITE_P(Seeds, GdcWeek, ::testing::Values(11, 1, 4),
@@ -557,16 +551,11 @@ class NoisyFlat : public WeekAgainstBaseline {
   }
 };
 
-// Bumps fall from Monday to Friday and stay below the memoryless week's on Tuesday to Friday; no errand
-// meets one hurt more than five times in one cell.
-TEST_P(NoisyFlat, BumpsFallBelowTheMemorylessWeek) {
-  const fs::path out = learned();
-  const fs::path base_out = baseline();
-  const RemovedIfPassed cleanup{out};
-  const RemovedIfPassed cleanup_baseline{base_out};
-  expect_falls_below_baseline(read_csv(out / "days.csv"), read_csv(base_out / "days.csv"), "bumps");
-  EXPECT_LE(most_of_a_kind_in_a_cell(out), 5);
-}
+// Bumps fall from Monday to Friday and stay below the memoryless week's on Tuesday to Friday.
+TEST_P(NoisyFlat, BumpsFallBelowTheMemorylessWeek) { expect_hurt_falls_below_baseline({"bumps"}); }
+
+// No errand meets one hurt more than five times in one cell.
+TEST_P(NoisyFlat, NoErrandHurtMoreThanFiveTimesInOneCell) { expect_at_most_five_of_a_kind_in_a_cell(); }
 
 INSTANTIATE_TEST_SUITE_P(Seeds, NoisyFlat, ::testing::Values(1, 2, 3, 4),
                          [](const auto& param_info) { return "seed" + std::to_string(param_info.param); });
