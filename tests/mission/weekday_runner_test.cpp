@@ -334,6 +334,16 @@ TEST(WeekdayRunner, DepthEventsOnARealMapOnlyNearPeopleOrBoxes) {
   EXPECT_EQ(day.unexplained, 0);
 }
 
+// The office week's Monday and Tuesday, on the depot's map: its "something approaches me" events come only
+// where a person or the delivery box is within reach.
+TEST(WeekdayRunner, DepthEventsOnTheDepotOnlyNearPeopleOrBoxes) {
+  RunConfig config = scenario::load_scenario(kScenarios / "office_week.yaml").run;
+  config.days = 2;
+  const DepthDay days = witness_day(config);
+  EXPECT_GT(days.depth_events, 0);
+  EXPECT_EQ(days.unexplained, 0);
+}
+
 // gdc_week's Tuesday with nobody and nothing in the world but the map.
 RunConfig gdc_tuesday_empty(bool ignore_mapped) {
   RunConfig config = gdc_tuesday();
