@@ -55,11 +55,13 @@ struct WeekdayRunner::Impl {
     record.day = calendar.at(nav.time()).day;
     record.place = place;
     record.start = nav.time();
+    // What was bumped into on earlier trips may have gone; forgotten first, so that the shortest way is the
+    // static map's.
+    nav.clear_temporary_obstacles();
     record.shortest = nav.shortest(nav.simulation().pose(), goal) +
                       (and_back ? nav.shortest(goal, config.missions.dock) : 0.0);
     const DayStats before = today;  // the trip's counts are what it adds
     const double deadline = nav.time() + config.missions.errand_timeout;
-    nav.clear_temporary_obstacles();  // what was bumped into on earlier trips may have gone
     nav.begin_trip();
     DriveOutcome outcome = nav.drive_to(goal, deadline);
     if (outcome == DriveOutcome::kArrived && !trigger.empty()) nav.simulation().world().fire_trigger(trigger);

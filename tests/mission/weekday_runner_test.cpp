@@ -238,6 +238,21 @@ TEST(WeekdayRunner, GivesUpATripHurtRepeatedly) {
   }
 }
 
+// An errand's shortest way is the static map's, whatever the errand before it bumped into: in experiment 1
+// with bump marks of 0.3 m, the way back after trial 2's bump is as short as the way back after trial 1's.
+TEST(WeekdayRunner, ShortestIgnoresAnEarlierTripsBumpMarks) {
+  scenario::Scenario s = scenario::load_scenario(kScenarios / "experiment1.yaml");
+  s.run.conditioning_enabled = false;
+  s.run.planner.bump_radius = 0.3;
+  WeekdayRunner runner(s.run);
+  Recorder recorder;
+  runner.set_observer(&recorder);
+  ASSERT_EQ(runner.run(), RunStatus::kDone);
+  ASSERT_EQ(recorder.errands.size(), 5u);
+  ASSERT_GE(recorder.errands[2].bumps, 1);  // trial 2 meets the foot
+  EXPECT_NEAR(recorder.errands[3].shortest, recorder.errands[1].shortest, 0.15);
+}
+
 // The most events of one kind placed in one conditioning cell.
 int most_in_one_cell(const std::vector<PlacedEvent>& events) {
   std::map<std::pair<EventType, std::pair<int, int>>, int> count;
