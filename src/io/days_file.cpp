@@ -46,6 +46,16 @@ class RowReader {
     return *value;
   }
 
+  template <typename T>
+  T count_in(std::size_t column, T min, T max) const {
+    const std::optional<T> value = parse_number<T>(cells_[column]);
+    if (!value || *value < min || *value > max) {
+      fail(std::string(name(column)) + " must be a whole number from " + std::to_string(min) + " to " +
+           std::to_string(max) + ", not '" + std::string(cells_[column]) + "'");
+    }
+    return *value;
+  }
+
   double amount(std::size_t column) const {
     const std::optional<double> value = parse_number<double>(cells_[column]);
     if (!value || !std::isfinite(*value) || *value < 0.0) {
@@ -107,7 +117,7 @@ std::vector<DayRecord> parse_days(std::string_view text, const std::string& sour
     }
     const RowReader row(cells, source, lines.number());
     DayRecord& d = days.emplace_back();
-    d.day = row.count<std::int64_t>(0, 1) - 1;
+    d.day = row.count_in<std::int64_t>(0, 1, kMaxDayNumber) - 1;
     d.weekday = row.weekday(1);
     d.errands = row.count<int>(2);
     d.errands_ok = row.count<int>(3);

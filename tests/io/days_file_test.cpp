@@ -110,13 +110,22 @@ TEST(DaysFile, BadInputNamesTheFileAndLine) {
   EXPECT_EQ(error_of(header + "1,Sun,6,5,7,1,3,312.125,2,1,87.5,1.0625,40,12,4\n"),
             "base/days.csv:2: the weekday must be Mon..Fri");
   EXPECT_EQ(error_of(header + "0,Mon,6,5,7,1,3,312.125,2,1,87.5,1.0625,40,12,4\n"),
-            "base/days.csv:2: day must be a whole number of at least 1, not '0'");
+            "base/days.csv:2: day must be a whole number from 1 to 200000, not '0'");
   EXPECT_EQ(error_of(header + "1,Mon,6,5,-7,1,3,312.125,2,1,87.5,1.0625,40,12,4\n"),
             "base/days.csv:2: bumps must be a whole number of at least 0, not '-7'");
   EXPECT_EQ(error_of(header + "1,Mon,6,5,7,1,3,far,2,1,87.5,1.0625,40,12,4\n"),
             "base/days.csv:2: distance_m must be a number of at least 0, not 'far'");
   EXPECT_EQ(error_of(header + "1,Mon,6,5,7,1,3,312.125,2,1,nan,1.0625,40,12,4\n"),
             "base/days.csv:2: mean_errand_s must be a number of at least 0, not 'nan'");
+}
+
+// A day number beyond the longest run a scenario allows is refused, with its file and line: drawn, it would
+// take a picture of a billion days.
+TEST(DaysFile, DayBeyondTheLongestRunIsRefused) {
+  const std::string header(kDaysHeader);
+  EXPECT_EQ(error_of(header + "1000000000,Mon,6,5,7,1,3,312.125,2,1,87.5,1.0625,40,12,4\n"),
+            "base/days.csv:2: day must be a whole number from 1 to 200000, not '1000000000'");
+  EXPECT_EQ(error_of(header + "200000,Mon,6,5,7,1,3,312.125,2,1,87.5,1.0625,40,12,4\n"), "");
 }
 
 // A missing file is bad input too, named.

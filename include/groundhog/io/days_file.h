@@ -32,6 +32,10 @@ struct DayRecord {
   std::int64_t off_grid_events = 0;  ///< events placed outside the conditioning grid
 };
 
+/// The largest day number of a days.csv row: the last of the longest run a scenario allows (run.start.day
+/// and run.days each at most mission::kMaxDays). A larger one is refused, not drawn over a billion days.
+inline constexpr std::int64_t kMaxDayNumber = 200'000;
+
 /// The first line of days.csv, its column names, with the newline.
 inline constexpr std::string_view kDaysHeader =
     "day,weekday,errands,errands_ok,bumps,dangers,approaches,distance_m,approached,timeouts,mean_errand_s,"
