@@ -1,6 +1,9 @@
 #include <algorithm>
 #include <cassert>
+#include <charconv>
 #include <numeric>
+#include <string>
+#include <vector>
 
 #include <groundhog/conditioning/memory.h>
 
@@ -65,15 +68,20 @@ std::vector<std::pair<CellIndex, const CellState*>> Memory::sorted_cells(int lay
 
 namespace {
 
-std::string describe(const Grid& g) {
-  const auto number = [](double x) {
-    std::string text = std::to_string(x);
-    text.erase(text.find_last_not_of('0') + 1);
-    if (text.back() == '.') text.pop_back();
-    return text;
-  };
-  return std::to_string(g.cols()) + " x " + std::to_string(g.rows()) + " cells from (" +
-         number(g.origin().x()) + ", " + number(g.origin().y()) + "), " + number(g.cell_size()) + " m";
+// The shortest text that reads back as the same double: two values that differ never print the same.
+std::string exact(double x) {
+  char text[32];
+  const auto result = std::to_chars(text, text + sizeof text, x);
+  return std::string(text, result.ptr);
+}
+
+std::string point(const Eigen::Vector2d& p) {
+  std::string text = "(";
+  text += exact(p.x());
+  text += ", ";
+  text += exact(p.y());
+  text += ')';
+  return text;
 }
 
 const char* keying_name(LayerKeying keying) {
@@ -83,9 +91,26 @@ const char* keying_name(LayerKeying keying) {
 }  // namespace
 
 std::string find_mismatch(const Memory& memory, const Grid& grid, std::optional<LayerKeying> keying) {
-  if (!(memory.grid() == grid))
-    return "the memory's grid (" + describe(memory.grid()) + ") is not the scenario's (" + describe(grid) +
-           ")";
+  const Grid& m = memory.grid();
+  // Each property that differs, by name.
+  std::vector<std::string> differences;
+  if (m.cols() != grid.cols() || m.rows() != grid.rows()) {
+    differences.push_back("is " + std::to_string(m.cols()) + " x " + std::to_string(m.rows()) +
+                          " cells, the scenario's " + std::to_string(grid.cols()) + " x " +
+                          std::to_string(grid.rows()));
+  }
+  if (m.origin() != grid.origin())
+    differences.push_back("has its origin at " + point(m.origin()) + ", the scenario's at " +
+                          point(grid.origin()));
+  if (m.cell_size() != grid.cell_size()) {
+    differences.push_back("has cells of " + exact(m.cell_size()) + " m, the scenario's of " +
+                          exact(grid.cell_size()) + " m");
+  }
+  if (!differences.empty()) {
+    std::string message = "the memory's grid " + differences[0];
+    for (std::size_t i = 1; i < differences.size(); ++i) message += "; it " + differences[i];
+    return message;
+  }
   if (keying && memory.keying() != *keying) {
     return std::string("the memory's keying (") + keying_name(memory.keying()) + ") is not the scenario's (" +
            keying_name(*keying) + ")";

@@ -64,16 +64,27 @@ TEST(CellState, CountsEntriesByType) {
   EXPECT_EQ(state.entries().size(), 3u);
 }
 
+// A grid that differs only in its origin or its cell size, by less than six decimals show, is named for that,
+// with numbers that differ; several differences are each named.
+TEST(Memory, MismatchNamesWhatDiffers) {
+  const Memory memory(Grid({0.0, 0.0}, 0.4, 12, 8), LayerKeying::kHourOfDay);
+  EXPECT_EQ(find_mismatch(memory, Grid({1e-7, 0.0}, 0.4, 12, 8), std::nullopt),
+            "the memory's grid has its origin at (0, 0), the scenario's at (1e-07, 0)");
+  EXPECT_EQ(find_mismatch(memory, Grid({0.0, 0.0}, 0.4000001, 12, 8), std::nullopt),
+            "the memory's grid has cells of 0.4 m, the scenario's of 0.4000001 m");
+  EXPECT_EQ(find_mismatch(memory, Grid({0.0, 0.5}, 0.5, 12, 8), std::nullopt),
+            "the memory's grid has its origin at (0, 0), the scenario's at (0, 0.5); it has cells of 0.4 m, "
+            "the scenario's of 0.5 m");
+}
+
 // A memory fits a grid that is the same in origin, cell size and extent, and, when asked, the same keying.
 TEST(Memory, FitsOnlyItsOwnGridAndKeying) {
   const Grid grid({0.0, 0.0}, 0.4, 10, 10);
   const Memory memory(grid, LayerKeying::kHourOfDay);
   EXPECT_EQ(find_mismatch(memory, grid, LayerKeying::kHourOfDay), "");
   EXPECT_EQ(find_mismatch(memory, grid, std::nullopt), "");
-  EXPECT_EQ(
-      find_mismatch(memory, Grid({0.0, 0.0}, 0.4, 12, 10), std::nullopt),
-      "the memory's grid (10 x 10 cells from (0, 0), 0.4 m) is not the scenario's (12 x 10 cells from (0, "
-      "0), 0.4 m)");
+  EXPECT_EQ(find_mismatch(memory, Grid({0.0, 0.0}, 0.4, 12, 10), std::nullopt),
+            "the memory's grid is 10 x 10 cells, the scenario's 12 x 10");
   EXPECT_NE(find_mismatch(memory, Grid({-0.4, 0.0}, 0.4, 10, 10), std::nullopt), "");
   EXPECT_EQ(find_mismatch(memory, grid, LayerKeying::kWeekdayHour),
             "the memory's keying (hour_of_day) is not the scenario's (weekday_hour)");
