@@ -1,6 +1,10 @@
+#include <charconv>
 #include <chrono>
+#include <cstdint>
 #include <cstdio>
 #include <exception>
+#include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -40,6 +44,14 @@ int validate_scenarios(const std::vector<std::string>& files) {
   return bad == 0 ? 0 : kExitBadInput;
 }
 
+// A seed: a whole number that fits 64 bits, with no sign (a negative one would wrap round to a huge one).
+std::optional<std::uint64_t> parse_seed(const std::string& text) {
+  std::uint64_t seed = 0;
+  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), seed);
+  if (text.empty() || error != std::errc() || end != text.data() + text.size()) return std::nullopt;
+  return seed;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -53,7 +65,8 @@ int main(int argc, char** argv) {
   run->add_option("--out", run_options.out, "Output folder (default out/<scenario name>)");
   run->add_option("--days", run_options.days, "Simulated weekdays (overrides run.days)")
       ->check(CLI::Range(1, 100000));
-  run->add_option("--seed", run_options.seed, "Seed of every random generator (overrides seed)");
+  std::string seed;
+  run->add_option("--seed", seed, "Seed of every random generator (overrides seed)");
   run->add_option("--memory-in", run_options.memory_in, "Continue from a saved memory");
   run->add_option("--memory-out", run_options.memory_out, "Also save the learned memory here");
   run->add_option("--set", run_options.set, "Override a scenario key: KEY=VALUE, KEY a dotted path");
@@ -87,6 +100,13 @@ int main(int argc, char** argv) {
   }
 
   try {
+    if (*run && !seed.empty()) {
+      run_options.seed = parse_seed(seed);
+      if (!run_options.seed) {
+        throw groundhog::InputError("--seed " + seed + ": must be a whole number from 0 to " +
+                                    std::to_string(std::numeric_limits<std::uint64_t>::max()));
+      }
+    }
     if (*run) return groundhog::app::run_scenario(run_options);
     if (*validate) return validate_scenarios(validate_files);
     if (*render) return groundhog::app::render_memory(render_options);
