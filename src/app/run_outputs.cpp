@@ -124,6 +124,7 @@ void RunOutputs::on_update(const conditioning::Update& u) {
   if (u.sensed) row_ += clock_text(u.sensed->second_of_day, 3);
   row_ += '\n';
   updates_.write(row_);
+  ++unfinished_.updates;
 }
 
 void RunOutputs::on_event(const mission::PlacedEvent& e) {
@@ -140,6 +141,22 @@ void RunOutputs::on_event(const mission::PlacedEvent& e) {
     row_ += ',';
   row_ += '\n';
   events_.write(row_);
+  switch (e.event.type) {
+    case conditioning::EventType::kHitLeft:
+    case conditioning::EventType::kHitFront:
+    case conditioning::EventType::kHitRight:
+      ++unfinished_.bumps;
+      break;
+    case conditioning::EventType::kDanger:
+      ++unfinished_.dangers;
+      break;
+    case conditioning::EventType::kApproach:
+      ++unfinished_.approaches;
+      break;
+    case conditioning::EventType::kApproached:
+      ++unfinished_.approached;
+      break;
+  }
 }
 
 void RunOutputs::on_errand(const mission::ErrandRecord& r) {
@@ -152,14 +169,46 @@ void RunOutputs::on_errand(const mission::ErrandRecord& r) {
           fixed(r.distance, 3) + ',' + fixed(r.shortest, 3) + ',' + std::to_string(r.bumps) + ',' +
           std::to_string(r.replans) + '\n';
   errands_.write(row_);
+  ++unfinished_.errands;
+  if (r.status == mission::ErrandStatus::kDone)
+    ++unfinished_.errands_ok;
+  else
+    ++unfinished_.timeouts;
 }
 
-void RunOutputs::on_day_end(const mission::DayStats& d) { days_.write(io::format_day(day_record(d))); }
+void RunOutputs::on_day_end(const mission::DayStats& d) {
+  days_.write(io::format_day(day_record(d)));
+  unfinished_ = mission::DayStats{};
+}
+
+void RunOutputs::on_progress(double /*t*/, const mission::DayStats& today) {
+  unfinished_.distance = today.distance;
+  unfinished_.replans = today.replans;
+  unfinished_.off_grid_events = today.off_grid_events;
+}
+
+mission::DayStats RunOutputs::totals(const mission::WeekdayRunner& runner, bool interrupted) const {
+  mission::DayStats t = runner.totals();
+  if (!interrupted) return t;
+  const mission::DayStats& u = unfinished_;
+  t.errands += u.errands;
+  t.errands_ok += u.errands_ok;
+  t.timeouts += u.timeouts;
+  t.bumps += u.bumps;
+  t.dangers += u.dangers;
+  t.approaches += u.approaches;
+  t.approached += u.approached;
+  t.distance += u.distance;
+  t.replans += u.replans;
+  t.updates += u.updates;
+  t.off_grid_events += u.off_grid_events;
+  return t;
+}
 
 void RunOutputs::commit(const mission::WeekdayRunner& runner, bool interrupted, double wall_time,
                         double picture_time) {
   const scenario::Scenario& s = scenario_;
-  const mission::DayStats& t = runner.totals();
+  const mission::DayStats t = totals(runner, interrupted);
   nlohmann::ordered_json j;
   j["scenario"] = s.name;
   j["scenario_file"] = s.file.string();
@@ -206,7 +255,9 @@ void RunOutputs::commit(const mission::WeekdayRunner& runner, bool interrupted, 
   j["picture_time_s"] = picture_time;
   j["sim_time_s"] = runner.time() - s.run.start();
   io::write_file_atomically(folder_ / "resolved_scenario.yaml", s.resolved);
-  io::write_file_atomically(folder_ / "summary.json", j.dump(2) + "\n");
+  // A path or name that is not UTF-8 is written with U+FFFD for its bad bytes: JSON must be UTF-8.
+  io::write_file_atomically(folder_ / "summary.json",
+                            j.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n");
   io::save_memory(runner.memory(), folder_ / "memory.txt");
   updates_.commit();
   events_.commit();

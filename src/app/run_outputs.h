@@ -23,6 +23,11 @@ class RunOutputs : public mission::RunObserver {
   void on_event(const mission::PlacedEvent& e) override;
   void on_errand(const mission::ErrandRecord& record) override;
   void on_day_end(const mission::DayStats& day) override;
+  void on_progress(double t, const mission::DayStats& today) override;
+
+  /// The run's totals: the days completed, and after an interrupt also the day cut short, as far as the files
+  /// have it (its errands, updates and events are the rows written; distance and replans as last reported).
+  mission::DayStats totals(const mission::WeekdayRunner& runner, bool interrupted) const;
 
   /// Writes summary.json and memory.txt, and commits every file. Times are wall seconds.
   void commit(const mission::WeekdayRunner& runner, bool interrupted, double wall_time, double picture_time);
@@ -34,7 +39,8 @@ class RunOutputs : public mission::RunObserver {
   io::AtomicFileWriter events_;
   io::AtomicFileWriter errands_;
   io::AtomicFileWriter days_;
-  std::string row_;  // reused
+  mission::DayStats unfinished_;  // the day under way, counted from what was written of it
+  std::string row_;               // reused
 };
 
 /// The version of what a run writes: raised on every change of an output's columns, statuses or formats that
