@@ -1,4 +1,5 @@
 find_package(GTest REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
 include(GoogleTest)
 
 # Scratch files go into this build tree, not a shared /tmp: test runs of other trees cannot collide.
@@ -94,8 +95,9 @@ gtest_discover_tests(regression_test DISCOVERY_TIMEOUT 60
 # Reliability: repeatable runs, crash-safe saving, bad input through the binary, the fuzz corpora.
 groundhog_test(reliability_test
   SOURCES reliability/determinism_test.cpp reliability/crash_safety_test.cpp reliability/bad_input_test.cpp
+          reliability/run_folder_test.cpp
           reliability/fuzz_regression_test.cpp reliability/groundhog_process.cpp fuzz/fuzz_entries.cpp
-  DEPS groundhog::mission groundhog::scenario groundhog::io
+  DEPS groundhog::mission groundhog::scenario groundhog::io nlohmann_json::nlohmann_json
   LABELS reliability)
 target_compile_definitions(reliability_test PRIVATE GROUNDHOG_BINARY="$<TARGET_FILE:groundhog>")
 add_dependencies(reliability_test groundhog)

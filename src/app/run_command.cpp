@@ -5,6 +5,8 @@
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
+#include <signal.h>
+#include <stdexcept>
 #include <unistd.h>
 
 #include <groundhog/core/input_error.h>
@@ -14,15 +16,67 @@
 #include <groundhog/scenario/scenario.h>
 
 #include "map_report.h"
+#include "run_folder.h"
 #include "run_outputs.h"
 #include "run_pictures.h"
 
 namespace groundhog::app {
 namespace {
 
-std::atomic<bool> g_stop{false};
+static_assert(io::kMaxDayNumber == 2 * std::int64_t{mission::kMaxDays}, "a baseline's days reach no further");
 
-extern "C" void on_interrupt(int) { g_stop.store(true); }
+std::atomic<bool> g_stop{false};
+std::atomic<int> g_signals{0};
+
+extern "C" void on_signal(int) {
+  g_stop.store(true);
+  g_signals.fetch_add(1);
+}
+
+// The signals that end a process by default, bar SIGKILL, SIGSTOP and those of a crash: each asks the run to
+// stop and save what it has, so that no temporary file is left. (SIGPROF is left to profilers.)
+constexpr int kStopSignals[] = {SIGINT,  SIGTERM, SIGHUP,    SIGQUIT, SIGUSR1,
+                                SIGUSR2, SIGALRM, SIGVTALRM, SIGXCPU};
+// A closed pipe or a file-size limit then fails the write that met it, which cleans up, instead of killing.
+constexpr int kIgnoredSignals[] = {SIGPIPE, SIGXFSZ};
+
+// Catches the signals from the first file written to the last byte, and puts the old handlers back.
+class SignalGuard {
+ public:
+  SignalGuard() {
+    g_stop.store(false);
+    g_signals.store(0);
+    struct sigaction action {};
+    action.sa_handler = on_signal;
+    sigemptyset(&action.sa_mask);
+    action.sa_flags = SA_RESTART;
+    struct sigaction ignore {};
+    ignore.sa_handler = SIG_IGN;
+    sigemptyset(&ignore.sa_mask);
+    std::size_t i = 0;
+    for (int signal : kStopSignals) ::sigaction(signal, &action, &old_[i++]);
+    for (int signal : kIgnoredSignals) ::sigaction(signal, &ignore, &old_[i++]);
+  }
+  ~SignalGuard() {
+    std::size_t i = 0;
+    for (int signal : kStopSignals) ::sigaction(signal, &old_[i++], nullptr);
+    for (int signal : kIgnoredSignals) ::sigaction(signal, &old_[i++], nullptr);
+  }
+  SignalGuard(const SignalGuard&) = delete;
+  SignalGuard& operator=(const SignalGuard&) = delete;
+
+ private:
+  struct sigaction old_[std::size(kStopSignals) + std::size(kIgnoredSignals)]{};
+};
+
+// A second signal while saving means stop now: nothing of this run is published (the staging folder goes as
+// the stack unwinds).
+void abandon_if_asked_again(const std::filesystem::path& folder) {
+  if (g_signals.load() >= 2) {
+    throw std::runtime_error("interrupted again while saving: nothing of this run was published; " +
+                             folder.string() + " keeps what it held");
+  }
+}
 
 using Clock = std::chrono::steady_clock;
 
@@ -90,38 +144,37 @@ int run_scenario(const RunOptions& options) {
 
   std::vector<io::DayRecord> baseline;
   if (!options.baseline.empty()) baseline = io::load_days(options.baseline);
-  if (!options.memory_out.empty()) {
-    const std::filesystem::path parent = std::filesystem::path(options.memory_out).parent_path();
-    if (!parent.empty() && !std::filesystem::is_directory(parent)) {
-      throw InputError("--memory-out " + options.memory_out + ": the folder " + parent.string() +
-                       " does not exist");
-    }
-  }
+  if (!options.memory_out.empty()) check_writable_file("--memory-out", options.memory_out);
   const std::filesystem::path folder =
       options.out.empty() ? std::filesystem::path("out") / s.name : std::filesystem::path(options.out);
-  std::filesystem::create_directories(folder);
-  RunOutputs outputs(folder, s);
+  RunFolder::check(folder);
+
+  // Nothing is written before this point.
+  const SignalGuard signals;
+  RunFolder run_folder(folder);
+  if (!options.memory_out.empty()) remove_stale_temporaries(options.memory_out);
+  RunOutputs outputs(run_folder.staging(), s);
   Progress progress(s, !options.quiet && ::isatty(STDERR_FILENO) != 0);
   mission::WeekdayRunner runner(s.run, std::move(memory));
-  RunPictures pictures(folder, s, runner);
+  RunPictures pictures(run_folder.staging(), s, runner);
   mission::ObserverList observers({&outputs, &progress, &pictures});
   runner.set_observer(&observers);
 
-  g_stop.store(false);
-  std::signal(SIGINT, on_interrupt);
-  std::signal(SIGTERM, on_interrupt);
   const mission::RunStatus status = runner.run(&g_stop);
-  std::signal(SIGINT, SIG_DFL);
-  std::signal(SIGTERM, SIG_DFL);
   progress.finish();
 
   const bool interrupted = status == mission::RunStatus::kInterrupted;
   pictures.finish(runner.days(), baseline);
+  abandon_if_asked_again(folder);
   const double wall = seconds_since(started);
   outputs.commit(runner, interrupted, wall, pictures.seconds());
+  abandon_if_asked_again(folder);
+  run_folder.publish();
   if (!options.memory_out.empty()) io::save_memory(runner.memory(), options.memory_out);
+  // A signal after the last simulated second: the outputs are the whole run's, but the run was asked to stop.
+  const bool stopped = interrupted || g_signals.load() > 0;
 
-  const mission::DayStats& t = runner.totals();
+  const mission::DayStats t = outputs.totals(runner, interrupted);
   if (!options.quiet) {
     std::printf("%s: %zu weekday%s%s, %d/%d errands done, %d bumps, %d dangers, %zu cells remembered\n",
                 s.name.c_str(), runner.days().size(), runner.days().size() == 1 ? "" : "s",
@@ -130,7 +183,9 @@ int run_scenario(const RunOptions& options) {
     std::printf("outputs in %s (%.2f s, of which pictures %.2f s)\n", folder.string().c_str(), wall,
                 pictures.seconds());
   }
-  return interrupted ? 1 : 0;
+  if (stopped && !interrupted)
+    std::fprintf(stderr, "groundhog: a signal came while saving; the outputs hold the whole run\n");
+  return stopped ? 1 : 0;
 }
 
 }  // namespace groundhog::app

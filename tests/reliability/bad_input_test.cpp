@@ -145,5 +145,96 @@ TEST(BadInput, BadMemoryToRenderExitsTwoAndWritesNothing) {
   }
 }
 
+// ---------------------------------------------------------------------------------------------------------
+// Destinations and options checked before the run: exit 2, the option named, nothing written.
+
+std::vector<std::string> experiment1_run(const fs::path& out, std::vector<std::string> extra) {
+  std::vector<std::string> args = {"run", scenario_path("experiment1.yaml").string(), "--quiet", "--out",
+                                   out.string()};
+  args.insert(args.end(), extra.begin(), extra.end());
+  return args;
+}
+
+// --memory-out naming a folder.
+TEST(BadInput, MemoryOutThatIsAFolderIsRefusedBeforeTheRun) {
+  const fs::path dir = scratch("memory_out_folder");
+  fs::create_directory(dir / "memory.txt");
+  const Result r =
+      run_groundhog(experiment1_run(dir / "out", {"--memory-out", (dir / "memory.txt").string()}));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.err, "groundhog: error: --memory-out " + (dir / "memory.txt").string() +
+                       ": is a folder, not a file\n");
+  EXPECT_FALSE(fs::exists(dir / "out"));
+}
+
+// --memory-out in a place where no file can be created (/proc takes none, whoever asks).
+TEST(BadInput, MemoryOutInAReadOnlyPlaceIsRefusedBeforeTheRun) {
+  const fs::path dir = scratch("memory_out_read_only");
+  const Result r =
+      run_groundhog(experiment1_run(dir / "out", {"--memory-out", "/proc/groundhog_memory.txt"}));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_THAT(
+      r.err, HasSubstr("groundhog: error: --memory-out /proc/groundhog_memory.txt: cannot write in /proc: "));
+  EXPECT_FALSE(fs::exists(dir / "out"));
+}
+
+// --out naming a file: the file is left alone.
+TEST(BadInput, OutThatIsAFileIsRefused) {
+  const fs::path dir = scratch("out_file");
+  std::ofstream(dir / "notes.txt") << "mine";
+  const Result r = run_groundhog(experiment1_run(dir / "notes.txt", {}));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.err, "groundhog: error: --out " + (dir / "notes.txt").string() + ": is a file, not a folder\n");
+  EXPECT_EQ(slurp(dir / "notes.txt"), "mine");
+}
+
+// --out under a file.
+TEST(BadInput, OutUnderAFileIsRefused) {
+  const fs::path dir = scratch("out_under_file");
+  std::ofstream(dir / "notes.txt") << "mine";
+  const Result r = run_groundhog(experiment1_run(dir / "notes.txt" / "out", {}));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.err, "groundhog: error: --out " + (dir / "notes.txt" / "out").string() + ": " +
+                       (dir / "notes.txt").string() + " is a file, not a folder\n");
+  EXPECT_EQ(slurp(dir / "notes.txt"), "mine");
+}
+
+// A negative --seed is refused, not wrapped round to a huge one.
+TEST(BadInput, NegativeSeedIsRefused) {
+  const fs::path dir = scratch("seed");
+  const Result r = run_groundhog(experiment1_run(dir / "out", {"--seed", "-1"}));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.err, "groundhog: error: --seed -1: must be a whole number from 0 to 18446744073709551615\n");
+  EXPECT_FALSE(fs::exists(dir / "out"));
+}
+
+// A --baseline whose day number no run can reach is refused at once, with its file and line.
+TEST(BadInput, BaselineDayBeyondAnyRunIsRefused) {
+  const fs::path dir = scratch("baseline");
+  const Result good = run_groundhog(experiment1_run(dir / "base", {}));
+  ASSERT_EQ(good.code, 0) << good.err;
+  std::string days = slurp(dir / "base" / "days.csv");
+  days.replace(days.find("\n1,") + 1, 1, "1000000000");
+  std::ofstream(dir / "days.csv") << days;
+  const Result r = run_groundhog(experiment1_run(dir / "out", {"--baseline", (dir / "days.csv").string()}));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_THAT(r.err, HasSubstr("groundhog: error: " + (dir / "days.csv").string() + ":2: day "));
+  EXPECT_FALSE(fs::exists(dir / "out"));
+}
+
+// A --memory-in whose grid differs from the scenario's only in its origin, by less than a micrometre: the
+// message says it is the origin, with numbers that differ.
+TEST(BadInput, MemoryInGridMismatchNamesWhatDiffers) {
+  const fs::path dir = scratch("grid_mismatch");
+  Result r = run_groundhog(experiment1_run(dir / "first", {"--memory-out", (dir / "memory.txt").string()}));
+  ASSERT_EQ(r.code, 0) << r.err;
+  r = run_groundhog(experiment1_run(dir / "out", {"--memory-in", (dir / "memory.txt").string(), "--set",
+                                                  "conditioning.grid.origin=[0.0000001, 0.0]"}));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.err, "groundhog: error: " + (dir / "memory.txt").string() +
+                       ": the memory's grid has its origin at (0, 0), the scenario's at (1e-07, 0)\n");
+  EXPECT_FALSE(fs::exists(dir / "out"));
+}
+
 }  // namespace
 }  // namespace groundhog::reliability

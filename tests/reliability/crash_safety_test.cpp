@@ -62,10 +62,12 @@ void expect_absent_or_whole(const fs::path& file, const std::string& whole) {
   EXPECT_EQ(slurp(file), whole) << file << " is there but not whole";
 }
 
-// Waits until the run has begun its final saves (the summary's temporary file or the summary itself is in
-// its folder), it has ended, or `longest` has passed.
+// Waits until the run has begun its final saves (the summary's temporary file is in its staging folder, or
+// the summary is in its folder), it has ended, or `longest` has passed.
 void wait_for_saves(const fs::path& out, pid_t pid, Clock::duration longest) {
-  const fs::path temporary = out / ("summary.json.tmp." + std::to_string(pid));
+  const fs::path staging =
+      out.parent_path() / ("." + out.filename().string() + ".staging." + std::to_string(pid));
+  const fs::path temporary = staging / ("summary.json.tmp." + std::to_string(pid));
   const fs::path summary = out / "summary.json";
   const Clock::time_point until = Clock::now() + longest;
   while (!fs::exists(temporary) && !fs::exists(summary) && Clock::now() < until && !has_exited(pid))
@@ -131,7 +133,7 @@ TEST(CrashSafety, KilledRunsLeaveOldOrWholeNewFiles) {
 
     const State run_memory = classify(dir / "out" / "memory.txt", old_bytes, new_bytes);
     const State memory_out = classify(dir / "memory_out.txt", old_bytes, new_bytes);
-    // Files are only ever replaced, never removed, so both are always there.
+    // Files and the folder are only ever replaced, never removed, so both are always there.
     EXPECT_NE(run_memory, State::kAbsent);
     EXPECT_NE(memory_out, State::kAbsent);
     // memory.txt is saved before --memory-out: a new --memory-out with an old memory.txt is impossible.
@@ -140,8 +142,8 @@ TEST(CrashSafety, KilledRunsLeaveOldOrWholeNewFiles) {
     if (run_memory == State::kOld && memory_out == State::kOld) ++old_seen;
     if (run_memory == State::kNew && memory_out == State::kNew) ++new_seen;
     if (run_memory != memory_out) ++mixed;
-    // Temporaries of a killed writer stay behind (nothing can remove them at SIGKILL); they must never be
-    // mistaken for the files.
+    // Temporaries and the staging folder of a killed writer stay behind (nothing can remove them at SIGKILL;
+    // the next run does); they must never be mistaken for the files.
     for (const fs::path& folder : {dir, dir / "out"}) {
       for (const auto& entry : fs::directory_iterator(folder))
         leftovers += entry.path().filename().string().find(".tmp.") != std::string::npos ? 1 : 0;

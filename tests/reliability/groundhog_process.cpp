@@ -55,12 +55,20 @@ std::string limit_command(long limit_mb) {
   return "ulimit -v " + std::to_string(limit_mb * 1024) + " && exec \"$0\" \"$@\"";
 }
 
-// Spawns the binary with stdin from /dev/null and stdout and stderr to the given files ("" for /dev/null),
-// with a memory limit in MB when limit_mb > 0 (set in the child through a small shell).
-pid_t spawn(const std::vector<std::string>& args, const fs::path& out, const fs::path& err, long limit_mb) {
+// A limit set in the child through a small shell.
+struct Limit {
+  long memory_mb = 0;    ///< none when 0
+  long file_blocks = 0;  ///< none when 0
+};
+
+// Spawns the binary with stdin from /dev/null and stdout and stderr to the given files ("" for /dev/null).
+pid_t spawn(const std::vector<std::string>& args, const fs::path& out, const fs::path& err, Limit limit) {
   std::vector<std::string> words;
-  if (limit_mb > 0) {
-    words = {"/bin/sh", "-c", limit_command(limit_mb), GROUNDHOG_BINARY};
+  if (limit.memory_mb > 0) {
+    words = {"/bin/sh", "-c", limit_command(limit.memory_mb), GROUNDHOG_BINARY};
+  } else if (limit.file_blocks > 0) {
+    words = {"/bin/sh", "-c", "ulimit -f " + std::to_string(limit.file_blocks) + " && exec \"$0\" \"$@\"",
+             GROUNDHOG_BINARY};
   } else {
     words = {GROUNDHOG_BINARY};
   }
@@ -83,11 +91,11 @@ pid_t spawn(const std::vector<std::string>& args, const fs::path& out, const fs:
   return pid;
 }
 
-Result run(const std::vector<std::string>& args, long limit_mb) {
+Result run(const std::vector<std::string>& args, Limit limit) {
   const fs::path dir = fs::path(::testing::TempDir());
   const fs::path out = dir / ("groundhog_reliability_" + test_name() + ".out");
   const fs::path err = dir / ("groundhog_reliability_" + test_name() + ".err");
-  const int status = wait_for(spawn(args, out, err, limit_mb));
+  const int status = wait_for(spawn(args, out, err, limit));
   Result r;
   r.code = status >= 0 ? status : -1;
   r.signal = status < 0 ? -status : 0;
@@ -118,13 +126,21 @@ std::string slurp(const fs::path& file) {
   return s.str();
 }
 
-Result run_groundhog(const std::vector<std::string>& args) { return run(args, 0); }
+Result run_groundhog(const std::vector<std::string>& args) { return run(args, {}); }
 
 Result run_groundhog_limited(const std::vector<std::string>& args, long address_space_mb) {
-  return run(args, address_space_mb);
+  return run(args, {.memory_mb = address_space_mb});
 }
 
-pid_t start_groundhog(const std::vector<std::string>& args) { return spawn(args, {}, {}, 0); }
+Result run_groundhog_file_limited(const std::vector<std::string>& args, long file_size_blocks) {
+  return run(args, {.file_blocks = file_size_blocks});
+}
+
+pid_t start_groundhog(const std::vector<std::string>& args) { return spawn(args, {}, {}, {}); }
+
+pid_t start_groundhog_logged(const std::vector<std::string>& args, const fs::path& out, const fs::path& err) {
+  return spawn(args, out, err, {});
+}
 
 bool has_exited(pid_t pid) {
   siginfo_t info{};

@@ -35,8 +35,16 @@ Result run_groundhog(const std::vector<std::string>& args);
 /// memory fails fast instead of taking the machine down.
 Result run_groundhog_limited(const std::vector<std::string>& args, long address_space_mb);
 
+/// The same with every file it writes limited to `file_size_blocks` blocks of the shell's `ulimit -f` (512
+/// bytes or 1 KiB), so that a write fails as on a full disk.
+Result run_groundhog_file_limited(const std::vector<std::string>& args, long file_size_blocks);
+
 /// Starts `groundhog ARGS...` with its output thrown away; returns the process id.
 pid_t start_groundhog(const std::vector<std::string>& args);
+
+/// The same with its standard output and error written to files.
+pid_t start_groundhog_logged(const std::vector<std::string>& args, const std::filesystem::path& out,
+                             const std::filesystem::path& err);
 
 /// Whether a process started by start_groundhog has ended, without collecting it.
 bool has_exited(pid_t pid);
