@@ -1,6 +1,12 @@
 #include <algorithm>
+#include <charconv>
 #include <cmath>
+#include <cstdlib>
 #include <map>
+#include <sstream>
+
+#include <yaml-cpp/eventhandler.h>
+#include <yaml-cpp/parser.h>
 
 #include <groundhog/core/input_error.h>
 #include <groundhog/io/strict_yaml.h>
@@ -9,29 +15,121 @@
 namespace groundhog::io {
 namespace {
 
-std::string position(const std::string& source, const YAML::Mark& mark) {
+std::string at_mark(const std::string& source, const YAML::Mark& mark) {
   if (mark.is_null()) return source;
   return source + ":" + std::to_string(mark.line + 1) + ":" + std::to_string(mark.column + 1);
+}
+
+// A pass over the parser's events before the tree is built: the tree holds neither how many documents
+// the text had nor, cheaply, how deep it goes.
+class ShapeCheck : public YAML::EventHandler {
+ public:
+  explicit ShapeCheck(const std::string& source) : source_(source) {}
+
+  void OnDocumentStart(const YAML::Mark& mark) override {
+    if (++documents_ > 1) {
+      throw InputError(at_mark(source_, mark) +
+                       ": a second YAML document (after '---' or '...'): a file holds one document");
+    }
+  }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {
+    enter(mark);
+  }
+  void OnSequenceEnd() override { --depth_; }
+  void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {
+    enter(mark);
+  }
+  void OnMapEnd() override { --depth_; }
+
+ private:
+  void enter(const YAML::Mark& mark) {
+    if (++depth_ > kMaxYamlDepth) {
+      throw InputError(at_mark(source_, mark) + ": nested deeper than " + std::to_string(kMaxYamlDepth) +
+                       " mappings and lists, the most a file may have");
+    }
+  }
+
+  const std::string& source_;
+  int documents_ = 0;
+  int depth_ = 0;
+};
+
+// from_chars takes no leading '+', YAML does.
+std::string_view without_plus(std::string_view text) {
+  if (text.size() > 1 && text[0] == '+' && text[1] != '-' && text[1] != '+') text.remove_prefix(1);
+  return text;
+}
+
+// The whole text is a number, but beyond what T holds.
+template <typename T>
+bool out_of_range(std::string_view text) {
+  T value{};
+  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+  return error == std::errc::result_out_of_range && end == text.data() + text.size();
 }
 
 }  // namespace
 
 StrictNode StrictNode::parse(const std::string& text, const std::string& source) {
   try {
+    std::istringstream in(text);
+    YAML::Parser parser(in);
+    ShapeCheck shape(source);
+    while (parser.HandleNextDocument(shape)) {
+    }
     return StrictNode(YAML::Load(text), "", std::make_shared<const std::string>(source));
   } catch (const YAML::ParserException& e) {
-    throw InputError(position(source, e.mark) + ": YAML syntax error: " + e.msg);
+    throw InputError(at_mark(source, e.mark) + ": YAML syntax error: " + e.msg);
   }
 }
 
 StrictNode::StrictNode(YAML::Node node, std::string path, std::shared_ptr<const std::string> source)
     : node_(std::move(node)), path_(std::move(path)), source_(std::move(source)) {}
 
+void StrictNode::given_by(const YAML::Node& node, const std::string& label) {
+  if (!given_) given_ = std::make_shared<std::vector<Given>>();
+  given_->push_back({node, std::make_shared<const std::string>(label)});
+}
+
+StrictNode StrictNode::child(YAML::Node node, std::string path, const YAML::Node& owner) const {
+  StrictNode out(std::move(node), std::move(path), source_);
+  out.given_ = given_;
+  out.at_line_ = at_line_;
+  if (!given_) return out;
+  // The last override to give a node wins: it is the one that put it there.
+  for (const Given& given : *given_) {
+    if (given.node.is(owner)) {
+      out.source_ = given.label;
+      out.at_line_ = false;
+    }
+  }
+  return out;
+}
+
+std::string StrictNode::position() const { return at_line_ ? at_mark(*source_, node_.Mark()) : *source_; }
+
 void StrictNode::fail(const std::string& message) const {
-  std::string where = position(*source_, node_.Mark());
+  std::string where = position();
   if (!path_.empty()) where += ": " + path_;
   throw InputError(where + ": " + message);
 }
+
+void StrictNode::fail_key(const std::string& key, const std::string& message) const {
+  for (const auto& item : node_) {
+    if (item.first.IsScalar() && item.first.Scalar() == key)
+      child(item.first, child_path(key), item.second).fail(message);
+  }
+  child(node_, child_path(key), node_).fail(message);  // not a key of this mapping: told at the mapping
+}
+
+// yaml-cpp tags a quoted scalar "!", a plain one "?".
+bool StrictNode::quoted() const { return node_.Tag() == "!"; }
 
 std::string StrictNode::child_path(const std::string& key) const {
   return path_.empty() ? key : path_ + "." + key;
@@ -50,12 +148,12 @@ void StrictNode::check_keys() const {
   if (keys_->checked) return;
   std::map<std::string, int> first_line;
   for (const auto& item : node_) {
-    const StrictNode key(item.first, path_, source_);
+    const StrictNode key = child(item.first, path_, item.second);
     if (!key.is_scalar()) key.fail("a key must be a plain name, not " + key.describe_type());
     const std::string& name = item.first.Scalar();
     const auto [first, inserted] = first_line.emplace(name, item.first.Mark().line + 1);
     if (!inserted) {
-      StrictNode(item.first, child_path(name), source_)
+      child(item.first, child_path(name), item.second)
           .fail("given twice (first on line " + std::to_string(first->second) + ")");
     }
   }
@@ -72,13 +170,15 @@ bool StrictNode::has(const std::string& key) const {
 StrictNode StrictNode::operator[](const std::string& key) const {
   if (!has(key)) fail("missing required key '" + key + "'");
   keys_->used.insert(key);
-  return StrictNode(node_[key], child_path(key), source_);
+  const YAML::Node value = node_[key];
+  return child(value, child_path(key), value);
 }
 
 std::optional<StrictNode> StrictNode::optional(const std::string& key) const {
   if (!has(key)) return std::nullopt;
   keys_->used.insert(key);
-  return StrictNode(node_[key], child_path(key), source_);
+  const YAML::Node value = node_[key];
+  return child(value, child_path(key), value);
 }
 
 void StrictNode::finish() const {
@@ -90,7 +190,7 @@ void StrictNode::finish() const {
     std::string known;
     for (const std::string& k : keys_->known) known += (known.empty() ? "" : ", ") + k;
     const std::string hint = known.empty() ? "" : " (known keys: " + known + ")";
-    StrictNode(item.first, child_path(key), source_).fail("unknown key" + hint);
+    child(item.first, child_path(key), item.second).fail("unknown key" + hint);
   }
 }
 
@@ -98,7 +198,8 @@ std::vector<StrictNode> StrictNode::items() const {
   if (!node_.IsSequence()) fail("must be a list, not " + describe_type());
   std::vector<StrictNode> out;
   for (std::size_t i = 0; i < node_.size(); ++i) {
-    out.emplace_back(node_[i], path_ + "[" + std::to_string(i) + "]", source_);
+    const YAML::Node item = node_[i];
+    out.push_back(child(item, path_ + "[" + std::to_string(i) + "]", item));
   }
   return out;
 }
@@ -116,11 +217,18 @@ std::vector<StrictNode> StrictNode::items(std::size_t min, std::size_t max) cons
 double StrictNode::as_double() const {
   if (!node_.IsScalar()) fail("must be a number, not " + describe_type());
   const std::string& text = node_.Scalar();
-  const std::optional<double> value = parse_number<double>(text);
+  if (quoted()) fail("must be a number, not the text \"" + text + "\" (write numbers without quotes)");
+  const std::string_view digits = without_plus(text);
+  const std::optional<double> value = parse_number<double>(digits);
   // YAML spells them .nan and .inf; from_chars reads nan and inf.
   const bool non_finite = text.find("nan") != std::string::npos || text.find("NaN") != std::string::npos ||
                           text.find("inf") != std::string::npos || text.find("Inf") != std::string::npos;
   if (non_finite || (value && !std::isfinite(*value))) fail("must be a finite number, not " + text);
+  if (!value && out_of_range<double>(digits)) {
+    const bool huge = std::isinf(std::strtod(std::string(digits).c_str(), nullptr));
+    fail("out of range: " + text +
+         (huge ? " is beyond the largest number there is, about 1.8e308" : " is too near 0 to tell from 0"));
+  }
   if (!value) fail("must be a number, not '" + text + "'");
   return *value;
 }
@@ -142,7 +250,14 @@ double StrictNode::as_positive() const {
 
 std::int64_t StrictNode::as_int(std::int64_t lo, std::int64_t hi) const {
   if (!node_.IsScalar()) fail("must be a whole number, not " + describe_type());
-  const std::optional<std::int64_t> value = parse_number<std::int64_t>(node_.Scalar());
+  const std::string& text = node_.Scalar();
+  if (quoted()) fail("must be a whole number, not the text \"" + text + "\" (write numbers without quotes)");
+  const std::string_view digits = without_plus(text);
+  const std::optional<std::int64_t> value = parse_number<std::int64_t>(digits);
+  const auto range = [&] {
+    fail("must be in " + std::to_string(lo) + ".." + std::to_string(hi) + ", not " + node_.Scalar());
+  };
+  if (!value && out_of_range<std::int64_t>(digits)) range();
   if (!value) fail("must be a whole number, not '" + node_.Scalar() + "'");
   if (*value < lo || *value > hi) {
     fail("must be in " + std::to_string(lo) + ".." + std::to_string(hi) + ", not " + node_.Scalar());

@@ -450,8 +450,8 @@ void Reader::read_per_event(const StrictNode& node, std::array<double, condition
     const std::string name = item.first.Scalar();
     const std::optional<EventType> type = conditioning::parse_event_name(name);
     if (!type) {
-      StrictNode(item.first, node.path() + "." + name, std::make_shared<const std::string>(node.source()))
-          .fail("unknown event (known: hit_left, hit_front, hit_right, approach, approached, danger)");
+      node.fail_key(name,
+                    "unknown event (known: hit_left, hit_front, hit_right, approach, approached, danger)");
     }
     if (in_degrees) {
       degrees(node, name, values[index_of(*type)]);

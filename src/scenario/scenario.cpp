@@ -17,44 +17,49 @@ namespace {
 
 using io::StrictNode;
 
-YAML::Node apply_overrides(YAML::Node root, const std::vector<Override>& overrides,
-                           const std::string& source) {
+// "--set KEY=VALUE", as the user wrote it: every problem an override causes is told at it.
+std::string override_label(const Override& o) { return "--set " + o.path + "=" + o.value; }
+
+// Applies the overrides to the tree in order, and marks what each one put there (its value, and any
+// mapping it had to make) as given by it, so that a problem found there names the override.
+void apply_overrides(StrictNode& root, const std::vector<Override>& overrides) {
   for (const Override& o : overrides) {
+    const std::string label = override_label(o);
+    std::vector<std::string> keys;
+    for (std::size_t start = 0;;) {
+      const std::size_t dot = o.path.find('.', start);
+      keys.push_back(o.path.substr(start, dot - start));
+      if (keys.back().empty()) throw InputError(label + ": " + o.path + ": an empty key in the path");
+      if (dot == std::string::npos) break;
+      start = dot + 1;
+    }
     YAML::Node value;
     try {
       value = YAML::Load(o.value);
     } catch (const YAML::ParserException& e) {
-      throw InputError("--set " + o.path + "=" + o.value + ": YAML syntax error: " + e.msg);
+      throw InputError(label + ": " + o.path + ": YAML syntax error in the value: " + e.msg);
     }
-    std::vector<std::string> keys;
-    std::size_t start = 0;
-    while (true) {
-      const std::size_t dot = o.path.find('.', start);
-      keys.push_back(o.path.substr(start, dot - start));
-      if (dot == std::string::npos) break;
-      start = dot + 1;
-    }
-    // Walk down with copies of the handles: assigning through operator[] would rebind, not descend. A
-    // section the file leaves out is made, so that --set conditioning.beta.danger=0.5 works without one.
-    std::vector<YAML::Node> chain = {root};
+    // Walk down by reset(): assigning a node writes the other into the tree rather than moving along. A
+    // mapping the file leaves out is made, as many levels as the path needs, and checked like the file.
+    YAML::Node parent = root.node();
+    std::string walked;
     for (std::size_t i = 0; i + 1 < keys.size(); ++i) {
-      if (keys[i].empty()) throw InputError("--set " + o.path + ": empty key in the path");
-      YAML::Node parent = chain.back();
-      const YAML::Node existing = parent[keys[i]];
+      walked += (i == 0 ? "" : ".") + keys[i];
+      const YAML::Node existing = static_cast<const YAML::Node&>(parent)[keys[i]];
       if (!existing.IsDefined() || existing.IsNull()) {
         parent[keys[i]] = YAML::Node(YAML::NodeType::Map);
+        root.given_by(parent[keys[i]], label);
       } else if (!existing.IsMap()) {
-        throw InputError("--set " + o.path + ": '" + keys[i] + "' is not a mapping in " + source);
+        const std::string what = existing.IsSequence() ? "a list" : "'" + existing.Scalar() + "'";
+        throw InputError(label + ": " + walked + ": is " + what + " in " + root.source() +
+                         ", not a mapping, so it has no key '" + keys[i + 1] + "'");
       }
-      chain.push_back(parent[keys[i]]);
+      parent.reset(parent[keys[i]]);
     }
-    if (keys.back().empty()) throw InputError("--set " + o.path + ": empty key in the path");
-    YAML::Node parent = chain.back();
     parent[keys.back()] = value;
+    root.given_by(parent[keys.back()], label);
   }
-  return root;
 }
-
 // The tree as read, after the overrides and with absolute file paths, as YAML that this reader takes back.
 std::string resolved_text(const YAML::Node& root, const std::filesystem::path& file,
                           const std::vector<Override>& overrides) {
@@ -63,7 +68,7 @@ std::string resolved_text(const YAML::Node& root, const std::filesystem::path& f
   out << root;
   std::string header = "# " + file.filename().string() + " as this run read it";
   for (const Override& o : overrides)
-    header += (&o == &overrides.front() ? ", with --set " : " --set ") + o.path + "=" + o.value;
+    header += (&o == &overrides.front() ? ", with " : " ") + override_label(o);
   std::replace(header.begin(), header.end(), '\n', ' ');  // one comment line, whatever a value holds
   return header + "\n" + out.c_str() + "\n";
 }
@@ -82,11 +87,9 @@ Override parse_override(const std::string& text) {
 Scenario parse_scenario(const std::string& text, const std::filesystem::path& file,
                         const std::vector<Override>& overrides) {
   StrictNode root = StrictNode::parse(text, file.string());
-  if (!overrides.empty()) {
-    root = StrictNode(apply_overrides(root.node(), overrides, file.string()), "",
-                      std::make_shared<const std::string>(file.string()));
-  }
+  // Before the overrides: they descend into mappings only.
   if (!root.is_map()) root.fail("a scenario must be a mapping of keys (world, robot, run, ...)");
+  apply_overrides(root, overrides);
   Scenario s = detail::Reader(file).read(root);
   s.resolved = resolved_text(root.node(), file, overrides);
   return s;

@@ -130,5 +130,68 @@ TEST(StrictYaml, SyntaxErrorHasItsPosition) {
               Refused("t.yaml:2:2: YAML syntax error: end of sequence flow not found"));
 }
 
+// A second document in the text is refused at its start, not ignored.
+TEST(StrictYaml, SecondDocumentIsRefused) {
+  EXPECT_THAT(
+      [] { parse("a: 1\n---\na: 2\n"); },
+      Refused("t.yaml:2:1: a second YAML document (after '---' or '...'): a file holds one document"));
+  EXPECT_NO_THROW(parse("---\na: 1\n...\n"));
+}
+
+// Nesting up to kMaxYamlDepth levels is read; one more is refused at the level that goes too deep.
+TEST(StrictYaml, NestingIsLimited) {
+  const auto nested = [](int depth) {
+    return "a: " + std::string(depth - 1, '[') + std::string(depth - 1, ']');
+  };
+  EXPECT_NO_THROW(parse(nested(kMaxYamlDepth)));
+  EXPECT_THAT([&] { parse(nested(kMaxYamlDepth + 1)); },
+              Refused("t.yaml:1:" + std::to_string(4 + kMaxYamlDepth - 1) +
+                      ": nested deeper than 100 mappings and lists, the most a file may have"));
+}
+
+// A number beyond a double's range is out of range, not "not a number"; so is one too near 0.
+TEST(StrictYaml, HugeNumberIsOutOfRange) {
+  const auto read = [](const StrictNode& n) { n.as_double(); };
+  EXPECT_THAT(
+      reading("1e309", read),
+      Refused("t.yaml:1:6: key: out of range: 1e309 is beyond the largest number there is, about 1.8e308"));
+  EXPECT_THAT(reading("-1e400", read), Refused("t.yaml:1:6: key: out of range: -1e400 is beyond the largest "
+                                               "number there is, about 1.8e308"));
+  EXPECT_THAT(reading("1e-400", read),
+              Refused("t.yaml:1:6: key: out of range: 1e-400 is too near 0 to tell from 0"));
+  EXPECT_THAT([] { parse("key: 99999999999999999999\n")["key"].as_int(0, 10); },
+              Refused("t.yaml:1:6: key: must be in 0..10, not 99999999999999999999"));
+}
+
+// A leading + is a number's sign, as YAML has it.
+TEST(StrictYaml, LeadingPlusIsANumber) {
+  EXPECT_EQ(parse("key: +0.2\n")["key"].as_double(), 0.2);
+  EXPECT_EQ(parse("key: +3\n")["key"].as_int(0, 10), 3);
+  EXPECT_THAT(reading("+-1", [](const StrictNode& n) { n.as_double(); }),
+              Refused("t.yaml:1:6: key: must be a number, not '+-1'"));
+}
+
+// A quoted number is text: refused where a number is expected, read where text is.
+TEST(StrictYaml, QuotedNumberIsText) {
+  EXPECT_THAT(
+      reading("\"0.2\"", [](const StrictNode& n) { n.as_double(); }),
+      Refused("t.yaml:1:6: key: must be a number, not the text \"0.2\" (write numbers without quotes)"));
+  EXPECT_THAT(
+      reading("'3'", [](const StrictNode& n) { n.as_int(0, 10); }),
+      Refused("t.yaml:1:6: key: must be a whole number, not the text \"3\" (write numbers without quotes)"));
+  EXPECT_EQ(parse("key: \"0.2\"\n")["key"].as_string(), "0.2");
+}
+
+// A node an override gave is told at the override, without a line of the file, and so is all within it.
+TEST(StrictYaml, GivenNodeIsToldAtItsLabel) {
+  StrictNode root = parse("a: 1\nb: {c: 2}\n");
+  YAML::Node tree = root.node();
+  tree["b"]["c"] = YAML::Load("{d: x}");
+  root.given_by(tree["b"]["c"], "--set b.c={d: x}");
+  EXPECT_THAT([&] { root["b"]["c"]["d"].as_double(); },
+              Refused("--set b.c={d: x}: b.c.d: must be a number, not 'x'"));
+  EXPECT_THAT([&] { root["a"].as_bool(); }, Refused("t.yaml:1:4: a: must be true or false, not '1'"));
+}
+
 }  // namespace
 }  // namespace groundhog::io

@@ -212,10 +212,66 @@ TEST(Scenario, OverrideMakesAMissingSection) {
   EXPECT_DOUBLE_EQ(s.run.conditioning.beta_of(conditioning::EventType::kDanger), 0.5);
 }
 
-// An override under a key that holds a value, not a mapping, is refused naming that key.
+// An override under a key that holds a value, not a mapping, is refused naming the override and that key.
 TEST(Scenario, OverrideUnderAValueIsRefused) {
   EXPECT_THAT([] { load_scenario(kScenarios / "corridor.yaml", {parse_override("seed.x=1")}); },
-              testing::ThrowsMessage<InputError>(testing::HasSubstr("'seed' is not a mapping")));
+              testing::ThrowsMessage<InputError>(testing::StartsWith(
+                  "--set seed.x=1: seed: is '1' in " + (kScenarios / "corridor.yaml").string() +
+                  ", not a mapping, so it has no key 'x'")));
+}
+
+// A value an override gives that is wrong is told at the override, naming the key, not at a line of the
+// file it never was in.
+TEST(Scenario, OverrideProblemNamesTheOverride) {
+  EXPECT_THAT(
+      [] { load_scenario(kScenarios / "corridor.yaml", {parse_override("conditioning.beta.danger=abc")}); },
+      testing::ThrowsMessage<InputError>(testing::StrEq(
+          "--set conditioning.beta.danger=abc: conditioning.beta.danger: must be a number, not 'abc'")));
+}
+
+// A problem a module's check finds in an overridden value is told at the override too.
+TEST(Scenario, OverrideOutOfRangeNamesTheOverride) {
+  EXPECT_THAT([] { load_scenario(kScenarios / "corridor.yaml", {parse_override("robot.radius=7")}); },
+              testing::ThrowsMessage<InputError>(
+                  testing::StrEq("--set robot.radius=7: robot.radius: must be in [0.05, 2], not 7")));
+}
+
+// An unknown key an override brings, and the mappings it made for it, are told at the override.
+TEST(Scenario, OverrideUnknownKeyNamesTheOverride) {
+  EXPECT_THAT([] { load_scenario(kScenarios / "corridor.yaml", {parse_override("sensors.dept.rays=3")}); },
+              testing::ThrowsMessage<InputError>(testing::StrEq(
+                  "--set sensors.dept.rays=3: sensors.dept: unknown key (known keys: depth)")));
+}
+
+// An override's own syntax error names it.
+TEST(Scenario, OverrideSyntaxErrorNamesTheOverride) {
+  EXPECT_THAT([] { load_scenario(kScenarios / "corridor.yaml", {parse_override("seed=[1")}); },
+              testing::ThrowsMessage<InputError>(
+                  testing::StartsWith("--set seed=[1: seed: YAML syntax error in the value: ")));
+  EXPECT_THAT([] { load_scenario(kScenarios / "corridor.yaml", {parse_override("run..days=1")}); },
+              testing::ThrowsMessage<InputError>(
+                  testing::StrEq("--set run..days=1: run..days: an empty key in the path")));
+}
+
+// Two overrides may make the same missing levels: the second finds what the first made.
+TEST(Scenario, OverridesShareTheLevelsTheyMake) {
+  const Scenario s =
+      load_scenario(kScenarios / "office_week.yaml", {parse_override("conditioning.beta.danger=0.5"),
+                                                      parse_override("conditioning.beta.hit_left=0.2"),
+                                                      parse_override("pictures.time_lapse.day=1")});
+  EXPECT_DOUBLE_EQ(s.run.conditioning.beta_of(conditioning::EventType::kDanger), 0.5);
+  EXPECT_DOUBLE_EQ(s.run.conditioning.beta_of(conditioning::EventType::kHitLeft), 0.2);
+  EXPECT_EQ(s.pictures.time_lapse_day, 1);
+}
+
+// A file that is not a mapping is refused as such before any override looks into it.
+TEST(Scenario, OverrideOnANonMappingFileIsRefused) {
+  EXPECT_THAT(
+      [] { parse_scenario("- a\n- b\n", "l.yaml", {parse_override("seed.x=1")}); },
+      testing::ThrowsMessage<InputError>(testing::StartsWith("l.yaml:1:1: a scenario must be a mapping")));
+  EXPECT_THAT(
+      [] { parse_scenario("just text\n", "l.yaml", {parse_override("seed=1")}); },
+      testing::ThrowsMessage<InputError>(testing::StartsWith("l.yaml:1:1: a scenario must be a mapping")));
 }
 
 // The resolved text loads back to the same scenario: overrides applied, file paths absolute.

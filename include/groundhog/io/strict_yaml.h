@@ -15,15 +15,25 @@
 
 namespace groundhog::io {
 
+/// Mappings and lists nested deeper than this are refused when a text is parsed: a scenario needs a
+/// handful of levels, and yaml-cpp's own guard, far deeper, says only that the file is bad.
+inline constexpr int kMaxYamlDepth = 100;
+
 /// A YAML node read strictly: every value is checked for its type and range, every mapping refuses keys
 /// that were not read, keys that are not plain names and keys given twice, and every problem is an
 /// InputError "file:line:column: key.path: what is wrong".
 class StrictNode {
  public:
-  /// Parses a whole document; a syntax error is an InputError with its position.
+  /// Parses a text of one YAML document, nested at most kMaxYamlDepth deep; a syntax error, a second
+  /// document or deeper nesting is an InputError with its position.
   static StrictNode parse(const std::string& text, const std::string& source);
   /// Wraps a node read elsewhere; `path` names it in messages ("" for the document root).
   StrictNode(YAML::Node node, std::string path, std::shared_ptr<const std::string> source);
+
+  /// `node`, somewhere below this one, and everything within it came from `label` (a command-line
+  /// override, "--set a.b=1") rather than from the file: problems there are told at the label, with no
+  /// line and column. Call on the root before reading; nodes read from it afterwards know.
+  void given_by(const YAML::Node& node, const std::string& label);
 
   const std::string& path() const { return path_; }
   const YAML::Node& node() const { return node_; }
@@ -34,6 +44,8 @@ class StrictNode {
 
   /// A problem with this node.
   [[noreturn]] void fail(const std::string& message) const;
+  /// A problem with the key `key` of this mapping, told at the key.
+  [[noreturn]] void fail_key(const std::string& key, const std::string& message) const;
 
   // Mappings. Keys that are read are remembered, so that finish() can refuse the others. The first look
   // into a mapping refuses keys that are not plain names, and keys given twice (yaml-cpp keeps the first).
@@ -49,7 +61,8 @@ class StrictNode {
   /// A sequence of exactly n items, or between min and max.
   std::vector<StrictNode> items(std::size_t min, std::size_t max) const;
 
-  // Scalars, checked. Numbers must be finite.
+  // Scalars, checked. Numbers must be finite, and written as numbers: a quoted "0.2" is text, refused
+  // where a number is expected. A leading + is allowed, as YAML has it.
   double as_double() const;
   /// A number within [lo, hi], or > lo when lo_open.
   double as_double(double lo, double hi, bool lo_open = false) const;
@@ -90,7 +103,17 @@ class StrictNode {
     bool checked = false;         // plain names, none given twice
   };
 
+  // Where a part of the tree came from, when not from the file.
+  struct Given {
+    YAML::Node node;
+    std::shared_ptr<const std::string> label;
+  };
+
+  /// A node below this one; `owner` (the value, for a key) says whether an override gave it.
+  StrictNode child(YAML::Node node, std::string path, const YAML::Node& owner) const;
   std::string child_path(const std::string& key) const;
+  std::string position() const;
+  bool quoted() const;
   std::string describe_type() const;
   void check_keys() const;
   std::size_t choice_index(const std::vector<std::string_view>& names) const;
@@ -98,6 +121,8 @@ class StrictNode {
   YAML::Node node_;
   std::string path_;
   std::shared_ptr<const std::string> source_;
+  bool at_line_ = true;  // false when given by an override: its marks are of the override's own text
+  std::shared_ptr<std::vector<Given>> given_;  // shared by all nodes of a document; made by given_by
   std::shared_ptr<Keys> keys_ = std::make_shared<Keys>();
 };
 
