@@ -331,6 +331,15 @@ double StrictNode::as_time_of_day() const {
   return seconds;
 }
 
+double StrictNode::as_time_in_day() const {
+  const double seconds = as_time_of_day();
+  if (seconds >= 24 * 3600.0) {
+    fail("must be a time of day from 00:00 to 23:59:59, not '" + node_.Scalar() +
+         "' (24:00 would be the next weekday's 00:00)");
+  }
+  return seconds;
+}
+
 double StrictNode::get(const std::string& key, double fallback) const {
   const auto child = optional(key);
   return child ? child->as_double() : fallback;

@@ -194,7 +194,7 @@ void Reader::read_run(const StrictNode& node, mission::RunConfig& run) {
       origins_.field(run.first_day, *day);
     }
     if (auto time = start->optional("time")) {
-      run.start_time = time->as_time_of_day();
+      run.start_time = time->as_time_of_day();  // 24:00 is refused by the run's check, at this line
       origins_.field(run.start_time, *time);
     }
     start->finish();
@@ -323,7 +323,7 @@ void Reader::read_missions(const StrictNode& node, Scenario& s) {
   }
   if (auto route = node.optional("route")) {
     if (auto start = route->optional("start")) {
-      m.route_start = start->as_time_of_day();
+      m.route_start = start->as_time_in_day();
       origins_.field(m.route_start, *start);
     }
     if (auto driver = route->optional("driver")) {
@@ -357,10 +357,10 @@ void Reader::read_errand(const StrictNode& node, Scenario& s) {
   const auto every = node.optional("every_minutes");
   if (at && every) node.fail("give either at or every_minutes, not both");
   if (at) {
-    for (const StrictNode& time : at->items(1, 10'000)) times.push_back(time.as_time_of_day());
+    for (const StrictNode& time : at->items(1, 10'000)) times.push_back(time.as_time_in_day());
   } else if (every) {
     const double period = every->as_double(0.1, 1440.0) * 60.0;
-    const double from = node["from"].as_time_of_day();
+    const double from = node["from"].as_time_in_day();
     const double until = node["until"].as_time_of_day();
     if (!(from < until)) node.fail("the errands must end after they start (from < until)");
     for (double t = from; t < until - 1e-9; t += period) times.push_back(t);

@@ -182,6 +182,16 @@ TEST(StrictYaml, QuotedNumberIsText) {
   EXPECT_EQ(parse("key: \"0.2\"\n")["key"].as_string(), "0.2");
 }
 
+// A time when something happens is within the day: 24:00 is refused there, and read as the end of a day.
+TEST(StrictYaml, TimeInDayStopsBeforeMidnight) {
+  EXPECT_EQ(parse("key: \"23:59:59\"\n")["key"].as_time_in_day(), 86399.0);
+  EXPECT_EQ(parse("key: \"24:00\"\n")["key"].as_time_of_day(), 86400.0);
+  EXPECT_THAT(
+      reading("\"24:00\"", [](const StrictNode& n) { n.as_time_in_day(); }),
+      Refused("t.yaml:1:6: key: must be a time of day from 00:00 to 23:59:59, not '24:00' (24:00 would "
+              "be the next weekday's 00:00)"));
+}
+
 // A node an override gave is told at the override, without a line of the file, and so is all within it.
 TEST(StrictYaml, GivenNodeIsToldAtItsLabel) {
   StrictNode root = parse("a: 1\nb: {c: 2}\n");

@@ -85,6 +85,9 @@ class StrictNode {
   Eigen::Vector2d as_vec2(double lo, double hi) const;
   /// A time of day "HH:MM" or "HH:MM:SS" [s since midnight]; 24:00 is allowed as the end of a day.
   double as_time_of_day() const;
+  /// A time of day within a day, 00:00 to 23:59:59: when something happens, which 24:00 would move to the
+  /// next day.
+  double as_time_in_day() const;
 
   // Shorthands for optional keys with defaults.
   double get(const std::string& key, double fallback) const;
