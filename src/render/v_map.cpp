@@ -29,10 +29,8 @@ constexpr int kTitleHeight = 62;   // two title lines above the map
 constexpr int kPanelGap = 24;      // between the map and the colour bar and legend
 constexpr int kPanelWidth = 214;   // the colour bar and legend column
 constexpr int kFooterHeight = 44;  // the scale bar under the map
-constexpr int kViewPadding = 6;    // room around the drawn world, so walls on its edge show whole
 constexpr int kColourBarWidth = 22;
 constexpr int kLegendRow = 22;
-constexpr int kMaxPlotSide = 16384;        // larger pictures are a wrong scale, not a wish
 constexpr double kMinCellPxForGrid = 6.0;  // finer grids would be a grey wash: no lines
 constexpr double kDenseCellPx = 24.0;      // cells smaller than this get fainter lines (a whole depot)
 constexpr double kMinRobotPx = 7.0;        // the robot's radius on screen at least, so it is seen
@@ -118,33 +116,6 @@ std::string subtitle_line(const VMapScene& scene, int coloured, double v_highest
   text += "   " + std::to_string(coloured) + (coloured == 1 ? " cell" : " cells") + " with V > 0";
   if (coloured > 0) text += ", highest " + detail::format_number(v_highest, 1);
   return text;
-}
-
-// The world rectangle the map, walls, obstacles and hazards cover; empty when there are none.
-Eigen::AlignedBox2d static_extent(const VMapScene& scene, const OccupancyGrid* map) {
-  Eigen::AlignedBox2d box;  // empty
-  if (map != nullptr && map->width() > 0 && map->height() > 0) {
-    box.extend(map->origin());
-    box.extend(map->origin() + map->size());
-  }
-  if (scene.world != nullptr) {
-    for (const sim::WallSegment& wall : scene.world->walls) {
-      box.extend(wall.a);
-      box.extend(wall.b);
-    }
-    for (const sim::ConvexObstacle& obstacle : scene.world->obstacles) {
-      for (const Eigen::Vector2d& v : obstacle.vertices) box.extend(v);
-    }
-    for (const sim::HazardConfig& hazard : scene.world->hazards) {
-      for (const Eigen::Vector2d& v : hazard.polygon) box.extend(v);
-    }
-  }
-  return box;
-}
-
-Eigen::AlignedBox2d grid_extent(const conditioning::Grid& grid) {
-  const Eigen::Vector2d size = grid.cell_size() * Eigen::Vector2d(grid.cols(), grid.rows());
-  return {grid.origin(), grid.origin() + size};
 }
 
 // A round length [m] for the scale bar (1, 2 or 5 times a power of ten), at most a quarter of the view's
@@ -541,9 +512,7 @@ void draw_scale_bar(cv::Mat& canvas, const PixelRect& plot, const ViewTransform&
 }  // namespace
 
 double v_map_scale(const VMapStyle& style, double world_width) {
-  if (style.pixels_per_metre > 0.0) return style.pixels_per_metre;
-  return std::clamp(VMapStyle::kAutoMapWidth / world_width, VMapStyle::kAutoMinScale,
-                    VMapStyle::kAutoMaxScale);
+  return render::v_map_scale(style.pixels_per_metre, world_width);
 }
 
 VMapPicture render_v_map(const VMapScene& scene, const VMapStyle& style) {
@@ -552,23 +521,12 @@ VMapPicture render_v_map(const VMapScene& scene, const VMapStyle& style) {
   const OccupancyGrid* map = scene.map;
   if (map == nullptr && scene.world != nullptr && scene.world->map) map = &*scene.world->map;
 
-  Eigen::AlignedBox2d view = style.view.value_or(static_extent(scene, map));
-  if (view.isEmpty() || view.sizes().minCoeff() <= 0.0) view = grid_extent(memory.grid());
-  const double ppm = v_map_scale(style, view.sizes().x());
-  if (!style.view) {
-    const double pad = kViewPadding / ppm;
-    view = Eigen::AlignedBox2d(view.min() - Eigen::Vector2d::Constant(pad),
-                               view.max() + Eigen::Vector2d::Constant(pad));
-  }
-  const double plot_w = std::ceil(view.sizes().x() * ppm - 1e-9);
-  const double plot_h = std::ceil(view.sizes().y() * ppm - 1e-9);
-  if (!(plot_w >= 1.0 && plot_h >= 1.0 && plot_w <= kMaxPlotSide && plot_h <= kMaxPlotSide)) {
-    throw InputError("V-map: a view of " + detail::format_number(view.sizes().x(), 2) + " m x " +
-                     detail::format_number(view.sizes().y(), 2) + " m at " + detail::format_number(ppm, 2) +
-                     " px/m would be " + detail::format_number(plot_w, 0) + " x " +
-                     detail::format_number(plot_h, 0) + " px; choose a scale that gives 1 to " +
-                     std::to_string(kMaxPlotSide) + " px a side");
-  }
+  const VMapFrame frame = v_map_frame(scene.world, map, memory.grid(), style.pixels_per_metre, style.view);
+  if (const std::string problem = frame.problem(); !problem.empty()) throw InputError("V-map: " + problem);
+  const Eigen::AlignedBox2d& view = frame.view;
+  const double ppm = frame.pixels_per_metre;
+  const double plot_w = frame.width_px;
+  const double plot_h = frame.height_px;
 
   int coloured = 0;
   double v_highest = 0.0;

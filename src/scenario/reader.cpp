@@ -109,7 +109,8 @@ Scenario Reader::read(const StrictNode& root) {
   for (const auto& [name, pose] : s.places) sim::check_within_world(places, pose.p_W, "places." + name);
   if (places.failed()) origins_.fail(places.problem(), root);
   if (const ConfigProblem problem = mission::find_problem(run)) origins_.fail(problem, root);
-  if (const ConfigProblem problem = find_problem(s.pictures, run.days)) origins_.fail(problem, root);
+  if (const ConfigProblem problem = find_problem(s.pictures, run.days, run.sim.world, run.grid))
+    origins_.fail(problem, root);
   return s;
 }
 

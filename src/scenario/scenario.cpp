@@ -8,6 +8,7 @@
 #include <groundhog/core/input_error.h>
 #include <groundhog/io/atomic_file.h>
 #include <groundhog/io/strict_yaml.h>
+#include <groundhog/render/v_map_frame.h>
 #include <groundhog/scenario/scenario.h>
 
 #include "reader.h"
@@ -95,7 +96,8 @@ Scenario parse_scenario(const std::string& text, const std::filesystem::path& fi
   return s;
 }
 
-ConfigProblem find_problem(const PictureConfig& c, int days) {
+ConfigProblem find_problem(const PictureConfig& c, int days, const sim::WorldConfig& world,
+                           const conditioning::Grid& grid) {
   ConfigCheck check;
   for (std::size_t i = 0; i < c.hours.size(); ++i)
     check.in(c.hours[i], "hours[" + std::to_string(i) + "]", 0, 23);
@@ -103,11 +105,18 @@ ConfigProblem find_problem(const PictureConfig& c, int days) {
     const Eigen::Vector2d size = c.view->sizes();
     check.that(size.x() > 0.0 && size.y() > 0.0, &*c.view, "view", "max must lie above and right of min");
   }
-  return std::move(check.in(c.pixels_per_metre, "pixels_per_metre", 0.0, 1000.0)
-                       .in(c.time_lapse_day, "time_lapse.day", 0, days)
-                       .in(c.time_lapse_period, "time_lapse.every", 1.0, kSecondsPerDay)
-                       .in(c.time_lapse_fps, "time_lapse.fps", 0.1, 120.0))
-      .problem();
+  check.in(c.pixels_per_metre, "pixels_per_metre", 0.0, 1000.0)
+      .in(c.time_lapse_day, "time_lapse.day", 0, days)
+      .in(c.time_lapse_period, "time_lapse.every", 1.0, kSecondsPerDay)
+      .in(c.time_lapse_fps, "time_lapse.fps", 0.1, 120.0);
+  // The V-maps and the film's frames are drawn as render draws them: too large a picture would stop the
+  // run at the end of its first day.
+  if (!check.failed() && (c.vmaps_end_of_day || c.time_lapse_day > 0)) {
+    const std::string problem =
+        render::v_map_frame(&world, nullptr, grid, c.pixels_per_metre, c.view).problem();
+    check.that(problem.empty(), &c.pixels_per_metre, "pixels_per_metre", problem);
+  }
+  return std::move(check).problem();
 }
 
 Scenario load_scenario(const std::filesystem::path& file, const std::vector<Override>& overrides) {

@@ -15,6 +15,7 @@
 #include <groundhog/core/pose2.h>
 #include <groundhog/core/week_time.h>
 #include <groundhog/render/image.h>
+#include <groundhog/render/v_map_frame.h>
 #include <groundhog/render/view_transform.h>
 #include <groundhog/sim/box_state.h>
 #include <groundhog/sim/person_state.h>
@@ -68,9 +69,9 @@ struct VMapStyle {
   /// Scale [px/m]. 0 picks one: the map about kAutoMapWidth px across, kept within kAutoMinScale ..
   /// kAutoMaxScale, so that the 30 m depot comes out about 1500 px wide and a 4 m corridor about 800 px.
   double pixels_per_metre = 0.0;
-  static constexpr double kAutoMapWidth = 1240.0;  ///< [px]
-  static constexpr double kAutoMinScale = 20.0;    ///< [px/m]: a 0.4 m cell no smaller than 8 px
-  static constexpr double kAutoMaxScale = 130.0;   ///< [px/m]: a 0.4 m cell no larger than 52 px
+  static constexpr double kAutoMapWidth = kVMapAutoWidth;     ///< [px]
+  static constexpr double kAutoMinScale = kVMapAutoMinScale;  ///< [px/m]
+  static constexpr double kAutoMaxScale = kVMapAutoMaxScale;  ///< [px/m]
 
   /// The world rectangle to draw [m]. Without it: the map, walls and obstacles, or the grid when there are
   /// none, with a few pixels of room around.

@@ -27,8 +27,10 @@ struct PictureConfig {
   double time_lapse_fps = 10.0;     ///< frames a second of video
 };
 
-/// The first thing wrong with the pictures of a run of `days` weekdays, or none.
-ConfigProblem find_problem(const PictureConfig& config, int days);
+/// The first thing wrong with the pictures of a run of `days` weekdays in `world` with the conditioning
+/// `grid`, or none: a V-map too large to draw among them.
+ConfigProblem find_problem(const PictureConfig& config, int days, const sim::WorldConfig& world,
+                           const conditioning::Grid& grid);
 
 /// A scenario file, read and checked: the run it describes (the world, the robot and its sensors, the
 /// calendar's objects, the conditioning, the missions, when and how long), and what only a front end uses.
