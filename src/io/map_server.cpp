@@ -58,7 +58,7 @@ ParsedMetadata parse_metadata(const std::filesystem::path& yaml_path) {
   const std::string image_name = image.as_string();
   if (image_name.empty()) image.fail("must name the image file");
   m.image = yaml_path.parent_path() / image_name;
-  m.resolution = root["resolution"].as_positive();
+  m.resolution = root["resolution"].as_double(kMinMapResolution, kMaxMapResolution);
   m.origin = read_origin(root["origin"]);
   // map_server reads negate as an integer, nav2 also as a boolean.
   if (const auto negate = root.optional("negate")) m.negate = negate->as_flag();

@@ -109,6 +109,12 @@ Scenario Reader::read(const StrictNode& root) {
   for (const auto& [name, pose] : s.places) sim::check_within_world(places, pose.p_W, "places." + name);
   if (places.failed()) origins_.fail(places.problem(), root);
   if (const ConfigProblem problem = mission::find_problem(run)) origins_.fail(problem, root);
+  // Once the world is known sound: a place the robot cannot stand on is a trip that ends no_path.
+  for (const auto& [name, pose] : s.places) {
+    const std::string blocked = sim::what_blocks(run.sim.world, pose.p_W, run.sim.robot.radius);
+    places.that(blocked.empty(), &pose, "places." + name, blocked);
+  }
+  if (places.failed()) origins_.fail(places.problem(), root);
   if (const ConfigProblem problem = find_problem(s.pictures, run.days, run.sim.world, run.grid))
     origins_.fail(problem, root);
   return s;
@@ -182,6 +188,7 @@ void Reader::pose(const StrictNode& node, Pose2& p) {
   const std::vector<StrictNode> v = node.items();
   const double heading = v.size() == 3 ? deg_to_rad(v[2].as_double(-360.0, 360.0)) : 0.0;
   p = Pose2(v[0].as_double(), v[1].as_double(), wrap_angle(heading));
+  origins_.field(p, node);  // where the pose stands is checked as a whole
   origins_.field(p.p_W.x(), v[0]);
   origins_.field(p.p_W.y(), v[1]);
 }

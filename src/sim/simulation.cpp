@@ -85,10 +85,14 @@ bool Simulation::left_is_freer() const {
 }
 
 ConfigProblem find_problem(const SimulationConfig& c) {
-  return std::move(ConfigCheck()
-                       .part(find_problem(c.world), "world")
-                       .part(find_problem(c.robot), "robot")
-                       .part(find_problem(c.interpreter), "interpreter")
+  ConfigCheck check;
+  check.part(find_problem(c.world), "world").part(find_problem(c.robot), "robot");
+  // A robot that starts inside something has no way anywhere: every trip would end no_path.
+  if (!check.failed()) {
+    const std::string blocked = what_blocks(c.world, c.robot.start.p_W, c.robot.radius);
+    check.that(blocked.empty(), &c.robot.start, "robot.start", blocked);
+  }
+  return std::move(check.part(find_problem(c.interpreter), "interpreter")
                        .part(find_problem(c.reflexes), "reflexes")
                        .in(c.time_step, "time_step", kMinTimeStep, 0.1))
       .problem();

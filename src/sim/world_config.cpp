@@ -60,7 +60,47 @@ void check_box(ConfigCheck& check, const BoxConfig& box, const std::string& key)
             "unknown trigger '" + box.advance_on + "' (known: back_at_start)");
 }
 
+// From p to the segment a-b [m].
+double distance_to_segment(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  const Eigen::Vector2d ab = b - a;
+  const double t = std::clamp((p - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
+  return (a + t * ab - p).norm();
+}
+
+// Strictly inside a counter-clockwise convex polygon.
+bool inside_convex(const std::vector<Eigen::Vector2d>& v, const Eigen::Vector2d& p) {
+  for (std::size_t i = 0, j = v.size() - 1; i < v.size(); j = i++) {
+    const Eigen::Vector2d edge = v[i] - v[j];
+    const Eigen::Vector2d to_p = p - v[j];
+    if (edge.x() * to_p.y() - edge.y() * to_p.x() <= 0.0) return false;
+  }
+  return true;
+}
+
 }  // namespace
+
+std::string what_blocks(const WorldConfig& w, const Eigen::Vector2d& p, double radius) {
+  if (w.map) {
+    const std::optional<Eigen::Vector2i> cell = w.map->cell_of(p);
+    if (!cell) return "lies off the map, beyond whose edge everything is solid";
+    const Occupancy occupancy = w.map->at(cell->x(), cell->y());
+    if (occupancy == Occupancy::kOccupied) return "lies on an occupied cell of the map";
+    if (occupancy == Occupancy::kUnknown && w.unknown_space != UnknownSpace::kFree)
+      return "lies on an unknown cell of the map, which world.unknown_space does not make free";
+  }
+  for (std::size_t i = 0; i < w.obstacles.size(); ++i) {
+    const std::vector<Eigen::Vector2d>& v = w.obstacles[i].vertices;
+    bool touches = inside_convex(v, p);
+    for (std::size_t k = 0, j = v.size() - 1; k < v.size() && !touches; j = k++)
+      touches = distance_to_segment(p, v[j], v[k]) < radius;
+    if (touches) return "puts the robot's disc across " + item("world.obstacles", i);
+  }
+  for (std::size_t i = 0; i < w.walls.size(); ++i) {
+    if (distance_to_segment(p, w.walls[i].a, w.walls[i].b) < radius)
+      return "puts the robot's disc across " + item("world.walls", i);
+  }
+  return {};
+}
 
 void check_within_world(ConfigCheck& check, const Eigen::Vector2d& p, const std::string& key) {
   check.in(p.x(), item(key, 0), -kMaxCoordinate, kMaxCoordinate)

@@ -274,6 +274,16 @@ TEST(Scenario, OverrideOnANonMappingFileIsRefused) {
       testing::ThrowsMessage<InputError>(testing::StartsWith("l.yaml:1:1: a scenario must be a mapping")));
 }
 
+// The start is checked against the map as loaded: the depot's free floor is taken, its wall refused.
+TEST(Scenario, StartOnTheMapsWallIsRefused) {
+  const fs::path depot = fs::path(GROUNDHOG_SOURCE_DIR) / "assets" / "maps" / "depot.yaml";
+  const std::string world = "world: {map: " + depot.string() + "}\n";
+  EXPECT_NO_THROW(parse_scenario("robot: {start: [3.0, 12.0, 0]}\n" + world, "m.yaml"));
+  EXPECT_THAT([&] { parse_scenario("robot: {start: [1.425, 0.125, 0]}\n" + world, "m.yaml"); },
+              testing::ThrowsMessage<InputError>(
+                  testing::StrEq("m.yaml:1:16: robot.start: lies on an occupied cell of the map")));
+}
+
 // The resolved text loads back to the same scenario: overrides applied, file paths absolute.
 TEST(Scenario, ResolvedTextLoadsBackTheSame) {
   const Scenario s = load_scenario(kScenarios / "office_week.yaml", {parse_override("planner.v_weight=5")});

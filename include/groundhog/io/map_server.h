@@ -16,6 +16,11 @@ enum class MapMode {
              ///< <= free_thresh * 100 free, else (and above 100) unknown; negate does not apply (as nav2)
 };
 
+/// A map's cell size [m]: from a millimetre, finer than any scan, to 100 m; beyond, the map's cells are no
+/// floor a robot drives on (1e-300 would put the whole map within a point).
+inline constexpr double kMinMapResolution = 0.001;
+inline constexpr double kMaxMapResolution = 100.0;
+
 struct MapMetadata {
   std::filesystem::path image;                       ///< resolved against the YAML file's folder
   double resolution = 0.05;                          ///< [m] per pixel

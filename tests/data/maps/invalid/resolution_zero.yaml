@@ -1,4 +1,4 @@
-# error: $FILE:3:13: resolution: must be > 0, not 0
+# error: $FILE:3:13: resolution: must be in [0.001, 100], not 0
 image: map.pgm
 resolution: 0
 origin: [0, 0, 0]
