@@ -18,6 +18,43 @@ using io::StrictNode;
 
 // Grid sides beyond this many cells are refused before the grid is built: its sides are 32-bit.
 constexpr std::int64_t kMaxGridCellsPerSide = 1'000'000;
+// A name is a folder's name in the outputs; longer ones are a mistake (NAME_MAX is 255 bytes).
+constexpr std::size_t kMaxNameLength = 100;
+// Errands a day, from all the entries together: a day has 86400 seconds.
+constexpr std::size_t kMaxErrandsPerDay = 10'000;
+constexpr std::size_t kMaxPlaces = 10'000;
+
+// The name becomes the default output folder, out/<name>: one folder, nothing above or beside it.
+void check_name(const StrictNode& node, const std::string& name) {
+  if (name.empty()) node.fail("must not be empty");
+  for (std::size_t i = 0; i < name.size();) {
+    // UTF-8: a lead byte and its continuation bytes; names are written back into JSON and folder names.
+    const auto byte = static_cast<unsigned char>(name[i]);
+    const std::size_t length = byte < 0x80           ? 1
+                               : (byte >> 5) == 0x6  ? 2
+                               : (byte >> 4) == 0xE  ? 3
+                               : (byte >> 3) == 0x1E ? 4
+                                                     : 0;
+    bool valid = length != 0 && i + length <= name.size();
+    for (std::size_t k = 1; valid && k < length; ++k)
+      valid = (static_cast<unsigned char>(name[i + k]) & 0xC0) == 0x80;
+    if (!valid) node.fail("must be valid UTF-8 text");
+    i += length;
+  }
+  const bool safe = std::all_of(name.begin(), name.end(), [](char c) {
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' ||
+           c == '-' || c == '.';
+  });
+  if (!safe || name == "." || name == "..") {
+    node.fail(
+        "must be one folder name of letters, digits, '_', '-' and '.' (it names the output folder "
+        "out/<name>), not '" +
+        name + "'");
+  }
+  if (name.size() > kMaxNameLength)
+    node.fail("must be at most " + std::to_string(kMaxNameLength) + " characters, not " +
+              std::to_string(name.size()));
+}
 
 // Everything the robot can reach or sense: the map, walls, obstacles, boxes, hazards, places.
 Eigen::AlignedBox2d world_bounds(const Scenario& s) {
@@ -78,7 +115,7 @@ Scenario Reader::read(const StrictNode& root) {
   mission::RunConfig& run = s.run;
   s.file = file_;
   s.name = root.get("name", file_.stem().string());
-  if (s.name.empty()) root["name"].fail("must not be empty");
+  if (root.has("name")) check_name(root["name"], s.name);
   if (auto section = root.optional("run")) read_run(*section, run);
   if (auto seed = root.optional("seed")) run.seed = static_cast<std::uint64_t>(seed->as_int(0, INT64_MAX));
   if (auto world = root.optional("world")) read_world(*world, run.sim.world);
@@ -365,7 +402,7 @@ void Reader::read_errand(const StrictNode& node, Scenario& s) {
   const auto every = node.optional("every_minutes");
   if (at && every) node.fail("give either at or every_minutes, not both");
   if (at) {
-    for (const StrictNode& time : at->items(1, 10'000)) times.push_back(time.as_time_in_day());
+    for (const StrictNode& time : at->items(1, kMaxErrandsPerDay)) times.push_back(time.as_time_in_day());
   } else if (every) {
     const double period = every->as_double(0.1, 1440.0) * 60.0;
     const double from = node["from"].as_time_in_day();

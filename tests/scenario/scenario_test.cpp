@@ -274,6 +274,18 @@ TEST(Scenario, OverrideOnANonMappingFileIsRefused) {
       testing::ThrowsMessage<InputError>(testing::StartsWith("l.yaml:1:1: a scenario must be a mapping")));
 }
 
+// A name is one folder name: plain names pass, with dots, dashes and underscores.
+TEST(Scenario, PlainNamesAreTaken) {
+  EXPECT_EQ(parse_scenario("name: office_week-2.v1\nrobot: {start: [0, 0]}\n", "n.yaml").name,
+            "office_week-2.v1");
+  EXPECT_THAT(
+      [] { parse_scenario("name: ..\nrobot: {start: [0, 0]}\n", "n.yaml"); },
+      testing::ThrowsMessage<InputError>(testing::StartsWith("n.yaml:1:7: name: must be one folder name")));
+  EXPECT_THAT(
+      [] { parse_scenario("name: a b\nrobot: {start: [0, 0]}\n", "n.yaml"); },
+      testing::ThrowsMessage<InputError>(testing::StartsWith("n.yaml:1:7: name: must be one folder name")));
+}
+
 // The start is checked against the map as loaded: the depot's free floor is taken, its wall refused.
 TEST(Scenario, StartOnTheMapsWallIsRefused) {
   const fs::path depot = fs::path(GROUNDHOG_SOURCE_DIR) / "assets" / "maps" / "depot.yaml";
