@@ -325,6 +325,9 @@ void Reader::read_reflexes(const StrictNode& node, sim::ReflexConfig& c) {
 
 void Reader::read_places(const StrictNode& node, std::map<std::string, Pose2>& places) {
   if (!node.is_map()) node.fail("must be a mapping of names to poses [x, y, heading_deg]");
+  if (node.node().size() > kMaxPlaces) {
+    node.fail("at most " + std::to_string(kMaxPlaces) + " places, not " + std::to_string(node.node().size()));
+  }
   for (const auto& item : node.node()) {
     const std::string name = item.first.Scalar();
     pose(node[name], places[name]);
@@ -362,7 +365,11 @@ void Reader::read_missions(const StrictNode& node, Scenario& s) {
   flag(node, "give_up_when_hurt", m.give_up_when_hurt);
   number(node, "replan_hysteresis", m.replan_hysteresis);
   if (auto errands = node.optional("errands")) {
-    for (const StrictNode& errand : errands->items()) read_errand(errand, s);
+    for (const StrictNode& errand : errands->items(0, kMaxErrandsPerDay)) read_errand(errand, s);
+    if (m.errands.size() > kMaxErrandsPerDay) {
+      errands->fail("more than " + std::to_string(kMaxErrandsPerDay) +
+                    " errands a day, the most there may be");
+    }
     std::stable_sort(m.errands.begin(), m.errands.end(),
                      [](const mission::Errand& a, const mission::Errand& b) { return a.start < b.start; });
   }
@@ -408,7 +415,8 @@ void Reader::read_errand(const StrictNode& node, Scenario& s) {
     const double from = node["from"].as_time_in_day();
     const double until = node["until"].as_time_of_day();
     if (!(from < until)) node.fail("the errands must end after they start (from < until)");
-    for (double t = from; t < until - 1e-9; t += period) times.push_back(t);
+    for (double t = from; t < until - 1e-9 && times.size() <= kMaxErrandsPerDay; t += period)
+      times.push_back(t);
   } else {
     node.fail("missing required key 'at' (or 'every_minutes' with 'from' and 'until')");
   }

@@ -11,6 +11,19 @@ namespace groundhog::scenario::detail {
 
 using io::StrictNode;
 
+namespace {
+
+// How many of each a world may have: far more than a building holds, far less than would take the
+// machine's memory or an hour to load; each is documented in docs/scenarios.md.
+constexpr std::size_t kMaxWalls = 10'000;
+constexpr std::size_t kMaxObstacles = 10'000;
+constexpr std::size_t kMaxBoxes = 1'000;
+constexpr std::size_t kMaxHazards = 1'000;
+constexpr std::size_t kMaxCrowds = 100;
+constexpr std::size_t kMaxReplays = 100;
+
+}  // namespace
+
 void Reader::read_window(const StrictNode& node, sim::CalendarWindow& window) {
   origins_.section(window, node);
   if (auto days = node.optional("days")) {
@@ -38,7 +51,7 @@ void Reader::read_world(const StrictNode& node, sim::WorldConfig& world) {
                                                {"planner_only", sim::UnknownSpace::kPlannerOnly}});
   }
   if (auto walls = node.optional("walls")) {
-    const std::vector<StrictNode> items = walls->items();
+    const std::vector<StrictNode> items = walls->items(0, kMaxWalls);
     world.walls.resize(items.size());
     for (std::size_t i = 0; i < items.size(); ++i) {
       const std::vector<StrictNode> ends = items[i].items(2, 2);
@@ -48,17 +61,17 @@ void Reader::read_world(const StrictNode& node, sim::WorldConfig& world) {
     }
   }
   if (auto obstacles = node.optional("obstacles")) {
-    const std::vector<StrictNode> items = obstacles->items();
+    const std::vector<StrictNode> items = obstacles->items(0, kMaxObstacles);
     world.obstacles.resize(items.size());
     for (std::size_t i = 0; i < items.size(); ++i) read_convex(items[i], world.obstacles[i]);
   }
   if (auto boxes = node.optional("boxes")) {
-    const std::vector<StrictNode> items = boxes->items();
+    const std::vector<StrictNode> items = boxes->items(0, kMaxBoxes);
     world.boxes.resize(items.size());
     for (std::size_t i = 0; i < items.size(); ++i) read_box(items[i], world.boxes[i]);
   }
   if (auto hazards = node.optional("hazards")) {
-    const std::vector<StrictNode> items = hazards->items();
+    const std::vector<StrictNode> items = hazards->items(0, kMaxHazards);
     world.hazards.resize(items.size());
     for (std::size_t i = 0; i < items.size(); ++i) {
       sim::HazardConfig& h = world.hazards[i];
@@ -69,12 +82,12 @@ void Reader::read_world(const StrictNode& node, sim::WorldConfig& world) {
     }
   }
   if (auto crowds = node.optional("crowds")) {
-    const std::vector<StrictNode> items = crowds->items();
+    const std::vector<StrictNode> items = crowds->items(0, kMaxCrowds);
     world.crowd_flows.resize(items.size());
     for (std::size_t i = 0; i < items.size(); ++i) read_flow(items[i], world.crowd_flows[i]);
   }
   if (auto replays = node.optional("replays")) {
-    const std::vector<StrictNode> items = replays->items();
+    const std::vector<StrictNode> items = replays->items(0, kMaxReplays);
     world.crowd_replays.resize(items.size());
     for (std::size_t i = 0; i < items.size(); ++i) read_replay(items[i], world.crowd_replays[i]);
   }

@@ -1,5 +1,6 @@
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <memory>
 
@@ -74,6 +75,20 @@ std::string resolved_text(const YAML::Node& root, const std::filesystem::path& f
   return header + "\n" + out.c_str() + "\n";
 }
 
+// "3.2 MB"
+std::string megabytes(std::uintmax_t bytes) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.1f MB", static_cast<double>(bytes) / (1 << 20));
+  return text;
+}
+
+void check_size(std::uintmax_t bytes, const std::filesystem::path& file) {
+  if (bytes > kMaxScenarioBytes) {
+    throw InputError(file.string() + ": the file is " + megabytes(bytes) + "; a scenario is at most " +
+                     megabytes(kMaxScenarioBytes) + " (its maps and recordings are files of their own)");
+  }
+}
+
 }  // namespace
 
 Override parse_override(const std::string& text) {
@@ -87,6 +102,7 @@ Override parse_override(const std::string& text) {
 
 Scenario parse_scenario(const std::string& text, const std::filesystem::path& file,
                         const std::vector<Override>& overrides) {
+  check_size(text.size(), file);
   StrictNode root = StrictNode::parse(text, file.string());
   // Before the overrides: they descend into mappings only.
   if (!root.is_map()) root.fail("a scenario must be a mapping of keys (world, robot, run, ...)");
@@ -120,6 +136,11 @@ ConfigProblem find_problem(const PictureConfig& c, int days, const sim::WorldCon
 }
 
 Scenario load_scenario(const std::filesystem::path& file, const std::vector<Override>& overrides) {
+  // Before reading it: a huge file would take its size many times over in the tree. What is not a regular
+  // file has no size here; read_file refuses it.
+  std::error_code error;
+  const std::uintmax_t bytes = std::filesystem::file_size(file, error);
+  if (!error) check_size(bytes, file);
   return parse_scenario(io::read_file(file), file, overrides);
 }
 

@@ -274,6 +274,33 @@ TEST(Scenario, OverrideOnANonMappingFileIsRefused) {
       testing::ThrowsMessage<InputError>(testing::StartsWith("l.yaml:1:1: a scenario must be a mapping")));
 }
 
+// A scenario file larger than kMaxScenarioBytes is refused before it is read.
+TEST(Scenario, TooLargeFileIsRefused) {
+  const fs::path file = fs::path(::testing::TempDir()) / ("large_" + std::to_string(::getpid()) + ".yaml");
+  {
+    std::ofstream out(file);
+    out << "robot: {start: [0, 0]}\n";
+    const std::string comment = "# " + std::string(98, 'x') + "\n";
+    for (std::size_t written = 0; written <= kMaxScenarioBytes; written += comment.size()) out << comment;
+  }
+  EXPECT_THAT(
+      [&] { load_scenario(file); },
+      testing::ThrowsMessage<InputError>(testing::StrEq(
+          file.string() + ": the file is 1.0 MB; a scenario is at most 1.0 MB (its maps and recordings "
+                          "are files of their own)")));
+  fs::remove(file);
+}
+
+// More walls than a world may have are refused at the list, well before they could take the memory.
+TEST(Scenario, TooManyWallsAreRefused) {
+  std::string text = "robot: {start: [0.5, 0.5]}\nworld:\n  walls:\n";
+  for (int i = 0; i <= 10'000; ++i)
+    text += "    - [[1, " + std::to_string(i) + "], [2, " + std::to_string(i) + "]]\n";
+  EXPECT_THAT([&] { parse_scenario(text, "w.yaml"); },
+              testing::ThrowsMessage<InputError>(
+                  testing::StrEq("w.yaml:4:5: world.walls: must have 0 to 10000 items, not 10001")));
+}
+
 // A name is one folder name: plain names pass, with dots, dashes and underscores.
 TEST(Scenario, PlainNamesAreTaken) {
   EXPECT_EQ(parse_scenario("name: office_week-2.v1\nrobot: {start: [0, 0]}\n", "n.yaml").name,

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstddef>
 #include <filesystem>
 #include <map>
 #include <optional>
@@ -53,6 +54,10 @@ struct Override {
 };
 /// Splits "KEY=VALUE"; throws InputError when there is no '=' or the key is empty.
 Override parse_override(const std::string& text);
+
+/// The largest scenario file [bytes]: a building's worth of walls and errands is far less, and reading
+/// takes about a hundred times a file's size in memory and a second or more a megabyte.
+inline constexpr std::size_t kMaxScenarioBytes = std::size_t{1} << 20;
 
 /// Reads a scenario file and everything it refers to (maps, trajectories, relative to the file). Any problem
 /// is an InputError "file:line:column: key.path: what is wrong".
