@@ -4,14 +4,14 @@
 # inputs each executed. New inputs the fuzzers find go to build-fuzz/corpus/<target>/ (the seed corpora in
 # tests/fuzz/corpus/ are only read); a crashing input goes to build-fuzz/crashes/<target>/ and the script
 # fails: copy it to tests/fuzz/crashes/<target>/ and add it to tests/reliability/fuzz_regression_test.cpp.
-# Usage: tools/fuzz.sh [SECONDS] [TARGET...]   (default 60 s each; targets: scenario memory map_image trajectory)
+# Usage: tools/fuzz.sh [SECONDS] [TARGET...]   (default 60 s each; targets: scenario override memory map_image trajectory)
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 
 seconds=${1:-60}
 shift || true
 targets=("$@")
-[[ ${#targets[@]} -gt 0 ]] || targets=(scenario memory map_image trajectory)
+[[ ${#targets[@]} -gt 0 ]] || targets=(scenario override memory map_image trajectory)
 [[ "$seconds" =~ ^[0-9]+$ && "$seconds" -ge 1 ]] || { echo "usage: tools/fuzz.sh [SECONDS] [TARGET...]" >&2; exit 2; }
 
 # install-deps.sh adds clang and its sanitizer and libFuzzer runtime when asked.

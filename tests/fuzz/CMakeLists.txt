@@ -20,9 +20,12 @@ endfunction()
 
 add_custom_target(fuzzers)
 groundhog_fuzzer(scenario)
+groundhog_fuzzer(override)
 groundhog_fuzzer(memory)
 groundhog_fuzzer(map_image)
 groundhog_fuzzer(trajectory)
 # Relative paths in fuzzed scenarios resolve beside the invalid scenarios, where small maps and recordings are.
 target_compile_definitions(fuzz_scenario
+  PRIVATE GROUNDHOG_FUZZ_ANCHOR="${PROJECT_SOURCE_DIR}/tests/data/invalid/fuzz_input.yaml")
+target_compile_definitions(fuzz_override
   PRIVATE GROUNDHOG_FUZZ_ANCHOR="${PROJECT_SOURCE_DIR}/tests/data/invalid/fuzz_input.yaml")

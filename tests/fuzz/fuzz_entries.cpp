@@ -1,7 +1,9 @@
 #include "fuzz_entries.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <vector>
 
 #include <groundhog/io/map_server.h>
 #include <groundhog/io/memory_file.h>
@@ -25,6 +27,22 @@ void scenario_entry(const std::string& bytes, const std::filesystem::path& ancho
   require(run.grid.cell_size() > 0.0 && std::isfinite(run.grid.cell_size()), "the grid's cell size is sound");
   require(run.grid.origin().allFinite(), "the grid's origin is finite");
   require(std::isfinite(run.start_time), "the start time is finite");
+}
+
+void override_entry(const std::string& bytes, const std::filesystem::path& anchor) {
+  std::vector<scenario::Override> overrides;
+  for (std::size_t start = 0; start < bytes.size();) {
+    const std::size_t end = std::min(bytes.find('\n', start), bytes.size());
+    overrides.push_back(scenario::parse_override(bytes.substr(start, end - start)));
+    start = end + 1;
+  }
+  const std::string base =
+      "name: fuzz\nrobot: {start: [1, 1]}\nplaces: {desk: [3, 1]}\n"
+      "missions: {errands: [{to: desk, at: [\"09:00\"]}]}\nconditioning: {beta: {danger: 0.4}}\n";
+  const scenario::Scenario s = scenario::parse_scenario(base, anchor, overrides);
+  require(s.run.days >= 1, "a loaded scenario runs at least one day");
+  // What a run writes as resolved_scenario.yaml reads back.
+  require(scenario::parse_scenario(s.resolved, anchor).name == s.name, "the resolved text loads back");
 }
 
 void memory_entry(const std::string& bytes) {

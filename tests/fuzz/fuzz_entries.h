@@ -14,6 +14,10 @@ namespace groundhog::fuzz {
 /// maps and trajectories, resolve beside it).
 void scenario_entry(const std::string& bytes, const std::filesystem::path& anchor);
 
+/// scenario::parse_scenario on a small fixed scenario with the bytes as `--set` arguments, one a line:
+/// the override grammar (KEY=VALUE, dotted keys, YAML values, the mappings they make).
+void override_entry(const std::string& bytes, const std::filesystem::path& anchor);
+
 /// io::parse_memory on the bytes; a memory that loads must save and load back to the same memory and text.
 void memory_entry(const std::string& bytes);
 

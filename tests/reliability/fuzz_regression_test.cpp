@@ -54,9 +54,11 @@ void replay_corpus(const std::string& target, const Entry& entry) {
 }
 
 void scenario(const std::string& bytes) { fuzz::scenario_entry(bytes, kAnchor); }
+void override_lines(const std::string& bytes) { fuzz::override_entry(bytes, kAnchor); }
 
 // The seed corpora.
 TEST(FuzzCorpus, ScenarioSeedsLoadOrAreRefused) { replay_corpus("scenario", scenario); }
+TEST(FuzzCorpus, OverrideSeedsLoadOrAreRefused) { replay_corpus("override", override_lines); }
 TEST(FuzzCorpus, MemorySeedsLoadOrAreRefused) { replay_corpus("memory", fuzz::memory_entry); }
 TEST(FuzzCorpus, MapImageSeedsLoadOrAreRefused) { replay_corpus("map_image", fuzz::map_image_entry); }
 TEST(FuzzCorpus, TrajectorySeedsLoadOrAreRefused) { replay_corpus("trajectory", fuzz::trajectory_entry); }
