@@ -18,6 +18,43 @@ using io::StrictNode;
 
 // Grid sides beyond this many cells are refused before the grid is built: its sides are 32-bit.
 constexpr std::int64_t kMaxGridCellsPerSide = 1'000'000;
+// A name is a folder's name in the outputs; longer ones are a mistake (NAME_MAX is 255 bytes).
+constexpr std::size_t kMaxNameLength = 100;
+// Errands a day, from all the entries together: a day has 86400 seconds.
+constexpr std::size_t kMaxErrandsPerDay = 10'000;
+constexpr std::size_t kMaxPlaces = 10'000;
+
+// The name becomes the default output folder, out/<name>: one folder, nothing above or beside it.
+void check_name(const StrictNode& node, const std::string& name) {
+  if (name.empty()) node.fail("must not be empty");
+  for (std::size_t i = 0; i < name.size();) {
+    // UTF-8: a lead byte and its continuation bytes; names are written back into JSON and folder names.
+    const auto byte = static_cast<unsigned char>(name[i]);
+    const std::size_t length = byte < 0x80           ? 1
+                               : (byte >> 5) == 0x6  ? 2
+                               : (byte >> 4) == 0xE  ? 3
+                               : (byte >> 3) == 0x1E ? 4
+                                                     : 0;
+    bool valid = length != 0 && i + length <= name.size();
+    for (std::size_t k = 1; valid && k < length; ++k)
+      valid = (static_cast<unsigned char>(name[i + k]) & 0xC0) == 0x80;
+    if (!valid) node.fail("must be valid UTF-8 text");
+    i += length;
+  }
+  const bool safe = std::all_of(name.begin(), name.end(), [](char c) {
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' ||
+           c == '-' || c == '.';
+  });
+  if (!safe || name == "." || name == "..") {
+    node.fail(
+        "must be one folder name of letters, digits, '_', '-' and '.' (it names the output folder "
+        "out/<name>), not '" +
+        name + "'");
+  }
+  if (name.size() > kMaxNameLength)
+    node.fail("must be at most " + std::to_string(kMaxNameLength) + " characters, not " +
+              std::to_string(name.size()));
+}
 
 // Everything the robot can reach or sense: the map, walls, obstacles, boxes, hazards, places.
 Eigen::AlignedBox2d world_bounds(const Scenario& s) {
@@ -78,7 +115,7 @@ Scenario Reader::read(const StrictNode& root) {
   mission::RunConfig& run = s.run;
   s.file = file_;
   s.name = root.get("name", file_.stem().string());
-  if (s.name.empty()) root["name"].fail("must not be empty");
+  if (root.has("name")) check_name(root["name"], s.name);
   if (auto section = root.optional("run")) read_run(*section, run);
   if (auto seed = root.optional("seed")) run.seed = static_cast<std::uint64_t>(seed->as_int(0, INT64_MAX));
   if (auto world = root.optional("world")) read_world(*world, run.sim.world);
@@ -109,7 +146,14 @@ Scenario Reader::read(const StrictNode& root) {
   for (const auto& [name, pose] : s.places) sim::check_within_world(places, pose.p_W, "places." + name);
   if (places.failed()) origins_.fail(places.problem(), root);
   if (const ConfigProblem problem = mission::find_problem(run)) origins_.fail(problem, root);
-  if (const ConfigProblem problem = find_problem(s.pictures, run.days)) origins_.fail(problem, root);
+  // Once the world is known sound: a place the robot cannot stand on is a trip that ends no_path.
+  for (const auto& [name, pose] : s.places) {
+    const std::string blocked = sim::what_blocks(run.sim.world, pose.p_W, run.sim.robot.radius);
+    places.that(blocked.empty(), &pose, "places." + name, blocked);
+  }
+  if (places.failed()) origins_.fail(places.problem(), root);
+  if (const ConfigProblem problem = find_problem(s.pictures, run.days, run.sim.world, run.grid))
+    origins_.fail(problem, root);
   return s;
 }
 
@@ -181,6 +225,7 @@ void Reader::pose(const StrictNode& node, Pose2& p) {
   const std::vector<StrictNode> v = node.items();
   const double heading = v.size() == 3 ? deg_to_rad(v[2].as_double(-360.0, 360.0)) : 0.0;
   p = Pose2(v[0].as_double(), v[1].as_double(), wrap_angle(heading));
+  origins_.field(p, node);  // where the pose stands is checked as a whole
   origins_.field(p.p_W.x(), v[0]);
   origins_.field(p.p_W.y(), v[1]);
 }
@@ -194,7 +239,7 @@ void Reader::read_run(const StrictNode& node, mission::RunConfig& run) {
       origins_.field(run.first_day, *day);
     }
     if (auto time = start->optional("time")) {
-      run.start_time = time->as_time_of_day();
+      run.start_time = time->as_time_of_day();  // 24:00 is refused by the run's check, at this line
       origins_.field(run.start_time, *time);
     }
     start->finish();
@@ -280,6 +325,9 @@ void Reader::read_reflexes(const StrictNode& node, sim::ReflexConfig& c) {
 
 void Reader::read_places(const StrictNode& node, std::map<std::string, Pose2>& places) {
   if (!node.is_map()) node.fail("must be a mapping of names to poses [x, y, heading_deg]");
+  if (node.node().size() > kMaxPlaces) {
+    node.fail("at most " + std::to_string(kMaxPlaces) + " places, not " + std::to_string(node.node().size()));
+  }
   for (const auto& item : node.node()) {
     const std::string name = item.first.Scalar();
     pose(node[name], places[name]);
@@ -317,13 +365,17 @@ void Reader::read_missions(const StrictNode& node, Scenario& s) {
   flag(node, "give_up_when_hurt", m.give_up_when_hurt);
   number(node, "replan_hysteresis", m.replan_hysteresis);
   if (auto errands = node.optional("errands")) {
-    for (const StrictNode& errand : errands->items()) read_errand(errand, s);
+    for (const StrictNode& errand : errands->items(0, kMaxErrandsPerDay)) read_errand(errand, s);
+    if (m.errands.size() > kMaxErrandsPerDay) {
+      errands->fail("more than " + std::to_string(kMaxErrandsPerDay) +
+                    " errands a day, the most there may be");
+    }
     std::stable_sort(m.errands.begin(), m.errands.end(),
                      [](const mission::Errand& a, const mission::Errand& b) { return a.start < b.start; });
   }
   if (auto route = node.optional("route")) {
     if (auto start = route->optional("start")) {
-      m.route_start = start->as_time_of_day();
+      m.route_start = start->as_time_in_day();
       origins_.field(m.route_start, *start);
     }
     if (auto driver = route->optional("driver")) {
@@ -357,13 +409,14 @@ void Reader::read_errand(const StrictNode& node, Scenario& s) {
   const auto every = node.optional("every_minutes");
   if (at && every) node.fail("give either at or every_minutes, not both");
   if (at) {
-    for (const StrictNode& time : at->items(1, 10'000)) times.push_back(time.as_time_of_day());
+    for (const StrictNode& time : at->items(1, kMaxErrandsPerDay)) times.push_back(time.as_time_in_day());
   } else if (every) {
     const double period = every->as_double(0.1, 1440.0) * 60.0;
-    const double from = node["from"].as_time_of_day();
+    const double from = node["from"].as_time_in_day();
     const double until = node["until"].as_time_of_day();
     if (!(from < until)) node.fail("the errands must end after they start (from < until)");
-    for (double t = from; t < until - 1e-9; t += period) times.push_back(t);
+    for (double t = from; t < until - 1e-9 && times.size() <= kMaxErrandsPerDay; t += period)
+      times.push_back(t);
   } else {
     node.fail("missing required key 'at' (or 'every_minutes' with 'from' and 'until')");
   }
@@ -450,8 +503,8 @@ void Reader::read_per_event(const StrictNode& node, std::array<double, condition
     const std::string name = item.first.Scalar();
     const std::optional<EventType> type = conditioning::parse_event_name(name);
     if (!type) {
-      StrictNode(item.first, node.path() + "." + name, std::make_shared<const std::string>(node.source()))
-          .fail("unknown event (known: hit_left, hit_front, hit_right, approach, approached, danger)");
+      node.fail_key(name,
+                    "unknown event (known: hit_left, hit_front, hit_right, approach, approached, danger)");
     }
     if (in_degrees) {
       degrees(node, name, values[index_of(*type)]);

@@ -1,5 +1,6 @@
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <memory>
 
@@ -8,6 +9,7 @@
 #include <groundhog/core/input_error.h>
 #include <groundhog/io/atomic_file.h>
 #include <groundhog/io/strict_yaml.h>
+#include <groundhog/render/v_map_frame.h>
 #include <groundhog/scenario/scenario.h>
 
 #include "reader.h"
@@ -17,44 +19,49 @@ namespace {
 
 using io::StrictNode;
 
-YAML::Node apply_overrides(YAML::Node root, const std::vector<Override>& overrides,
-                           const std::string& source) {
+// "--set KEY=VALUE", as the user wrote it: every problem an override causes is told at it.
+std::string override_label(const Override& o) { return "--set " + o.path + "=" + o.value; }
+
+// Applies the overrides to the tree in order, and marks what each one put there (its value, and any
+// mapping it had to make) as given by it, so that a problem found there names the override.
+void apply_overrides(StrictNode& root, const std::vector<Override>& overrides) {
   for (const Override& o : overrides) {
+    const std::string label = override_label(o);
+    std::vector<std::string> keys;
+    for (std::size_t start = 0;;) {
+      const std::size_t dot = o.path.find('.', start);
+      keys.push_back(o.path.substr(start, dot - start));
+      if (keys.back().empty()) throw InputError(label + ": " + o.path + ": an empty key in the path");
+      if (dot == std::string::npos) break;
+      start = dot + 1;
+    }
     YAML::Node value;
     try {
       value = YAML::Load(o.value);
     } catch (const YAML::ParserException& e) {
-      throw InputError("--set " + o.path + "=" + o.value + ": YAML syntax error: " + e.msg);
+      throw InputError(label + ": " + o.path + ": YAML syntax error in the value: " + e.msg);
     }
-    std::vector<std::string> keys;
-    std::size_t start = 0;
-    while (true) {
-      const std::size_t dot = o.path.find('.', start);
-      keys.push_back(o.path.substr(start, dot - start));
-      if (dot == std::string::npos) break;
-      start = dot + 1;
-    }
-    // Walk down with copies of the handles: assigning through operator[] would rebind, not descend. A
-    // section the file leaves out is made, so that --set conditioning.beta.danger=0.5 works without one.
-    std::vector<YAML::Node> chain = {root};
+    // Walk down by reset(): assigning a node writes the other into the tree rather than moving along. A
+    // mapping the file leaves out is made, as many levels as the path needs, and checked like the file.
+    YAML::Node parent = root.node();
+    std::string walked;
     for (std::size_t i = 0; i + 1 < keys.size(); ++i) {
-      if (keys[i].empty()) throw InputError("--set " + o.path + ": empty key in the path");
-      YAML::Node parent = chain.back();
-      const YAML::Node existing = parent[keys[i]];
+      walked += (i == 0 ? "" : ".") + keys[i];
+      const YAML::Node existing = static_cast<const YAML::Node&>(parent)[keys[i]];
       if (!existing.IsDefined() || existing.IsNull()) {
         parent[keys[i]] = YAML::Node(YAML::NodeType::Map);
+        root.given_by(parent[keys[i]], label);
       } else if (!existing.IsMap()) {
-        throw InputError("--set " + o.path + ": '" + keys[i] + "' is not a mapping in " + source);
+        const std::string what = existing.IsSequence() ? "a list" : "'" + existing.Scalar() + "'";
+        throw InputError(label + ": " + walked + ": is " + what + " in " + root.source() +
+                         ", not a mapping, so it has no key '" + keys[i + 1] + "'");
       }
-      chain.push_back(parent[keys[i]]);
+      parent.reset(parent[keys[i]]);
     }
-    if (keys.back().empty()) throw InputError("--set " + o.path + ": empty key in the path");
-    YAML::Node parent = chain.back();
     parent[keys.back()] = value;
+    root.given_by(parent[keys.back()], label);
   }
-  return root;
 }
-
 // The tree as read, after the overrides and with absolute file paths, as YAML that this reader takes back.
 std::string resolved_text(const YAML::Node& root, const std::filesystem::path& file,
                           const std::vector<Override>& overrides) {
@@ -63,9 +70,23 @@ std::string resolved_text(const YAML::Node& root, const std::filesystem::path& f
   out << root;
   std::string header = "# " + file.filename().string() + " as this run read it";
   for (const Override& o : overrides)
-    header += (&o == &overrides.front() ? ", with --set " : " --set ") + o.path + "=" + o.value;
+    header += (&o == &overrides.front() ? ", with " : " ") + override_label(o);
   std::replace(header.begin(), header.end(), '\n', ' ');  // one comment line, whatever a value holds
   return header + "\n" + out.c_str() + "\n";
+}
+
+// "3.2 MB"
+std::string megabytes(std::uintmax_t bytes) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.1f MB", static_cast<double>(bytes) / (1 << 20));
+  return text;
+}
+
+void check_size(std::uintmax_t bytes, const std::filesystem::path& file) {
+  if (bytes > kMaxScenarioBytes) {
+    throw InputError(file.string() + ": the file is " + megabytes(bytes) + "; a scenario is at most " +
+                     megabytes(kMaxScenarioBytes) + " (its maps and recordings are files of their own)");
+  }
 }
 
 }  // namespace
@@ -81,18 +102,18 @@ Override parse_override(const std::string& text) {
 
 Scenario parse_scenario(const std::string& text, const std::filesystem::path& file,
                         const std::vector<Override>& overrides) {
+  check_size(text.size(), file);
   StrictNode root = StrictNode::parse(text, file.string());
-  if (!overrides.empty()) {
-    root = StrictNode(apply_overrides(root.node(), overrides, file.string()), "",
-                      std::make_shared<const std::string>(file.string()));
-  }
+  // Before the overrides: they descend into mappings only.
   if (!root.is_map()) root.fail("a scenario must be a mapping of keys (world, robot, run, ...)");
+  apply_overrides(root, overrides);
   Scenario s = detail::Reader(file).read(root);
   s.resolved = resolved_text(root.node(), file, overrides);
   return s;
 }
 
-ConfigProblem find_problem(const PictureConfig& c, int days) {
+ConfigProblem find_problem(const PictureConfig& c, int days, const sim::WorldConfig& world,
+                           const conditioning::Grid& grid) {
   ConfigCheck check;
   for (std::size_t i = 0; i < c.hours.size(); ++i)
     check.in(c.hours[i], "hours[" + std::to_string(i) + "]", 0, 23);
@@ -100,14 +121,26 @@ ConfigProblem find_problem(const PictureConfig& c, int days) {
     const Eigen::Vector2d size = c.view->sizes();
     check.that(size.x() > 0.0 && size.y() > 0.0, &*c.view, "view", "max must lie above and right of min");
   }
-  return std::move(check.in(c.pixels_per_metre, "pixels_per_metre", 0.0, 1000.0)
-                       .in(c.time_lapse_day, "time_lapse.day", 0, days)
-                       .in(c.time_lapse_period, "time_lapse.every", 1.0, kSecondsPerDay)
-                       .in(c.time_lapse_fps, "time_lapse.fps", 0.1, 120.0))
-      .problem();
+  check.in(c.pixels_per_metre, "pixels_per_metre", 0.0, 1000.0)
+      .in(c.time_lapse_day, "time_lapse.day", 0, days)
+      .in(c.time_lapse_period, "time_lapse.every", 1.0, kSecondsPerDay)
+      .in(c.time_lapse_fps, "time_lapse.fps", 0.1, 120.0);
+  // The V-maps and the film's frames are drawn as render draws them: too large a picture would stop the
+  // run at the end of its first day.
+  if (!check.failed() && (c.vmaps_end_of_day || c.time_lapse_day > 0)) {
+    const std::string problem =
+        render::v_map_frame(&world, nullptr, grid, c.pixels_per_metre, c.view).problem();
+    check.that(problem.empty(), &c.pixels_per_metre, "pixels_per_metre", problem);
+  }
+  return std::move(check).problem();
 }
 
 Scenario load_scenario(const std::filesystem::path& file, const std::vector<Override>& overrides) {
+  // Before reading it: a huge file would take its size many times over in the tree. What is not a regular
+  // file has no size here; read_file refuses it.
+  std::error_code error;
+  const std::uintmax_t bytes = std::filesystem::file_size(file, error);
+  if (!error) check_size(bytes, file);
   return parse_scenario(io::read_file(file), file, overrides);
 }
 

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstddef>
 #include <filesystem>
 #include <map>
 #include <optional>
@@ -27,8 +28,10 @@ struct PictureConfig {
   double time_lapse_fps = 10.0;     ///< frames a second of video
 };
 
-/// The first thing wrong with the pictures of a run of `days` weekdays, or none.
-ConfigProblem find_problem(const PictureConfig& config, int days);
+/// The first thing wrong with the pictures of a run of `days` weekdays in `world` with the conditioning
+/// `grid`, or none: a V-map too large to draw among them.
+ConfigProblem find_problem(const PictureConfig& config, int days, const sim::WorldConfig& world,
+                           const conditioning::Grid& grid);
 
 /// A scenario file, read and checked: the run it describes (the world, the robot and its sensors, the
 /// calendar's objects, the conditioning, the missions, when and how long), and what only a front end uses.
@@ -51,6 +54,10 @@ struct Override {
 };
 /// Splits "KEY=VALUE"; throws InputError when there is no '=' or the key is empty.
 Override parse_override(const std::string& text);
+
+/// The largest scenario file [bytes]: a building's worth of walls and errands is far less, and reading
+/// takes about a hundred times a file's size in memory and a second or more a megabyte.
+inline constexpr std::size_t kMaxScenarioBytes = std::size_t{1} << 20;
 
 /// Reads a scenario file and everything it refers to (maps, trajectories, relative to the file). Any problem
 /// is an InputError "file:line:column: key.path: what is wrong".
