@@ -224,7 +224,7 @@ TEST(Cli, SummaryDescribesTheMap) {
   const fs::path dir = scratch("map_summary");
   fs::create_directories(dir);
   const fs::path map = fs::path(GROUNDHOG_TEST_DATA_DIR) / "maps" / "grey_comments.yaml";
-  std::ofstream(dir / "map.yaml") << "robot: {start: [0, 3]}\nworld: {map: " << map.string() << "}\n";
+  std::ofstream(dir / "map.yaml") << "robot: {start: [-1.45, 2.05]}\nworld: {map: " << map.string() << "}\n";
   const Result r =
       groundhog("run " + (dir / "map.yaml").string() + " --quiet --out " + (dir / "out").string());
   ASSERT_EQ(r.code, 0) << r.err;
