@@ -189,19 +189,7 @@ void RunOutputs::on_progress(double /*t*/, const mission::DayStats& today) {
 
 mission::DayStats RunOutputs::totals(const mission::WeekdayRunner& runner, bool interrupted) const {
   mission::DayStats t = runner.totals();
-  if (!interrupted) return t;
-  const mission::DayStats& u = unfinished_;
-  t.errands += u.errands;
-  t.errands_ok += u.errands_ok;
-  t.timeouts += u.timeouts;
-  t.bumps += u.bumps;
-  t.dangers += u.dangers;
-  t.approaches += u.approaches;
-  t.approached += u.approached;
-  t.distance += u.distance;
-  t.replans += u.replans;
-  t.updates += u.updates;
-  t.off_grid_events += u.off_grid_events;
+  if (interrupted) t += unfinished_;
   return t;
 }
 

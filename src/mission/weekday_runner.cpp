@@ -25,6 +25,24 @@ const char* errand_status_name(ErrandStatus status) {
   return "?";
 }
 
+DayStats& DayStats::operator+=(const DayStats& d) {
+  errands += d.errands;
+  errands_ok += d.errands_ok;
+  timeouts += d.timeouts;
+  bumps += d.bumps;
+  dangers += d.dangers;
+  approaches += d.approaches;
+  approached += d.approached;
+  distance += d.distance;
+  errand_time += d.errand_time;
+  errand_distance += d.errand_distance;
+  errand_shortest += d.errand_shortest;
+  replans += d.replans;
+  updates += d.updates;
+  off_grid_events += d.off_grid_events;
+  return *this;
+}
+
 struct WeekdayRunner::Impl {
   Impl(const RunConfig& c, std::optional<conditioning::Memory> memory)
       : config(c),
@@ -121,25 +139,8 @@ struct WeekdayRunner::Impl {
     wait_until(WorkCalendar::start_of_day(day + 1));
     if (nav.interrupted()) return;
     days.push_back(today);
-    add_to_totals(today);
+    totals += today;
     if (observer != nullptr) observer->on_day_end(today);
-  }
-
-  void add_to_totals(const DayStats& d) {
-    totals.errands += d.errands;
-    totals.errands_ok += d.errands_ok;
-    totals.timeouts += d.timeouts;
-    totals.bumps += d.bumps;
-    totals.dangers += d.dangers;
-    totals.approaches += d.approaches;
-    totals.approached += d.approached;
-    totals.distance += d.distance;
-    totals.errand_time += d.errand_time;
-    totals.errand_distance += d.errand_distance;
-    totals.errand_shortest += d.errand_shortest;
-    totals.replans += d.replans;
-    totals.updates += d.updates;
-    totals.off_grid_events += d.off_grid_events;
   }
 
   RunConfig config;

@@ -48,6 +48,9 @@ struct DayStats {
   int replans = 0;
   std::int64_t updates = 0;
   std::int64_t off_grid_events = 0;
+
+  /// Adds another stretch's counts and sums; the day and weekday stay this one's.
+  DayStats& operator+=(const DayStats& d);
 };
 
 /// An event as the tick that read it placed it.
