@@ -1,5 +1,6 @@
 // The groundhog command as a user runs it: exit codes, messages, and the files a run writes.
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -141,6 +142,39 @@ TEST(Cli, RenderDrawsAMemoryAndRefusesACorruptOne) {
   EXPECT_EQ(bad.code, 2);
   EXPECT_THAT(bad.err, HasSubstr("corrupt.txt:5: V must be in 0..100, not 150"));
   EXPECT_FALSE(fs::exists(dir / "none"));
+}
+
+// The width of a PNG file, from its header [px].
+std::uint32_t png_width(const fs::path& png) {
+  const std::string bytes = slurp(png);
+  if (bytes.size() < 24) return 0;
+  std::uint32_t width = 0;
+  for (int k = 16; k < 20; ++k)
+    width = (width << 8) | static_cast<unsigned char>(bytes[static_cast<std::size_t>(k)]);
+  return width;
+}
+
+// `groundhog render` draws the scenario's pictures.view: a 2 m square of the corridor comes out narrower
+// than the whole corridor at the same largest scale.
+TEST(Cli, RenderDrawsTheScenariosView) {
+  const fs::path dir = scratch("render_view");
+  const fs::path scenario = kScenarios / "corridor.yaml";
+  ASSERT_EQ(groundhog("run " + scenario.string() + " --quiet --out " + (dir / "run").string()).code, 0);
+  const fs::path viewed = dir / "viewed.yaml";
+  std::ofstream(viewed) << slurp(scenario) << "\npictures: {view: {min: [0, 0], max: [2, 2]}}\n";
+  const std::string memory = (dir / "run" / "memory.txt").string();
+  ASSERT_EQ(groundhog("render " + memory + " --scenario " + scenario.string() + " --hour 10 --out " +
+                      (dir / "whole").string())
+                .code,
+            0);
+  ASSERT_EQ(groundhog("render " + memory + " --scenario " + viewed.string() + " --hour 10 --out " +
+                      (dir / "view").string())
+                .code,
+            0);
+  const std::uint32_t whole = png_width(dir / "whole" / "vmap_h10.png");
+  const std::uint32_t view = png_width(dir / "view" / "vmap_h10.png");
+  EXPECT_GT(view, 0u);
+  EXPECT_LT(view, whole);
 }
 
 // A two-day run writes every output; every updates.csv row obeys Rescorla-Wagner, and every event lies where
