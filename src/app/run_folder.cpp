@@ -15,15 +15,12 @@
 
 #include <groundhog/core/input_error.h>
 
+#include "run_files.h"
+
 namespace groundhog::app {
 namespace {
 
 namespace fs = std::filesystem;
-
-// The files a run writes at the top of its folder.
-constexpr std::array<std::string_view, 8> kRunFiles = {
-    "updates.csv", "events.csv", "errands.csv", "days.csv", "summary.json", "resolved_scenario.yaml",
-    "memory.txt",  "days.png"};
 
 // The process id at the end of a name `<anything><marker><pid>`, if it ends so.
 std::optional<pid_t> owner_of(std::string_view name, std::string_view marker) {
@@ -48,8 +45,13 @@ bool is_stale(std::string_view name, std::string_view marker) {
 bool is_temporary(std::string_view name) { return owner_of(name, ".tmp.").has_value(); }
 
 bool is_time_lapse(std::string_view name) {
-  if (!name.starts_with("day") || !name.ends_with(".mp4") || name.size() <= 7) return false;
-  return name.substr(3, name.size() - 7).find_first_not_of("0123456789") == std::string_view::npos;
+  using run_files::kTimeLapsePrefix;
+  using run_files::kTimeLapseSuffix;
+  if (!name.starts_with(kTimeLapsePrefix) || !name.ends_with(kTimeLapseSuffix) ||
+      name.size() <= kTimeLapsePrefix.size() + kTimeLapseSuffix.size())
+    return false;
+  return name.substr(kTimeLapsePrefix.size(), name.size() - kTimeLapsePrefix.size() - kTimeLapseSuffix.size())
+             .find_first_not_of("0123456789") == std::string_view::npos;
 }
 
 // Whether an entry of an existing --out folder is something a run writes, so that replacing the folder
@@ -58,7 +60,7 @@ bool is_run_output(const fs::directory_entry& entry) {
   const std::string name = entry.path().filename().string();
   std::error_code error;
   if (is_temporary(name)) return entry.is_regular_file(error);
-  if (name == "vmaps" && entry.is_directory(error) && !entry.is_symlink(error)) {
+  if (name == run_files::kVMaps && entry.is_directory(error) && !entry.is_symlink(error)) {
     for (const fs::directory_entry& picture : fs::directory_iterator(entry.path(), error)) {
       const std::string file = picture.path().filename().string();
       if (!picture.is_regular_file(error) || (!file.ends_with(".png") && !is_temporary(file))) return false;
@@ -66,7 +68,7 @@ bool is_run_output(const fs::directory_entry& entry) {
     return !error;
   }
   if (!entry.is_regular_file(error) || entry.is_symlink(error)) return false;
-  for (std::string_view known : kRunFiles) {
+  for (std::string_view known : run_files::kAll) {
     if (name == known) return true;
   }
   return is_time_lapse(name);
@@ -241,16 +243,15 @@ void RunFolder::publish() {
       if (::rename(staging_.c_str(), out_.c_str()) != 0) fail("publish the run in", out_);
     } else if (errno == EINVAL || errno == ENOSYS || errno == EOPNOTSUPP) {
       // A file system that cannot swap: two renames, and a moment with no folder at all (never a mix).
-      const fs::path& old = old_;
-      if (::rename(out_.c_str(), old.c_str()) != 0) fail("move away", out_);
+      if (::rename(out_.c_str(), old_.c_str()) != 0) fail("move away", out_);
       if (::rename(staging_.c_str(), out_.c_str()) != 0) {
         const int why = errno;
-        ::rename(old.c_str(), out_.c_str());
+        ::rename(old_.c_str(), out_.c_str());
         errno = why;
         fail("publish the run in", out_);
       }
       std::error_code error;
-      fs::remove_all(old, error);
+      fs::remove_all(old_, error);
     } else {
       fail("publish the run in", out_);
     }

@@ -15,6 +15,7 @@
 
 #include "build_commit.h"
 #include "map_report.h"
+#include "run_files.h"
 
 namespace groundhog::app {
 namespace {
@@ -88,10 +89,10 @@ std::string clock_text(double second_of_day, int decimals) {
 RunOutputs::RunOutputs(const std::filesystem::path& folder, const scenario::Scenario& scenario)
     : folder_(folder),
       scenario_(scenario),
-      updates_(folder / "updates.csv"),
-      events_(folder / "events.csv"),
-      errands_(folder / "errands.csv"),
-      days_(folder / "days.csv") {
+      updates_(folder / run_files::kUpdates),
+      events_(folder / run_files::kEvents),
+      errands_(folder / run_files::kErrands),
+      days_(folder / run_files::kDays) {
   updates_.write(
       "day,weekday,clock,hour,kind,event,cell_x,cell_y,v_before,v_after,robot_x,robot_y,robot_theta_deg,"
       "event_x,event_y,layer_weekday,sensed_clock\n");
@@ -141,22 +142,7 @@ void RunOutputs::on_event(const mission::PlacedEvent& e) {
     row_ += ',';
   row_ += '\n';
   events_.write(row_);
-  switch (e.event.type) {
-    case conditioning::EventType::kHitLeft:
-    case conditioning::EventType::kHitFront:
-    case conditioning::EventType::kHitRight:
-      ++unfinished_.bumps;
-      break;
-    case conditioning::EventType::kDanger:
-      ++unfinished_.dangers;
-      break;
-    case conditioning::EventType::kApproach:
-      ++unfinished_.approaches;
-      break;
-    case conditioning::EventType::kApproached:
-      ++unfinished_.approached;
-      break;
-  }
+  unfinished_.count(e.event.type);
 }
 
 void RunOutputs::on_errand(const mission::ErrandRecord& r) {
@@ -242,11 +228,11 @@ void RunOutputs::commit(const mission::WeekdayRunner& runner, bool interrupted, 
   j["wall_time_s"] = wall_time;
   j["picture_time_s"] = picture_time;
   j["sim_time_s"] = runner.time() - s.run.start();
-  io::write_file_atomically(folder_ / "resolved_scenario.yaml", s.resolved);
+  io::write_file_atomically(folder_ / run_files::kResolvedScenario, s.resolved);
   // A path or name that is not UTF-8 is written with U+FFFD for its bad bytes: JSON must be UTF-8.
-  io::write_file_atomically(folder_ / "summary.json",
+  io::write_file_atomically(folder_ / run_files::kSummary,
                             j.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n");
-  io::save_memory(runner.memory(), folder_ / "memory.txt");
+  io::save_memory(runner.memory(), folder_ / run_files::kMemory);
   updates_.commit();
   events_.commit();
   errands_.commit();

@@ -8,6 +8,7 @@
 #include <groundhog/render/png.h>
 #include <groundhog/render/v_map.h>
 
+#include "run_files.h"
 #include "run_outputs.h"
 
 namespace groundhog::app {
@@ -35,7 +36,7 @@ render::DayRow to_row(const io::DayRecord& d) {
 RunPictures::RunPictures(const std::filesystem::path& folder, const scenario::Scenario& scenario,
                          const mission::WeekdayRunner& runner)
     : folder_(folder), scenario_(scenario), runner_(runner), calendar_(scenario.run.calendar()) {
-  if (scenario.pictures.vmaps_end_of_day) std::filesystem::create_directories(folder / "vmaps");
+  if (scenario.pictures.vmaps_end_of_day) std::filesystem::create_directories(folder / run_files::kVMaps);
 }
 
 void RunPictures::on_event(const mission::PlacedEvent& e) { hours_.on_event(e); }
@@ -79,7 +80,9 @@ void RunPictures::film(double t) {
   const render::VMapPicture picture = draw(runner_.memory().layer_of(now), now.day, now.weekday, boxes,
                                            sim.world().people(), sim.true_pose(), now.hour());
   if (!video_.is_open()) {
-    const std::filesystem::path path = folder_ / ("day" + std::to_string(now.day + 1) + ".mp4");
+    const std::filesystem::path path =
+        folder_ / (std::string(run_files::kTimeLapsePrefix) + std::to_string(now.day + 1) +
+                   std::string(run_files::kTimeLapseSuffix));
     if (!video_.open(path, picture.image.width, picture.image.height, scenario_.pictures.time_lapse_fps)) {
       std::fprintf(stderr, "groundhog: warning: this OpenCV cannot write %s; no time-lapse\n",
                    path.string().c_str());
@@ -117,7 +120,7 @@ void RunPictures::draw_hour(const mission::DayStats& day, int hour) {
   char name[64];
   std::snprintf(name, sizeof name, "day%lld_%s_h%02d.png", static_cast<long long>(day.day + 1),
                 std::string(weekday_name(day.weekday)).c_str(), hour);
-  io::write_file_atomically(folder_ / "vmaps" / name, render::encode_png(picture.image));
+  io::write_file_atomically(folder_ / run_files::kVMaps / name, render::encode_png(picture.image));
 }
 
 void RunPictures::finish(const std::vector<mission::DayStats>& days,
@@ -132,7 +135,7 @@ void RunPictures::finish(const std::vector<mission::DayStats>& days,
   style.title =
       scenario_.name + ": learning curve" + (scenario_.run.conditioning_enabled ? "" : " (conditioning off)");
   io::write_file_atomically(
-      folder_ / "days.png",
+      folder_ / run_files::kLearningCurve,
       render::encode_png(render::render_learning_curve(rows, baseline_rows, style).image));
 }
 

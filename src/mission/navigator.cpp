@@ -89,24 +89,10 @@ void Navigator::on_update(const conditioning::Update& update) {
 
 void Navigator::record_events() {
   for (const conditioning::Event& event : sim_->events()) {
-    switch (event.type) {
-      case EventType::kHitLeft:
-      case EventType::kHitFront:
-      case EventType::kHitRight:
-        ++today_.bumps;
-        mark_temporary_obstacle(event);
-        break;
-      case EventType::kDanger:
-        ++today_.dangers;
-        mark_temporary_obstacle(event);  // a wheel drop marks the edge as a bump marks an obstacle
-        break;
-      case EventType::kApproach:
-        ++today_.approaches;
-        break;
-      case EventType::kApproached:
-        ++today_.approached;
-        break;
-    }
+    today_.count(event.type);
+    // A wheel drop marks the edge as a bump marks an obstacle; depth events mark nothing.
+    if (event.type != EventType::kApproach && event.type != EventType::kApproached)
+      mark_temporary_obstacle(event);
     second_events_.push_back(event);
   }
 }

@@ -43,6 +43,25 @@ DayStats& DayStats::operator+=(const DayStats& d) {
   return *this;
 }
 
+void DayStats::count(conditioning::EventType type) {
+  switch (type) {
+    case conditioning::EventType::kHitLeft:
+    case conditioning::EventType::kHitFront:
+    case conditioning::EventType::kHitRight:
+      ++bumps;
+      return;
+    case conditioning::EventType::kDanger:
+      ++dangers;
+      return;
+    case conditioning::EventType::kApproach:
+      ++approaches;
+      return;
+    case conditioning::EventType::kApproached:
+      ++approached;
+      return;
+  }
+}
+
 struct WeekdayRunner::Impl {
   Impl(const RunConfig& c, std::optional<conditioning::Memory> memory)
       : config(c),

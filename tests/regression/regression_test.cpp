@@ -50,6 +50,18 @@ struct RemovedIfPassed {
   }
 };
 
+// The days of two runs, read; their folders go when the test has passed.
+struct TwoRuns {
+  RemovedIfPassed first_dir;
+  RemovedIfPassed second_dir;
+  std::vector<Row> first;
+  std::vector<Row> second;
+};
+
+TwoRuns days_of(const fs::path& first, const fs::path& second) {
+  return {{first}, {second}, read_csv(first / "days.csv"), read_csv(second / "days.csv")};
+}
+
 int seconds(const std::string& clock) {
   return std::stoi(clock.substr(0, 2)) * 3600 + std::stoi(clock.substr(3, 2)) * 60 +
          std::stoi(clock.substr(6, 2));
@@ -357,23 +369,13 @@ class WeekAgainstBaseline : public ::testing::TestWithParam<int> {
   fs::path learned() const { return run_seed("learned", ""); }
   fs::path baseline() const { return run_seed("baseline", "--set conditioning.enabled=false"); }
 
-  // The days of both weeks; their folders go when the test has passed.
-  struct BothWeeks {
-    RemovedIfPassed learned_dir;
-    RemovedIfPassed baseline_dir;
-    std::vector<Row> days;
-    std::vector<Row> base;
-  };
-  BothWeeks both_weeks() const {
-    const fs::path out = learned();
-    const fs::path base_out = baseline();
-    return {{out}, {base_out}, read_csv(out / "days.csv"), read_csv(base_out / "days.csv")};
-  }
+  // The learned week's days first, the baseline's second.
+  TwoRuns both_weeks() const { return days_of(learned(), baseline()); }
 
   // Each kind of hurt falls from Monday to Friday and stays below the baseline's on Tuesday to Friday.
   void expect_hurt_falls_below_baseline(std::initializer_list<const char*> kinds) const {
-    const BothWeeks weeks = both_weeks();
-    for (const char* kind : kinds) expect_falls_below_baseline(weeks.days, weeks.base, kind);
+    const TwoRuns weeks = both_weeks();
+    for (const char* kind : kinds) expect_falls_below_baseline(weeks.first, weeks.second, kind);
   }
   // No errand of the learned week meets one hurt more than five times in one cell; returns its days.
   std::vector<Row> expect_at_most_five_of_a_kind_in_a_cell() const {
@@ -398,13 +400,11 @@ TEST(OfficeWeekDepth, IgnoringTheMapLeavesAHandfulOfApproaches) {
   const std::string common =
       "--set interpreter.approach_events=true --set conditioning.enabled=false "
       "--set pictures.vmaps=none --set pictures.learning_curve=false ";
-  const fs::path all = run("office_week.yaml", "depth_all", common + "--set interpreter.ignore_mapped=false");
-  const fs::path unmapped =
-      run("office_week.yaml", "depth_unmapped", common + "--set interpreter.ignore_mapped=true");
-  const RemovedIfPassed cleanup_all{all};
-  const RemovedIfPassed cleanup_unmapped{unmapped};
-  const auto days_all = read_csv(all / "days.csv");
-  const auto days_unmapped = read_csv(unmapped / "days.csv");
+  const TwoRuns runs =
+      days_of(run("office_week.yaml", "depth_all", common + "--set interpreter.ignore_mapped=false"),
+              run("office_week.yaml", "depth_unmapped", common + "--set interpreter.ignore_mapped=true"));
+  const std::vector<Row>& days_all = runs.first;
+  const std::vector<Row>& days_unmapped = runs.second;
   ASSERT_EQ(days_all.size(), 5u);
   ASSERT_EQ(days_unmapped.size(), 5u);
   for (std::size_t d = 0; d < 5; ++d) {
@@ -419,12 +419,10 @@ TEST(OfficeWeekDepth, IgnoringTheMapLeavesAHandfulOfApproaches) {
 TEST(RealMapDepth, NobodyThereRaisesNoDepthEvent) {
   const std::string scenario =
       (fs::path(GROUNDHOG_TEST_DATA_DIR) / "scenarios" / "ekumen_errands.yaml").string();
-  const fs::path all = run(scenario, "ekumen_all");
-  const fs::path unmapped = run(scenario, "ekumen_unmapped", "--set interpreter.ignore_mapped=true");
-  const RemovedIfPassed cleanup_all{all};
-  const RemovedIfPassed cleanup_unmapped{unmapped};
-  const auto day_all = read_csv(all / "days.csv");
-  const auto day_unmapped = read_csv(unmapped / "days.csv");
+  const TwoRuns runs = days_of(run(scenario, "ekumen_all"),
+                               run(scenario, "ekumen_unmapped", "--set interpreter.ignore_mapped=true"));
+  const std::vector<Row>& day_all = runs.first;
+  const std::vector<Row>& day_unmapped = runs.second;
   ASSERT_EQ(day_all.size(), 1u);
   ASSERT_EQ(day_unmapped.size(), 1u);
   EXPECT_GE(std::stoi(day_all[0].at("approaches")) + std::stoi(day_all[0].at("approached")), 50);
@@ -442,9 +440,9 @@ class OfficeWeek : public WeekAgainstBaseline {
 // The lunch crowd, the arrival and the box are learned by the hour: Friday has at most 30 % of Monday's
 // bumps; without conditioning they are met every day, Friday at least 70 % of Monday.
 TEST_P(OfficeWeek, BumpsFallOnlyWithConditioning) {
-  const BothWeeks weeks = both_weeks();
-  const std::vector<Row>& days = weeks.days;
-  const std::vector<Row>& base = weeks.base;
+  const TwoRuns weeks = both_weeks();
+  const std::vector<Row>& days = weeks.first;
+  const std::vector<Row>& base = weeks.second;
   ASSERT_EQ(days.size(), 5u);
   ASSERT_EQ(base.size(), 5u);
   const int monday = std::stoi(days.front().at("bumps"));

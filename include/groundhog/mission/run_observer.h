@@ -51,6 +51,8 @@ struct DayStats {
 
   /// Adds another stretch's counts and sums; the day and weekday stay this one's.
   DayStats& operator+=(const DayStats& d);
+  /// Counts an event in its kind's count (bumps, dangers, approaches, approached).
+  void count(conditioning::EventType type);
 };
 
 /// An event as the tick that read it placed it.

@@ -1,0 +1,25 @@
+#pragma once
+
+#include <array>
+#include <string_view>
+
+namespace groundhog::app::run_files {
+
+// The names of what a run writes at the top of its folder (docs/outputs.md), for the writers and for the
+// check that a folder about to be replaced holds nothing else.
+inline constexpr std::string_view kUpdates = "updates.csv";
+inline constexpr std::string_view kEvents = "events.csv";
+inline constexpr std::string_view kErrands = "errands.csv";
+inline constexpr std::string_view kDays = "days.csv";
+inline constexpr std::string_view kSummary = "summary.json";
+inline constexpr std::string_view kResolvedScenario = "resolved_scenario.yaml";
+inline constexpr std::string_view kMemory = "memory.txt";
+inline constexpr std::string_view kLearningCurve = "days.png";
+inline constexpr std::array<std::string_view, 8> kAll = {
+    kUpdates, kEvents, kErrands, kDays, kSummary, kMemory, kResolvedScenario, kLearningCurve};
+// The folder of V-maps, and a time-lapse's name: "day" + its 1-based day + ".mp4".
+inline constexpr std::string_view kVMaps = "vmaps";
+inline constexpr std::string_view kTimeLapsePrefix = "day";
+inline constexpr std::string_view kTimeLapseSuffix = ".mp4";
+
+}  // namespace groundhog::app::run_files
