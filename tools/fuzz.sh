@@ -60,7 +60,9 @@ for target in "${targets[@]}"; do
   if [[ $status -ne 0 ]]; then
     failed+=("$target")
     echo "fuzz_$target failed (exit $status); its log: $log" >&2
-    grep -E '==[0-9]+== ?ERROR|SUMMARY|Test unit written|runtime error' "$log" | head -20 >&2 || true
+    # What failed and where: the assertion or sanitizer line, and the first stack's frames.
+    grep -E "==[0-9]+== ?ERROR|SUMMARY|Test unit written|runtime error|Assertion .* failed|^ +#[0-9]+ " "$log" |
+      head -40 >&2 || true
   fi
 done
 

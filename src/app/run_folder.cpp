@@ -84,9 +84,11 @@ int cannot_create_in(const fs::path& folder) {
   return 0;
 }
 
-// The absolute path with symbolic links resolved, and no trailing separator.
-fs::path resolved(const fs::path& path) {
-  fs::path p = fs::weakly_canonical(fs::absolute(path));
+// The absolute path with symbolic links resolved, and no trailing separator. `option` names it in the error.
+fs::path resolved(const fs::path& path, const std::string& option) {
+  std::error_code error;
+  fs::path p = fs::weakly_canonical(fs::absolute(path, error), error);
+  if (error) throw InputError(option + ": " + error.message());
   if (!p.has_filename() && p.has_parent_path() && p != p.root_path()) p = p.parent_path();
   return p;
 }
@@ -107,7 +109,7 @@ void sync_folder(const fs::path& folder) {
 void RunFolder::check(const fs::path& out) {
   const std::string option = "--out " + out.string();
   std::error_code error;
-  const fs::path path = resolved(out);
+  const fs::path path = resolved(out, option);
   if (!path.has_filename() || path == path.root_path())
     throw InputError(option + ": a run needs a folder of its own, not the root");
   const fs::file_status status = fs::status(path, error);
@@ -154,7 +156,8 @@ void remove_stale_temporaries(const fs::path& path) {
   }
 }
 
-RunFolder::RunFolder(const fs::path& out) : shown_(out.string()), out_(resolved(out)) {
+RunFolder::RunFolder(const fs::path& out)
+    : shown_(out.string()), out_(resolved(out, "--out " + out.string())) {
   const fs::path parent = out_.parent_path();
   fs::create_directories(parent);
   const std::string name = out_.filename().string();

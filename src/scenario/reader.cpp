@@ -162,11 +162,16 @@ Scenario Reader::read(const StrictNode& root) {
 std::filesystem::path Reader::resolve(const StrictNode& node) const {
   const std::filesystem::path path = node.as_string();
   const std::filesystem::path resolved = path.is_absolute() ? path : folder_ / path;
-  if (!std::filesystem::exists(resolved)) {
-    node.fail("file not found: " + path.string() +
-              (path.is_absolute() ? "" : " (relative to the scenario's folder)"));
+  // Without throwing: a name too long or a folder that cannot be searched is bad input too.
+  std::error_code error;
+  const std::filesystem::file_status status = std::filesystem::status(resolved, error);
+  if (!std::filesystem::exists(status)) {
+    const bool missing = !error || error == std::errc::no_such_file_or_directory;
+    node.fail((missing ? "file not found: " : "cannot read ") + path.string() +
+              (path.is_absolute() ? "" : " (relative to the scenario's folder)") +
+              (missing ? "" : ": " + error.message()));
   }
-  if (!std::filesystem::is_regular_file(resolved)) node.fail("not a regular file: " + path.string());
+  if (!std::filesystem::is_regular_file(status)) node.fail("not a regular file: " + path.string());
   YAML::Node in_tree = node.node();  // a handle into the tree: assigning writes through it
   in_tree = std::filesystem::absolute(resolved).lexically_normal().string();
   return resolved;

@@ -93,6 +93,14 @@ TEST(FuzzFound, PlanningCellCountIsSound) {
   EXPECT_EQ(message.find("-9223372036854775808"), std::string::npos) << "got: '" << message << "'";
 }
 
+// A file name longer than the system allows is refused at its key, not thrown as a filesystem error.
+// (Found by the fuzzer: std::filesystem::exists threw on it.)
+TEST(FuzzFound, OverlongFileNameIsRefused) {
+  const std::string message = refusal(kFuzz / "crashes" / "scenario" / "map_name_too_long.yaml", scenario);
+  EXPECT_NE(message.find("world.map"), std::string::npos) << "got: '" << message << "'";
+  EXPECT_NE(message.find("cannot read"), std::string::npos) << "got: '" << message << "'";
+}
+
 // Runs the entry on the file in a child process (gtest's death-test machinery), so that an input that still
 // crashes fails this test instead of ending the whole test program. The child succeeds when the input is
 // refused with a message that holds `expected`, and prints the message it got.

@@ -113,6 +113,14 @@ TEST(RunFolder, FolderWithForeignEntriesIsRefused) {
   EXPECT_EQ(snapshot(dir / "out"), before);
 }
 
+// An --out whose name is longer than a file name may be is bad input: exit 2, the option named.
+TEST(RunFolder, OverlongFolderNameIsRefused) {
+  const fs::path out = scratch("overlong") / std::string(300, 'b');
+  const Result r = run_groundhog(experiment1(out));
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("--out " + out.string() + ": File name too long"));
+}
+
 // A run into a previous run's folder replaces it whole: no picture of the previous run stays among the new.
 TEST(RunFolder, RunReplacesThePreviousRunWhole) {
   const fs::path dir = scratch("replace");
