@@ -28,7 +28,9 @@ int render_memory(const RenderOptions& options) {
     if (options.hours.empty() ? memory.cell_count(layer) > 0 : asked) layers.push_back(layer);
   }
 
-  std::filesystem::create_directories(options.out);
+  std::error_code error;
+  std::filesystem::create_directories(options.out, error);
+  if (error) throw InputError("--out " + options.out + ": cannot create the folder: " + error.message());
   render::VMapStyle style;
   style.pixels_per_metre = options.pixels_per_metre;
   style.view = s.pictures.view;

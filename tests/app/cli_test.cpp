@@ -144,6 +144,19 @@ TEST(Cli, RenderDrawsAMemoryAndRefusesACorruptOne) {
   EXPECT_FALSE(fs::exists(dir / "none"));
 }
 
+// render into a folder it cannot create is bad input: exit 2, --out named.
+TEST(Cli, RenderRefusesAnOutFolderItCannotCreate) {
+  const fs::path dir = scratch("render_out");
+  const std::string scenario = (kScenarios / "corridor.yaml").string();
+  ASSERT_EQ(groundhog("run " + scenario + " --quiet --out " + (dir / "run").string()).code, 0);
+  std::ofstream(dir / "file") << "x";
+  const Result r = groundhog("render " + (dir / "run" / "memory.txt").string() + " --scenario " + scenario +
+                             " --out " + (dir / "file" / "pictures").string());
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_THAT(r.err,
+              HasSubstr("--out " + (dir / "file" / "pictures").string() + ": cannot create the folder"));
+}
+
 // The width of a PNG file, from its header [px].
 std::uint32_t png_width(const fs::path& png) {
   const std::string bytes = slurp(png);
