@@ -46,6 +46,21 @@ scenario::Scenario office_week() {
   return scenario::load_scenario(source_file("scenarios/office_week.yaml"));
 }
 
+scenario::Scenario gdc_week() { return scenario::load_scenario(source_file("scenarios/gdc_week.yaml")); }
+
+DriveTask gdc_drive(std::int64_t day) {
+  const scenario::Scenario s = gdc_week();
+  DriveTask task;
+  task.name = "gdc_1215";
+  task.config = s.run;
+  task.start_time = WorkCalendar::start_of_day(day) + hours(12.25);
+  const auto at = [&s](const char* place) { return s.places.at(place).p_W; };
+  task.goals = {at("meeting"), at("dock"), at("kitchen"), at("dock"),
+                at("printer"), at("dock"), at("lab"),     at("dock")};
+  task.config.sim.robot.start = s.places.at("dock");
+  return task;
+}
+
 DriveTask office_drive(std::int64_t day, double time_of_day) {
   const scenario::Scenario s = office_week();
   DriveTask task;

@@ -14,8 +14,10 @@
 
 namespace groundhog::bench {
 
-/// The shipped scenario scenarios/office_week.yaml, read as the command line reads it.
+/// The shipped scenarios scenarios/office_week.yaml and scenarios/gdc_week.yaml (a SLAM map of a real
+/// floor), read as the command line reads them.
 scenario::Scenario office_week();
+scenario::Scenario gdc_week();
 
 /// A drive for DriveLoop: the run's settings, when it starts, and the goals the robot visits in turn from
 /// the robot's start pose.
@@ -29,6 +31,9 @@ struct DriveTask {
 /// office_week from the dock on day `day` at `time_of_day` [s]: at 08:30 through the entrance hall where
 /// the replayed zara01 crowd walks, at 12:15 past the lunch crowd's aisle.
 DriveTask office_drive(std::int64_t day, double time_of_day);
+/// gdc_week from the dock on day `day` at 12:15, through the north corridor where the lunch crowd walks, to
+/// each of its places in turn.
+DriveTask gdc_drive(std::int64_t day);
 
 /// A free 40 m x 40 m floor crossed by eight crowd flows (four along x, four along y) whose rates put
 /// `people` people on it on average, the robot driving between its corners through them. The drive starts

@@ -7,6 +7,12 @@
 namespace groundhog::bench {
 namespace {
 
+// BareBox2D with a body for everyone present.
+struct BareBox2DAll : BareBox2D {
+  BareBox2DAll(const DriveTask& task, const Recording& recording)
+      : BareBox2D(task, recording, PersonBodies::kEveryone) {}
+};
+
 // DriveLoop::step takes no step index.
 struct FullStepper {
   explicit FullStepper(const DriveTask& task, const Recording&) : loop(task) {}
@@ -45,6 +51,8 @@ const char* level_name(Level level) {
       return "simulation";
     case kWorld:
       return "world";
+    case kBox2DAll:
+      return "box2d_all_bodies";
     case kBox2D:
     case kLevelCount:
       break;
@@ -60,8 +68,12 @@ double Comparison::cpu_step_seconds(Level level) const {
   return median(cpu_seconds[level]) / static_cast<double>(steps - 1);
 }
 
-double Comparison::ratio(Level level) const { return pooled_ratio({*this}, level); }
-double Comparison::cpu_ratio(Level level) const { return pooled_ratio({*this}, level, true); }
+double Comparison::ratio(Level level, Level anchor) const {
+  return pooled_ratio({*this}, level, false, anchor);
+}
+double Comparison::cpu_ratio(Level level, Level anchor) const {
+  return pooled_ratio({*this}, level, true, anchor);
+}
 
 Comparison compare(const DriveTask& task, std::size_t steps, int repetitions,
                    const std::vector<Level>& levels, bool warm_up) {
@@ -96,6 +108,9 @@ Comparison compare(const DriveTask& task, std::size_t steps, int repetitions,
         case kWorld:
           t = time_steps<WorldReplay>(task, c.recording, steps, end);
           break;
+        case kBox2DAll:
+          t = time_steps<BareBox2DAll>(task, c.recording, steps, end);
+          break;
         case kBox2D:
         case kLevelCount:
           t = time_steps<BareBox2D>(task, c.recording, steps, end);
@@ -111,16 +126,16 @@ Comparison compare(const DriveTask& task, std::size_t steps, int repetitions,
   return c;
 }
 
-double pooled_ratio(const std::vector<Comparison>& comparisons, Level level, bool cpu) {
+double pooled_ratio(const std::vector<Comparison>& comparisons, Level level, bool cpu, Level anchor) {
   std::vector<double> ratios;
-  const std::size_t repetitions = comparisons.front().seconds[kBox2D].size();
+  const std::size_t repetitions = comparisons.front().seconds[anchor].size();
   for (std::size_t rep = 0; rep < repetitions; ++rep) {
     double num = 0.0;
     double den = 0.0;
     for (const Comparison& c : comparisons) {
       const auto& t = cpu ? c.cpu_seconds : c.seconds;
       num += t[level][rep];
-      den += t[kBox2D][rep];
+      den += t[anchor][rep];
     }
     ratios.push_back(num / den);
   }

@@ -1,5 +1,6 @@
-// One drive recorded, then timed at four depths in interleaved repetitions: the full step (DriveLoop),
-// Simulation::step, World::step and bare Box2D.
+// One drive recorded, then timed at five depths in interleaved repetitions: the full step (DriveLoop),
+// Simulation::step, World::step, bare Box2D with the bodies World holds, and bare Box2D with a body for
+// every person.
 #pragma once
 
 #include <array>
@@ -12,7 +13,8 @@
 
 namespace groundhog::bench {
 
-enum Level { kFull, kSimulation, kWorld, kBox2D, kLevelCount };
+/// kBox2D holds the bodies World holds each step (the anchor of the ratios); kBox2DAll one for everyone.
+enum Level { kFull, kSimulation, kWorld, kBox2D, kBox2DAll, kLevelCount };
 const char* level_name(Level level);
 
 struct Comparison {
@@ -35,19 +37,20 @@ struct Comparison {
   /// Median over the repetitions of one step [s], in wall and in CPU time.
   double step_seconds(Level level) const;
   double cpu_step_seconds(Level level) const;
-  /// Median over the repetitions of the ratio level / bare Box2D within each, in wall or CPU time.
-  double ratio(Level level) const;
-  double cpu_ratio(Level level) const;
+  /// Median over the repetitions of the ratio level / `anchor` within each, in wall or CPU time.
+  double ratio(Level level, Level anchor = kBox2D) const;
+  double cpu_ratio(Level level, Level anchor = kBox2D) const;
 };
 
 /// Records `steps` steps of the task's drive, then times `repetitions` rounds of the chosen levels, each
 /// round running them in a rotating order, after one warm-up round that is not counted when `warm_up`.
 /// Every level is timed over the same steps, 1 to steps - 1, on a freshly built world.
 Comparison compare(const DriveTask& task, std::size_t steps, int repetitions,
-                   const std::vector<Level>& levels = {kFull, kSimulation, kWorld, kBox2D},
+                   const std::vector<Level>& levels = {kFull, kSimulation, kWorld, kBox2D, kBox2DAll},
                    bool warm_up = true);
 
-/// Median over the repetitions of (sum over the comparisons of a level's time) / (sum of bare Box2D's).
-double pooled_ratio(const std::vector<Comparison>& comparisons, Level level, bool cpu = false);
+/// Median over the repetitions of (sum over the comparisons of a level's time) / (sum of the anchor's).
+double pooled_ratio(const std::vector<Comparison>& comparisons, Level level, bool cpu = false,
+                    Level anchor = kBox2D);
 
 }  // namespace groundhog::bench

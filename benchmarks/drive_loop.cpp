@@ -1,6 +1,8 @@
 #include "drive_loop.h"
 
+#include <algorithm>
 #include <cmath>
+#include <span>
 
 #include <box2d/box2d.h>
 
@@ -31,6 +33,12 @@ b2Fixture* add_fixture(b2Body* body, const b2Shape& shape, float density = 0.0f)
 double Recording::mean_people() const {
   if (steps() == 0) return 0.0;
   return static_cast<double>(people.size()) / static_cast<double>(steps());
+}
+
+double Recording::mean_bodies() const {
+  if (steps() == 0) return 0.0;
+  const auto n = std::count_if(people.begin(), people.end(), [](const Person& p) { return p.embodied; });
+  return static_cast<double>(n) / static_cast<double>(steps());
 }
 
 namespace {
@@ -90,7 +98,8 @@ void DriveLoop::start_recording(Recording& recording) {
     slot_of_.emplace(person.id, slot);
     last_seen_.push_back(0);
     present_.push_back(slot);
-    recording.initial.push_back({slot, true, person.p_W, person.p_W, person.radius});
+    recording.initial.push_back({slot, true, person.p_W, person.p_W, person.radius,
+                                 nav_.simulation().world().person_has_body(recording.initial.size())});
   }
   recording.people_begin.push_back(0);
   recording.gone_begin.push_back(0);
@@ -100,13 +109,17 @@ void DriveLoop::record(Recording& recording) {
   ++record_step_;
   const double dt = nav_.simulation().config().time_step;
   std::vector<std::uint32_t> now;
-  for (const sim::PersonState& person : nav_.simulation().world().people()) {
+  const sim::World& world = nav_.simulation().world();
+  const std::span<const sim::PersonState> people = world.people();
+  for (std::size_t i = 0; i < people.size(); ++i) {
+    const sim::PersonState& person = people[i];
     const auto [it, arrives] = slot_of_.try_emplace(person.id, static_cast<std::uint32_t>(slot_of_.size()));
     if (arrives) last_seen_.push_back(0);
     last_seen_[it->second] = record_step_;
     now.push_back(it->second);
-    recording.people.push_back(
-        {it->second, arrives, person.p_W, Eigen::Vector2d(person.p_W - person.v_W * dt), person.radius});
+    recording.people.push_back({it->second, arrives, person.p_W,
+                                Eigen::Vector2d(person.p_W - person.v_W * dt), person.radius,
+                                world.person_has_body(i)});
   }
   for (const std::uint32_t slot : present_) {
     if (last_seen_[slot] != record_step_) recording.gone.push_back(slot);
@@ -132,9 +145,10 @@ WorldReplay::WorldReplay(const DriveTask& task, const Recording& recording)
   world_.skip_to(task.start_time);  // as Simulation's constructor does
 }
 
-BareBox2D::BareBox2D(const DriveTask& task, const Recording& recording)
+BareBox2D::BareBox2D(const DriveTask& task, const Recording& recording, PersonBodies bodies)
     : recording_(recording),
       time_step_(task.config.sim.time_step),
+      everyone_(bodies == PersonBodies::kEveryone),
       world_(std::make_unique<b2World>(b2Vec2(0.0f, 0.0f))),
       people_(recording.slots, nullptr) {
   const sim::WorldConfig& w = task.config.sim.world;
@@ -200,37 +214,40 @@ BareBox2D::BareBox2D(const DriveTask& task, const Recording& recording)
   }
 
   for (const Recording::Person& person : recording.initial) {
-    b2BodyDef def;
-    def.type = b2_kinematicBody;
-    def.position = to_b2(person.p_W);
-    b2Body* body = world_->CreateBody(&def);
-    b2CircleShape shape;
-    shape.m_radius = static_cast<float>(person.radius);
-    add_fixture(body, shape);
-    people_[person.slot] = body;
+    if (everyone_ || person.embodied) create_person(person, person.p_W);
   }
 }
 
 BareBox2D::~BareBox2D() = default;
+
+void BareBox2D::create_person(const Recording::Person& person, const Eigen::Vector2d& at) {
+  b2BodyDef def;
+  def.type = b2_kinematicBody;
+  def.position = to_b2(at);
+  b2Body* body = world_->CreateBody(&def);
+  b2CircleShape shape;
+  shape.m_radius = static_cast<float>(person.radius);
+  add_fixture(body, shape);
+  people_[person.slot] = body;
+}
 
 void BareBox2D::step(std::size_t k) {
   const Recording& r = recording_;
   for (std::uint32_t i = r.people_begin[k]; i < r.people_begin[k + 1]; ++i) {
     const Recording::Person& person = r.people[i];
     b2Body*& body = people_[person.slot];
-    if (person.arrives) {
-      b2BodyDef def;
-      def.type = b2_kinematicBody;
-      def.position = to_b2(person.from_W);
-      body = world_->CreateBody(&def);
-      b2CircleShape shape;
-      shape.m_radius = static_cast<float>(person.radius);
-      add_fixture(body, shape);
+    if (!everyone_ && !person.embodied) {
+      // Gone out of World's reach: its body goes, as World's does.
+      if (body != nullptr) world_->DestroyBody(body);
+      body = nullptr;
+      continue;
     }
+    // A newcomer, or one who came within reach, starts one step back along its way.
+    if (body == nullptr) create_person(person, person.from_W);
     body->SetLinearVelocity(to_b2((person.p_W - from_b2(body->GetPosition())) / time_step_));
   }
   for (std::uint32_t i = r.gone_begin[k]; i < r.gone_begin[k + 1]; ++i) {
-    world_->DestroyBody(people_[r.gone[i]]);
+    if (people_[r.gone[i]] != nullptr) world_->DestroyBody(people_[r.gone[i]]);
     people_[r.gone[i]] = nullptr;
   }
   const float heading = robot_->GetAngle();

@@ -30,6 +30,7 @@ struct Recording {
     Eigen::Vector2d p_W = Eigen::Vector2d::Zero();     ///< where the step brings them [m]
     Eigen::Vector2d from_W = Eigen::Vector2d::Zero();  ///< where a newcomer's body is created [m]
     double radius = 0.25;                              ///< [m]
+    bool embodied = false;                             ///< World gave them a Box2D body for this step
   };
   std::vector<Person> initial;              ///< present at the start, at rest
   std::vector<sim::DriveCommand> wanted;    ///< per step: what the follower asked for
@@ -42,8 +43,9 @@ struct Recording {
   Pose2 end_pose;  ///< the robot's true pose after the last step
 
   std::size_t steps() const { return wanted.size(); }
-  /// The mean number of people present over the steps.
+  /// The mean number of people present over the steps, and of those World gave a body.
   double mean_people() const;
+  double mean_bodies() const;
 };
 
 /// Per step, what WeekdayRunner does while the robot drives an errand: mission::Navigator::drive_step (the
@@ -113,14 +115,19 @@ class WorldReplay {
   sim::World world_;
 };
 
+/// Which people bare Box2D gives a body: exactly those World held a body for in each step (the same reach
+/// rule and hysteresis), or everyone present, as plain Box2D would without World's rule.
+enum class PersonBodies { kSameAsWorld, kEveryone };
+
 /// Bare Box2D: one b2World with the scenario's bodies as World builds them (the map merged into rectangles
 /// by merge_blocked_cells and closed by four edges, walls, obstacles, the boxes whose window is open, the
-/// robot as a dynamic bullet circle) and a kinematic circle for every person present (World gives bodies
-/// only to those near the robot), stepped with the recorded commands and the recorded people moved as World
-/// moves them. Nothing else: no crowd computation, no sensors.
+/// robot as a dynamic bullet circle) and a kinematic circle for the people (`PersonBodies`), stepped with the
+/// recorded commands and the recorded people moved as World moves them. Nothing else: no crowd
+/// computation, no sensors.
 class BareBox2D {
  public:
-  BareBox2D(const DriveTask& task, const Recording& recording);
+  BareBox2D(const DriveTask& task, const Recording& recording,
+            PersonBodies bodies = PersonBodies::kSameAsWorld);
   ~BareBox2D();
   BareBox2D(const BareBox2D&) = delete;
   BareBox2D& operator=(const BareBox2D&) = delete;
@@ -130,8 +137,11 @@ class BareBox2D {
   int static_fixtures() const { return static_fixtures_; }
 
  private:
+  void create_person(const Recording::Person& person, const Eigen::Vector2d& at);
+
   const Recording& recording_;
   double time_step_;
+  bool everyone_;
   std::unique_ptr<b2World> world_;
   b2Body* robot_ = nullptr;
   std::vector<b2Body*> people_;  // by slot

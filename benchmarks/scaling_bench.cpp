@@ -167,34 +167,41 @@ void crowd_scaling(bool quick, const std::string& out) {
       quick ? std::vector<int>{0, 100, 400} : std::vector<int>{0, 25, 50, 100, 150, 200, 300, 400};
   const double seconds = quick ? 30.0 : 60.0;
   const int repetitions = quick ? 3 : 7;
-  CsvWriter csv(out + "/crowd_scaling.csv",
-                {"people_nominal", "people_mean", "full_s_per_h", "world_s_per_h", "box2d_s_per_h",
-                 "full_vs_box2d", "world_vs_box2d", "full_cpu_s_per_h", "box2d_cpu_s_per_h",
-                 "full_vs_box2d_cpu", "events", "replay_deviation_m"});
+  CsvWriter csv(
+      out + "/crowd_scaling.csv",
+      {"people_nominal", "people_mean", "bodies_mean", "full_s_per_h", "world_s_per_h", "box2d_s_per_h",
+       "box2d_all_s_per_h", "full_vs_box2d", "world_vs_box2d", "full_vs_box2d_all", "full_cpu_s_per_h",
+       "box2d_cpu_s_per_h", "box2d_all_cpu_s_per_h", "full_vs_box2d_cpu", "events", "replay_deviation_m"});
   std::printf(
       "Crowd on a 40 m x 40 m floor, %.0f simulated seconds a repetition, %d repetitions, wall seconds per "
       "simulated hour of driving (medians):\n",
       seconds, repetitions);
-  std::printf("%8s %8s | %10s %10s %10s | %10s %10s %10s | %7s %9s\n", "nominal", "present", "full", "world",
-              "box2d", "full/box2d", "world/box2d", "(cpu time)", "events", "replay m");
+  std::printf("box2d: bare Box2D with the bodies World held each step; all: with a body for every person\n");
+  std::printf("%8s %8s %7s | %10s %10s %10s %10s | %10s %10s %10s %10s | %7s %9s\n", "nominal", "present",
+              "bodies", "full", "world", "box2d", "all", "full/box2d", "world/box2d", "(cpu time)",
+              "full/all", "events", "replay m");
   for (const int n : sizes) {
     const DriveTask task = crowd_floor(n);
     const auto steps = static_cast<std::size_t>(seconds / task.config.sim.time_step);
-    const Comparison c = compare(task, steps, repetitions, {kFull, kWorld, kBox2D});
+    const Comparison c = compare(task, steps, repetitions, {kFull, kWorld, kBox2D, kBox2DAll});
     const double full = c.step_seconds(kFull) * kStepsPerHour;
     const double world = c.step_seconds(kWorld) * kStepsPerHour;
     const double box2d = c.step_seconds(kBox2D) * kStepsPerHour;
-    csv.row({static_cast<double>(n), c.recording.mean_people(), full, world, box2d, c.ratio(kFull),
-             c.ratio(kWorld), c.cpu_step_seconds(kFull) * kStepsPerHour,
-             c.cpu_step_seconds(kBox2D) * kStepsPerHour, c.cpu_ratio(kFull), static_cast<double>(c.events),
+    const double all = c.step_seconds(kBox2DAll) * kStepsPerHour;
+    csv.row({static_cast<double>(n), c.recording.mean_people(), c.recording.mean_bodies(), full, world, box2d,
+             all, c.ratio(kFull), c.ratio(kWorld), c.ratio(kFull, kBox2DAll),
+             c.cpu_step_seconds(kFull) * kStepsPerHour, c.cpu_step_seconds(kBox2D) * kStepsPerHour,
+             c.cpu_step_seconds(kBox2DAll) * kStepsPerHour, c.cpu_ratio(kFull), static_cast<double>(c.events),
              c.deviation[kBox2D]});
-    std::printf("%8d %8.1f | %10.2f %10.2f %10.2f | %10.3f %10.3f %10.3f | %7lld %9.2g\n", n,
-                c.recording.mean_people(), full, world, box2d, c.ratio(kFull), c.ratio(kWorld),
-                c.cpu_ratio(kFull), static_cast<long long>(c.events), c.deviation[kBox2D]);
+    std::printf("%8d %8.1f %7.1f | %10.2f %10.2f %10.2f %10.2f | %10.3f %10.3f %10.3f %10.3f | %7lld %9.2g\n",
+                n, c.recording.mean_people(), c.recording.mean_bodies(), full, world, box2d, all,
+                c.ratio(kFull), c.ratio(kWorld), c.cpu_ratio(kFull), c.ratio(kFull, kBox2DAll),
+                static_cast<long long>(c.events), c.deviation[kBox2D]);
     if (n == sizes.back()) {
       print_figure("crowd_" + std::to_string(n) + "_full_s_per_sim_hour", full, "s");
       print_figure("crowd_" + std::to_string(n) + "_box2d_s_per_sim_hour", box2d, "s");
       print_ratio("crowd" + std::to_string(n) + "_vs_box2d", c.ratio(kFull));
+      print_ratio("crowd" + std::to_string(n) + "_vs_box2d_all_bodies", c.ratio(kFull, kBox2DAll));
     }
   }
 }

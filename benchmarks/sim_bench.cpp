@@ -1,23 +1,29 @@
-// The simulator's full step against bare Box2D on office_week with its crowds active.
+// The simulator's full step against bare Box2D on office_week with its crowds active, and on gdc_week.
 //
 // First Google Benchmark micro-benchmarks of the pieces (Simulation::step, the depth fan, the bumper scan),
 // then the comparison: DriveLoop (drive_loop.h: what WeekdayRunner does per step while the robot drives,
 // with Simulation::step inside) records a drive of office_week on a Tuesday from 08:30 (the replayed
-// zara01 crowd in the entrance hall, the delivery box out) and from 12:15 (the lunch crowd); the same motion
-// is then replayed through Simulation::step alone, World::step alone and bare Box2D with a body for every
-// person (BareBox2D), repetitions of the four interleaved in one process. Ends with
-//   ratio sim_vs_box2d X       full step (DriveLoop) / bare b2World::Step, both drives together
-//   ratio simstep_vs_box2d X   Simulation::step / bare Box2D
-//   ratio world_vs_box2d X     World::step / bare Box2D
+// zara01 crowd in the entrance hall, the delivery box out) and from 12:15 (the lunch crowd), and one of
+// gdc_week on a Tuesday from 12:15 (its lunch crowd); the same motion is then replayed through
+// Simulation::step alone, World::step alone, bare Box2D holding the bodies World held in each step
+// (BareBox2D, the anchor) and bare Box2D with a body for every person, repetitions of the five interleaved
+// in one process. Ends with
+//   ratio sim_vs_box2d X             full step (DriveLoop) / bare b2World::Step, office_week's two drives
+//   ratio sim_vs_box2d_lunch X       the same, office_week's 12:15 drive alone
+//   ratio sim_vs_box2d_gdc_week X    the same, gdc_week's drive
+//   ratio sim_vs_box2d_all_bodies X  office_week's full step / bare Box2D with a body for everyone
+//   ratio simstep_vs_box2d X         Simulation::step / bare Box2D
+//   ratio world_vs_box2d X           World::step / bare Box2D
 // each the median over the repetitions of the ratio within a repetition.
 //
 // Options (before any Google Benchmark option): --quick (fewer runner repetitions; the comparison with bare
-// Box2D is the same in both modes), --profile=NAME (only
-// drive NAME, office_0830 or office_1215, for a profiler; see docs/benchmarks.md).
+// Box2D is the same in both modes), --profile=NAME (only drive NAME, office_0830, office_1215 or gdc_1215,
+// for a profiler; see docs/benchmarks.md) and --profile-seconds=S (how long, simulated; 120 s).
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <functional>
 #include <string>
@@ -150,24 +156,29 @@ DepthCheck check_depth(const DriveTask& task, const Recording& recording) {
 int run(int argc, char** argv) {
   bool quick = false;
   std::string profile;
+  double profile_seconds = 120.0;  // [s] simulated
   std::vector<char*> rest = {argv[0]};
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--quick") == 0) {
       quick = true;
     } else if (std::strncmp(argv[i], "--profile=", 10) == 0) {
       profile = argv[i] + 10;
+    } else if (std::strncmp(argv[i], "--profile-seconds=", 18) == 0) {
+      profile_seconds = std::atof(argv[i] + 18);
     } else {
       rest.push_back(argv[i]);
     }
   }
-  const std::vector<DriveTask> tasks = {office_drive(kTuesday, kMorning), office_drive(kTuesday, kNoon)};
+  const std::vector<DriveTask> tasks = {office_drive(kTuesday, kMorning), office_drive(kTuesday, kNoon),
+                                        gdc_drive(kTuesday)};
   // The comparison with bare Box2D takes seconds, so --quick leaves it alone: both modes measure the same
   // drives (a shorter one would weigh the entrance hall's first minute more).
   const double seconds = 120.0;  // [s] simulated per repetition
   const auto steps = static_cast<std::size_t>(seconds / tasks.front().config.sim.time_step);
   if (!profile.empty()) {
     for (const DriveTask& task : tasks) {
-      if (task.name == profile) profile_drive(task, steps);
+      if (task.name == profile)
+        profile_drive(task, static_cast<std::size_t>(profile_seconds / task.config.sim.time_step));
     }
     return 0;
   }
@@ -180,23 +191,27 @@ int run(int argc, char** argv) {
   const int repetitions = 31;
   std::vector<Comparison> comparisons;
   for (const DriveTask& task : tasks) comparisons.push_back(compare(task, steps, repetitions));
+  const std::vector<Comparison> office = {comparisons[0], comparisons[1]};
 
   std::printf("\n%.0f simulated seconds (%zu steps of 1/60 s) a repetition, %d repetitions, medians:\n",
               seconds, steps, repetitions);
-  std::printf("%-12s %6s %8s %5s %6s | %8s %8s %8s %8s | %10s %10s %10s\n", "drive", "people", "fixtures",
-              "plans", "events", "full us", "sim us", "world us", "box2d us", "full/box2d", "sim/box2d",
-              "world/box2d");
+  std::printf("box2d: bare Box2D with the bodies World held each step; all: with a body for every person\n");
+  std::printf("%-12s %6s %6s %8s %5s %6s | %8s %8s %8s %8s %8s | %10s %10s %10s %10s\n", "drive", "people",
+              "bodies", "fixtures", "plans", "events", "full us", "sim us", "world us", "box2d us", "all us",
+              "full/box2d", "sim/box2d", "world/box2d", "full/all");
   for (const Comparison& c : comparisons) {
-    std::printf("%-12s %6.2f %8d %5lld %6lld | %8.3f %8.3f %8.3f %8.3f | %10.3f %10.3f %10.3f\n",
-                c.name.c_str(), c.recording.mean_people(), c.static_fixtures, static_cast<long long>(c.plans),
-                static_cast<long long>(c.events), 1e6 * c.step_seconds(kFull),
-                1e6 * c.step_seconds(kSimulation), 1e6 * c.step_seconds(kWorld), 1e6 * c.step_seconds(kBox2D),
-                c.ratio(kFull), c.ratio(kSimulation), c.ratio(kWorld));
+    std::printf(
+        "%-12s %6.2f %6.2f %8d %5lld %6lld | %8.3f %8.3f %8.3f %8.3f %8.3f | %10.3f %10.3f %10.3f %10.3f\n",
+        c.name.c_str(), c.recording.mean_people(), c.recording.mean_bodies(), c.static_fixtures,
+        static_cast<long long>(c.plans), static_cast<long long>(c.events), 1e6 * c.step_seconds(kFull),
+        1e6 * c.step_seconds(kSimulation), 1e6 * c.step_seconds(kWorld), 1e6 * c.step_seconds(kBox2D),
+        1e6 * c.step_seconds(kBox2DAll), c.ratio(kFull), c.ratio(kSimulation), c.ratio(kWorld),
+        c.ratio(kFull, kBox2DAll));
     std::printf(
         "%-12s in CPU time: full/box2d %.3f, sim/box2d %.3f, world/box2d %.3f; the replays end %.2g m "
-        "(simulation), %.2g m (world), %.2g m (box2d) from the drive\n",
+        "(simulation), %.2g m (world), %.2g m (box2d), %.2g m (all) from the drive\n",
         "", c.cpu_ratio(kFull), c.cpu_ratio(kSimulation), c.cpu_ratio(kWorld), c.deviation[kSimulation],
-        c.deviation[kWorld], c.deviation[kBox2D]);
+        c.deviation[kWorld], c.deviation[kBox2D], c.deviation[kBox2DAll]);
   }
   for (std::size_t i = 0; i < comparisons.size(); ++i) {
     const DepthCheck d = check_depth(tasks[i], comparisons[i].recording);
@@ -218,13 +233,17 @@ int run(int argc, char** argv) {
     print_figure("step_simulation_us_" + c.name, 1e6 * c.step_seconds(kSimulation), "us");
     print_figure("step_world_us_" + c.name, 1e6 * c.step_seconds(kWorld), "us");
     print_figure("step_box2d_us_" + c.name, 1e6 * c.step_seconds(kBox2D), "us");
+    print_figure("step_box2d_all_bodies_us_" + c.name, 1e6 * c.step_seconds(kBox2DAll), "us");
   }
   print_figure("step_runner_us_office_0830", 1e6 * runner_morning, "us");
   print_figure("step_runner_us_office_1215", 1e6 * runner_noon, "us");
-  print_ratio("sim_vs_box2d", pooled_ratio(comparisons, kFull));
-  print_ratio("simstep_vs_box2d", pooled_ratio(comparisons, kSimulation));
-  print_ratio("world_vs_box2d", pooled_ratio(comparisons, kWorld));
-  print_ratio("sim_vs_box2d_cpu_time", pooled_ratio(comparisons, kFull, true));
+  print_ratio("sim_vs_box2d", pooled_ratio(office, kFull));
+  print_ratio("sim_vs_box2d_lunch", comparisons[1].ratio(kFull));
+  print_ratio("sim_vs_box2d_gdc_week", comparisons[2].ratio(kFull));
+  print_ratio("sim_vs_box2d_all_bodies", pooled_ratio(office, kFull, false, kBox2DAll));
+  print_ratio("simstep_vs_box2d", pooled_ratio(office, kSimulation));
+  print_ratio("world_vs_box2d", pooled_ratio(office, kWorld));
+  print_ratio("sim_vs_box2d_cpu_time", pooled_ratio(office, kFull, true));
   benchmark::Shutdown();
   return 0;
 }

@@ -54,7 +54,7 @@ plot_all() {
   fi
   if [[ -f "$out/crowd_scaling.csv" ]]; then
     plot --csv "$out/crowd_scaling.csv" --out "$out/crowd_scaling.png" --x people_mean \
-      --series "full_cpu_s_per_h=full step (DriveLoop), CPU time;box2d_cpu_s_per_h=bare Box2D with a body for every person, CPU time;full_s_per_h=full step, wall time" \
+      --series "full_cpu_s_per_h=full step (DriveLoop), CPU time;box2d_cpu_s_per_h=bare Box2D with World's bodies, CPU time;box2d_all_cpu_s_per_h=bare Box2D with a body for every person, CPU time;full_s_per_h=full step, wall time" \
       --title "Cost against crowd size (40 m x 40 m floor, robot driving)" --xlabel "people present (mean)" \
       --ylabel "seconds per simulated hour"
   fi

@@ -93,8 +93,9 @@ inline bool outside_wedge(const FanRays& rays, const b2AABB& box) {
 }  // namespace
 
 void FanCaster::cast(const b2World& world, std::span<const b2Body* const> movable, const FanRays& rays,
-                     std::vector<float>& closest) {
+                     std::vector<float>& closest, std::vector<float>* closest_static) {
   closest.assign(rays.ends.size(), 1.0f);
+  if (closest_static != nullptr) closest_static->assign(rays.ends.size(), 1.0f);
   if (rays.ends.empty()) return;
   b2AABB fan_box;
   fan_box.lowerBound = fan_box.upperBound = rays.origin;
@@ -112,7 +113,7 @@ void FanCaster::cast(const b2World& world, std::span<const b2Body* const> movabl
   }
   candidates_.clear();
   // A candidate if its box meets the fan's box (every ray lies in it) and reaches between the edge rays.
-  const auto consider = [&](const b2Fixture* fixture) {
+  const auto consider = [&](const b2Fixture* fixture, bool is_movable) {
     constexpr float kSlack = 1e-4f;  // [m], against rounding
     const b2AABB& box = fixture->GetAABB(0);
     if (box.lowerBound.x > fan_box.upperBound.x + kSlack ||
@@ -123,32 +124,41 @@ void FanCaster::cast(const b2World& world, std::span<const b2Body* const> movabl
     const b2Vec2& p = rays.origin;
     const float dx = std::max({box.lowerBound.x - p.x, 0.0f, p.x - box.upperBound.x});
     const float dy = std::max({box.lowerBound.y - p.y, 0.0f, p.y - box.upperBound.y});
-    candidates_.push_back({fixture, box, std::sqrt(dx * dx + dy * dy)});
+    candidates_.push_back({fixture, box, std::sqrt(dx * dx + dy * dy), is_movable});
   };
-  for (const b2Fixture* fixture : static_) consider(fixture);
+  for (const b2Fixture* fixture : static_) consider(fixture, false);
   for (const b2Body* body : movable) {
-    for (const b2Fixture* f = body->GetFixtureList(); f != nullptr; f = f->GetNext()) consider(f);
+    for (const b2Fixture* f = body->GetFixtureList(); f != nullptr; f = f->GetNext()) consider(f, true);
   }
   std::sort(candidates_.begin(), candidates_.end(),
             [](const Candidate& a, const Candidate& b) { return a.distance < b.distance; });
   constexpr float kSlack = 1e-3f;  // [m]: a box this little beyond the hit is still tried
   const b2Vec2& p = rays.origin;
+  const bool both = closest_static != nullptr;
   for (std::size_t i = 0; i < rays.ends.size(); ++i) {
     const b2Vec2& q = rays.ends[i];
     const float length = (q - p).Length();
     const RaySlab slab = ray_slab(p, q);
+    // The nearest hit of all fixtures, and of the static ones alone. Each hit's fraction does not depend on
+    // the fraction it is tried against, so both are the minimum of the same values a ray-by-ray cast finds.
     float nearest = 1.0f;
+    float nearest_static = 1.0f;
     for (const Candidate& c : candidates_) {
-      if (c.distance > nearest * length + kSlack) break;  // this box and all later ones lie beyond
-      if (!segment_meets(p, slab, nearest, c.box)) continue;
+      if (c.distance > (both ? nearest_static : nearest) * length + kSlack) break;  // all later lie beyond
+      const float limit = c.movable || !both ? nearest : nearest_static;
+      if (c.movable && c.distance > nearest * length + kSlack) continue;
+      if (!segment_meets(p, slab, limit, c.box)) continue;
       b2RayCastInput input;
       input.p1 = p;
       input.p2 = q;
-      input.maxFraction = nearest;
+      input.maxFraction = limit;
       b2RayCastOutput hit;
-      if (c.fixture->RayCast(&hit, input, 0) && hit.fraction < nearest) nearest = hit.fraction;
+      if (!c.fixture->RayCast(&hit, input, 0) || hit.fraction >= limit) continue;
+      nearest = std::min(nearest, hit.fraction);
+      if (!c.movable) nearest_static = hit.fraction;
     }
     closest[i] = nearest;
+    if (both) (*closest_static)[i] = nearest_static;
   }
 }
 
@@ -158,9 +168,16 @@ bool FanCaster::ReportFixture(b2Fixture* fixture) {
 }
 
 void DepthFan::scan(const b2World& world, std::span<const b2Body* const> movable, const Pose2& pose,
-                    double time, DepthScan& out) {
-  caster_.cast(world, movable, fan_rays(pose, time, out), closest_);
-  fan_ranges(out);
+                    double time, DepthScan& out, DepthScan* mapped) {
+  caster_.cast(world, movable, fan_rays(pose, time, out), closest_,
+               mapped != nullptr ? &closest_static_ : nullptr);
+  fan_ranges(closest_, out);
+  if (mapped != nullptr) {
+    mapped->time = out.time;
+    mapped->angle = out.angle;
+    mapped->range.resize(out.range.size());
+    fan_ranges(closest_static_, *mapped);
+  }
 }
 
 void DepthFan::scan_reference(const b2World& world, const Pose2& pose, double time, DepthScan& out) {
@@ -171,7 +188,7 @@ void DepthFan::scan_reference(const b2World& world, const Pose2& pose, double ti
     world.RayCast(&hit, fan.origin, fan.ends[i]);
     closest_[i] = hit.closest;
   }
-  fan_ranges(out);
+  fan_ranges(closest_, out);
 }
 
 // The rays of a scan from `pose`, their angles and the time written into `out`.
@@ -195,12 +212,12 @@ const FanRays& DepthFan::fan_rays(const Pose2& pose, double time, DepthScan& out
   return rays_;
 }
 
-// The ranges of `out` from the closest fractions in closest_.
-void DepthFan::fan_ranges(DepthScan& out) const {
-  for (std::size_t i = 0; i < closest_.size(); ++i) {
+// The ranges of `out` from the closest fractions of its rays.
+void DepthFan::fan_ranges(const std::vector<float>& closest, DepthScan& out) const {
+  for (std::size_t i = 0; i < closest.size(); ++i) {
     double range = std::numeric_limits<double>::infinity();
-    if (closest_[i] < 1.0f) {
-      range = closest_[i] * depth_.max_range;
+    if (closest[i] < 1.0f) {
+      range = closest[i] * depth_.max_range;
       if (range < depth_.min_range) range = std::numeric_limits<double>::quiet_NaN();
     }
     out.range[i] = range;

@@ -32,9 +32,9 @@ struct FanRays {
 class FanCaster : public b2QueryCallback {
  public:
   // The closest fraction of each ray (1: no hit); `movable` are the bodies other than the static one and
-  // the robot's.
+  // the robot's. With `closest_static`, the same over the static fixtures alone, in the same pass.
   void cast(const b2World& world, std::span<const b2Body* const> movable, const FanRays& rays,
-            std::vector<float>& closest);
+            std::vector<float>& closest, std::vector<float>* closest_static = nullptr);
 
   // The static fixtures in the cache's box.
   bool ReportFixture(b2Fixture* fixture) override;
@@ -44,6 +44,7 @@ class FanCaster : public b2QueryCallback {
     const b2Fixture* fixture;
     b2AABB box;      // the fixture's own, not the tree's fattened one [m]
     float distance;  // from the origin to the box [m]
+    bool movable;
   };
 
   std::vector<Candidate> candidates_;
@@ -58,20 +59,21 @@ class DepthFan {
   explicit DepthFan(const DepthConfig& depth) : depth_(depth) {}
 
   // The scan from the robot's `pose` at `time` through FanCaster; `movable` are the bodies other than the
-  // static one and the robot's.
+  // static one and the robot's. With `mapped`, the same rays on the static world alone, in the same pass.
   void scan(const b2World& world, std::span<const b2Body* const> movable, const Pose2& pose, double time,
-            DepthScan& out);
+            DepthScan& out, DepthScan* mapped = nullptr);
   // The same fan cast ray by ray through b2World::RayCast: the reference scan must equal bit for bit.
   void scan_reference(const b2World& world, const Pose2& pose, double time, DepthScan& out);
 
  private:
   const FanRays& fan_rays(const Pose2& pose, double time, DepthScan& out);
-  void fan_ranges(DepthScan& out) const;
+  void fan_ranges(const std::vector<float>& closest, DepthScan& out) const;
 
   DepthConfig depth_;
   FanRays rays_;
   FanCaster caster_;
   std::vector<float> closest_;
+  std::vector<float> closest_static_;
 };
 
 }  // namespace groundhog::sim::detail

@@ -4,6 +4,7 @@
 // near the robot; private to the sim module. A file of its own since that rule (who gets a body, where one
 // without a body stands) must leave the physics as it would be with a body for everyone.
 
+#include <cassert>
 #include <cstdint>
 #include <span>
 #include <utility>
@@ -39,6 +40,11 @@ class People {
   // The people's bodies, appended to `out`.
   void append_bodies(std::vector<const b2Body*>& out) const;
   int body_count() const;
+  // Whether present()[i] has a body.
+  bool has_body(std::size_t i) const {
+    assert(bodies_.size() == present_.size());
+    return bodies_[i].body != nullptr;
+  }
 
  private:
   // A person of the crowds, with or without a Box2D body.

@@ -33,12 +33,10 @@ void Simulation::interpret(SensorFrame& frame) {
   const double rate = config_.robot.depth.rate;
   const double due = (frame.t + 0.5 * config_.time_step) * rate;
   if (due >= static_cast<double>(next_scan_)) {
-    world_.scan_depth(scan_);
+    const bool mapped = config_.interpreter.ignore_mapped;
+    world_.scan_depth(scan_, mapped ? &mapped_ : nullptr);
     frame.depth = &scan_;
-    if (config_.interpreter.ignore_mapped) {
-      world_.scan_static_depth(mapped_);
-      frame.mapped = &mapped_;
-    }
+    if (mapped) frame.mapped = &mapped_;
     next_scan_ = static_cast<std::int64_t>(std::floor(due)) + 1;
   }
   interpreter_.interpret(frame, events_);

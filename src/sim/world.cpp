@@ -290,14 +290,14 @@ std::array<bool, kBumperCount> World::bumpers() const {
   return pressed;
 }
 
-void World::scan_depth(DepthScan& out) const {
+void World::scan_depth(DepthScan& out, DepthScan* mapped) const {
   Impl& w = *impl_;
   w.movable_bodies.clear();
   for (const b2Body* body : w.box_bodies) {
     if (body->IsEnabled()) w.movable_bodies.push_back(body);
   }
   w.people.append_bodies(w.movable_bodies);
-  w.depth_fan.scan(w.b2, w.movable_bodies, w.pose(), w.now_time(), out);
+  w.depth_fan.scan(w.b2, w.movable_bodies, w.pose(), w.now_time(), out, mapped);
 }
 
 void World::scan_static_depth(DepthScan& out) const {
@@ -339,5 +339,10 @@ void World::set_robot_pose(const Pose2& pose) {
 }
 
 int World::person_body_count() const { return impl_->people.body_count(); }
+
+bool World::person_has_body(std::size_t index) const {
+  assert(index < impl_->people.present().size());
+  return impl_->people.has_body(index);
+}
 
 }  // namespace groundhog::sim

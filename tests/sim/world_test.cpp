@@ -106,6 +106,32 @@ int scans_differing_from_reference(const DepthConfig& depth, int poses) {
   return differing;
 }
 
+// The scan with the static world's scan beside it, cast in one pass, gives both bit for bit as the two
+// separate scans do, from many poses among the boxes and the walking crowd.
+TEST(World, ScanWithTheMappedScanEqualsBothScansApart) {
+  World world(cluttered_world(), robot_at(Pose2(6.0, 4.0, 0.0)), 5, WorkCalendar(), kNoon);
+  std::mt19937 rng(23);
+  std::uniform_real_distribution<double> x(0.2, 11.8), y(0.2, 7.8), theta(-kPi, kPi);
+  DepthScan both;
+  DepthScan mapped;
+  DepthScan alone;
+  DepthScan static_alone;
+  int differing_from_static = 0;
+  for (int i = 0; i < 300; ++i) {
+    world.set_robot_pose(Pose2(x(rng), y(rng), theta(rng)));
+    world.step({0.0, 0.0});
+    world.scan_depth(both, &mapped);
+    world.scan_depth(alone);
+    world.scan_static_depth(static_alone);
+    ASSERT_TRUE(same_ranges(both, alone)) << "pose " << i;
+    ASSERT_TRUE(same_ranges(mapped, static_alone)) << "pose " << i;
+    EXPECT_EQ(mapped.time, both.time);
+    if (!same_ranges(both, mapped)) ++differing_from_static;
+  }
+  // The boxes and people are in the way of many scans: the two scans are not trivially one.
+  EXPECT_GT(differing_from_static, 30);
+}
+
 // A box straight ahead presses the front bumper only.
 // A band of unknown space across a map, 1 m ahead: solid, the robot bumps into it; free or planner-only, it
 // drives through to the map's edge (the planner's keeping out is the planner's own test).

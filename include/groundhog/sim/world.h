@@ -63,8 +63,9 @@ class World {
   /// Whether each bumper is pressed: a touching contact lies in its sector.
   std::array<bool, kBumperCount> bumpers() const;
   /// Casts the depth fan from the robot's current pose. Not safe to call from two threads at once on one
-  /// World (it keeps scratch buffers and a cache of the static fixtures near the fan).
-  void scan_depth(DepthScan& out) const;
+  /// World (it keeps scratch buffers and a cache of the static fixtures near the fan). With `mapped`, also
+  /// what scan_static_depth gives, in the same pass (cheaper than both calls).
+  void scan_depth(DepthScan& out, DepthScan* mapped = nullptr) const;
   /// The same rays cast on the static world alone (the map, its border, walls and furniture): what the map
   /// explains of a scan.
   void scan_static_depth(DepthScan& out) const;
@@ -76,6 +77,8 @@ class World {
   std::span<const PersonState> people() const;
   /// How many of them have a Box2D body now: those near the robot (WorldConfig::person_body_margin).
   int person_body_count() const;
+  /// Whether people()[index] has a Box2D body now.
+  bool person_has_body(std::size_t index) const;
   /// Boxes present now and their poses.
   std::vector<BoxState> boxes() const;
   /// Where a box stands in its current turn, whether or not its window is open (empty: away this turn).
