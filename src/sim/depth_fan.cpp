@@ -90,7 +90,64 @@ inline bool outside_wedge(const FanRays& rays, const b2AABB& box) {
   return beyond_right || beyond_left;
 }
 
+// A monotonic stand-in for the angle of (x, y) in (-pi, pi], in (-2, 2]: cheaper than atan2, and all that
+// ordering needs.
+inline float pseudo_angle(float x, float y) {
+  const float r = std::abs(x) + std::abs(y);
+  if (r == 0.0f) return 0.0f;
+  return y >= 0.0f ? 1.0f - x / r : x / r - 1.0f;
+}
+
 }  // namespace
+
+void FanCaster::sort_into_rays(const FanRays& rays) {
+  const std::size_t n = rays.ends.size();
+  ray_candidates_.resize(n);
+  for (auto& list : ray_candidates_) list.clear();
+  // Angles in the frame of the fan's middle ray, so that the fan lies well away from the cut behind it.
+  const b2Vec2& p = rays.origin;
+  b2Vec2 axis = rays.ends[n / 2] - p;
+  axis.Normalize();
+  const auto angle_of = [&](const b2Vec2& v) { return pseudo_angle(b2Dot(axis, v), b2Cross(axis, v)); };
+  ray_angle_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) ray_angle_[i] = angle_of(rays.ends[i] - p);
+  constexpr float kNear = 0.05f;  // [m]: a box nearer than this is given to every ray, against rounding
+  for (std::uint32_t k = 0; k < candidates_.size(); ++k) {
+    const b2AABB& box = candidates_[k].box;
+    std::size_t first = 0;
+    std::size_t last = n - 1;
+    if (candidates_[k].distance >= kNear) {
+      const b2Vec2 corners[4] = {box.lowerBound - p, b2Vec2(box.upperBound.x, box.lowerBound.y) - p,
+                                 box.upperBound - p, b2Vec2(box.lowerBound.x, box.upperBound.y) - p};
+      float lo = 2.0f;
+      float hi = -2.0f;
+      bool left = false;
+      bool right = false;
+      bool behind = false;
+      for (const b2Vec2& c : corners) {
+        const float x = b2Dot(axis, c);
+        const float y = b2Cross(axis, c);
+        left = left || y > 0.0f;
+        right = right || y < 0.0f;
+        behind = behind || x < 0.0f;
+        const float a = pseudo_angle(x, y);
+        lo = std::min(lo, a);
+        hi = std::max(hi, a);
+      }
+      // A box reaching behind the origin on both sides may span the cut: every ray tries it.
+      if (!(left && right && behind)) {
+        first = static_cast<std::size_t>(std::lower_bound(ray_angle_.begin(), ray_angle_.end(), lo) -
+                                         ray_angle_.begin());
+        last = static_cast<std::size_t>(std::upper_bound(ray_angle_.begin(), ray_angle_.end(), hi) -
+                                        ray_angle_.begin());
+        // One ray of slack each side, against rounding.
+        first = first > 0 ? first - 1 : 0;
+        last = std::min(last, n - 1);
+      }
+    }
+    for (std::size_t i = first; i <= last; ++i) ray_candidates_[i].push_back(k);
+  }
+}
 
 void FanCaster::cast(const b2World& world, std::span<const b2Body* const> movable, const FanRays& rays,
                      std::vector<float>& closest, std::vector<float>* closest_static) {
@@ -135,6 +192,7 @@ void FanCaster::cast(const b2World& world, std::span<const b2Body* const> movabl
   constexpr float kSlack = 1e-3f;  // [m]: a box this little beyond the hit is still tried
   const b2Vec2& p = rays.origin;
   const bool both = closest_static != nullptr;
+  if (rays.wedge) sort_into_rays(rays);
   for (std::size_t i = 0; i < rays.ends.size(); ++i) {
     const b2Vec2& q = rays.ends[i];
     const float length = (q - p).Length();
@@ -143,7 +201,9 @@ void FanCaster::cast(const b2World& world, std::span<const b2Body* const> movabl
     // the fraction it is tried against, so both are the minimum of the same values a ray-by-ray cast finds.
     float nearest = 1.0f;
     float nearest_static = 1.0f;
-    for (const Candidate& c : candidates_) {
+    const std::size_t count = rays.wedge ? ray_candidates_[i].size() : candidates_.size();
+    for (std::size_t k = 0; k < count; ++k) {
+      const Candidate& c = candidates_[rays.wedge ? ray_candidates_[i][k] : k];
       if (c.distance > (both ? nearest_static : nearest) * length + kSlack) break;  // all later lie beyond
       const float limit = c.movable || !both ? nearest : nearest_static;
       if (c.movable && c.distance > nearest * length + kSlack) continue;

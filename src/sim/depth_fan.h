@@ -4,6 +4,7 @@
 // only hands it the bodies to cast against: the fan is geometry of its own, and the hottest part of a step
 // (docs/benchmarks.md).
 
+#include <cstdint>
 #include <span>
 #include <vector>
 
@@ -26,7 +27,9 @@ struct FanRays {
 // fixtures near the fan come from one tree query over a box around it, kept while later fans stay inside
 // that box (static fixtures never move); the boxes and people are few and are taken from their bodies. The
 // fixtures whose boxes meet the fan's box and reach between its edge rays are sorted by how near they come
-// to the origin, and each ray tries them nearest first until the next box lies beyond its hit. Every hit
+// to the origin; in a fan narrower than half a turn, each ray is given those whose boxes' angular extent
+// from the origin reaches it (one ray of slack each side), and tries them nearest first until the next box
+// lies beyond its hit. Every hit
 // is the same b2Fixture::RayCast of the same segment that b2World::RayCast makes and the closest is their
 // minimum, so the fractions equal b2World::RayCast's bit for bit (DepthFan::scan_reference).
 class FanCaster : public b2QueryCallback {
@@ -47,7 +50,12 @@ class FanCaster : public b2QueryCallback {
     bool movable;
   };
 
+  // The rays' pseudo-angles (increasing along the fan) and, per ray, the candidates it tries, nearest first.
+  void sort_into_rays(const FanRays& rays);
+
   std::vector<Candidate> candidates_;
+  std::vector<float> ray_angle_;
+  std::vector<std::vector<std::uint32_t>> ray_candidates_;
   bool cached_ = false;
   b2AABB cache_box_{};
   std::vector<const b2Fixture*> static_;  // the static fixtures whose tree boxes meet cache_box_
