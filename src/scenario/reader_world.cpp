@@ -50,6 +50,7 @@ void Reader::read_world(const StrictNode& node, sim::WorldConfig& world) {
                                                {"free", sim::UnknownSpace::kFree},
                                                {"planner_only", sim::UnknownSpace::kPlannerOnly}});
   }
+  flag(node, "skip_free_steps", world.skip_free_steps);
   if (auto walls = node.optional("walls")) {
     const std::vector<StrictNode> items = walls->items(0, kMaxWalls);
     world.walls.resize(items.size());

@@ -45,6 +45,14 @@ void People::place(double t, bool smooth, b2Vec2 robot) {
   place_bodies(targets, smooth, robot);
 }
 
+void People::move_bodies(float h) {
+  for (const PersonBody& entry : bodies_) {
+    if (entry.body == nullptr || !entry.body->IsAwake()) continue;
+    entry.body->SetTransform(kinematic_step(entry.body->GetPosition(), entry.body->GetLinearVelocity(), h),
+                             entry.body->GetAngle());
+  }
+}
+
 void People::refresh(b2Vec2 robot) {
   for (PersonBody& entry : bodies_) {
     if (entry.body != nullptr) entry.position = entry.body->GetPosition();

@@ -34,6 +34,8 @@ class People {
   void advance() { std::swap(present_, next_); }
   // After the robot was moved by hand to `robot`: bodies for the people now near it, none for those now far.
   void refresh(b2Vec2 robot);
+  // Moves the bodies as one step of Box2D of h [s] would move kinematic bodies, without stepping Box2D.
+  void move_bodies(float h);
 
   // Where the crowds put everyone now.
   std::span<const PersonState> present() const { return present_; }

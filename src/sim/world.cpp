@@ -171,6 +171,31 @@ struct World::Impl {
     }
   }
 
+  // One step of h [s] for a robot without contacts, as b2Island::Solve integrates a dynamic body with no
+  // force, no damping and no contact (the translation and rotation limits included), then the people's
+  // bodies as it moves kinematic ones; Box2D then pairs the moved fixtures as b2World::Step would.
+  void step_free(float h) {
+    assert(robot_body->GetContactList() == nullptr);
+    assert(robot_body->GetLinearDamping() == 0.0f && robot_body->GetAngularDamping() == 0.0f);
+    b2Vec2 v = robot_body->GetLinearVelocity();
+    float omega = robot_body->GetAngularVelocity();
+    const b2Vec2 translation = h * v;
+    if (b2Dot(translation, translation) > b2_maxTranslationSquared)
+      v *= b2_maxTranslation / translation.Length();
+    const float rotation = h * omega;
+    if (rotation * rotation > b2_maxRotationSquared) omega *= b2_maxRotation / b2Abs(rotation);
+    b2Vec2 c = robot_body->GetWorldCenter();
+    float a = robot_body->GetAngle();
+    c += h * v;
+    a += h * omega;
+    robot_body->SetTransform(c, a);
+    robot_body->SetLinearVelocity(v);
+    robot_body->SetAngularVelocity(omega);
+    people.move_bodies(h);
+    // b2World::Step ends by pairing what moved; the pairs decide whether the next step may be free too.
+    const_cast<b2ContactManager&>(b2.GetContactManager()).FindNewContacts();
+  }
+
   Pose2 pose() const {
     const b2Vec2 p = robot_body->GetPosition();
     return Pose2(p.x, p.y, wrap_angle(robot_body->GetAngle()));
@@ -183,6 +208,7 @@ struct World::Impl {
   double start_time;
   double time_step;
   std::int64_t steps = 0;
+  std::int64_t free_steps = 0;  // taken without b2World::Step
   DriveCommand command;
 
   b2World b2;
@@ -213,7 +239,12 @@ void World::step(const DriveCommand& wanted) {
   w.robot_body->SetLinearVelocity(
       b2Vec2(static_cast<float>(v * std::cos(heading)), static_cast<float>(v * std::sin(heading))));
   w.robot_body->SetAngularVelocity(static_cast<float>(w.command.omega));
-  w.b2.Step(static_cast<float>(w.time_step), kVelocityIterations, kPositionIterations);
+  if (w.config.skip_free_steps && w.robot_body->GetContactList() == nullptr) {
+    w.step_free(static_cast<float>(w.time_step));
+    ++w.free_steps;
+  } else {
+    w.b2.Step(static_cast<float>(w.time_step), kVelocityIterations, kPositionIterations);
+  }
   ++w.steps;
   w.people.advance();
 }
@@ -339,6 +370,7 @@ void World::set_robot_pose(const Pose2& pose) {
 }
 
 int World::person_body_count() const { return impl_->people.body_count(); }
+std::int64_t World::free_step_count() const { return impl_->free_steps; }
 
 bool World::person_has_body(std::size_t index) const {
   assert(index < impl_->people.present().size());

@@ -394,6 +394,21 @@ class WeekAgainstBaseline : public ::testing::TestWithParam<int> {
   }
 };
 
+// docs/benchmarks.md: world.skip_free_steps leaves each shipped scenario's week as it was, to the byte:
+// the days, errands, events, updates and memory.
+TEST(FreeSteps, ShippedWeeksAreTheSame) {
+  for (const std::string name : {"corridor", "experiment1", "office_week", "gdc_week"}) {
+    SCOPED_TRACE(name);
+    const std::string quiet = "--set pictures.vmaps=none --set pictures.learning_curve=false ";
+    const fs::path exact = run(name + ".yaml", name + "_exact", quiet);
+    const fs::path free = run(name + ".yaml", name + "_free", quiet + "--set world.skip_free_steps=true");
+    const RemovedIfPassed removed[] = {{exact}, {free}};
+    for (const char* file : {"days.csv", "errands.csv", "events.csv", "updates.csv", "memory.txt"}) {
+      EXPECT_EQ(slurp(exact / file), slurp(free / file)) << file;
+    }
+  }
+}
+
 // docs/sensors.md: on the depot's map, with "I approach something" on and no learning, the shelves the map
 // shows raise about 200 approaches a day; looking only at what the map does not explain, a handful.
 TEST(OfficeWeekDepth, IgnoringTheMapLeavesAHandfulOfApproaches) {

@@ -430,6 +430,72 @@ TEST(World, BodiesOnlyNearTheRobotChangeNothing) {
   EXPECT_EQ(std::memcmp(near_only.data(), everyone.data(), near_only.size() * sizeof(double)), 0);
 }
 
+// With free steps, the robot driving at random through the crowded corridor (people pushing it, walls
+// beside it) moves and senses as with Box2D stepping every step, bit for bit here, while one step in nine
+// or so is a free one (the people are near it most of the time).
+TEST(World, FreeStepsMoveTheRobotAsBox2DSteps) {
+  const auto run = [](bool skip, std::int64_t& free_steps) {
+    WorldConfig config = long_crowded_corridor(1.0);
+    config.skip_free_steps = skip;
+    World world(config, robot_at(Pose2(0, 0, 0)), 4, WorkCalendar(), kNoon);
+    std::mt19937 rng(8);
+    std::uniform_real_distribution<double> v(0.0, 0.5), w(-1.0, 1.0);
+    std::vector<double> trace;
+    DepthScan scan;
+    DriveCommand command;
+    int bumped = 0;  // steps
+    for (int i = 0; i < 60 * 240; ++i) {
+      if (i % 120 == 0) command = {v(rng), w(rng)};
+      const Pose2 pose = world.robot_pose();
+      if (pose.x() > 50.0 || std::abs(pose.y()) > 1.2) command = {-0.2, 0.0};  // keep to the corridor
+      world.step(command);
+      trace.insert(trace.end(), {world.robot_pose().x(), world.robot_pose().y(), world.robot_pose().theta});
+      const auto pressed = world.bumpers();
+      bumped += pressed[0] || pressed[1] || pressed[2] ? 1 : 0;
+      if (i % 6 == 5) {
+        world.scan_depth(scan);
+        trace.insert(trace.end(), scan.range.begin(), scan.range.end());
+      }
+    }
+    EXPECT_GT(bumped, 0) << "the drive should meet people";
+    free_steps = world.free_step_count();
+    return trace;
+  };
+  std::int64_t free_steps = 0;
+  const std::vector<double> exact = run(false, free_steps);
+  EXPECT_EQ(free_steps, 0);
+  const std::vector<double> free = run(true, free_steps);
+  EXPECT_GT(free_steps, 60 * 240 / 20);
+  ASSERT_EQ(exact.size(), free.size());
+  EXPECT_EQ(std::memcmp(exact.data(), free.data(), exact.size() * sizeof(double)), 0);
+}
+
+// With free steps, two hours of random driving at up to top speed in a furnished room: the robot never
+// leaves it nor ends up in the furniture, and Box2D still steps whenever a wall or the block is near.
+TEST(World, FreeStepsNeverTunnel) {
+  WorldConfig config;
+  const std::vector<Eigen::Vector2d> corners = {{0, 0}, {6, 0}, {6, 4}, {0, 4}};
+  for (int i = 0; i < 4; ++i) config.walls.push_back({corners[i], corners[(i + 1) % 4]});
+  config.obstacles.push_back({{{2.5, 1.5}, {3.5, 1.5}, {3.5, 2.5}, {2.5, 2.5}}});
+  config.skip_free_steps = true;
+  World world(config, robot_at(Pose2(1, 1, 0)), 7, WorkCalendar(), kNoon);
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> v(-0.7, 0.7), w(-3.1, 3.1);
+  DriveCommand command;
+  const int steps = 2 * 3600 * 60;
+  for (int i = 0; i < steps; ++i) {
+    if (i % 90 == 0) command = {v(rng), w(rng)};
+    world.step(command);
+    const Pose2 p = world.robot_pose();
+    const double to_wall = std::min({p.x(), 6 - p.x(), p.y(), 4 - p.y()});
+    const bool in_block = p.x() > 2.5 && p.x() < 3.5 && p.y() > 1.5 && p.y() < 2.5;
+    ASSERT_GT(to_wall, 0.18 - 0.02) << "through a wall at step " << i;
+    ASSERT_FALSE(in_block) << "inside the obstacle at step " << i;
+  }
+  EXPECT_GT(world.free_step_count(), 0);
+  EXPECT_LT(world.free_step_count(), steps);
+}
+
 // People are bodies: one walking into the standing robot pushes it and presses a bumper.
 TEST(World, PeopleBumpIntoTheRobot) {
   WorldConfig config;

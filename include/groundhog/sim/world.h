@@ -77,6 +77,8 @@ class World {
   std::span<const PersonState> people() const;
   /// How many of them have a Box2D body now: those near the robot (WorldConfig::person_body_margin).
   int person_body_count() const;
+  /// How many steps were taken without b2World::Step (WorldConfig::skip_free_steps).
+  std::int64_t free_step_count() const;
   /// Whether people()[index] has a Box2D body now.
   bool person_has_body(std::size_t index) const;
   /// Boxes present now and their poses.
