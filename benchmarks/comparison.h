@@ -13,8 +13,9 @@
 
 namespace groundhog::bench {
 
-/// kBox2D holds the bodies World holds each step (the anchor of the ratios); kBox2DAll one for everyone.
-enum Level { kFull, kSimulation, kWorld, kBox2D, kBox2DAll, kLevelCount };
+/// kFullFree is the full step with world.skip_free_steps on; kBox2D holds the bodies World holds each step
+/// (the anchor of the ratios); kBox2DAll one for everyone.
+enum Level { kFull, kSimulation, kWorld, kBox2D, kBox2DAll, kFullFree, kLevelCount };
 const char* level_name(Level level);
 
 struct Comparison {
@@ -32,6 +33,7 @@ struct Comparison {
   std::int64_t events = 0;
   std::int64_t arrivals = 0;
   int static_fixtures = 0;
+  double free_share = 0.0;     ///< of kFullFree's steps, those taken without b2World::Step
   double setup_seconds = 0.0;  ///< building the first DriveLoop (world, planner) and its first step [s]
 
   /// Median over the repetitions of one step [s], in wall and in CPU time.
@@ -46,7 +48,8 @@ struct Comparison {
 /// round running them in a rotating order, after one warm-up round that is not counted when `warm_up`.
 /// Every level is timed over the same steps, 1 to steps - 1, on a freshly built world.
 Comparison compare(const DriveTask& task, std::size_t steps, int repetitions,
-                   const std::vector<Level>& levels = {kFull, kSimulation, kWorld, kBox2D, kBox2DAll},
+                   const std::vector<Level>& levels = {kFull, kSimulation, kWorld, kBox2D, kBox2DAll,
+                                                       kFullFree},
                    bool warm_up = true);
 
 /// Median over the repetitions of (sum over the comparisons of a level's time) / (sum of the anchor's).

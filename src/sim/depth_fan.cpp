@@ -102,8 +102,8 @@ inline float pseudo_angle(float x, float y) {
 
 void FanCaster::sort_into_rays(const FanRays& rays) {
   const std::size_t n = rays.ends.size();
-  ray_candidates_.resize(n);
-  for (auto& list : ray_candidates_) list.clear();
+  ray_range_.resize(2 * candidates_.size());
+  ray_begin_.assign(n + 1, 0);
   // Angles in the frame of the fan's middle ray, so that the fan lies well away from the cut behind it.
   const b2Vec2& p = rays.origin;
   b2Vec2 axis = rays.ends[n / 2] - p;
@@ -145,8 +145,20 @@ void FanCaster::sort_into_rays(const FanRays& rays) {
         last = std::min(last, n - 1);
       }
     }
-    for (std::size_t i = first; i <= last; ++i) ray_candidates_[i].push_back(k);
+    ray_range_[2 * k] = static_cast<std::uint32_t>(first);
+    ray_range_[2 * k + 1] = static_cast<std::uint32_t>(last);
+    for (std::size_t i = first; i <= last; ++i) ++ray_begin_[i + 1];
   }
+  // One flat list, ray after ray, each in the candidates' order (nearest first).
+  for (std::size_t i = 0; i < n; ++i) ray_begin_[i + 1] += ray_begin_[i];
+  ray_candidates_.resize(ray_begin_[n]);
+  for (std::uint32_t k = 0; k < candidates_.size(); ++k) {
+    for (std::uint32_t i = ray_range_[2 * k]; i <= ray_range_[2 * k + 1]; ++i)
+      ray_candidates_[ray_begin_[i]++] = k;
+  }
+  // Filling moved each ray's begin to the next ray's: move them back.
+  for (std::size_t i = n; i > 0; --i) ray_begin_[i] = ray_begin_[i - 1];
+  ray_begin_[0] = 0;
 }
 
 void FanCaster::cast(const b2World& world, std::span<const b2Body* const> movable, const FanRays& rays,
@@ -201,9 +213,10 @@ void FanCaster::cast(const b2World& world, std::span<const b2Body* const> movabl
     // the fraction it is tried against, so both are the minimum of the same values a ray-by-ray cast finds.
     float nearest = 1.0f;
     float nearest_static = 1.0f;
-    const std::size_t count = rays.wedge ? ray_candidates_[i].size() : candidates_.size();
-    for (std::size_t k = 0; k < count; ++k) {
-      const Candidate& c = candidates_[rays.wedge ? ray_candidates_[i][k] : k];
+    const std::size_t begin = rays.wedge ? ray_begin_[i] : 0;
+    const std::size_t end = rays.wedge ? ray_begin_[i + 1] : candidates_.size();
+    for (std::size_t k = begin; k < end; ++k) {
+      const Candidate& c = candidates_[rays.wedge ? ray_candidates_[k] : k];
       if (c.distance > (both ? nearest_static : nearest) * length + kSlack) break;  // all later lie beyond
       const float limit = c.movable || !both ? nearest : nearest_static;
       if (c.movable && c.distance > nearest * length + kSlack) continue;

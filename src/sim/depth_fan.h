@@ -55,7 +55,9 @@ class FanCaster : public b2QueryCallback {
 
   std::vector<Candidate> candidates_;
   std::vector<float> ray_angle_;
-  std::vector<std::vector<std::uint32_t>> ray_candidates_;
+  std::vector<std::uint32_t> ray_range_;  // per candidate: its first and last ray
+  std::vector<std::uint32_t> ray_begin_;  // per ray, into ray_candidates_; one more entry than rays
+  std::vector<std::uint32_t> ray_candidates_;
   bool cached_ = false;
   b2AABB cache_box_{};
   std::vector<const b2Fixture*> static_;  // the static fixtures whose tree boxes meet cache_box_
