@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <memory>
 
 #include <groundhog/core/random.h>
@@ -48,12 +49,15 @@ scenario::Scenario office_week() {
 
 scenario::Scenario gdc_week() { return scenario::load_scenario(source_file("scenarios/gdc_week.yaml")); }
 
-DriveTask gdc_drive(std::int64_t day) {
+DriveTask gdc_drive(std::int64_t day, double time_of_day) {
   const scenario::Scenario s = gdc_week();
   DriveTask task;
-  task.name = "gdc_1215";
+  const auto minutes = static_cast<int>(time_of_day / 60.0);
+  char name[32];
+  std::snprintf(name, sizeof name, "gdc_%02d%02d", minutes / 60, minutes % 60);
+  task.name = name;
   task.config = s.run;
-  task.start_time = WorkCalendar::start_of_day(day) + hours(12.25);
+  task.start_time = WorkCalendar::start_of_day(day) + time_of_day;
   const auto at = [&s](const char* place) { return s.places.at(place).p_W; };
   task.goals = {at("meeting"), at("dock"), at("kitchen"), at("dock"),
                 at("printer"), at("dock"), at("lab"),     at("dock")};

@@ -1,9 +1,14 @@
 // Whole simulated weekdays of office_week through WeekdayRunner, as `groundhog run` runs them but without
 // files or pictures: one weekday, the scenario's week of five, and wall time against the number of weekdays
-// (it should grow linearly), each run in a fresh process so that its peak memory is its own.
+// (it should grow linearly), each run in a fresh process so that its peak memory is its own. Then the week
+// of office_week and of gdc_week (a real floor's SLAM map), exact and with world.skip_free_steps, each
+// against the same-bodies bare Box2D anchor (comparison.h) stepping its world as often as a 60 Hz clock
+// would over the time the robot drove: the anchor's time a step, from drives of the same scenario at each
+// errand hour, times the week's driven steps, measured in the same process before and after the week.
 //
 // Usage: weekday_bench [--quick] [--out DIR]   writes DIR/weekdays.csv (DIR defaults to docs/benchmarks)
-// Summary lines: figure weekday_wall_s, weekday_sim_per_real, weekday_peak_mib, week_wall_s, ...
+// Summary lines: figure weekday_wall_s, weekday_sim_per_real, weekday_peak_mib, week_wall_s, ...,
+// ratio week_vs_box2d_steps (office_week with free steps), week_vs_box2d_steps_exact and the gdc_week pair.
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -14,6 +19,7 @@
 
 #include "bench_scenes.h"
 #include "bench_util.h"
+#include "comparison.h"
 #include "line_fit.h"
 
 namespace groundhog::bench {
@@ -21,12 +27,36 @@ namespace {
 
 constexpr double kKiB = 1024.0;
 
-// The child: runs `days` weekdays of office_week and reports what it measured.
-int child_run(int days) {
+// The scenario a child runs: office_week, or gdc_week.
+scenario::Scenario scenario_named(const std::string& name) {
+  return name == "gdc" ? gdc_week() : office_week();
+}
+
+// Bare Box2D's time a step [s] (the same bodies as World's), over drives of the scenario from its dock at
+// each errand hour 08:00 to 17:00 on a Tuesday, a minute each.
+double anchor_step_seconds(const std::string& name) {
+  double seconds = 0.0;
+  double steps = 0.0;
+  for (int hour = 8; hour <= 17; ++hour) {
+    const double time_of_day = hour * kSecondsPerHour;
+    const DriveTask task = name == "gdc" ? gdc_drive(1, time_of_day) : office_drive(1, time_of_day);
+    const auto n = static_cast<std::size_t>(60.0 / task.config.sim.time_step);
+    const Comparison c = compare(task, n, 3, {kBox2D});
+    seconds += c.step_seconds(kBox2D) * static_cast<double>(n - 1);
+    steps += static_cast<double>(n - 1);
+  }
+  return seconds / steps;
+}
+
+// The child: runs `days` weekdays of a scenario (office or gdc), its free steps on or off, and reports what
+// it measured; with `anchor`, bare Box2D's time a step over the scenario's drives too.
+int child_run(int days, const std::string& name, bool free_steps, bool anchor) {
   report("start_kib", static_cast<double>(resident_kib()));
+  const double anchor_before = anchor ? anchor_step_seconds(name) : 0.0;
   Stopwatch load;
-  mission::RunConfig config = (office_week()).run;
+  mission::RunConfig config = scenario_named(name).run;
   config.days = days;
+  config.sim.world.skip_free_steps = free_steps;
   mission::WeekdayRunner runner(config);
   struct Driven : mission::RunObserver {
     void on_errand(const mission::ErrandRecord& r) override { seconds += r.end - r.start; }
@@ -50,10 +80,40 @@ int child_run(int days) {
   report("dangers", totals.dangers);
   report("cells", static_cast<double>(runner.memory().cell_count()));
   report("peak_kib", static_cast<double>(peak_resident_kib()));
+  if (anchor) report("anchor_step_s", 0.5 * (anchor_before + anchor_step_seconds(name)));
   return 0;
 }
 
-std::map<std::string, double> run_days(int days) { return run_child({"--child-run", std::to_string(days)}); }
+std::map<std::string, double> run_days(int days, const std::string& name = "office", bool free_steps = false,
+                                       bool anchor = false) {
+  return run_child(
+      {"--child-run", std::to_string(days), name, free_steps ? "free" : "exact", anchor ? "anchor" : "-"});
+}
+
+// A week of a scenario, exact and with free steps, each against the anchor: the medians of `repetitions`.
+void week_against_anchor(const std::string& name, const std::string& scenario, int repetitions) {
+  for (const bool free_steps : {false, true}) {
+    std::vector<double> wall, cpu, ratio;
+    std::map<std::string, double> w;
+    for (int rep = 0; rep < repetitions; ++rep) {
+      w = run_days(5, name, free_steps, true);
+      wall.push_back(w["wall_s"]);
+      cpu.push_back(w["cpu_s"]);
+      ratio.push_back(w["wall_s"] / (w["anchor_step_s"] * w["driven_s"] * 60.0));
+    }
+    const std::string mode = free_steps ? "free_steps" : "exact";
+    std::printf(
+        "%s, five weekdays (%s): %.3f s wall (median of %zu), CPU time %.3f s, %g errands done of %g, %.0f s "
+        "driven; bare Box2D %.3f us a step, so %.3f s for the driven steps: ratio %.3f\n",
+        scenario.c_str(), free_steps ? "world.skip_free_steps" : "exact stepping", median(wall), wall.size(),
+        median(cpu), w["errands_ok"], w["errands"], w["driven_s"], 1e6 * w["anchor_step_s"],
+        w["anchor_step_s"] * w["driven_s"] * 60.0, median(ratio));
+    print_figure(scenario + "_" + mode + "_week_wall_s", median(wall), "s");
+    print_figure(scenario + "_" + mode + "_week_cpu_s", median(cpu), "s");
+    const std::string suffix = (free_steps ? "" : "_exact") + std::string(name == "gdc" ? "_gdc_week" : "");
+    print_ratio("week_vs_box2d_steps" + suffix, median(ratio));
+  }
+}
 
 int run(bool quick, const std::string& out) {
   // One weekday, several times.
@@ -121,6 +181,9 @@ int run(bool quick, const std::string& out) {
   print_figure("weekday_step_us", median(step_us), "us");
   print_figure("week_wall_s", median(week), "s");
   print_figure("week_cpu_s", median(week_cpu), "s");
+  week_against_anchor("office", "office_week", quick ? 3 : 5);
+  week_against_anchor("gdc", "gdc_week", quick ? 3 : 5);
+
   print_figure("weekday_fit_s_per_day", fit.slope, "s");
   print_figure("weekday_fit_r2", fit.r2, "");
   if (year > 0.0) {
@@ -135,8 +198,9 @@ int run(bool quick, const std::string& out) {
 }  // namespace groundhog::bench
 
 int main(int argc, char** argv) {
-  if (argc == 3 && std::strcmp(argv[1], "--child-run") == 0)
-    return groundhog::bench::child_run(std::atoi(argv[2]));
+  if (argc == 6 && std::strcmp(argv[1], "--child-run") == 0)
+    return groundhog::bench::child_run(std::atoi(argv[2]), argv[3], std::strcmp(argv[4], "free") == 0,
+                                       std::strcmp(argv[5], "anchor") == 0);
   bool quick = false;
   std::string out = groundhog::bench::source_file("docs/benchmarks");
   for (int i = 1; i < argc; ++i) {
