@@ -21,15 +21,15 @@ struct FullStepper {
   DriveLoop loop;
 };
 
-DriveTask with_free_steps(DriveTask task) {
-  task.config.sim.world.skip_free_steps = true;
+DriveTask stepping_every_step(DriveTask task) {
+  task.config.sim.world.skip_free_steps = false;
   return task;
 }
 
-// The full step with world.skip_free_steps on.
-struct FreeStepper : FullStepper {
-  FreeStepper(const DriveTask& task, const Recording& recording)
-      : FullStepper(with_free_steps(task), recording) {}
+// The full step with Box2D stepping every step.
+struct ExactStepper : FullStepper {
+  ExactStepper(const DriveTask& task, const Recording& recording)
+      : FullStepper(stepping_every_step(task), recording) {}
 };
 
 // Times steps 1 to steps - 1 of a freshly built stepper. Neither building it nor its first step is timed:
@@ -64,8 +64,8 @@ const char* level_name(Level level) {
       return "world";
     case kBox2DAll:
       return "box2d_all_bodies";
-    case kFullFree:
-      return "full_free_steps";
+    case kFullExact:
+      return "full_exact_steps";
     case kBox2D:
     case kLevelCount:
       break;
@@ -104,14 +104,10 @@ Comparison compare(const DriveTask& task, std::size_t steps, int repetitions,
     c.plans = loop.plans();
     c.events = loop.events();
     c.arrivals = loop.arrivals();
-  }
-  c.static_fixtures = BareBox2D(task, c.recording).static_fixtures();
-  if (std::find(levels.begin(), levels.end(), kFullFree) != levels.end()) {
-    DriveLoop loop(with_free_steps(task));
-    for (std::size_t k = 0; k < steps; ++k) loop.step();
     c.free_share =
         static_cast<double>(loop.simulation().world().free_step_count()) / static_cast<double>(steps);
   }
+  c.static_fixtures = BareBox2D(task, c.recording).static_fixtures();
   for (int rep = warm_up ? -1 : 0; rep < repetitions; ++rep) {
     for (std::size_t i = 0; i < levels.size(); ++i) {
       const Level level = levels[(i + static_cast<std::size_t>(std::max(rep, 0))) % levels.size()];
@@ -130,8 +126,8 @@ Comparison compare(const DriveTask& task, std::size_t steps, int repetitions,
         case kBox2DAll:
           t = time_steps<BareBox2DAll>(task, c.recording, steps, end);
           break;
-        case kFullFree:
-          t = time_steps<FreeStepper>(task, c.recording, steps, end);
+        case kFullExact:
+          t = time_steps<ExactStepper>(task, c.recording, steps, end);
           break;
         case kBox2D:
         case kLevelCount:

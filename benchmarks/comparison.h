@@ -13,9 +13,9 @@
 
 namespace groundhog::bench {
 
-/// kFullFree is the full step with world.skip_free_steps on; kBox2D holds the bodies World holds each step
-/// (the anchor of the ratios); kBox2DAll one for everyone.
-enum Level { kFull, kSimulation, kWorld, kBox2D, kBox2DAll, kFullFree, kLevelCount };
+/// kFullExact is the full step with world.skip_free_steps off (Box2D stepping every step); kBox2D holds the
+/// bodies World holds each step (the anchor of the ratios); kBox2DAll one for everyone.
+enum Level { kFull, kSimulation, kWorld, kBox2D, kBox2DAll, kFullExact, kLevelCount };
 const char* level_name(Level level);
 
 struct Comparison {
@@ -33,7 +33,7 @@ struct Comparison {
   std::int64_t events = 0;
   std::int64_t arrivals = 0;
   int static_fixtures = 0;
-  double free_share = 0.0;     ///< of kFullFree's steps, those taken without b2World::Step
+  double free_share = 0.0;     ///< of the full step's, those taken without b2World::Step
   double setup_seconds = 0.0;  ///< building the first DriveLoop (world, planner) and its first step [s]
 
   /// Median over the repetitions of one step [s], in wall and in CPU time.
@@ -49,7 +49,7 @@ struct Comparison {
 /// Every level is timed over the same steps, 1 to steps - 1, on a freshly built world.
 Comparison compare(const DriveTask& task, std::size_t steps, int repetitions,
                    const std::vector<Level>& levels = {kFull, kSimulation, kWorld, kBox2D, kBox2DAll,
-                                                       kFullFree},
+                                                       kFullExact},
                    bool warm_up = true);
 
 /// Median over the repetitions of (sum over the comparisons of a level's time) / (sum of the anchor's).

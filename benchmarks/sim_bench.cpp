@@ -8,19 +8,19 @@
 // Simulation::step alone, World::step alone, bare Box2D holding the bodies World held in each step
 // (BareBox2D, the anchor) and bare Box2D with a body for every person, repetitions of the five interleaved
 // in one process. Ends with
-//   ratio sim_vs_box2d X             full step (DriveLoop) / bare b2World::Step, office_week's two drives
-//   ratio sim_vs_box2d_lunch X       the same, office_week's 12:15 drive alone
-//   ratio sim_vs_box2d_gdc_week X    the same, gdc_week's drive
-//   ratio sim_vs_box2d_all_bodies X  office_week's full step / bare Box2D with a body for everyone
-//   ratio sim_vs_box2d_free_steps X  the full step with world.skip_free_steps / bare Box2D (and _lunch,
-//   _gdc_week) ratio simstep_vs_box2d X         Simulation::step / bare Box2D ratio world_vs_box2d X
-//   World::step / bare Box2D
+//   ratio sim_vs_box2d X              full step (DriveLoop) / bare b2World::Step, office_week's two drives
+//   ratio sim_vs_box2d_lunch X        the same, office_week's 12:15 drive alone
+//   ratio sim_vs_box2d_gdc_week X     the same, gdc_week's drive
+//   ratio sim_vs_box2d_all_bodies X   office_week's full step / bare Box2D with a body for everyone
+//   ratio sim_vs_box2d_exact_steps X  office_week's full step, Box2D stepping every step / bare Box2D
+//   ratio simstep_vs_box2d X          Simulation::step / bare Box2D
+//   ratio world_vs_box2d X            World::step / bare Box2D
 // each the median over the repetitions of the ratio within a repetition.
 //
 // Options (before any Google Benchmark option): --quick (fewer runner repetitions; the comparison with bare
 // Box2D is the same in both modes), --profile=NAME (only drive NAME, office_0830, office_1215 or gdc_1215,
 // for a profiler; see docs/benchmarks.md), --profile-seconds=S (how long, simulated; 120 s) and
-// --profile-free-steps (with world.skip_free_steps).
+// --profile-exact-steps (with world.skip_free_steps off).
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -159,15 +159,15 @@ int run(int argc, char** argv) {
   bool quick = false;
   std::string profile;
   double profile_seconds = 120.0;  // [s] simulated
-  bool profile_free = false;
+  bool profile_exact = false;
   std::vector<char*> rest = {argv[0]};
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--quick") == 0) {
       quick = true;
     } else if (std::strncmp(argv[i], "--profile=", 10) == 0) {
       profile = argv[i] + 10;
-    } else if (std::strcmp(argv[i], "--profile-free-steps") == 0) {
-      profile_free = true;
+    } else if (std::strcmp(argv[i], "--profile-exact-steps") == 0) {
+      profile_exact = true;
     } else if (std::strncmp(argv[i], "--profile-seconds=", 18) == 0) {
       profile_seconds = std::atof(argv[i] + 18);
     } else {
@@ -182,7 +182,7 @@ int run(int argc, char** argv) {
   const auto steps = static_cast<std::size_t>(seconds / tasks.front().config.sim.time_step);
   if (!profile.empty()) {
     for (DriveTask task : tasks) {
-      task.config.sim.world.skip_free_steps = profile_free;
+      task.config.sim.world.skip_free_steps = !profile_exact;
       if (task.name == profile)
         profile_drive(task, static_cast<std::size_t>(profile_seconds / task.config.sim.time_step));
     }
@@ -219,10 +219,10 @@ int run(int argc, char** argv) {
         "", c.cpu_ratio(kFull), c.cpu_ratio(kSimulation), c.cpu_ratio(kWorld), c.deviation[kSimulation],
         c.deviation[kWorld], c.deviation[kBox2D], c.deviation[kBox2DAll]);
     std::printf(
-        "%-12s with world.skip_free_steps: %.3f us a full step, full/box2d %.3f, %.1f %% of the steps free; "
-        "the drive ends %.2g m from the exact one's\n",
-        "", 1e6 * c.step_seconds(kFullFree), c.ratio(kFullFree), 100.0 * c.free_share,
-        c.deviation[kFullFree]);
+        "%-12s %.1f %% of the steps free (world.skip_free_steps); stepping Box2D every step: %.3f us a full "
+        "step, full/box2d %.3f, the drive ending %.2g m from the free steps' one\n",
+        "", 100.0 * c.free_share, 1e6 * c.step_seconds(kFullExact), c.ratio(kFullExact),
+        c.deviation[kFullExact]);
   }
   for (std::size_t i = 0; i < comparisons.size(); ++i) {
     const DepthCheck d = check_depth(tasks[i], comparisons[i].recording);
@@ -245,7 +245,7 @@ int run(int argc, char** argv) {
     print_figure("step_world_us_" + c.name, 1e6 * c.step_seconds(kWorld), "us");
     print_figure("step_box2d_us_" + c.name, 1e6 * c.step_seconds(kBox2D), "us");
     print_figure("step_box2d_all_bodies_us_" + c.name, 1e6 * c.step_seconds(kBox2DAll), "us");
-    print_figure("step_full_free_steps_us_" + c.name, 1e6 * c.step_seconds(kFullFree), "us");
+    print_figure("step_full_exact_steps_us_" + c.name, 1e6 * c.step_seconds(kFullExact), "us");
     print_figure("free_step_share_" + c.name, c.free_share, "");
   }
   print_figure("step_runner_us_office_0830", 1e6 * runner_morning, "us");
@@ -254,9 +254,7 @@ int run(int argc, char** argv) {
   print_ratio("sim_vs_box2d_lunch", comparisons[1].ratio(kFull));
   print_ratio("sim_vs_box2d_gdc_week", comparisons[2].ratio(kFull));
   print_ratio("sim_vs_box2d_all_bodies", pooled_ratio(office, kFull, false, kBox2DAll));
-  print_ratio("sim_vs_box2d_free_steps", pooled_ratio(office, kFullFree));
-  print_ratio("sim_vs_box2d_free_steps_lunch", comparisons[1].ratio(kFullFree));
-  print_ratio("sim_vs_box2d_free_steps_gdc_week", comparisons[2].ratio(kFullFree));
+  print_ratio("sim_vs_box2d_exact_steps", pooled_ratio(office, kFullExact));
   print_ratio("simstep_vs_box2d", pooled_ratio(office, kSimulation));
   print_ratio("world_vs_box2d", pooled_ratio(office, kWorld));
   print_ratio("sim_vs_box2d_cpu_time", pooled_ratio(office, kFull, true));

@@ -1,14 +1,15 @@
 // Whole simulated weekdays of office_week through WeekdayRunner, as `groundhog run` runs them but without
 // files or pictures: one weekday, the scenario's week of five, and wall time against the number of weekdays
 // (it should grow linearly), each run in a fresh process so that its peak memory is its own. Then the week
-// of office_week and of gdc_week (a real floor's SLAM map), exact and with world.skip_free_steps, each
-// against the same-bodies bare Box2D anchor (comparison.h) stepping its world as often as a 60 Hz clock
-// would over the time the robot drove: the anchor's time a step, from drives of the same scenario at each
+// of office_week and of gdc_week (a real floor's SLAM map), with free steps (world.skip_free_steps, the
+// default) and with Box2D stepping every step, each against the same-bodies bare Box2D anchor
+// (comparison.h) stepping its world as often as a 60 Hz clock would over the time the robot drove: the anchor's time a step, from drives of the same scenario at each
 // errand hour, times the week's driven steps, measured in the same process before and after the week.
 //
 // Usage: weekday_bench [--quick] [--out DIR]   writes DIR/weekdays.csv (DIR defaults to docs/benchmarks)
 // Summary lines: figure weekday_wall_s, weekday_sim_per_real, weekday_peak_mib, week_wall_s, ...,
-// ratio week_vs_box2d_steps (office_week with free steps), week_vs_box2d_steps_exact and the gdc_week pair.
+// ratio week_vs_box2d_steps (office_week), week_vs_box2d_steps_exact (Box2D stepping every step) and the
+// gdc_week pair.
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -105,7 +106,7 @@ void week_against_anchor(const std::string& name, const std::string& scenario, i
     std::printf(
         "%s, five weekdays (%s): %.3f s wall (median of %zu), CPU time %.3f s, %g errands done of %g, %.0f s "
         "driven; bare Box2D %.3f us a step, so %.3f s for the driven steps: ratio %.3f\n",
-        scenario.c_str(), free_steps ? "world.skip_free_steps" : "exact stepping", median(wall), wall.size(),
+        scenario.c_str(), free_steps ? "free steps" : "Box2D stepping every step", median(wall), wall.size(),
         median(cpu), w["errands_ok"], w["errands"], w["driven_s"], 1e6 * w["anchor_step_s"],
         w["anchor_step_s"] * w["driven_s"] * 60.0, median(ratio));
     print_figure(scenario + "_" + mode + "_week_wall_s", median(wall), "s");

@@ -151,6 +151,7 @@ struct World::Impl {
   void place_box(std::size_t i) {
     const std::optional<Pose2>& placement = config.boxes[i].placements[box_placement[i]];
     if (placement) box_bodies[i]->SetTransform(to_b2(placement->p_W), static_cast<float>(placement->theta));
+    pairs_pending = true;
   }
 
   // Boxes on or off by their windows; people toward where their crowds put them one step later with
@@ -167,7 +168,10 @@ struct World::Impl {
     for (std::size_t i = 0; i < box_bodies.size(); ++i) {
       const BoxConfig& box = config.boxes[i];
       const bool on = box.window.active(week_time) && box.placements[box_placement[i]].has_value();
-      if (box_bodies[i]->IsEnabled() != on) box_bodies[i]->SetEnabled(on);
+      if (box_bodies[i]->IsEnabled() != on) {
+        box_bodies[i]->SetEnabled(on);
+        pairs_pending = true;
+      }
     }
   }
 
@@ -209,6 +213,10 @@ struct World::Impl {
   double time_step;
   std::int64_t steps = 0;
   std::int64_t free_steps = 0;  // taken without b2World::Step
+  // Fixtures were created, enabled or moved by hand since the last b2World::Step, which pairs them at its
+  // start: the next step must be Box2D's, as it would find a contact there before solving.
+  bool pairs_pending = true;
+  std::int64_t people_changes = 0;  // People::box2d_changes() when last looked at
   DriveCommand command;
 
   b2World b2;
@@ -239,11 +247,16 @@ void World::step(const DriveCommand& wanted) {
   w.robot_body->SetLinearVelocity(
       b2Vec2(static_cast<float>(v * std::cos(heading)), static_cast<float>(v * std::sin(heading))));
   w.robot_body->SetAngularVelocity(static_cast<float>(w.command.omega));
-  if (w.config.skip_free_steps && w.robot_body->GetContactList() == nullptr) {
+  if (w.people.box2d_changes() != w.people_changes) {
+    w.people_changes = w.people.box2d_changes();
+    w.pairs_pending = true;
+  }
+  if (w.config.skip_free_steps && !w.pairs_pending && w.robot_body->GetContactList() == nullptr) {
     w.step_free(static_cast<float>(w.time_step));
     ++w.free_steps;
   } else {
     w.b2.Step(static_cast<float>(w.time_step), kVelocityIterations, kPositionIterations);
+    w.pairs_pending = false;
   }
   ++w.steps;
   w.people.advance();
@@ -258,6 +271,7 @@ void World::skip_to(double t) {
   w.robot_body->SetLinearVelocity(b2Vec2(0.0f, 0.0f));
   w.robot_body->SetAngularVelocity(0.0f);
   w.sync_calendar_objects(false);
+  w.pairs_pending = true;
 }
 
 void World::fire_trigger(std::string_view name) {
@@ -363,6 +377,7 @@ int World::static_fixture_count() const { return impl_->static_fixtures; }
 
 void World::set_robot_pose(const Pose2& pose) {
   impl_->robot_body->SetTransform(to_b2(pose.p_W), static_cast<float>(pose.theta));
+  impl_->pairs_pending = true;
   impl_->robot_body->SetLinearVelocity(b2Vec2(0.0f, 0.0f));
   impl_->robot_body->SetAngularVelocity(0.0f);
   impl_->command = {};

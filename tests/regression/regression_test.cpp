@@ -394,14 +394,14 @@ class WeekAgainstBaseline : public ::testing::TestWithParam<int> {
   }
 };
 
-// docs/benchmarks.md: world.skip_free_steps leaves each shipped scenario's week as it was, to the byte:
-// the days, errands, events, updates and memory.
-TEST(FreeSteps, ShippedWeeksAreTheSame) {
+// docs/benchmarks.md: world.skip_free_steps (the default) leaves each shipped scenario's week as Box2D
+// stepping every step makes it, to the byte: the days, errands, events, updates and memory.
+TEST(FreeSteps, ShippedWeeksAreThoseOfStepsEveryStep) {
   for (const std::string name : {"corridor", "experiment1", "office_week", "gdc_week"}) {
     SCOPED_TRACE(name);
     const std::string quiet = "--set pictures.vmaps=none --set pictures.learning_curve=false ";
-    const fs::path exact = run(name + ".yaml", name + "_exact", quiet);
-    const fs::path free = run(name + ".yaml", name + "_free", quiet + "--set world.skip_free_steps=true");
+    const fs::path free = run(name + ".yaml", name + "_free", quiet);
+    const fs::path exact = run(name + ".yaml", name + "_exact", quiet + "--set world.skip_free_steps=false");
     const RemovedIfPassed removed[] = {{exact}, {free}};
     for (const char* file : {"days.csv", "errands.csv", "events.csv", "updates.csv", "memory.txt"}) {
       EXPECT_EQ(slurp(exact / file), slurp(free / file)) << file;

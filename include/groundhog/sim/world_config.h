@@ -81,13 +81,14 @@ struct WorldConfig {
   /// Box2D's broad phase each step. They are placed exactly where their body would be once they come near.
   /// Infinity gives everyone a body.
   double person_body_margin = 1.0;
-  /// Off (the default): Box2D steps the world every step. On: a step in which the robot has no contact at
-  /// all, not even a pending one (no fixture's box within Box2D's margin of its own), is taken without
-  /// b2World::Step: the robot and the people's bodies move by the float operations Box2D's solver applies to
-  /// a body without contacts, so that the motion is the same, and Box2D then looks for new pairs as its step
-  /// would. What may differ is when and in which order Box2D pairs fixtures (a moved body's box is not swept
-  /// over the step), and so the order in which later contacts are solved.
-  bool skip_free_steps = false;
+  /// On (the default): a step in which the robot has no contact at all, not even a pending one (no
+  /// fixture's box within Box2D's margin of its own), is taken without b2World::Step: the robot and the
+  /// people's bodies move by the float operations Box2D's solver applies to bodies without contacts, so
+  /// that the motion is the same, and Box2D then pairs what moved as its step would. What may differ from
+  /// stepping Box2D every step (off) is when and in which order Box2D pairs fixtures (a moved body's box is
+  /// not swept over the step), and so the order in which later contacts are solved; on the shipped
+  /// scenarios the outputs are the same to the byte.
+  bool skip_free_steps = true;
 };
 
 /// The first thing wrong with a world: shapes Box2D cannot take, anything beyond kMaxCoordinate, boxes,
