@@ -182,9 +182,8 @@ void FanCaster::cast(const b2World& world, std::span<const b2Body* const> movabl
   }
   candidates_.clear();
   // A candidate if its box meets the fan's box (every ray lies in it) and reaches between the edge rays.
-  const auto consider = [&](const b2Fixture* fixture, bool is_movable) {
+  const auto consider = [&](const b2Fixture* fixture, const b2AABB& box, bool is_movable) {
     constexpr float kSlack = 1e-4f;  // [m], against rounding
-    const b2AABB& box = fixture->GetAABB(0);
     if (box.lowerBound.x > fan_box.upperBound.x + kSlack ||
         box.lowerBound.y > fan_box.upperBound.y + kSlack ||
         box.upperBound.x < fan_box.lowerBound.x - kSlack || box.upperBound.y < fan_box.lowerBound.y - kSlack)
@@ -195,9 +194,10 @@ void FanCaster::cast(const b2World& world, std::span<const b2Body* const> movabl
     const float dy = std::max({box.lowerBound.y - p.y, 0.0f, p.y - box.upperBound.y});
     candidates_.push_back({fixture, box, std::sqrt(dx * dx + dy * dy), is_movable});
   };
-  for (const b2Fixture* fixture : static_) consider(fixture, false);
+  for (const StaticFixture& s : static_) consider(s.fixture, s.box, false);
   for (const b2Body* body : movable) {
-    for (const b2Fixture* f = body->GetFixtureList(); f != nullptr; f = f->GetNext()) consider(f, true);
+    for (const b2Fixture* f = body->GetFixtureList(); f != nullptr; f = f->GetNext())
+      consider(f, f->GetAABB(0), true);
   }
   std::sort(candidates_.begin(), candidates_.end(),
             [](const Candidate& a, const Candidate& b) { return a.distance < b.distance; });
@@ -236,7 +236,7 @@ void FanCaster::cast(const b2World& world, std::span<const b2Body* const> movabl
 }
 
 bool FanCaster::ReportFixture(b2Fixture* fixture) {
-  if (kind_of(fixture) == FixtureKind::kStatic) static_.push_back(fixture);
+  if (kind_of(fixture) == FixtureKind::kStatic) static_.push_back({fixture->GetAABB(0), fixture});
   return true;
 }
 

@@ -60,7 +60,13 @@ class FanCaster : public b2QueryCallback {
   std::vector<std::uint32_t> ray_candidates_;
   bool cached_ = false;
   b2AABB cache_box_{};
-  std::vector<const b2Fixture*> static_;  // the static fixtures whose tree boxes meet cache_box_
+  // The static fixtures whose tree boxes meet cache_box_, with their own boxes beside them (they never move):
+  // read every scan, so kept in one array.
+  struct StaticFixture {
+    b2AABB box;
+    const b2Fixture* fixture;
+  };
+  std::vector<StaticFixture> static_;
 };
 
 // The depth scans of one robot, with their scratch kept to spare allocations.
