@@ -61,6 +61,7 @@ struct World::Impl {
         depth_fan(robot.depth) {
     build_static();
     build_robot();
+    body_moved();
     build_boxes();
     sync_calendar_objects(false);
   }
@@ -200,9 +201,12 @@ struct World::Impl {
     const_cast<b2ContactManager&>(b2.GetContactManager()).FindNewContacts();
   }
 
-  Pose2 pose() const {
+  // The robot's pose, worked out once each time its body moves: the sensors and the mission ask for it
+  // several times a step.
+  const Pose2& pose() const { return robot_pose; }
+  void body_moved() {
     const b2Vec2 p = robot_body->GetPosition();
-    return Pose2(p.x, p.y, wrap_angle(robot_body->GetAngle()));
+    robot_pose = Pose2(p.x, p.y, wrap_angle(robot_body->GetAngle()));
   }
 
   WorldConfig config;
@@ -216,6 +220,7 @@ struct World::Impl {
   // Fixtures were created, enabled or moved by hand since the last b2World::Step, which pairs them at its
   // start: the next step must be Box2D's, as it would find a contact there before solving.
   bool pairs_pending = true;
+  Pose2 robot_pose;
   std::int64_t people_changes = 0;  // People::box2d_changes() when last looked at
   DriveCommand command;
 
@@ -258,6 +263,7 @@ void World::step(const DriveCommand& wanted) {
     w.b2.Step(static_cast<float>(w.time_step), kVelocityIterations, kPositionIterations);
     w.pairs_pending = false;
   }
+  w.body_moved();
   ++w.steps;
   w.people.advance();
 }
@@ -381,6 +387,7 @@ void World::set_robot_pose(const Pose2& pose) {
   impl_->robot_body->SetLinearVelocity(b2Vec2(0.0f, 0.0f));
   impl_->robot_body->SetAngularVelocity(0.0f);
   impl_->command = {};
+  impl_->body_moved();
   impl_->people.refresh(impl_->robot_body->GetPosition());
 }
 
