@@ -1,4 +1,6 @@
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <functional>
 #include <limits>
 #include <queue>
@@ -139,6 +141,86 @@ bool matches_brute_force(GridPlanner& planner, Eigen::Vector2i s, Eigen::Vector2
   return true;
 }
 
+// ---- The search order, for checking that the planner breaks ties between equal costs as it always has
+
+// A* as the planner runs it, on a binary heap: the smallest f = g + heuristic first, and of equal f the
+// entry queued last; an entry's f is raised to the f of the cell being expanded when rounding put it
+// below; the moves relaxed in the order +x, -x, +y, -y, +x+y, -x+y, +x-y, -x-y. Returns the cells from
+// start to goal, empty when there is no path; `cost` gets the goal's g.
+std::vector<Eigen::Vector2i> reference_search(const GridPlanner& planner, Eigen::Vector2i s,
+                                              Eigen::Vector2i g, double& cost) {
+  const int w = planner.width();
+  const int h = planner.height();
+  const double straight = planner.resolution();
+  const double diagonal = straight * kSqrt2;
+  const auto open = [&](int i, int j) { return !planner.blocked(i, j); };  // blocked() is defined one beyond
+  const auto heuristic = [&](int i, int j) {
+    const int dx = std::abs(i - g.x());
+    const int dy = std::abs(j - g.y());
+    const int lo = std::min(dx, dy);
+    return straight * (dx + dy - 2 * lo) + diagonal * lo;
+  };
+  const auto id = [w](int i, int j) { return static_cast<std::size_t>(j) * w + i; };
+  std::vector<double> dist(static_cast<std::size_t>(w) * h, kInf);
+  std::vector<int> from(dist.size(), -1);
+  std::vector<bool> done(dist.size(), false);
+  struct Entry {
+    std::uint64_t key;  // the bits of f, which order as f does
+    std::uint64_t seq;
+    int i, j;
+  };
+  const auto later = [](const Entry& a, const Entry& b) {
+    return a.key > b.key || (a.key == b.key && a.seq < b.seq);
+  };
+  std::priority_queue<Entry, std::vector<Entry>, decltype(later)> queue(later);
+  std::uint64_t pushed = 0;
+  dist[id(s.x(), s.y())] = 0.0;
+  queue.push({std::bit_cast<std::uint64_t>(heuristic(s.x(), s.y())), pushed++, s.x(), s.y()});
+  static constexpr int kDi[8] = {1, -1, 0, 0, 1, -1, 1, -1};
+  static constexpr int kDj[8] = {0, 0, 1, -1, 1, 1, -1, -1};
+  while (!queue.empty()) {
+    const Entry top = queue.top();
+    queue.pop();
+    if (done[id(top.i, top.j)]) continue;
+    done[id(top.i, top.j)] = true;
+    if (top.i == g.x() && top.j == g.y()) {
+      cost = dist[id(top.i, top.j)];
+      std::vector<Eigen::Vector2i> cells = {g};
+      for (std::size_t c = id(g.x(), g.y()); from[c] >= 0;) {
+        c = static_cast<std::size_t>(from[c]);
+        cells.emplace_back(static_cast<int>(c) % w, static_cast<int>(c) / w);
+      }
+      return {cells.rbegin(), cells.rend()};
+    }
+    bool free[4];
+    for (int k = 0; k < 4; ++k) free[k] = open(top.i + kDi[k], top.j + kDj[k]);
+    for (int k = 0; k < 8; ++k) {
+      const int i = top.i + kDi[k];
+      const int j = top.j + kDj[k];
+      if (k < 4 ? !free[k] : !(free[kDi[k] > 0 ? 0 : 1] && free[kDj[k] > 0 ? 2 : 3] && open(i, j))) continue;
+      if (done[id(i, j)]) continue;
+      const double next = dist[id(top.i, top.j)] +
+                          (k < 4 ? straight : diagonal) * (1.0 + static_cast<double>(planner.learned(i, j)));
+      if (next >= dist[id(i, j)]) continue;
+      dist[id(i, j)] = next;
+      from[id(i, j)] = static_cast<int>(id(top.i, top.j));
+      queue.push({std::max(std::bit_cast<std::uint64_t>(next + heuristic(i, j)), top.key), pushed++, i, j});
+    }
+  }
+  return {};
+}
+
+// The cells of a planned path, repeats merged.
+std::vector<Eigen::Vector2i> cells_of(const GridPlanner& planner, const PlanResult& result) {
+  std::vector<Eigen::Vector2i> cells;
+  for (const Eigen::Vector2d& p : result.path) {
+    const Eigen::Vector2d q = (p - planner.origin()) / planner.resolution();
+    const Eigen::Vector2i c(static_cast<int>(std::floor(q.x())), static_cast<int>(std::floor(q.y())));
+    if (cells.empty() || cells.back() != c) cells.push_back(c);
+  }
+  return cells;
+}
+
 // ---- Optimal paths checked by hand
 
 // A straight run of nine moves costs 0.9 m, and the path is the ten cell centres.
@@ -270,6 +352,37 @@ TEST(GridPlanner, MatchesDijkstraAcrossTiles) {
     paths += matches_brute_force(planner, {si, sj}, {gi, gj}, trial) ? 1 : 0;
   }
   EXPECT_GT(paths, 4);
+}
+
+// Of the many paths of equal cost on open ground, the planner picks the one the reference order picks,
+// cell for cell and to the last bit of the cost, on grids of several tiles with learned cost in patches.
+TEST(GridPlanner, BreaksTiesAsTheReferenceOrder) {
+  std::mt19937 rng(4242);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  int paths = 0;
+  for (int trial = 0; trial < 24; ++trial) {
+    const int w = 20 + static_cast<int>(rng() % 130);
+    const int h = 20 + static_cast<int>(rng() % 130);
+    const double p_blocked = trial % 3 == 0 ? 0.0 : 0.3 * unit(rng);
+    std::vector<std::string> rows(static_cast<std::size_t>(h), std::string(static_cast<std::size_t>(w), '.'));
+    for (std::string& row : rows) {
+      for (char& c : row) c = unit(rng) < p_blocked ? '#' : '.';
+    }
+    GridPlanner planner(map_from_rows(rows), 0.0, exact_config(4.0 * unit(rng)));
+    planner.set_learned_cost(random_memory(w, h, trial % 4 == 0 ? 0.0 : 0.2, rng, 0.4), 0);
+    const Eigen::Vector2i s(static_cast<int>(rng() % w), static_cast<int>(rng() % h));
+    const Eigen::Vector2i g(static_cast<int>(rng() % w), static_cast<int>(rng() % h));
+    if (planner.blocked(s.x(), s.y()) || planner.blocked(g.x(), g.y())) continue;
+    double cost = kInf;
+    const std::vector<Eigen::Vector2i> expected = reference_search(planner, s, g, cost);
+    const PlanResult result = planner.plan(at(s.x(), s.y()), at(g.x(), g.y()));
+    ASSERT_EQ(result.ok(), !expected.empty()) << "trial " << trial;
+    if (!result.ok()) continue;
+    EXPECT_EQ(cells_of(planner, result), expected) << "trial " << trial;
+    EXPECT_EQ(result.cost, cost) << "trial " << trial;
+    ++paths;
+  }
+  EXPECT_GT(paths, 12);
 }
 
 // A short plan on a large open map allocates the few tiles it reaches, not the map: far less than the
