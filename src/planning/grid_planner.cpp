@@ -1,6 +1,10 @@
+#include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <iterator>
+#include <tuple>
 #include <utility>
+#include <vector>
 
 #include <groundhog/planning/grid_planner.h>
 
@@ -66,6 +70,23 @@ struct GridPlanner::Impl {
     return learned.forbidden(cell % planes.stride() - 1, cell / planes.stride() - 1) || bumps.contains(cell);
   }
   PlanResult plan(const Eigen::Vector2d& start, const Eigen::Vector2d& goal);
+  // The result of a search that found the trace, or of the kept trace, from the exact start to the goal.
+  PlanResult result_of(const std::vector<std::int32_t>& trace, const Eigen::Vector2d& start,
+                       const Eigen::Vector2d& goal, PlanStatus status, double cost) const;
+  // Whether the last path stays a path of the optimal cost after the learned cost changed from `before`
+  // to the stamps now (PlannerConfig::reuse_plan).
+  bool keeps_last_path(std::vector<detail::LearnedCost::Stamp> before) const;
+
+  // The last plan, when it may be kept: one search, from start to goal cell, and its trace.
+  struct LastPlan {
+    bool valid = false;
+    std::int32_t start = -1;
+    std::int32_t goal = -1;
+    PlanStatus status = PlanStatus::kNoPath;
+    double cost = 0.0;
+    std::vector<std::int32_t> trace;  // goal to start
+    std::vector<std::int32_t> cells;  // the same, sorted
+  };
 
   PlannerConfig config;
   double robot_radius;
@@ -73,6 +94,7 @@ struct GridPlanner::Impl {
   detail::LearnedCost learned;
   detail::BumpObstacles bumps;
   detail::GridSearch search;
+  LastPlan last;
 };
 
 GridPlanner::GridPlanner(const OccupancyGrid& map, double robot_radius, const PlannerConfig& config) {
@@ -104,17 +126,71 @@ GridPlanner& GridPlanner::operator=(GridPlanner&& other) noexcept = default;
 GridPlanner::~GridPlanner() = default;
 
 void GridPlanner::set_learned_cost(const conditioning::Memory& memory, int layer, double lambda_present) {
+  std::vector<detail::LearnedCost::Stamp> before;
+  if (impl_->last.valid) before = impl_->learned.stamps();
   impl_->learned.set(memory, layer, lambda_present, impl_->config, impl_->robot_radius, impl_->planes,
                      impl_->search.tiles());
+  if (impl_->last.valid) impl_->last.valid = impl_->keeps_last_path(std::move(before));
 }
 
-void GridPlanner::clear_learned_cost() { impl_->learned.clear(impl_->search.tiles()); }
+void GridPlanner::clear_learned_cost() {
+  impl_->learned.clear(impl_->search.tiles());
+  impl_->last.valid = false;
+}
 
 void GridPlanner::add_temporary_obstacle(const Eigen::Vector2d& p_W, double radius) {
   impl_->bumps.add(p_W, radius, impl_->planes, impl_->search.tiles());
+  impl_->last.valid = false;
 }
 
-void GridPlanner::clear_temporary_obstacles() { impl_->bumps.clear(impl_->planes, impl_->search.tiles()); }
+void GridPlanner::clear_temporary_obstacles() {
+  impl_->bumps.clear(impl_->planes, impl_->search.tiles());
+  impl_->last.valid = false;
+}
+
+bool GridPlanner::Impl::keeps_last_path(std::vector<detail::LearnedCost::Stamp> before) const {
+  using Stamp = detail::LearnedCost::Stamp;
+  const auto order = [](const Stamp& a, const Stamp& b) {
+    return std::tie(a.y0, a.x0, a.y1, a.x1, a.extra, a.forbid) <
+           std::tie(b.y0, b.x0, b.y1, b.x1, b.extra, b.forbid);
+  };
+  const auto same_rectangle = [](const Stamp& a, const Stamp& b) {
+    return std::tie(a.y0, a.x0, a.y1, a.x1) < std::tie(b.y0, b.x0, b.y1, b.x1);
+  };
+  std::vector<Stamp> now = learned.stamps();
+  std::sort(before.begin(), before.end(), order);
+  std::sort(now.begin(), now.end(), order);
+  std::vector<Stamp> removed;
+  std::vector<Stamp> added;
+  std::set_difference(before.begin(), before.end(), now.begin(), now.end(), std::back_inserter(removed),
+                      order);
+  std::set_difference(now.begin(), now.end(), before.begin(), before.end(), std::back_inserter(added), order);
+  const auto on_path = [&](const Stamp& s) {
+    for (int y = s.y0; y <= s.y1; ++y) {
+      const auto row = static_cast<std::int32_t>(y) * planes.stride();
+      const auto first = std::lower_bound(last.cells.begin(), last.cells.end(), row + s.x0);
+      if (first != last.cells.end() && *first <= row + s.x1) return true;
+    }
+    return false;
+  };
+  // A stamp the last search did not reach the neighbours of changed nothing it read.
+  const auto unread = [&](const Stamp& s) {
+    return !search.expanded_within(s.x0 - 1, s.y0 - 1, s.x1 + 1, s.y1 + 1);
+  };
+  // A stamp added raises its cells' cost (the highest stamp counts) unless it forbids them; one taken out
+  // lowers it unless a stamp of the same cells, as high and forbidding alike, is there now.
+  for (const Stamp& s : added) {
+    if (!unread(s) && (s.forbid || on_path(s))) return false;
+  }
+  for (const Stamp& s : removed) {
+    if (unread(s)) continue;
+    const auto [first, end] = std::equal_range(now.begin(), now.end(), s, same_rectangle);
+    const bool covered =
+        std::any_of(first, end, [&](const Stamp& n) { return n.extra >= s.extra && n.forbid == s.forbid; });
+    if (!covered || on_path(s)) return false;
+  }
+  return true;
+}
 
 PlanResult GridPlanner::plan(const Eigen::Vector2d& start, const Eigen::Vector2d& goal) {
   return impl_->plan(start, goal);
@@ -140,11 +216,20 @@ PlanResult GridPlanner::Impl::plan(const Eigen::Vector2d& start, const Eigen::Ve
     return result;
   }
 
+  if (config.reuse_plan && last.valid && last.start == start_cell && last.goal == goal_cell) {
+    result = result_of(last.trace, start, goal, last.status, last.cost);
+    result.reused = true;
+    return result;
+  }
+  last.valid = false;
+
   const detail::TileSources layers = sources();
   bool found = false;
+  bool one_search = false;
   result.status = PlanStatus::kOk;
   if (!learned.forbids() && bumps.empty()) {
     found = search.run(start_cell, goal_cell, detail::kBlockedStatic, layers, result.expanded);
+    one_search = true;
   } else {
     // An avoided goal cannot be reached without avoided cells: skip the search that would prove it.
     if (!avoided(goal_cell))
@@ -161,6 +246,26 @@ PlanResult GridPlanner::Impl::plan(const Eigen::Vector2d& start, const Eigen::Ve
   }
 
   const std::vector<std::int32_t>& trace = search.trace(start_cell, goal_cell);
+  const std::int64_t expanded = result.expanded;
+  result = result_of(trace, start, goal, result.status, search.cost_of(goal_cell));
+  result.expanded = expanded;
+  if (config.reuse_plan && one_search) {
+    last.valid = true;
+    last.start = start_cell;
+    last.goal = goal_cell;
+    last.status = result.status;
+    last.cost = result.cost;
+    last.trace = trace;
+    last.cells = trace;
+    std::sort(last.cells.begin(), last.cells.end());
+  }
+  return result;
+}
+
+PlanResult GridPlanner::Impl::result_of(const std::vector<std::int32_t>& trace, const Eigen::Vector2d& start,
+                                        const Eigen::Vector2d& goal, PlanStatus status, double cost) const {
+  PlanResult result;
+  result.status = status;
   result.path.reserve(trace.size() + 2);
   const auto append = [&result](const Eigen::Vector2d& p) {
     if (result.path.empty() || result.path.back() != p) result.path.push_back(p);
@@ -168,7 +273,7 @@ PlanResult GridPlanner::Impl::plan(const Eigen::Vector2d& start, const Eigen::Ve
   append(start);
   for (auto it = trace.rbegin(); it != trace.rend(); ++it) append(planes.center_of(*it));
   append(goal);
-  result.cost = search.cost_of(goal_cell);
+  result.cost = cost;
   for (std::size_t k = 1; k < result.path.size(); ++k)
     result.length += (result.path[k] - result.path[k - 1]).norm();
   return result;

@@ -241,6 +241,20 @@ double GridSearch::cost_of(std::int32_t goal) const {
   return tiles_.find_cell(x, y)->g[static_cast<std::size_t>(tile_local(x, y))];
 }
 
+bool GridSearch::expanded_within(int x0, int y0, int x1, int y1) const {
+  const std::uint32_t closed = stamp_ + 1;
+  const int rows = static_cast<int>(tiles_.rows()) * kTileSide;
+  for (int y = std::max(y0, 0); y <= std::min(y1, rows - 1); ++y) {
+    for (int x = std::max(x0, 0); x <= std::min(x1, stride_ - 1); ++x) {
+      const Tile* tile = tiles_.find_cell(x, y);
+      if (tile != nullptr &&
+          (tile->state[static_cast<std::size_t>(tile_local(x, y))] >> kStampShift) == closed)
+        return true;
+    }
+  }
+  return false;
+}
+
 std::size_t GridSearch::bytes() const {
   std::size_t bytes = trace_.capacity() * sizeof(std::int32_t) + tiles_.bytes();
   for (const std::vector<QueueEntry>& bucket : buckets_) bytes += bucket.capacity() * sizeof(QueueEntry);

@@ -44,6 +44,9 @@ class GridSearch {
   // [m-equivalent].
   const std::vector<std::int32_t>& trace(std::int32_t start, std::int32_t goal);
   double cost_of(std::int32_t goal) const;
+  // Whether the last search expanded a cell of padded columns [x0, x1] and rows [y0, y1] (clipped to the
+  // grid): only those cells' neighbours had their state and cost read.
+  bool expanded_within(int x0, int y0, int x1, int y1) const;
 
   Tiles& tiles() { return tiles_; }
   const Tiles& tiles() const { return tiles_; }

@@ -33,6 +33,7 @@ class LearnedCost {
   // Takes the stamps out, of the tiles too.
   void clear(Tiles& tiles);
 
+  const std::vector<Stamp>& stamps() const { return stamps_; }
   // Whether any stamp forbids its cells.
   bool forbids() const { return forbidding_ != 0; }
   // Whether cell (i, j) is forbidden, and its extra cost factor.

@@ -465,6 +465,7 @@ void Reader::read_planner(const StrictNode& node, planning::PlannerConfig& c) {
   number(node, "forbid_above", c.forbid_above);
   number(node, "bump_radius", c.bump_radius);
   flag(node, "spread_learned", c.spread_learned);
+  flag(node, "reuse_plan", c.reuse_plan);
   node.finish();
 }
 

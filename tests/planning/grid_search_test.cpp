@@ -385,6 +385,112 @@ TEST(GridPlanner, BreaksTiesAsTheReferenceOrder) {
   EXPECT_GT(paths, 12);
 }
 
+// ---- Keeping the last path (PlannerConfig::reuse_plan)
+
+PlannerConfig reusing_config(double v_weight, double forbid_above) {
+  PlannerConfig config = exact_config(v_weight, forbid_above);
+  config.reuse_plan = true;
+  return config;
+}
+
+// After random changes of V, on the path and off it, up and down, cells new and cells gone, a planner that
+// may keep its last path finds what a fresh planner finds: the same status and cost, along a legal path of
+// that cost; and it did keep paths, and searched again, each many times.
+TEST(GridPlanner, KeptPathsCostWhatFreshPlansCost) {
+  std::mt19937 rng(9001);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  int kept = 0;
+  int searched = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    const int w = 20 + static_cast<int>(rng() % 90);
+    const int h = 20 + static_cast<int>(rng() % 90);
+    std::vector<std::string> rows(static_cast<std::size_t>(h), std::string(static_cast<std::size_t>(w), '.'));
+    for (std::string& row : rows) {
+      for (char& c : row) c = unit(rng) < 0.2 ? '#' : '.';
+    }
+    const double cell = trial % 2 == 0 ? 0.1 : 0.4;
+    const double forbid_above = trial % 3 == 0 ? 80.0 : 101.0;
+    Memory memory = random_memory(w, h, 0.2, rng, cell);
+    GridPlanner reusing(map_from_rows(rows), 0.0, reusing_config(4.0, forbid_above));
+    const Eigen::Vector2i s(static_cast<int>(rng() % w), static_cast<int>(rng() % h));
+    const Eigen::Vector2i g(static_cast<int>(rng() % w), static_cast<int>(rng() % h));
+    if (reusing.blocked(s.x(), s.y()) || reusing.blocked(g.x(), g.y())) continue;
+    reusing.set_learned_cost(memory, 0);
+    PlanResult last = reusing.plan(at(s.x(), s.y()), at(g.x(), g.y()));
+    const conditioning::Grid& grid = memory.grid();
+    for (int change = 0; change < 30 && last.ok(); ++change) {
+      // A cell near the path or anywhere, its V raised, lowered, cleared or new.
+      const Eigen::Vector2d p = unit(rng) < 0.6 ? last.path[rng() % last.path.size()]
+                                                : Eigen::Vector2d(0.1 * w * unit(rng), 0.1 * h * unit(rng));
+      const auto c = grid.cell_of(p + Eigen::Vector2d(0.3 * (unit(rng) - 0.5), 0.3 * (unit(rng) - 0.5)));
+      if (!c) continue;
+      double& v = memory.touch(0, *c).v;
+      const double r = unit(rng);
+      v = r < 0.4 ? v + 100.0 * unit(rng) : r < 0.7 ? v * unit(rng) : r < 0.85 ? 0.0 : 100.0 * unit(rng);
+      reusing.set_learned_cost(memory, 0);
+      GridPlanner fresh(map_from_rows(rows), 0.0, exact_config(4.0, forbid_above));
+      fresh.set_learned_cost(memory, 0);
+      const PlanResult expected = fresh.plan(at(s.x(), s.y()), at(g.x(), g.y()));
+      last = reusing.plan(at(s.x(), s.y()), at(g.x(), g.y()));
+      ASSERT_EQ(last.status, expected.status) << "trial " << trial << " change " << change;
+      if (!last.ok()) break;
+      EXPECT_NEAR(last.cost, expected.cost, 1e-9) << "trial " << trial << " change " << change;
+      EXPECT_NEAR(check_path(reusing, last), expected.cost, 1e-9)
+          << "trial " << trial << " change " << change;
+      if (!last.reused) {
+        EXPECT_EQ(last.path, expected.path) << "trial " << trial << " change " << change;
+      }
+      (last.reused ? kept : searched) += 1;
+    }
+  }
+  EXPECT_GT(kept, 50);
+  EXPECT_GT(searched, 50);
+}
+
+// V changed where the last search did not look, beyond the walls around start and goal: the kept path is
+// the one a fresh search finds, and nothing is expanded.
+TEST(GridPlanner, KeepsThePathWhenTheChangeIsBeyondTheSearch) {
+  const std::vector<std::string> rows = {"..........#.........", "..........#.........",
+                                         "..........#.........", "..........#.........",
+                                         "..........#........."};
+  Memory memory = fine_memory(20, 5);
+  GridPlanner planner(map_from_rows(rows), 0.0, reusing_config(4.0, 101.0));
+  planner.set_learned_cost(memory, 0);
+  const PlanResult first = planner.plan(at(0, 0), at(8, 4));
+  memory.touch(0, {15, 2}).v = 90.0;  // behind the wall, which the search never reaches
+  planner.set_learned_cost(memory, 0);
+  const PlanResult again = planner.plan(at(0, 0), at(8, 4));
+  GridPlanner fresh(map_from_rows(rows), 0.0, exact_config());
+  fresh.set_learned_cost(memory, 0);
+  const PlanResult expected = fresh.plan(at(0, 0), at(8, 4));
+  EXPECT_TRUE(again.reused);
+  EXPECT_EQ(again.expanded, 0);
+  EXPECT_EQ(again.path, expected.path);
+  EXPECT_EQ(again.cost, expected.cost);
+  EXPECT_EQ(again.path, first.path);
+}
+
+// V rising on the path, or falling where the search looked, makes the planner search again.
+TEST(GridPlanner, SearchesAgainWhenTheChangeCanMatter) {
+  Memory memory = fine_memory(9, 5);
+  memory.touch(0, {4, 0}).v = 50.0;
+  GridPlanner planner(map_from_rows(test::kCorridor), 0.0, reusing_config(8.0, 101.0));
+  planner.set_learned_cost(memory, 0);
+  const PlanResult first = planner.plan(at(0, 2), at(8, 2));
+  ASSERT_TRUE(visits(first, 4, 2));
+  memory.touch(0, {4, 2}).v = 90.0;  // on the straight way
+  planner.set_learned_cost(memory, 0);
+  const PlanResult risen = planner.plan(at(0, 2), at(8, 2));
+  EXPECT_FALSE(risen.reused);
+  EXPECT_FALSE(visits(risen, 4, 2));
+  memory.touch(0, {4, 2}).v = 0.0;  // back as it was: a fall where the search looked
+  planner.set_learned_cost(memory, 0);
+  const PlanResult fallen = planner.plan(at(0, 2), at(8, 2));
+  EXPECT_FALSE(fallen.reused);
+  EXPECT_EQ(fallen.path, first.path);
+  EXPECT_EQ(fallen.cost, first.cost);
+}
+
 // A short plan on a large open map allocates the few tiles it reaches, not the map: far less than the
 // 16 B a cell a dense grid would take.
 TEST(GridPlanner, SearchAllocatesOnlyTheTilesItReaches) {

@@ -323,6 +323,13 @@ TEST(Scenario, StartOnTheMapsWallIsRefused) {
                   testing::StrEq("m.yaml:1:16: robot.start: lies on an occupied cell of the map")));
 }
 
+// planner.reuse_plan is off unless a scenario turns it on.
+TEST(Scenario, ReadsReusePlan) {
+  EXPECT_FALSE(load_scenario(kScenarios / "office_week.yaml").run.planner.reuse_plan);
+  EXPECT_TRUE(load_scenario(kScenarios / "office_week.yaml", {parse_override("planner.reuse_plan=true")})
+                  .run.planner.reuse_plan);
+}
+
 // The resolved text loads back to the same scenario: overrides applied, file paths absolute.
 TEST(Scenario, ResolvedTextLoadsBackTheSame) {
   const Scenario s = load_scenario(kScenarios / "office_week.yaml", {parse_override("planner.v_weight=5")});

@@ -38,6 +38,12 @@ struct PlannerConfig {
   /// so that the robot's body, not only its centre, keeps out of a cell it learned to avoid. Off, the
   /// thesis's rule: a cell's V costs a path whose centre enters it.
   bool spread_learned = false;
+  /// A plan from the same start and goal cells as the last plan, after set_learned_cost, keeps the last
+  /// path instead of searching again when the change cannot make it worse than another: V changed only
+  /// where the last search did not look (then it is the path a fresh search finds), or rose only off the
+  /// path (then it is a path of the cost a fresh search finds, which may pick another of that cost). Off,
+  /// every plan searches afresh.
+  bool reuse_plan = false;
 };
 
 /// The most cells a planner's dense grid may have: about 20 bytes each, 10^8 cells is 2 GB, a 1 km x 1 km
@@ -69,6 +75,7 @@ struct PlanResult {
   double cost = 0.0;          ///< the cost of the cell moves, start cell to goal cell [m-equivalent]
   double length = 0.0;        ///< the length of `path` as a polyline [m]
   std::int64_t expanded = 0;  ///< nodes expanded, over both searches when there were two, for benchmarks
+  bool reused = false;        ///< the last plan's path, kept (PlannerConfig::reuse_plan): nothing expanded
   bool ok() const { return status == PlanStatus::kOk || status == PlanStatus::kOkThroughForbidden; }
 };
 
