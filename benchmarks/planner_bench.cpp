@@ -1,9 +1,12 @@
 // GridPlanner::plan against Boost.Graph's astar_search on the same 8-connected weighted grids (250 x 250
 // and 1000 x 1000 cells of 0.1 m, open and maze-like, with learned cost on one 0.4 m cell in five), then
-// replanning after a few cells' V changed, then building the planning grid (the depot map, a 1000 x 1000
-// maze). Ends with two lines:
+// replanning after one new V cell beside the path and after five cells' V on the path rose, then building
+// the planning grid (the depot map, a 1000 x 1000 maze). Ends with the ratio lines: astar_vs_boost_<grid>
+// (boost time / groundhog time on each grid), replan_on_path_vs_fresh (the median over the grids of replan
+// time / fresh plan time after five cells on the path rose), then
 //   ratio astar_vs_boost X    the median over the grids of boost time / groundhog time
-//   ratio replan_vs_fresh X   the median over the grids of replan time / fresh plan time
+//   ratio replan_vs_fresh X   the median over the grids of replan time / fresh plan time after a new V cell
+//                             appeared beside the path
 // Times are the median of the repetitions (5 unless --benchmark_repetitions says otherwise), wall clock.
 #include <algorithm>
 #include <cmath>
@@ -105,12 +108,15 @@ OccupancyGrid make_open(int size) {
                        std::vector<Occupancy>(static_cast<std::size_t>(size) * size, Occupancy::kFree));
 }
 
-// One case: a grid, its learned cost (layer 0; layer 1 the same with a few cells on the path raised), a
-// planner holding each layer, and the request.
+// One case: a grid, its learned cost (layer 0; layer 1 the same with a few cells on the path raised;
+// layer 2 the same as layer 0 with one new cell beside the path), a planner holding each layer, and the
+// request.
 struct Case {
   std::string name;
   std::unique_ptr<GridPlanner> planner;    // layer 0
   std::unique_ptr<GridPlanner> planner_b;  // layer 1
+  std::unique_ptr<GridPlanner> planner_c;  // layer 2
+  std::unique_ptr<GridPlanner> reusing;    // with reuse_plan
   std::unique_ptr<conditioning::Memory> memory;
   Eigen::Vector2d start;
   Eigen::Vector2d goal;
@@ -158,6 +164,35 @@ Case make_case(int size, bool maze) {
   }
   c.planner_b = std::make_unique<GridPlanner>(map, 0.0, bench_config());
   c.planner_b->set_learned_cost(*c.memory, 1);
+  // Layer 2: a cell of no V beside the middle of the path, holding none of its cells, becomes V = 100.
+  c.memory->for_each_cell(0, [&](conditioning::CellIndex cell, const conditioning::CellState& state) {
+    c.memory->touch(2, cell).v = state.v;
+  });
+  const conditioning::Grid& grid = c.memory->grid();
+  const conditioning::CellIndex middle = *grid.cell_of(first.path[first.path.size() / 2]);
+  bool placed = false;
+  for (int k = 0; k < 8 && !placed; ++k) {
+    static constexpr int kDx[8] = {1, -1, 0, 0, 1, -1, 1, -1};
+    static constexpr int kDy[8] = {0, 0, 1, -1, 1, 1, -1, -1};
+    const conditioning::CellIndex next{middle.x + kDx[k], middle.y + kDy[k]};
+    if (!grid.contains(next) || c.memory->v(0, next) > 0.0) continue;
+    if (std::any_of(first.path.begin(), first.path.end(), [&](const Eigen::Vector2d& p) {
+          const auto held = grid.cell_of(p);
+          return held && held->x == next.x && held->y == next.y;
+        }))
+      continue;
+    c.memory->touch(2, next).v = 100.0;
+    placed = true;
+  }
+  if (!placed) {
+    std::fprintf(stderr, "planner_bench: no free cell beside the path on %s\n", c.name.c_str());
+    std::abort();
+  }
+  c.planner_c = std::make_unique<GridPlanner>(map, 0.0, bench_config());
+  c.planner_c->set_learned_cost(*c.memory, 2);
+  PlannerConfig reuse = bench_config();
+  reuse.reuse_plan = true;
+  c.reusing = std::make_unique<GridPlanner>(map, 0.0, reuse);
   return c;
 }
 
@@ -313,27 +348,37 @@ void BM_Boost(benchmark::State& state, const Case* c) {
   for (auto _ : state) benchmark::DoNotOptimize(boost_plan(b, start, goal));
 }
 
-// Fresh: a plan on a planner that already holds the learned cost, alternately of layer 0 and layer 1.
-void BM_Fresh(benchmark::State& state, const Case* c) {
-  bool b = false;
-  for (auto _ : state) {
-    benchmark::DoNotOptimize((b ? c->planner_b : c->planner)->plan(c->start, c->goal).cost);
-    b = !b;
-  }
+// Fresh: a plan on a planner that already holds the learned cost of `layer` (1 or 2).
+void BM_Fresh(benchmark::State& state, const Case* c, int layer) {
+  GridPlanner& planner = layer == 1 ? *c->planner_b : *c->planner_c;
+  for (auto _ : state) benchmark::DoNotOptimize(planner.plan(c->start, c->goal).cost);
 }
 
-// Replan: the V of five cells on the path changed (layer 0 to layer 1 and back): set the learned cost
-// again, then plan. GridPlanner reuses its buffers but no search work, so this is a fresh plan plus
-// set_learned_cost.
-void BM_Replan(benchmark::State& state, const Case* c) {
-  GridPlanner planner = *c->planner;
-  int layer = 0;
+// Replan: a planner that keeps its last path when it may (PlannerConfig::reuse_plan) has planned on layer
+// 0; V changes to `layer`'s (five cells on the path raised, or one new cell beside it), the learned cost is
+// set again and the planner plans. Timed: set_learned_cost and plan. Then, untimed, back to layer 0 and its
+// plan. Its cost is checked against the fresh plan's.
+void BM_Replan(benchmark::State& state, const Case* c, int layer) {
+  GridPlanner& p = *c->reusing;
+  p.set_learned_cost(*c->memory, 0);
+  p.plan(c->start, c->goal);
+  const double fresh = (layer == 1 ? *c->planner_b : *c->planner_c).plan(c->start, c->goal).cost;
+  bool kept = false;
   for (auto _ : state) {
-    layer = 1 - layer;
-    planner.set_learned_cost(*c->memory, layer);
-    benchmark::DoNotOptimize(planner.plan(c->start, c->goal).cost);
+    p.set_learned_cost(*c->memory, layer);
+    const PlanResult result = p.plan(c->start, c->goal);
+    state.PauseTiming();
+    if (!(std::abs(result.cost - fresh) <= 1e-9 * std::max(1.0, fresh))) {
+      std::fprintf(stderr, "planner_bench: %s: replan cost %.12f, fresh cost %.12f\n", c->name.c_str(),
+                   result.cost, fresh);
+      std::abort();
+    }
+    kept = result.reused;
+    p.set_learned_cost(*c->memory, 0);
+    p.plan(c->start, c->goal);
+    state.ResumeTiming();
   }
-  planner.set_learned_cost(*c->memory, 0);
+  state.SetLabel(kept ? "kept" : "searched");
 }
 
 // Building the planning grid with the Kobuki's radius and the default margin and resolution.
@@ -368,8 +413,10 @@ int run(int argc, char** argv) {
     configure(benchmark::RegisterBenchmark(("astar/boost/" + c.name).c_str(), BM_Boost, &c));
   }
   for (const Case& c : cases()) {
-    configure(benchmark::RegisterBenchmark(("replan/fresh/" + c.name).c_str(), BM_Fresh, &c));
-    configure(benchmark::RegisterBenchmark(("replan/update/" + c.name).c_str(), BM_Replan, &c));
+    configure(benchmark::RegisterBenchmark(("replan/fresh/" + c.name).c_str(), BM_Fresh, &c, 2));
+    configure(benchmark::RegisterBenchmark(("replan/update/" + c.name).c_str(), BM_Replan, &c, 2));
+    configure(benchmark::RegisterBenchmark(("replan_on_path/fresh/" + c.name).c_str(), BM_Fresh, &c, 1));
+    configure(benchmark::RegisterBenchmark(("replan_on_path/update/" + c.name).c_str(), BM_Replan, &c, 1));
   }
   configure(benchmark::RegisterBenchmark("build/depot", BM_BuildDepot));
   configure(benchmark::RegisterBenchmark("build/maze_1000_inflated", BM_BuildMaze1000));
@@ -378,16 +425,26 @@ int run(int argc, char** argv) {
   benchmark::RunSpecifiedBenchmarks(&reporter);
   std::vector<double> astar;
   std::vector<double> replan;
+  std::vector<double> replan_on_path;
   for (const Case& c : cases()) {
     const double ours = reporter.time("astar/groundhog/" + c.name);
     const double theirs = reporter.time("astar/boost/" + c.name);
     const double fresh = reporter.time("replan/fresh/" + c.name);
     const double update = reporter.time("replan/update/" + c.name);
-    std::printf("%-10s groundhog %9.3f ms  boost %9.3f ms  x%.2f   fresh %9.3f ms  replan %9.3f ms  x%.3f\n",
-                c.name.c_str(), ours, theirs, theirs / ours, fresh, update, update / fresh);
+    const double fresh_on_path = reporter.time("replan_on_path/fresh/" + c.name);
+    const double update_on_path = reporter.time("replan_on_path/update/" + c.name);
+    std::printf(
+        "%-10s groundhog %9.3f ms  boost %9.3f ms  x%.2f   fresh %9.3f ms  replan %9.3f ms  x%.3f"
+        "   on the path: fresh %9.3f ms  replan %9.3f ms  x%.3f\n",
+        c.name.c_str(), ours, theirs, theirs / ours, fresh, update, update / fresh, fresh_on_path,
+        update_on_path, update_on_path / fresh_on_path);
     astar.push_back(theirs / ours);
     replan.push_back(update / fresh);
+    replan_on_path.push_back(update_on_path / fresh_on_path);
   }
+  for (std::size_t k = 0; k < cases().size(); ++k)
+    std::printf("ratio astar_vs_boost_%s %.3f\n", cases()[k].name.c_str(), astar[k]);
+  std::printf("ratio replan_on_path_vs_fresh %.3f\n", median(replan_on_path));
   std::printf("ratio astar_vs_boost %.3f\n", median(astar));
   std::printf("ratio replan_vs_fresh %.3f\n", median(replan));
   benchmark::Shutdown();
