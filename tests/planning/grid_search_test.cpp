@@ -1,4 +1,6 @@
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <functional>
 #include <limits>
 #include <queue>
@@ -139,6 +141,86 @@ bool matches_brute_force(GridPlanner& planner, Eigen::Vector2i s, Eigen::Vector2
   return true;
 }
 
+// ---- The search order, for checking that the planner breaks ties between equal costs as it always has
+
+// A* as the planner runs it, on a binary heap: the smallest f = g + heuristic first, and of equal f the
+// entry queued last; an entry's f is raised to the f of the cell being expanded when rounding put it
+// below; the moves relaxed in the order +x, -x, +y, -y, +x+y, -x+y, +x-y, -x-y. Returns the cells from
+// start to goal, empty when there is no path; `cost` gets the goal's g.
+std::vector<Eigen::Vector2i> reference_search(const GridPlanner& planner, Eigen::Vector2i s,
+                                              Eigen::Vector2i g, double& cost) {
+  const int w = planner.width();
+  const int h = planner.height();
+  const double straight = planner.resolution();
+  const double diagonal = straight * kSqrt2;
+  const auto open = [&](int i, int j) { return !planner.blocked(i, j); };  // blocked() is defined one beyond
+  const auto heuristic = [&](int i, int j) {
+    const int dx = std::abs(i - g.x());
+    const int dy = std::abs(j - g.y());
+    const int lo = std::min(dx, dy);
+    return straight * (dx + dy - 2 * lo) + diagonal * lo;
+  };
+  const auto id = [w](int i, int j) { return static_cast<std::size_t>(j) * w + i; };
+  std::vector<double> dist(static_cast<std::size_t>(w) * h, kInf);
+  std::vector<int> from(dist.size(), -1);
+  std::vector<bool> done(dist.size(), false);
+  struct Entry {
+    std::uint64_t key;  // the bits of f, which order as f does
+    std::uint64_t seq;
+    int i, j;
+  };
+  const auto later = [](const Entry& a, const Entry& b) {
+    return a.key > b.key || (a.key == b.key && a.seq < b.seq);
+  };
+  std::priority_queue<Entry, std::vector<Entry>, decltype(later)> queue(later);
+  std::uint64_t pushed = 0;
+  dist[id(s.x(), s.y())] = 0.0;
+  queue.push({std::bit_cast<std::uint64_t>(heuristic(s.x(), s.y())), pushed++, s.x(), s.y()});
+  static constexpr int kDi[8] = {1, -1, 0, 0, 1, -1, 1, -1};
+  static constexpr int kDj[8] = {0, 0, 1, -1, 1, 1, -1, -1};
+  while (!queue.empty()) {
+    const Entry top = queue.top();
+    queue.pop();
+    if (done[id(top.i, top.j)]) continue;
+    done[id(top.i, top.j)] = true;
+    if (top.i == g.x() && top.j == g.y()) {
+      cost = dist[id(top.i, top.j)];
+      std::vector<Eigen::Vector2i> cells = {g};
+      for (std::size_t c = id(g.x(), g.y()); from[c] >= 0;) {
+        c = static_cast<std::size_t>(from[c]);
+        cells.emplace_back(static_cast<int>(c) % w, static_cast<int>(c) / w);
+      }
+      return {cells.rbegin(), cells.rend()};
+    }
+    bool free[4];
+    for (int k = 0; k < 4; ++k) free[k] = open(top.i + kDi[k], top.j + kDj[k]);
+    for (int k = 0; k < 8; ++k) {
+      const int i = top.i + kDi[k];
+      const int j = top.j + kDj[k];
+      if (k < 4 ? !free[k] : !(free[kDi[k] > 0 ? 0 : 1] && free[kDj[k] > 0 ? 2 : 3] && open(i, j))) continue;
+      if (done[id(i, j)]) continue;
+      const double next = dist[id(top.i, top.j)] +
+                          (k < 4 ? straight : diagonal) * (1.0 + static_cast<double>(planner.learned(i, j)));
+      if (next >= dist[id(i, j)]) continue;
+      dist[id(i, j)] = next;
+      from[id(i, j)] = static_cast<int>(id(top.i, top.j));
+      queue.push({std::max(std::bit_cast<std::uint64_t>(next + heuristic(i, j)), top.key), pushed++, i, j});
+    }
+  }
+  return {};
+}
+
+// The cells of a planned path, repeats merged.
+std::vector<Eigen::Vector2i> cells_of(const GridPlanner& planner, const PlanResult& result) {
+  std::vector<Eigen::Vector2i> cells;
+  for (const Eigen::Vector2d& p : result.path) {
+    const Eigen::Vector2d q = (p - planner.origin()) / planner.resolution();
+    const Eigen::Vector2i c(static_cast<int>(std::floor(q.x())), static_cast<int>(std::floor(q.y())));
+    if (cells.empty() || cells.back() != c) cells.push_back(c);
+  }
+  return cells;
+}
+
 // ---- Optimal paths checked by hand
 
 // A straight run of nine moves costs 0.9 m, and the path is the ten cell centres.
@@ -270,6 +352,143 @@ TEST(GridPlanner, MatchesDijkstraAcrossTiles) {
     paths += matches_brute_force(planner, {si, sj}, {gi, gj}, trial) ? 1 : 0;
   }
   EXPECT_GT(paths, 4);
+}
+
+// Of the many paths of equal cost on open ground, the planner picks the one the reference order picks,
+// cell for cell and to the last bit of the cost, on grids of several tiles with learned cost in patches.
+TEST(GridPlanner, BreaksTiesAsTheReferenceOrder) {
+  std::mt19937 rng(4242);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  int paths = 0;
+  for (int trial = 0; trial < 24; ++trial) {
+    const int w = 20 + static_cast<int>(rng() % 130);
+    const int h = 20 + static_cast<int>(rng() % 130);
+    const double p_blocked = trial % 3 == 0 ? 0.0 : 0.3 * unit(rng);
+    std::vector<std::string> rows(static_cast<std::size_t>(h), std::string(static_cast<std::size_t>(w), '.'));
+    for (std::string& row : rows) {
+      for (char& c : row) c = unit(rng) < p_blocked ? '#' : '.';
+    }
+    GridPlanner planner(map_from_rows(rows), 0.0, exact_config(4.0 * unit(rng)));
+    planner.set_learned_cost(random_memory(w, h, trial % 4 == 0 ? 0.0 : 0.2, rng, 0.4), 0);
+    const Eigen::Vector2i s(static_cast<int>(rng() % w), static_cast<int>(rng() % h));
+    const Eigen::Vector2i g(static_cast<int>(rng() % w), static_cast<int>(rng() % h));
+    if (planner.blocked(s.x(), s.y()) || planner.blocked(g.x(), g.y())) continue;
+    double cost = kInf;
+    const std::vector<Eigen::Vector2i> expected = reference_search(planner, s, g, cost);
+    const PlanResult result = planner.plan(at(s.x(), s.y()), at(g.x(), g.y()));
+    ASSERT_EQ(result.ok(), !expected.empty()) << "trial " << trial;
+    if (!result.ok()) continue;
+    EXPECT_EQ(cells_of(planner, result), expected) << "trial " << trial;
+    EXPECT_EQ(result.cost, cost) << "trial " << trial;
+    ++paths;
+  }
+  EXPECT_GT(paths, 12);
+}
+
+// ---- Keeping the last path (PlannerConfig::reuse_plan)
+
+PlannerConfig reusing_config(double v_weight, double forbid_above) {
+  PlannerConfig config = exact_config(v_weight, forbid_above);
+  config.reuse_plan = true;
+  return config;
+}
+
+// After random changes of V, on the path and off it, up and down, cells new and cells gone, a planner that
+// may keep its last path finds what a fresh planner finds: the same status and cost, along a legal path of
+// that cost; and it did keep paths, and searched again, each many times.
+TEST(GridPlanner, KeptPathsCostWhatFreshPlansCost) {
+  std::mt19937 rng(9001);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  int kept = 0;
+  int searched = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    const int w = 20 + static_cast<int>(rng() % 90);
+    const int h = 20 + static_cast<int>(rng() % 90);
+    std::vector<std::string> rows(static_cast<std::size_t>(h), std::string(static_cast<std::size_t>(w), '.'));
+    for (std::string& row : rows) {
+      for (char& c : row) c = unit(rng) < 0.2 ? '#' : '.';
+    }
+    const double cell = trial % 2 == 0 ? 0.1 : 0.4;
+    const double forbid_above = trial % 3 == 0 ? 80.0 : 101.0;
+    Memory memory = random_memory(w, h, 0.2, rng, cell);
+    GridPlanner reusing(map_from_rows(rows), 0.0, reusing_config(4.0, forbid_above));
+    const Eigen::Vector2i s(static_cast<int>(rng() % w), static_cast<int>(rng() % h));
+    const Eigen::Vector2i g(static_cast<int>(rng() % w), static_cast<int>(rng() % h));
+    if (reusing.blocked(s.x(), s.y()) || reusing.blocked(g.x(), g.y())) continue;
+    reusing.set_learned_cost(memory, 0);
+    PlanResult last = reusing.plan(at(s.x(), s.y()), at(g.x(), g.y()));
+    const conditioning::Grid& grid = memory.grid();
+    for (int change = 0; change < 30 && last.ok(); ++change) {
+      // A cell near the path or anywhere, its V raised, lowered, cleared or new.
+      const Eigen::Vector2d p = unit(rng) < 0.6 ? last.path[rng() % last.path.size()]
+                                                : Eigen::Vector2d(0.1 * w * unit(rng), 0.1 * h * unit(rng));
+      const auto c = grid.cell_of(p + Eigen::Vector2d(0.3 * (unit(rng) - 0.5), 0.3 * (unit(rng) - 0.5)));
+      if (!c) continue;
+      double& v = memory.touch(0, *c).v;
+      const double r = unit(rng);
+      v = r < 0.4 ? v + 100.0 * unit(rng) : r < 0.7 ? v * unit(rng) : r < 0.85 ? 0.0 : 100.0 * unit(rng);
+      reusing.set_learned_cost(memory, 0);
+      GridPlanner fresh(map_from_rows(rows), 0.0, exact_config(4.0, forbid_above));
+      fresh.set_learned_cost(memory, 0);
+      const PlanResult expected = fresh.plan(at(s.x(), s.y()), at(g.x(), g.y()));
+      last = reusing.plan(at(s.x(), s.y()), at(g.x(), g.y()));
+      ASSERT_EQ(last.status, expected.status) << "trial " << trial << " change " << change;
+      if (!last.ok()) break;
+      EXPECT_NEAR(last.cost, expected.cost, 1e-9) << "trial " << trial << " change " << change;
+      EXPECT_NEAR(check_path(reusing, last), expected.cost, 1e-9)
+          << "trial " << trial << " change " << change;
+      if (!last.reused) {
+        EXPECT_EQ(last.path, expected.path) << "trial " << trial << " change " << change;
+      }
+      (last.reused ? kept : searched) += 1;
+    }
+  }
+  EXPECT_GT(kept, 50);
+  EXPECT_GT(searched, 50);
+}
+
+// V changed where the last search did not look, beyond the walls around start and goal: the kept path is
+// the one a fresh search finds, and nothing is expanded.
+TEST(GridPlanner, KeepsThePathWhenTheChangeIsBeyondTheSearch) {
+  const std::vector<std::string> rows = {"..........#.........", "..........#.........",
+                                         "..........#.........", "..........#.........",
+                                         "..........#........."};
+  Memory memory = fine_memory(20, 5);
+  GridPlanner planner(map_from_rows(rows), 0.0, reusing_config(4.0, 101.0));
+  planner.set_learned_cost(memory, 0);
+  const PlanResult first = planner.plan(at(0, 0), at(8, 4));
+  memory.touch(0, {15, 2}).v = 90.0;  // behind the wall, which the search never reaches
+  planner.set_learned_cost(memory, 0);
+  const PlanResult again = planner.plan(at(0, 0), at(8, 4));
+  GridPlanner fresh(map_from_rows(rows), 0.0, exact_config());
+  fresh.set_learned_cost(memory, 0);
+  const PlanResult expected = fresh.plan(at(0, 0), at(8, 4));
+  EXPECT_TRUE(again.reused);
+  EXPECT_EQ(again.expanded, 0);
+  EXPECT_EQ(again.path, expected.path);
+  EXPECT_EQ(again.cost, expected.cost);
+  EXPECT_EQ(again.path, first.path);
+}
+
+// V rising on the path, or falling where the search looked, makes the planner search again.
+TEST(GridPlanner, SearchesAgainWhenTheChangeCanMatter) {
+  Memory memory = fine_memory(9, 5);
+  memory.touch(0, {4, 0}).v = 50.0;
+  GridPlanner planner(map_from_rows(test::kCorridor), 0.0, reusing_config(8.0, 101.0));
+  planner.set_learned_cost(memory, 0);
+  const PlanResult first = planner.plan(at(0, 2), at(8, 2));
+  ASSERT_TRUE(visits(first, 4, 2));
+  memory.touch(0, {4, 2}).v = 90.0;  // on the straight way
+  planner.set_learned_cost(memory, 0);
+  const PlanResult risen = planner.plan(at(0, 2), at(8, 2));
+  EXPECT_FALSE(risen.reused);
+  EXPECT_FALSE(visits(risen, 4, 2));
+  memory.touch(0, {4, 2}).v = 0.0;  // back as it was: a fall where the search looked
+  planner.set_learned_cost(memory, 0);
+  const PlanResult fallen = planner.plan(at(0, 2), at(8, 2));
+  EXPECT_FALSE(fallen.reused);
+  EXPECT_EQ(fallen.path, first.path);
+  EXPECT_EQ(fallen.cost, first.cost);
 }
 
 // A short plan on a large open map allocates the few tiles it reaches, not the map: far less than the
