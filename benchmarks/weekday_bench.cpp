@@ -3,8 +3,9 @@
 // (it should grow linearly), each run in a fresh process so that its peak memory is its own. Then the week
 // of office_week and of gdc_week (a real floor's SLAM map), with free steps (world.skip_free_steps, the
 // default) and with Box2D stepping every step, each against the same-bodies bare Box2D anchor
-// (comparison.h) stepping its world as often as a 60 Hz clock would over the time the robot drove: the anchor's time a step, from drives of the same scenario at each
-// errand hour, times the week's driven steps, measured in the same process before and after the week.
+// (comparison.h) stepping its world as often as a 60 Hz clock would over the time the robot drove: the
+// anchor's time a step, from drives of the same scenario at each errand hour, times the week's driven steps,
+// measured in the same process before and after the week.
 //
 // Usage: weekday_bench [--quick] [--out DIR]   writes DIR/weekdays.csv (DIR defaults to docs/benchmarks)
 // Summary lines: figure weekday_wall_s, weekday_sim_per_real, weekday_peak_mib, week_wall_s, ...,
@@ -85,7 +86,8 @@ int child_run(int days, const std::string& name, bool free_steps, bool anchor) {
   return 0;
 }
 
-std::map<std::string, double> run_days(int days, const std::string& name = "office", bool free_steps = false,
+// A child's run; by default stepping as the scenarios do (world.skip_free_steps is on by default).
+std::map<std::string, double> run_days(int days, const std::string& name = "office", bool free_steps = true,
                                        bool anchor = false) {
   return run_child(
       {"--child-run", std::to_string(days), name, free_steps ? "free" : "exact", anchor ? "anchor" : "-"});
