@@ -302,30 +302,41 @@ TEST(World, BoxAdvancesOnItsTrigger) {
   EXPECT_NEAR(world.boxes()[0].pose.x(), 2.47, 1e-6);
 }
 
-// A room of walls, driven at random for two simulated hours at up to top speed: the robot never leaves it
-// and never ends up inside the furniture.
-TEST(World, LongRandomDriveNeverTunnels) {
+constexpr int kRoomDriveSteps = 2 * 3600 * 60;
+
+// A room of walls, driven at random for two simulated hours at up to top speed, with free steps or Box2D
+// stepping every step: the robot never leaves it, never ends up inside the furniture, and comes no nearer
+// a wall than Box2D's slop lets it. Returns the free steps taken.
+std::int64_t drive_the_furnished_room(bool skip_free_steps) {
   WorldConfig config;
   const std::vector<Eigen::Vector2d> corners = {{0, 0}, {6, 0}, {6, 4}, {0, 4}};
   for (int i = 0; i < 4; ++i) config.walls.push_back({corners[i], corners[(i + 1) % 4]});
   config.obstacles.push_back({{{2.5, 1.5}, {3.5, 1.5}, {3.5, 2.5}, {2.5, 2.5}}});
+  config.skip_free_steps = skip_free_steps;
   World world(config, robot_at(Pose2(1, 1, 0)), 7, WorkCalendar(), kNoon);
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> v(-0.7, 0.7), w(-3.1, 3.1);
   DriveCommand command;
-  const int steps = 2 * 3600 * 60;
-  double closest_wall = 1e9;
-  for (int i = 0; i < steps; ++i) {
+  for (int i = 0; i < kRoomDriveSteps; ++i) {
     if (i % 90 == 0) command = {v(rng), w(rng)};
     world.step(command);
     const Pose2 p = world.robot_pose();
     const double to_wall = std::min({p.x(), 6 - p.x(), p.y(), 4 - p.y()});
-    closest_wall = std::min(closest_wall, to_wall);
     const bool in_block = p.x() > 2.5 && p.x() < 3.5 && p.y() > 1.5 && p.y() < 2.5;
-    ASSERT_GT(to_wall, 0.0) << "left the room at step " << i;
-    ASSERT_FALSE(in_block) << "inside the obstacle at step " << i;
+    EXPECT_GT(to_wall, 0.18 - 0.02) << "through a wall at step " << i;  // at most Box2D's slop inside
+    EXPECT_FALSE(in_block) << "inside the obstacle at step " << i;
+    if (::testing::Test::HasFailure()) break;
   }
-  EXPECT_GT(closest_wall, 0.18 - 0.02);  // at most Box2D's slop of penetration
+  return world.free_step_count();
+}
+
+TEST(World, LongRandomDriveNeverTunnels) { EXPECT_EQ(drive_the_furnished_room(false), 0); }
+
+// With free steps, Box2D still steps whenever a wall or the block is near.
+TEST(World, FreeStepsNeverTunnel) {
+  const std::int64_t free_steps = drive_the_furnished_room(true);
+  EXPECT_GT(free_steps, 0);
+  EXPECT_LT(free_steps, kRoomDriveSteps);
 }
 
 // The same scenario and seed give the same trajectory, bit for bit.
@@ -396,104 +407,70 @@ TEST(World, OnlyPeopleNearTheRobotHaveBodies) {
   EXPECT_LT(world.person_body_count(), static_cast<int>(world.people().size()) / 2);
 }
 
+// What a drive through the crowded corridor did: the poses after each step and every sixth step's scan,
+// and how many steps some people had no body, the robot was bumped, or were free steps.
+struct CorridorDrive {
+  std::vector<double> trace;
+  int some_without_body = 0;
+  int bumped = 0;
+  std::int64_t free_steps = 0;
+};
+
+// The robot driving at random through the crowd walking at it, four minutes, kept to the corridor.
+CorridorDrive drive_the_corridor(const WorldConfig& config) {
+  World world(config, robot_at(Pose2(0, 0, 0)), 4, WorkCalendar(), kNoon);
+  std::mt19937 rng(8);
+  std::uniform_real_distribution<double> v(0.0, 0.5), w(-1.0, 1.0);
+  CorridorDrive drive;
+  DepthScan scan;
+  DriveCommand command;
+  for (int i = 0; i < 60 * 240; ++i) {
+    if (i % 120 == 0) command = {v(rng), w(rng)};
+    const Pose2 pose = world.robot_pose();
+    if (pose.x() > 50.0 || std::abs(pose.y()) > 1.2) command = {-0.2, 0.0};  // keep to the corridor
+    world.step(command);
+    const Pose2 after = world.robot_pose();
+    drive.trace.insert(drive.trace.end(), {after.x(), after.y(), after.theta});
+    drive.some_without_body += world.person_body_count() < static_cast<int>(world.people().size()) ? 1 : 0;
+    const auto pressed = world.bumpers();
+    drive.bumped += pressed[0] || pressed[1] || pressed[2] ? 1 : 0;
+    if (i % 6 == 5) {
+      world.scan_depth(scan);
+      drive.trace.insert(drive.trace.end(), scan.range.begin(), scan.range.end());
+    }
+  }
+  drive.free_steps = world.free_step_count();
+  return drive;
+}
+
+bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
+}
+
 // The robot drives through the crowd walking at it: with bodies only near it, it moves and senses exactly
 // as with a body for everyone, bit for bit.
 TEST(World, BodiesOnlyNearTheRobotChangeNothing) {
-  int some_without_body = 0;  // steps
-  const auto run = [&some_without_body](double margin) {
-    World world(long_crowded_corridor(margin), robot_at(Pose2(0, 0, 0)), 4, WorkCalendar(), kNoon);
-    std::mt19937 rng(8);
-    std::uniform_real_distribution<double> v(0.0, 0.5), w(-1.0, 1.0);
-    std::vector<double> trace;
-    DepthScan scan;
-    DriveCommand command;
-    for (int i = 0; i < 60 * 240; ++i) {
-      if (i % 120 == 0) command = {v(rng), w(rng)};
-      const Pose2 pose = world.robot_pose();
-      if (pose.x() > 50.0 || std::abs(pose.y()) > 1.2) command = {-0.2, 0.0};  // keep to the corridor
-      world.step(command);
-      trace.insert(trace.end(), {world.robot_pose().x(), world.robot_pose().y(), world.robot_pose().theta});
-      some_without_body += world.person_body_count() < static_cast<int>(world.people().size()) ? 1 : 0;
-      if (i % 6 == 5) {
-        world.scan_depth(scan);
-        trace.insert(trace.end(), scan.range.begin(), scan.range.end());
-      }
-    }
-    return trace;
-  };
-  const std::vector<double> near_only = run(1.0);
-  EXPECT_GT(some_without_body, 60 * 120) << "most of the time, some people should have no body";
-  some_without_body = 0;
-  const std::vector<double> everyone = run(std::numeric_limits<double>::infinity());
-  EXPECT_EQ(some_without_body, 0);
-  ASSERT_EQ(near_only.size(), everyone.size());
-  EXPECT_EQ(std::memcmp(near_only.data(), everyone.data(), near_only.size() * sizeof(double)), 0);
+  const CorridorDrive near_only = drive_the_corridor(long_crowded_corridor(1.0));
+  EXPECT_GT(near_only.some_without_body, 60 * 120) << "most of the time, some people should have no body";
+  const CorridorDrive everyone =
+      drive_the_corridor(long_crowded_corridor(std::numeric_limits<double>::infinity()));
+  EXPECT_EQ(everyone.some_without_body, 0);
+  EXPECT_TRUE(same_bits(near_only.trace, everyone.trace));
 }
 
 // With free steps, the robot driving at random through the crowded corridor (people pushing it, walls
 // beside it) moves and senses as with Box2D stepping every step, bit for bit here, while one step in nine
 // or so is a free one (the people are near it most of the time).
 TEST(World, FreeStepsMoveTheRobotAsBox2DSteps) {
-  const auto run = [](bool skip, std::int64_t& free_steps) {
-    WorldConfig config = long_crowded_corridor(1.0);
-    config.skip_free_steps = skip;
-    World world(config, robot_at(Pose2(0, 0, 0)), 4, WorkCalendar(), kNoon);
-    std::mt19937 rng(8);
-    std::uniform_real_distribution<double> v(0.0, 0.5), w(-1.0, 1.0);
-    std::vector<double> trace;
-    DepthScan scan;
-    DriveCommand command;
-    int bumped = 0;  // steps
-    for (int i = 0; i < 60 * 240; ++i) {
-      if (i % 120 == 0) command = {v(rng), w(rng)};
-      const Pose2 pose = world.robot_pose();
-      if (pose.x() > 50.0 || std::abs(pose.y()) > 1.2) command = {-0.2, 0.0};  // keep to the corridor
-      world.step(command);
-      trace.insert(trace.end(), {world.robot_pose().x(), world.robot_pose().y(), world.robot_pose().theta});
-      const auto pressed = world.bumpers();
-      bumped += pressed[0] || pressed[1] || pressed[2] ? 1 : 0;
-      if (i % 6 == 5) {
-        world.scan_depth(scan);
-        trace.insert(trace.end(), scan.range.begin(), scan.range.end());
-      }
-    }
-    EXPECT_GT(bumped, 0) << "the drive should meet people";
-    free_steps = world.free_step_count();
-    return trace;
-  };
-  std::int64_t free_steps = 0;
-  const std::vector<double> exact = run(false, free_steps);
-  EXPECT_EQ(free_steps, 0);
-  const std::vector<double> free = run(true, free_steps);
-  EXPECT_GT(free_steps, 60 * 240 / 20);
-  ASSERT_EQ(exact.size(), free.size());
-  EXPECT_EQ(std::memcmp(exact.data(), free.data(), exact.size() * sizeof(double)), 0);
-}
-
-// With free steps, two hours of random driving at up to top speed in a furnished room: the robot never
-// leaves it nor ends up in the furniture, and Box2D still steps whenever a wall or the block is near.
-TEST(World, FreeStepsNeverTunnel) {
-  WorldConfig config;
-  const std::vector<Eigen::Vector2d> corners = {{0, 0}, {6, 0}, {6, 4}, {0, 4}};
-  for (int i = 0; i < 4; ++i) config.walls.push_back({corners[i], corners[(i + 1) % 4]});
-  config.obstacles.push_back({{{2.5, 1.5}, {3.5, 1.5}, {3.5, 2.5}, {2.5, 2.5}}});
+  WorldConfig config = long_crowded_corridor(1.0);
+  config.skip_free_steps = false;
+  const CorridorDrive exact = drive_the_corridor(config);
+  EXPECT_GT(exact.bumped, 0) << "the drive should meet people";
+  EXPECT_EQ(exact.free_steps, 0);
   config.skip_free_steps = true;
-  World world(config, robot_at(Pose2(1, 1, 0)), 7, WorkCalendar(), kNoon);
-  std::mt19937 rng(3);
-  std::uniform_real_distribution<double> v(-0.7, 0.7), w(-3.1, 3.1);
-  DriveCommand command;
-  const int steps = 2 * 3600 * 60;
-  for (int i = 0; i < steps; ++i) {
-    if (i % 90 == 0) command = {v(rng), w(rng)};
-    world.step(command);
-    const Pose2 p = world.robot_pose();
-    const double to_wall = std::min({p.x(), 6 - p.x(), p.y(), 4 - p.y()});
-    const bool in_block = p.x() > 2.5 && p.x() < 3.5 && p.y() > 1.5 && p.y() < 2.5;
-    ASSERT_GT(to_wall, 0.18 - 0.02) << "through a wall at step " << i;
-    ASSERT_FALSE(in_block) << "inside the obstacle at step " << i;
-  }
-  EXPECT_GT(world.free_step_count(), 0);
-  EXPECT_LT(world.free_step_count(), steps);
+  const CorridorDrive free = drive_the_corridor(config);
+  EXPECT_GT(free.free_steps, 60 * 240 / 20);
+  EXPECT_TRUE(same_bits(exact.trace, free.trace));
 }
 
 // People are bodies: one walking into the standing robot pushes it and presses a bumper.
