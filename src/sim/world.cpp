@@ -198,6 +198,7 @@ struct World::Impl {
     robot_body->SetAngularVelocity(omega);
     people.move_bodies(h);
     // b2World::Step ends by pairing what moved; the pairs decide whether the next step may be free too.
+    // b2World hands out its contact manager only as const, though the world itself is not.
     const_cast<b2ContactManager&>(b2.GetContactManager()).FindNewContacts();
   }
 
