@@ -116,12 +116,13 @@ echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -
 # The logs without the colours Google Benchmark may print.
 summary_lines() { sed 's/\x1b\[[0-9;]*m//g' "$logs"/*.log | grep -a "^$1 " || true; }
 summary_lines figure
-# The ratio lines, the three the issue names first.
+# The ratio lines, the headline ones first (docs/benchmarks.md has their goals).
 ratios=$(summary_lines ratio)
-for name in sim_vs_box2d astar_vs_boost replan_vs_fresh; do
+headline=(sim_vs_box2d week_vs_box2d_steps astar_vs_boost replan_vs_fresh)
+for name in "${headline[@]}"; do
   grep "^ratio $name " <<<"$ratios" || echo "ratio $name missing"
 done
-grep -v -E '^ratio (sim_vs_box2d|astar_vs_boost|replan_vs_fresh) ' <<<"$ratios" || true
+grep -v -E "^ratio ($(IFS='|'; echo "${headline[*]}")) " <<<"$ratios" || true
 if [[ ${#failed[@]} -gt 0 ]]; then
   echo "bench.sh: failed: ${failed[*]}" >&2
   exit 1
