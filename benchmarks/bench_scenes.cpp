@@ -49,8 +49,9 @@ scenario::Scenario office_week() {
 
 scenario::Scenario gdc_week() { return scenario::load_scenario(source_file("scenarios/gdc_week.yaml")); }
 
-DriveTask gdc_drive(std::int64_t day, double time_of_day) {
-  const scenario::Scenario s = gdc_week();
+DriveTask gdc_drive(std::int64_t day, double time_of_day) { return gdc_drive(gdc_week(), day, time_of_day); }
+
+DriveTask gdc_drive(const scenario::Scenario& s, std::int64_t day, double time_of_day) {
   DriveTask task;
   const auto minutes = static_cast<int>(time_of_day / 60.0);
   char name[32];
@@ -66,7 +67,10 @@ DriveTask gdc_drive(std::int64_t day, double time_of_day) {
 }
 
 DriveTask office_drive(std::int64_t day, double time_of_day) {
-  const scenario::Scenario s = office_week();
+  return office_drive(office_week(), day, time_of_day);
+}
+
+DriveTask office_drive(const scenario::Scenario& s, std::int64_t day, double time_of_day) {
   DriveTask task;
   task.config = s.run;
   task.start_time = WorkCalendar::start_of_day(day) + time_of_day;

@@ -31,9 +31,13 @@ struct DriveTask {
 /// office_week from the dock on day `day` at `time_of_day` [s]: at 08:30 through the entrance hall where
 /// the replayed zara01 crowd walks, at 12:15 past the lunch crowd's aisle.
 DriveTask office_drive(std::int64_t day, double time_of_day);
+/// The same from office_week as already read.
+DriveTask office_drive(const scenario::Scenario& office, std::int64_t day, double time_of_day);
 /// gdc_week from the dock on day `day` at `time_of_day` [s] (by default 12:15, through the north corridor
 /// where the lunch crowd walks), to each of its places in turn.
 DriveTask gdc_drive(std::int64_t day, double time_of_day = 12.25 * kSecondsPerHour);
+/// The same from gdc_week as already read.
+DriveTask gdc_drive(const scenario::Scenario& gdc, std::int64_t day, double time_of_day);
 
 /// A free 40 m x 40 m floor crossed by eight crowd flows (four along x, four along y) whose rates put
 /// `people` people on it on average, the robot driving between its corners through them. The drive starts

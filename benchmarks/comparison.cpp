@@ -82,10 +82,10 @@ double Comparison::cpu_step_seconds(Level level) const {
 }
 
 double Comparison::ratio(Level level, Level anchor) const {
-  return pooled_ratio({*this}, level, false, anchor);
+  return pooled_ratio({this, 1}, level, false, anchor);
 }
 double Comparison::cpu_ratio(Level level, Level anchor) const {
-  return pooled_ratio({*this}, level, true, anchor);
+  return pooled_ratio({this, 1}, level, true, anchor);
 }
 
 Comparison compare(const DriveTask& task, std::size_t steps, int repetitions,
@@ -144,7 +144,7 @@ Comparison compare(const DriveTask& task, std::size_t steps, int repetitions,
   return c;
 }
 
-double pooled_ratio(const std::vector<Comparison>& comparisons, Level level, bool cpu, Level anchor) {
+double pooled_ratio(std::span<const Comparison> comparisons, Level level, bool cpu, Level anchor) {
   std::vector<double> ratios;
   const std::size_t repetitions = comparisons.front().seconds[anchor].size();
   for (std::size_t rep = 0; rep < repetitions; ++rep) {

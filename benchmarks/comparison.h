@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cstdint>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -53,7 +54,7 @@ Comparison compare(const DriveTask& task, std::size_t steps, int repetitions,
                    bool warm_up = true);
 
 /// Median over the repetitions of (sum over the comparisons of a level's time) / (sum of the anchor's).
-double pooled_ratio(const std::vector<Comparison>& comparisons, Level level, bool cpu = false,
+double pooled_ratio(std::span<const Comparison> comparisons, Level level, bool cpu = false,
                     Level anchor = kBox2D);
 
 }  // namespace groundhog::bench

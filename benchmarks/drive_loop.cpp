@@ -98,7 +98,7 @@ void DriveLoop::start_recording(Recording& recording) {
     slot_of_.emplace(person.id, slot);
     last_seen_.push_back(0);
     present_.push_back(slot);
-    recording.initial.push_back({slot, true, person.p_W, person.p_W, person.radius,
+    recording.initial.push_back({slot, person.p_W, person.p_W, person.radius,
                                  nav_.simulation().world().person_has_body(recording.initial.size())});
   }
   recording.people_begin.push_back(0);
@@ -117,9 +117,8 @@ void DriveLoop::record(Recording& recording) {
     if (arrives) last_seen_.push_back(0);
     last_seen_[it->second] = record_step_;
     now.push_back(it->second);
-    recording.people.push_back({it->second, arrives, person.p_W,
-                                Eigen::Vector2d(person.p_W - person.v_W * dt), person.radius,
-                                world.person_has_body(i)});
+    recording.people.push_back({it->second, person.p_W, Eigen::Vector2d(person.p_W - person.v_W * dt),
+                                person.radius, world.person_has_body(i)});
   }
   for (const std::uint32_t slot : present_) {
     if (last_seen_[slot] != record_step_) recording.gone.push_back(slot);

@@ -26,7 +26,6 @@ namespace groundhog::bench {
 struct Recording {
   struct Person {
     std::uint32_t slot = 0;
-    bool arrives = false;                              ///< new this step
     Eigen::Vector2d p_W = Eigen::Vector2d::Zero();     ///< where the step brings them [m]
     Eigen::Vector2d from_W = Eigen::Vector2d::Zero();  ///< where a newcomer's body is created [m]
     double radius = 0.25;                              ///< [m]

@@ -28,6 +28,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <functional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -197,7 +198,7 @@ int run(int argc, char** argv) {
   const int repetitions = 31;
   std::vector<Comparison> comparisons;
   for (const DriveTask& task : tasks) comparisons.push_back(compare(task, steps, repetitions));
-  const std::vector<Comparison> office = {comparisons[0], comparisons[1]};
+  const std::span<const Comparison> office = std::span<const Comparison>(comparisons).first(2);
 
   std::printf("\n%.0f simulated seconds (%zu steps of 1/60 s) a repetition, %d repetitions, medians:\n",
               seconds, steps, repetitions);

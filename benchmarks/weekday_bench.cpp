@@ -37,11 +37,12 @@ scenario::Scenario scenario_named(const std::string& name) {
 // Bare Box2D's time a step [s] (the same bodies as World's), over drives of the scenario from its dock at
 // each errand hour 08:00 to 17:00 on a Tuesday, a minute each.
 double anchor_step_seconds(const std::string& name) {
+  const scenario::Scenario s = scenario_named(name);
   double seconds = 0.0;
   double steps = 0.0;
   for (int hour = 8; hour <= 17; ++hour) {
     const double time_of_day = hour * kSecondsPerHour;
-    const DriveTask task = name == "gdc" ? gdc_drive(1, time_of_day) : office_drive(1, time_of_day);
+    const DriveTask task = name == "gdc" ? gdc_drive(s, 1, time_of_day) : office_drive(s, 1, time_of_day);
     const auto n = static_cast<std::size_t>(60.0 / task.config.sim.time_step);
     const Comparison c = compare(task, n, 3, {kBox2D});
     seconds += c.step_seconds(kBox2D) * static_cast<double>(n - 1);

@@ -123,7 +123,7 @@ void People::place_bodies(const std::vector<PersonState>& targets, bool smooth, 
       }
     } else if (entry.body != nullptr) {
       entry.body->SetTransform(entry.position, 0.0f);
-      ++box2d_changes_;
+      box2d_changed_ = true;
       entry.body->SetLinearVelocity(b2Vec2(0.0f, 0.0f));
     }
     next_bodies_.push_back(entry);
@@ -157,7 +157,7 @@ void People::destroy_left() {
 }
 
 b2Body* People::create_person(const b2Vec2& position, double radius) {
-  ++box2d_changes_;
+  box2d_changed_ = true;
   b2BodyDef def;
   def.type = b2_kinematicBody;  // people walk their way: the robot cannot push them
   def.position = position;

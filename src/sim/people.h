@@ -42,9 +42,9 @@ class People {
   // The people's bodies, appended to `out`.
   void append_bodies(std::vector<const b2Body*>& out) const;
   int body_count() const;
-  // Counts the bodies created and the bodies moved by hand: changes Box2D pairs at the start of its next
-  // step.
-  std::int64_t box2d_changes() const { return box2d_changes_; }
+  // Whether bodies were created or moved by hand since the last call: changes Box2D pairs at the start of
+  // its next step.
+  bool take_box2d_changed() { return std::exchange(box2d_changed_, false); }
   // Whether present()[i] has a body.
   bool has_body(std::size_t i) const {
     assert(bodies_.size() == present_.size());
@@ -81,7 +81,7 @@ class People {
   std::vector<PersonBody> bodies_;  // everyone present, in increasing id order
   std::vector<PersonBody> next_bodies_;
   std::vector<b2Body*> left_;  // scratch: the bodies of those who left
-  std::int64_t box2d_changes_ = 0;
+  bool box2d_changed_ = false;
 };
 
 }  // namespace groundhog::sim::detail

@@ -222,7 +222,6 @@ struct World::Impl {
   // start: the next step must be Box2D's, as it would find a contact there before solving.
   bool pairs_pending = true;
   Pose2 robot_pose;
-  std::int64_t people_changes = 0;  // People::box2d_changes() when last looked at
   DriveCommand command;
 
   b2World b2;
@@ -253,10 +252,7 @@ void World::step(const DriveCommand& wanted) {
   w.robot_body->SetLinearVelocity(
       b2Vec2(static_cast<float>(v * std::cos(heading)), static_cast<float>(v * std::sin(heading))));
   w.robot_body->SetAngularVelocity(static_cast<float>(w.command.omega));
-  if (w.people.box2d_changes() != w.people_changes) {
-    w.people_changes = w.people.box2d_changes();
-    w.pairs_pending = true;
-  }
+  if (w.people.take_box2d_changed()) w.pairs_pending = true;
   if (w.config.skip_free_steps && !w.pairs_pending && w.robot_body->GetContactList() == nullptr) {
     w.step_free(static_cast<float>(w.time_step));
     ++w.free_steps;
