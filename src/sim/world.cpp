@@ -33,20 +33,6 @@ std::optional<Bumper> bumper_for_angle(double angle, const BumperConfig& config)
   return std::nullopt;
 }
 
-bool point_in_polygon(const Eigen::Vector2d& p, std::span<const Eigen::Vector2d> polygon) {
-  bool inside = false;
-  const std::size_t n = polygon.size();
-  for (std::size_t i = 0, j = n - 1; i < n; j = i++) {
-    const Eigen::Vector2d& a = polygon[i];
-    const Eigen::Vector2d& b = polygon[j];
-    if ((a.y() > p.y()) != (b.y() > p.y()) &&
-        p.x() < (b.x() - a.x()) * (p.y() - a.y()) / (b.y() - a.y()) + a.x()) {
-      inside = !inside;
-    }
-  }
-  return inside;
-}
-
 struct World::Impl {
   Impl(const WorldConfig& world, const RobotConfig& robot, std::uint64_t seed, WorkCalendar cal, double start,
        double dt)

@@ -67,17 +67,21 @@ double distance_to_segment(const Eigen::Vector2d& p, const Eigen::Vector2d& a, c
   return (a + t * ab - p).norm();
 }
 
-// Strictly inside a counter-clockwise convex polygon.
-bool inside_convex(const std::vector<Eigen::Vector2d>& v, const Eigen::Vector2d& p) {
-  for (std::size_t i = 0, j = v.size() - 1; i < v.size(); j = i++) {
-    const Eigen::Vector2d edge = v[i] - v[j];
-    const Eigen::Vector2d to_p = p - v[j];
-    if (edge.x() * to_p.y() - edge.y() * to_p.x() <= 0.0) return false;
-  }
-  return true;
-}
-
 }  // namespace
+
+bool point_in_polygon(const Eigen::Vector2d& p, std::span<const Eigen::Vector2d> polygon) {
+  bool inside = false;
+  const std::size_t n = polygon.size();
+  for (std::size_t i = 0, j = n - 1; i < n; j = i++) {
+    const Eigen::Vector2d& a = polygon[i];
+    const Eigen::Vector2d& b = polygon[j];
+    if ((a.y() > p.y()) != (b.y() > p.y()) &&
+        p.x() < (b.x() - a.x()) * (p.y() - a.y()) / (b.y() - a.y()) + a.x()) {
+      inside = !inside;
+    }
+  }
+  return inside;
+}
 
 std::string what_blocks(const WorldConfig& w, const Eigen::Vector2d& p, double radius) {
   if (w.map) {
@@ -90,7 +94,7 @@ std::string what_blocks(const WorldConfig& w, const Eigen::Vector2d& p, double r
   }
   for (std::size_t i = 0; i < w.obstacles.size(); ++i) {
     const std::vector<Eigen::Vector2d>& v = w.obstacles[i].vertices;
-    bool touches = inside_convex(v, p);
+    bool touches = point_in_polygon(p, v);
     for (std::size_t k = 0, j = v.size() - 1; k < v.size() && !touches; j = k++)
       touches = distance_to_segment(p, v[j], v[k]) < radius;
     if (touches) return "puts the robot's disc across " + item("world.obstacles", i);

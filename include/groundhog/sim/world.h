@@ -102,7 +102,4 @@ class World {
 /// Which bumper a contact at `angle` [rad] from the heading presses, if any (the back half has none).
 std::optional<Bumper> bumper_for_angle(double angle, const BumperConfig& config);
 
-/// Whether a point lies inside a simple polygon (even-odd rule).
-bool point_in_polygon(const Eigen::Vector2d& p, std::span<const Eigen::Vector2d> polygon);
-
 }  // namespace groundhog::sim

@@ -2,6 +2,7 @@
 
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -96,6 +97,8 @@ struct WorldConfig {
 ConfigProblem find_problem(const WorldConfig& config);
 /// Adds a problem when p [m] lies beyond kMaxCoordinate on an axis, naming key[0] or key[1].
 void check_within_world(ConfigCheck& check, const Eigen::Vector2d& p, const std::string& key);
+/// Whether a point lies inside a simple polygon (even-odd rule).
+bool point_in_polygon(const Eigen::Vector2d& p, std::span<const Eigen::Vector2d> polygon);
 /// What keeps a robot of `radius` [m] from standing at p [m] in a sound world: p off the map or on a cell
 /// of it that is not free floor, or the robot's disc across an obstacle or a wall. Empty when nothing does.
 /// Boxes come and go, and are not asked.
