@@ -2,6 +2,7 @@
 #include <cassert>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 
 #include <groundhog/core/config_problem.h>
 #include <groundhog/core/pose2.h>
@@ -29,6 +30,18 @@ std::string shortest_text(double value) {
   const auto result = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value);
   assert(result.ec == std::errc());
   return std::string(buffer.data(), result.ptr);
+}
+
+std::string fixed_text(double value, int max_decimals) {
+  std::array<char, 64> buffer{};
+  std::snprintf(buffer.data(), buffer.size(), "%.*f", max_decimals, value);
+  std::string text = buffer.data();
+  if (text.find('.') != std::string::npos) {
+    while (text.back() == '0') text.pop_back();
+    if (text.back() == '.') text.pop_back();
+  }
+  if (text == "-0") text = "0";
+  return text;
 }
 
 std::string ConfigProblem::message() const {

@@ -1,9 +1,7 @@
 #include "canvas.h"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
-#include <cstdio>
 #include <vector>
 
 #include <opencv2/imgproc.hpp>
@@ -144,18 +142,6 @@ double nice_step(double span, int count) {
   const double fraction = raw / power;
   const double nice = fraction < 1.5 ? 1.0 : fraction < 3.5 ? 2.0 : fraction < 7.5 ? 5.0 : 10.0;
   return nice * power;
-}
-
-std::string format_number(double value, int max_decimals) {
-  std::array<char, 64> buffer{};
-  std::snprintf(buffer.data(), buffer.size(), "%.*f", max_decimals, value);
-  std::string text = buffer.data();
-  if (text.find('.') != std::string::npos) {
-    while (text.back() == '0') text.pop_back();
-    if (text.back() == '.') text.pop_back();
-  }
-  if (text == "-0") text = "0";
-  return text;
 }
 
 }  // namespace groundhog::render::detail

@@ -68,7 +68,4 @@ void draw_dashed_polyline(cv::Mat& canvas, std::span<const Eigen::Vector2d> poin
 /// A round step (1, 2 or 5 times a power of ten) that cuts `span` > 0 into about `count` pieces.
 double nice_step(double span, int count);
 
-/// "%.*f" without trailing zeros: 2 -> "2", 0.5 -> "0.5".
-std::string format_number(double value, int max_decimals);
-
 }  // namespace groundhog::render::detail

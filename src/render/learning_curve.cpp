@@ -8,6 +8,7 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include <groundhog/core/config_problem.h>
 #include <groundhog/core/input_error.h>
 #include <groundhog/render/learning_curve.h>
 
@@ -219,7 +220,7 @@ LearningCurvePicture render_learning_curve(std::span<const DayRow> days, std::sp
       cv::line(canvas, {plot.x, y}, {plot.x + plot.width - 1, y}, detail::scalar(detail::kGridLine), 1,
                cv::LINE_8);
       cv::line(canvas, {plot.x - 5, y}, {plot.x, y}, detail::scalar(detail::kText), 1, cv::LINE_8);
-      detail::draw_text(canvas, detail::format_number(v, 0), plot.x - 9,
+      detail::draw_text(canvas, fixed_text(v, 0), plot.x - 9,
                         y + detail::text_size("0", kTickStyle).height / 2, kTickStyle, Align::kRight);
     }
     for (std::int64_t d = first; any && d <= last; ++d) {

@@ -10,6 +10,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include <groundhog/conditioning/rescorla_wagner.h>
+#include <groundhog/core/config_problem.h>
 #include <groundhog/core/input_error.h>
 #include <groundhog/render/color_map.h>
 #include <groundhog/render/v_map.h>
@@ -114,7 +115,7 @@ std::string subtitle_line(const VMapScene& scene, int coloured, double v_highest
     text += std::string(weekday_name(memory.weekday_of_layer(scene.layer))) + " " + hours + ")";
   }
   text += "   " + std::to_string(coloured) + (coloured == 1 ? " cell" : " cells") + " with V > 0";
-  if (coloured > 0) text += ", highest " + detail::format_number(v_highest, 1);
+  if (coloured > 0) text += ", highest " + fixed_text(v_highest, 1);
   return text;
 }
 
@@ -422,7 +423,7 @@ PixelRect draw_colour_bar(cv::Mat& canvas, int x, int y, int bar_height, double 
     cv::line(canvas, {bar.x + bar.width, row}, {bar.x + bar.width + 4, row}, detail::scalar(detail::kText), 1,
              cv::LINE_8);
     const int half = detail::text_size("0", kLabelStyle).height / 2;
-    detail::draw_text(canvas, detail::format_number(v, 2), bar.x + bar.width + 8, row + half, kLabelStyle);
+    detail::draw_text(canvas, fixed_text(v, 2), bar.x + bar.width + 8, row + half, kLabelStyle);
   }
   detail::draw_text(canvas, "V = 0: cell left clear", x, bar.y + bar.height + 20, kNoteStyle);
   return bar;
@@ -501,10 +502,10 @@ void draw_scale_bar(cv::Mat& canvas, const PixelRect& plot, const ViewTransform&
   cv::line(canvas, {x0, y}, {x0 + length_px, y}, ink, 3, cv::LINE_8);
   cv::line(canvas, {x0, y - 6}, {x0, y + 4}, ink, 1, cv::LINE_8);
   cv::line(canvas, {x0 + length_px, y - 6}, {x0 + length_px, y + 4}, ink, 1, cv::LINE_8);
-  const std::string label = detail::format_number(length, 2) + " m";
+  const std::string label = fixed_text(length, 2) + " m";
   detail::draw_text(canvas, label, x0 + length_px + 8, y + 5, kLabelStyle);
   const int note_x = x0 + length_px + 8 + detail::text_size(label, kLabelStyle).width + 24;
-  const std::string note = "grid: " + detail::format_number(grid.cell_size(), 2) + " m cells, " +
+  const std::string note = "grid: " + fixed_text(grid.cell_size(), 2) + " m cells, " +
                            std::to_string(grid.cols()) + " x " + std::to_string(grid.rows());
   detail::draw_text(canvas, note, note_x, y + 5, kNoteStyle);
 }

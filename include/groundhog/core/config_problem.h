@@ -26,6 +26,8 @@ struct ConfigProblem {
 
 /// The shortest text that reads back as exactly the same double ("51", "24.99", "0.30000000000000004").
 std::string shortest_text(double value);
+/// "%.*f" without trailing zeros, for what people read: (2, 1) -> "2", (0.5, 2) -> "0.5", -0 -> "0".
+std::string fixed_text(double value, int max_decimals);
 
 /// Collects the first problem of a config, check by check: later checks do nothing once one has failed.
 class ConfigCheck {

@@ -2,13 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <optional>
 #include <string>
 
 #include <Eigen/Geometry>
 
 #include <groundhog/conditioning/grid.h>
+#include <groundhog/core/config_problem.h>
 #include <groundhog/core/occupancy_grid.h>
 #include <groundhog/sim/world_config.h>
 
@@ -37,19 +37,10 @@ struct VMapFrame {
   std::string problem() const {
     if (width_px >= 1.0 && height_px >= 1.0 && width_px <= kMaxVMapSide && height_px <= kMaxVMapSide)
       return {};
-    const auto text = [](double value, int decimals) {  // without trailing zeros
-      char out[64];
-      std::snprintf(out, sizeof out, "%.*f", decimals, value);
-      std::string t = out;
-      if (t.find('.') != std::string::npos) {
-        while (t.back() == '0') t.pop_back();
-        if (t.back() == '.') t.pop_back();
-      }
-      return t;
-    };
-    return "a V-map of " + text(view.sizes().x(), 2) + " m x " + text(view.sizes().y(), 2) + " m at " +
-           text(pixels_per_metre, 2) + " px/m would be " + text(width_px, 0) + " x " + text(height_px, 0) +
-           " px; choose a scale that gives 1 to " + std::to_string(kMaxVMapSide) + " px a side";
+    return "a V-map of " + fixed_text(view.sizes().x(), 2) + " m x " + fixed_text(view.sizes().y(), 2) +
+           " m at " + fixed_text(pixels_per_metre, 2) + " px/m would be " + fixed_text(width_px, 0) + " x " +
+           fixed_text(height_px, 0) + " px; choose a scale that gives 1 to " + std::to_string(kMaxVMapSide) +
+           " px a side";
   }
 };
 
