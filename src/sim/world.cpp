@@ -1,5 +1,7 @@
+#include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <limits>
 
 #include <box2d/box2d.h>
 
@@ -22,6 +24,44 @@ using detail::to_b2;
 // Solver iterations: Box2D's recommended values.
 constexpr int kVelocityIterations = 8;
 constexpr int kPositionIterations = 3;
+
+// How far apart [m] beyond both bodies' travel a contact's shapes must be for Box2D's step to leave it
+// untouched: well above the float error of the distances below, and above the slop by which Box2D's time of
+// impact stops short of touching.
+constexpr double kApartMargin = b2_linearSlop;
+
+// A lower bound of the distance [m] from the point p to the shape of `fixture`, its skin included: the
+// largest separation from a polygon's sides, which is what b2CollidePolygonAndCircle tests first.
+double distance_to(const b2Fixture& fixture, b2Vec2 p) {
+  const b2Vec2 q = b2MulT(fixture.GetBody()->GetTransform(), p);
+  const b2Shape& shape = *fixture.GetShape();
+  switch (shape.GetType()) {
+    case b2Shape::e_circle: {
+      const b2Vec2 d = q - static_cast<const b2CircleShape&>(shape).m_p;
+      return std::hypot(static_cast<double>(d.x), static_cast<double>(d.y)) - shape.m_radius;
+    }
+    case b2Shape::e_polygon: {
+      const auto& polygon = static_cast<const b2PolygonShape&>(shape);
+      double separation = -std::numeric_limits<double>::infinity();
+      for (int i = 0; i < polygon.m_count; ++i) {
+        const b2Vec2 n = polygon.m_normals[i];
+        const b2Vec2 d = q - polygon.m_vertices[i];
+        separation = std::max(separation, static_cast<double>(n.x) * d.x + static_cast<double>(n.y) * d.y);
+      }
+      return separation - shape.m_radius;
+    }
+    case b2Shape::e_edge: {
+      const auto& edge = static_cast<const b2EdgeShape&>(shape);
+      const Eigen::Vector2d a = from_b2(edge.m_vertex1);
+      const Eigen::Vector2d ab = from_b2(edge.m_vertex2) - a;
+      const Eigen::Vector2d aq = from_b2(q) - a;
+      const double t = std::clamp(aq.dot(ab) / std::max(ab.squaredNorm(), 1e-12), 0.0, 1.0);
+      return (aq - t * ab).norm() - shape.m_radius;
+    }
+    default:
+      return -std::numeric_limits<double>::infinity();  // not a shape the world makes: never apart
+  }
+}
 
 }  // namespace
 
@@ -162,11 +202,46 @@ struct World::Impl {
     }
   }
 
-  // One step of h [s] for a robot without contacts, as b2Island::Solve integrates a dynamic body with no
-  // force, no damping and no contact (the translation and rotation limits included), then the people's
-  // bodies as it moves kinematic ones; Box2D then pairs the moved fixtures as b2World::Step would.
+  // Whether Box2D's next step of h [s] would leave the robot's contacts as they are: none touching now and
+  // none able to touch within the step (the shapes farther apart than both bodies travel), so that no
+  // manifold gets a point and no time of impact falls in the step. The contacts whose fattened boxes have
+  // ceased to overlap, which Box2D's step would destroy first, are destroyed as it would.
+  bool contacts_stay_apart(float h) {
+    const b2Fixture& robot = *robot_body->GetFixtureList();
+    const b2Vec2 centre = robot_body->GetPosition();
+    const double reach =
+        robot.GetShape()->m_radius + h * robot_body->GetLinearVelocity().Length() + kApartMargin;
+    ceased.clear();
+    for (b2ContactEdge* edge = robot_body->GetContactList(); edge != nullptr; edge = edge->next) {
+      b2Contact* contact = edge->contact;
+      if (contact->IsTouching()) return false;
+      const b2Fixture* a = contact->GetFixtureA();
+      const b2Fixture* b = contact->GetFixtureB();
+      if (!b2.GetContactManager().m_broadPhase.TestOverlap(proxy_id(*a, contact->GetChildIndexA()),
+                                                           proxy_id(*b, contact->GetChildIndexB()))) {
+        ceased.push_back(contact);
+        continue;
+      }
+      const b2Fixture& other = *(a == &robot ? b : a);
+      const double other_travel = h * other.GetBody()->GetLinearVelocity().Length();
+      if (distance_to(other, centre) <= reach + other_travel) return false;
+    }
+    // b2World hands out its contact manager only as const, though the world itself is not.
+    auto& manager = const_cast<b2ContactManager&>(b2.GetContactManager());
+    for (b2Contact* contact : ceased) manager.Destroy(contact);
+    return true;
+  }
+
+  // A fixture's proxy in Box2D's broad phase. The fixture keeps it private, but hands out a reference to
+  // its first member, the box, and a standard-layout struct shares its address with its first member.
+  static int32 proxy_id(const b2Fixture& fixture, int32 child) {
+    return reinterpret_cast<const b2FixtureProxy*>(&fixture.GetAABB(child))->proxyId;
+  }
+
+  // One step of h [s] for a robot whose contacts stay apart, as b2Island::Solve integrates a dynamic body
+  // with no force, no damping and no contact (the translation and rotation limits included), then the
+  // people's bodies as it moves kinematic ones; Box2D then pairs the moved fixtures as b2World::Step would.
   void step_free(float h) {
-    assert(robot_body->GetContactList() == nullptr);
     assert(robot_body->GetLinearDamping() == 0.0f && robot_body->GetAngularDamping() == 0.0f);
     b2Vec2 v = robot_body->GetLinearVelocity();
     float omega = robot_body->GetAngularVelocity();
@@ -184,7 +259,6 @@ struct World::Impl {
     robot_body->SetAngularVelocity(omega);
     people.move_bodies(h);
     // b2World::Step ends by pairing what moved; the pairs decide whether the next step may be free too.
-    // b2World hands out its contact manager only as const, though the world itself is not.
     const_cast<b2ContactManager&>(b2.GetContactManager()).FindNewContacts();
   }
 
@@ -221,6 +295,8 @@ struct World::Impl {
   detail::DepthFan depth_fan;
   // scan_depth's scratch: the enabled boxes and the people's bodies.
   std::vector<const b2Body*> movable_bodies;
+  // contacts_stay_apart's scratch.
+  std::vector<b2Contact*> ceased;
 };
 
 World::World(const WorldConfig& world, const RobotConfig& robot, std::uint64_t seed, WorkCalendar calendar,
@@ -239,11 +315,12 @@ void World::step(const DriveCommand& wanted) {
       b2Vec2(static_cast<float>(v * std::cos(heading)), static_cast<float>(v * std::sin(heading))));
   w.robot_body->SetAngularVelocity(static_cast<float>(w.command.omega));
   if (w.people.take_box2d_changed()) w.pairs_pending = true;
-  if (w.config.skip_free_steps && !w.pairs_pending && w.robot_body->GetContactList() == nullptr) {
-    w.step_free(static_cast<float>(w.time_step));
+  const auto h = static_cast<float>(w.time_step);
+  if (w.config.skip_free_steps && !w.pairs_pending && w.contacts_stay_apart(h)) {
+    w.step_free(h);
     ++w.free_steps;
   } else {
-    w.b2.Step(static_cast<float>(w.time_step), kVelocityIterations, kPositionIterations);
+    w.b2.Step(h, kVelocityIterations, kPositionIterations);
     w.pairs_pending = false;
   }
   w.body_moved();

@@ -473,6 +473,59 @@ TEST(World, FreeStepsMoveTheRobotAsBox2DSteps) {
   EXPECT_TRUE(same_bits(exact.trace, free.trace));
 }
 
+// Driving along a wall 5 cm from it, the robot has a contact with the wall all the way (their boxes overlap)
+// that never touches: its steps are free, and it moves as with Box2D stepping every step, bit for bit.
+TEST(World, StepsBesideAWallAreFree) {
+  const auto drive = [](bool skip_free_steps) {
+    WorldConfig config;
+    config.walls.push_back({{-1.0, 0.0}, {20.0, 0.0}});
+    config.skip_free_steps = skip_free_steps;
+    World world(config, robot_at(Pose2(0.0, 0.18 + 0.05, 0.0)), 1, WorkCalendar(), kNoon);
+    std::vector<double> trace;
+    for (int i = 0; i < 60 * 20; ++i) {
+      world.step({0.5, 0.0});
+      const Pose2 p = world.robot_pose();
+      trace.insert(trace.end(), {p.x(), p.y(), p.theta});
+      EXPECT_FALSE(world.bumpers()[0] || world.bumpers()[1] || world.bumpers()[2]);
+    }
+    return std::pair(trace, world.free_step_count());
+  };
+  const auto [exact, none] = drive(false);
+  const auto [free, free_steps] = drive(true);
+  EXPECT_EQ(none, 0);
+  EXPECT_GE(free_steps, 60 * 20 - 2);  // the first step pairs the fixtures made at the start
+  EXPECT_TRUE(same_bits(exact, free));
+}
+
+// Driving at random in the furnished room, near its walls and its block much of the time, the robot moves
+// as with Box2D stepping every step, bit for bit.
+TEST(World, FreeStepsInTheFurnishedRoomAreBox2DSteps) {
+  const auto drive = [](bool skip_free_steps) {
+    WorldConfig config;
+    const std::vector<Eigen::Vector2d> corners = {{0, 0}, {6, 0}, {6, 4}, {0, 4}};
+    for (int i = 0; i < 4; ++i) config.walls.push_back({corners[i], corners[(i + 1) % 4]});
+    config.obstacles.push_back({{{2.5, 1.5}, {3.5, 1.5}, {3.5, 2.5}, {2.5, 2.5}}});
+    config.skip_free_steps = skip_free_steps;
+    World world(config, robot_at(Pose2(1, 1, 0)), 7, WorkCalendar(), kNoon);
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> v(-0.7, 0.7), w(-3.1, 3.1);
+    DriveCommand command;
+    std::vector<double> trace;
+    int pressed = 0;
+    for (int i = 0; i < 60 * 900; ++i) {
+      if (i % 90 == 0) command = {v(rng), w(rng)};
+      world.step(command);
+      const Pose2 p = world.robot_pose();
+      trace.insert(trace.end(), {p.x(), p.y(), p.theta});
+      const auto bumpers = world.bumpers();
+      pressed += bumpers[0] || bumpers[1] || bumpers[2] ? 1 : 0;
+    }
+    EXPECT_GT(pressed, 0) << "the drive should hit the walls";
+    return trace;
+  };
+  EXPECT_TRUE(same_bits(drive(false), drive(true)));
+}
+
 // People are bodies: one walking into the standing robot pushes it and presses a bumper.
 TEST(World, PeopleBumpIntoTheRobot) {
   WorldConfig config;

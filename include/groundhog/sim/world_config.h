@@ -82,13 +82,15 @@ struct WorldConfig {
   /// Box2D's broad phase each step. They are placed exactly where their body would be once they come near.
   /// Infinity gives everyone a body.
   double person_body_margin = 1.0;
-  /// On (the default): a step in which the robot has no contact at all, not even a pending one (no
-  /// fixture's box within Box2D's margin of its own), is taken without b2World::Step: the robot and the
-  /// people's bodies move by the float operations Box2D's solver applies to bodies without contacts, so
-  /// that the motion is the same, and Box2D then pairs what moved as its step would. What may differ from
-  /// stepping Box2D every step (off) is when and in which order Box2D pairs fixtures (a moved body's box is
-  /// not swept over the step), and so the order in which later contacts are solved; on the shipped
-  /// scenarios the outputs are the same to the byte.
+  /// On (the default): a step in which none of the robot's contacts touches or can touch within the step
+  /// (each other shape farther from the robot than both bodies travel in it, and no fixture created,
+  /// enabled or moved by hand since Box2D's last step) is taken without b2World::Step: contacts whose boxes
+  /// ceased to overlap are destroyed as Box2D's step would, the robot and the people's bodies move by the
+  /// float operations Box2D's solver applies to bodies without touching contacts, so that the motion is the
+  /// same, and Box2D then pairs what moved as its step would. What may differ from stepping Box2D every
+  /// step (off) is when and in which order Box2D pairs fixtures (a moved body's box is not swept over the
+  /// step), and so the order in which later contacts are solved; on the shipped scenarios the outputs are
+  /// the same to the byte.
   bool skip_free_steps = true;
 };
 
