@@ -196,6 +196,7 @@ void Navigator::physics_step(const sim::DriveCommand& command) {
   today_.distance += (p - last_position_).norm();
   last_position_ = p;
   record_events();
+  if (sim_->time() + 1e-9 < next_tick_) return;  // no tick due: most steps
   const std::int64_t hour_before = calendar_.at(next_tick_ - 1.0).absolute_hour();
   tick_due();
   if (calendar_.at(next_tick_ - 1.0).absolute_hour() != hour_before) new_layer_ = true;
