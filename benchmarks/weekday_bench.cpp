@@ -1,16 +1,17 @@
 // Whole simulated weekdays of office_week through WeekdayRunner, as `groundhog run` runs them but without
 // files or pictures: one weekday, the scenario's week of five, and wall time against the number of weekdays
 // (it should grow linearly), each run in a fresh process so that its peak memory is its own. Then the week
-// of office_week and of gdc_week (a real floor's SLAM map), with free steps (world.skip_free_steps, the
-// default) and with Box2D stepping every step, each against the same-bodies bare Box2D anchor
+// of office_week and of gdc_week (a real floor's SLAM map) stepped three ways: with free steps
+// (world.skip_free_steps, the default), with Box2D stepping every step, and in runs of up to a scan period
+// (world.free_run_steps: 6, an option), each against the same-bodies bare Box2D anchor
 // (comparison.h) stepping its world as often as a 60 Hz clock would over the time the robot drove: the
 // anchor's time a step, from drives of the same scenario at each errand hour, times the week's driven steps,
 // measured in the same process before and after the week.
 //
 // Usage: weekday_bench [--quick] [--out DIR]   writes DIR/weekdays.csv (DIR defaults to docs/benchmarks)
 // Summary lines: figure weekday_wall_s, weekday_sim_per_real, weekday_peak_mib, week_wall_s, ...,
-// ratio week_vs_box2d_steps (office_week), week_vs_box2d_steps_exact (Box2D stepping every step) and the
-// gdc_week pair.
+// ratio week_vs_box2d_steps (office_week in runs), week_vs_box2d_steps_default (free steps, the default),
+// week_vs_box2d_steps_exact (Box2D stepping every step) and the same three for gdc_week.
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -51,15 +52,20 @@ double anchor_step_seconds(const std::string& name) {
   return seconds / steps;
 }
 
-// The child: runs `days` weekdays of a scenario (office or gdc), its free steps on or off, and reports what
-// it measured; with `anchor`, bare Box2D's time a step over the scenario's drives too.
-int child_run(int days, const std::string& name, bool free_steps, bool anchor) {
+// How a run steps its physics.
+enum class Stepping { kExact, kFreeSteps, kRuns };
+constexpr int kRunSteps = 6;  // world.free_run_steps of the runs: a scan period at 60 Hz
+
+// The child: runs `days` weekdays of a scenario (office or gdc), stepped as `stepping` says, and reports
+// what it measured; with `anchor`, bare Box2D's time a step over the scenario's drives too.
+int child_run(int days, const std::string& name, Stepping stepping, bool anchor) {
   report("start_kib", static_cast<double>(resident_kib()));
   const double anchor_before = anchor ? anchor_step_seconds(name) : 0.0;
   Stopwatch load;
   mission::RunConfig config = scenario_named(name).run;
   config.days = days;
-  config.sim.world.skip_free_steps = free_steps;
+  config.sim.world.skip_free_steps = stepping != Stepping::kExact;
+  config.sim.world.free_run_steps = stepping == Stepping::kRuns ? kRunSteps : 1;
   mission::WeekdayRunner runner(config);
   struct Driven : mission::RunObserver {
     void on_errand(const mission::ErrandRecord& r) override { seconds += r.end - r.start; }
@@ -87,34 +93,58 @@ int child_run(int days, const std::string& name, bool free_steps, bool anchor) {
   return 0;
 }
 
-// A child's run; by default stepping as the scenarios do (world.skip_free_steps is on by default).
-std::map<std::string, double> run_days(int days, const std::string& name = "office", bool free_steps = true,
-                                       bool anchor = false) {
-  return run_child(
-      {"--child-run", std::to_string(days), name, free_steps ? "free" : "exact", anchor ? "anchor" : "-"});
+const char* mode_name(Stepping stepping) {
+  switch (stepping) {
+    case Stepping::kExact:
+      return "exact";
+    case Stepping::kFreeSteps:
+      return "free_steps";
+    case Stepping::kRuns:
+      return "runs";
+  }
+  return "";
 }
 
-// A week of a scenario, exact and with free steps, each against the anchor: the medians of `repetitions`.
+Stepping stepping_named(const std::string& name) {
+  for (const Stepping s : {Stepping::kExact, Stepping::kFreeSteps, Stepping::kRuns}) {
+    if (name == mode_name(s)) return s;
+  }
+  std::fprintf(stderr, "weekday_bench: unknown stepping %s\n", name.c_str());
+  std::exit(2);
+}
+
+// A child's run; by default stepping as the scenarios do (free steps).
+std::map<std::string, double> run_days(int days, const std::string& name = "office",
+                                       Stepping stepping = Stepping::kFreeSteps, bool anchor = false) {
+  return run_child({"--child-run", std::to_string(days), name, mode_name(stepping), anchor ? "anchor" : "-"});
+}
+
+// A week of a scenario stepped each way, against the anchor: the medians of `repetitions`.
 void week_against_anchor(const std::string& name, const std::string& scenario, int repetitions) {
-  for (const bool free_steps : {false, true}) {
+  for (const Stepping stepping : {Stepping::kExact, Stepping::kFreeSteps, Stepping::kRuns}) {
     std::vector<double> wall, cpu, ratio;
     std::map<std::string, double> w;
     for (int rep = 0; rep < repetitions; ++rep) {
-      w = run_days(5, name, free_steps, true);
+      w = run_days(5, name, stepping, true);
       wall.push_back(w["wall_s"]);
       cpu.push_back(w["cpu_s"]);
       ratio.push_back(w["wall_s"] / (w["anchor_step_s"] * w["driven_s"] * 60.0));
     }
-    const std::string mode = free_steps ? "free_steps" : "exact";
+    const std::string mode = mode_name(stepping);
+    const char* how = stepping == Stepping::kExact       ? "Box2D stepping every step"
+                      : stepping == Stepping::kFreeSteps ? "free steps, the default"
+                                                         : "runs of up to 6 steps, world.free_run_steps: 6";
     std::printf(
         "%s, five weekdays (%s): %.3f s wall (median of %zu), CPU time %.3f s, %g errands done of %g, %.0f s "
         "driven; bare Box2D %.3f us a step, so %.3f s for the driven steps: ratio %.3f\n",
-        scenario.c_str(), free_steps ? "free steps" : "Box2D stepping every step", median(wall), wall.size(),
-        median(cpu), w["errands_ok"], w["errands"], w["driven_s"], 1e6 * w["anchor_step_s"],
-        w["anchor_step_s"] * w["driven_s"] * 60.0, median(ratio));
+        scenario.c_str(), how, median(wall), wall.size(), median(cpu), w["errands_ok"], w["errands"],
+        w["driven_s"], 1e6 * w["anchor_step_s"], w["anchor_step_s"] * w["driven_s"] * 60.0, median(ratio));
     print_figure(scenario + "_" + mode + "_week_wall_s", median(wall), "s");
     print_figure(scenario + "_" + mode + "_week_cpu_s", median(cpu), "s");
-    const std::string suffix = (free_steps ? "" : "_exact") + std::string(name == "gdc" ? "_gdc_week" : "");
+    const std::string suffix = std::string(stepping == Stepping::kExact       ? "_exact"
+                                           : stepping == Stepping::kFreeSteps ? "_default"
+                                                                              : "") +
+                               (name == "gdc" ? "_gdc_week" : "");
     print_ratio("week_vs_box2d_steps" + suffix, median(ratio));
   }
 }
@@ -203,7 +233,7 @@ int run(bool quick, const std::string& out) {
 
 int main(int argc, char** argv) {
   if (argc == 6 && std::strcmp(argv[1], "--child-run") == 0)
-    return groundhog::bench::child_run(std::atoi(argv[2]), argv[3], std::strcmp(argv[4], "free") == 0,
+    return groundhog::bench::child_run(std::atoi(argv[2]), argv[3], groundhog::bench::stepping_named(argv[4]),
                                        std::strcmp(argv[5], "anchor") == 0);
   bool quick = false;
   std::string out = groundhog::bench::source_file("docs/benchmarks");

@@ -192,6 +192,37 @@ double Navigator::shortest(const Pose2& from, const Pose2& to) {
 void Navigator::physics_step(const sim::DriveCommand& command) {
   last_command_ = command;
   sim_->step(command);
+  after_motion();
+}
+
+void Navigator::physics_run(const sim::DriveCommand& command) {
+  const int steps = longest_run();
+  if (steps < 2) return physics_step(command);
+  last_command_ = command;
+  sim_->run(command, steps);
+  after_motion();
+}
+
+// How many steps a run may take: none of them may reach a tick, the deadline or the goal's tolerance but
+// the last, so that the drive sees each when it comes.
+int Navigator::longest_run() const {
+  const int most = config_.sim.world.free_run_steps;
+  if (most < 2) return 1;
+  const sim::World& world = sim_->world();
+  int steps = most;
+  for (int i = 1; i < steps; ++i) {
+    const double t = world.time_after(i);
+    if (t + 1e-9 >= next_tick_ || t >= deadline_) steps = i;
+  }
+  if (has_path_) {
+    const double reach = steps * world.time_step() * config_.sim.robot.drive.max_speed;
+    constexpr double kBelief = 0.05;  // [m] the most the believed pose may drift from the true one in a run
+    if ((goal_.p_W - sim_->pose().p_W).norm() - config_.follower.goal_tolerance <= reach + kBelief) return 1;
+  }
+  return steps;
+}
+
+void Navigator::after_motion() {
   const Eigen::Vector2d p = sim_->true_pose().p_W;
   today_.distance += (p - last_position_).norm();
   last_position_ = p;
@@ -204,7 +235,7 @@ void Navigator::physics_step(const sim::DriveCommand& command) {
 
 void Navigator::drive_step() {
   const double second = next_tick_;
-  physics_step(has_path_ ? follower_.command(sim_->pose()) : sim::DriveCommand{});
+  physics_run(has_path_ ? follower_.command(sim_->pose()) : sim::DriveCommand{});
   // Plan again after a reflex, when V changed on the path (by more than the hysteresis) or the hour changed;
   // a robot without a path tries again every second.
   const bool reflex_over = sim_->take_reflex_finished();
@@ -220,6 +251,7 @@ void Navigator::drive_step() {
 }
 
 DriveOutcome Navigator::drive_to(const Pose2& goal, double deadline) {
+  deadline_ = deadline;
   plan_to(goal);
   while (true) {
     if (interrupted_) return DriveOutcome::kInterrupted;

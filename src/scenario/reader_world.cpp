@@ -51,6 +51,7 @@ void Reader::read_world(const StrictNode& node, sim::WorldConfig& world) {
                                                {"planner_only", sim::UnknownSpace::kPlannerOnly}});
   }
   flag(node, "skip_free_steps", world.skip_free_steps);
+  whole(node, "free_run_steps", world.free_run_steps);
   if (auto walls = node.optional("walls")) {
     const std::vector<StrictNode> items = walls->items(0, kMaxWalls);
     world.walls.resize(items.size());

@@ -42,7 +42,24 @@ People::People(b2World& world, const WorldConfig& config, const RobotConfig& rob
 void People::place(double t, bool smooth, b2Vec2 robot) {
   std::vector<PersonState>& targets = smooth ? next_ : present_;
   gather(t, targets);
-  place_bodies(targets, smooth, robot);
+  place_bodies(targets, smooth, robot, time_step_);
+}
+
+bool People::run_stays_apart(double t, b2Vec2 robot, double robot_radius, double robot_travel, double apart) {
+  gather(t, next_);
+  // Both in increasing id order: one merge pairs each body with where it will be.
+  auto target = next_.begin();
+  for (const PersonBody& entry : bodies_) {
+    if (entry.body == nullptr) continue;
+    while (target != next_.end() && target->id < entry.id) ++target;
+    const b2Vec2 now = entry.body->GetPosition();
+    // One who is gone at the run's end loses its body at its start, as a step would take it.
+    const Eigen::Vector2d end = target != next_.end() && target->id == entry.id ? target->p_W : from_b2(now);
+    const double travel = (end - from_b2(now)).norm();
+    const double gap = (from_b2(now) - from_b2(robot)).norm() - robot_radius - entry.radius;
+    if (gap <= robot_travel + travel + apart) return false;
+  }
+  return true;
 }
 
 void People::move_bodies(float h) {
@@ -95,7 +112,7 @@ void People::gather(double t, std::vector<PersonState>& out) {
 
 // Both `targets` and bodies_ are in increasing id order (each crowd gives its people so, and the crowd's
 // index is in the top bits), so that one merge finds who stays, who came and who left.
-void People::place_bodies(const std::vector<PersonState>& targets, bool smooth, b2Vec2 robot) {
+void People::place_bodies(const std::vector<PersonState>& targets, bool smooth, b2Vec2 robot, double h) {
   next_bodies_.clear();
   auto old = bodies_.begin();
   for (const PersonState& person : targets) {
@@ -110,16 +127,16 @@ void People::place_bodies(const std::vector<PersonState>& targets, bool smooth, 
       ++old;
     } else {
       // A newcomer starts one step back along its way, so that its first step brings it where it is.
-      entry.position = to_b2(smooth ? Eigen::Vector2d(person.p_W - person.v_W * time_step_) : person.p_W);
+      entry.position = to_b2(smooth ? Eigen::Vector2d(person.p_W - person.v_W * h) : person.p_W);
     }
     if (!smooth) entry.position = to_b2(person.p_W);
     give_or_take_body(entry, robot);
     if (smooth) {
-      const b2Vec2 velocity = to_b2((person.p_W - from_b2(entry.position)) / time_step_);
+      const b2Vec2 velocity = to_b2((person.p_W - from_b2(entry.position)) / h);
       if (entry.body != nullptr) {
         entry.body->SetLinearVelocity(velocity);
       } else {
-        entry.position = kinematic_step(entry.position, velocity, static_cast<float>(time_step_));
+        entry.position = kinematic_step(entry.position, velocity, static_cast<float>(h));
       }
     } else if (entry.body != nullptr) {
       entry.body->SetTransform(entry.position, 0.0f);

@@ -30,6 +30,12 @@ class People {
   // (advance() makes those states the present ones); otherwise all are placed where they are at t. The
   // robot is at `robot` [m].
   void place(double t, bool smooth, b2Vec2 robot);
+  // For a run of h [s] ending at t (World::run_free): where everyone will be then. Whether each person with
+  // a body, going straight there, stays farther than `apart` [m] plus both radii from the robot's centre at
+  // `robot` moving up to `robot_travel` [m]; then place_run() puts them on their way.
+  bool run_stays_apart(double t, b2Vec2 robot, double robot_radius, double robot_travel, double apart);
+  // Gives everyone gathered by run_stays_apart() the velocity that brings them there over h [s].
+  void place_run(b2Vec2 robot, double h) { place_bodies(next_, true, robot, h); }
   // After a step: the states of one step later become the present ones.
   void advance() { std::swap(present_, next_); }
   // After the robot was moved by hand to `robot`: bodies for the people now near it, none for those now far.
@@ -61,7 +67,8 @@ class People {
   };
 
   void gather(double t, std::vector<PersonState>& out);
-  void place_bodies(const std::vector<PersonState>& targets, bool smooth, b2Vec2 robot);
+  // Each step (or run) is h [s] long.
+  void place_bodies(const std::vector<PersonState>& targets, bool smooth, b2Vec2 robot, double h);
   // Inline (people.cpp is its only user): it is asked of everyone present, every step.
   inline void give_or_take_body(PersonBody& entry, b2Vec2 robot);
   void destroy_left();

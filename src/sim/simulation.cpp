@@ -27,12 +27,15 @@ SensorFrame Simulation::sense() const {
   return frame;
 }
 
+// A scan is due at each multiple of 1/rate: the first step at or after it (half a step early counts)
+// takes it. Tying scans to the clock keeps them where they are whether the clock stepped or skipped.
+bool Simulation::scan_due(double t) const {
+  return (t + 0.5 * config_.time_step) * config_.robot.depth.rate >= static_cast<double>(next_scan_);
+}
+
 void Simulation::interpret(SensorFrame& frame) {
-  // A scan is due at each multiple of 1/rate: the first step at or after it (half a step early counts)
-  // takes it. Tying scans to the clock keeps them where they are whether the clock stepped or skipped.
-  const double rate = config_.robot.depth.rate;
-  const double due = (frame.t + 0.5 * config_.time_step) * rate;
-  if (due >= static_cast<double>(next_scan_)) {
+  if (scan_due(frame.t)) {
+    const double due = (frame.t + 0.5 * config_.time_step) * config_.robot.depth.rate;
     const bool mapped = config_.interpreter.ignore_mapped;
     world_.scan_depth(scan_, mapped ? &mapped_ : nullptr);
     frame.depth = &scan_;
@@ -46,6 +49,29 @@ void Simulation::step(const DriveCommand& wanted) {
   const double t = world_.time();
   const DriveCommand command = reflexes_.command(wanted, odometry_.pose(), t, interpreter_.nearest_ahead());
   world_.step(command);
+  after_motion();
+}
+
+int Simulation::run(const DriveCommand& wanted, int max_steps) {
+  int steps = max_steps;
+  for (int i = 1; i < steps; ++i) {
+    if (scan_due(world_.time_after(i))) steps = i;  // the run ends with the scan
+  }
+  if (steps >= 2 && !reflexes_.active()) {
+    // Idle reflexes only slow the robot by the last scan's nearest range: the same command all the run.
+    const DriveCommand command =
+        reflexes_.command(wanted, odometry_.pose(), world_.time(), interpreter_.nearest_ahead());
+    if (const int taken = world_.run_free(command, steps); taken > 0) {
+      after_motion();
+      return taken;
+    }
+  }
+  step(wanted);
+  return 1;
+}
+
+// The odometry, the sensors, their events and the reflexes after the robot moved.
+void Simulation::after_motion() {
   odometry_.update(world_.robot_pose());
   SensorFrame frame = sense();
   events_.clear();

@@ -63,6 +63,19 @@ double distance_to(const b2Fixture& fixture, b2Vec2 p) {
   }
 }
 
+// The distance [m] from p to a simple polygon, 0 inside it.
+double distance_to_polygon(const Eigen::Vector2d& p, const std::vector<Eigen::Vector2d>& polygon) {
+  if (point_in_polygon(p, polygon)) return 0.0;
+  double nearest = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < polygon.size(); ++i) {
+    const Eigen::Vector2d& a = polygon[i];
+    const Eigen::Vector2d ab = polygon[(i + 1) % polygon.size()] - a;
+    const double t = std::clamp((p - a).dot(ab) / std::max(ab.squaredNorm(), 1e-12), 0.0, 1.0);
+    nearest = std::min(nearest, (p - a - t * ab).norm());
+  }
+  return nearest;
+}
+
 }  // namespace
 
 std::optional<Bumper> bumper_for_angle(double angle, const BumperConfig& config) {
@@ -232,6 +245,80 @@ struct World::Impl {
     return true;
   }
 
+  // World::run_free: see there.
+  int run_free(const DriveCommand& wanted, int max_steps) {
+    if (!config.skip_free_steps || pairs_pending) return 0;
+    const double h = time_step;
+    // Whatever has no contact with the robot is at least Box2D's margin from it (its box is fattened by
+    // that much, a static one never moves): the robot may come no nearer than that in a run.
+    const double top_speed = robot_config.drive.max_speed;  // [m/s]
+    const int within_margin = static_cast<int>((b2_aabbExtension - kApartMargin) / (h * top_speed));
+    const int run_steps = std::min(max_steps, within_margin);
+    if (run_steps < 2) return 0;
+    const double travel = run_steps * h * top_speed;  // [m] the most the robot can move in the run
+    const b2Fixture& robot = *robot_body->GetFixtureList();
+    const double radius = robot.GetShape()->m_radius;
+    const b2Vec2 centre = robot_body->GetPosition();
+    ceased.clear();
+    for (b2ContactEdge* edge = robot_body->GetContactList(); edge != nullptr; edge = edge->next) {
+      b2Contact* contact = edge->contact;
+      if (contact->IsTouching()) return 0;
+      const b2Fixture* a = contact->GetFixtureA();
+      const b2Fixture* b = contact->GetFixtureB();
+      if (!b2.GetContactManager().m_broadPhase.TestOverlap(proxy_id(*a, contact->GetChildIndexA()),
+                                                           proxy_id(*b, contact->GetChildIndexB()))) {
+        ceased.push_back(contact);
+        continue;
+      }
+      const b2Fixture& other = *(a == &robot ? b : a);
+      if (other.GetBody()->GetType() != b2_staticBody) continue;  // a person: asked below
+      if (distance_to(other, centre) <= radius + travel + kApartMargin) return 0;
+    }
+    // The wheels stay within half the wheel separation of the centre.
+    const double wheel_reach = 0.5 * robot_config.drive.wheel_separation + travel + kApartMargin;
+    for (const HazardConfig& hazard : config.hazards) {
+      if (distance_to_polygon(from_b2(centre), hazard.polygon) <= wheel_reach) return 0;
+    }
+    const double end = start_time + static_cast<double>(steps + run_steps) * h;
+    if (!people.run_stays_apart(end, centre, radius, travel, kApartMargin)) return 0;
+
+    auto& manager = const_cast<b2ContactManager&>(b2.GetContactManager());
+    for (b2Contact* contact : ceased) manager.Destroy(contact);
+    // The robot as that many free steps move it: the same float operations, without Box2D between them.
+    const auto hf = static_cast<float>(h);
+    b2Vec2 c = robot_body->GetWorldCenter();
+    float angle = robot_body->GetAngle();
+    b2Vec2 v;
+    float omega = 0.0f;
+    for (int i = 0; i < run_steps; ++i) {
+      command = drive.shape(wanted, command, h);
+      v = b2Vec2(static_cast<float>(command.v * std::cos(angle)),
+                 static_cast<float>(command.v * std::sin(angle)));
+      omega = static_cast<float>(command.omega);
+      const b2Vec2 translation = hf * v;
+      if (b2Dot(translation, translation) > b2_maxTranslationSquared)
+        v *= b2_maxTranslation / translation.Length();
+      const float rotation = hf * omega;
+      if (rotation * rotation > b2_maxRotationSquared) omega *= b2_maxRotation / b2Abs(rotation);
+      c += hf * v;
+      angle += hf * omega;
+    }
+    robot_body->SetTransform(c, angle);
+    robot_body->SetLinearVelocity(v);
+    robot_body->SetAngularVelocity(omega);
+    const double run = run_steps * h;
+    people.place_run(c, run);
+    people.move_bodies(static_cast<float>(run));
+    people.advance();
+    if (people.take_box2d_changed()) pairs_pending = true;
+    manager.FindNewContacts();
+    steps += run_steps;
+    free_steps += run_steps;
+    body_moved();
+    sync_boxes();
+    return run_steps;
+  }
+
   // A fixture's proxy in Box2D's broad phase. The fixture keeps it private, but hands out a reference to
   // its first member, the box, and a standard-layout struct shares its address with its first member.
   static int32 proxy_id(const b2Fixture& fixture, int32 child) {
@@ -326,6 +413,13 @@ void World::step(const DriveCommand& wanted) {
   w.body_moved();
   ++w.steps;
   w.people.advance();
+}
+
+int World::run_free(const DriveCommand& wanted, int max_steps) { return impl_->run_free(wanted, max_steps); }
+
+double World::time_after(std::int64_t ahead) const {
+  const Impl& w = *impl_;
+  return w.start_time + static_cast<double>(w.steps + ahead) * w.time_step;
 }
 
 void World::skip_to(double t) {

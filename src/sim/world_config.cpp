@@ -141,6 +141,9 @@ ConfigProblem find_problem(const WorldConfig& w) {
   for (std::size_t i = 0; i < w.crowd_replays.size(); ++i)
     check.part(find_problem(w.crowd_replays[i]), item("crowd_replays", i));
   check.that(w.person_body_margin >= 0.0, &w.person_body_margin, "person_body_margin", "must be >= 0");
+  check.in(w.free_run_steps, "free_run_steps", 1, kMaxFreeRunSteps);
+  check.that(w.free_run_steps == 1 || w.skip_free_steps, &w.free_run_steps, "free_run_steps",
+             "runs of steps need skip_free_steps: true");
   return std::move(check).problem();
 }
 

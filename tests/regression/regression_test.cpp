@@ -409,6 +409,33 @@ TEST(FreeSteps, ShippedWeeksAreThoseOfStepsEveryStep) {
   }
 }
 
+// docs/benchmarks.md: office_week's Monday in runs (world.free_run_steps: 6) does what it does step by step
+// within the margin stated there, on eight seeds: every errand done, the same wheel drops, and as many
+// bumps within a third over the eight days (seed to seed, a Monday's bumps vary more than that either way).
+TEST(FreeRuns, OfficeMondaysAreThoseOfSteps) {
+  const std::string quiet = "--days 1 --set pictures.vmaps=none --set pictures.learning_curve=false ";
+  int bumps_stepped = 0;
+  int bumps_in_runs = 0;
+  int other_distance = 0;
+  for (int seed = 1; seed <= 8; ++seed) {
+    SCOPED_TRACE(seed);
+    const std::string args = quiet + "--seed " + std::to_string(seed);
+    const TwoRuns runs =
+        days_of(run("office_week.yaml", "monday_steps", args),
+                run("office_week.yaml", "monday_runs", args + " --set world.free_run_steps=6"));
+    const Row& stepped = runs.first.at(0);
+    const Row& in_runs = runs.second.at(0);
+    EXPECT_EQ(stepped.at("errands_ok"), stepped.at("errands"));
+    EXPECT_EQ(in_runs.at("errands_ok"), stepped.at("errands_ok"));
+    EXPECT_EQ(in_runs.at("dangers"), stepped.at("dangers"));
+    bumps_stepped += std::stoi(stepped.at("bumps"));
+    bumps_in_runs += std::stoi(in_runs.at("bumps"));
+    other_distance += in_runs.at("distance_m") != stepped.at("distance_m") ? 1 : 0;
+  }
+  EXPECT_NEAR(bumps_in_runs, bumps_stepped, bumps_stepped / 3.0);
+  EXPECT_GT(other_distance, 0) << "runs are not the same motion: the metres driven should differ";
+}
+
 // docs/sensors.md: on the depot's map, with "I approach something" on and no learning, the shelves the map
 // shows raise about 200 approaches a day; looking only at what the map does not explain, a handful.
 TEST(OfficeWeekDepth, IgnoringTheMapLeavesAHandfulOfApproaches) {

@@ -126,6 +126,31 @@ TEST(Simulation, APersonWalkingAtTheRobotApproachesIt) {
   EXPECT_EQ(events[0].type, EventType::kApproached);
 }
 
+// Runs end where a scan falls due: driving in runs, the robot scans at the clock's times as it does step
+// by step, and takes runs of up to the scan period in between.
+TEST(Simulation, RunsScanWhenStepsWould) {
+  SimulationConfig config;
+  config.robot.start = Pose2(0, 0, 0);
+  config.world.free_run_steps = 6;
+  const auto scan_times = [&](bool runs) {
+    Simulation sim(config, 1, WorkCalendar(), kNoon);
+    std::vector<double> times;
+    int longest = 0;
+    while (sim.time() < kNoon + 10.0) {
+      const double before = sim.last_scan().time;
+      longest = std::max(longest, runs ? sim.run({0.3, 0.2}, 60) : (sim.step({0.3, 0.2}), 1));
+      if (sim.last_scan().time != before) times.push_back(sim.last_scan().time);
+    }
+    return std::pair(times, longest);
+  };
+  const auto [stepped, one] = scan_times(false);
+  const auto [run, longest] = scan_times(true);
+  EXPECT_EQ(one, 1);
+  EXPECT_EQ(longest, 6);  // a scan every 6 steps at 10 Hz and 60 Hz
+  ASSERT_EQ(stepped.size(), 100u);
+  EXPECT_EQ(run, stepped);
+}
+
 // Exact odometry by default; seeded noise makes it drift, the same way for the same seed.
 TEST(Simulation, OdometryIsExactUnlessNoisy) {
   SimulationConfig config;

@@ -526,6 +526,81 @@ TEST(World, FreeStepsInTheFurnishedRoomAreBox2DSteps) {
   EXPECT_TRUE(same_bits(drive(false), drive(true)));
 }
 
+// In open space, a run of six steps moves the robot as six free steps with the same command do, bit for bit,
+// and its clock as far.
+TEST(World, RunMovesTheRobotAsItsSteps) {
+  WorldConfig config;
+  World stepped(config, robot_at(Pose2(0, 0, 0.2)), 1, WorkCalendar(), kNoon);
+  World run(config, robot_at(Pose2(0, 0, 0.2)), 1, WorkCalendar(), kNoon);
+  stepped.step({0.3, 0.1});  // both past the first step, which pairs the fixtures made at the start
+  run.step({0.3, 0.1});
+  for (int i = 0; i < 6; ++i) stepped.step({0.5, 0.8});  // the command ramps up within the run
+  ASSERT_EQ(run.run_free({0.5, 0.8}, 6), 6);
+  EXPECT_EQ(run.time(), stepped.time());
+  const Pose2 a = stepped.robot_pose();
+  const Pose2 b = run.robot_pose();
+  EXPECT_TRUE(same_bits({a.x(), a.y(), a.theta}, {b.x(), b.y(), b.theta}));
+  EXPECT_EQ(run.robot_command().v, stepped.robot_command().v);
+}
+
+// Runs are refused where something could touch the robot in them: a wall within its travel, a hazard
+// within the wheels' reach; and they are never longer than Box2D's margin lets the robot drive.
+TEST(World, NoRunWhereSomethingIsWithinReach) {
+  const auto longest_run = [](WorldConfig config) {
+    World world(config, robot_at(Pose2(0, 0, 0)), 1, WorkCalendar(), kNoon);
+    world.step({});
+    return world.run_free({0.7, 0.0}, kMaxFreeRunSteps);
+  };
+  WorldConfig open;
+  EXPECT_EQ(longest_run(open), 8);  // 8 steps at 0.7 m/s come within 0.005 m of the 0.1 m margin
+  WorldConfig wall;
+  wall.walls.push_back({{-1.0, -0.2}, {5.0, -0.2}});  // 2 cm from the robot's side
+  EXPECT_EQ(longest_run(wall), 0);
+  WorldConfig hazard;
+  hazard.hazards.push_back({"hole", {{-1.0, 0.2}, {1.0, 0.2}, {1.0, 1.0}, {-1.0, 1.0}}});  // beside a wheel
+  EXPECT_EQ(longest_run(hazard), 0);
+  WorldConfig config = open;
+  config.skip_free_steps = false;
+  EXPECT_EQ(longest_run(config), 0);
+}
+
+// Driving at random in the furnished room in runs wherever they are allowed, the robot never goes through
+// a wall or into the block, and most of its steps are taken in runs.
+TEST(World, RunsNeverTunnel) {
+  WorldConfig config;
+  const std::vector<Eigen::Vector2d> corners = {{0, 0}, {6, 0}, {6, 4}, {0, 4}};
+  for (int i = 0; i < 4; ++i) config.walls.push_back({corners[i], corners[(i + 1) % 4]});
+  config.obstacles.push_back({{{2.5, 1.5}, {3.5, 1.5}, {3.5, 2.5}, {2.5, 2.5}}});
+  World world(config, robot_at(Pose2(1, 1, 0)), 7, WorkCalendar(), kNoon);
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> v(-0.7, 0.7), w(-3.1, 3.1);
+  DriveCommand command;
+  std::int64_t steps = 0;
+  std::int64_t in_runs = 0;
+  int pressed = 0;
+  for (std::int64_t next_command = 0; steps < kRoomDriveSteps;) {
+    if (steps >= next_command) {
+      command = {v(rng), w(rng)};
+      next_command += 90;
+    }
+    const int run = world.run_free(command, 6);
+    if (run == 0) world.step(command);
+    steps += std::max(run, 1);
+    in_runs += run;
+    const Pose2 p = world.robot_pose();
+    const double to_wall = std::min({p.x(), 6 - p.x(), p.y(), 4 - p.y()});
+    const bool in_block = p.x() > 2.5 && p.x() < 3.5 && p.y() > 1.5 && p.y() < 2.5;
+    EXPECT_GT(to_wall, 0.18 - 0.02) << "through a wall at step " << steps;
+    EXPECT_FALSE(in_block) << "inside the obstacle at step " << steps;
+    const auto bumpers = world.bumpers();
+    pressed += bumpers[0] || bumpers[1] || bumpers[2] ? 1 : 0;
+    if (::testing::Test::HasFailure()) break;
+  }
+  EXPECT_GT(pressed, 0) << "the drive should hit the walls";
+  EXPECT_GT(in_runs, steps / 2);
+  EXPECT_LT(in_runs, steps);
+}
+
 // People are bodies: one walking into the standing robot pushes it and presses a bumper.
 TEST(World, PeopleBumpIntoTheRobot) {
   WorldConfig config;

@@ -103,6 +103,10 @@ class Navigator : conditioning::UpdateListener {
   void on_update(const conditioning::Update& update) override;
   // One physics step with the events and ticks it brings, no planning.
   void physics_step(const sim::DriveCommand& command);
+  // One step, or a run of them (WorldConfig::free_run_steps) where nothing it must see can happen in it.
+  void physics_run(const sim::DriveCommand& command);
+  int longest_run() const;
+  void after_motion();
   void record_events();
   void mark_temporary_obstacle(const conditioning::Event& event);
   void tick_due();
@@ -131,6 +135,7 @@ class Navigator : conditioning::UpdateListener {
   double next_tick_;  // [s] the next whole second at which the conditioning unit ticks
   std::vector<conditioning::Event> second_events_;
   Pose2 goal_;
+  double deadline_ = 0.0;  // [s] the drive's; a run ends before it
   bool has_path_ = false;
   int planned_layer_ = -1;
   bool learned_dirty_ = true;

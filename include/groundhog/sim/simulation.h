@@ -30,6 +30,10 @@ class Simulation {
 
   /// One physics step towards the wanted command (the path follower's); reflexes may override it.
   void step(const DriveCommand& wanted);
+  /// Up to `max_steps` steps towards the wanted command, held through them, taken at once where nothing can
+  /// touch the robot in them (World::run_free) and no scan falls due before the last; one step() where
+  /// that is not so, or while a reflex drives. Returns the steps taken.
+  int run(const DriveCommand& wanted, int max_steps);
   /// Moves the clock ahead without physics (the robot waits).
   void skip_to(double t);
   /// Carries the robot to a pose (a stuck robot brought back to its dock); its odometry is reset there.
@@ -53,6 +57,8 @@ class Simulation {
 
  private:
   bool left_is_freer() const;
+  bool scan_due(double t) const;
+  void after_motion();
   void interpret(SensorFrame& frame);
   SensorFrame sense() const;
 

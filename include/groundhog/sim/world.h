@@ -39,6 +39,16 @@ class World {
 
   /// One fixed time step with the wanted command, shaped by the drive's limits.
   void step(const DriveCommand& wanted);
+  /// Up to `max_steps` steps at once, the wanted command held through them (each step shaped by the
+  /// drive's limits as step() shapes it), where nothing can touch the robot or come under a wheel in them:
+  /// none of its contacts touching or within reach of its travel, no other fixture nearer than Box2D's
+  /// margin allows, every person with a body farther than both can walk, every hazard beyond the wheels'
+  /// reach. The robot moves as that many free steps would move it; the people go straight to where their
+  /// crowds put them at the end, and boxes change at the end. Returns the steps taken, or 0 when such a run
+  /// is not possible now (take step()). WorldConfig::free_run_steps says when a run may be taken.
+  int run_free(const DriveCommand& wanted, int max_steps);
+  /// The clock after `ahead` more steps [s], as time() will give it then.
+  double time_after(std::int64_t ahead) const;
   /// Moves the clock to t >= time() without stepping physics: the robot stands still, the calendar's
   /// objects are placed where they are at t.
   void skip_to(double t);

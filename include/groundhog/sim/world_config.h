@@ -92,7 +92,17 @@ struct WorldConfig {
   /// step), and so the order in which later contacts are solved; on the shipped scenarios the outputs are
   /// the same to the byte.
   bool skip_free_steps = true;
+  /// At most this many steps taken at once where nothing can touch the robot in them (World::run_free),
+  /// its command held through them: the path follower and the sensors are then asked once a run, not once
+  /// a step, and the people walk straight to where their crowds put them at its end. 1 (the default) takes
+  /// every step by itself, as the thesis's robot runs; more is faster and not the same motion (its command
+  /// lags by up to a run), documented in docs/benchmarks.md. Runs need skip_free_steps.
+  int free_run_steps = 1;
 };
+
+/// The longest run WorldConfig::free_run_steps may ask for: runs end before anything could touch the robot,
+/// and at 60 Hz and top speed no run is longer than Box2D's 0.1 m margin lets it be in any case.
+inline constexpr int kMaxFreeRunSteps = 60;
 
 /// The first thing wrong with a world: shapes Box2D cannot take, anything beyond kMaxCoordinate, boxes,
 /// hazards, crowds.
