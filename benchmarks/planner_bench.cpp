@@ -8,6 +8,8 @@
 //   ratio replan_vs_fresh X   the median over the grids of replan time / fresh plan time after a new V cell
 //                             appeared beside the path
 // Times are the median of the repetitions (5 unless --benchmark_repetitions says otherwise), wall clock.
+// astar_vs_boost_cpu_<grid> and astar_vs_boost_cpu are the same ratios of CPU times: on a loaded machine
+// wall clock times grow with the other programs' share of the cores, CPU times far less.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -424,6 +426,7 @@ int run(int argc, char** argv) {
   MedianReporter reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
   std::vector<double> astar;
+  std::vector<double> astar_cpu;
   std::vector<double> replan;
   std::vector<double> replan_on_path;
   for (const Case& c : cases()) {
@@ -439,11 +442,16 @@ int run(int argc, char** argv) {
         c.name.c_str(), ours, theirs, theirs / ours, fresh, update, update / fresh, fresh_on_path,
         update_on_path, update_on_path / fresh_on_path);
     astar.push_back(theirs / ours);
+    astar_cpu.push_back(reporter.cpu_time("astar/boost/" + c.name) /
+                        reporter.cpu_time("astar/groundhog/" + c.name));
     replan.push_back(update / fresh);
     replan_on_path.push_back(update_on_path / fresh_on_path);
   }
   for (std::size_t k = 0; k < cases().size(); ++k)
     std::printf("ratio astar_vs_boost_%s %.3f\n", cases()[k].name.c_str(), astar[k]);
+  for (std::size_t k = 0; k < cases().size(); ++k)
+    std::printf("ratio astar_vs_boost_cpu_%s %.3f\n", cases()[k].name.c_str(), astar_cpu[k]);
+  std::printf("ratio astar_vs_boost_cpu %.3f\n", median(astar_cpu));
   std::printf("ratio replan_on_path_vs_fresh %.3f\n", median(replan_on_path));
   std::printf("ratio astar_vs_boost %.3f\n", median(astar));
   std::printf("ratio replan_vs_fresh %.3f\n", median(replan));
