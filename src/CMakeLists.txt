@@ -5,8 +5,9 @@ groundhog_module(core
   DEPS Eigen3::Eigen)
 
 groundhog_module(conditioning
-  SOURCES conditioning/conditioning_config.cpp conditioning/conditioning_unit.cpp conditioning/event.cpp
-          conditioning/grid.cpp conditioning/memory.cpp conditioning/rescorla_wagner.cpp conditioning/update.cpp
+  SOURCES conditioning/cell_table.cpp conditioning/conditioning_config.cpp conditioning/conditioning_unit.cpp
+          conditioning/event.cpp conditioning/grid.cpp conditioning/memory.cpp conditioning/rescorla_wagner.cpp
+          conditioning/update.cpp
   DEPS groundhog::core)
 
 # The world's plain data, apart from the engine: configs, the states a front end reads, drive commands. Its

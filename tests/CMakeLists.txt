@@ -25,6 +25,7 @@ groundhog_test(core_test
 
 groundhog_test(conditioning_test
   SOURCES conditioning/rescorla_wagner_test.cpp conditioning/grid_test.cpp conditioning/memory_test.cpp
+          conditioning/cell_table_test.cpp
           conditioning/conditioning_unit_test.cpp conditioning/conditioning_config_test.cpp
   DEPS groundhog::conditioning)
 

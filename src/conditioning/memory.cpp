@@ -1,7 +1,6 @@
 #include <algorithm>
 #include <cassert>
 #include <charconv>
-#include <numeric>
 #include <string>
 #include <vector>
 
@@ -9,19 +8,10 @@
 
 namespace groundhog::conditioning {
 
-int CellState::count_of(EventType type) const {
-  return static_cast<int>(std::count(entries().begin(), entries().end(), type));
-}
-
-void CellState::add_entry(EventType type) {
-  assert(count_ < kCapacity);
-  entries_[count_++] = type;
-}
-
 Memory::Memory(Grid grid, LayerKeying keying)
     : grid_(std::move(grid)),
       keying_(keying),
-      layers_(keying == LayerKeying::kHourOfDay ? kHoursPerDay : kHoursPerDay * kWeekdayCount) {}
+      tables_(keying == LayerKeying::kHourOfDay ? kHoursPerDay : kHoursPerDay * kWeekdayCount) {}
 
 int Memory::layer_of(Weekday weekday, int hour) const {
   assert(hour >= 0 && hour < kHoursPerDay);
@@ -36,34 +26,76 @@ double Memory::v(int layer, CellIndex cell) const {
   return state ? state->v : 0.0;
 }
 
-const CellState* Memory::find(int layer, CellIndex cell) const {
-  if (!grid_.contains(cell)) return nullptr;
-  const auto& cells = layers_[layer];
-  const auto it = cells.find(grid_.linear(cell));
-  return it == cells.end() ? nullptr : &it->second;
+namespace {
+
+std::int64_t page_of(std::int64_t linear) { return linear >> CellTable::kKeyBits; }
+CellTable::Key key_of(std::int64_t linear) {
+  return static_cast<CellTable::Key>(linear & ((std::int64_t{1} << CellTable::kKeyBits) - 1));
 }
 
-CellState& Memory::touch(int layer, CellIndex cell) {
-  assert(grid_.contains(cell));
-  return layers_[layer][grid_.linear(cell)];
+}  // namespace
+
+const CellState* Memory::find_far(int layer, std::int64_t linear) const {
+  const auto it = far_.find({layer, page_of(linear)});
+  return it == far_.end() ? nullptr : it->second.find(key_of(linear));
 }
 
-void Memory::erase(int layer, CellIndex cell) { layers_[layer].erase(grid_.linear(cell)); }
+CellState& Memory::touch_far(int layer, std::int64_t linear) {
+  return far_[{layer, page_of(linear)}].touch(key_of(linear));
+}
+
+void Memory::erase(int layer, CellIndex cell) {
+  const std::int64_t linear = grid_.linear(cell);
+  const std::int64_t page = page_of(linear);
+  if (page == 0) {
+    tables_[static_cast<std::size_t>(layer)].erase(key_of(linear));
+    return;
+  }
+  const auto it = far_.find({layer, page});
+  if (it == far_.end()) return;
+  it->second.erase(key_of(linear));
+  if (it->second.size() == 0) far_.erase(it);
+}
+
+std::size_t Memory::cell_count(int layer) const {
+  std::size_t count = tables_[static_cast<std::size_t>(layer)].size();
+  for (auto it = far_.lower_bound({layer, 1}); it != far_.end() && it->first.first == layer; ++it)
+    count += it->second.size();
+  return count;
+}
 
 std::size_t Memory::cell_count() const {
-  return std::accumulate(layers_.begin(), layers_.end(), std::size_t{0},
-                         [](std::size_t sum, const auto& cells) { return sum + cells.size(); });
+  std::size_t count = 0;
+  for (const CellTable& cells : tables_) count += cells.size();
+  for (const auto& [where, cells] : far_) count += cells.size();
+  return count;
+}
+
+std::size_t Memory::allocated_bytes() const {
+  std::size_t bytes = tables_.capacity() * sizeof(CellTable);
+  for (const CellTable& cells : tables_) bytes += cells.allocated_bytes();
+  // A map node: the key and table, and about four pointers' worth of tree links and allocation.
+  for (const auto& [where, cells] : far_)
+    bytes += sizeof(where) + sizeof(cells) + 32 + cells.allocated_bytes();
+  return bytes;
 }
 
 std::vector<std::pair<CellIndex, const CellState*>> Memory::sorted_cells(int layer) const {
   std::vector<std::pair<std::int64_t, const CellState*>> by_index;
-  by_index.reserve(layers_[layer].size());
-  for (const auto& [index, state] : layers_[layer]) by_index.emplace_back(index, &state);
+  by_index.reserve(cell_count(layer));
+  for_each_cell(layer, [&](CellIndex cell, const CellState& state) {
+    by_index.emplace_back(grid_.linear(cell), &state);
+  });
   std::sort(by_index.begin(), by_index.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
   std::vector<std::pair<CellIndex, const CellState*>> out;
   out.reserve(by_index.size());
   for (const auto& [index, state] : by_index) out.emplace_back(grid_.from_linear(index), state);
   return out;
+}
+
+bool operator==(const Memory& a, const Memory& b) {
+  // far_ holds no empty table (erase drops it), so that equal memories have the same pages.
+  return a.grid_ == b.grid_ && a.keying_ == b.keying_ && a.tables_ == b.tables_ && a.far_ == b.far_;
 }
 
 namespace {

@@ -1,0 +1,158 @@
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include <groundhog/conditioning/event.h>
+
+namespace groundhog::conditioning {
+
+/// Entries a cell holds at most: every type twice.
+inline constexpr int kCellEntryCapacity = 2 * kEventTypeCount;
+
+/// A cell's entries in the order they were stored.
+class EntryList {
+ public:
+  const EventType* begin() const { return items_.data(); }
+  const EventType* end() const { return items_.data() + size_; }
+  std::size_t size() const { return size_; }
+  bool empty() const { return size_ == 0; }
+  EventType operator[](std::size_t i) const { return items_[i]; }
+
+ private:
+  friend class CellState;
+  std::array<EventType, kCellEntryCapacity> items_{};
+  std::uint8_t size_ = 0;
+};
+
+/// What one cell remembers at one hour: its associative strength and the event types met there (4.2).
+class CellState {
+ public:
+  /// Room for every type at most twice; a config may allow fewer, never more (find_problem checks).
+  static constexpr int kCapacity = kCellEntryCapacity;
+
+  double v = 0.0;  ///< associative strength, lambda_absent..lambda_present
+
+  EntryList entries() const;
+  int count_of(EventType type) const;
+  /// Stores the type; the caller keeps the per-type limit.
+  void add_entry(EventType type);
+  void clear_entries() {
+    low_ = 0;
+    high_ = 0;
+  }
+
+  friend bool operator==(const CellState& a, const CellState& b) {
+    return a.v == b.v && a.low_ == b.low_ && a.high_ == b.high_;
+  }
+
+ private:
+  friend class CellTable;
+
+  // The entries in 3-bit fields from the lowest, type + 1 each and 0 past the last: 36 bits, so that a state
+  // is 13 B and the 3 B its alignment leaves hold the table's key.
+  std::uint64_t fields() const { return low_ | std::uint64_t{high_} << 32; }
+  void set_fields(std::uint64_t fields) {
+    low_ = static_cast<std::uint32_t>(fields);
+    high_ = static_cast<std::uint8_t>(fields >> 32);
+  }
+
+  std::uint32_t low_ = 0;  // the fields' low 32 bits
+  std::uint8_t high_ = 0;  // and their high 4
+};
+
+/// The cells of one layer by a 24-bit key: an open-addressing hash table (Robin Hood, linear probing) of
+/// 16 B slots kept between 70 % and 80 % full, so that a stored cell costs 20 to 23 B. Adding or erasing a
+/// cell moves others: a pointer into the table holds until the next touch of a new key or erase.
+class CellTable {
+ public:
+  using Key = std::uint32_t;
+  static constexpr int kKeyBits = 24;
+
+  std::size_t size() const { return size_; }
+  /// Slots allocated, used or not.
+  std::size_t capacity() const { return slots_.size(); }
+  /// Heap the slots take [B].
+  std::size_t allocated_bytes() const { return slots_.capacity() * sizeof(Slot); }
+
+  const CellState* find(Key key) const {
+    const std::size_t i = index_of(key);
+    return i == slots_.size() ? nullptr : &slots_[i];
+  }
+  CellState* find(Key key) { return const_cast<CellState*>(static_cast<const CellTable&>(*this).find(key)); }
+  /// The key's state, added empty if it was not there.
+  CellState& touch(Key key) {
+    const std::size_t i = index_of(key);
+    return i == slots_.size() ? add(key) : slots_[i];
+  }
+  /// Forgets the key; false if it was not there.
+  bool erase(Key key);
+
+  /// f(Key, const CellState&) for every cell, in slot order (which depends on the keys and their history).
+  template <typename F>
+  void for_each(F&& f) const {
+    for (const Slot& slot : slots_) {
+      if (!vacant(slot)) f(key_of(slot), static_cast<const CellState&>(slot));
+    }
+  }
+
+  /// The same keys with the same states, in whatever slots.
+  friend bool operator==(const CellTable& a, const CellTable& b) { return a.size_ == b.size_ && a.within(b); }
+
+ private:
+  // A state with its key in the state's tail padding (a non-POD base's padding may hold a derived class's
+  // members), so that assigning a CellState through touch() leaves the key alone.
+  struct Slot : CellState {
+    std::array<std::uint8_t, 3> key{};  // little end first
+  };
+  static_assert(sizeof(Slot) == 16, "a slot is a state and its key in 16 B");
+
+  // high_ of a slot that holds no cell: a state's is below 16.
+  static constexpr std::uint8_t kVacant = 0xFF;
+  static bool vacant(const Slot& slot) { return slot.high_ == kVacant; }
+  static Key key_of(const Slot& slot) {
+    return Key{slot.key[0]} | Key{slot.key[1]} << 8 | Key{slot.key[2]} << 16;
+  }
+  static void set_key(Slot& slot, Key key) {
+    slot.key = {static_cast<std::uint8_t>(key), static_cast<std::uint8_t>(key >> 8),
+                static_cast<std::uint8_t>(key >> 16)};
+  }
+
+  // The slot a key hashes to: Fibonacci hashing, its high bits scaled to the capacity.
+  std::size_t home(Key key) const {
+    return static_cast<std::size_t>((std::uint64_t{key * 0x9E37'79B1u} * slots_.size()) >> 32);
+  }
+  // How far slot i is from the home of the key it holds.
+  std::size_t distance(std::size_t i, Key key) const {
+    const std::size_t h = home(key);
+    return i >= h ? i - h : i + slots_.size() - h;
+  }
+  std::size_t next(std::size_t i) const { return i + 1 == slots_.size() ? 0 : i + 1; }
+  // Index of the key's slot, or capacity() when it is not there: it is within reach of its home, before the
+  // first vacant slot.
+  std::size_t index_of(Key key) const {
+    if (size_ == 0) return slots_.size();
+    std::size_t i = home(key);
+    for (std::size_t d = 0; d <= reach_; ++d, i = next(i)) {
+      const Slot& slot = slots_[i];
+      if (vacant(slot)) break;
+      if (key_of(slot) == key) return i;
+    }
+    return slots_.size();
+  }
+  // Adds a key that is not there, growing the table first if it is full.
+  CellState& add(Key key);
+  // Puts a new key in; it must not be there and there must be a vacant slot.
+  CellState& insert(Key key, const CellState& state);
+  void rehash(std::size_t capacity);
+  // Whether every cell here is in `other` with the same state.
+  bool within(const CellTable& other) const;
+
+  std::vector<Slot> slots_;  // sized exactly: never pushed to, so its capacity is its size
+  std::size_t size_ = 0;
+  std::size_t reach_ = 0;  // no cell is further than this from its home (slots); Robin Hood keeps it small
+};
+
+}  // namespace groundhog::conditioning
