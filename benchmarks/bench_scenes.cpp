@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <memory>
 
+#include <groundhog/conditioning/rescorla_wagner.h>
 #include <groundhog/core/random.h>
 
 #include "bench_util.h"
@@ -204,6 +205,47 @@ conditioning::Memory filled_memory(const conditioning::Grid& grid, conditioning:
       if (state.entries().empty()) {
         state.v = draw.uniform(1.0, 100.0);
         state.add_entry(conditioning::EventType::kHitFront);
+      }
+    }
+  }
+  return memory;
+}
+
+std::vector<std::vector<MonthVisit>> month_visits(const conditioning::Grid& grid, std::int64_t cells_per_hour,
+                                                  std::uint64_t seed) {
+  Random draw(mix_seed(seed));
+  const std::int64_t wanted = std::min(cells_per_hour, grid.cell_count());
+  std::vector<std::vector<MonthVisit>> hours(kHoursPerDay);
+  for (std::vector<MonthVisit>& visits : hours) {
+    // The cells drawn so far, in one block that goes back to the system when freed (glibc maps blocks this
+    // large apart), so that the memory filled next does not reuse it.
+    std::vector<bool> drawn(static_cast<std::size_t>(grid.cell_count()));
+    while (static_cast<std::int64_t>(visits.size()) < wanted) {
+      const auto index = static_cast<std::int64_t>(draw.uniform() * static_cast<double>(grid.cell_count()));
+      if (drawn[static_cast<std::size_t>(index)]) continue;
+      drawn[static_cast<std::size_t>(index)] = true;
+      visits.push_back({grid.from_linear(index),
+                        conditioning::kAllEventTypes[draw.next() % conditioning::kEventTypeCount]});
+    }
+  }
+  return hours;
+}
+
+conditioning::Memory month_memory(const std::vector<std::vector<MonthVisit>>& visits,
+                                  const conditioning::Grid& grid,
+                                  const conditioning::ConditioningConfig& config) {
+  constexpr int kWeeks = 4;
+  conditioning::Memory memory(grid, config.keying);
+  for (int week = 0; week < kWeeks; ++week) {
+    for (int day = 0; day < kWeekdayCount; ++day) {
+      for (int hour = 0; hour < kHoursPerDay; ++hour) {
+        const int layer = memory.layer_of(static_cast<Weekday>(day), hour);
+        for (const MonthVisit& visit : visits[static_cast<std::size_t>(hour)]) {
+          conditioning::CellState& state = memory.touch(layer, visit.cell);
+          state.v = conditioning::rescorla_wagner(state.v, config.alpha, config.beta_of(visit.type),
+                                                  config.lambda_present);
+          if (state.count_of(visit.type) < config.max_entries_per_type) state.add_entry(visit.type);
+        }
       }
     }
   }

@@ -57,4 +57,22 @@ DriveTask generated_building(double side, std::uint64_t seed);
 conditioning::Memory filled_memory(const conditioning::Grid& grid, conditioning::LayerKeying keying,
                                    std::int64_t cells_per_layer, std::uint64_t seed);
 
+/// One event the robot meets in month_memory: where, and which.
+struct MonthVisit {
+  conditioning::CellIndex cell;
+  conditioning::EventType type;
+};
+/// The cells month_memory's robot meets an event at in each hour of the day, the same every day:
+/// `cells_per_hour` of them (or every cell of the grid, if fewer) drawn at random for each hour, each cell
+/// with its own event type.
+std::vector<std::vector<MonthVisit>> month_visits(const conditioning::Grid& grid, std::int64_t cells_per_hour,
+                                                  std::uint64_t seed);
+/// A memory after a month of four weeks of five weekdays in which, in every hour of every day, the robot met
+/// the hour's `visits`: every visit is one trial of Algorithm 1 at that cell in the hour's layer. With hour
+/// keying each layer ends with its hour's cells; with weekday keying each weekday's layer of that hour holds
+/// its own copy of them.
+conditioning::Memory month_memory(const std::vector<std::vector<MonthVisit>>& visits,
+                                  const conditioning::Grid& grid,
+                                  const conditioning::ConditioningConfig& config);
+
 }  // namespace groundhog::bench

@@ -2,14 +2,17 @@
 // people on an open floor) and against the size of the map (generated buildings up to 1 km x 1 km), with
 // bare Box2D with a body for every person alongside, and peak memory against the size of the map with every
 // hour layer of the memory in use. Each map size runs in fresh processes, so that each peak is its own.
+// Last, a month of memory on the 1 km building keyed by weekday and hour against keyed by hour.
 //
-// Usage: scaling_bench [--quick] [--out DIR] [--only crowd|maps]
+// Usage: scaling_bench [--quick] [--out DIR] [--only crowd|maps|month]
 // Writes DIR/crowd_scaling.csv, DIR/map_scaling.csv and DIR/map_memory.csv (DIR defaults to
 // docs/benchmarks).
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -78,6 +81,7 @@ int child_map_memory(double side) {
   conditioning::Memory memory =
       filled_memory(task.config.grid, task.config.conditioning.keying, kCellsPerLayer, kMapSeed);
   report("memory_cells", static_cast<double>(memory.cell_count()));
+  report("memory_bytes", static_cast<double>(memory.allocated_bytes()));
   report("memory_kib", kib_now());
   // One errand near the end of the first day: drive to the next room and back, then the skip to midnight.
   mission::RunConfig& config = task.config;
@@ -93,6 +97,37 @@ int child_map_memory(double side) {
   report("errands_ok", runner.totals().errands_ok);
   report("anon_kib", status_kib("RssAnon"));
   report("file_kib", status_kib("RssFile"));
+  report("peak_kib", static_cast<double>(peak_resident_kib()));
+  return 0;
+}
+
+// A month of memory on the 1 km building with the given keying (month_memory: every hour the same
+// kCellsPerLayer cells, every weekday), then the peak of a WeekdayRunner given it, as child_map_memory runs.
+// plan_kib is taken once the visits are drawn, so that memory_kib - plan_kib is the memory's own.
+int child_month_memory(const std::string& keying) {
+  report("start_kib", kib_now());
+  DriveTask task = generated_building(1000.0, kMapSeed);
+  mission::RunConfig& config = task.config;
+  config.conditioning.keying = keying == "weekday_hour" ? conditioning::LayerKeying::kWeekdayHour
+                                                        : conditioning::LayerKeying::kHourOfDay;
+  report("map_kib", kib_now());
+  std::optional<conditioning::Memory> memory;
+  {
+    const std::vector<std::vector<MonthVisit>> visits = month_visits(config.grid, kCellsPerLayer, kMapSeed);
+    report("plan_kib", kib_now());
+    memory.emplace(month_memory(visits, config.grid, config.conditioning));
+    report("memory_kib", kib_now());
+  }
+  report("memory_cells", static_cast<double>(memory->cell_count()));
+  report("memory_bytes", static_cast<double>(memory->allocated_bytes()));
+  const double start = 23.0 * kSecondsPerHour;
+  config.start_at(start);
+  config.missions.errands = {
+      {"next room", Pose2(task.goals.front().x(), task.goals.front().y(), 0.0), start + 1.0}};
+  config.days = 1;
+  mission::WeekdayRunner runner(config, std::move(memory));
+  runner.run();
+  report("errands_ok", runner.totals().errands_ok);
   report("peak_kib", static_cast<double>(peak_resident_kib()));
   return 0;
 }
@@ -262,9 +297,44 @@ void map_scaling(bool quick, const std::string& out) {
       print_figure("map_1km_memory_mib", (m["memory_kib"] - m["map_kib"]) / kKiB, "MiB");
       print_figure("map_1km_memory_bytes_per_cell",
                    (m["memory_kib"] - m["map_kib"]) * kKiB / m["memory_cells"], "B");
+      print_figure("map_1km_memory_allocated_bytes_per_cell", m["memory_bytes"] / m["memory_cells"], "B");
       print_figure("map_1km_libraries_mib", m["start_kib"] / kKiB, "MiB");
     }
   }
+}
+
+// A month of memory on the 1 km building, keyed by weekday and hour against keyed by hour: the heap its
+// tables take (exact), the growth of resident memory while it was filled, and the peak of a run given it.
+void month_memory_scaling() {
+  std::printf(
+      "\nA month (4 weeks of 5 weekdays) on the 1 km building, the same %lld cells met every hour of every "
+      "day:\n",
+      static_cast<long long>(kCellsPerLayer));
+  std::printf("%-13s %7s %10s %9s %10s %9s %10s %9s\n", "keying", "layers", "cells", "heap MiB",
+              "heap B/cell", "RSS MiB", "RSS B/cell", "peak MiB");
+  std::map<std::string, std::map<std::string, double>> by_keying;
+  for (const std::string keying : {"hour_of_day", "weekday_hour"}) {
+    std::map<std::string, double> m = run_child({"--child-month-memory", keying});
+    const double rss_mib = (m["memory_kib"] - m["plan_kib"]) / kKiB;
+    std::printf("%-13s %7d %10.0f %9.1f %10.1f %9.1f %10.1f %9.1f\n", keying.c_str(),
+                keying == "hour_of_day" ? kHoursPerDay : kHoursPerDay * kWeekdayCount, m["memory_cells"],
+                m["memory_bytes"] / (kKiB * kKiB), m["memory_bytes"] / m["memory_cells"], rss_mib,
+                rss_mib * kKiB * kKiB / m["memory_cells"], m["peak_kib"] / kKiB);
+    by_keying[keying] = m;
+  }
+  std::map<std::string, double>& hour = by_keying["hour_of_day"];
+  std::map<std::string, double>& weekday = by_keying["weekday_hour"];
+  print_figure("month_1km_hour_memory_mib", hour["memory_bytes"] / (kKiB * kKiB), "MiB");
+  print_figure("month_1km_weekday_memory_mib", weekday["memory_bytes"] / (kKiB * kKiB), "MiB");
+  print_figure("month_1km_hour_memory_rss_mib", (hour["memory_kib"] - hour["plan_kib"]) / kKiB, "MiB");
+  print_figure("month_1km_weekday_memory_rss_mib", (weekday["memory_kib"] - weekday["plan_kib"]) / kKiB,
+               "MiB");
+  print_figure("month_1km_hour_cells", hour["memory_cells"], "cells");
+  print_figure("month_1km_weekday_cells", weekday["memory_cells"], "cells");
+  print_figure("month_1km_hour_runner_peak_mib", hour["peak_kib"] / kKiB, "MiB");
+  print_figure("month_1km_weekday_runner_peak_mib", weekday["peak_kib"] / kKiB, "MiB");
+  print_ratio("memory_weekday_vs_hour", weekday["memory_bytes"] / hour["memory_bytes"]);
+  print_ratio("peak_weekday_vs_hour", weekday["peak_kib"] / hour["peak_kib"]);
 }
 
 int run(int argc, char** argv) {
@@ -279,12 +349,13 @@ int run(int argc, char** argv) {
     } else if (std::strcmp(argv[i], "--only") == 0 && i + 1 < argc) {
       only = argv[++i];
     } else {
-      std::fprintf(stderr, "usage: scaling_bench [--quick] [--out DIR] [--only crowd|maps]\n");
+      std::fprintf(stderr, "usage: scaling_bench [--quick] [--out DIR] [--only crowd|maps|month]\n");
       return 2;
     }
   }
   if (only.empty() || only == "crowd") crowd_scaling(quick, out);
   if (only.empty() || only == "maps") map_scaling(quick, out);
+  if (only.empty() || only == "month") month_memory_scaling();
   return 0;
 }
 
@@ -298,6 +369,7 @@ int main(int argc, char** argv) {
   if (argc == 3 && std::strcmp(argv[1], "--child-map-memory") == 0)
     return child_map_memory(std::atof(argv[2]));
   if (argc == 3 && std::strcmp(argv[1], "--child-map-parts") == 0) return child_map_parts(std::atof(argv[2]));
+  if (argc == 3 && std::strcmp(argv[1], "--child-month-memory") == 0) return child_month_memory(argv[2]);
   if (argc == 5 && std::strcmp(argv[1], "--profile-map") == 0)
     return profile_map(std::atof(argv[2]), std::atof(argv[3]), std::atoi(argv[4]));
   return run(argc, argv);
