@@ -6,7 +6,7 @@
 
 #include <box2d/box2d.h>
 
-#include <groundhog/sim/static_geometry.h>
+#include <groundhog/sim/map_fixtures.h>
 
 namespace groundhog::bench {
 namespace {
@@ -161,15 +161,8 @@ BareBox2D::BareBox2D(const DriveTask& task, const Recording& recording, PersonBo
     add_fixture(ground, edge);
     ++static_fixtures_;
   };
+  map_ = std::make_unique<sim::MapFixtures>(w, ground, robot.start.p_W);
   if (w.map) {
-    for (const sim::Rect& rect : sim::merge_blocked_cells(*w.map)) {
-      b2PolygonShape shape;
-      const Eigen::Vector2d half = 0.5 * (rect.max - rect.min);
-      shape.SetAsBox(static_cast<float>(half.x()), static_cast<float>(half.y()),
-                     to_b2(0.5 * (rect.min + rect.max)), 0.0f);
-      add_fixture(ground, shape);
-      ++static_fixtures_;
-    }
     const Eigen::Vector2d lo = w.map->origin();
     const Eigen::Vector2d hi = lo + w.map->size();
     const Eigen::Vector2d corners[4] = {lo, {hi.x(), lo.y()}, hi, {lo.x(), hi.y()}};
@@ -219,6 +212,8 @@ BareBox2D::BareBox2D(const DriveTask& task, const Recording& recording, PersonBo
 
 BareBox2D::~BareBox2D() = default;
 
+int BareBox2D::static_fixtures() const { return static_fixtures_ + map_->fixture_count(); }
+
 void BareBox2D::create_person(const Recording::Person& person, const Eigen::Vector2d& at) {
   b2BodyDef def;
   def.type = b2_kinematicBody;
@@ -232,6 +227,7 @@ void BareBox2D::create_person(const Recording::Person& person, const Eigen::Vect
 
 void BareBox2D::step(std::size_t k) {
   const Recording& r = recording_;
+  map_->follow(from_b2(robot_->GetPosition()));  // as World::step begins
   for (std::uint32_t i = r.people_begin[k]; i < r.people_begin[k + 1]; ++i) {
     const Recording::Person& person = r.people[i];
     b2Body*& body = people_[person.slot];

@@ -12,6 +12,7 @@
 #include <Eigen/Core>
 
 #include <groundhog/mission/navigator.h>
+#include <groundhog/sim/map_fixtures.h>
 #include <groundhog/sim/simulation.h>
 
 #include "bench_scenes.h"
@@ -119,10 +120,11 @@ class WorldReplay {
 enum class PersonBodies { kSameAsWorld, kEveryone };
 
 /// Bare Box2D: one b2World with the scenario's bodies as World builds them (the map merged into rectangles
-/// by merge_blocked_cells and closed by four edges, walls, obstacles, the boxes whose window is open, the
-/// robot as a dynamic bullet circle) and a kinematic circle for the people (`PersonBodies`), stepped with the
-/// recorded commands and the recorded people moved as World moves them. Nothing else: no crowd
-/// computation, no sensors.
+/// by sim::MapFixtures, World's own code, so that it holds the same map fixtures in every step: all of them,
+/// or with world.lazy_map_fixtures those near the robot; the map closed by four edges, walls, obstacles, the
+/// boxes whose window is open, the robot as a dynamic bullet circle) and a kinematic circle for the people
+/// (`PersonBodies`), stepped with the recorded commands and the recorded people moved as World moves them.
+/// Nothing else: no crowd computation, no sensors.
 class BareBox2D {
  public:
   BareBox2D(const DriveTask& task, const Recording& recording,
@@ -133,7 +135,8 @@ class BareBox2D {
 
   void step(std::size_t k);
   Pose2 pose() const;
-  int static_fixtures() const { return static_fixtures_; }
+  /// The static fixtures it holds now.
+  int static_fixtures() const;
 
  private:
   void create_person(const Recording::Person& person, const Eigen::Vector2d& at);
@@ -144,7 +147,8 @@ class BareBox2D {
   std::unique_ptr<b2World> world_;
   b2Body* robot_ = nullptr;
   std::vector<b2Body*> people_;  // by slot
-  int static_fixtures_ = 0;
+  std::unique_ptr<sim::MapFixtures> map_;
+  int static_fixtures_ = 0;  // but the map's
 };
 
 }  // namespace groundhog::bench

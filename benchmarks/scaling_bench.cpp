@@ -70,10 +70,11 @@ int child_map_time(double side, double seconds, int repetitions) {
 }
 
 // The peak of a WeekdayRunner on a generated building whose memory has every hour layer in use, and the
-// resident memory after each stage.
-int child_map_memory(double side) {
+// resident memory after each stage; with `lazy`, world.lazy_map_fixtures on.
+int child_map_memory(double side, bool lazy) {
   report("start_kib", kib_now());
   DriveTask task = generated_building(side, kMapSeed);
+  task.config.sim.world.lazy_map_fixtures = lazy;
   report("map_kib", kib_now());
   conditioning::Memory memory =
       filled_memory(task.config.grid, task.config.conditioning.keying, kCellsPerLayer, kMapSeed);
@@ -97,10 +98,12 @@ int child_map_memory(double side) {
   return 0;
 }
 
-// What each part holds, built one after the other as WeekdayRunner builds them.
-int child_map_parts(double side) {
+// What each part holds, built one after the other as WeekdayRunner builds them; with `lazy`,
+// world.lazy_map_fixtures on.
+int child_map_parts(double side, bool lazy) {
   report("start_kib", kib_now());
-  const DriveTask task = generated_building(side, kMapSeed);
+  DriveTask task = generated_building(side, kMapSeed);
+  task.config.sim.world.lazy_map_fixtures = lazy;
   const mission::RunConfig& config = task.config;
   report("map_kib", kib_now());
   const sim::Simulation simulation(config.sim, config.seed, config.calendar(), task.start_time);
@@ -263,6 +266,19 @@ void map_scaling(bool quick, const std::string& out) {
       print_figure("map_1km_memory_bytes_per_cell",
                    (m["memory_kib"] - m["map_kib"]) * kKiB / m["memory_cells"], "B");
       print_figure("map_1km_libraries_mib", m["start_kib"] / kKiB, "MiB");
+      // The same with only the map's fixtures near the robot (world.lazy_map_fixtures).
+      std::map<std::string, double> lm = run_child({"--child-map-memory", s, "lazy"});
+      std::map<std::string, double> lp = run_child({"--child-map-parts", s, "lazy"});
+      std::printf(
+          "%6.0f with world.lazy_map_fixtures: peak %.1f MiB, Simulation %.1f MiB, Box2D alone %.1f MiB\n",
+          side, lm["peak_kib"] / kKiB, (lp["simulation_kib"] - lp["map_kib"]) / kKiB,
+          (lp["box2d_kib"] - lp["planner_used_kib"]) / kKiB);
+      print_figure("map_1km_runner_peak_lazy_fixtures_mib", lm["peak_kib"] / kKiB, "MiB");
+      print_figure("map_1km_simulation_mib", (p["simulation_kib"] - p["map_kib"]) / kKiB, "MiB");
+      print_figure("map_1km_simulation_lazy_fixtures_mib", (lp["simulation_kib"] - lp["map_kib"]) / kKiB,
+                   "MiB");
+      print_figure("map_1km_box2d_lazy_fixtures_mib", (lp["box2d_kib"] - lp["planner_used_kib"]) / kKiB,
+                   "MiB");
     }
   }
 }
@@ -295,9 +311,11 @@ int main(int argc, char** argv) {
   using namespace groundhog::bench;
   if (argc == 5 && std::strcmp(argv[1], "--child-map-time") == 0)
     return child_map_time(std::atof(argv[2]), std::atof(argv[3]), std::atoi(argv[4]));
-  if (argc == 3 && std::strcmp(argv[1], "--child-map-memory") == 0)
-    return child_map_memory(std::atof(argv[2]));
-  if (argc == 3 && std::strcmp(argv[1], "--child-map-parts") == 0) return child_map_parts(std::atof(argv[2]));
+  const bool lazy = argc == 4 && std::strcmp(argv[3], "lazy") == 0;
+  if ((argc == 3 || lazy) && std::strcmp(argv[1], "--child-map-memory") == 0)
+    return child_map_memory(std::atof(argv[2]), lazy);
+  if ((argc == 3 || lazy) && std::strcmp(argv[1], "--child-map-parts") == 0)
+    return child_map_parts(std::atof(argv[2]), lazy);
   if (argc == 5 && std::strcmp(argv[1], "--profile-map") == 0)
     return profile_map(std::atof(argv[2]), std::atof(argv[3]), std::atoi(argv[4]));
   return run(argc, argv);

@@ -25,8 +25,9 @@ set_property(TARGET box2d::box2d APPEND PROPERTY COMPATIBLE_INTERFACE_BOOL GROUN
 set_property(TARGET box2d::box2d PROPERTY INTERFACE_GROUNDHOG_BOX2D ON)
 
 groundhog_module(sim
-  SOURCES sim/crowd.cpp sim/depth_fan.cpp sim/diff_drive.cpp sim/interpreter.cpp sim/odometry.cpp sim/people.cpp
-          sim/reflexes.cpp sim/simulation.cpp sim/static_geometry.cpp sim/world.cpp
+  SOURCES sim/crowd.cpp sim/depth_fan.cpp sim/diff_drive.cpp sim/interpreter.cpp sim/map_fixtures.cpp
+          sim/map_rects.cpp sim/odometry.cpp sim/people.cpp sim/reflexes.cpp sim/simulation.cpp
+          sim/static_geometry.cpp sim/world.cpp
   DEPS groundhog::sim_types groundhog::conditioning box2d::box2d)
 
 groundhog_module(planning

@@ -36,8 +36,9 @@ groundhog_test(io_test
 
 groundhog_test(sim_test
   SOURCES sim/crowd_test.cpp sim/static_geometry_test.cpp sim/world_test.cpp sim/interpreter_test.cpp
-          sim/reflexes_test.cpp sim/diff_drive_test.cpp sim/simulation_test.cpp
-  DEPS groundhog::sim)
+          sim/reflexes_test.cpp sim/diff_drive_test.cpp sim/simulation_test.cpp sim/map_fan_test.cpp
+          sim/map_fixtures_test.cpp
+  DEPS groundhog::sim groundhog::io)
 
 # path_follower_test drives the follower's commands through sim's DiffDrive.
 groundhog_test(planning_test

@@ -51,6 +51,7 @@ void Reader::read_world(const StrictNode& node, sim::WorldConfig& world) {
                                                {"planner_only", sim::UnknownSpace::kPlannerOnly}});
   }
   flag(node, "skip_free_steps", world.skip_free_steps);
+  flag(node, "lazy_map_fixtures", world.lazy_map_fixtures);
   if (auto walls = node.optional("walls")) {
     const std::vector<StrictNode> items = walls->items(0, kMaxWalls);
     world.walls.resize(items.size());

@@ -11,8 +11,9 @@
 
 namespace groundhog::sim::detail {
 
-// What a fixture belongs to, kept in its user data for the sensors.
-enum class FixtureKind : std::uintptr_t { kStatic = 1, kBox, kPerson, kRobot };
+// What a fixture belongs to, kept in its user data for the sensors. kMap: one of the map's rectangles, which
+// the depth fan reads from MapRects instead.
+enum class FixtureKind : std::uintptr_t { kStatic = 1, kBox, kPerson, kRobot, kMap };
 
 inline b2Vec2 to_b2(const Eigen::Vector2d& p) {
   return {static_cast<float>(p.x()), static_cast<float>(p.y())};

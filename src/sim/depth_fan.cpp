@@ -161,8 +161,8 @@ void FanCaster::sort_into_rays(const FanRays& rays) {
   ray_begin_[0] = 0;
 }
 
-void FanCaster::cast(const b2World& world, std::span<const b2Body* const> movable, const FanRays& rays,
-                     std::vector<float>& closest, std::vector<float>* closest_static) {
+void FanCaster::cast(const b2World& world, const MapRects* map, std::span<const b2Body* const> movable,
+                     const FanRays& rays, std::vector<float>& closest, std::vector<float>* closest_static) {
   closest.assign(rays.ends.size(), 1.0f);
   if (closest_static != nullptr) closest_static->assign(rays.ends.size(), 1.0f);
   if (rays.ends.empty()) return;
@@ -178,11 +178,24 @@ void FanCaster::cast(const b2World& world, std::span<const b2Body* const> movabl
     cache_box_.upperBound = fan_box.upperBound + b2Vec2(kCacheMargin, kCacheMargin);
     static_.clear();
     world.QueryAABB(this, cache_box_);
+    if (map != nullptr) {
+      // The map's rectangles from the compact store, with the boxes Box2D would give their fixtures.
+      map_ids_.clear();
+      map->query(cache_box_.lowerBound, cache_box_.upperBound, 0.0f, map_ids_);
+      const float r = b2_polygonRadius;
+      for (const std::uint32_t k : map_ids_) {
+        const MapRect& m = map->rects()[k];
+        b2AABB box;
+        box.lowerBound.Set(m.cx - m.hx - r, m.cy - m.hy - r);
+        box.upperBound.Set(m.cx + m.hx + r, m.cy + m.hy + r);
+        static_.push_back({box, nullptr, static_cast<std::int32_t>(k)});
+      }
+    }
     cached_ = true;
   }
   candidates_.clear();
   // A candidate if its box meets the fan's box (every ray lies in it) and reaches between the edge rays.
-  const auto consider = [&](const b2Fixture* fixture, const b2AABB& box, bool is_movable) {
+  const auto consider = [&](const b2Fixture* fixture, std::int32_t rect, const b2AABB& box, bool is_movable) {
     constexpr float kSlack = 1e-4f;  // [m], against rounding
     if (box.lowerBound.x > fan_box.upperBound.x + kSlack ||
         box.lowerBound.y > fan_box.upperBound.y + kSlack ||
@@ -192,12 +205,12 @@ void FanCaster::cast(const b2World& world, std::span<const b2Body* const> movabl
     const b2Vec2& p = rays.origin;
     const float dx = std::max({box.lowerBound.x - p.x, 0.0f, p.x - box.upperBound.x});
     const float dy = std::max({box.lowerBound.y - p.y, 0.0f, p.y - box.upperBound.y});
-    candidates_.push_back({fixture, box, std::sqrt(dx * dx + dy * dy), is_movable});
+    candidates_.push_back({fixture, rect, box, std::sqrt(dx * dx + dy * dy), is_movable});
   };
-  for (const StaticFixture& s : static_) consider(s.fixture, s.box, false);
+  for (const StaticFixture& s : static_) consider(s.fixture, s.rect, s.box, false);
   for (const b2Body* body : movable) {
     for (const b2Fixture* f = body->GetFixtureList(); f != nullptr; f = f->GetNext())
-      consider(f, f->GetAABB(0), true);
+      consider(f, -1, f->GetAABB(0), true);
   }
   std::sort(candidates_.begin(), candidates_.end(),
             [](const Candidate& a, const Candidate& b) { return a.distance < b.distance; });
@@ -221,14 +234,21 @@ void FanCaster::cast(const b2World& world, std::span<const b2Body* const> movabl
       const float limit = c.movable || !both ? nearest : nearest_static;
       if (c.movable && c.distance > nearest * length + kSlack) continue;
       if (!segment_meets(p, slab, limit, c.box)) continue;
-      b2RayCastInput input;
-      input.p1 = p;
-      input.p2 = q;
-      input.maxFraction = limit;
-      b2RayCastOutput hit;
-      if (!c.fixture->RayCast(&hit, input, 0) || hit.fraction >= limit) continue;
-      nearest = std::min(nearest, hit.fraction);
-      if (!c.movable) nearest_static = hit.fraction;
+      float fraction;
+      if (c.rect >= 0) {
+        if (!ray_cast_rect(map->rects()[static_cast<std::size_t>(c.rect)], p, q, limit, fraction)) continue;
+      } else {
+        b2RayCastInput input;
+        input.p1 = p;
+        input.p2 = q;
+        input.maxFraction = limit;
+        b2RayCastOutput hit;
+        if (!c.fixture->RayCast(&hit, input, 0)) continue;
+        fraction = hit.fraction;
+      }
+      if (fraction >= limit) continue;
+      nearest = std::min(nearest, fraction);
+      if (!c.movable) nearest_static = fraction;
     }
     closest[i] = nearest;
     if (both) (*closest_static)[i] = nearest_static;
@@ -236,13 +256,13 @@ void FanCaster::cast(const b2World& world, std::span<const b2Body* const> movabl
 }
 
 bool FanCaster::ReportFixture(b2Fixture* fixture) {
-  if (kind_of(fixture) == FixtureKind::kStatic) static_.push_back({fixture->GetAABB(0), fixture});
+  if (kind_of(fixture) == FixtureKind::kStatic) static_.push_back({fixture->GetAABB(0), fixture, -1});
   return true;
 }
 
 void DepthFan::scan(const b2World& world, std::span<const b2Body* const> movable, const Pose2& pose,
                     double time, DepthScan& out, DepthScan* mapped) {
-  caster_.cast(world, movable, fan_rays(pose, time, out), closest_,
+  caster_.cast(world, map_, movable, fan_rays(pose, time, out), closest_,
                mapped != nullptr ? &closest_static_ : nullptr);
   fan_ranges(closest_, out);
   if (mapped != nullptr) {

@@ -14,6 +14,8 @@
 #include <groundhog/sim/depth_scan.h>
 #include <groundhog/sim/robot_config.h>
 
+#include "map_rects.h"
+
 namespace groundhog::sim::detail {
 
 // The rays of one depth scan as Box2D segments from one origin.
@@ -24,29 +26,34 @@ struct FanRays {
 };
 
 // Casts a fan of rays without walking Box2D's tree once a ray (the walk dominated the step). The static
-// fixtures near the fan come from one tree query over a box around it, kept while later fans stay inside
-// that box (static fixtures never move); the boxes and people are few and are taken from their bodies. The
+// fixtures near the fan come from one tree query over a box around it and the map's rectangles from their
+// compact store (MapRects), kept while later fans stay inside that box (static fixtures never move); the
+// boxes and people are few and are taken from their bodies. The
 // fixtures whose boxes meet the fan's box and reach between its edge rays are sorted by how near they come
 // to the origin; in a fan narrower than half a turn, each ray is given those whose boxes' angular extent
 // from the origin reaches it (one ray of slack each side), and tries them nearest first until the next box
-// lies beyond its hit. Every hit
-// is the same b2Fixture::RayCast of the same segment that b2World::RayCast makes and the closest is their
-// minimum, so the fractions equal b2World::RayCast's bit for bit (DepthFan::scan_reference).
+// lies beyond its hit. Every hit is the same b2Fixture::RayCast of the same segment that b2World::RayCast
+// makes (for a map rectangle, ray_cast_rect: the same float operations on the same shape) and the closest
+// is their minimum, so the fractions equal b2World::RayCast's bit for bit with every map rectangle a fixture
+// (DepthFan::scan_reference).
 class FanCaster : public b2QueryCallback {
  public:
   // The closest fraction of each ray (1: no hit); `movable` are the bodies other than the static one and
-  // the robot's. With `closest_static`, the same over the static fixtures alone, in the same pass.
-  void cast(const b2World& world, std::span<const b2Body* const> movable, const FanRays& rays,
-            std::vector<float>& closest, std::vector<float>* closest_static = nullptr);
+  // the robot's. With `closest_static`, the same over the static fixtures alone, in the same pass. With
+  // `map`, the map's rectangles are cast from it (ray_cast_rect, the same float operations as their
+  // fixtures') and their fixtures, all or some (WorldConfig::lazy_map_fixtures), left out.
+  void cast(const b2World& world, const MapRects* map, std::span<const b2Body* const> movable,
+            const FanRays& rays, std::vector<float>& closest, std::vector<float>* closest_static = nullptr);
 
-  // The static fixtures in the cache's box.
+  // The static fixtures in the cache's box, but the map's.
   bool ReportFixture(b2Fixture* fixture) override;
 
  private:
   struct Candidate {
-    const b2Fixture* fixture;
-    b2AABB box;      // the fixture's own, not the tree's fattened one [m]
-    float distance;  // from the origin to the box [m]
+    const b2Fixture* fixture;  // null for a map rectangle
+    std::int32_t rect;         // the map rectangle's index, or -1
+    b2AABB box;                // the fixture's own, not the tree's fattened one [m]
+    float distance;            // from the origin to the box [m]
     bool movable;
   };
 
@@ -64,15 +71,19 @@ class FanCaster : public b2QueryCallback {
   // read every scan, so kept in one array.
   struct StaticFixture {
     b2AABB box;
-    const b2Fixture* fixture;
+    const b2Fixture* fixture;  // null for a map rectangle
+    std::int32_t rect;         // the map rectangle's index, or -1
   };
   std::vector<StaticFixture> static_;
+  std::vector<std::uint32_t> map_ids_;  // scratch of the cache's query
 };
 
 // The depth scans of one robot, with their scratch kept to spare allocations.
 class DepthFan {
  public:
   explicit DepthFan(const DepthConfig& depth) : depth_(depth) {}
+  // The world's map rectangles, outliving the fan: the scans cast the map from them.
+  void use_map(const MapRects* map) { map_ = map; }
 
   // The scan from the robot's `pose` at `time` through FanCaster; `movable` are the bodies other than the
   // static one and the robot's. With `mapped`, the same rays on the static world alone, in the same pass.
@@ -86,6 +97,7 @@ class DepthFan {
   void fan_ranges(const std::vector<float>& closest, DepthScan& out) const;
 
   DepthConfig depth_;
+  const MapRects* map_ = nullptr;
   FanRays rays_;
   FanCaster caster_;
   std::vector<float> closest_;

@@ -4,6 +4,7 @@
 #include <box2d/box2d.h>
 
 #include <groundhog/sim/diff_drive.h>
+#include <groundhog/sim/map_fixtures.h>
 #include <groundhog/sim/static_geometry.h>
 #include <groundhog/sim/world.h>
 
@@ -58,16 +59,11 @@ struct World::Impl {
     b2BodyDef def;
     def.type = b2_staticBody;
     static_body = b2.CreateBody(&def);
-    bounds.setEmpty();
+    map_fixtures = std::make_unique<MapFixtures>(config, static_body, robot_config.start.p_W);
+    depth_fan.use_map(&map_fixtures->rects());
+    bounds = map_fixtures->bounds();
     if (config.map) {
       const OccupancyGrid& map = *config.map;
-      for (const Rect& rect : merge_blocked_cells(map, config.unknown_space == UnknownSpace::kSolid)) {
-        b2PolygonShape shape;
-        const Eigen::Vector2d half = 0.5 * (rect.max - rect.min);
-        shape.SetAsBox(static_cast<float>(half.x()), static_cast<float>(half.y()),
-                       to_b2(0.5 * (rect.min + rect.max)), 0.0f);
-        add_static(shape);
-      }
       // Beyond the map's edge is unknown, and so solid: close the map with a border.
       const Eigen::Vector2d lo = map.origin();
       const Eigen::Vector2d hi = map.origin() + map.size();
@@ -217,7 +213,9 @@ struct World::Impl {
   std::vector<std::size_t> box_placement;
   detail::People people;
   Eigen::AlignedBox2d bounds;
-  int static_fixtures = 0;
+  int static_fixtures = 0;  // but the map's
+  // The map's rectangles and their fixtures; the fan casts against the rectangles directly.
+  std::unique_ptr<MapFixtures> map_fixtures;
   detail::DepthFan depth_fan;
   // scan_depth's scratch: the enabled boxes and the people's bodies.
   std::vector<const b2Body*> movable_bodies;
@@ -231,6 +229,7 @@ World::~World() = default;
 
 void World::step(const DriveCommand& wanted) {
   Impl& w = *impl_;
+  if (w.map_fixtures->follow(from_b2(w.robot_body->GetPosition()))) w.pairs_pending = true;
   w.sync_calendar_objects(true);
   w.command = w.drive.shape(wanted, w.command, w.time_step);
   const float heading = w.robot_body->GetAngle();
@@ -362,10 +361,13 @@ std::optional<Pose2> World::box_placement(int index) const {
 }
 
 const Eigen::AlignedBox2d& World::static_bounds() const { return impl_->bounds; }
-int World::static_fixture_count() const { return impl_->static_fixtures; }
+int World::static_fixture_count() const {
+  return impl_->static_fixtures + impl_->map_fixtures->fixture_count();
+}
 
 void World::set_robot_pose(const Pose2& pose) {
   impl_->robot_body->SetTransform(to_b2(pose.p_W), static_cast<float>(pose.theta));
+  impl_->map_fixtures->follow(from_b2(impl_->robot_body->GetPosition()));
   impl_->pairs_pending = true;
   impl_->robot_body->SetLinearVelocity(b2Vec2(0.0f, 0.0f));
   impl_->robot_body->SetAngularVelocity(0.0f);

@@ -90,6 +90,13 @@ struct WorldConfig {
   /// not swept over the step), and so the order in which later contacts are solved; on the shipped
   /// scenarios the outputs are the same to the byte.
   bool skip_free_steps = true;
+  /// Off (the default): every rectangle of the map is a Box2D fixture from the start. On: only those near
+  /// the robot are (MapFixtures: within 1 m of it at least, made and destroyed as it moves), so that a
+  /// large map does not hold tens of thousands of fixtures; the depth fan casts against the rectangles
+  /// themselves either way. The motion and the scans are those of all fixtures present; what may differ is
+  /// the order in which Box2D lists the fixtures and so its contacts, which decides the last bits of the
+  /// solver's result where the robot touches two things at once.
+  bool lazy_map_fixtures = false;
 };
 
 /// The first thing wrong with a world: shapes Box2D cannot take, anything beyond kMaxCoordinate, boxes,
