@@ -409,6 +409,22 @@ TEST(FreeSteps, ShippedWeeksAreThoseOfStepsEveryStep) {
   }
 }
 
+// docs/scenarios.md: world.lazy_map_fixtures (only the map's rectangles near the robot as Box2D fixtures)
+// leaves each shipped scenario's week as all fixtures make it, to the byte.
+TEST(LazyMapFixtures, ShippedWeeksAreThoseWithAllFixtures) {
+  for (const std::string name : {"corridor", "experiment1", "office_week", "gdc_week"}) {
+    SCOPED_TRACE(name);
+    const std::string quiet = "--set pictures.vmaps=none --set pictures.learning_curve=false ";
+    const fs::path all = run(name + ".yaml", name + "_all_fixtures", quiet);
+    const fs::path lazy =
+        run(name + ".yaml", name + "_lazy_fixtures", quiet + "--set world.lazy_map_fixtures=true");
+    const RemovedIfPassed removed[] = {{lazy}, {all}};
+    for (const char* file : {"days.csv", "errands.csv", "events.csv", "updates.csv", "memory.txt"}) {
+      EXPECT_EQ(slurp(all / file), slurp(lazy / file)) << file;
+    }
+  }
+}
+
 // docs/sensors.md: on the depot's map, with "I approach something" on and no learning, the shelves the map
 // shows raise about 200 approaches a day; looking only at what the map does not explain, a handful.
 TEST(OfficeWeekDepth, IgnoringTheMapLeavesAHandfulOfApproaches) {

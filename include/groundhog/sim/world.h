@@ -70,7 +70,8 @@ class World {
   /// explains of a scan.
   void scan_static_depth(DepthScan& out) const;
   /// The same fan cast ray by ray through b2World::RayCast: slower, the reference scan_depth must equal bit
-  /// for bit (its tests and benchmarks compare the two).
+  /// for bit (its tests and benchmarks compare the two). It sees only the map's fixtures present: all of
+  /// them unless WorldConfig::lazy_map_fixtures.
   void scan_depth_reference(DepthScan& out) const;
 
   /// The people present now, in a fixed order.
@@ -88,7 +89,8 @@ class World {
 
   /// The world frame's bounding box of everything static [m] (map, walls, obstacles).
   const Eigen::AlignedBox2d& static_bounds() const;
-  /// Number of Box2D fixtures used for the static world.
+  /// Number of Box2D fixtures used for the static world now (with WorldConfig::lazy_map_fixtures, only the
+  /// map's near the robot).
   int static_fixture_count() const;
 
   /// Teleports the robot (for tests and resets); its command becomes zero.

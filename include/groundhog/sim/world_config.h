@@ -95,7 +95,8 @@ struct WorldConfig {
   /// large map does not hold tens of thousands of fixtures; the depth fan casts against the rectangles
   /// themselves either way. The motion and the scans are those of all fixtures present; what may differ is
   /// the order in which Box2D lists the fixtures and so its contacts, which decides the last bits of the
-  /// solver's result where the robot touches two things at once.
+  /// solver's result where the robot touches two things at once; on the shipped scenarios the outputs are
+  /// the same to the byte. World::scan_depth_reference then sees only the fixtures present.
   bool lazy_map_fixtures = false;
 };
 
