@@ -90,9 +90,4 @@ int MapFixtures::fixture_count() const { return lazy_ ? static_cast<int>(live_.s
 
 bool MapFixtures::has_fixture(std::uint32_t k) const { return !lazy_ || fixture_[k] != nullptr; }
 
-std::size_t MapFixtures::memory_bytes() const {
-  return rects_->memory_bytes() + fixture_.capacity() * sizeof(b2Fixture*) +
-         (live_.capacity() + near_.capacity()) * sizeof(std::uint32_t);
-}
-
 }  // namespace groundhog::sim

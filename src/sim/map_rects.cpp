@@ -135,9 +135,4 @@ void MapRects::query(const b2Vec2& lo, const b2Vec2& hi, float grow, std::vector
   }
 }
 
-std::size_t MapRects::memory_bytes() const {
-  return rects_.capacity() * sizeof(MapRect) + begin_.capacity() * sizeof(std::uint32_t) +
-         ids_.capacity() * sizeof(std::uint32_t) + stamp_.capacity() * sizeof(std::uint32_t);
-}
-
 }  // namespace groundhog::sim::detail

@@ -42,9 +42,6 @@ class MapRects {
   // Appends to `out` every rectangle whose box, grown by `grow` [m], meets the box lo..hi [m], each once.
   void query(const b2Vec2& lo, const b2Vec2& hi, float grow, std::vector<std::uint32_t>& out) const;
 
-  // What the store and its buckets hold [bytes].
-  std::size_t memory_bytes() const;
-
  private:
   static constexpr double kMargin = 0.01;  // [m] a rectangle is listed in the buckets this near it, too
 

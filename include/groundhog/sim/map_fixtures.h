@@ -52,8 +52,6 @@ class MapFixtures {
   /// Whether rectangle k has a fixture now.
   bool has_fixture(std::uint32_t k) const;
   const detail::MapRects& rects() const { return *rects_; }
-  /// What the store, its index and its bookkeeping hold [bytes] (Box2D's fixtures not included).
-  std::size_t memory_bytes() const;
 
  private:
   void create(std::uint32_t k);
