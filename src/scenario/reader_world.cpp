@@ -52,6 +52,7 @@ void Reader::read_world(const StrictNode& node, sim::WorldConfig& world) {
   }
   flag(node, "skip_free_steps", world.skip_free_steps);
   whole(node, "free_run_steps", world.free_run_steps);
+  flag(node, "lazy_map_fixtures", world.lazy_map_fixtures);
   if (auto walls = node.optional("walls")) {
     const std::vector<StrictNode> items = walls->items(0, kMaxWalls);
     world.walls.resize(items.size());

@@ -98,6 +98,14 @@ struct WorldConfig {
   /// every step by itself, as the thesis's robot runs; more is faster and not the same motion (its command
   /// lags by up to a run), documented in docs/benchmarks.md. Runs need skip_free_steps.
   int free_run_steps = 1;
+  /// Off (the default): every rectangle of the map is a Box2D fixture from the start. On: only those near
+  /// the robot are (MapFixtures: within 1 m of it at least, made and destroyed as it moves), so that a
+  /// large map does not hold tens of thousands of fixtures; the depth fan casts against the rectangles
+  /// themselves either way. The motion and the scans are those of all fixtures present; what may differ is
+  /// the order in which Box2D lists the fixtures and so its contacts, which decides the last bits of the
+  /// solver's result where the robot touches two things at once; on the shipped scenarios the outputs are
+  /// the same to the byte. World::scan_depth_reference then sees only the fixtures present.
+  bool lazy_map_fixtures = false;
 };
 
 /// The longest run WorldConfig::free_run_steps may ask for: runs end before anything could touch the robot,
