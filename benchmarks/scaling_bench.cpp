@@ -72,6 +72,16 @@ int child_map_time(double side, double seconds, int repetitions) {
   return 0;
 }
 
+// One errand near the end of the first day: drive to the next room and back, then the skip to midnight.
+void one_errand_at_night(DriveTask& task) {
+  mission::RunConfig& config = task.config;
+  const double start = 23.0 * kSecondsPerHour;
+  config.start_at(start);
+  config.missions.errands = {
+      {"next room", Pose2(task.goals.front().x(), task.goals.front().y(), 0.0), start + 1.0}};
+  config.days = 1;
+}
+
 // The peak of a WeekdayRunner on a generated building whose memory has every hour layer in use, and the
 // resident memory after each stage; with `lazy`, world.lazy_map_fixtures on.
 int child_map_memory(double side, bool lazy) {
@@ -84,14 +94,8 @@ int child_map_memory(double side, bool lazy) {
   report("memory_cells", static_cast<double>(memory.cell_count()));
   report("memory_bytes", static_cast<double>(memory.allocated_bytes()));
   report("memory_kib", kib_now());
-  // One errand near the end of the first day: drive to the next room and back, then the skip to midnight.
-  mission::RunConfig& config = task.config;
-  const double start = 23.0 * kSecondsPerHour;
-  config.start_at(start);
-  config.missions.errands = {
-      {"next room", Pose2(task.goals.front().x(), task.goals.front().y(), 0.0), start + 1.0}};
-  config.days = 1;
-  mission::WeekdayRunner runner(config, std::move(memory));
+  one_errand_at_night(task);
+  mission::WeekdayRunner runner(task.config, std::move(memory));
   report("runner_kib", kib_now());
   runner.run();
   report("run_kib", kib_now());
@@ -121,11 +125,7 @@ int child_month_memory(const std::string& keying) {
   }
   report("memory_cells", static_cast<double>(memory->cell_count()));
   report("memory_bytes", static_cast<double>(memory->allocated_bytes()));
-  const double start = 23.0 * kSecondsPerHour;
-  config.start_at(start);
-  config.missions.errands = {
-      {"next room", Pose2(task.goals.front().x(), task.goals.front().y(), 0.0), start + 1.0}};
-  config.days = 1;
+  one_errand_at_night(task);
   mission::WeekdayRunner runner(config, std::move(memory));
   runner.run();
   report("errands_ok", runner.totals().errands_ok);

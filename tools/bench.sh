@@ -118,7 +118,8 @@ summary_lines() { sed 's/\x1b\[[0-9;]*m//g' "$logs"/*.log | grep -a "^$1 " || tr
 summary_lines figure
 # The ratio lines, the headline ones first (docs/benchmarks.md has their goals).
 ratios=$(summary_lines ratio)
-headline=(sim_vs_box2d week_vs_box2d_steps astar_vs_boost replan_vs_fresh memory_weekday_vs_hour)
+headline=(sim_vs_box2d sim_vs_box2d_lunch sim_vs_box2d_gdc_week week_vs_box2d_steps astar_vs_boost replan_vs_fresh
+  memory_weekday_vs_hour)
 for name in "${headline[@]}"; do
   grep "^ratio $name " <<<"$ratios" || echo "ratio $name missing"
 done

@@ -64,6 +64,19 @@ double distance_to(const b2Fixture& fixture, b2Vec2 p) {
   }
 }
 
+// One step of h [s] of a dynamic body's centre c [m] and angle a [rad] at velocity (v, omega), with no force,
+// no damping and no touching contact: the float operations of b2Island::Solve, its translation and rotation
+// limits included, which leave v and omega limited.
+void integrate_free(b2Vec2& c, float& a, b2Vec2& v, float& omega, float h) {
+  const b2Vec2 translation = h * v;
+  if (b2Dot(translation, translation) > b2_maxTranslationSquared)
+    v *= b2_maxTranslation / translation.Length();
+  const float rotation = h * omega;
+  if (rotation * rotation > b2_maxRotationSquared) omega *= b2_maxRotation / b2Abs(rotation);
+  c += h * v;
+  a += h * omega;
+}
+
 // The distance [m] from p to a simple polygon, 0 inside it.
 double distance_to_polygon(const Eigen::Vector2d& p, const std::vector<Eigen::Vector2d>& polygon) {
   if (point_in_polygon(p, polygon)) return 0.0;
@@ -211,15 +224,15 @@ struct World::Impl {
     }
   }
 
-  // Whether Box2D's next step of h [s] would leave the robot's contacts as they are: none touching now and
-  // none able to touch within the step (the shapes farther apart than both bodies travel), so that no
-  // manifold gets a point and no time of impact falls in the step. The contacts whose fattened boxes have
-  // ceased to overlap, which Box2D's step would destroy first, are destroyed as it would.
-  bool contacts_stay_apart(float h) {
+  // Whether none of the robot's contacts touches now and none can within the next `robot_travel` [m] of the
+  // robot and h [s] of the other body's motion (the shapes farther apart than both travel), so that no
+  // manifold gets a point and no time of impact falls in that time; with `skip_moving`, the contacts with
+  // moving bodies are left to the caller. The contacts whose fattened boxes have ceased to overlap, which
+  // Box2D's next step would destroy first, are gathered in `ceased`.
+  bool contacts_apart(double robot_travel, double h, bool skip_moving) {
     const b2Fixture& robot = *robot_body->GetFixtureList();
     const b2Vec2 centre = robot_body->GetPosition();
-    const double reach =
-        robot.GetShape()->m_radius + h * robot_body->GetLinearVelocity().Length() + kApartMargin;
+    const double reach = robot.GetShape()->m_radius + robot_travel + kApartMargin;
     ceased.clear();
     for (b2ContactEdge* edge = robot_body->GetContactList(); edge != nullptr; edge = edge->next) {
       b2Contact* contact = edge->contact;
@@ -232,12 +245,26 @@ struct World::Impl {
         continue;
       }
       const b2Fixture& other = *(a == &robot ? b : a);
-      const double other_travel = h * other.GetBody()->GetLinearVelocity().Length();
+      const bool moving = other.GetBody()->GetType() != b2_staticBody;
+      if (moving && skip_moving) continue;
+      const double other_travel = moving ? h * other.GetBody()->GetLinearVelocity().Length() : 0.0;
       if (distance_to(other, centre) <= reach + other_travel) return false;
     }
+    return true;
+  }
+
+  // Destroys the contacts contacts_apart() found ceased, as the start of Box2D's step would.
+  void destroy_ceased() {
     // b2World hands out its contact manager only as const, though the world itself is not.
     auto& manager = const_cast<b2ContactManager&>(b2.GetContactManager());
     for (b2Contact* contact : ceased) manager.Destroy(contact);
+  }
+
+  // Whether Box2D's next step of h [s] would leave the robot's contacts as they are (contacts_apart over the
+  // step); if so, the ceased ones are destroyed as it would.
+  bool contacts_stay_apart(float h) {
+    if (!contacts_apart(h * robot_body->GetLinearVelocity().Length(), h, false)) return false;
+    destroy_ceased();
     return true;
   }
 
@@ -252,25 +279,10 @@ struct World::Impl {
     const int within_margin = static_cast<int>((b2_aabbExtension - kApartMargin) / (h * top_speed));
     const int run_steps = std::min(max_steps, within_margin);
     if (run_steps < 2) return 0;
-    const double travel = run_steps * h * top_speed;  // [m] the most the robot can move in the run
-    const b2Fixture& robot = *robot_body->GetFixtureList();
-    const double radius = robot.GetShape()->m_radius;
+    const double travel = run_steps * h * top_speed;   // [m] the most the robot can move in the run
+    if (!contacts_apart(travel, 0.0, true)) return 0;  // the people: asked below
+    const double radius = robot_body->GetFixtureList()->GetShape()->m_radius;
     const b2Vec2 centre = robot_body->GetPosition();
-    ceased.clear();
-    for (b2ContactEdge* edge = robot_body->GetContactList(); edge != nullptr; edge = edge->next) {
-      b2Contact* contact = edge->contact;
-      if (contact->IsTouching()) return 0;
-      const b2Fixture* a = contact->GetFixtureA();
-      const b2Fixture* b = contact->GetFixtureB();
-      if (!b2.GetContactManager().m_broadPhase.TestOverlap(proxy_id(*a, contact->GetChildIndexA()),
-                                                           proxy_id(*b, contact->GetChildIndexB()))) {
-        ceased.push_back(contact);
-        continue;
-      }
-      const b2Fixture& other = *(a == &robot ? b : a);
-      if (other.GetBody()->GetType() != b2_staticBody) continue;  // a person: asked below
-      if (distance_to(other, centre) <= radius + travel + kApartMargin) return 0;
-    }
     // The wheels stay within half the wheel separation of the centre.
     const double wheel_reach = 0.5 * robot_config.drive.wheel_separation + travel + kApartMargin;
     for (const HazardConfig& hazard : config.hazards) {
@@ -279,8 +291,7 @@ struct World::Impl {
     const double end = start_time + static_cast<double>(steps + run_steps) * h;
     if (!people.run_stays_apart(end, centre, radius, travel, kApartMargin)) return 0;
 
-    auto& manager = const_cast<b2ContactManager&>(b2.GetContactManager());
-    for (b2Contact* contact : ceased) manager.Destroy(contact);
+    destroy_ceased();
     // The robot as that many free steps move it: the same float operations, without Box2D between them.
     const auto hf = static_cast<float>(h);
     b2Vec2 c = robot_body->GetWorldCenter();
@@ -292,13 +303,7 @@ struct World::Impl {
       v = b2Vec2(static_cast<float>(command.v * std::cos(angle)),
                  static_cast<float>(command.v * std::sin(angle)));
       omega = static_cast<float>(command.omega);
-      const b2Vec2 translation = hf * v;
-      if (b2Dot(translation, translation) > b2_maxTranslationSquared)
-        v *= b2_maxTranslation / translation.Length();
-      const float rotation = hf * omega;
-      if (rotation * rotation > b2_maxRotationSquared) omega *= b2_maxRotation / b2Abs(rotation);
-      c += hf * v;
-      angle += hf * omega;
+      integrate_free(c, angle, v, omega, hf);
     }
     robot_body->SetTransform(c, angle);
     robot_body->SetLinearVelocity(v);
@@ -308,7 +313,7 @@ struct World::Impl {
     people.move_bodies(static_cast<float>(run));
     people.advance();
     if (people.take_box2d_changed()) pairs_pending = true;
-    manager.FindNewContacts();
+    const_cast<b2ContactManager&>(b2.GetContactManager()).FindNewContacts();
     steps += run_steps;
     free_steps += run_steps;
     body_moved();
@@ -329,15 +334,9 @@ struct World::Impl {
     assert(robot_body->GetLinearDamping() == 0.0f && robot_body->GetAngularDamping() == 0.0f);
     b2Vec2 v = robot_body->GetLinearVelocity();
     float omega = robot_body->GetAngularVelocity();
-    const b2Vec2 translation = h * v;
-    if (b2Dot(translation, translation) > b2_maxTranslationSquared)
-      v *= b2_maxTranslation / translation.Length();
-    const float rotation = h * omega;
-    if (rotation * rotation > b2_maxRotationSquared) omega *= b2_maxRotation / b2Abs(rotation);
     b2Vec2 c = robot_body->GetWorldCenter();
     float a = robot_body->GetAngle();
-    c += h * v;
-    a += h * omega;
+    integrate_free(c, a, v, omega, h);
     robot_body->SetTransform(c, a);
     robot_body->SetLinearVelocity(v);
     robot_body->SetAngularVelocity(omega);

@@ -304,16 +304,21 @@ TEST(World, BoxAdvancesOnItsTrigger) {
 
 constexpr int kRoomDriveSteps = 2 * 3600 * 60;
 
-// A room of walls, driven at random for two simulated hours at up to top speed, with free steps or Box2D
-// stepping every step: the robot never leaves it, never ends up inside the furniture, and comes no nearer
-// a wall than Box2D's slop lets it. Returns the free steps taken.
-std::int64_t drive_the_furnished_room(bool skip_free_steps) {
+// A 6 m x 4 m room of walls with a 1 m block in it.
+WorldConfig furnished_room(bool skip_free_steps = true) {
   WorldConfig config;
   const std::vector<Eigen::Vector2d> corners = {{0, 0}, {6, 0}, {6, 4}, {0, 4}};
   for (int i = 0; i < 4; ++i) config.walls.push_back({corners[i], corners[(i + 1) % 4]});
   config.obstacles.push_back({{{2.5, 1.5}, {3.5, 1.5}, {3.5, 2.5}, {2.5, 2.5}}});
   config.skip_free_steps = skip_free_steps;
-  World world(config, robot_at(Pose2(1, 1, 0)), 7, WorkCalendar(), kNoon);
+  return config;
+}
+
+// A room of walls, driven at random for two simulated hours at up to top speed, with free steps or Box2D
+// stepping every step: the robot never leaves it, never ends up inside the furniture, and comes no nearer
+// a wall than Box2D's slop lets it. Returns the free steps taken.
+std::int64_t drive_the_furnished_room(bool skip_free_steps) {
+  World world(furnished_room(skip_free_steps), robot_at(Pose2(1, 1, 0)), 7, WorkCalendar(), kNoon);
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> v(-0.7, 0.7), w(-3.1, 3.1);
   DriveCommand command;
@@ -501,12 +506,7 @@ TEST(World, StepsBesideAWallAreFree) {
 // as with Box2D stepping every step, bit for bit.
 TEST(World, FreeStepsInTheFurnishedRoomAreBox2DSteps) {
   const auto drive = [](bool skip_free_steps) {
-    WorldConfig config;
-    const std::vector<Eigen::Vector2d> corners = {{0, 0}, {6, 0}, {6, 4}, {0, 4}};
-    for (int i = 0; i < 4; ++i) config.walls.push_back({corners[i], corners[(i + 1) % 4]});
-    config.obstacles.push_back({{{2.5, 1.5}, {3.5, 1.5}, {3.5, 2.5}, {2.5, 2.5}}});
-    config.skip_free_steps = skip_free_steps;
-    World world(config, robot_at(Pose2(1, 1, 0)), 7, WorkCalendar(), kNoon);
+    World world(furnished_room(skip_free_steps), robot_at(Pose2(1, 1, 0)), 7, WorkCalendar(), kNoon);
     std::mt19937 rng(5);
     std::uniform_real_distribution<double> v(-0.7, 0.7), w(-3.1, 3.1);
     DriveCommand command;
@@ -567,11 +567,7 @@ TEST(World, NoRunWhereSomethingIsWithinReach) {
 // Driving at random in the furnished room in runs wherever they are allowed, the robot never goes through
 // a wall or into the block, and most of its steps are taken in runs.
 TEST(World, RunsNeverTunnel) {
-  WorldConfig config;
-  const std::vector<Eigen::Vector2d> corners = {{0, 0}, {6, 0}, {6, 4}, {0, 4}};
-  for (int i = 0; i < 4; ++i) config.walls.push_back({corners[i], corners[(i + 1) % 4]});
-  config.obstacles.push_back({{{2.5, 1.5}, {3.5, 1.5}, {3.5, 2.5}, {2.5, 2.5}}});
-  World world(config, robot_at(Pose2(1, 1, 0)), 7, WorkCalendar(), kNoon);
+  World world(furnished_room(), robot_at(Pose2(1, 1, 0)), 7, WorkCalendar(), kNoon);
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> v(-0.7, 0.7), w(-3.1, 3.1);
   DriveCommand command;
