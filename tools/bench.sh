@@ -68,7 +68,7 @@ plot_all() {
     plot --csv "$out/map_memory.csv" --out "$out/map_memory.png" --x side_m --logx --logy \
       --series "runner_peak_mib=peak of a WeekdayRunner run (VmHWM);peak_before_planner_mib=peak before the planner is built;planner_grid_mib=planner as built (bit planes, 0.1 m cells);planner_used_mib=planner after one errand's plan;simulation_mib=Simulation (Box2D world);memory_mib=memory, every hour layer in use;start_mib=program and libraries at start" \
       --title "Memory against map size" --xlabel "map side [m] (square map)" --ylabel "MiB" \
-      --hline "64=budget: 64 MB"
+      --hline "32=goal at 1 km: 32 MiB (met with world.lazy_map_fixtures: 29.9)"
   fi
 }
 
