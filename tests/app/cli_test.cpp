@@ -5,10 +5,12 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <numbers>
 #include <set>
 #include <sstream>
+#include <string_view>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -33,8 +35,15 @@ struct Result {
   std::string err;
 };
 
+// Names of the files a test leaves in the temporary folder: its own, and its build tree's, so that the
+// suites of two trees running at once do not share them (a rerun in the same tree replaces them).
+std::string scratch_name(const std::string& name) {
+  const std::size_t tree = std::hash<std::string_view>{}(GROUNDHOG_BINARY);
+  return "groundhog_cli_" + name + "_" + std::to_string(tree % 1'000'000'007);
+}
+
 fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::path(::testing::TempDir()) / ("groundhog_cli_" + name);
+  const fs::path dir = fs::path(::testing::TempDir()) / scratch_name(name);
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;
@@ -45,8 +54,8 @@ Result groundhog(const std::string& args) {
   // CTest runs the cases in parallel: each gets files of its own.
   const std::string name = ::testing::UnitTest::GetInstance()->current_test_info()->name();
   const fs::path dir = fs::path(::testing::TempDir());
-  const fs::path out = dir / ("groundhog_cli_" + name + ".out");
-  const fs::path err = dir / ("groundhog_cli_" + name + ".err");
+  const fs::path out = dir / (scratch_name(name) + ".out");
+  const fs::path err = dir / (scratch_name(name) + ".err");
   const std::string command =
       std::string(GROUNDHOG_BINARY) + " " + args + " >" + out.string() + " 2>" + err.string() + " </dev/null";
   const int status = std::system(command.c_str());

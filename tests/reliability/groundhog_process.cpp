@@ -3,10 +3,12 @@
 #include <cerrno>
 #include <fcntl.h>
 #include <fstream>
+#include <functional>
 #include <signal.h>
 #include <spawn.h>
 #include <sstream>
 #include <stdexcept>
+#include <string_view>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -91,10 +93,17 @@ pid_t spawn(const std::vector<std::string>& args, const fs::path& out, const fs:
   return pid;
 }
 
+// The test's own name for what it leaves in the temporary folder, with its build tree's, so that the suites
+// of two trees running at once do not share files (a rerun in the same tree replaces them).
+std::string scratch_prefix() {
+  const std::size_t tree = std::hash<std::string_view>{}(GROUNDHOG_BINARY);
+  return "groundhog_reliability_" + test_name() + "_" + std::to_string(tree % 1'000'000'007);
+}
+
 Result run(const std::vector<std::string>& args, Limit limit) {
   const fs::path dir = fs::path(::testing::TempDir());
-  const fs::path out = dir / ("groundhog_reliability_" + test_name() + ".out");
-  const fs::path err = dir / ("groundhog_reliability_" + test_name() + ".err");
+  const fs::path out = dir / (scratch_prefix() + ".out");
+  const fs::path err = dir / (scratch_prefix() + ".err");
   const int status = wait_for(spawn(args, out, err, limit));
   Result r;
   r.code = status >= 0 ? status : -1;
@@ -113,7 +122,7 @@ fs::path scenario_path(const std::string& name) {
 fs::path test_data_path(const std::string& relative) { return fs::path(GROUNDHOG_TEST_DATA_DIR) / relative; }
 
 fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::path(::testing::TempDir()) / ("groundhog_reliability_" + test_name()) / name;
+  const fs::path dir = fs::path(::testing::TempDir()) / scratch_prefix() / name;
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;
