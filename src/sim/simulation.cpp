@@ -29,13 +29,14 @@ SensorFrame Simulation::sense() const {
 
 // A scan is due at each multiple of 1/rate: the first step at or after it (half a step early counts)
 // takes it. Tying scans to the clock keeps them where they are whether the clock stepped or skipped.
-bool Simulation::scan_due(double t) const {
-  return (t + 0.5 * config_.time_step) * config_.robot.depth.rate >= static_cast<double>(next_scan_);
+double Simulation::scans_due_by(double t) const {
+  return (t + 0.5 * config_.time_step) * config_.robot.depth.rate;
 }
 
+bool Simulation::scan_due(double t) const { return scans_due_by(t) >= static_cast<double>(next_scan_); }
+
 void Simulation::interpret(SensorFrame& frame) {
-  if (scan_due(frame.t)) {
-    const double due = (frame.t + 0.5 * config_.time_step) * config_.robot.depth.rate;
+  if (const double due = scans_due_by(frame.t); due >= static_cast<double>(next_scan_)) {
     const bool mapped = config_.interpreter.ignore_mapped;
     world_.scan_depth(scan_, mapped ? &mapped_ : nullptr);
     frame.depth = &scan_;

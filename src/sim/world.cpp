@@ -53,11 +53,8 @@ double distance_to(const b2Fixture& fixture, b2Vec2 p) {
     }
     case b2Shape::e_edge: {
       const auto& edge = static_cast<const b2EdgeShape&>(shape);
-      const Eigen::Vector2d a = from_b2(edge.m_vertex1);
-      const Eigen::Vector2d ab = from_b2(edge.m_vertex2) - a;
-      const Eigen::Vector2d aq = from_b2(q) - a;
-      const double t = std::clamp(aq.dot(ab) / std::max(ab.squaredNorm(), 1e-12), 0.0, 1.0);
-      return (aq - t * ab).norm() - shape.m_radius;
+      return distance_to_segment(from_b2(q), from_b2(edge.m_vertex1), from_b2(edge.m_vertex2)) -
+             shape.m_radius;
     }
     default:
       return -std::numeric_limits<double>::infinity();  // not a shape the world makes: never apart
@@ -75,19 +72,6 @@ void integrate_free(b2Vec2& c, float& a, b2Vec2& v, float& omega, float h) {
   if (rotation * rotation > b2_maxRotationSquared) omega *= b2_maxRotation / b2Abs(rotation);
   c += h * v;
   a += h * omega;
-}
-
-// The distance [m] from p to a simple polygon, 0 inside it.
-double distance_to_polygon(const Eigen::Vector2d& p, const std::vector<Eigen::Vector2d>& polygon) {
-  if (point_in_polygon(p, polygon)) return 0.0;
-  double nearest = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i < polygon.size(); ++i) {
-    const Eigen::Vector2d& a = polygon[i];
-    const Eigen::Vector2d ab = polygon[(i + 1) % polygon.size()] - a;
-    const double t = std::clamp((p - a).dot(ab) / std::max(ab.squaredNorm(), 1e-12), 0.0, 1.0);
-    nearest = std::min(nearest, (p - a - t * ab).norm());
-  }
-  return nearest;
 }
 
 }  // namespace
@@ -253,11 +237,12 @@ struct World::Impl {
     return true;
   }
 
+  // b2World hands out its contact manager only as const, though the world itself is not.
+  b2ContactManager& contact_manager() { return const_cast<b2ContactManager&>(b2.GetContactManager()); }
+
   // Destroys the contacts contacts_apart() found ceased, as the start of Box2D's step would.
   void destroy_ceased() {
-    // b2World hands out its contact manager only as const, though the world itself is not.
-    auto& manager = const_cast<b2ContactManager&>(b2.GetContactManager());
-    for (b2Contact* contact : ceased) manager.Destroy(contact);
+    for (b2Contact* contact : ceased) contact_manager().Destroy(contact);
   }
 
   // Whether Box2D's next step of h [s] would leave the robot's contacts as they are (contacts_apart over the
@@ -313,7 +298,7 @@ struct World::Impl {
     people.move_bodies(static_cast<float>(run));
     people.advance();
     if (people.take_box2d_changed()) pairs_pending = true;
-    const_cast<b2ContactManager&>(b2.GetContactManager()).FindNewContacts();
+    contact_manager().FindNewContacts();
     steps += run_steps;
     free_steps += run_steps;
     body_moved();
@@ -342,7 +327,7 @@ struct World::Impl {
     robot_body->SetAngularVelocity(omega);
     people.move_bodies(h);
     // b2World::Step ends by pairing what moved; the pairs decide whether the next step may be free too.
-    const_cast<b2ContactManager&>(b2.GetContactManager()).FindNewContacts();
+    contact_manager().FindNewContacts();
   }
 
   // The robot's pose, worked out once each time its body moves: the sensors and the mission ask for it

@@ -1,5 +1,6 @@
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include <groundhog/sim/robot_config.h>
@@ -60,14 +61,22 @@ void check_box(ConfigCheck& check, const BoxConfig& box, const std::string& key)
             "unknown trigger '" + box.advance_on + "' (known: back_at_start)");
 }
 
-// From p to the segment a-b [m].
+}  // namespace
+
 double distance_to_segment(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
   const Eigen::Vector2d ab = b - a;
-  const double t = std::clamp((p - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
+  const double length2 = ab.squaredNorm();
+  const double t = length2 > 0.0 ? std::clamp((p - a).dot(ab) / length2, 0.0, 1.0) : 0.0;
   return (a + t * ab - p).norm();
 }
 
-}  // namespace
+double distance_to_polygon(const Eigen::Vector2d& p, std::span<const Eigen::Vector2d> polygon) {
+  if (point_in_polygon(p, polygon)) return 0.0;
+  double nearest = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0, j = polygon.size() - 1; k < polygon.size(); j = k++)
+    nearest = std::min(nearest, distance_to_segment(p, polygon[j], polygon[k]));
+  return nearest;
+}
 
 bool point_in_polygon(const Eigen::Vector2d& p, std::span<const Eigen::Vector2d> polygon) {
   bool inside = false;
@@ -93,11 +102,8 @@ std::string what_blocks(const WorldConfig& w, const Eigen::Vector2d& p, double r
       return "lies on an unknown cell of the map, which world.unknown_space does not make free";
   }
   for (std::size_t i = 0; i < w.obstacles.size(); ++i) {
-    const std::vector<Eigen::Vector2d>& v = w.obstacles[i].vertices;
-    bool touches = point_in_polygon(p, v);
-    for (std::size_t k = 0, j = v.size() - 1; k < v.size() && !touches; j = k++)
-      touches = distance_to_segment(p, v[j], v[k]) < radius;
-    if (touches) return "puts the robot's disc across " + item("world.obstacles", i);
+    if (distance_to_polygon(p, w.obstacles[i].vertices) < radius)
+      return "puts the robot's disc across " + item("world.obstacles", i);
   }
   for (std::size_t i = 0; i < w.walls.size(); ++i) {
     if (distance_to_segment(p, w.walls[i].a, w.walls[i].b) < radius)

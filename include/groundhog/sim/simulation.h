@@ -57,6 +57,8 @@ class Simulation {
 
  private:
   bool left_is_freer() const;
+  // How many scan periods the clock has begun by t (the next scan falls due when it reaches next_scan_).
+  double scans_due_by(double t) const;
   bool scan_due(double t) const;
   void after_motion();
   void interpret(SensorFrame& frame);
