@@ -12,6 +12,7 @@
 // Summary lines: figure weekday_wall_s, weekday_sim_per_real, weekday_peak_mib, week_wall_s, ...,
 // ratio week_vs_box2d_steps (office_week in runs), week_vs_box2d_steps_default (free steps, the default),
 // week_vs_box2d_steps_exact (Box2D stepping every step) and the same three for gdc_week.
+#include <array>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -93,21 +94,27 @@ int child_run(int days, const std::string& name, Stepping stepping, bool anchor)
   return 0;
 }
 
-const char* mode_name(Stepping stepping) {
-  switch (stepping) {
-    case Stepping::kExact:
-      return "exact";
-    case Stepping::kFreeSteps:
-      return "free_steps";
-    case Stepping::kRuns:
-      return "runs";
-  }
-  return "";
-}
+// Each way of stepping: its name on a child's command line and in figure names, what the summary calls it,
+// and its ratio line's suffix.
+struct SteppingName {
+  Stepping stepping;
+  const char* name;
+  const char* description;
+  const char* ratio_suffix;
+};
+constexpr std::array<SteppingName, 3> kSteppings = {{
+    {Stepping::kExact, "exact", "Box2D stepping every step", "_exact"},
+    {Stepping::kFreeSteps, "free_steps", "free steps, the default", "_default"},
+    {Stepping::kRuns, "runs", "runs of up to 6 steps, world.free_run_steps: 6", ""},
+}};
+
+const SteppingName& named(Stepping stepping) { return kSteppings[static_cast<std::size_t>(stepping)]; }
+
+const char* mode_name(Stepping stepping) { return named(stepping).name; }
 
 Stepping stepping_named(const std::string& name) {
-  for (const Stepping s : {Stepping::kExact, Stepping::kFreeSteps, Stepping::kRuns}) {
-    if (name == mode_name(s)) return s;
+  for (const SteppingName& s : kSteppings) {
+    if (name == s.name) return s.stepping;
   }
   std::fprintf(stderr, "weekday_bench: unknown stepping %s\n", name.c_str());
   std::exit(2);
@@ -121,7 +128,8 @@ std::map<std::string, double> run_days(int days, const std::string& name = "offi
 
 // A week of a scenario stepped each way, against the anchor: the medians of `repetitions`.
 void week_against_anchor(const std::string& name, const std::string& scenario, int repetitions) {
-  for (const Stepping stepping : {Stepping::kExact, Stepping::kFreeSteps, Stepping::kRuns}) {
+  for (const SteppingName& way : kSteppings) {
+    const Stepping stepping = way.stepping;
     std::vector<double> wall, cpu, ratio;
     std::map<std::string, double> w;
     for (int rep = 0; rep < repetitions; ++rep) {
@@ -130,10 +138,8 @@ void week_against_anchor(const std::string& name, const std::string& scenario, i
       cpu.push_back(w["cpu_s"]);
       ratio.push_back(w["wall_s"] / (w["anchor_step_s"] * w["driven_s"] * 60.0));
     }
-    const std::string mode = mode_name(stepping);
-    const char* how = stepping == Stepping::kExact       ? "Box2D stepping every step"
-                      : stepping == Stepping::kFreeSteps ? "free steps, the default"
-                                                         : "runs of up to 6 steps, world.free_run_steps: 6";
+    const std::string mode = way.name;
+    const char* how = way.description;
     std::printf(
         "%s, five weekdays (%s): %.3f s wall (median of %zu), CPU time %.3f s, %g errands done of %g, %.0f s "
         "driven; bare Box2D %.3f us a step, so %.3f s for the driven steps: ratio %.3f\n",
@@ -141,10 +147,7 @@ void week_against_anchor(const std::string& name, const std::string& scenario, i
         w["driven_s"], 1e6 * w["anchor_step_s"], w["anchor_step_s"] * w["driven_s"] * 60.0, median(ratio));
     print_figure(scenario + "_" + mode + "_week_wall_s", median(wall), "s");
     print_figure(scenario + "_" + mode + "_week_cpu_s", median(cpu), "s");
-    const std::string suffix = std::string(stepping == Stepping::kExact       ? "_exact"
-                                           : stepping == Stepping::kFreeSteps ? "_default"
-                                                                              : "") +
-                               (name == "gdc" ? "_gdc_week" : "");
+    const std::string suffix = way.ratio_suffix + std::string(name == "gdc" ? "_gdc_week" : "");
     print_ratio("week_vs_box2d_steps" + suffix, median(ratio));
   }
 }
