@@ -47,7 +47,7 @@ void BM_Tick(benchmark::State& state) {
     s = (s + 1) % kSets;
   }
   state.SetItemsProcessed(state.iterations() * event_count);
-  state.counters["cells"] = static_cast<double>(unit.memory().cell_count());
+  state.counters["cells"] = static_cast<double>(unit.model().stored_count());
 }
 BENCHMARK(BM_Tick)
     ->Arg(0)

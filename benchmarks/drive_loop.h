@@ -11,6 +11,7 @@
 
 #include <Eigen/Core>
 
+#include <groundhog/conditioning/rescorla_wagner_model.h>
 #include <groundhog/mission/navigator.h>
 #include <groundhog/sim/map_fixtures.h>
 #include <groundhog/sim/simulation.h>
@@ -71,7 +72,7 @@ class DriveLoop {
   std::int64_t events() const;
   std::int64_t updates() const { return nav_.today().updates; }
   double distance() const { return nav_.today().distance; }
-  const conditioning::Memory& memory() const { return nav_.memory(); }
+  const conditioning::Memory& memory() const { return conditioning::memory_of(nav_.model()); }
 
  private:
   void next_goal();

@@ -28,6 +28,7 @@
 #include <boost/graph/compressed_sparse_row_graph.hpp>
 #include <boost/property_map/property_map.hpp>
 
+#include <groundhog/conditioning/rescorla_wagner_model.h>
 #include <groundhog/conditioning/memory.h>
 #include <groundhog/core/occupancy_grid.h>
 #include <groundhog/io/map_server.h>
@@ -153,7 +154,7 @@ Case make_case(int size, bool maze) {
   c.start = kResolution * Eigen::Vector2d(2.5, 2.5);
   c.goal = kResolution * Eigen::Vector2d(far + 0.5, far + 0.5);
   c.planner = std::make_unique<GridPlanner>(map, 0.0, bench_config());
-  c.planner->set_learned_cost(*c.memory, 0);
+  c.planner->set_learned_cost(conditioning::layer_cost_map(*c.memory, 0));
   // Layer 1: five cells along the path of layer 0 become V = 100.
   const PlanResult first = c.planner->plan(c.start, c.goal);
   if (!first.ok()) {
@@ -165,7 +166,7 @@ Case make_case(int size, bool maze) {
     if (const auto cell = c.memory->grid().cell_of(p)) c.memory->touch(1, *cell).v = 100.0;
   }
   c.planner_b = std::make_unique<GridPlanner>(map, 0.0, bench_config());
-  c.planner_b->set_learned_cost(*c.memory, 1);
+  c.planner_b->set_learned_cost(conditioning::layer_cost_map(*c.memory, 1));
   // Layer 2: a cell of no V beside the middle of the path, holding none of its cells, becomes V = 100.
   c.memory->for_each_cell(0, [&](conditioning::CellIndex cell, const conditioning::CellState& state) {
     c.memory->touch(2, cell).v = state.v;
@@ -191,7 +192,7 @@ Case make_case(int size, bool maze) {
     std::abort();
   }
   c.planner_c = std::make_unique<GridPlanner>(map, 0.0, bench_config());
-  c.planner_c->set_learned_cost(*c.memory, 2);
+  c.planner_c->set_learned_cost(conditioning::layer_cost_map(*c.memory, 2));
   PlannerConfig reuse = bench_config();
   reuse.reuse_plan = true;
   c.reusing = std::make_unique<GridPlanner>(map, 0.0, reuse);
@@ -362,12 +363,12 @@ void BM_Fresh(benchmark::State& state, const Case* c, int layer) {
 // plan. Its cost is checked against the fresh plan's.
 void BM_Replan(benchmark::State& state, const Case* c, int layer) {
   GridPlanner& p = *c->reusing;
-  p.set_learned_cost(*c->memory, 0);
+  p.set_learned_cost(conditioning::layer_cost_map(*c->memory, 0));
   p.plan(c->start, c->goal);
   const double fresh = (layer == 1 ? *c->planner_b : *c->planner_c).plan(c->start, c->goal).cost;
   bool kept = false;
   for (auto _ : state) {
-    p.set_learned_cost(*c->memory, layer);
+    p.set_learned_cost(conditioning::layer_cost_map(*c->memory, layer));
     const PlanResult result = p.plan(c->start, c->goal);
     state.PauseTiming();
     if (!(std::abs(result.cost - fresh) <= 1e-9 * std::max(1.0, fresh))) {
@@ -376,7 +377,7 @@ void BM_Replan(benchmark::State& state, const Case* c, int layer) {
       std::abort();
     }
     kept = result.reused;
-    p.set_learned_cost(*c->memory, 0);
+    p.set_learned_cost(conditioning::layer_cost_map(*c->memory, 0));
     p.plan(c->start, c->goal);
     state.ResumeTiming();
   }

@@ -88,7 +88,7 @@ int child_run(int days, const std::string& name, Stepping stepping, bool anchor)
   report("errands_ok", totals.errands_ok);
   report("bumps", totals.bumps);
   report("dangers", totals.dangers);
-  report("cells", static_cast<double>(runner.memory().cell_count()));
+  report("cells", static_cast<double>(runner.model().stored_count()));
   report("peak_kib", static_cast<double>(peak_resident_kib()));
   if (anchor) report("anchor_step_s", 0.5 * (anchor_before + anchor_step_seconds(name)));
   return 0;

@@ -6,8 +6,9 @@ groundhog_module(core
 
 groundhog_module(conditioning
   SOURCES conditioning/cell_table.cpp conditioning/conditioning_config.cpp conditioning/conditioning_unit.cpp
-          conditioning/event.cpp conditioning/grid.cpp conditioning/memory.cpp conditioning/rescorla_wagner.cpp
-          conditioning/update.cpp
+          conditioning/event.cpp conditioning/grid.cpp conditioning/learning_config.cpp
+          conditioning/learning_model.cpp conditioning/memory.cpp conditioning/models.cpp
+          conditioning/rescorla_wagner.cpp conditioning/rescorla_wagner_model.cpp conditioning/update.cpp
   DEPS groundhog::core)
 
 # The world's plain data, apart from the engine: configs, the states a front end reads, drive commands. Its
@@ -42,8 +43,8 @@ groundhog_module(planning
 find_package(PNG REQUIRED)
 
 groundhog_module(io
-  SOURCES io/atomic_file.cpp io/days_file.cpp io/map_server.cpp io/memory_file.cpp io/strict_yaml.cpp
-          io/text_format.cpp io/trajectory_file.cpp
+  SOURCES io/atomic_file.cpp io/days_file.cpp io/map_server.cpp io/memory_file.cpp io/model_file.cpp
+          io/model_formats.cpp io/strict_yaml.cpp io/text_format.cpp io/text_reader.cpp io/trajectory_file.cpp
   DEPS groundhog::conditioning groundhog::sim_types yaml-cpp
   PRIVATE_DEPS yaml-cpp PNG::PNG)
 

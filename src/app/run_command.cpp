@@ -11,7 +11,7 @@
 
 #include <groundhog/core/input_error.h>
 #include <groundhog/io/days_file.h>
-#include <groundhog/io/memory_file.h>
+#include <groundhog/io/model_file.h>
 #include <groundhog/mission/weekday_runner.h>
 #include <groundhog/scenario/scenario.h>
 
@@ -135,12 +135,9 @@ int run_scenario(const RunOptions& options) {
                  seconds_since(started));
   }
 
-  std::optional<conditioning::Memory> memory;
-  if (!options.memory_in.empty()) {
-    memory = io::load_memory(options.memory_in);
-    const std::string mismatch = conditioning::find_mismatch(*memory, s.run.grid, s.run.conditioning.keying);
-    if (!mismatch.empty()) throw InputError(options.memory_in + ": " + mismatch);
-  }
+  std::unique_ptr<conditioning::LearningModel> learned;
+  if (!options.memory_in.empty())
+    learned = io::load_model(options.memory_in, s.run.learning, s.run.conditioning, s.run.grid);
 
   std::vector<io::DayRecord> baseline;
   if (!options.baseline.empty()) baseline = io::load_days(options.baseline);
@@ -155,7 +152,7 @@ int run_scenario(const RunOptions& options) {
   if (!options.memory_out.empty()) remove_stale_temporaries(options.memory_out);
   RunOutputs outputs(run_folder.staging(), s);
   Progress progress(s, !options.quiet && ::isatty(STDERR_FILENO) != 0);
-  mission::WeekdayRunner runner(s.run, std::move(memory));
+  mission::WeekdayRunner runner(s.run, std::move(learned));
   RunPictures pictures(run_folder.staging(), s, runner);
   mission::ObserverList observers({&outputs, &progress, &pictures});
   runner.set_observer(&observers);
@@ -170,7 +167,7 @@ int run_scenario(const RunOptions& options) {
   outputs.commit(runner, interrupted, wall, pictures.seconds());
   abandon_if_asked_again(folder);
   run_folder.publish();
-  if (!options.memory_out.empty()) io::save_memory(runner.memory(), options.memory_out);
+  if (!options.memory_out.empty()) io::save_model(runner.model(), options.memory_out);
   // A signal after the last simulated second: the outputs are the whole run's, but the run was asked to stop.
   const bool stopped = interrupted || g_signals.load() > 0;
 
@@ -179,7 +176,7 @@ int run_scenario(const RunOptions& options) {
     std::printf("%s: %zu weekday%s%s, %d/%d errands done, %d bumps, %d dangers, %zu cells remembered\n",
                 s.name.c_str(), runner.days().size(), runner.days().size() == 1 ? "" : "s",
                 interrupted ? " (interrupted: the outputs hold what was done)" : "", t.errands_ok, t.errands,
-                t.bumps, t.dangers, runner.memory().cell_count());
+                t.bumps, t.dangers, runner.model().stored_count());
     std::printf("outputs in %s (%.2f s, of which pictures %.2f s)\n", folder.string().c_str(), wall,
                 pictures.seconds());
   }

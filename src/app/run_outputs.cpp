@@ -10,7 +10,7 @@
 #include <groundhog/conditioning/rescorla_wagner.h>
 #include <groundhog/core/version.h>
 #include <groundhog/io/days_file.h>
-#include <groundhog/io/memory_file.h>
+#include <groundhog/io/model_file.h>
 #include <groundhog/io/text_format.h>
 
 #include "build_commit.h"
@@ -106,7 +106,10 @@ RunOutputs::RunOutputs(const std::filesystem::path& folder, const scenario::Scen
 void RunOutputs::on_update(const conditioning::Update& u) {
   row_.clear();
   append_day(row_, u.time);
-  row_ += std::to_string(u.layer % kHoursPerDay) + ',' + conditioning::update_kind_name(u.kind) + ',';
+  if (u.hour) row_ += std::to_string(*u.hour);
+  row_ += ',';
+  row_ += conditioning::update_kind_name(u.kind);
+  row_ += ',';
   if (u.event) row_ += conditioning::event_name(*u.event);
   row_ += ',' + std::to_string(u.cell.x) + ',' + std::to_string(u.cell.y) + ',' +
           fixed(u.v_before, kVDecimals) + ',' + fixed(u.v_after, kVDecimals) + ',';
@@ -118,9 +121,7 @@ void RunOutputs::on_update(const conditioning::Update& u) {
     row_ += ',';
   }
   row_ += ',';
-  if (scenario_.run.conditioning.keying == conditioning::LayerKeying::kWeekdayHour) {
-    row_ += weekday_name(static_cast<Weekday>(u.layer / kHoursPerDay));
-  }
+  if (u.weekday) row_ += weekday_name(*u.weekday);
   row_ += ',';
   if (u.sensed) row_ += clock_text(u.sensed->second_of_day, 3);
   row_ += '\n';
@@ -196,7 +197,10 @@ void RunOutputs::commit(const mission::WeekdayRunner& runner, bool interrupted, 
                 {"time", clock_text(s.run.start_time)},
                 {"day", s.run.first_day + 1}};
   j["interrupted"] = interrupted;
-  j["conditioning_enabled"] = s.run.conditioning_enabled;
+  j["conditioning_enabled"] = s.run.learns();
+  // The thesis's rule, the default, is not named, so that its summaries stay those of before the models.
+  if (s.run.learning.model != conditioning::ModelKind::kRescorlaWagner)
+    j["learning_model"] = std::string(conditioning::model_name(s.run.learning.model));
   j["grid"] = {{"origin_x", s.run.grid.origin().x()},
                {"origin_y", s.run.grid.origin().y()},
                {"cell_size_m", s.run.grid.cell_size()},
@@ -224,7 +228,7 @@ void RunOutputs::commit(const mission::WeekdayRunner& runner, bool interrupted, 
                  {"replans", t.replans},
                  {"updates", t.updates},
                  {"off_grid_events", t.off_grid_events},
-                 {"memory_cells", runner.memory().cell_count()}};
+                 {"memory_cells", runner.model().stored_count()}};
   j["wall_time_s"] = wall_time;
   j["picture_time_s"] = picture_time;
   j["sim_time_s"] = runner.time() - s.run.start();
@@ -232,7 +236,7 @@ void RunOutputs::commit(const mission::WeekdayRunner& runner, bool interrupted, 
   // A path or name that is not UTF-8 is written with U+FFFD for its bad bytes: JSON must be UTF-8.
   io::write_file_atomically(folder_ / run_files::kSummary,
                             j.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n");
-  io::save_memory(runner.memory(), folder_ / run_files::kMemory);
+  io::save_model(runner.model(), folder_ / run_files::kMemory);
   updates_.commit();
   events_.commit();
   errands_.commit();

@@ -27,6 +27,11 @@ class Stopwatch {
   Clock::time_point start_;
 };
 
+// The start of an hour of a day: the moment whose cost map a day's picture of that hour shows.
+WeekTime hour_of(const mission::DayStats& day, int hour) {
+  return {day.day, day.weekday, hour * kSecondsPerHour};
+}
+
 render::DayRow to_row(const io::DayRecord& d) {
   return {d.day, d.weekday, d.bumps, d.dangers, d.errands_ok, d.errands, d.timeouts};
 }
@@ -46,15 +51,14 @@ void RunPictures::on_progress(double t, const mission::DayStats& today) {
   if (scenario_.pictures.time_lapse_day == calendar_.at(t).day + 1) film(t);
 }
 
-render::VMapPicture RunPictures::draw(int layer, std::int64_t day, Weekday weekday,
-                                      std::span<const sim::BoxState> boxes,
-                                      std::span<const sim::PersonState> people, const Pose2& robot,
-                                      int hour) const {
-  // Marked where the conditioning put them, in the hour of the tick that did: the layer it raised.
+render::VMapPicture RunPictures::draw(const WeekTime& when, std::span<const sim::BoxState> boxes,
+                                      std::span<const sim::PersonState> people, const Pose2& robot) const {
+  const int hour = when.hour();
+  // Marked where the conditioning put them, in the hour of the tick that did.
   std::vector<render::EventMarker> markers;
   for (const mission::PlacedEvent& e : hours_.events(hour))
     markers.push_back({e.event.type, e.placed.position});
-  render::VMapScene scene(runner_.memory(), layer);
+  render::VMapScene scene(runner_.model().cost_map(when));
   scene.world = &scenario_.run.sim.world;
   scene.boxes = boxes;
   scene.people = people;
@@ -63,8 +67,8 @@ render::VMapPicture RunPictures::draw(int layer, std::int64_t day, Weekday weekd
   scene.events = markers;
   scene.conditioning = scenario_.run.conditioning;
   scene.scenario_name = scenario_.name;
-  scene.day = day;
-  scene.weekday = weekday;
+  scene.day = when.day;
+  scene.weekday = when.weekday;
   render::VMapStyle style;
   style.pixels_per_metre = scenario_.pictures.pixels_per_metre;
   style.view = scenario_.pictures.view;
@@ -77,8 +81,8 @@ void RunPictures::film(double t) {
   const sim::Simulation& sim = runner_.simulation();
   const std::vector<sim::BoxState> boxes = sim.world().boxes();
   const WeekTime now = calendar_.at(t);
-  const render::VMapPicture picture = draw(runner_.memory().layer_of(now), now.day, now.weekday, boxes,
-                                           sim.world().people(), sim.true_pose(), now.hour());
+  const render::VMapPicture picture =
+      draw(now, boxes, sim.world().people(), sim.true_pose());
   if (!video_.is_open()) {
     const std::filesystem::path path =
         folder_ / (std::string(run_files::kTimeLapsePrefix) + std::to_string(now.day + 1) +
@@ -98,13 +102,11 @@ void RunPictures::on_day_end(const mission::DayStats& day) {
   if (video_.is_open()) video_.close();
   if (scenario_.pictures.vmaps_end_of_day) {
     const Stopwatch watch(seconds_);
-    const conditioning::Memory& memory = runner_.memory();
     for (int hour = 0; hour < kHoursPerDay; ++hour) {
       const bool named = std::find(scenario_.pictures.hours.begin(), scenario_.pictures.hours.end(), hour) !=
                          scenario_.pictures.hours.end();
-      const bool wanted = scenario_.pictures.hours.empty()
-                              ? memory.cell_count(memory.layer_of(day.weekday, hour)) > 0
-                              : named;
+      const bool wanted =
+          scenario_.pictures.hours.empty() ? !runner_.model().cost_map(hour_of(day, hour)).empty() : named;
       if (wanted) draw_hour(day, hour);
     }
   }
@@ -115,8 +117,8 @@ void RunPictures::draw_hour(const mission::DayStats& day, int hour) {
   const std::vector<sim::BoxState> boxes = hours_.boxes(hour);
   // A robot not seen in that hour is drawn where it is now.
   const render::VMapPicture picture =
-      draw(runner_.memory().layer_of(day.weekday, hour), day.day, day.weekday, boxes, hours_.people(hour),
-           hours_.last_pose(hour).value_or(runner_.simulation().true_pose()), hour);
+      draw(hour_of(day, hour), boxes, hours_.people(hour),
+           hours_.last_pose(hour).value_or(runner_.simulation().true_pose()));
   char name[64];
   std::snprintf(name, sizeof name, "day%lld_%s_h%02d.png", static_cast<long long>(day.day + 1),
                 std::string(weekday_name(day.weekday)).c_str(), hour);
@@ -133,7 +135,7 @@ void RunPictures::finish(const std::vector<mission::DayStats>& days,
   for (const io::DayRecord& d : baseline) baseline_rows.push_back(to_row(d));
   render::LearningCurveStyle style;
   style.title =
-      scenario_.name + ": learning curve" + (scenario_.run.conditioning_enabled ? "" : " (conditioning off)");
+      scenario_.name + ": learning curve" + (scenario_.run.learns() ? "" : " (conditioning off)");
   io::write_file_atomically(
       folder_ / run_files::kLearningCurve,
       render::encode_png(render::render_learning_curve(rows, baseline_rows, style).image));

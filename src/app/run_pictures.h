@@ -35,8 +35,9 @@ class RunPictures : public mission::RunObserver {
  private:
   void draw_hour(const mission::DayStats& day, int hour);
   // A V-map of a layer with the trail and events of an hour of today.
-  render::VMapPicture draw(int layer, std::int64_t day, Weekday weekday, std::span<const sim::BoxState> boxes,
-                           std::span<const sim::PersonState> people, const Pose2& robot, int hour) const;
+  // The cost map of `when` with what was there in its hour.
+  render::VMapPicture draw(const WeekTime& when, std::span<const sim::BoxState> boxes,
+                           std::span<const sim::PersonState> people, const Pose2& robot) const;
   void film(double t);
 
   std::filesystem::path folder_;

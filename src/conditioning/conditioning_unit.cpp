@@ -3,78 +3,79 @@
 
 #include <groundhog/conditioning/conditioning_unit.h>
 #include <groundhog/conditioning/rescorla_wagner.h>
+#include <groundhog/conditioning/rescorla_wagner_model.h>
 
 namespace groundhog::conditioning {
 
-ConditioningUnit::ConditioningUnit(const ConditioningConfig& config, Memory memory)
-    : config_(config), memory_(std::move(memory)) {
+ConditioningUnit::ConditioningUnit(const ConditioningConfig& config, PassTiming pass,
+                                   std::unique_ptr<LearningModel> model)
+    : config_(config), pass_(pass), model_(std::move(model)) {
   assert(!find_problem(config_));
-  assert(memory_.keying() == config_.keying);
+  assert(model_ != nullptr);
 }
 
+ConditioningUnit::ConditioningUnit(const ConditioningConfig& config, Memory memory)
+    : ConditioningUnit(config, PassTiming::kEnter,
+                       std::make_unique<RescorlaWagnerModel>(config, std::move(memory))) {}
+
 TickReport ConditioningUnit::tick(const TickInput& input) {
+  const std::int64_t increases = model_->reported(UpdateKind::kIncrease);
+  const std::int64_t decreases = model_->reported(UpdateKind::kDecrease);
+  const std::int64_t erases = model_->reported(UpdateKind::kErase);
   TickReport report;
-  const int layer = memory_.layer_of(input.now);
   raised_this_tick_.clear();
+  model_->on_time(input.now);
 
   // Algorithm 1: every event of the last second raises V where it happened, at the current hour.
-  for (const Event& event : input.events) increase(input, event, layer, report);
+  const Grid& grid = model_->grid();
+  for (const Event& event : input.events) {
+    const Placement placed = place_event(event, input.robot, config_, grid);
+    if (!placed.cell) {
+      ++report.off_grid_events;
+      ++off_grid_events_;
+      continue;
+    }
+    model_->on_event({event.type, *placed.cell, input.now, placed.robot, placed.position, event.time});
+    raised_this_tick_.push_back(*placed.cell);
+  }
 
-  // Algorithm 2: lower V in the robot's cell when it has just entered it or the hour has changed.
-  const std::optional<CellIndex> cell = memory_.grid().cell_of(input.robot.p_W);
+  // Algorithm 2: a pass with nothing happening in the robot's cell when it has just entered it or the hour
+  // has changed.
+  const std::optional<CellIndex> cell = grid.cell_of(input.robot.p_W);
   const std::int64_t hour = input.now.absolute_hour();
-  if (!cell) {
-    report.robot_off_grid = true;
-  } else if (cell != previous_cell_ || hour != previous_hour_) {
-    const bool raised =
-        std::find(raised_this_tick_.begin(), raised_this_tick_.end(), *cell) != raised_this_tick_.end();
-    if (!raised) decrease(input, *cell, layer, report);
+  const bool moved_on = cell != previous_cell_ || hour != previous_hour_;
+  if (!cell) report.robot_off_grid = true;
+  if (pass_ == PassTiming::kEnter) {
+    if (cell && moved_on && !raised_now(*cell)) model_->on_pass({*cell, input.now, input.robot});
+  } else {
+    judge_visit(input, cell, moved_on);
   }
   previous_cell_ = cell;
   previous_hour_ = hour;
+
+  report.increases = static_cast<int>(model_->reported(UpdateKind::kIncrease) - increases);
+  report.decreases = static_cast<int>(model_->reported(UpdateKind::kDecrease) - decreases);
+  report.erased_cells = static_cast<int>(model_->reported(UpdateKind::kErase) - erases);
   return report;
 }
 
-void ConditioningUnit::increase(const TickInput& input, const Event& event, int layer, TickReport& report) {
-  const Placement placed = place_event(event, input.robot, config_, memory_.grid());
-  const std::optional<CellIndex>& cell = placed.cell;
-  if (!cell) {
-    ++report.off_grid_events;
-    ++off_grid_events_;
-    return;
-  }
-  CellState& state = memory_.touch(layer, *cell);
-  const double before = state.v;
-  state.v = rescorla_wagner(state.v, config_.alpha, config_.beta_of(event.type), config_.lambda_present);
-  if (state.count_of(event.type) < config_.max_entries_per_type) state.add_entry(event.type);
-  raised_this_tick_.push_back(*cell);
-  ++report.increases;
-  notify({UpdateKind::kIncrease, input.now, layer, *cell, event.type, before, state.v, placed.robot,
-          placed.position, event.time});
-}
-
-void ConditioningUnit::decrease(const TickInput& input, CellIndex cell, int layer, TickReport& report) {
-  const CellState* found = memory_.find(layer, cell);
-  if (found == nullptr) return;
-  CellState& state = memory_.touch(layer, cell);
-  // One extinction trial for every stored entry (Fig 5.9: 51 x 0.7 x 0.7 = 24.99).
-  for (EventType type : state.entries()) {
-    const double before = state.v;
-    state.v = rescorla_wagner(state.v, config_.alpha, config_.beta_of(type), config_.lambda_absent);
-    ++report.decreases;
-    notify({UpdateKind::kDecrease, input.now, layer, cell, type, before, state.v, input.robot, std::nullopt,
-            std::nullopt});
-  }
-  if (state.v < config_.erase_below) {
-    notify({UpdateKind::kErase, input.now, layer, cell, std::nullopt, state.v, config_.lambda_absent,
-            input.robot, std::nullopt, std::nullopt});
-    memory_.erase(layer, cell);
-    ++report.erased_cells;
+// A visit ends when the robot moves to another cell or the hour changes; it was a trial without the US if
+// no event was placed in its cell meanwhile, and counts at its last tick, in its own hour.
+void ConditioningUnit::judge_visit(const TickInput& input, std::optional<CellIndex> cell, bool moved_on) {
+  // This tick's events happened during the last second, in the visit that it ends too.
+  if (visit_) visit_->hurt = visit_->hurt || raised_now(visit_->cell);
+  if (moved_on) {
+    if (visit_ && !visit_->hurt) model_->on_pass({visit_->cell, visit_->last, visit_->robot});
+    visit_.reset();
+    if (cell) visit_ = Visit{*cell, raised_now(*cell), input.now, input.robot};
+  } else if (visit_) {
+    visit_->last = input.now;
+    visit_->robot = input.robot;
   }
 }
 
-void ConditioningUnit::notify(const Update& update) const {
-  if (listener_ != nullptr) listener_->on_update(update);
+bool ConditioningUnit::raised_now(CellIndex cell) const {
+  return std::find(raised_this_tick_.begin(), raised_this_tick_.end(), cell) != raised_this_tick_.end();
 }
 
 }  // namespace groundhog::conditioning

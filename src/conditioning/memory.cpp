@@ -122,8 +122,7 @@ const char* keying_name(LayerKeying keying) {
 
 }  // namespace
 
-std::string find_mismatch(const Memory& memory, const Grid& grid, std::optional<LayerKeying> keying) {
-  const Grid& m = memory.grid();
+std::string find_mismatch(const Grid& m, const Grid& grid) {
   // Each property that differs, by name.
   std::vector<std::string> differences;
   if (m.cols() != grid.cols() || m.rows() != grid.rows()) {
@@ -138,11 +137,14 @@ std::string find_mismatch(const Memory& memory, const Grid& grid, std::optional<
     differences.push_back("has cells of " + exact(m.cell_size()) + " m, the scenario's of " +
                           exact(grid.cell_size()) + " m");
   }
-  if (!differences.empty()) {
-    std::string message = "the memory's grid " + differences[0];
-    for (std::size_t i = 1; i < differences.size(); ++i) message += "; it " + differences[i];
-    return message;
-  }
+  if (differences.empty()) return {};
+  std::string message = "the memory's grid " + differences[0];
+  for (std::size_t i = 1; i < differences.size(); ++i) message += "; it " + differences[i];
+  return message;
+}
+
+std::string find_mismatch(const Memory& memory, const Grid& grid, std::optional<LayerKeying> keying) {
+  if (std::string problem = find_mismatch(memory.grid(), grid); !problem.empty()) return problem;
   if (keying && memory.keying() != *keying) {
     return std::string("the memory's keying (") + keying_name(memory.keying()) + ") is not the scenario's (" +
            keying_name(*keying) + ")";

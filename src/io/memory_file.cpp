@@ -9,6 +9,9 @@
 #include <groundhog/io/memory_file.h>
 #include <groundhog/io/text_format.h>
 
+#include "model_formats.h"
+#include "text_reader.h"
+
 namespace groundhog::io {
 namespace {
 
@@ -22,8 +25,6 @@ using conditioning::Memory;
 constexpr std::string_view kMagic = "groundhog-memory";
 constexpr double kVMin = 0.0;
 constexpr double kVMax = 100.0;
-// Grids beyond this many cells a side are refused as implausible (400 km at 0.4 m).
-constexpr std::int64_t kMaxCellsPerSide = 1'000'000;
 
 std::string_view keying_name(LayerKeying keying) {
   return keying == LayerKeying::kHourOfDay ? "hour_of_day" : "weekday_hour";
@@ -41,11 +42,11 @@ void append_layer_header(std::string& out, const Memory& memory, int layer) {
 
 class Parser {
  public:
-  Parser(std::string_view text, const std::string& source) : lines_(text), source_(source) {}
+  Parser(std::string_view text, const std::string& source) : in_(text, source) {}
 
   Memory parse() {
     expect_header();
-    const Grid grid = parse_grid();
+    const Grid grid = in_.grid();
     const LayerKeying keying = parse_keying();
     Memory memory(grid, keying);
     parse_body(memory);
@@ -53,36 +54,23 @@ class Parser {
   }
 
  private:
-  [[noreturn]] void fail(const std::string& message) const {
-    throw InputError::at(source_, lines_.number(), message);
-  }
-
-  // The next line that is not blank or a comment, split into words; fails at the end of the text.
-  const std::vector<std::string_view>& next(const char* expected) {
-    if (!lines_.next()) {
-      throw InputError::at(source_, lines_.number(),
-                           std::string("truncated: expected ") + expected + " but the file ends");
-    }
-    return lines_.words();
-  }
-
+  [[noreturn]] void fail(const std::string& message) const { in_.fail(message); }
+  const std::vector<std::string_view>& next(const char* expected) { return in_.next(expected); }
   template <typename T>
   T number(std::string_view word, const char* what) const {
-    const std::optional<T> value = parse_number<T>(word);
-    if (!value) fail(std::string(what) + " is not a number: '" + std::string(word) + "'");
-    if constexpr (std::is_floating_point_v<T>) {
-      if (!std::isfinite(*value)) fail(std::string(what) + " must be finite, not " + std::string(word));
-    }
-    return *value;
+    return in_.number<T>(word, what);
   }
-
   void expect_words(const std::vector<std::string_view>& words, std::size_t count, const char* form) const {
-    if (words.size() != count) fail(std::string("expected '") + form + "'");
+    in_.expect_words(words, count, form);
   }
 
   void expect_header() {
     const auto& words = next("the header");
     if (words.size() != 2 || words[0] != kMagic) {
+      if (!words.empty() && words[0] == kModelMagic) {
+        fail("this is a memory of model " + std::string(words.size() > 1 ? words[1] : "?") +
+             ", not of the thesis's rescorla_wagner");
+      }
       fail("not a groundhog memory file: the first line must be '" + std::string(kMagic) + " " +
            std::to_string(kMemoryFormatVersion) + "'");
     }
@@ -91,22 +79,6 @@ class Parser {
       fail("unsupported memory format version " + std::to_string(version) + " (this build reads version " +
            std::to_string(kMemoryFormatVersion) + ")");
     }
-  }
-
-  Grid parse_grid() {
-    const auto& words = next("the grid line");
-    if (words.empty() || words[0] != "grid")
-      fail("expected the grid line 'grid ORIGIN_X ORIGIN_Y CELL_SIZE COLS ROWS'");
-    expect_words(words, 6, "grid ORIGIN_X ORIGIN_Y CELL_SIZE COLS ROWS");
-    const double x = number<double>(words[1], "grid origin x");
-    const double y = number<double>(words[2], "grid origin y");
-    const double cell = number<double>(words[3], "grid cell size");
-    const std::int64_t cols = number<std::int64_t>(words[4], "grid columns");
-    const std::int64_t rows = number<std::int64_t>(words[5], "grid rows");
-    if (!(cell > 0.0)) fail("grid cell size must be > 0");
-    if (cols < 1 || rows < 1 || cols > kMaxCellsPerSide || rows > kMaxCellsPerSide)
-      fail("grid columns and rows must be in 1.." + std::to_string(kMaxCellsPerSide));
-    return Grid({x, y}, cell, static_cast<std::int32_t>(cols), static_cast<std::int32_t>(rows));
   }
 
   LayerKeying parse_keying() {
@@ -134,11 +106,7 @@ class Parser {
 
   void parse_cell(Memory& memory, int layer, const std::vector<std::string_view>& words) const {
     if (words.size() < 5) fail("expected 'cell X Y V EVENT...' with at least one event");
-    const CellIndex cell{number<std::int32_t>(words[1], "cell x"), number<std::int32_t>(words[2], "cell y")};
-    if (!memory.grid().contains(cell)) {
-      fail("cell (" + std::to_string(cell.x) + ", " + std::to_string(cell.y) + ") is outside the " +
-           std::to_string(memory.grid().cols()) + " x " + std::to_string(memory.grid().rows()) + " grid");
-    }
+    const CellIndex cell = in_.cell(words, 1, memory.grid());
     const double v = number<double>(words[3], "V");
     if (v < kVMin || v > kVMax) fail("V must be in 0..100, not " + std::string(words[3]));
     if (memory.find(layer, cell) != nullptr) {
@@ -176,7 +144,7 @@ class Parser {
           fail("the end line counts " + std::string(words[1]) + " cells but the file holds " +
                std::to_string(cells));
         }
-        if (lines_.next()) fail("text after the end line");
+        if (in_.more()) fail("text after the end line");
         return;
       } else {
         fail("unknown line '" + std::string(words[0]) + "' (expected layer, cell or end)");
@@ -184,8 +152,7 @@ class Parser {
     }
   }
 
-  LineReader lines_;
-  const std::string& source_;
+  detail::TextReader in_;
 };
 
 }  // namespace
@@ -195,9 +162,7 @@ std::string format_memory(const Memory& memory) {
   std::string out;
   out += "# groundhog conditioning memory: V per cell and hour layer (docs/memory-format.md)\n";
   out += std::string(kMagic) + " " + std::to_string(kMemoryFormatVersion) + "\n";
-  out += "grid " + format_number(grid.origin().x()) + " " + format_number(grid.origin().y()) + " " +
-         format_number(grid.cell_size()) + " " + std::to_string(grid.cols()) + " " +
-         std::to_string(grid.rows()) + "\n";
+  out += detail::grid_line(grid);
   out += "keying " + std::string(keying_name(memory.keying())) + "\n";
   std::size_t cells = 0;
   for (int layer = 0; layer < memory.layer_count(); ++layer) {

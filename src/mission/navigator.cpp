@@ -3,6 +3,7 @@
 #include <cmath>
 #include <span>
 
+#include <groundhog/conditioning/models.h>
 #include <groundhog/conditioning/rescorla_wagner.h>
 #include <groundhog/mission/navigator.h>
 #include <groundhog/planning/taut_path.h>
@@ -24,17 +25,17 @@ planning::PlannerConfig thesis_driver_config(const RunConfig& c) {
 
 }  // namespace
 
-Navigator::Navigator(const RunConfig& config, std::optional<conditioning::Memory> memory)
+Navigator::Navigator(const RunConfig& config, std::unique_ptr<conditioning::LearningModel> model)
     : config_(config),
       calendar_(config.calendar()),
-      unit_(config.conditioning,
-            memory ? std::move(*memory) : conditioning::Memory(config.grid, config.conditioning.keying)),
+      unit_(config.conditioning, config.learning.pass,
+            model ? std::move(model) : conditioning::make_model(config.learning, config.conditioning, config.grid)),
       planner_(config.sim.world, planning_bounds(config), config.sim.robot.radius, config.planner),
       follower_(config.follower),
       trip_(config.missions),
       next_tick_(std::ceil(config.start())) {
   assert(!find_problem(config));
-  assert(unit_.memory().grid() == config.grid);
+  assert(unit_.model().grid() == config.grid);
   if (config.missions.route_driver == RouteDriver::kThesis && !config.missions.route.empty()) {
     driver_planner_.emplace(config.sim.world, planning_bounds(config), config.sim.robot.radius,
                             thesis_driver_config(config));
@@ -53,7 +54,7 @@ void Navigator::start_afresh(double t) {
   next_tick_ = std::ceil(t);
   second_events_.clear();
   has_path_ = false;
-  planned_layer_ = -1;
+  planned_key_.reset();
   learned_dirty_ = true;
   replan_wanted_ = false;
   path_touched_ = false;
@@ -75,7 +76,7 @@ void Navigator::clear_temporary_obstacles() {
 
 void Navigator::on_update(const conditioning::Update& update) {
   ++today_.updates;
-  if (update.layer == planned_layer_) {
+  if (update.map_key == planned_key_) {
     learned_dirty_ = true;
     for (const Eigen::Vector2d& p : follower_.remaining()) {
       if (config_.grid.cell_of(p) == update.cell) {
@@ -120,7 +121,7 @@ void Navigator::tick_at(double t) {
     if (observer_ != nullptr) observer_->on_event({event, now, placed});
   }
   trip_.on_tick(t, sim_->true_pose().p_W, placed_);
-  if (config_.conditioning_enabled) {
+  if (config_.learns()) {
     const conditioning::TickReport report = unit_.tick({now, sim_->pose(), second_events_});
     today_.off_grid_events += report.off_grid_events;
   }
@@ -136,22 +137,23 @@ void Navigator::check_stop(double t) {
 
 // --- planning ---
 
-int Navigator::layer_now() const { return unit_.memory().layer_of(sim_->now()); }
+std::int64_t Navigator::map_key_now() const { return unit_.model().map_key(sim_->now()); }
 
 planning::GridPlanner& Navigator::planner_in_use() {
   return driving_route_ && driver_planner_ ? *driver_planner_ : planner_;
 }
 
 void Navigator::refresh_learned_cost() {
-  if (!config_.conditioning_enabled) return;
-  planned_layer_ = layer_now();
-  planner_in_use().set_learned_cost(unit_.memory(), planned_layer_, config_.conditioning.lambda_present);
+  if (!config_.learns()) return;
+  const WeekTime now = sim_->now();
+  planned_key_ = unit_.model().map_key(now);
+  planner_in_use().set_learned_cost(unit_.model().cost_map(now), config_.conditioning.lambda_present);
   learned_dirty_ = false;
 }
 
 bool Navigator::plan_to(const Pose2& goal) {
   goal_ = goal;
-  if (learned_dirty_ || (config_.conditioning_enabled && layer_now() != planned_layer_))
+  if (learned_dirty_ || (config_.learns() && map_key_now() != planned_key_))
     refresh_learned_cost();
   planning::GridPlanner& p = planner_in_use();
   planning::PlanResult result = p.plan(sim_->pose().p_W, goal.p_W);

@@ -54,6 +54,7 @@ ConfigProblem find_problem(const RunConfig& c) {
       .degrees_in(c.follower.max_turn_rate, "follower.max_turn_rate_deg", 1.0,
                   rad_to_deg(drive.max_turn_rate))
       .part(conditioning::find_problem(c.conditioning), "conditioning")
+      .part(conditioning::find_problem(c.learning), "learning")
       .in(c.days, "run.days", 1, kMaxDays)
       .in(c.first_day, "run.start.day", std::int64_t{0}, std::int64_t{kMaxDays} - 1)
       .in(c.start_time, "run.start.time", 0.0, kSecondsPerDay)

@@ -63,11 +63,11 @@ void DayStats::count(conditioning::EventType type) {
 }
 
 struct WeekdayRunner::Impl {
-  Impl(const RunConfig& c, std::optional<conditioning::Memory> memory)
+  Impl(const RunConfig& c, std::unique_ptr<conditioning::LearningModel> model)
       : config(c),
         calendar(c.calendar()),
         start_of_workday(c.start_time),
-        nav(c, std::move(memory)),
+        nav(c, std::move(model)),
         dock(c.missions.dock, c.sim) {}
 
   // Waits at the dock until t, skipping physics where nothing can reach the robot.
@@ -172,8 +172,8 @@ struct WeekdayRunner::Impl {
   std::vector<DayStats> days;
 };
 
-WeekdayRunner::WeekdayRunner(const RunConfig& config, std::optional<conditioning::Memory> memory)
-    : impl_(std::make_unique<Impl>(config, std::move(memory))) {}
+WeekdayRunner::WeekdayRunner(const RunConfig& config, std::unique_ptr<conditioning::LearningModel> model)
+    : impl_(std::make_unique<Impl>(config, std::move(model))) {}
 
 WeekdayRunner::~WeekdayRunner() = default;
 
@@ -195,7 +195,7 @@ RunStatus WeekdayRunner::run(const std::atomic<bool>* stop) {
   return r.nav.interrupted() ? RunStatus::kInterrupted : RunStatus::kDone;
 }
 
-const conditioning::Memory& WeekdayRunner::memory() const { return impl_->nav.memory(); }
+const conditioning::LearningModel& WeekdayRunner::model() const { return impl_->nav.model(); }
 double WeekdayRunner::time() const { return impl_->nav.time(); }
 const DayStats& WeekdayRunner::totals() const { return impl_->totals; }
 const std::vector<DayStats>& WeekdayRunner::days() const { return impl_->days; }

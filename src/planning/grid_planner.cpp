@@ -125,10 +125,10 @@ GridPlanner::GridPlanner(GridPlanner&& other) noexcept = default;
 GridPlanner& GridPlanner::operator=(GridPlanner&& other) noexcept = default;
 GridPlanner::~GridPlanner() = default;
 
-void GridPlanner::set_learned_cost(const conditioning::Memory& memory, int layer, double lambda_present) {
+void GridPlanner::set_learned_cost(const conditioning::CostMap& map, double lambda_present) {
   std::vector<detail::LearnedCost::Stamp> before;
   if (impl_->last.valid) before = impl_->learned.stamps();
-  impl_->learned.set(memory, layer, lambda_present, impl_->config, impl_->robot_radius, impl_->planes,
+  impl_->learned.set(map, lambda_present, impl_->config, impl_->robot_radius, impl_->planes,
                      impl_->search.tiles());
   if (impl_->last.valid) impl_->last.valid = impl_->keeps_last_path(std::move(before));
 }

@@ -8,13 +8,11 @@
 
 namespace groundhog::planning::detail {
 
-void LearnedCost::set(const conditioning::Memory& memory, int layer, double lambda_present,
-                      const PlannerConfig& config, double robot_radius, const StaticPlanes& planes,
-                      Tiles& tiles) {
-  assert(layer >= 0 && layer < memory.layer_count());
+void LearnedCost::set(const conditioning::CostMap& map, double lambda_present, const PlannerConfig& config,
+                      double robot_radius, const StaticPlanes& planes, Tiles& tiles) {
   assert(lambda_present > 0.0);
   clear(tiles);
-  const conditioning::Grid& grid = memory.grid();
+  const conditioning::Grid& grid = map.grid;
   const double r = planes.resolution();
   const Eigen::Vector2d& origin = planes.origin();
   const int width = planes.width();
@@ -41,10 +39,10 @@ void LearnedCost::set(const conditioning::Memory& memory, int layer, double lamb
         conditioning_index(grid.cell_of({inside.x(), y}), &conditioning::CellIndex::y, y - inside.y());
   }
   const bool spread = config.spread_learned && robot_radius > 0.0;
-  memory.for_each_cell(layer, [&](conditioning::CellIndex cell, const conditioning::CellState& state) {
-    if (!(state.v > 0.0)) return;
-    const float extra = static_cast<float>(config.v_weight * state.v / lambda_present);
-    const bool forbid = state.v >= config.forbid_above;
+  for (const auto& [cell, v] : map.cells) {
+    if (!(v > 0.0)) continue;
+    const float extra = static_cast<float>(config.v_weight * v / lambda_present);
+    const bool forbid = v >= config.forbid_above;
     if (spread) {
       // The planning cells whose centres lie within the robot's radius of the conditioning cell's square.
       const Eigen::Vector2d lo = grid.center(cell).array() - (0.5 * grid.cell_size() + robot_radius);
@@ -54,7 +52,7 @@ void LearnedCost::set(const conditioning::Memory& memory, int layer, double lamb
       const int i1 = std::min(width - 1, static_cast<int>(std::floor((hi.x() - origin.x()) / r - 0.5)));
       const int j1 = std::min(height - 1, static_cast<int>(std::floor((hi.y() - origin.y()) / r - 0.5)));
       add(i0, i1, j0, j1, extra, forbid);
-      return;
+      continue;
     }
     // The columns and the rows whose centres the cell holds: one run of each, as both lists are sorted.
     const auto [i_first, i_last] = std::equal_range(column_cells_.begin(), column_cells_.end(), cell.x);
@@ -62,7 +60,7 @@ void LearnedCost::set(const conditioning::Memory& memory, int layer, double lamb
     add(static_cast<int>(i_first - column_cells_.begin()),
         static_cast<int>(i_last - column_cells_.begin()) - 1, static_cast<int>(j_first - row_cells_.begin()),
         static_cast<int>(j_last - row_cells_.begin()) - 1, extra, forbid);
-  });
+  }
   index(tiles);
   apply(tiles, true);
 }

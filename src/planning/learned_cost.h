@@ -7,7 +7,7 @@
 #include <cstdint>
 #include <vector>
 
-#include <groundhog/conditioning/memory.h>
+#include <groundhog/conditioning/cost_map.h>
 #include <groundhog/planning/grid_planner.h>
 
 #include "search_tiles.h"
@@ -28,7 +28,7 @@ class LearnedCost {
 
   // Replaces the stamps with those of one layer's cells of V > 0 (V normalised by lambda_present), and
   // copies them into the tiles there are.
-  void set(const conditioning::Memory& memory, int layer, double lambda_present, const PlannerConfig& config,
+  void set(const conditioning::CostMap& map, double lambda_present, const PlannerConfig& config,
            double robot_radius, const StaticPlanes& planes, Tiles& tiles);
   // Takes the stamps out, of the tiles too.
   void clear(Tiles& tiles);

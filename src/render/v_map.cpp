@@ -90,13 +90,11 @@ std::string two_digits(int value) {
 }
 
 std::string title_line(const VMapScene& scene) {
-  const int hour = scene.memory.hour_of_layer(scene.layer);
+  const int hour = scene.v_map.hour;
   std::string title = scene.scenario_name.empty() ? "" : scene.scenario_name + " - ";
   if (scene.day < 0) {
-    // A memory drawn outside a run: only the layer's hour, and its weekday when layers have one.
-    if (scene.memory.keying() == conditioning::LayerKeying::kWeekdayHour) {
-      title += std::string(weekday_name(scene.memory.weekday_of_layer(scene.layer))) + " ";
-    }
+    // A memory drawn outside a run: only the map's hour, and its weekday when it has one.
+    if (scene.v_map.weekday) title += std::string(weekday_name(*scene.v_map.weekday)) + " ";
     return title + two_digits(hour) + ":00";
   }
   title += "day " + std::to_string(scene.day + 1) + ", " + std::string(weekday_name(scene.weekday)) + " " +
@@ -105,16 +103,7 @@ std::string title_line(const VMapScene& scene) {
 }
 
 std::string subtitle_line(const VMapScene& scene, int coloured, double v_highest) {
-  const conditioning::Memory& memory = scene.memory;
-  const int hour = memory.hour_of_layer(scene.layer);
-  const std::string hours = two_digits(hour) + ":00-" + two_digits(hour + 1) + ":00";
-  std::string text = "V of layer " + std::to_string(scene.layer) + " (";
-  if (memory.keying() == conditioning::LayerKeying::kHourOfDay) {
-    text += hours + ", every weekday)";
-  } else {
-    text += std::string(weekday_name(memory.weekday_of_layer(scene.layer))) + " " + hours + ")";
-  }
-  text += "   " + std::to_string(coloured) + (coloured == 1 ? " cell" : " cells") + " with V > 0";
+  std::string text = scene.v_map.what + "   " + std::to_string(coloured) + (coloured == 1 ? " cell" : " cells") + " with V > 0";
   if (coloured > 0) text += ", highest " + fixed_text(v_highest, 1);
   return text;
 }
@@ -203,11 +192,11 @@ struct CellPixels {
 // Fills the cells of the layer with V > 0; returns them clipped to the plot, in row-major order.
 std::vector<CellPixels> draw_cells(cv::Mat& plot, cv::Mat& coloured, const VMapScene& scene,
                                    const ViewTransform& local, double v_max) {
-  const conditioning::Grid& grid = scene.memory.grid();
+  const conditioning::Grid& grid = scene.v_map.grid;
   const cv::Rect bounds(0, 0, plot.cols, plot.rows);
   std::vector<CellPixels> cells;
-  for (const auto& [cell, state] : scene.memory.sorted_cells(scene.layer)) {
-    if (!(state->v > 0.0)) continue;
+  for (const auto& [cell, v] : scene.v_map.cells) {
+    if (!(v > 0.0)) continue;
     const Eigen::Vector2d lo = grid.origin() + grid.cell_size() * Eigen::Vector2d(cell.x, cell.y);
     const Eigen::Vector2d top_left = local.to_pixel({lo.x(), lo.y() + grid.cell_size()});
     const Eigen::Vector2d bottom_right = local.to_pixel({lo.x() + grid.cell_size(), lo.y()});
@@ -216,10 +205,10 @@ std::vector<CellPixels> draw_cells(cv::Mat& plot, cv::Mat& coloured, const VMapS
     const cv::Rect rect =
         cv::Rect(x0, y0, pixel_edge(bottom_right.x()) - x0, pixel_edge(bottom_right.y()) - y0) & bounds;
     if (rect.area() <= 0) continue;
-    const Bgr colour = v_color(state->v, v_max);
+    const Bgr colour = v_color(v, v_max);
     plot(rect).setTo(detail::scalar(colour));
     coloured(rect).setTo(1);
-    cells.push_back({rect, colour, state->v});
+    cells.push_back({rect, colour, v});
   }
   return cells;
 }
@@ -346,7 +335,7 @@ void draw_world(cv::Mat& plot, const VMapScene& scene, const ViewTransform& loca
   }
   const double v_max = scene.conditioning.lambda_present;
   const std::vector<CellPixels> cells = draw_cells(plot, coloured, scene, local, v_max);
-  const conditioning::Grid& grid = scene.memory.grid();
+  const conditioning::Grid& grid = scene.v_map.grid;
   const double cell_px = grid.cell_size() * local.pixels_per_metre();
   if (style.show_grid_lines && cell_px >= kMinCellPxForGrid) {
     draw_grid_lines(plot, grid, local, cell_px < kDenseCellPx ? kGridLineDense : detail::kGridLine);
@@ -517,12 +506,11 @@ double v_map_scale(const VMapStyle& style, double world_width) {
 }
 
 VMapPicture render_v_map(const VMapScene& scene, const VMapStyle& style) {
-  const conditioning::Memory& memory = scene.memory;
-  assert(scene.layer >= 0 && scene.layer < memory.layer_count());
+  const conditioning::Grid& grid = scene.v_map.grid;
   const OccupancyGrid* map = scene.map;
   if (map == nullptr && scene.world != nullptr && scene.world->map) map = &*scene.world->map;
 
-  const VMapFrame frame = v_map_frame(scene.world, map, memory.grid(), style.pixels_per_metre, style.view);
+  const VMapFrame frame = v_map_frame(scene.world, map, grid, style.pixels_per_metre, style.view);
   if (const std::string problem = frame.problem(); !problem.empty()) throw InputError("V-map: " + problem);
   const Eigen::AlignedBox2d& view = frame.view;
   const double ppm = frame.pixels_per_metre;
@@ -531,10 +519,10 @@ VMapPicture render_v_map(const VMapScene& scene, const VMapStyle& style) {
 
   int coloured = 0;
   double v_highest = 0.0;
-  memory.for_each_cell(scene.layer, [&](conditioning::CellIndex, const conditioning::CellState& state) {
-    if (state.v > 0.0) ++coloured;
-    v_highest = std::max(v_highest, state.v);
-  });
+  for (const conditioning::CostCell& c : scene.v_map.cells) {
+    if (c.v > 0.0) ++coloured;
+    v_highest = std::max(v_highest, c.v);
+  }
   const std::string title = title_line(scene);
   const std::string subtitle = subtitle_line(scene, coloured, v_highest);
 
@@ -569,7 +557,7 @@ VMapPicture render_v_map(const VMapScene& scene, const VMapStyle& style) {
       draw_colour_bar(canvas, panel_x, kTitleHeight, bar_height, scene.conditioning.lambda_present);
   picture.legend =
       draw_legend(canvas, panel_x, picture.colour_bar.y + picture.colour_bar.height + 34, hazards);
-  draw_scale_bar(canvas, picture.plot, picture.transform, memory.grid());
+  draw_scale_bar(canvas, picture.plot, picture.transform, grid);
   return picture;
 }
 

@@ -5,6 +5,7 @@
 #include <limits>
 #include <memory>
 
+#include <groundhog/conditioning/models.h>
 #include <groundhog/core/input_error.h>
 #include <groundhog/io/map_server.h>
 #include <groundhog/io/text_format.h>
@@ -133,8 +134,10 @@ Scenario Reader::read(const StrictNode& root) {
   run.follower.max_turn_rate = std::min(run.follower.max_turn_rate, run.sim.robot.drive.max_turn_rate);
   if (auto follower = root.optional("follower")) read_follower(*follower, run.follower);
   if (auto pictures = root.optional("pictures")) read_pictures(*pictures, s.pictures);
+  const std::optional<StrictNode> learning = root.optional("learning");
+  if (learning) read_learning(*learning, run.learning);
   const std::optional<StrictNode> conditioning = root.optional("conditioning");
-  if (conditioning) read_conditioning(*conditioning, run);
+  if (conditioning) read_conditioning(*conditioning, run, learning && learning->has("model"));
   if (conditioning && conditioning->has("grid")) {
     run.grid = read_grid((*conditioning)["grid"], s);
   } else {
@@ -479,10 +482,45 @@ void Reader::read_follower(const StrictNode& node, planning::FollowerConfig& c) 
   node.finish();
 }
 
-void Reader::read_conditioning(const StrictNode& node, mission::RunConfig& run) {
+void Reader::read_learning(const StrictNode& node, conditioning::LearningConfig& c) {
+  origins_.section(c, node);
+  if (auto model = node.optional("model")) {
+    const std::string name = model->as_string();
+    const std::optional<conditioning::ModelKind> kind = conditioning::parse_model_name(name);
+    if (!kind || !conditioning::model_available(*kind)) {
+      std::string names;
+      for (conditioning::ModelKind k : conditioning::kAllModelKinds) {
+        if (!conditioning::model_available(k)) continue;
+        names += (names.empty() ? "" : ", ") + std::string(conditioning::model_name(k));
+      }
+      model->fail("unknown model '" + name + "' (expected one of " + names + ")");
+    }
+    c.model = *kind;
+  }
+  if (auto pass = node.optional("pass")) {
+    c.pass = pass->as_choice<conditioning::PassTiming>(
+        {{"enter", conditioning::PassTiming::kEnter}, {"leave", conditioning::PassTiming::kLeave}});
+  }
+  if (auto rw = node.optional("rescorla_wagner")) {
+    number(*rw, "refractory_s", c.refractory_s);
+    rw->finish();
+  }
+  node.finish();
+}
+
+void Reader::read_conditioning(const StrictNode& node, mission::RunConfig& run, bool model_named) {
   conditioning::ConditioningConfig& c = run.conditioning;
   origins_.section(c, node);
-  flag(node, "enabled", run.conditioning_enabled);
+  // The old switch: enabled: false is learning.model: none.
+  if (auto enabled = node.optional("enabled")) {
+    const bool on = enabled->as_bool();
+    if (model_named && on != run.learns()) {
+      enabled->fail(std::string("says ") + (on ? "true" : "false") + " but learning.model is " +
+                    std::string(conditioning::model_name(run.learning.model)) +
+                    ": conditioning.enabled: false is the old name of learning.model: none; keep one");
+    }
+    if (!on) run.learning.model = conditioning::ModelKind::kNone;
+  }
   number(node, "alpha", c.alpha);
   number(node, "lambda_present", c.lambda_present);
   number(node, "lambda_absent", c.lambda_absent);

@@ -43,7 +43,9 @@ class Reader {
   void read_pictures(const io::StrictNode& node, PictureConfig& c);
   void read_planner(const io::StrictNode& node, planning::PlannerConfig& c);
   void read_follower(const io::StrictNode& node, planning::FollowerConfig& c);
-  void read_conditioning(const io::StrictNode& node, mission::RunConfig& run);
+  void read_learning(const io::StrictNode& node, conditioning::LearningConfig& c);
+  // `model_named`: the learning section names a model, which conditioning.enabled must then agree with.
+  void read_conditioning(const io::StrictNode& node, mission::RunConfig& run, bool model_named);
   void read_per_event(const io::StrictNode& node, std::array<double, conditioning::kEventTypeCount>& values,
                       bool degrees);
   conditioning::Grid read_grid(const io::StrictNode& node, const Scenario& s) const;

@@ -5,7 +5,8 @@
 
 #include <groundhog/conditioning/conditioning_unit.h>
 #include <groundhog/core/version.h>
-#include <groundhog/io/memory_file.h>
+#include <groundhog/conditioning/rescorla_wagner_model.h>
+#include <groundhog/io/model_file.h>
 #include <groundhog/sim/crowd_config.h>
 
 int main() {
@@ -16,8 +17,8 @@ int main() {
   const groundhog::WeekTime noon{0, groundhog::Weekday::kMonday, 12 * groundhog::kSecondsPerHour};
   const std::vector<Event> events = {{EventType::kHitFront, robot, noon}};
   unit.tick({noon, robot, events});
-  std::printf("groundhog %s\n%s", groundhog::kVersion, groundhog::io::format_memory(unit.memory()).c_str());
+  std::printf("groundhog %s\n%s", groundhog::kVersion, groundhog::io::format_model(unit.model()).c_str());
   const bool routeless = groundhog::sim::find_problem(groundhog::sim::CrowdFlowConfig{}).message() ==
                          "route: must have at least two points";
-  return unit.memory().v(12, {3, 2}) == 30.0 && routeless ? 0 : 1;
+  return memory_of(unit.model()).v(12, {3, 2}) == 30.0 && routeless ? 0 : 1;
 }

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <groundhog/conditioning/conditioning_unit.h>
+#include <groundhog/conditioning/rescorla_wagner_model.h>
 
 namespace groundhog::conditioning {
 namespace {
@@ -32,7 +33,8 @@ class ConditioningUnitTest : public ::testing::Test {
     return unit_.tick({now, robot, events});
   }
 
-  double v(CellIndex cell, int hour = 12) const { return unit_.memory().v(hour, cell); }
+  const Memory& memory() const { return memory_of(unit_.model()); }
+  double v(CellIndex cell, int hour = 12) const { return memory().v(hour, cell); }
 
   const Pose2 below_{1.0, 1.0, deg_to_rad(90.0)};  // cell (2, 2); its front event falls in cell (2, 3)
   const CellIndex hit_cell_{2, 3};
@@ -46,15 +48,15 @@ TEST_F(ConditioningUnitTest, EventRaisesItsCell) {
   const TickReport report = tick(at(Weekday::kMonday, 12), below_, {EventType::kHitFront});
   EXPECT_EQ(report.increases, 1);
   EXPECT_DOUBLE_EQ(v(hit_cell_), 30.0);
-  ASSERT_NE(unit_.memory().find(12, hit_cell_), nullptr);
-  EXPECT_EQ(unit_.memory().find(12, hit_cell_)->count_of(EventType::kHitFront), 1);
+  ASSERT_NE(memory().find(12, hit_cell_), nullptr);
+  EXPECT_EQ(memory().find(12, hit_cell_)->count_of(EventType::kHitFront), 1);
 }
 
 // Every buffered event counts, but one type is stored at most twice in a cell and hour.
 TEST_F(ConditioningUnitTest, StoresATypeAtMostTwice) {
   tick(at(Weekday::kMonday, 12), below_, {EventType::kHitFront, EventType::kHitFront, EventType::kHitFront});
   EXPECT_NEAR(v(hit_cell_), 65.7, 1e-9);
-  EXPECT_EQ(unit_.memory().find(12, hit_cell_)->entries().size(), 2u);
+  EXPECT_EQ(memory().find(12, hit_cell_)->entries().size(), 2u);
 }
 
 // Fig 5.9: two hits (V 51, two entries), then one pass through the cell: V = 51 x 0.7 x 0.7 = 24.99.
@@ -132,7 +134,7 @@ TEST_F(ConditioningUnitTest, BelowTenIsErased) {
   listener_.updates.clear();
   const TickReport report = tick(at(Weekday::kMonday, 12, 10), in_hit_cell_);  // 7.203 -> erased
   EXPECT_EQ(report.erased_cells, 1);
-  EXPECT_EQ(unit_.memory().find(12, hit_cell_), nullptr);
+  EXPECT_EQ(memory().find(12, hit_cell_), nullptr);
   EXPECT_EQ(v(hit_cell_), 0.0);
   ASSERT_EQ(listener_.updates.size(), 2u);
   EXPECT_EQ(listener_.updates[1].kind, UpdateKind::kErase);
@@ -155,7 +157,7 @@ TEST_F(ConditioningUnitTest, OffGridEventIsCounted) {
   const TickReport report = tick(at(Weekday::kMonday, 12), at_edge, {EventType::kHitFront});
   EXPECT_EQ(report.off_grid_events, 1);
   EXPECT_EQ(unit_.off_grid_events(), 1);
-  EXPECT_EQ(unit_.memory().cell_count(), 0u);
+  EXPECT_EQ(memory().cell_count(), 0u);
 }
 
 // Same place, same hour, another day: the association grows ("Groundhog Day").
@@ -176,7 +178,7 @@ TEST(ConditioningUnit, WeekdayKeyingSeparatesDays) {
     const std::vector<Event> events = {{EventType::kHitFront, robot, now}};
     unit.tick({now, robot, events});
   }
-  const Memory& memory = unit.memory();
+  const Memory& memory = memory_of(unit.model());
   EXPECT_DOUBLE_EQ(memory.v(memory.layer_of(Weekday::kMonday, 12), {2, 3}), 30.0);
   EXPECT_DOUBLE_EQ(memory.v(memory.layer_of(Weekday::kTuesday, 12), {2, 3}), 30.0);
 }
@@ -193,7 +195,7 @@ TEST_F(ConditioningUnitTest, UpdatesCarryTheirContext) {
   ASSERT_EQ(listener_.updates.size(), 1u);
   const Update& u = listener_.updates[0];
   EXPECT_EQ(u.kind, UpdateKind::kIncrease);
-  EXPECT_EQ(u.layer, 12);
+  EXPECT_EQ(u.hour, 12);
   EXPECT_EQ(u.cell, hit_cell_);
   EXPECT_EQ(u.event, EventType::kHitFront);
   EXPECT_EQ(u.v_before, 0.0);
@@ -230,7 +232,7 @@ TEST(ConditioningUnit, EventPlacedFromTheSensedPoseWhenAsked) {
   const Pose2 sensed(1.0, 1.0, deg_to_rad(90.0));
   const Event hit{EventType::kHitFront, sensed, at(Weekday::kMonday, 12, 6.25)};
   unit.tick({at(Weekday::kMonday, 12, 7), Pose2(1.0, 0.75, deg_to_rad(90.0)), std::span(&hit, 1)});
-  EXPECT_DOUBLE_EQ(unit.memory().v(12, {2, 3}), 30.0);
+  EXPECT_DOUBLE_EQ(memory_of(unit.model()).v(12, {2, 3}), 30.0);
   ASSERT_EQ(listener.updates.size(), 1u);
   EXPECT_EQ(listener.updates[0].robot.p_W, sensed.p_W);
 }
@@ -254,9 +256,9 @@ TEST_F(ConditioningUnitTest, StandingAcrossTheHourLowersOnlyTheNewLayer) {
   unit.tick({at(Weekday::kMonday, 11, 0), in_hit_cell_, {}});
   ASSERT_EQ(listener.updates.size(), 1u);
   EXPECT_EQ(listener.updates[0].kind, UpdateKind::kDecrease);
-  EXPECT_EQ(listener.updates[0].layer, 11);
-  EXPECT_DOUBLE_EQ(unit.memory().v(10, hit_cell_), 21.0);
-  EXPECT_DOUBLE_EQ(unit.memory().v(11, hit_cell_), 21.0);
+  EXPECT_EQ(listener.updates[0].hour, 11);
+  EXPECT_DOUBLE_EQ(memory_of(unit.model()).v(10, hit_cell_), 21.0);
+  EXPECT_DOUBLE_EQ(memory_of(unit.model()).v(11, hit_cell_), 21.0);
 }
 
 // An event sensed at 10:59:59.6 is read by the tick of 11:00:00 and raises the 11 layer, the tick's hour
@@ -264,8 +266,8 @@ TEST_F(ConditioningUnitTest, StandingAcrossTheHourLowersOnlyTheNewLayer) {
 TEST_F(ConditioningUnitTest, EventSensedBeforeTheHourLandsInTheTicksHour) {
   const Event hit{EventType::kHitFront, below_, at(Weekday::kMonday, 10, 3599.6)};
   unit_.tick({at(Weekday::kMonday, 11, 0), below_, std::span(&hit, 1)});
-  EXPECT_DOUBLE_EQ(unit_.memory().v(11, hit_cell_), 30.0);
-  EXPECT_EQ(unit_.memory().v(10, hit_cell_), 0.0);
+  EXPECT_DOUBLE_EQ(memory().v(11, hit_cell_), 30.0);
+  EXPECT_EQ(memory().v(10, hit_cell_), 0.0);
 }
 
 // An erase is one update for the cell and layer, with no event: it forgets every stored entry at once.
@@ -280,7 +282,7 @@ TEST_F(ConditioningUnitTest, EraseIsOneUpdatePerCell) {
   ASSERT_EQ(listener_.updates.size(), 3u);
   EXPECT_EQ(listener_.updates[2].kind, UpdateKind::kErase);
   EXPECT_FALSE(listener_.updates[2].event.has_value());
-  EXPECT_EQ(unit_.memory().find(12, hit_cell_), nullptr);
+  EXPECT_EQ(memory().find(12, hit_cell_), nullptr);
 }
 
 }  // namespace

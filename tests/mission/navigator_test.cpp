@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <groundhog/conditioning/rescorla_wagner_model.h>
 #include <groundhog/mission/navigator.h>
 #include <groundhog/scenario/scenario.h>
 
@@ -51,7 +52,7 @@ TEST(Navigator, ABumpIsLearnedAndReplannedAround) {
   EXPECT_GE(nav.today().bumps, 1);
   EXPECT_GE(nav.today().replans, 1);
   EXPECT_GE(nav.today().updates, 1);
-  EXPECT_GT(nav.memory().cell_count(), 0u);
+  EXPECT_GT(conditioning::memory_of(nav.model()).cell_count(), 0u);
 }
 
 // Experiment 1's room with V = 30 in every cell of the 14:00 layer: the robot drives through remembered
@@ -68,7 +69,7 @@ Navigator through_remembered_cells(double replan_hysteresis) {
     cell.v = 30.0;
     cell.add_entry(conditioning::EventType::kHitFront);
   }
-  return Navigator(config, std::move(memory));
+  return Navigator(config, std::make_unique<conditioning::RescorlaWagnerModel>(config.conditioning, std::move(memory)));
 }
 
 // Without hysteresis every fall of V on the path ahead plans again; with it, V falling never does.
@@ -106,9 +107,9 @@ TEST(Navigator, SkippingTicksAtHourChanges) {
     cell.v = 30.0;
     cell.add_entry(conditioning::EventType::kHitFront);
   }
-  Navigator nav(config, std::move(memory));
+  Navigator nav(config, std::make_unique<conditioning::RescorlaWagnerModel>(config.conditioning, std::move(memory)));
   nav.skip_to(16.0 * kSecondsPerHour);
-  const conditioning::Memory& m = nav.memory();
+  const conditioning::Memory& m = conditioning::memory_of(nav.model());
   EXPECT_DOUBLE_EQ(m.v(m.layer_of(Weekday::kMonday, 14), start_cell), 21.0);  // the first tick: entering
   EXPECT_DOUBLE_EQ(m.v(m.layer_of(Weekday::kMonday, 15), start_cell), 21.0);
   EXPECT_DOUBLE_EQ(m.v(m.layer_of(Weekday::kMonday, 16), start_cell), 21.0);

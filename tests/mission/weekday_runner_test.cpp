@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <groundhog/conditioning/rescorla_wagner_model.h>
 #include <groundhog/mission/weekday_runner.h>
 #include <groundhog/scenario/scenario.h>
 
@@ -109,10 +110,10 @@ TEST(WeekdayRunner, ThesisDriverKeepsOutOfRememberedCells) {
   scenario::Scenario s = scenario::load_scenario(kScenarios / "corridor.yaml");
   ASSERT_EQ(s.run.missions.route_driver, RouteDriver::kThesis);
   s.run.missions.route.resize(1);  // steps 1-2
-  // The memory by pointer: GCC's -Wmaybe-uninitialized misreads an empty optional<Memory> moved into the
-  // runner under the sanitizers' optimisation.
   const auto first_leg = [&](const conditioning::Memory* memory) {
-    WeekdayRunner runner = memory != nullptr ? WeekdayRunner(s.run, *memory) : WeekdayRunner(s.run);
+    WeekdayRunner runner(s.run, memory != nullptr ? std::make_unique<conditioning::RescorlaWagnerModel>(
+                                                        s.run.conditioning, *memory)
+                                                  : nullptr);
     Recorder recorder;
     recorder.runner = &runner;
     runner.set_observer(&recorder);
@@ -139,7 +140,7 @@ TEST(WeekdayRunner, BaselineLearnsNothing) {
   runner.set_observer(&recorder);
   runner.run();
   EXPECT_TRUE(recorder.updates.empty());
-  EXPECT_EQ(runner.memory().cell_count(), 0u);
+  EXPECT_EQ(runner.model().stored_count(), 0u);
   EXPECT_FALSE(recorder.events.empty());
   EXPECT_GE(runner.totals().bumps, 2);  // trial 3 bumps again: nothing was learned
 }
@@ -219,7 +220,7 @@ TEST(WeekdayRunner, GivesUpATripHurtRepeatedly) {
   for (const bool give_up : {false, true}) {
     SCOPED_TRACE(give_up);
     scenario::Scenario s = scenario::load_scenario(kScenarios / "experiment1.yaml");
-    s.run.conditioning_enabled = false;
+    s.run.learning.model = conditioning::ModelKind::kNone;
     s.run.missions.give_up_when_hurt = give_up;
     WeekdayRunner runner(s.run);
     Recorder recorder;
@@ -242,7 +243,7 @@ TEST(WeekdayRunner, GivesUpATripHurtRepeatedly) {
 // with bump marks of 0.3 m, the way back after trial 2's bump is as short as the way back after trial 1's.
 TEST(WeekdayRunner, ShortestIgnoresAnEarlierTripsBumpMarks) {
   scenario::Scenario s = scenario::load_scenario(kScenarios / "experiment1.yaml");
-  s.run.conditioning_enabled = false;
+  s.run.learning.model = conditioning::ModelKind::kNone;
   s.run.planner.bump_radius = 0.3;
   WeekdayRunner runner(s.run);
   Recorder recorder;
@@ -273,7 +274,7 @@ TEST(WeekdayRunner, NoWheelDropLivelockBesideAStairStrip) {
     SCOPED_TRACE(give_up);
     RunConfig config =
         scenario::load_scenario(fs::path(GROUNDHOG_TEST_DATA_DIR) / "scenarios" / "stair_lane.yaml").run;
-    config.conditioning_enabled = false;
+    config.learning.model = conditioning::ModelKind::kNone;
     config.missions.give_up_when_hurt = give_up;
     WeekdayRunner runner(config);
     Recorder recorder;
@@ -322,7 +323,7 @@ RunConfig gdc_tuesday() {
   RunConfig config = scenario::load_scenario(kScenarios / "gdc_week.yaml").run;
   config.start_weekday = Weekday::kTuesday;
   config.days = 1;
-  config.conditioning_enabled = false;
+  config.learning.model = conditioning::ModelKind::kNone;
   return config;
 }
 

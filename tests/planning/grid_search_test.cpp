@@ -11,6 +11,7 @@
 
 #include <gtest/gtest.h>
 
+#include <groundhog/conditioning/rescorla_wagner_model.h>
 #include <groundhog/conditioning/memory.h>
 #include <groundhog/core/occupancy_grid.h>
 #include <groundhog/planning/grid_planner.h>
@@ -324,7 +325,7 @@ TEST(GridPlanner, MatchesBruteForceDijkstraOnRandomGrids) {
     }
     const double forbid_above = trial % 3 == 0 ? 60.0 : 101.0;
     GridPlanner planner(map_from_rows(rows), 0.0, exact_config(8.0 * unit(rng), forbid_above));
-    planner.set_learned_cost(random_memory(w, h, 0.3, rng), 0);
+    planner.set_learned_cost(conditioning::layer_cost_map(random_memory(w, h, 0.3, rng), 0));
     const int si = static_cast<int>(rng() % w), sj = static_cast<int>(rng() % h);
     const int gi = static_cast<int>(rng() % w), gj = static_cast<int>(rng() % h);
     paths += matches_brute_force(planner, {si, sj}, {gi, gj}, trial) ? 1 : 0;
@@ -346,7 +347,7 @@ TEST(GridPlanner, MatchesDijkstraAcrossTiles) {
       for (char& c : row) c = unit(rng) < 0.25 ? '#' : '.';
     }
     GridPlanner planner(map_from_rows(rows), 0.0, exact_config(4.0, trial % 2 == 0 ? 60.0 : 101.0));
-    planner.set_learned_cost(random_memory(w, h, 0.3, rng, 0.4), 0);
+    planner.set_learned_cost(conditioning::layer_cost_map(random_memory(w, h, 0.3, rng, 0.4), 0));
     const int si = static_cast<int>(rng() % 20), sj = static_cast<int>(rng() % 20);
     const int gi = w - 1 - static_cast<int>(rng() % 20), gj = h - 1 - static_cast<int>(rng() % 20);
     paths += matches_brute_force(planner, {si, sj}, {gi, gj}, trial) ? 1 : 0;
@@ -369,7 +370,7 @@ TEST(GridPlanner, BreaksTiesAsTheReferenceOrder) {
       for (char& c : row) c = unit(rng) < p_blocked ? '#' : '.';
     }
     GridPlanner planner(map_from_rows(rows), 0.0, exact_config(4.0 * unit(rng)));
-    planner.set_learned_cost(random_memory(w, h, trial % 4 == 0 ? 0.0 : 0.2, rng, 0.4), 0);
+    planner.set_learned_cost(conditioning::layer_cost_map(random_memory(w, h, trial % 4 == 0 ? 0.0 : 0.2, rng, 0.4), 0));
     const Eigen::Vector2i s(static_cast<int>(rng() % w), static_cast<int>(rng() % h));
     const Eigen::Vector2i g(static_cast<int>(rng() % w), static_cast<int>(rng() % h));
     if (planner.blocked(s.x(), s.y()) || planner.blocked(g.x(), g.y())) continue;
@@ -415,7 +416,7 @@ TEST(GridPlanner, KeptPathsCostWhatFreshPlansCost) {
     const Eigen::Vector2i s(static_cast<int>(rng() % w), static_cast<int>(rng() % h));
     const Eigen::Vector2i g(static_cast<int>(rng() % w), static_cast<int>(rng() % h));
     if (reusing.blocked(s.x(), s.y()) || reusing.blocked(g.x(), g.y())) continue;
-    reusing.set_learned_cost(memory, 0);
+    reusing.set_learned_cost(conditioning::layer_cost_map(memory, 0));
     PlanResult last = reusing.plan(at(s.x(), s.y()), at(g.x(), g.y()));
     const conditioning::Grid& grid = memory.grid();
     for (int change = 0; change < 30 && last.ok(); ++change) {
@@ -427,9 +428,9 @@ TEST(GridPlanner, KeptPathsCostWhatFreshPlansCost) {
       double& v = memory.touch(0, *c).v;
       const double r = unit(rng);
       v = r < 0.4 ? v + 100.0 * unit(rng) : r < 0.7 ? v * unit(rng) : r < 0.85 ? 0.0 : 100.0 * unit(rng);
-      reusing.set_learned_cost(memory, 0);
+      reusing.set_learned_cost(conditioning::layer_cost_map(memory, 0));
       GridPlanner fresh(map_from_rows(rows), 0.0, exact_config(4.0, forbid_above));
-      fresh.set_learned_cost(memory, 0);
+      fresh.set_learned_cost(conditioning::layer_cost_map(memory, 0));
       const PlanResult expected = fresh.plan(at(s.x(), s.y()), at(g.x(), g.y()));
       last = reusing.plan(at(s.x(), s.y()), at(g.x(), g.y()));
       ASSERT_EQ(last.status, expected.status) << "trial " << trial << " change " << change;
@@ -455,13 +456,13 @@ TEST(GridPlanner, KeepsThePathWhenTheChangeIsBeyondTheSearch) {
                                          "..........#........."};
   Memory memory = fine_memory(20, 5);
   GridPlanner planner(map_from_rows(rows), 0.0, reusing_config(4.0, 101.0));
-  planner.set_learned_cost(memory, 0);
+  planner.set_learned_cost(conditioning::layer_cost_map(memory, 0));
   const PlanResult first = planner.plan(at(0, 0), at(8, 4));
   memory.touch(0, {15, 2}).v = 90.0;  // behind the wall, which the search never reaches
-  planner.set_learned_cost(memory, 0);
+  planner.set_learned_cost(conditioning::layer_cost_map(memory, 0));
   const PlanResult again = planner.plan(at(0, 0), at(8, 4));
   GridPlanner fresh(map_from_rows(rows), 0.0, exact_config());
-  fresh.set_learned_cost(memory, 0);
+  fresh.set_learned_cost(conditioning::layer_cost_map(memory, 0));
   const PlanResult expected = fresh.plan(at(0, 0), at(8, 4));
   EXPECT_TRUE(again.reused);
   EXPECT_EQ(again.expanded, 0);
@@ -475,16 +476,16 @@ TEST(GridPlanner, SearchesAgainWhenTheChangeCanMatter) {
   Memory memory = fine_memory(9, 5);
   memory.touch(0, {4, 0}).v = 50.0;
   GridPlanner planner(map_from_rows(test::kCorridor), 0.0, reusing_config(8.0, 101.0));
-  planner.set_learned_cost(memory, 0);
+  planner.set_learned_cost(conditioning::layer_cost_map(memory, 0));
   const PlanResult first = planner.plan(at(0, 2), at(8, 2));
   ASSERT_TRUE(visits(first, 4, 2));
   memory.touch(0, {4, 2}).v = 90.0;  // on the straight way
-  planner.set_learned_cost(memory, 0);
+  planner.set_learned_cost(conditioning::layer_cost_map(memory, 0));
   const PlanResult risen = planner.plan(at(0, 2), at(8, 2));
   EXPECT_FALSE(risen.reused);
   EXPECT_FALSE(visits(risen, 4, 2));
   memory.touch(0, {4, 2}).v = 0.0;  // back as it was: a fall where the search looked
-  planner.set_learned_cost(memory, 0);
+  planner.set_learned_cost(conditioning::layer_cost_map(memory, 0));
   const PlanResult fallen = planner.plan(at(0, 2), at(8, 2));
   EXPECT_FALSE(fallen.reused);
   EXPECT_EQ(fallen.path, first.path);
@@ -518,8 +519,8 @@ TEST(GridPlanner, ChangesReachTilesAllocatedBefore) {
   const Eigen::Vector2d start = at(10, 45);
   const Eigen::Vector2d goal = at(140, 45);
   const PlanResult first = early.plan(start, goal);  // allocates the tiles along the row
-  early.set_learned_cost(memory, 0);
-  late.set_learned_cost(memory, 0);
+  early.set_learned_cost(conditioning::layer_cost_map(memory, 0));
+  late.set_learned_cost(conditioning::layer_cost_map(memory, 0));
   early.add_temporary_obstacle(at(40, 45), 0.3);
   late.add_temporary_obstacle(at(40, 45), 0.3);
   const PlanResult a = early.plan(start, goal);

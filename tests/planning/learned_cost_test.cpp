@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <groundhog/conditioning/rescorla_wagner_model.h>
 #include <groundhog/conditioning/memory.h>
 #include <groundhog/core/occupancy_grid.h>
 #include <groundhog/planning/grid_planner.h>
@@ -30,7 +31,7 @@ TEST(GridPlanner, LearnedCostStampsCellsByTheirCentres) {
                       0.0, exact_config(4.0));
   Memory memory(Grid({0.0, 0.0}, 0.4, 5, 5), LayerKeying::kHourOfDay);
   memory.touch(3, {1, 2}).v = 50.0;
-  planner.set_learned_cost(memory, 3);
+  planner.set_learned_cost(conditioning::layer_cost_map(memory, 3));
   int stamped = 0;
   for (int j = 0; j < 20; ++j) {
     for (int i = 0; i < 20; ++i) {
@@ -40,9 +41,9 @@ TEST(GridPlanner, LearnedCostStampsCellsByTheirCentres) {
     }
   }
   EXPECT_EQ(stamped, 16);
-  planner.set_learned_cost(memory, 4);
+  planner.set_learned_cost(conditioning::layer_cost_map(memory, 4));
   EXPECT_EQ(planner.learned(5, 9), 0.0f);
-  planner.set_learned_cost(memory, 3);
+  planner.set_learned_cost(conditioning::layer_cost_map(memory, 3));
   planner.clear_learned_cost();
   EXPECT_EQ(planner.learned(5, 9), 0.0f);
 }
@@ -53,7 +54,7 @@ TEST(GridPlanner, LearnedCostOnAnOffsetMemoryGrid) {
                       0.0, exact_config(1.0));
   Memory memory(Grid({0.13, 0.13}, 0.4, 2, 2), LayerKeying::kHourOfDay);
   memory.touch(0, {0, 0}).v = 100.0;  // covers 0.13..0.53: centres 0.15 .. 0.45
-  planner.set_learned_cost(memory, 0);
+  planner.set_learned_cost(conditioning::layer_cost_map(memory, 0));
   EXPECT_EQ(planner.learned(0, 1), 0.0f);
   EXPECT_EQ(planner.learned(1, 1), 1.0f);
   EXPECT_EQ(planner.learned(4, 4), 1.0f);
@@ -66,9 +67,9 @@ TEST(GridPlanner, LearnedCostIsNormalisedByLambdaPresent) {
   GridPlanner planner(map_from_rows({".....", "....."}), 0.0, exact_config(4.0));
   Memory memory = fine_memory(5, 2);
   memory.touch(0, {2, 0}).v = 25.0;
-  planner.set_learned_cost(memory, 0);
+  planner.set_learned_cost(conditioning::layer_cost_map(memory, 0));
   EXPECT_EQ(planner.learned(2, 0), 1.0f);
-  planner.set_learned_cost(memory, 0, 50.0);
+  planner.set_learned_cost(conditioning::layer_cost_map(memory, 0), 50.0);
   EXPECT_EQ(planner.learned(2, 0), 2.0f);
 }
 
@@ -81,7 +82,7 @@ TEST(GridPlanner, SpreadLearnedCostReachesTheRobotsRadius) {
   GridPlanner planner(map, 0.17, config);
   Memory memory(Grid({0.0, 0.0}, 0.4, 5, 5), LayerKeying::kHourOfDay);
   memory.touch(0, {1, 1}).v = 50.0;  // the square 0.4..0.8 m: centres 0.25..0.95 m are within 0.17 m of it
-  planner.set_learned_cost(memory, 0);
+  planner.set_learned_cost(conditioning::layer_cost_map(memory, 0));
   for (int i = 0; i < 20; ++i) {
     const bool near = i >= 2 && i <= 9;
     EXPECT_EQ(planner.learned(i, 5), near ? 2.0f : 0.0f) << i;
@@ -95,7 +96,7 @@ TEST(GridPlanner, CostAlongChargesEveryCellCrossed) {
   Memory memory = fine_memory(5, 2);
   memory.touch(0, {2, 0}).v = 50.0;
   memory.touch(0, {3, 0}).v = 25.0;
-  planner.set_learned_cost(memory, 0);
+  planner.set_learned_cost(conditioning::layer_cost_map(memory, 0));
   const double r = planner.resolution();
   // One straight leg from the left edge of cell 0 to the right edge of cell 4 along row 0: cells 2 and 3
   // cost 2 and 1.5 times their length.
@@ -125,13 +126,13 @@ TEST(GridPlanner, SpreadLearnedClosesAOneCellGap) {
   };
   PlannerConfig config = exact_config(10.0);
   GridPlanner centre_rule(map, 0.18, config);
-  centre_rule.set_learned_cost(memory, 0);
+  centre_rule.set_learned_cost(conditioning::layer_cost_map(memory, 0));
   const PlanResult through = centre_rule.plan(below, above);
   ASSERT_TRUE(through.ok());
   EXPECT_TRUE(crosses_gap(through));
   config.spread_learned = true;
   GridPlanner spread(map, 0.18, config);
-  spread.set_learned_cost(memory, 0);
+  spread.set_learned_cost(conditioning::layer_cost_map(memory, 0));
   for (int i = 16; i <= 19; ++i) EXPECT_EQ(spread.learned(i, 18), 10.0f) << i;  // the gap's cells
   const PlanResult round = spread.plan(below, above);
   ASSERT_TRUE(round.ok());
@@ -143,7 +144,7 @@ GridPlanner corridor_with_v(const PlannerConfig& config, double v) {
   GridPlanner planner(map_from_rows(kCorridor), 0.0, config);
   Memory memory = fine_memory(9, 5);
   memory.touch(0, {4, 2}).v = v;
-  planner.set_learned_cost(memory, 0);
+  planner.set_learned_cost(conditioning::layer_cost_map(memory, 0));
   return planner;
 }
 
@@ -180,7 +181,7 @@ TEST(GridPlanner, ForbiddenCellIsUsedWhenThereIsNoOtherWay) {
                       exact_config(0.0, 50.0));
   Memory memory = fine_memory(9, 4);
   memory.touch(0, {4, 1}).v = 50.0;  // at the threshold: forbidden
-  planner.set_learned_cost(memory, 0);
+  planner.set_learned_cost(conditioning::layer_cost_map(memory, 0));
   const PlanResult result = planner.plan(at(0, 1), at(8, 1));
   ASSERT_EQ(result.status, PlanStatus::kOkThroughForbidden);
   EXPECT_NEAR(result.cost, 0.8, 1e-9);
@@ -193,7 +194,7 @@ TEST(GridPlanner, ForbiddenGoalIsReachedThroughForbidden) {
   GridPlanner planner(map_from_rows({".....", "....."}), 0.0, exact_config(0.0, 50.0));
   Memory memory = fine_memory(5, 2);
   memory.touch(0, {4, 0}).v = 90.0;
-  planner.set_learned_cost(memory, 0);
+  planner.set_learned_cost(conditioning::layer_cost_map(memory, 0));
   EXPECT_EQ(planner.plan(at(0, 0), at(4, 0)).status, PlanStatus::kOkThroughForbidden);
 }
 

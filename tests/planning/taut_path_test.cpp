@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <groundhog/conditioning/rescorla_wagner_model.h>
 #include <groundhog/conditioning/memory.h>
 #include <groundhog/core/occupancy_grid.h>
 #include <groundhog/planning/grid_planner.h>
@@ -69,7 +70,7 @@ TEST(TautPath, DoesNotCutThroughLearnedCost) {
   GridPlanner planner(map_from_rows(std::vector<std::string>(20, std::string(20, '.'))), 0.15, config);
   Memory memory(Grid({0.0, 0.0}, 0.4, 5, 5), LayerKeying::kHourOfDay);
   memory.touch(0, {2, 2}).v = 30.0;  // the middle of the room, on the straight way
-  planner.set_learned_cost(memory, 0);
+  planner.set_learned_cost(conditioning::layer_cost_map(memory, 0));
   const PlanResult grid = planner.plan({1.0, 0.2}, {1.0, 1.8});
   ASSERT_TRUE(grid.ok());
   const std::vector<Eigen::Vector2d> taut = pull_taut(planner, grid.path);

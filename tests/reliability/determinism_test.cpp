@@ -14,6 +14,7 @@
 #include <gtest/gtest.h>
 
 #include <groundhog/io/memory_file.h>
+#include <groundhog/io/model_file.h>
 #include <groundhog/mission/weekday_runner.h>
 #include <groundhog/scenario/scenario.h>
 #include <groundhog/sim/simulation.h>
@@ -64,7 +65,7 @@ TEST(Determinism, OfficeDayRepeatsByteForByte) { expect_repeatable("office_week.
 std::string run_alone(const mission::RunConfig& config) {
   mission::WeekdayRunner runner(config);
   runner.run();
-  return io::format_memory(runner.memory());
+  return io::format_model(runner.model());
 }
 
 // Two runners on two threads at the same time learn what one learns alone: they share no state.

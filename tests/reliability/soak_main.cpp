@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include <groundhog/conditioning/rescorla_wagner_model.h>
 #include <groundhog/core/input_error.h>
 #include <groundhog/mission/weekday_runner.h>
 #include <groundhog/scenario/scenario.h>
@@ -88,7 +89,7 @@ class SoakChecker : public mission::RunObserver {
         "day %3lld %s: %3d/%3d errands, %3d bumps, %3d dangers, %5zu cells, VmRSS %7.1f MB, %6.1f s\n",
         static_cast<long long>(d.day + 1 - scenario_.run.first_day),
         std::string(weekday_name(d.weekday)).c_str(), d.errands_ok, d.errands, d.bumps, d.dangers,
-        runner_.memory().cell_count(), rss_.back().mb, wall);
+        runner_.model().stored_count(), rss_.back().mb, wall);
     std::fflush(stdout);
   }
 
@@ -125,7 +126,7 @@ class SoakChecker : public mission::RunObserver {
  private:
   void hourly(std::int64_t day) {
     rss_.push_back({day, resident_mb()});
-    const conditioning::Memory& memory = runner_.memory();
+    const conditioning::Memory& memory = conditioning::memory_of(runner_.model());
     for (int layer = 0; layer < memory.layer_count(); ++layer) {
       memory.for_each_cell(layer, [&](conditioning::CellIndex cell, const conditioning::CellState& state) {
         if (!(state.v >= 0.0 && state.v <= 100.0))

@@ -9,6 +9,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <groundhog/conditioning/rescorla_wagner_model.h>
 #include <groundhog/conditioning/memory.h>
 #include <groundhog/conditioning/rescorla_wagner.h>
 #include <groundhog/core/input_error.h>
@@ -84,7 +85,7 @@ VMapPicture render_golden_scene() {
     events.push_back(
         {type, conditioning::event_position(Pose2(0.5 + 0.55 * k, 0.5, deg_to_rad(90.0)), type, {})});
   }
-  VMapScene scene(memory, kLayer);
+  VMapScene scene(conditioning::layer_cost_map(memory, kLayer));
   scene.world = &world;
   scene.boxes = boxes;
   scene.people = people;
@@ -130,14 +131,14 @@ TEST(VMap, FullCellShowsTopColour) {
   const Memory memory = small_memory();
   VMapStyle style;
   style.pixels_per_metre = 50.0;
-  const VMapPicture picture = render_v_map(VMapScene(memory, kLayer), style);
+  const VMapPicture picture = render_v_map(VMapScene(conditioning::layer_cost_map(memory, kLayer)), style);
   EXPECT_EQ(pixel_at(picture, cell_centre(memory, {3, 4})), v_color(100.0));
 }
 
 // A cell with V = 0 is left clear: with no map it shows the white background.
 TEST(VMap, EmptyCellShowsBackground) {
   const Memory memory = small_memory();
-  const VMapPicture picture = render_v_map(VMapScene(memory, kLayer));
+  const VMapPicture picture = render_v_map(VMapScene(conditioning::layer_cost_map(memory, kLayer)));
   EXPECT_EQ(pixel_at(picture, cell_centre(memory, {7, 7})), kWhite);
 }
 
@@ -150,9 +151,9 @@ TEST(VMap, EmptyCellShowsUnderlay) {
   const OccupancyGrid map(80, 80, 0.05, {0.0, 0.0}, cells);
   const Memory memory = small_memory();
   const Memory blank(memory.grid(), LayerKeying::kHourOfDay);
-  VMapScene scene(memory, kLayer);
+  VMapScene scene(conditioning::layer_cost_map(memory, kLayer));
   scene.map = &map;
-  VMapScene blank_scene(blank, kLayer);
+  VMapScene blank_scene(conditioning::layer_cost_map(blank, kLayer));
   blank_scene.map = &map;
   const VMapPicture picture = render_v_map(scene);
   const VMapPicture reference = render_v_map(blank_scene);
@@ -169,7 +170,7 @@ TEST(VMap, ValuesPrintedInLargeCellsOnly) {
   const auto dark_pixels_in_cell = [&](double pixels_per_metre) {
     VMapStyle style;
     style.pixels_per_metre = pixels_per_metre;
-    const VMapPicture picture = render_v_map(VMapScene(memory, kLayer), style);
+    const VMapPicture picture = render_v_map(VMapScene(conditioning::layer_cost_map(memory, kLayer)), style);
     const Eigen::Vector2d lo = memory.grid().origin() + 0.4 * Eigen::Vector2d(3, 4);
     const Eigen::Vector2i a = picture.transform.pixel_of(lo + Eigen::Vector2d(0.05, 0.35));
     const Eigen::Vector2i b = picture.transform.pixel_of(lo + Eigen::Vector2d(0.35, 0.05));
@@ -186,7 +187,7 @@ TEST(VMap, ValuesPrintedInLargeCellsOnly) {
 // The robot is a green disc where its pose says.
 TEST(VMap, RobotDrawnGreenWhereItIs) {
   const Memory memory = small_memory();
-  VMapScene scene(memory, kLayer);
+  VMapScene scene(conditioning::layer_cost_map(memory, kLayer));
   scene.robot = Pose2(2.1, 1.0, 0.0);
   VMapStyle style;
   style.pixels_per_metre = 50.0;
@@ -196,7 +197,7 @@ TEST(VMap, RobotDrawnGreenWhereItIs) {
   const Bgr c = pixel_at(picture, probe);
   EXPECT_GT(c.g, c.r + 60);
   EXPECT_GT(c.g, c.b + 60);
-  EXPECT_EQ(pixel_at(render_v_map(VMapScene(memory, kLayer), style), probe), kWhite);
+  EXPECT_EQ(pixel_at(render_v_map(VMapScene(conditioning::layer_cost_map(memory, kLayer)), style), probe), kWhite);
 }
 
 // A person present is a blue ring of its radius, the cell under its middle left in sight.
@@ -204,7 +205,7 @@ TEST(VMap, PersonDrawnAsRingOfItsRadius) {
   const Memory memory = small_memory();
   const Eigen::Vector2d c = cell_centre(memory, {3, 4});
   const std::vector<sim::PersonState> people = {{7, c, {0.0, 0.0}, 0.25}};
-  VMapScene scene(memory, kLayer);
+  VMapScene scene(conditioning::layer_cost_map(memory, kLayer));
   scene.people = people;
   VMapStyle style;
   style.pixels_per_metre = 50.0;
@@ -221,7 +222,7 @@ TEST(VMap, PersonDrawnAsRingOfItsRadius) {
 TEST(VMap, EventMarkedAtItsPosition) {
   const Memory memory = small_memory();
   const std::vector<EventMarker> events = {{EventType::kHitFront, {1.25, 3.0}}};
-  VMapScene scene(memory, kLayer);
+  VMapScene scene(conditioning::layer_cost_map(memory, kLayer));
   scene.events = events;
   VMapStyle style;
   style.pixels_per_metre = 50.0;
@@ -293,7 +294,7 @@ TEST(VMap, BusyHourHidesNoCell) {
       }
     }
   }
-  VMapScene scene(memory, kLayer);
+  VMapScene scene(conditioning::layer_cost_map(memory, kLayer));
   scene.trail = trail;
   scene.events = events;
   for (const double pixels_per_metre : {41.0, 130.0}) {
@@ -315,7 +316,7 @@ TEST(VMap, TrailAndMarkersStillShowOverCells) {
   const Eigen::Vector2d c = cell_centre(memory, {3, 4});
   const std::vector<Eigen::Vector2d> trail = {c - Eigen::Vector2d(1.0, 0.0), c + Eigen::Vector2d(1.0, 0.0)};
   const std::vector<EventMarker> events = {{EventType::kHitFront, c + Eigen::Vector2d(0.0, 0.08)}};
-  VMapScene scene(memory, kLayer);
+  VMapScene scene(conditioning::layer_cost_map(memory, kLayer));
   scene.trail = trail;
   scene.events = events;
   VMapStyle style;
@@ -328,7 +329,7 @@ TEST(VMap, TrailAndMarkersStillShowOverCells) {
 // The colour bar runs from V = 0 at the bottom to 100 at the top, lighter and lighter.
 TEST(VMap, ColourBarIsMonotone) {
   const Memory memory = small_memory();
-  const VMapPicture picture = render_v_map(VMapScene(memory, kLayer));
+  const VMapPicture picture = render_v_map(VMapScene(conditioning::layer_cost_map(memory, kLayer)));
   const PixelRect& bar = picture.colour_bar;
   ASSERT_GT(bar.height, 100);
   const int x = bar.x + bar.width / 2;
@@ -342,7 +343,7 @@ TEST(VMap, ColourBarIsMonotone) {
 // The title area holds text.
 TEST(VMap, TitleIsDrawn) {
   const Memory memory = small_memory();
-  VMapScene scene(memory, kLayer);
+  VMapScene scene(conditioning::layer_cost_map(memory, kLayer));
   scene.scenario_name = "corridor";
   const VMapPicture picture = render_v_map(scene);
   int ink = 0;
@@ -357,7 +358,7 @@ TEST(VMap, TitleIsDrawn) {
 // World to pixel and back is the identity; the view's top-left corner is the plot's top-left pixel.
 TEST(VMap, TransformRoundTrips) {
   const Memory memory = small_memory();
-  const VMapPicture picture = render_v_map(VMapScene(memory, kLayer));
+  const VMapPicture picture = render_v_map(VMapScene(conditioning::layer_cost_map(memory, kLayer)));
   const Eigen::Vector2d p(1.234, 3.21);
   EXPECT_LT((picture.transform.to_world(picture.transform.to_pixel(p)) - p).norm(), 1e-12);
   const Eigen::AlignedBox2d& view = picture.transform.view();
@@ -370,7 +371,7 @@ TEST(VMap, AutomaticScaleFitsDepotAndCorridor) {
   const Memory memory(Grid({0.0, 0.0}, 0.4, 76, 39), LayerKeying::kHourOfDay);
   sim::WorldConfig depot;
   depot.walls = {{{0.0, 0.0}, {30.2, 0.0}}, {{30.2, 0.0}, {30.2, 15.35}}};
-  VMapScene scene(memory, kLayer);
+  VMapScene scene(conditioning::layer_cost_map(memory, kLayer));
   scene.world = &depot;
   EXPECT_NEAR(render_v_map(scene).image.width, 1500, 100);
   const sim::WorldConfig corridor = corridor_world();
@@ -387,7 +388,7 @@ TEST(VMap, RefusesHugePictures) {
   VMapStyle style;
   style.pixels_per_metre = 1e5;
   EXPECT_THAT(
-      [&] { render_v_map(VMapScene(memory, kLayer), style); },
+      [&] { render_v_map(VMapScene(conditioning::layer_cost_map(memory, kLayer)), style); },
       testing::ThrowsMessage<InputError>(testing::HasSubstr("choose a scale that gives 1 to 16384 px")));
 }
 
@@ -580,13 +581,13 @@ TEST(TimeLapseWriter, WritesNonEmptyFile) {
   const Memory memory = small_memory();
   VMapStyle style;
   style.pixels_per_metre = 40.0;
-  const VMapPicture first = render_v_map(VMapScene(memory, kLayer), style);
+  const VMapPicture first = render_v_map(VMapScene(conditioning::layer_cost_map(memory, kLayer)), style);
   TimeLapseWriter writer;
   if (!writer.open(path, first.image.width, first.image.height, 4.0)) {
     GTEST_SKIP() << "this OpenCV cannot write mp4v videos";
   }
   for (int layer = 8; layer < 12; ++layer)
-    EXPECT_TRUE(writer.append(render_v_map(VMapScene(memory, layer), style).image));
+    EXPECT_TRUE(writer.append(render_v_map(VMapScene(conditioning::layer_cost_map(memory, layer)), style).image));
   EXPECT_EQ(writer.frame_count(), 4);
   writer.close();
   EXPECT_FALSE(writer.is_open());

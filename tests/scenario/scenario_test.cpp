@@ -89,6 +89,9 @@ conditioning:
   grid: {cell_size: 0.4 #grid
     }
   #conditioning
+learning: {model: rescorla_wagner, rescorla_wagner: {refractory_s: 0 #rescorla_wagner
+  } #learning
+  }
 pictures: {time_lapse: {day: 1 #time_lapse
   } #pictures
   }
@@ -163,7 +166,7 @@ TEST(Scenario, CorridorReadsAsWritten) {
   EXPECT_EQ(box.advance_on, "back_at_start");
   EXPECT_DOUBLE_EQ(s.run.sim.robot.start.theta, deg_to_rad(90.0));
   EXPECT_EQ(s.places.count("left_goal"), 1u);
-  EXPECT_TRUE(s.run.conditioning_enabled);
+  EXPECT_TRUE(s.run.learns());
   ASSERT_EQ(s.run.missions.route.size(), 6u);
   EXPECT_EQ(s.run.missions.route_driver, mission::RouteDriver::kThesis);
 }
@@ -199,7 +202,7 @@ TEST(Scenario, OverridesReplaceKeys) {
       load_scenario(kScenarios / "corridor.yaml",
                     {parse_override("conditioning.enabled=false"), parse_override("run.days=3"),
                      parse_override("conditioning.beta.hit_left=0.5")});
-  EXPECT_FALSE(s.run.conditioning_enabled);
+  EXPECT_FALSE(s.run.learns());
   EXPECT_EQ(s.run.days, 3);
   EXPECT_DOUBLE_EQ(s.run.conditioning.beta_of(conditioning::EventType::kHitLeft), 0.5);
 }

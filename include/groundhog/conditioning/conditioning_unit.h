@@ -1,12 +1,15 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <span>
 #include <vector>
 
 #include <groundhog/conditioning/conditioning_config.h>
 #include <groundhog/conditioning/event.h>
+#include <groundhog/conditioning/learning_config.h>
+#include <groundhog/conditioning/learning_model.h>
 #include <groundhog/conditioning/memory.h>
 #include <groundhog/conditioning/update.h>
 #include <groundhog/core/pose2.h>
@@ -30,12 +33,15 @@ struct TickReport {
   bool robot_off_grid = false;
 };
 
-/// The conditioning unit (4.5, Fig 4.6): once a second it raises V where the buffered events happened
-/// (Algorithm 1) and lowers it in the cell the robot has just entered, or sits in when the hour changes
-/// (Algorithm 2).
+/// The conditioning unit (4.5, Fig 4.6): once a second it places the buffered events in their cells
+/// (eq. 4.2) and hands them to the model (Algorithm 1), and tells it of a pass with nothing happening in
+/// the robot's cell (Algorithm 2): on entering it, or sitting in it when the hour changes, or, with
+/// PassTiming::kLeave, on leaving it with no event placed there during the visit.
 class ConditioningUnit {
  public:
-  /// The configuration must be sound (find_problem returns ""); the memory's keying is the config's.
+  /// The placement configuration must be sound (find_problem returns ""), and so must `pass`.
+  ConditioningUnit(const ConditioningConfig& config, PassTiming pass, std::unique_ptr<LearningModel> model);
+  /// The thesis's unit: Rescorla-Wagner on `memory`, passes counted on entering.
   ConditioningUnit(const ConditioningConfig& config, Memory memory);
 
   /// Runs Algorithms 1 then 2 at `input.now`. A cell raised in this tick is not lowered in it: the US was
@@ -43,26 +49,38 @@ class ConditioningUnit {
   TickReport tick(const TickInput& input);
 
   /// Not owned; nullptr to stop reporting. Called synchronously inside tick().
-  void set_listener(UpdateListener* listener) { listener_ = listener; }
+  void set_listener(UpdateListener* listener) { model_->set_listener(listener); }
 
-  const Memory& memory() const { return memory_; }
+  const LearningModel& model() const { return *model_; }
   const ConditioningConfig& config() const { return config_; }
   /// Totals since construction.
   std::int64_t off_grid_events() const { return off_grid_events_; }
 
-  /// Forget where the robot was, so that the next tick counts its cell as entered (used after a jump).
-  void reset_robot_track() { previous_cell_.reset(); }
+  /// Forget where the robot was, so that the next tick counts its cell as entered (used after a jump). A
+  /// visit cut short so is not judged.
+  void reset_robot_track() {
+    previous_cell_.reset();
+    visit_.reset();
+  }
 
  private:
-  void increase(const TickInput& input, const Event& event, int layer, TickReport& report);
-  void decrease(const TickInput& input, CellIndex cell, int layer, TickReport& report);
-  void notify(const Update& update) const;
+  // The visit of one cell within one hour, judged when it ends (PassTiming::kLeave).
+  struct Visit {
+    CellIndex cell;
+    bool hurt = false;  // an event was placed in the cell during the visit
+    WeekTime last;      // its last tick
+    Pose2 robot;        // the robot's pose then
+  };
+
+  void judge_visit(const TickInput& input, std::optional<CellIndex> cell, bool moved_on);
+  bool raised_now(CellIndex cell) const;
 
   ConditioningConfig config_;
-  Memory memory_;
-  UpdateListener* listener_ = nullptr;
+  PassTiming pass_;
+  std::unique_ptr<LearningModel> model_;
   std::optional<CellIndex> previous_cell_;
   std::int64_t previous_hour_ = -1;
+  std::optional<Visit> visit_;
   std::int64_t off_grid_events_ = 0;
   std::vector<CellIndex> raised_this_tick_;  // reused between ticks
 };

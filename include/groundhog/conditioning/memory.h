@@ -90,5 +90,8 @@ class Memory {
 /// Why a memory does not fit a scenario's grid (and, when given, keying): "the memory's grid (10 x 10 cells
 /// from (0, 0), 0.4 m) is not the scenario's (12 x 10 cells from (0, 0), 0.4 m)"; "" when it fits.
 std::string find_mismatch(const Memory& memory, const Grid& grid, std::optional<LayerKeying> keying);
+/// Why a memory's grid is not the scenario's: "the memory's grid is 10 x 10 cells, the scenario's 12 x 10";
+/// "" when it is.
+std::string find_mismatch(const Grid& held, const Grid& grid);
 
 }  // namespace groundhog::conditioning

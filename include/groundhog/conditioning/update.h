@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstdint>
 #include <optional>
 
 #include <Eigen/Core>
@@ -11,16 +12,23 @@
 
 namespace groundhog::conditioning {
 
-enum class UpdateKind { kIncrease, kDecrease, kErase };
+/// What an update did; each model documents which it reports (docs/models.md).
+enum class UpdateKind : std::uint8_t { kIncrease, kDecrease, kErase };
+inline constexpr int kUpdateKindCount = 3;
 
 /// "increase", "decrease", "erase".
 const char* update_kind_name(UpdateKind kind);
 
-/// One change of V, as the conditioning unit reports it.
+/// One change of what a model remembers, as it reports it.
 struct Update {
   UpdateKind kind = UpdateKind::kIncrease;
   WeekTime time;  ///< the tick's time
-  int layer = 0;
+  /// The hour of the layer or cue changed; empty for a cue of every hour.
+  std::optional<int> hour;
+  /// The weekday of the layer or cue changed, when the model keys by weekday.
+  std::optional<Weekday> weekday;
+  /// The key (LearningModel::map_key) of the cost maps the change alters.
+  std::int64_t map_key = 0;
   CellIndex cell;
   /// The event that raised V, or the stored entry whose beta lowered it; empty for an erase, which forgets
   /// every entry of the cell and layer at once.

@@ -10,6 +10,9 @@ namespace groundhog::io {
 
 /// The version of the memory text format that this build writes and reads (docs/memory-format.md).
 inline constexpr int kMemoryFormatVersion = 1;
+/// The first word of every other model's file, followed by the model's name and its format's version
+/// (io/model_file.h); the thesis rule's file begins "groundhog-memory 1" and names no model.
+inline constexpr std::string_view kModelMagic = "groundhog-model";
 
 /// The memory as text: a header, the grid, the keying, then a section per non-empty layer with one line a
 /// cell (row-major), and an end line with the cell count. Doubles are written in their shortest exact form,

@@ -2,11 +2,12 @@
 
 #include <atomic>
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <vector>
 
 #include <groundhog/conditioning/conditioning_unit.h>
-#include <groundhog/conditioning/memory.h>
+#include <groundhog/conditioning/learning_model.h>
 #include <groundhog/mission/run_config.h>
 #include <groundhog/mission/run_observer.h>
 #include <groundhog/mission/trip_watch.h>
@@ -34,9 +35,10 @@ enum class DriveOutcome {
 /// days.
 class Navigator : conditioning::UpdateListener {
  public:
-  /// `memory` continues a saved memory; its grid and keying must match the configuration's. The world is
-  /// built at config.start_time.
-  explicit Navigator(const RunConfig& config, std::optional<conditioning::Memory> memory = std::nullopt);
+  /// `model` continues what a saved model learned; its kind, grid (and keying) must be the configuration's.
+  /// Without one the configured model starts with nothing learned. The world is built at
+  /// config.start_time.
+  explicit Navigator(const RunConfig& config, std::unique_ptr<conditioning::LearningModel> model = nullptr);
   ~Navigator() override;
   Navigator(const Navigator&) = delete;
   Navigator& operator=(const Navigator&) = delete;
@@ -97,7 +99,7 @@ class Navigator : conditioning::UpdateListener {
   /// The reference is valid until the next start_afresh().
   sim::Simulation& simulation() { return *sim_; }
   const sim::Simulation& simulation() const { return *sim_; }
-  const conditioning::Memory& memory() const { return unit_.memory(); }
+  const conditioning::LearningModel& model() const { return unit_.model(); }
 
  private:
   void on_update(const conditioning::Update& update) override;
@@ -112,7 +114,7 @@ class Navigator : conditioning::UpdateListener {
   void tick_due();
   void tick_at(double t);
   void check_stop(double t);
-  int layer_now() const;
+  std::int64_t map_key_now() const;
   planning::GridPlanner& planner_in_use();
   void refresh_learned_cost();
   // Whether the path ahead costs more than replan_hysteresis above what it cost when planned.
@@ -137,7 +139,7 @@ class Navigator : conditioning::UpdateListener {
   Pose2 goal_;
   double deadline_ = 0.0;  // [s] the drive's; a run ends before it
   bool has_path_ = false;
-  int planned_layer_ = -1;
+  std::optional<std::int64_t> planned_key_;  // the model's map key when the learned cost was last set
   bool learned_dirty_ = true;
   bool replan_wanted_ = false;      // V changed on the path ahead
   bool path_touched_ = false;       // ... and the hysteresis decides whether that is worth a new plan

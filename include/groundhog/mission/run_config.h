@@ -6,6 +6,7 @@
 
 #include <groundhog/conditioning/conditioning_config.h>
 #include <groundhog/conditioning/grid.h>
+#include <groundhog/conditioning/learning_config.h>
 #include <groundhog/core/week_time.h>
 #include <groundhog/mission/mission_config.h>
 #include <groundhog/planning/grid_planner.h>
@@ -24,7 +25,9 @@ struct RunConfig {
   MissionConfig missions;
   planning::PlannerConfig planner;
   planning::FollowerConfig follower;
-  bool conditioning_enabled = true;
+  /// Which model learns (learning.model: none is conditioning.enabled: false) and its options.
+  conditioning::LearningConfig learning;
+  /// The thesis's rule and where events are placed.
   conditioning::ConditioningConfig conditioning;
   conditioning::Grid grid{{0.0, 0.0}, 0.4, 1, 1};
   /// Skip ahead while the robot waits at its dock and nothing can reach it (exact: see docs/missions.md).
@@ -38,6 +41,8 @@ struct RunConfig {
   int days = 1;            ///< simulated weekdays
   std::uint64_t seed = 1;  ///< every random generator derives from it
 
+  /// Whether anything is learned: a model other than none.
+  bool learns() const { return learning.model != conditioning::ModelKind::kNone; }
   /// The calendar whose day first_day is start_weekday.
   WorkCalendar calendar() const;
   /// When the run starts [s since midnight of day 0].

@@ -8,7 +8,7 @@
 #include <Eigen/Geometry>
 
 #include <groundhog/conditioning/conditioning_config.h>
-#include <groundhog/conditioning/memory.h>
+#include <groundhog/conditioning/learning_model.h>
 #include <groundhog/mission/mission_config.h>
 #include <groundhog/mission/run_config.h>
 #include <groundhog/mission/run_observer.h>
@@ -29,8 +29,8 @@ enum class RunStatus { kDone, kInterrupted };
 /// placements); only the memory carries over.
 class WeekdayRunner {
  public:
-  /// `memory` continues a saved memory; its grid and keying must match the configuration's.
-  WeekdayRunner(const RunConfig& config, std::optional<conditioning::Memory> memory = std::nullopt);
+  /// `model` continues what a saved model learned; its kind, grid (and keying) must be the configuration's.
+  explicit WeekdayRunner(const RunConfig& config, std::unique_ptr<conditioning::LearningModel> model = nullptr);
   ~WeekdayRunner();
   WeekdayRunner(const WeekdayRunner&) = delete;
   WeekdayRunner& operator=(const WeekdayRunner&) = delete;
@@ -41,7 +41,8 @@ class WeekdayRunner {
   /// Runs every day. When `stop` becomes true, the run finishes the current second and returns kInterrupted.
   RunStatus run(const std::atomic<bool>* stop = nullptr);
 
-  const conditioning::Memory& memory() const;
+  /// What has been learned.
+  const conditioning::LearningModel& model() const;
   /// Simulated time [s] since midnight of day 0.
   double time() const;
   /// Totals over the days run so far.

@@ -11,7 +11,7 @@
 #include <Eigen/Geometry>
 
 #include <groundhog/conditioning/conditioning_config.h>
-#include <groundhog/conditioning/memory.h>
+#include <groundhog/conditioning/cost_map.h>
 #include <groundhog/core/occupancy_grid.h>
 #include <groundhog/planning/world_raster.h>
 #include <groundhog/sim/world_config.h>
@@ -106,10 +106,10 @@ class GridPlanner {
   GridPlanner& operator=(GridPlanner&& other) noexcept;
   ~GridPlanner();
 
-  /// Sets the learned cost from one layer of the memory (cells with no V cost nothing extra), replacing
-  /// the previous one; cells of V >= forbid_above become forbidden. lambda_present > 0 is what the memory's
-  /// V is normalised by: its conditioning config's.
-  void set_learned_cost(const conditioning::Memory& memory, int layer,
+  /// Sets the learned cost from a model's cost map (cells with no V cost nothing extra), replacing the
+  /// previous one; cells of V >= forbid_above become forbidden. lambda_present > 0 is what the map's V is
+  /// normalised by: its conditioning config's.
+  void set_learned_cost(const conditioning::CostMap& map,
                         double lambda_present = conditioning::ConditioningConfig{}.lambda_present);
   /// Clears the learned cost and the forbidden cells.
   void clear_learned_cost();

@@ -10,7 +10,7 @@
 
 #include <groundhog/conditioning/conditioning_config.h>
 #include <groundhog/conditioning/event.h>
-#include <groundhog/conditioning/memory.h>
+#include <groundhog/conditioning/cost_map.h>
 #include <groundhog/core/occupancy_grid.h>
 #include <groundhog/core/pose2.h>
 #include <groundhog/core/week_time.h>
@@ -29,13 +29,13 @@ struct EventMarker {
   Eigen::Vector2d p_W = Eigen::Vector2d::Zero();
 };
 
-/// What a V-map shows: one hour layer of the memory over the world, at one moment (the thesis's Fig 4.3).
-/// It only refers to what it shows: the memory, world, map and spans must outlive render_v_map().
+/// What a V-map shows: a model's cost map (for the thesis's rule, one hour layer of the memory) over the
+/// world, at one moment (the thesis's Fig 4.3). Apart from the map it only refers to what it shows: the
+/// world, map and spans must outlive render_v_map().
 struct VMapScene {
-  VMapScene(const conditioning::Memory& shown, int shown_layer) : memory(shown), layer(shown_layer) {}
+  explicit VMapScene(conditioning::CostMap shown) : v_map(std::move(shown)) {}
 
-  const conditioning::Memory& memory;  ///< its grid is the conditioning grid drawn
-  int layer;                           ///< 0 .. memory.layer_count() - 1
+  conditioning::CostMap v_map;  ///< its grid is the conditioning grid drawn
 
   /// Walls, convex obstacles and hazards; its map is the underlay unless `map` is given. Optional.
   const sim::WorldConfig* world = nullptr;
@@ -57,7 +57,7 @@ struct VMapScene {
   /// Its lambda_present is the top of the colour scale (100 by default).
   conditioning::ConditioningConfig conditioning;
 
-  /// The title: "<scenario> - day <day + 1>, <weekday> <hour of the layer>:00".
+  /// The title: "<scenario> - day <day + 1>, <weekday> <hour of the map>:00".
   std::string scenario_name;
   std::int64_t day = 0;  ///< 0-based index of the simulated weekday, as WeekTime::day; shown counted from 1;
                          ///< negative for a memory drawn outside a run (the title then gives only the hour)

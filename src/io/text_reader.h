@@ -1,0 +1,58 @@
+#pragma once
+
+#include <cmath>
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <type_traits>
+#include <vector>
+
+#include <groundhog/conditioning/grid.h>
+#include <groundhog/core/input_error.h>
+#include <groundhog/io/text_format.h>
+
+namespace groundhog::io::detail {
+
+/// Reads a line-based text format word by word, every problem an InputError "source:line: what".
+class TextReader {
+ public:
+  TextReader(std::string_view text, const std::string& source) : lines_(text), source_(source) {}
+
+  [[noreturn]] void fail(const std::string& message) const {
+    throw InputError::at(source_, lines_.number(), message);
+  }
+
+  /// The next line that is not blank or a comment, split into words; fails at the end of the text.
+  const std::vector<std::string_view>& next(const char* expected);
+  /// Whether anything but blanks and comments is left.
+  bool more() { return lines_.next(); }
+
+  template <typename T>
+  T number(std::string_view word, const std::string& what) const {
+    const std::optional<T> value = parse_number<T>(word);
+    if (!value) fail(what + " is not a number: '" + std::string(word) + "'");
+    if constexpr (std::is_floating_point_v<T>) {
+      if (!std::isfinite(*value)) fail(what + " must be finite, not " + std::string(word));
+    }
+    return *value;
+  }
+
+  void expect_words(const std::vector<std::string_view>& words, std::size_t count, const char* form) const {
+    if (words.size() != count) fail(std::string("expected '") + form + "'");
+  }
+
+  /// "grid ORIGIN_X ORIGIN_Y CELL_SIZE COLS ROWS".
+  conditioning::Grid grid();
+  /// A cell's two indices from words[first], checked to lie on the grid.
+  conditioning::CellIndex cell(const std::vector<std::string_view>& words, std::size_t first,
+                               const conditioning::Grid& grid) const;
+  /// "end COUNT", checked against what was read, and nothing after it.
+  void end(const std::vector<std::string_view>& words, std::size_t read, const char* what);
+
+ private:
+  LineReader lines_;
+  const std::string& source_;
+};
+
+}  // namespace groundhog::io::detail
