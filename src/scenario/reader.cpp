@@ -505,6 +505,43 @@ void Reader::read_learning(const StrictNode& node, conditioning::LearningConfig&
     number(*rw, "refractory_s", c.refractory_s);
     rw->finish();
   }
+  if (auto k = node.optional("rw_compound")) {
+    number(*k, "alpha_place", c.compound.alpha_place);
+    number(*k, "alpha_hour", c.compound.alpha_hour);
+    number(*k, "alpha_weekday_hour", c.compound.alpha_weekday_hour);
+    number(*k, "beta_absent", c.compound.beta_absent);
+    number(*k, "forget_below", c.compound.forget_below);
+    k->finish();
+  }
+  if (auto ph = node.optional("pearce_hall")) {
+    number(*ph, "salience", c.pearce_hall.salience);
+    number(*ph, "gamma", c.pearce_hall.gamma);
+    number(*ph, "initial_alpha", c.pearce_hall.initial_alpha);
+    ph->finish();
+  }
+  if (auto decay = node.optional("decay")) {
+    if (auto shape = decay->optional("shape")) {
+      c.decay.shape = shape->as_choice<conditioning::DecayShape>(
+          {{"exponential", conditioning::DecayShape::kExponential}, {"linear", conditioning::DecayShape::kLinear}});
+    }
+    number(*decay, "time_s", c.decay.time_s);
+    decay->finish();
+  }
+  if (auto f = node.optional("frequency")) {
+    number(*f, "prior_events", c.frequency.prior_events);
+    number(*f, "prior_passes", c.frequency.prior_passes);
+    f->finish();
+  }
+  if (auto fremen = node.optional("fremen")) {
+    whole(*fremen, "order", c.fremen.order);
+    number(*fremen, "week_s", c.fremen.week_s);
+    fremen->finish();
+  }
+  if (auto explore = node.optional("explore")) {
+    number(*explore, "after_s", c.explore.after_s);
+    number(*explore, "scale", c.explore.scale);
+    explore->finish();
+  }
   node.finish();
 }
 
