@@ -1,7 +1,8 @@
 configure_file(${PROJECT_SOURCE_DIR}/cmake/version.h.in ${PROJECT_BINARY_DIR}/include/groundhog/core/version.h @ONLY)
 
 groundhog_module(core
-  SOURCES core/config_problem.cpp core/input_error.cpp core/occupancy_grid.cpp core/pose2.cpp core/week_time.cpp
+  SOURCES core/config_problem.cpp core/geometry.cpp core/input_error.cpp core/occupancy_grid.cpp core/pose2.cpp
+          core/week_time.cpp
   DEPS Eigen3::Eigen)
 
 groundhog_module(conditioning

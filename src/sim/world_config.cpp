@@ -63,35 +63,6 @@ void check_box(ConfigCheck& check, const BoxConfig& box, const std::string& key)
 
 }  // namespace
 
-double distance_to_segment(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-  const Eigen::Vector2d ab = b - a;
-  const double length2 = ab.squaredNorm();
-  const double t = length2 > 0.0 ? std::clamp((p - a).dot(ab) / length2, 0.0, 1.0) : 0.0;
-  return (a + t * ab - p).norm();
-}
-
-double distance_to_polygon(const Eigen::Vector2d& p, std::span<const Eigen::Vector2d> polygon) {
-  if (point_in_polygon(p, polygon)) return 0.0;
-  double nearest = std::numeric_limits<double>::infinity();
-  for (std::size_t k = 0, j = polygon.size() - 1; k < polygon.size(); j = k++)
-    nearest = std::min(nearest, distance_to_segment(p, polygon[j], polygon[k]));
-  return nearest;
-}
-
-bool point_in_polygon(const Eigen::Vector2d& p, std::span<const Eigen::Vector2d> polygon) {
-  bool inside = false;
-  const std::size_t n = polygon.size();
-  for (std::size_t i = 0, j = n - 1; i < n; j = i++) {
-    const Eigen::Vector2d& a = polygon[i];
-    const Eigen::Vector2d& b = polygon[j];
-    if ((a.y() > p.y()) != (b.y() > p.y()) &&
-        p.x() < (b.x() - a.x()) * (p.y() - a.y()) / (b.y() - a.y()) + a.x()) {
-      inside = !inside;
-    }
-  }
-  return inside;
-}
-
 std::string what_blocks(const WorldConfig& w, const Eigen::Vector2d& p, double radius) {
   if (w.map) {
     const std::optional<Eigen::Vector2i> cell = w.map->cell_of(p);

@@ -597,15 +597,6 @@ TEST(World, RunsNeverTunnel) {
   EXPECT_LT(in_runs, steps);
 }
 
-// A point's distance to a polygon is 0 inside it and to its nearest side outside, a corner included.
-TEST(WorldGeometry, DistanceToAPolygonIsToItsNearestSide) {
-  const std::vector<Eigen::Vector2d> square = {{0, 0}, {2, 0}, {2, 2}, {0, 2}};
-  EXPECT_EQ(distance_to_polygon({1.0, 1.0}, square), 0.0);
-  EXPECT_DOUBLE_EQ(distance_to_polygon({1.0, -0.5}, square), 0.5);
-  EXPECT_DOUBLE_EQ(distance_to_polygon({2.3, 2.4}, square), 0.5);
-  EXPECT_DOUBLE_EQ(distance_to_segment({3.0, 4.0}, {0.0, 0.0}, {0.0, 0.0}), 5.0);  // a segment of no length
-}
-
 // People are bodies: one walking into the standing robot pushes it and presses a bumper.
 TEST(World, PeopleBumpIntoTheRobot) {
   WorldConfig config;

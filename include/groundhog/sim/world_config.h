@@ -10,6 +10,7 @@
 #include <Eigen/Core>
 
 #include <groundhog/core/config_problem.h>
+#include <groundhog/core/geometry.h>
 #include <groundhog/core/occupancy_grid.h>
 #include <groundhog/core/pose2.h>
 #include <groundhog/sim/calendar_window.h>
@@ -117,12 +118,6 @@ inline constexpr int kMaxFreeRunSteps = 60;
 ConfigProblem find_problem(const WorldConfig& config);
 /// Adds a problem when p [m] lies beyond kMaxCoordinate on an axis, naming key[0] or key[1].
 void check_within_world(ConfigCheck& check, const Eigen::Vector2d& p, const std::string& key);
-/// Whether a point lies inside a simple polygon (even-odd rule).
-bool point_in_polygon(const Eigen::Vector2d& p, std::span<const Eigen::Vector2d> polygon);
-/// From p to the segment a-b [m] (to a when the segment has no length).
-double distance_to_segment(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b);
-/// From p to a simple polygon's area [m]: 0 inside it.
-double distance_to_polygon(const Eigen::Vector2d& p, std::span<const Eigen::Vector2d> polygon);
 /// What keeps a robot of `radius` [m] from standing at p [m] in a sound world: p off the map or on a cell
 /// of it that is not free floor, or the robot's disc across an obstacle or a wall. Empty when nothing does.
 /// Boxes come and go, and are not asked.
