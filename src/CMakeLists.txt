@@ -7,8 +7,8 @@ groundhog_module(core
 
 groundhog_module(conditioning
   SOURCES conditioning/cell_table.cpp conditioning/conditioning_config.cpp conditioning/conditioning_unit.cpp
-          conditioning/event.cpp conditioning/grid.cpp conditioning/learning_config.cpp
-          conditioning/learning_model.cpp conditioning/memory.cpp conditioning/models.cpp
+          conditioning/event.cpp conditioning/grid.cpp conditioning/ground_truth.cpp conditioning/learning_config.cpp
+          conditioning/learning_model.cpp conditioning/memory.cpp conditioning/models.cpp conditioning/oracle_model.cpp
           conditioning/rescorla_wagner.cpp conditioning/rescorla_wagner_model.cpp conditioning/update.cpp
   DEPS groundhog::core)
 
@@ -60,7 +60,7 @@ groundhog_module(render
   PRIVATE_DEPS OpenCV::core OpenCV::imgproc OpenCV::imgcodecs OpenCV::videoio)
 
 groundhog_module(mission
-  SOURCES mission/dock_watch.cpp mission/hour_recorder.cpp mission/navigator.cpp mission/run_config.cpp
+  SOURCES mission/calendar_truth.cpp mission/dock_watch.cpp mission/hour_recorder.cpp mission/navigator.cpp mission/run_config.cpp
           mission/trip_watch.cpp
           mission/weekday_runner.cpp
   DEPS groundhog::planning groundhog::sim groundhog::conditioning)

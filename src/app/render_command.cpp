@@ -9,6 +9,7 @@
 #include <groundhog/io/atomic_file.h>
 #include <groundhog/io/memory_file.h>
 #include <groundhog/io/model_file.h>
+#include <groundhog/mission/calendar_truth.h>
 #include <groundhog/render/png.h>
 #include <groundhog/render/v_map.h>
 #include <groundhog/scenario/scenario.h>
@@ -19,7 +20,7 @@ namespace {
 // The thesis rule's memory draws in any keying, as it was kept; another model's as the scenario keeps it.
 std::unique_ptr<conditioning::LearningModel> load(const std::string& path, const mission::RunConfig& run) {
   if (run.learning.model != conditioning::ModelKind::kRescorlaWagner)
-    return io::load_model(path, run.learning, run.conditioning, run.grid);
+    return io::load_model(path, run.learning, run.conditioning, run.grid, mission::model_truth(run));
   conditioning::Memory memory = io::load_memory(path);
   const std::string mismatch = conditioning::find_mismatch(memory, run.grid, std::nullopt);
   if (!mismatch.empty()) throw InputError(path + ": " + mismatch);
@@ -69,7 +70,8 @@ int render_memory(const RenderOptions& options) {
     std::printf("%s\n", path.string().c_str());
   }
   if (maps.empty())
-    std::printf("no layer to draw: the memory holds no V%s\n", options.hours.empty() ? "" : " at those hours");
+    std::printf("no layer to draw: the memory holds no V%s\n",
+                options.hours.empty() ? "" : " at those hours");
   return 0;
 }
 

@@ -12,6 +12,7 @@
 #include <groundhog/core/input_error.h>
 #include <groundhog/io/days_file.h>
 #include <groundhog/io/model_file.h>
+#include <groundhog/mission/calendar_truth.h>
 #include <groundhog/mission/weekday_runner.h>
 #include <groundhog/scenario/scenario.h>
 
@@ -137,7 +138,8 @@ int run_scenario(const RunOptions& options) {
 
   std::unique_ptr<conditioning::LearningModel> learned;
   if (!options.memory_in.empty())
-    learned = io::load_model(options.memory_in, s.run.learning, s.run.conditioning, s.run.grid);
+    learned = io::load_model(options.memory_in, s.run.learning, s.run.conditioning, s.run.grid,
+                             mission::model_truth(s.run));
 
   std::vector<io::DayRecord> baseline;
   if (!options.baseline.empty()) baseline = io::load_days(options.baseline);

@@ -7,11 +7,20 @@
 
 namespace groundhog::conditioning {
 
+namespace {
+
+double absolute_seconds(const WeekTime& t) {
+  return static_cast<double>(t.day) * kSecondsPerDay + t.second_of_day;
+}
+
+}  // namespace
+
 ConditioningUnit::ConditioningUnit(const ConditioningConfig& config, PassTiming pass,
-                                   std::unique_ptr<LearningModel> model)
-    : config_(config), pass_(pass), model_(std::move(model)) {
+                                   std::unique_ptr<LearningModel> model, const ExploreConfig& explore)
+    : config_(config), pass_(pass), model_(std::move(model)), explore_(explore) {
   assert(!find_problem(config_));
   assert(model_ != nullptr);
+  assert(explore_.after_s >= 0.0 && explore_.scale >= 0.0 && explore_.scale <= 1.0);
 }
 
 ConditioningUnit::ConditioningUnit(const ConditioningConfig& config, Memory memory)
@@ -24,6 +33,7 @@ TickReport ConditioningUnit::tick(const TickInput& input) {
   const std::int64_t erases = model_->reported(UpdateKind::kErase);
   TickReport report;
   raised_this_tick_.clear();
+  if (!first_tick_) first_tick_ = absolute_seconds(input.now);
   model_->on_time(input.now);
 
   // Algorithm 1: every event of the last second raises V where it happened, at the current hour.
@@ -37,6 +47,7 @@ TickReport ConditioningUnit::tick(const TickInput& input) {
     }
     model_->on_event({event.type, *placed.cell, input.now, placed.robot, placed.position, event.time});
     raised_this_tick_.push_back(*placed.cell);
+    tried(*placed.cell, input.now);
   }
 
   // Algorithm 2: a pass with nothing happening in the robot's cell when it has just entered it or the hour
@@ -46,7 +57,10 @@ TickReport ConditioningUnit::tick(const TickInput& input) {
   const bool moved_on = cell != previous_cell_ || hour != previous_hour_;
   if (!cell) report.robot_off_grid = true;
   if (pass_ == PassTiming::kEnter) {
-    if (cell && moved_on && !raised_now(*cell)) model_->on_pass({*cell, input.now, input.robot});
+    if (cell && moved_on && !raised_now(*cell)) {
+      model_->on_pass({*cell, input.now, input.robot});
+      tried(*cell, input.now);
+    }
   } else {
     judge_visit(input, cell, moved_on);
   }
@@ -65,13 +79,43 @@ void ConditioningUnit::judge_visit(const TickInput& input, std::optional<CellInd
   // This tick's events happened during the last second, in the visit that it ends too.
   if (visit_) visit_->hurt = visit_->hurt || raised_now(visit_->cell);
   if (moved_on) {
-    if (visit_ && !visit_->hurt) model_->on_pass({visit_->cell, visit_->last, visit_->robot});
+    if (visit_ && !visit_->hurt) {
+      model_->on_pass({visit_->cell, visit_->last, visit_->robot});
+      tried(visit_->cell, visit_->last);
+    }
     visit_.reset();
     if (cell) visit_ = Visit{*cell, raised_now(*cell), input.now, input.robot};
   } else if (visit_) {
     visit_->last = input.now;
     visit_->robot = input.robot;
   }
+}
+
+void ConditioningUnit::tried(CellIndex cell, const WeekTime& time) {
+  if (explore_.after_s <= 0.0) return;
+  const std::int64_t linear = model_->grid().linear(cell);
+  const double t = absolute_seconds(time);
+  tried_at_hour_[linear * kHoursPerDay + time.hour()] = t;
+  tried_[linear] = t;
+}
+
+CostMap ConditioningUnit::cost_map(const WeekTime& now) const {
+  CostMap map = model_->cost_map(now);
+  if (explore_.after_s <= 0.0) return map;
+  const double t = absolute_seconds(now);
+  const auto last_try = [&](CellIndex cell) -> std::optional<double> {
+    const std::int64_t linear = model_->grid().linear(cell);
+    if (const auto it = tried_at_hour_.find(linear * kHoursPerDay + now.hour()); it != tried_at_hour_.end())
+      return it->second;
+    if (const auto it = tried_.find(linear); it != tried_.end()) return it->second;
+    return first_tick_;  // a cell learned before this run (a loaded memory) counts from its start
+  };
+  for (CostCell& c : map.cells) {
+    const std::optional<double> last = last_try(c.cell);
+    if (last && t - *last >= explore_.after_s) c.v *= explore_.scale;
+  }
+  std::erase_if(map.cells, [](const CostCell& c) { return !(c.v > 0.0); });
+  return map;
 }
 
 bool ConditioningUnit::raised_now(CellIndex cell) const {

@@ -1,5 +1,6 @@
 #include <cassert>
 
+#include <groundhog/conditioning/oracle_model.h>
 #include <groundhog/conditioning/rescorla_wagner_model.h>
 #include <groundhog/io/atomic_file.h>
 #include <groundhog/io/memory_file.h>
@@ -45,8 +46,9 @@ std::string format_model(const LearningModel& model) {
     case ModelKind::kPermanent:
     case ModelKind::kFrequency:
     case ModelKind::kFremen:
-    case ModelKind::kOracle:
       break;
+    case ModelKind::kOracle:  // learns nothing: its truth is the scenario's
+      return detail::model_header(model) + "end 0\n";
   }
   assert(false && "every model has a format");
   return {};
@@ -55,7 +57,8 @@ std::string format_model(const LearningModel& model) {
 std::unique_ptr<LearningModel> parse_model(std::string_view text, const std::string& source,
                                            const conditioning::LearningConfig& learning,
                                            const conditioning::ConditioningConfig& config,
-                                           const conditioning::Grid& grid) {
+                                           const conditioning::Grid& grid,
+                                           std::shared_ptr<const conditioning::GroundTruth> truth) {
   const Header header = read_header(text, source);
   const std::string wanted(conditioning::model_name(learning.model));
   const std::string name(conditioning::model_name(header.kind));
@@ -68,7 +71,8 @@ std::unique_ptr<LearningModel> parse_model(std::string_view text, const std::str
     conditioning::Memory memory = parse_memory(text, source);
     const std::string mismatch = conditioning::find_mismatch(memory, grid, config.keying);
     if (!mismatch.empty()) throw InputError(source + ": " + mismatch);
-    return std::make_unique<conditioning::RescorlaWagnerModel>(config, std::move(memory), learning.refractory_s);
+    return std::make_unique<conditioning::RescorlaWagnerModel>(config, std::move(memory),
+                                                               learning.refractory_s);
   }
   detail::TextReader in(text, source);
   const int version = detail::model_format_version(header.kind);
@@ -89,8 +93,14 @@ std::unique_ptr<LearningModel> parse_model(std::string_view text, const std::str
     case ModelKind::kPermanent:
     case ModelKind::kFrequency:
     case ModelKind::kFremen:
-    case ModelKind::kOracle:
       break;
+    case ModelKind::kOracle: {
+      in.end(in.next("'end 0'"), 0, "0");
+      // Carried through a run that learns nothing, it would carry nothing: the oracle is the scenario's.
+      if (truth == nullptr)
+        throw InputError::at(source, 1, "an oracle's memory holds nothing to carry through");
+      return std::make_unique<conditioning::OracleModel>(std::move(truth), config.lambda_present);
+    }
   }
   in.fail("this build cannot read a memory of model " + name);
 }
@@ -102,8 +112,9 @@ void save_model(const LearningModel& model, const std::filesystem::path& path) {
 std::unique_ptr<LearningModel> load_model(const std::filesystem::path& path,
                                           const conditioning::LearningConfig& learning,
                                           const conditioning::ConditioningConfig& config,
-                                          const conditioning::Grid& grid) {
-  return parse_model(read_file(path), path.string(), learning, config, grid);
+                                          const conditioning::Grid& grid,
+                                          std::shared_ptr<const conditioning::GroundTruth> truth) {
+  return parse_model(read_file(path), path.string(), learning, config, grid, std::move(truth));
 }
 
 }  // namespace groundhog::io

@@ -5,6 +5,7 @@
 
 #include <groundhog/conditioning/models.h>
 #include <groundhog/conditioning/rescorla_wagner.h>
+#include <groundhog/mission/calendar_truth.h>
 #include <groundhog/mission/navigator.h>
 #include <groundhog/planning/taut_path.h>
 
@@ -25,11 +26,15 @@ planning::PlannerConfig thesis_driver_config(const RunConfig& c) {
 
 }  // namespace
 
+std::unique_ptr<conditioning::LearningModel> make_run_model(const RunConfig& config) {
+  return conditioning::make_model(config.learning, config.conditioning, config.grid, model_truth(config));
+}
+
 Navigator::Navigator(const RunConfig& config, std::unique_ptr<conditioning::LearningModel> model)
     : config_(config),
       calendar_(config.calendar()),
-      unit_(config.conditioning, config.learning.pass,
-            model ? std::move(model) : conditioning::make_model(config.learning, config.conditioning, config.grid)),
+      unit_(config.conditioning, config.learning.pass, model ? std::move(model) : make_run_model(config),
+            config.learning.explore),
       planner_(config.sim.world, planning_bounds(config), config.sim.robot.radius, config.planner),
       follower_(config.follower),
       trip_(config.missions),
@@ -147,14 +152,13 @@ void Navigator::refresh_learned_cost() {
   if (!config_.learns()) return;
   const WeekTime now = sim_->now();
   planned_key_ = unit_.model().map_key(now);
-  planner_in_use().set_learned_cost(unit_.model().cost_map(now), config_.conditioning.lambda_present);
+  planner_in_use().set_learned_cost(unit_.cost_map(now), config_.conditioning.lambda_present);
   learned_dirty_ = false;
 }
 
 bool Navigator::plan_to(const Pose2& goal) {
   goal_ = goal;
-  if (learned_dirty_ || (config_.learns() && map_key_now() != planned_key_))
-    refresh_learned_cost();
+  if (learned_dirty_ || (config_.learns() && map_key_now() != planned_key_)) refresh_learned_cost();
   planning::GridPlanner& p = planner_in_use();
   planning::PlanResult result = p.plan(sim_->pose().p_W, goal.p_W);
   ++plans_;

@@ -4,6 +4,7 @@
 #include <memory>
 #include <optional>
 #include <span>
+#include <unordered_map>
 #include <vector>
 
 #include <groundhog/conditioning/conditioning_config.h>
@@ -39,8 +40,9 @@ struct TickReport {
 /// PassTiming::kLeave, on leaving it with no event placed there during the visit.
 class ConditioningUnit {
  public:
-  /// The placement configuration must be sound (find_problem returns ""), and so must `pass`.
-  ConditioningUnit(const ConditioningConfig& config, PassTiming pass, std::unique_ptr<LearningModel> model);
+  /// The placement configuration must be sound (find_problem returns ""), and so must `explore`.
+  ConditioningUnit(const ConditioningConfig& config, PassTiming pass, std::unique_ptr<LearningModel> model,
+                   const ExploreConfig& explore = {});
   /// The thesis's unit: Rescorla-Wagner on `memory`, passes counted on entering.
   ConditioningUnit(const ConditioningConfig& config, Memory memory);
 
@@ -52,6 +54,10 @@ class ConditioningUnit {
   void set_listener(UpdateListener* listener) { model_->set_listener(listener); }
 
   const LearningModel& model() const { return *model_; }
+  /// The model's cost map at `now`, with ExploreConfig's rule applied: a cell not tried (passed or hurt
+  /// in) at this hour of the day for explore.after_s — or, never tried at this hour, at any hour — costs
+  /// explore.scale of its V, so that the planner goes there again and the model can learn that it changed.
+  CostMap cost_map(const WeekTime& now) const;
   const ConditioningConfig& config() const { return config_; }
   /// Totals since construction.
   std::int64_t off_grid_events() const { return off_grid_events_; }
@@ -74,10 +80,16 @@ class ConditioningUnit {
 
   void judge_visit(const TickInput& input, std::optional<CellIndex> cell, bool moved_on);
   bool raised_now(CellIndex cell) const;
+  // A trial in a cell at a moment, for the exploration rule.
+  void tried(CellIndex cell, const WeekTime& time);
 
   ConditioningConfig config_;
   PassTiming pass_;
   std::unique_ptr<LearningModel> model_;
+  ExploreConfig explore_;
+  std::unordered_map<std::int64_t, double> tried_at_hour_;  // by linear cell * 24 + hour: [s] absolute
+  std::unordered_map<std::int64_t, double> tried_;          // by linear cell: [s] absolute
+  std::optional<double> first_tick_;                        // [s] absolute
   std::optional<CellIndex> previous_cell_;
   std::int64_t previous_hour_ = -1;
   std::optional<Visit> visit_;

@@ -6,6 +6,7 @@
 #include <string_view>
 
 #include <groundhog/conditioning/conditioning_config.h>
+#include <groundhog/conditioning/ground_truth.h>
 #include <groundhog/conditioning/learning_config.h>
 #include <groundhog/conditioning/learning_model.h>
 
@@ -16,20 +17,21 @@ namespace groundhog::io {
 /// its own lines and an end line. Saving, loading and saving again gives the same bytes.
 std::string format_model(const conditioning::LearningModel& model);
 
-/// Reads what format_model wrote, for a run configured with `learning` and `config` on `grid`: a file of
-/// another model, of another version of this one, of another grid or keying is refused. Every problem
-/// throws InputError "source:line: what is wrong" (or "source: what" for a whole file that does not fit).
-std::unique_ptr<conditioning::LearningModel> parse_model(std::string_view text, const std::string& source,
-                                                         const conditioning::LearningConfig& learning,
-                                                         const conditioning::ConditioningConfig& config,
-                                                         const conditioning::Grid& grid);
+/// Reads what format_model wrote (the oracle, which learns nothing, is built on `truth`), for a run
+/// configured with `learning` and `config` on `grid`: a file of another model, of another version of this
+/// one, of another grid or keying is refused. Every problem throws InputError "source:line: what is wrong"
+/// (or "source: what" for a whole file that does not fit).
+std::unique_ptr<conditioning::LearningModel> parse_model(
+    std::string_view text, const std::string& source, const conditioning::LearningConfig& learning,
+    const conditioning::ConditioningConfig& config, const conditioning::Grid& grid,
+    std::shared_ptr<const conditioning::GroundTruth> truth = nullptr);
 
 /// format_model written atomically to a file.
 void save_model(const conditioning::LearningModel& model, const std::filesystem::path& path);
 /// parse_model of a file; a missing or unreadable file is an InputError too.
-std::unique_ptr<conditioning::LearningModel> load_model(const std::filesystem::path& path,
-                                                        const conditioning::LearningConfig& learning,
-                                                        const conditioning::ConditioningConfig& config,
-                                                        const conditioning::Grid& grid);
+std::unique_ptr<conditioning::LearningModel> load_model(
+    const std::filesystem::path& path, const conditioning::LearningConfig& learning,
+    const conditioning::ConditioningConfig& config, const conditioning::Grid& grid,
+    std::shared_ptr<const conditioning::GroundTruth> truth = nullptr);
 
 }  // namespace groundhog::io

@@ -26,6 +26,9 @@ enum class DriveOutcome {
   kInterrupted,
 };
 
+/// The run's model with nothing learned yet: the configured one, the oracle reading the run's calendar.
+std::unique_ptr<conditioning::LearningModel> make_run_model(const RunConfig& config);
+
 /// One robot driving in its world, the loop of the thesis's Fig 4.6: each physics step senses and
 /// interprets (Simulation), buffers the events, and at every whole second the conditioning unit reads them
 /// and the robot's pose (Algorithms 1 and 2); the path planner plans over the current hour's V-map and
