@@ -27,11 +27,12 @@ groundhog_test(conditioning_test
   SOURCES conditioning/rescorla_wagner_test.cpp conditioning/grid_test.cpp conditioning/memory_test.cpp
           conditioning/cell_table_test.cpp
           conditioning/conditioning_unit_test.cpp conditioning/conditioning_config_test.cpp
+          conditioning/pass_timing_test.cpp conditioning/ground_truth_test.cpp
   DEPS groundhog::conditioning)
 
 # map_server_test merges the depot's blocked cells with sim's merge_blocked_cells.
 groundhog_test(io_test
-  SOURCES io/memory_file_test.cpp io/atomic_file_test.cpp io/days_file_test.cpp io/text_format_test.cpp
+  SOURCES io/memory_file_test.cpp io/model_file_test.cpp io/atomic_file_test.cpp io/days_file_test.cpp io/text_format_test.cpp
           io/trajectory_file_test.cpp io/map_server_test.cpp io/strict_yaml_test.cpp
   DEPS groundhog::io groundhog::sim)
 
@@ -72,8 +73,8 @@ groundhog_test(render_test
   DEPS groundhog::render)
 
 groundhog_test(mission_test
-  SOURCES mission/hour_recorder_test.cpp mission/navigator_test.cpp mission/trip_watch_test.cpp
-          mission/weekday_runner_test.cpp
+  SOURCES mission/calendar_truth_test.cpp mission/hour_recorder_test.cpp mission/navigator_test.cpp
+          mission/trip_watch_test.cpp mission/weekday_runner_test.cpp
   DEPS groundhog::mission groundhog::scenario)
 
 groundhog_test(app_test
@@ -97,7 +98,7 @@ gtest_discover_tests(regression_test DISCOVERY_TIMEOUT 60
 # Reliability: repeatable runs, crash-safe saving, bad input through the binary, the fuzz corpora.
 groundhog_test(reliability_test
   SOURCES reliability/determinism_test.cpp reliability/crash_safety_test.cpp reliability/bad_input_test.cpp
-          reliability/run_folder_test.cpp
+          reliability/run_folder_test.cpp reliability/models_test.cpp
           reliability/fuzz_regression_test.cpp reliability/groundhog_process.cpp fuzz/fuzz_entries.cpp
   DEPS groundhog::mission groundhog::scenario groundhog::io nlohmann_json::nlohmann_json
   LABELS reliability)

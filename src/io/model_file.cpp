@@ -20,17 +20,18 @@ using conditioning::ModelKind;
 struct Header {
   ModelKind kind = ModelKind::kRescorlaWagner;
   int version = kMemoryFormatVersion;
+  int line = 1;
 };
 
 Header read_header(std::string_view text, const std::string& source) {
   detail::TextReader in(text, source);
   const auto& words = in.next("the header");
-  if (words[0] != kModelMagic) return {};  // parse_memory says what is wrong with anything else
+  if (words[0] != kModelMagic) return {.line = in.line()};  // parse_memory says what else is wrong
   in.expect_words(words, 3, "groundhog-model NAME VERSION");
   const std::optional<ModelKind> kind = conditioning::parse_model_name(words[1]);
   if (!kind || *kind == ModelKind::kRescorlaWagner || *kind == ModelKind::kNone)
     in.fail("unknown model '" + std::string(words[1]) + "' in the header");
-  return {*kind, in.number<int>(words[2], "the format version")};
+  return {*kind, in.number<int>(words[2], "the format version"), in.line()};
 }
 
 }  // namespace
@@ -64,7 +65,7 @@ std::unique_ptr<LearningModel> parse_model(std::string_view text, const std::str
   const std::string name(conditioning::model_name(header.kind));
   // A run that learns nothing carries any model's memory through unchanged.
   if (header.kind != learning.model && learning.model != ModelKind::kNone) {
-    throw InputError::at(source, 1,
+    throw InputError::at(source, header.line,
                          "a memory of model " + name + ", but the scenario's learning.model is " + wanted);
   }
   if (header.kind == ModelKind::kRescorlaWagner) {

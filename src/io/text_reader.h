@@ -25,6 +25,8 @@ class TextReader {
 
   /// The next line that is not blank or a comment, split into words; fails at the end of the text.
   const std::vector<std::string_view>& next(const char* expected);
+  /// The number of the line read last.
+  int line() const { return lines_.number(); }
   /// Whether anything but blanks and comments is left.
   bool more() { return lines_.next(); }
 

@@ -236,5 +236,20 @@ TEST(BadInput, MemoryInGridMismatchNamesWhatDiffers) {
   EXPECT_FALSE(fs::exists(dir / "out"));
 }
 
+// A memory of the thesis's rule given to a run of another model: exit 2, the file and line named, nothing
+// written.
+TEST(BadInput, MemoryOfAnotherModelIsRefused) {
+  const fs::path dir = scratch("other_model");
+  Result r = run_groundhog(experiment1_run(dir / "first", {"--memory-out", (dir / "memory.txt").string()}));
+  ASSERT_EQ(r.code, 0) << r.err;
+  r = run_groundhog(experiment1_run(
+      dir / "out", {"--memory-in", (dir / "memory.txt").string(), "--set", "learning.model=oracle"}));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.err,
+            "groundhog: error: " + (dir / "memory.txt").string() +
+                ":2: a memory of model rescorla_wagner, but the scenario's learning.model is oracle\n");
+  EXPECT_FALSE(fs::exists(dir / "out"));
+}
+
 }  // namespace
 }  // namespace groundhog::reliability

@@ -1,0 +1,57 @@
+#include <algorithm>
+#include <filesystem>
+
+#include <gtest/gtest.h>
+
+#include <groundhog/mission/calendar_truth.h>
+#include <groundhog/scenario/scenario.h>
+
+namespace groundhog::mission {
+namespace {
+
+namespace fs = std::filesystem;
+const fs::path kScenarios = fs::path(GROUNDHOG_SOURCE_DIR) / "scenarios";
+
+bool holds(const std::vector<conditioning::CellIndex>& cells, const conditioning::Grid& grid, double x,
+           double y) {
+  return std::find(cells.begin(), cells.end(), *grid.cell_of({x, y})) != cells.end();
+}
+
+WeekTime at(std::int64_t day, Weekday weekday, double hour) { return {day, weekday, hour * kSecondsPerHour}; }
+
+class OfficeTruth : public ::testing::Test {
+ protected:
+  OfficeTruth()
+      : run_(scenario::load_scenario(kScenarios / "office_week.yaml").run), truth_(calendar_truth(run_)) {}
+  const mission::RunConfig run_;
+  const conditioning::GroundTruth truth_;
+};
+
+// The stair edge is a hazard at every hour, the lunch crowd's aisle only between 12:00 and 13:00.
+TEST_F(OfficeTruth, TheLunchAisleHoldsHarmAtNoonAndTheStairEdgeAlways) {
+  const conditioning::Grid& g = run_.grid;
+  EXPECT_TRUE(holds(truth_.cells_in_hour(at(0, Weekday::kMonday, 12.5)), g, 18.0, 4.35));
+  EXPECT_FALSE(holds(truth_.cells_in_hour(at(0, Weekday::kMonday, 10.5)), g, 18.0, 4.35));
+  for (double hour : {8.0, 12.0, 17.0})
+    EXPECT_TRUE(holds(truth_.cells_in_hour(at(0, Weekday::kMonday, hour)), g, 10.5, 13.7)) << hour;
+}
+
+// The delivery box stands in the workshop's door on Tuesday and Thursday mornings only.
+TEST_F(OfficeTruth, TheDeliveryBoxIsThereOnItsMornings) {
+  const conditioning::Grid& g = run_.grid;
+  EXPECT_TRUE(holds(truth_.cells_in_hour(at(1, Weekday::kTuesday, 9.0)), g, 23.75, 13.4));
+  EXPECT_FALSE(holds(truth_.cells_in_hour(at(2, Weekday::kWednesday, 9.0)), g, 23.75, 13.4));
+  EXPECT_FALSE(holds(truth_.cells_in_hour(at(1, Weekday::kTuesday, 12.0)), g, 23.75, 13.4));
+}
+
+// Only the oracle reads the truth.
+TEST_F(OfficeTruth, OnlyTheOracleIsGivenIt) {
+  EXPECT_EQ(model_truth(run_), nullptr);
+  mission::RunConfig oracle = run_;
+  oracle.learning.model = conditioning::ModelKind::kOracle;
+  ASSERT_NE(model_truth(oracle), nullptr);
+  EXPECT_EQ(model_truth(oracle)->regions().size(), truth_.regions().size());
+}
+
+}  // namespace
+}  // namespace groundhog::mission

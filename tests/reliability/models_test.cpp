@@ -1,0 +1,85 @@
+// Every learning model through the binary, as a user chooses it with --set learning.model=NAME: each runs
+// each shipped scenario and writes the same files; what it learned can be saved and continued.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <groundhog/conditioning/learning_model.h>
+#include <groundhog/conditioning/models.h>
+
+#include "groundhog_process.h"
+
+namespace groundhog::reliability {
+namespace {
+
+namespace fs = std::filesystem;
+using conditioning::ModelKind;
+
+const char* const kScenarioFiles[] = {"corridor.yaml", "experiment1.yaml", "office_week.yaml",
+                                      "gdc_week.yaml"};
+const char* const kRunFiles[] = {"updates.csv",
+                                 "events.csv",
+                                 "errands.csv",
+                                 "days.csv",
+                                 "summary.json",
+                                 "memory.txt",
+                                 "resolved_scenario.yaml",
+                                 "days.png"};
+
+std::vector<ModelKind> available_models() {
+  std::vector<ModelKind> models;
+  for (ModelKind kind : conditioning::kAllModelKinds) {
+    if (conditioning::model_available(kind)) models.push_back(kind);
+  }
+  return models;
+}
+
+std::vector<std::string> one_day(const std::string& scenario, ModelKind model, const fs::path& out) {
+  return {"run",
+          scenario_path(scenario).string(),
+          "--quiet",
+          "--days",
+          "1",
+          "--set",
+          "learning.model=" + std::string(conditioning::model_name(model)),
+          "--set",
+          "pictures.vmaps=none",
+          "--out",
+          out.string()};
+}
+
+class EveryModel : public ::testing::TestWithParam<ModelKind> {};
+
+TEST_P(EveryModel, RunsEveryShippedScenarioWritingTheUsualFiles) {
+  const fs::path dir = scratch("every_model_" + std::string(conditioning::model_name(GetParam())));
+  for (const char* scenario : kScenarioFiles) {
+    SCOPED_TRACE(scenario);
+    const fs::path out = dir / fs::path(scenario).stem();
+    const Result r = run_groundhog(one_day(scenario, GetParam(), out));
+    ASSERT_EQ(r.code, 0) << r.err;
+    for (const char* file : kRunFiles) EXPECT_TRUE(fs::is_regular_file(out / file)) << file;
+  }
+}
+
+// A day's memory continued by the next day's run of the same model.
+TEST_P(EveryModel, ContinuesWhatItLearned) {
+  const fs::path dir = scratch("continue_" + std::string(conditioning::model_name(GetParam())));
+  Result r = run_groundhog(one_day("office_week.yaml", GetParam(), dir / "monday"));
+  ASSERT_EQ(r.code, 0) << r.err;
+  std::vector<std::string> next = one_day("office_week.yaml", GetParam(), dir / "tuesday");
+  next.insert(next.end(), {"--memory-in", (dir / "monday" / "memory.txt").string(), "--set",
+                           "run.start.weekday=Tue", "--set", "run.start.day=2"});
+  r = run_groundhog(next);
+  EXPECT_EQ(r.code, 0) << r.err;
+}
+
+INSTANTIATE_TEST_SUITE_P(Models, EveryModel, ::testing::ValuesIn(available_models()),
+                         [](const auto& param_info) {
+                           return std::string(conditioning::model_name(param_info.param));
+                         });
+
+}  // namespace
+}  // namespace groundhog::reliability
