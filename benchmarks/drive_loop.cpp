@@ -6,6 +6,8 @@
 
 #include <box2d/box2d.h>
 
+#include <groundhog/conditioning/rescorla_wagner_model.h>
+#include <groundhog/conditioning/rescorla_wagner_model.h>
 #include <groundhog/sim/map_fixtures.h>
 
 namespace groundhog::bench {
@@ -56,7 +58,9 @@ DriveLoop::DriveLoop(const DriveTask& task, std::optional<conditioning::Memory> 
     : goals_(task.goals),
       leg_timeout_(task.config.missions.errand_timeout),
       leg_start_(task.start_time),
-      nav_(starting_at(task), std::move(memory)) {
+      nav_(starting_at(task), memory ? std::make_unique<conditioning::RescorlaWagnerModel>(
+                                           task.config.conditioning, std::move(*memory))
+                                     : nullptr) {
   nav_.plan_to(Pose2(goals_[goal_].x(), goals_[goal_].y(), 0.0));
 }
 

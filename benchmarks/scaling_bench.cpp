@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include <groundhog/conditioning/rescorla_wagner_model.h>
 #include <groundhog/mission/weekday_runner.h>
 #include <groundhog/planning/grid_planner.h>
 
@@ -95,7 +96,8 @@ int child_map_memory(double side, bool lazy) {
   report("memory_bytes", static_cast<double>(memory.allocated_bytes()));
   report("memory_kib", kib_now());
   one_errand_at_night(task);
-  mission::WeekdayRunner runner(task.config, std::move(memory));
+  mission::WeekdayRunner runner(task.config, std::make_unique<conditioning::RescorlaWagnerModel>(
+                                                 task.config.conditioning, std::move(memory)));
   report("runner_kib", kib_now());
   runner.run();
   report("run_kib", kib_now());
@@ -126,7 +128,9 @@ int child_month_memory(const std::string& keying) {
   report("memory_cells", static_cast<double>(memory->cell_count()));
   report("memory_bytes", static_cast<double>(memory->allocated_bytes()));
   one_errand_at_night(task);
-  mission::WeekdayRunner runner(config, std::move(memory));
+  mission::WeekdayRunner runner(config, memory ? std::make_unique<conditioning::RescorlaWagnerModel>(
+                                                     config.conditioning, std::move(*memory))
+                                               : nullptr);
   runner.run();
   report("errands_ok", runner.totals().errands_ok);
   report("peak_kib", static_cast<double>(peak_resident_kib()));
@@ -153,7 +157,8 @@ int child_map_parts(double side, bool lazy) {
   report("planner_cells", static_cast<double>(planner.width()) * planner.height());
   report("peak_kib", static_cast<double>(peak_resident_kib()));
   // What one errand adds: the last hour's learned cost (every layer is full) and the search's tiles.
-  planner.set_learned_cost(memory, memory.layer_count() - 1, config.conditioning.lambda_present);
+  planner.set_learned_cost(conditioning::layer_cost_map(memory, memory.layer_count() - 1),
+                           config.conditioning.lambda_present);
   const planning::PlanResult plan = planner.plan(config.sim.robot.start.p_W, task.goals.front());
   report("plan_ok", plan.ok() ? 1.0 : 0.0);
   report("planner_used_kib", kib_now());

@@ -6,12 +6,13 @@
 // (world.free_run_steps: 6, an option), each against the same-bodies bare Box2D anchor
 // (comparison.h) stepping its world as often as a 60 Hz clock would over the time the robot drove: the
 // anchor's time a step, from drives of the same scenario at each errand hour, times the week's driven steps,
-// measured in the same process before and after the week.
+// measured in the same process before and after the week. Last, the week learnt by each learning model.
 //
 // Usage: weekday_bench [--quick] [--out DIR]   writes DIR/weekdays.csv (DIR defaults to docs/benchmarks)
 // Summary lines: figure weekday_wall_s, weekday_sim_per_real, weekday_peak_mib, week_wall_s, ...,
 // ratio week_vs_box2d_steps (office_week in runs), week_vs_box2d_steps_default (free steps, the default),
-// week_vs_box2d_steps_exact (Box2D stepping every step) and the same three for gdc_week.
+// week_vs_box2d_steps_exact (Box2D stepping every step) and the same three for gdc_week; then
+// weekday_vs_thesis_NAME, a weekday of office_week learnt by each other model over the thesis rule's.
 #include <array>
 #include <cstdio>
 #include <cstdlib>
@@ -19,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include <groundhog/conditioning/models.h>
 #include <groundhog/mission/weekday_runner.h>
 
 #include "bench_scenes.h"
@@ -59,7 +61,8 @@ constexpr int kRunSteps = 6;  // world.free_run_steps of the runs: a scan period
 
 // The child: runs `days` weekdays of a scenario (office or gdc), stepped as `stepping` says, and reports
 // what it measured; with `anchor`, bare Box2D's time a step over the scenario's drives too.
-int child_run(int days, const std::string& name, Stepping stepping, bool anchor) {
+int child_run(int days, const std::string& name, Stepping stepping, bool anchor,
+              conditioning::ModelKind model) {
   report("start_kib", static_cast<double>(resident_kib()));
   const double anchor_before = anchor ? anchor_step_seconds(name) : 0.0;
   Stopwatch load;
@@ -67,6 +70,7 @@ int child_run(int days, const std::string& name, Stepping stepping, bool anchor)
   config.days = days;
   config.sim.world.skip_free_steps = stepping != Stepping::kExact;
   config.sim.world.free_run_steps = stepping == Stepping::kRuns ? kRunSteps : 1;
+  config.learning.model = model;
   mission::WeekdayRunner runner(config);
   struct Driven : mission::RunObserver {
     void on_errand(const mission::ErrandRecord& r) override { seconds += r.end - r.start; }
@@ -120,10 +124,35 @@ Stepping stepping_named(const std::string& name) {
   std::exit(2);
 }
 
-// A child's run; by default stepping as the scenarios do (free steps).
-std::map<std::string, double> run_days(int days, const std::string& name = "office",
-                                       Stepping stepping = Stepping::kFreeSteps, bool anchor = false) {
-  return run_child({"--child-run", std::to_string(days), name, mode_name(stepping), anchor ? "anchor" : "-"});
+// A child's run; by default stepping as the scenarios do (free steps), learning by the thesis's rule.
+std::map<std::string, double> run_days(
+    int days, const std::string& name = "office", Stepping stepping = Stepping::kFreeSteps,
+    bool anchor = false, conditioning::ModelKind model = conditioning::ModelKind::kRescorlaWagner) {
+  return run_child({"--child-run", std::to_string(days), name, mode_name(stepping), anchor ? "anchor" : "-",
+                    std::string(conditioning::model_name(model))});
+}
+
+// office_week's week learnt by each model against the thesis's rule, runs of the two taking turns so that
+// the machine's load falls on both alike: a weekday's cost is the week's over five.
+void models_against_thesis(int repetitions) {
+  for (const conditioning::ModelKind model : conditioning::kAllModelKinds) {
+    if (model == conditioning::ModelKind::kRescorlaWagner || !conditioning::model_available(model)) continue;
+    std::vector<double> thesis, other;
+    std::map<std::string, double> w;
+    for (int rep = 0; rep < repetitions; ++rep) {
+      thesis.push_back(run_days(5)["wall_s"]);
+      w = run_days(5, "office", Stepping::kFreeSteps, false, model);
+      other.push_back(w["wall_s"]);
+    }
+    const std::string name(conditioning::model_name(model));
+    std::printf(
+        "office_week, five weekdays learnt by %s: %.3f s wall (median of %zu; the thesis's rule %.3f s), "
+        "%g bumps, %g dangers, %g errands done of %g\n",
+        name.c_str(), median(other), other.size(), median(thesis), w["bumps"], w["dangers"], w["errands_ok"],
+        w["errands"]);
+    print_figure("week_wall_s_" + name, median(other), "s");
+    print_ratio("weekday_vs_thesis_" + name, median(other) / median(thesis));
+  }
 }
 
 // A week of a scenario stepped each way, against the anchor: the medians of `repetitions`.
@@ -220,6 +249,7 @@ int run(bool quick, const std::string& out) {
   print_figure("week_cpu_s", median(week_cpu), "s");
   week_against_anchor("office", "office_week", quick ? 3 : 5);
   week_against_anchor("gdc", "gdc_week", quick ? 3 : 5);
+  models_against_thesis(3);
 
   print_figure("weekday_fit_s_per_day", fit.slope, "s");
   print_figure("weekday_fit_r2", fit.r2, "");
@@ -235,9 +265,13 @@ int run(bool quick, const std::string& out) {
 }  // namespace groundhog::bench
 
 int main(int argc, char** argv) {
-  if (argc == 6 && std::strcmp(argv[1], "--child-run") == 0)
+  if (argc == 7 && std::strcmp(argv[1], "--child-run") == 0) {
+    const std::optional<groundhog::conditioning::ModelKind> model =
+        groundhog::conditioning::parse_model_name(argv[6]);
+    if (!model) return 2;
     return groundhog::bench::child_run(std::atoi(argv[2]), argv[3], groundhog::bench::stepping_named(argv[4]),
-                                       std::strcmp(argv[5], "anchor") == 0);
+                                       std::strcmp(argv[5], "anchor") == 0, *model);
+  }
   bool quick = false;
   std::string out = groundhog::bench::source_file("docs/benchmarks");
   for (int i = 1; i < argc; ++i) {
