@@ -17,11 +17,14 @@
 namespace groundhog::app {
 namespace {
 
-// The thesis rule's memory draws in any keying, as it was kept; another model's as the scenario keeps it.
-std::unique_ptr<conditioning::LearningModel> load(const std::string& path, const mission::RunConfig& run) {
+// Any model's memory draws, whatever the scenario's learning.model; the thesis rule's in any keying, as it
+// was kept.
+std::unique_ptr<conditioning::LearningModel> load(const std::string& path, mission::RunConfig run) {
+  const std::string text = io::read_file(path);
+  run.learning.model = io::model_in(text, path);
   if (run.learning.model != conditioning::ModelKind::kRescorlaWagner)
-    return io::load_model(path, run.learning, run.conditioning, run.grid, mission::model_truth(run));
-  conditioning::Memory memory = io::load_memory(path);
+    return io::parse_model(text, path, run.learning, run.conditioning, run.grid, mission::model_truth(run));
+  conditioning::Memory memory = io::parse_memory(text, path);
   const std::string mismatch = conditioning::find_mismatch(memory, run.grid, std::nullopt);
   if (!mismatch.empty()) throw InputError(path + ": " + mismatch);
   conditioning::ConditioningConfig as_kept = run.conditioning;

@@ -36,6 +36,10 @@ Header read_header(std::string_view text, const std::string& source) {
 
 }  // namespace
 
+ModelKind model_in(std::string_view text, const std::string& source) {
+  return read_header(text, source).kind;
+}
+
 std::string format_model(const LearningModel& model) {
   switch (model.kind()) {
     case ModelKind::kRescorlaWagner:

@@ -76,6 +76,17 @@ TEST_P(EveryModel, ContinuesWhatItLearned) {
   EXPECT_EQ(r.code, 0) << r.err;
 }
 
+// `groundhog render` draws any model's memory over its scenario, whatever model the scenario names.
+TEST_P(EveryModel, ItsMemoryIsDrawnWithoutNamingTheModel) {
+  const fs::path dir = scratch("render_" + std::string(conditioning::model_name(GetParam())));
+  Result r = run_groundhog(one_day("office_week.yaml", GetParam(), dir / "run"));
+  ASSERT_EQ(r.code, 0) << r.err;
+  r = run_groundhog({"render", (dir / "run" / "memory.txt").string(), "--scenario",
+                     scenario_path("office_week.yaml").string(), "--hour", "12", "--out",
+                     (dir / "maps").string()});
+  EXPECT_EQ(r.code, 0) << r.err;
+}
+
 INSTANTIATE_TEST_SUITE_P(Models, EveryModel, ::testing::ValuesIn(available_models()),
                          [](const auto& param_info) {
                            return std::string(conditioning::model_name(param_info.param));
