@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Installs what is missing, builds Release into build/, and runs a scenario (office_week by default).
-# Usage: tools/run.sh [SCENARIO] [groundhog run options, e.g. --days 2 --set conditioning.enabled=false]
+# Usage: tools/run.sh [SCENARIO] [groundhog run options, e.g. --days 2 --set learning.model=none]
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 
