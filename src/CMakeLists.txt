@@ -6,6 +6,7 @@ groundhog_module(core
 
 groundhog_module(conditioning
   SOURCES conditioning/cell_table.cpp conditioning/conditioning_config.cpp conditioning/conditioning_unit.cpp
+          conditioning/decay_model.cpp conditioning/frequency_model.cpp
           conditioning/event.cpp conditioning/grid.cpp conditioning/learning_config.cpp
           conditioning/learning_model.cpp conditioning/memory.cpp conditioning/models.cpp
           conditioning/rescorla_wagner.cpp conditioning/rescorla_wagner_model.cpp conditioning/update.cpp
