@@ -38,13 +38,17 @@ std::string format_model(const LearningModel& model) {
   switch (model.kind()) {
     case ModelKind::kRescorlaWagner:
       return format_memory(static_cast<const conditioning::RescorlaWagnerModel&>(model).memory());
+    case ModelKind::kDecay:
+      return detail::format_decay(static_cast<const conditioning::DecayModel&>(model));
+    case ModelKind::kPermanent:
+      return detail::format_permanent(static_cast<const conditioning::PermanentModel&>(model));
+    case ModelKind::kFrequency:
+      return detail::format_frequency(static_cast<const conditioning::FrequencyModel&>(model));
+    case ModelKind::kFremen:
+      return detail::format_fremen(static_cast<const conditioning::FremenModel&>(model));
     case ModelKind::kNone:  // a run without learning holds the thesis's rule, untouched
     case ModelKind::kCompound:
     case ModelKind::kPearceHall:
-    case ModelKind::kDecay:
-    case ModelKind::kPermanent:
-    case ModelKind::kFrequency:
-    case ModelKind::kFremen:
     case ModelKind::kOracle:
       break;
   }
@@ -68,7 +72,8 @@ std::unique_ptr<LearningModel> parse_model(std::string_view text, const std::str
     conditioning::Memory memory = parse_memory(text, source);
     const std::string mismatch = conditioning::find_mismatch(memory, grid, config.keying);
     if (!mismatch.empty()) throw InputError(source + ": " + mismatch);
-    return std::make_unique<conditioning::RescorlaWagnerModel>(config, std::move(memory), learning.refractory_s);
+    return std::make_unique<conditioning::RescorlaWagnerModel>(config, std::move(memory),
+                                                               learning.refractory_s);
   }
   detail::TextReader in(text, source);
   const int version = detail::model_format_version(header.kind);
@@ -81,14 +86,18 @@ std::unique_ptr<LearningModel> parse_model(std::string_view text, const std::str
   const std::string mismatch = conditioning::find_mismatch(held, grid);
   if (!mismatch.empty()) throw InputError(source + ": " + mismatch);
   switch (header.kind) {
+    case ModelKind::kDecay:
+      return detail::parse_decay(in, learning, config, grid);
+    case ModelKind::kPermanent:
+      return detail::parse_permanent(in, config, grid);
+    case ModelKind::kFrequency:
+      return detail::parse_frequency(in, learning, config, grid);
+    case ModelKind::kFremen:
+      return detail::parse_fremen(in, learning, config, grid);
     case ModelKind::kNone:
     case ModelKind::kRescorlaWagner:
     case ModelKind::kCompound:
     case ModelKind::kPearceHall:
-    case ModelKind::kDecay:
-    case ModelKind::kPermanent:
-    case ModelKind::kFrequency:
-    case ModelKind::kFremen:
     case ModelKind::kOracle:
       break;
   }

@@ -1,8 +1,15 @@
 #pragma once
 
+#include <memory>
 #include <string>
 
+#include <groundhog/conditioning/conditioning_config.h>
+#include <groundhog/conditioning/decay_model.h>
+#include <groundhog/conditioning/frequency_model.h>
+#include <groundhog/conditioning/learning_config.h>
 #include <groundhog/conditioning/learning_model.h>
+
+#include "text_reader.h"
 
 namespace groundhog::io::detail {
 
@@ -15,5 +22,29 @@ std::string grid_line(const conditioning::Grid& grid);
 /// "# groundhog learning model: NAME (docs/memory-format.md)", "groundhog-model NAME VERSION" and the
 /// grid line, each ending in a newline.
 std::string model_header(const conditioning::LearningModel& model);
+
+/// Each model's lines after model_header and its end line (docs/memory-format.md).
+std::string format_decay(const conditioning::DecayModel& model);
+std::string format_permanent(const conditioning::PermanentModel& model);
+std::string format_frequency(const conditioning::FrequencyModel& model);
+std::string format_fremen(const conditioning::FremenModel& model);
+
+/// Each model read from the line after the grid line to its end line, for a run configured with
+/// `learning` and `config` on `grid`; every problem an InputError "source:line: what".
+std::unique_ptr<conditioning::LearningModel> parse_decay(TextReader& in,
+                                                         const conditioning::LearningConfig& learning,
+                                                         const conditioning::ConditioningConfig& config,
+                                                         const conditioning::Grid& grid);
+std::unique_ptr<conditioning::LearningModel> parse_permanent(TextReader& in,
+                                                             const conditioning::ConditioningConfig& config,
+                                                             const conditioning::Grid& grid);
+std::unique_ptr<conditioning::LearningModel> parse_frequency(TextReader& in,
+                                                             const conditioning::LearningConfig& learning,
+                                                             const conditioning::ConditioningConfig& config,
+                                                             const conditioning::Grid& grid);
+std::unique_ptr<conditioning::LearningModel> parse_fremen(TextReader& in,
+                                                          const conditioning::LearningConfig& learning,
+                                                          const conditioning::ConditioningConfig& config,
+                                                          const conditioning::Grid& grid);
 
 }  // namespace groundhog::io::detail

@@ -1,0 +1,175 @@
+#include <cmath>
+#include <set>
+#include <string>
+
+#include <groundhog/io/text_format.h>
+
+#include "model_formats.h"
+
+namespace groundhog::io::detail {
+namespace {
+
+using conditioning::CellIndex;
+using conditioning::LayerKeying;
+
+std::string_view keying_name(LayerKeying keying) {
+  return keying == LayerKeying::kHourOfDay ? "hour_of_day" : "weekday_hour";
+}
+
+std::string cell_text(CellIndex cell) { return std::to_string(cell.x) + " " + std::to_string(cell.y); }
+
+std::string duplicate(CellIndex cell, const char* where) {
+  return "cell (" + std::to_string(cell.x) + ", " + std::to_string(cell.y) + ") appears twice" + where;
+}
+
+// A count of at least `least`.
+std::int64_t count(const TextReader& in, std::string_view word, const char* what, std::int64_t least) {
+  const auto n = in.number<std::int64_t>(word, what);
+  if (n < least)
+    in.fail(std::string(what) + " must be >= " + std::to_string(least) + ", not " + std::string(word));
+  return n;
+}
+
+// Sums may exceed the count they sum by rounding alone.
+bool within(std::complex<double> sum, std::int64_t count) {
+  return std::abs(sum) <= static_cast<double>(count) * (1.0 + 1e-9);
+}
+
+}  // namespace
+
+std::string format_frequency(const conditioning::FrequencyModel& model) {
+  std::string out = model_header(model);
+  out += "keying " + std::string(keying_name(model.keying())) + "\n";
+  int layer = -1;
+  for (const auto& [key, counts] : model.counts()) {
+    if (key.first != layer) {
+      layer = key.first;
+      out += "layer ";
+      if (model.keying() == LayerKeying::kWeekdayHour) {
+        out += weekday_name(static_cast<Weekday>(layer / kHoursPerDay));
+        out += ' ';
+      }
+      out += std::to_string(layer % kHoursPerDay) + "\n";
+    }
+    out += "cell " + cell_text(model.grid().from_linear(key.second)) + " " + std::to_string(counts.events) +
+           " " + std::to_string(counts.passes) + "\n";
+  }
+  out += "end " + std::to_string(model.counts().size()) + "\n";
+  return out;
+}
+
+std::unique_ptr<conditioning::LearningModel> parse_frequency(TextReader& in,
+                                                             const conditioning::LearningConfig& learning,
+                                                             const conditioning::ConditioningConfig& config,
+                                                             const conditioning::Grid& grid) {
+  auto model = std::make_unique<conditioning::FrequencyModel>(config, learning.frequency, grid);
+  const auto& keying = in.next("the keying line");
+  if (keying.size() != 2 || keying[0] != "keying")
+    in.fail("expected 'keying hour_of_day' or 'keying weekday_hour'");
+  if (keying[1] != keying_name(LayerKeying::kHourOfDay) &&
+      keying[1] != keying_name(LayerKeying::kWeekdayHour))
+    in.fail("unknown keying '" + std::string(keying[1]) + "' (expected hour_of_day or weekday_hour)");
+  if (keying[1] != keying_name(config.keying)) {
+    in.fail("the memory is keyed " + std::string(keying[1]) + ", the scenario's conditioning.keying is " +
+            std::string(keying_name(config.keying)));
+  }
+  const bool by_weekday = config.keying == LayerKeying::kWeekdayHour;
+  std::optional<int> layer;
+  std::set<int> layers;
+  while (true) {
+    const auto& words = in.next("'end'");
+    if (words[0] == "end") {
+      in.end(words, model->counts().size(), "CELL_COUNT");
+      return model;
+    }
+    if (words[0] == "layer") {
+      in.expect_words(words, by_weekday ? 3 : 2, by_weekday ? "layer WEEKDAY HOUR" : "layer HOUR");
+      Weekday weekday = Weekday::kMonday;
+      if (by_weekday) {
+        const std::optional<Weekday> parsed = parse_weekday(words[1]);
+        if (!parsed) in.fail("unknown weekday '" + std::string(words[1]) + "' (expected Mon..Fri)");
+        weekday = *parsed;
+      }
+      const int hour = in.number<int>(words.back(), "layer hour");
+      if (hour < 0 || hour >= kHoursPerDay)
+        in.fail("layer hour must be in 0..23, not " + std::to_string(hour));
+      layer = by_weekday ? static_cast<int>(weekday) * kHoursPerDay + hour : hour;
+      if (!layers.insert(*layer).second) in.fail("layer appears twice");
+      continue;
+    }
+    if (words[0] != "cell")
+      in.fail("unknown line '" + std::string(words[0]) + "' (expected layer, cell or end)");
+    if (!layer) in.fail("a cell line before any layer line");
+    in.expect_words(words, 5, "cell X Y EVENTS PASSES");
+    const CellIndex cell = in.cell(words, 1, grid);
+    const std::int64_t events = count(in, words[3], "EVENTS", 1);
+    const std::int64_t passes = count(in, words[4], "PASSES", 0);
+    if (model->counts().contains({*layer, grid.linear(cell)})) in.fail(duplicate(cell, " in this layer"));
+    model->restore(*layer, cell, {events, passes});
+  }
+}
+
+std::string format_fremen(const conditioning::FremenModel& model) {
+  std::string out = model_header(model);
+  out += "periods";
+  for (const double period : model.periods()) out += " " + format_number(period);
+  out += "\n";
+  for (const auto& [linear, cell] : model.cells()) {
+    out += "cell " + cell_text(model.grid().from_linear(linear)) + " " + std::to_string(cell.observations) +
+           " " + std::to_string(cell.events);
+    for (std::size_t i = 0; i < model.periods().size(); ++i) {
+      out += " " + format_number(cell.a[i].real()) + " " + format_number(cell.a[i].imag()) + " " +
+             format_number(cell.b[i].real()) + " " + format_number(cell.b[i].imag());
+    }
+    out += "\n";
+  }
+  out += "end " + std::to_string(model.cells().size()) + "\n";
+  return out;
+}
+
+std::unique_ptr<conditioning::LearningModel> parse_fremen(TextReader& in,
+                                                          const conditioning::LearningConfig& learning,
+                                                          const conditioning::ConditioningConfig& config,
+                                                          const conditioning::Grid& grid) {
+  auto model = std::make_unique<conditioning::FremenModel>(config, learning.fremen, grid);
+  const std::vector<double>& periods = model->periods();
+  std::string wanted = "periods";
+  for (const double period : periods) wanted += " " + format_number(period);
+  const auto& line = in.next("the periods line");
+  if (line.empty() || line[0] != "periods") in.fail("expected the periods line '" + wanted + "'");
+  bool same = line.size() == periods.size() + 1;
+  for (std::size_t i = 1; same && i < line.size(); ++i)
+    same = in.number<double>(line[i], "a period") == periods[i - 1];
+  if (!same)
+    in.fail("the memory's periods are not the scenario's (fremen.week_s): expected '" + wanted + "'");
+  const std::size_t words_per_cell = 5 + 4 * periods.size();
+  const std::string form = "cell X Y OBSERVATIONS EVENTS, then A_RE A_IM B_RE B_IM for each of the " +
+                           std::to_string(periods.size()) + " periods";
+  while (true) {
+    const auto& words = in.next("'end'");
+    if (words[0] == "end") {
+      in.end(words, model->cells().size(), "CELL_COUNT");
+      return model;
+    }
+    if (words[0] != "cell") in.fail("unknown line '" + std::string(words[0]) + "' (expected cell or end)");
+    in.expect_words(words, words_per_cell, form.c_str());
+    const CellIndex cell = in.cell(words, 1, grid);
+    conditioning::FremenModel::Cell state;
+    state.observations = count(in, words[3], "OBSERVATIONS", 1);
+    state.events = count(in, words[4], "EVENTS", 1);
+    if (state.events > state.observations) in.fail("EVENTS must be at most OBSERVATIONS");
+    for (std::size_t i = 0; i < periods.size(); ++i) {
+      const std::size_t w = 5 + 4 * i;
+      state.a[i] = {in.number<double>(words[w], "A_RE"), in.number<double>(words[w + 1], "A_IM")};
+      state.b[i] = {in.number<double>(words[w + 2], "B_RE"), in.number<double>(words[w + 3], "B_IM")};
+      if (!within(state.a[i], state.events) || !within(state.b[i], state.observations)) {
+        in.fail("the sums of period " + format_number(periods[i]) +
+                " exceed their counts: |A| <= EVENTS and |B| <= OBSERVATIONS");
+      }
+    }
+    if (model->cells().contains(grid.linear(cell))) in.fail(duplicate(cell, ""));
+    model->restore(cell, state);
+  }
+}
+
+}  // namespace groundhog::io::detail
