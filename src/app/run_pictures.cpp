@@ -81,8 +81,7 @@ void RunPictures::film(double t) {
   const sim::Simulation& sim = runner_.simulation();
   const std::vector<sim::BoxState> boxes = sim.world().boxes();
   const WeekTime now = calendar_.at(t);
-  const render::VMapPicture picture =
-      draw(now, boxes, sim.world().people(), sim.true_pose());
+  const render::VMapPicture picture = draw(now, boxes, sim.world().people(), sim.true_pose());
   if (!video_.is_open()) {
     const std::filesystem::path path =
         folder_ / (std::string(run_files::kTimeLapsePrefix) + std::to_string(now.day + 1) +
@@ -105,20 +104,27 @@ void RunPictures::on_day_end(const mission::DayStats& day) {
     for (int hour = 0; hour < kHoursPerDay; ++hour) {
       const bool named = std::find(scenario_.pictures.hours.begin(), scenario_.pictures.hours.end(), hour) !=
                          scenario_.pictures.hours.end();
-      const bool wanted =
-          scenario_.pictures.hours.empty() ? !runner_.model().cost_map(hour_of(day, hour)).empty() : named;
+      const bool wanted = scenario_.pictures.hours.empty()
+                              ? active(hour) && !runner_.model().cost_map(hour_of(day, hour)).empty()
+                              : named;
       if (wanted) draw_hour(day, hour);
     }
   }
   hours_.on_day_end();
 }
 
+bool RunPictures::active(int hour) const {
+  // The thesis's rule holds V only in the layers where something was learned; the other models answer every
+  // hour, so of theirs only the hours where the robot moved or was hurt are drawn.
+  if (scenario_.run.learning.model == conditioning::ModelKind::kRescorlaWagner) return true;
+  return hours_.trail(hour).size() > 1 || !hours_.events(hour).empty();
+}
+
 void RunPictures::draw_hour(const mission::DayStats& day, int hour) {
   const std::vector<sim::BoxState> boxes = hours_.boxes(hour);
   // A robot not seen in that hour is drawn where it is now.
-  const render::VMapPicture picture =
-      draw(hour_of(day, hour), boxes, hours_.people(hour),
-           hours_.last_pose(hour).value_or(runner_.simulation().true_pose()));
+  const render::VMapPicture picture = draw(hour_of(day, hour), boxes, hours_.people(hour),
+                                           hours_.last_pose(hour).value_or(runner_.simulation().true_pose()));
   char name[64];
   std::snprintf(name, sizeof name, "day%lld_%s_h%02d.png", static_cast<long long>(day.day + 1),
                 std::string(weekday_name(day.weekday)).c_str(), hour);
@@ -134,8 +140,7 @@ void RunPictures::finish(const std::vector<mission::DayStats>& days,
   std::vector<render::DayRow> baseline_rows;
   for (const io::DayRecord& d : baseline) baseline_rows.push_back(to_row(d));
   render::LearningCurveStyle style;
-  style.title =
-      scenario_.name + ": learning curve" + (scenario_.run.learns() ? "" : " (conditioning off)");
+  style.title = scenario_.name + ": learning curve" + (scenario_.run.learns() ? "" : " (conditioning off)");
   io::write_file_atomically(
       folder_ / run_files::kLearningCurve,
       render::encode_png(render::render_learning_curve(rows, baseline_rows, style).image));

@@ -33,6 +33,8 @@ class RunPictures : public mission::RunObserver {
   double seconds() const { return seconds_; }
 
  private:
+  // Whether an hour of today is worth a picture when the scenario names no hours.
+  bool active(int hour) const;
   void draw_hour(const mission::DayStats& day, int hour);
   // A V-map of a layer with the trail and events of an hour of today.
   // The cost map of `when` with what was there in its hour.
