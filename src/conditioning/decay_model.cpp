@@ -2,6 +2,8 @@
 #include <cassert>
 #include <cmath>
 #include <cstdio>
+#include <string>
+#include <utility>
 
 #include <groundhog/conditioning/decay_model.h>
 
