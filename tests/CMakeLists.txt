@@ -28,12 +28,13 @@ groundhog_test(conditioning_test
           conditioning/cell_table_test.cpp
           conditioning/conditioning_unit_test.cpp conditioning/conditioning_config_test.cpp
           conditioning/pass_timing_test.cpp conditioning/ground_truth_test.cpp
+          conditioning/decay_model_test.cpp conditioning/frequency_model_test.cpp conditioning/model_limits_test.cpp
   DEPS groundhog::conditioning)
 
 # map_server_test merges the depot's blocked cells with sim's merge_blocked_cells.
 groundhog_test(io_test
-  SOURCES io/memory_file_test.cpp io/model_file_test.cpp io/atomic_file_test.cpp io/days_file_test.cpp io/text_format_test.cpp
-          io/trajectory_file_test.cpp io/map_server_test.cpp io/strict_yaml_test.cpp
+  SOURCES io/memory_file_test.cpp io/model_file_test.cpp io/model_formats_test.cpp io/atomic_file_test.cpp
+          io/days_file_test.cpp io/text_format_test.cpp io/trajectory_file_test.cpp io/map_server_test.cpp io/strict_yaml_test.cpp
   DEPS groundhog::io groundhog::sim)
 
 groundhog_test(sim_test

@@ -6,6 +6,7 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <groundhog/conditioning/learning_model.h>
 #include <groundhog/conditioning/models.h>
@@ -62,6 +63,18 @@ TEST_P(EveryModel, RunsEveryShippedScenarioWritingTheUsualFiles) {
     ASSERT_EQ(r.code, 0) << r.err;
     for (const char* file : kRunFiles) EXPECT_TRUE(fs::is_regular_file(out / file)) << file;
   }
+  // The summary and the memory name any model but the thesis's (which `none` carries through).
+  const std::string name(conditioning::model_name(GetParam()));
+  const nlohmann::json summary = nlohmann::json::parse(slurp(dir / "office_week" / "summary.json"));
+  const std::string memory = slurp(dir / "office_week" / "memory.txt");
+  if (GetParam() == ModelKind::kRescorlaWagner) {
+    EXPECT_FALSE(summary.contains("learning_model"));
+  } else {
+    EXPECT_EQ(summary.at("learning_model"), name);
+  }
+  const bool thesis_file = GetParam() == ModelKind::kRescorlaWagner || GetParam() == ModelKind::kNone;
+  EXPECT_THAT(memory, ::testing::StartsWith(thesis_file ? "# groundhog conditioning memory"
+                                                        : "# groundhog learning model: " + name));
 }
 
 // A day's memory continued by the next day's run of the same model.
