@@ -5,10 +5,11 @@ groundhog_module(core
   DEPS Eigen3::Eigen)
 
 groundhog_module(conditioning
-  SOURCES conditioning/cell_table.cpp conditioning/conditioning_config.cpp conditioning/conditioning_unit.cpp
-          conditioning/event.cpp conditioning/grid.cpp conditioning/learning_config.cpp
-          conditioning/learning_model.cpp conditioning/memory.cpp conditioning/models.cpp
-          conditioning/rescorla_wagner.cpp conditioning/rescorla_wagner_model.cpp conditioning/update.cpp
+  SOURCES conditioning/cell_table.cpp conditioning/compound_model.cpp conditioning/conditioning_config.cpp
+          conditioning/conditioning_unit.cpp conditioning/event.cpp conditioning/grid.cpp
+          conditioning/learning_config.cpp conditioning/learning_model.cpp conditioning/memory.cpp
+          conditioning/models.cpp conditioning/pearce_hall_model.cpp conditioning/rescorla_wagner.cpp
+          conditioning/rescorla_wagner_model.cpp conditioning/update.cpp
   DEPS groundhog::core)
 
 # The world's plain data, apart from the engine: configs, the states a front end reads, drive commands. Its

@@ -25,8 +25,9 @@ groundhog_test(core_test
 
 groundhog_test(conditioning_test
   SOURCES conditioning/rescorla_wagner_test.cpp conditioning/grid_test.cpp conditioning/memory_test.cpp
-          conditioning/cell_table_test.cpp
+          conditioning/cell_table_test.cpp conditioning/compound_model_test.cpp
           conditioning/conditioning_unit_test.cpp conditioning/conditioning_config_test.cpp
+          conditioning/pearce_hall_model_test.cpp
   DEPS groundhog::conditioning)
 
 # map_server_test merges the depot's blocked cells with sim's merge_blocked_cells.
