@@ -44,8 +44,9 @@ groundhog_module(planning
 find_package(PNG REQUIRED)
 
 groundhog_module(io
-  SOURCES io/atomic_file.cpp io/days_file.cpp io/map_server.cpp io/memory_file.cpp io/model_file.cpp
-          io/model_formats.cpp io/strict_yaml.cpp io/text_format.cpp io/text_reader.cpp io/trajectory_file.cpp
+  SOURCES io/atomic_file.cpp io/compound_format.cpp io/days_file.cpp io/map_server.cpp io/memory_file.cpp
+          io/model_file.cpp io/model_formats.cpp io/pearce_hall_format.cpp io/strict_yaml.cpp io/text_format.cpp
+          io/text_reader.cpp io/trajectory_file.cpp
   DEPS groundhog::conditioning groundhog::sim_types yaml-cpp
   PRIVATE_DEPS yaml-cpp PNG::PNG)
 

@@ -32,8 +32,8 @@ groundhog_test(conditioning_test
 
 # map_server_test merges the depot's blocked cells with sim's merge_blocked_cells.
 groundhog_test(io_test
-  SOURCES io/memory_file_test.cpp io/atomic_file_test.cpp io/days_file_test.cpp io/text_format_test.cpp
-          io/trajectory_file_test.cpp io/map_server_test.cpp io/strict_yaml_test.cpp
+  SOURCES io/memory_file_test.cpp io/model_file_test.cpp io/atomic_file_test.cpp io/days_file_test.cpp
+          io/text_format_test.cpp io/trajectory_file_test.cpp io/map_server_test.cpp io/strict_yaml_test.cpp
   DEPS groundhog::io groundhog::sim)
 
 groundhog_test(sim_test

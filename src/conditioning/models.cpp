@@ -1,12 +1,15 @@
 #include <cassert>
 
+#include <groundhog/conditioning/compound_model.h>
 #include <groundhog/conditioning/models.h>
+#include <groundhog/conditioning/pearce_hall_model.h>
 #include <groundhog/conditioning/rescorla_wagner_model.h>
 
 namespace groundhog::conditioning {
 
 bool model_available(ModelKind kind) {
-  return kind == ModelKind::kRescorlaWagner || kind == ModelKind::kNone;
+  return kind == ModelKind::kRescorlaWagner || kind == ModelKind::kCompound ||
+         kind == ModelKind::kPearceHall || kind == ModelKind::kNone;
 }
 
 std::unique_ptr<LearningModel> make_model(const LearningConfig& learning, const ConditioningConfig& config,
@@ -15,9 +18,12 @@ std::unique_ptr<LearningModel> make_model(const LearningConfig& learning, const 
   switch (learning.model) {
     case ModelKind::kRescorlaWagner:
     case ModelKind::kNone:
-      return std::make_unique<RescorlaWagnerModel>(config, Memory(grid, config.keying), learning.refractory_s);
+      return std::make_unique<RescorlaWagnerModel>(config, Memory(grid, config.keying),
+                                                   learning.refractory_s);
     case ModelKind::kCompound:
+      return std::make_unique<CompoundModel>(learning.compound, config, grid);
     case ModelKind::kPearceHall:
+      return std::make_unique<PearceHallModel>(learning.pearce_hall, config, grid);
     case ModelKind::kDecay:
     case ModelKind::kPermanent:
     case ModelKind::kFrequency:

@@ -38,9 +38,11 @@ std::string format_model(const LearningModel& model) {
   switch (model.kind()) {
     case ModelKind::kRescorlaWagner:
       return format_memory(static_cast<const conditioning::RescorlaWagnerModel&>(model).memory());
-    case ModelKind::kNone:  // a run without learning holds the thesis's rule, untouched
     case ModelKind::kCompound:
+      return detail::format_compound(static_cast<const conditioning::CompoundModel&>(model));
     case ModelKind::kPearceHall:
+      return detail::format_pearce_hall(static_cast<const conditioning::PearceHallModel&>(model));
+    case ModelKind::kNone:  // a run without learning holds the thesis's rule, untouched
     case ModelKind::kDecay:
     case ModelKind::kPermanent:
     case ModelKind::kFrequency:
@@ -68,7 +70,8 @@ std::unique_ptr<LearningModel> parse_model(std::string_view text, const std::str
     conditioning::Memory memory = parse_memory(text, source);
     const std::string mismatch = conditioning::find_mismatch(memory, grid, config.keying);
     if (!mismatch.empty()) throw InputError(source + ": " + mismatch);
-    return std::make_unique<conditioning::RescorlaWagnerModel>(config, std::move(memory), learning.refractory_s);
+    return std::make_unique<conditioning::RescorlaWagnerModel>(config, std::move(memory),
+                                                               learning.refractory_s);
   }
   detail::TextReader in(text, source);
   const int version = detail::model_format_version(header.kind);
@@ -81,10 +84,13 @@ std::unique_ptr<LearningModel> parse_model(std::string_view text, const std::str
   const std::string mismatch = conditioning::find_mismatch(held, grid);
   if (!mismatch.empty()) throw InputError(source + ": " + mismatch);
   switch (header.kind) {
+    case ModelKind::kCompound:
+      // A run that learns nothing keeps cues its own saliences would not present.
+      return detail::parse_compound(in, learning, config, grid, learning.model == ModelKind::kCompound);
+    case ModelKind::kPearceHall:
+      return detail::parse_pearce_hall(in, source, learning, config, grid);
     case ModelKind::kNone:
     case ModelKind::kRescorlaWagner:
-    case ModelKind::kCompound:
-    case ModelKind::kPearceHall:
     case ModelKind::kDecay:
     case ModelKind::kPermanent:
     case ModelKind::kFrequency:
