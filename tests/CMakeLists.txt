@@ -98,7 +98,7 @@ gtest_discover_tests(regression_test DISCOVERY_TIMEOUT 60
 # Reliability: repeatable runs, crash-safe saving, bad input through the binary, the fuzz corpora.
 groundhog_test(reliability_test
   SOURCES reliability/determinism_test.cpp reliability/crash_safety_test.cpp reliability/bad_input_test.cpp
-          reliability/run_folder_test.cpp
+          reliability/run_folder_test.cpp reliability/models_run_test.cpp
           reliability/fuzz_regression_test.cpp reliability/groundhog_process.cpp fuzz/fuzz_entries.cpp
   DEPS groundhog::mission groundhog::scenario groundhog::io nlohmann_json::nlohmann_json
   LABELS reliability)

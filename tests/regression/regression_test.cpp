@@ -436,6 +436,21 @@ TEST(FreeRuns, OfficeMondaysAreThoseOfSteps) {
   EXPECT_GT(other_distance, 0) << "runs are not the same motion: the metres driven should differ";
 }
 
+// docs/models.md: on the office week's Monday the thesis's rule learns the stair edge afresh in every hour
+// layer from 08 to 17 (10 wheel drops); rw_compound's place cue carries the first to every hour, so that it
+// has at most a third of them.
+TEST(Models, CompoundLearnsTheStairEdgeOnce) {
+  const std::string args = "--days 1 --set pictures.vmaps=none --set pictures.learning_curve=false ";
+  const TwoRuns runs =
+      days_of(run("office_week.yaml", "monday_thesis", args),
+              run("office_week.yaml", "monday_compound", args + "--set learning.model=rw_compound"));
+  const int thesis = std::stoi(runs.first.at(0).at("dangers"));
+  const int compound = std::stoi(runs.second.at(0).at("dangers"));
+  EXPECT_EQ(thesis, 10);
+  EXPECT_LE(3 * compound, thesis);
+  EXPECT_EQ(runs.second.at(0).at("errands_ok"), runs.second.at(0).at("errands"));
+}
+
 // docs/scenarios.md: world.lazy_map_fixtures (only the map's rectangles near the robot as Box2D fixtures)
 // leaves each shipped scenario's week as all fixtures make it, to the byte.
 TEST(LazyMapFixtures, ShippedWeeksAreThoseWithAllFixtures) {

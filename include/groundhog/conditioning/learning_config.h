@@ -12,10 +12,11 @@ enum class PassTiming {
   kLeave,  ///< on leaving it (or at the hour's end) when no event was placed in it during the visit
 };
 
-/// rw_compound: Rescorla-Wagner over the cues present on a trial, the prediction their sum.
+/// rw_compound: Rescorla-Wagner over the cues present on a trial, the prediction their sum. The saliences'
+/// default sum of 1 moves the sum at one hour as the thesis's alpha of 1 moves V (docs/models.md).
 struct CompoundConfig {
-  double alpha_place = 1.0;         ///< salience of the place, a cue at every hour, 0..1
-  double alpha_hour = 1.0;          ///< salience of the place at this hour of the day, 0..1
+  double alpha_place = 0.5;         ///< salience of the place, a cue at every hour, 0..1
+  double alpha_hour = 0.5;          ///< salience of the place at this hour of the day, 0..1
   double alpha_weekday_hour = 0.0;  ///< salience of the place at this weekday and hour; 0: no such cue
   double beta_absent = 0.3;         ///< learning rate of a pass with nothing happening, (0, 1]
   double forget_below = 1.0;        ///< a cue whose |V| falls below this after a pass is forgotten
