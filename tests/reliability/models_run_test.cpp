@@ -2,6 +2,7 @@
 // files: the same bytes twice, and a memory the next run continues from.
 #include <algorithm>
 #include <filesystem>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -21,6 +22,9 @@ struct ModelRun {
   const char* scenario;
   const char* days;
 };
+
+// So that a failing case names its model and scenario, not its bytes.
+void PrintTo(const ModelRun& run, std::ostream* out) { *out << run.model << " on " << run.scenario; }
 
 class ModelsRun : public ::testing::TestWithParam<ModelRun> {
  protected:

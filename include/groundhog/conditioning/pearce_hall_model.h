@@ -19,13 +19,12 @@ struct AssociativeCue {
   friend bool operator==(const AssociativeCue&, const AssociativeCue&) = default;
 };
 
-/// pearce_hall: one cue a cell and hour layer (as conditioning.keying) in the hybrid form of Le Pelley's and
-/// of calmr: a trial moves V by S alpha (lambda - V), then alpha <- gamma |lambda - V_before| /
-/// lambda_present
-/// + (1 - gamma) alpha, so that a cue whose outcome changed learns fast and a predictable one slowly. An
-/// event is a trial with lambda_present, a pass through a remembered cell one with lambda_absent; a pass
-/// that leaves V below erase_below forgets the cue, its associability with it. Reports increase, decrease
-/// and erase rows (docs/models.md).
+/// pearce_hall: one cue a cell and hour layer (as conditioning.keying), Pearce and Hall's associability
+/// with the Rescorla-Wagner error. A trial moves V by S alpha (lambda - V), then sets alpha to
+/// gamma |lambda - V_before| / lambda_present + (1 - gamma) alpha, so that a cue whose outcome changed learns
+/// fast and a predictable one slowly. An event is a trial with lambda_present, a pass through a remembered
+/// cell one with lambda_absent; a pass that leaves V below erase_below forgets the cue, its associability
+/// with it. Reports increase, decrease and erase rows (docs/models.md).
 class PearceHallModel final : public LearningModel {
  public:
   /// Both configurations must be sound.
