@@ -20,7 +20,7 @@
 #include <string>
 #include <vector>
 
-#include <groundhog/conditioning/models.h>
+#include <groundhog/conditioning/learning_model.h>
 #include <groundhog/mission/weekday_runner.h>
 
 #include "bench_scenes.h"
@@ -136,7 +136,7 @@ std::map<std::string, double> run_days(
 // the machine's load falls on both alike: a weekday's cost is the week's over five.
 void models_against_thesis(int repetitions) {
   for (const conditioning::ModelKind model : conditioning::kAllModelKinds) {
-    if (model == conditioning::ModelKind::kRescorlaWagner || !conditioning::model_available(model)) continue;
+    if (model == conditioning::ModelKind::kRescorlaWagner) continue;
     std::vector<double> thesis, other;
     std::map<std::string, double> w;
     for (int rep = 0; rep < repetitions; ++rep) {

@@ -6,10 +6,11 @@ groundhog_module(core
   DEPS Eigen3::Eigen)
 
 groundhog_module(conditioning
-  SOURCES conditioning/cell_table.cpp conditioning/conditioning_config.cpp conditioning/conditioning_unit.cpp
-          conditioning/decay_model.cpp conditioning/event.cpp conditioning/frequency_model.cpp conditioning/grid.cpp
-          conditioning/ground_truth.cpp conditioning/learning_config.cpp conditioning/learning_model.cpp
-          conditioning/memory.cpp conditioning/models.cpp conditioning/oracle_model.cpp
+  SOURCES conditioning/cell_table.cpp conditioning/compound_model.cpp conditioning/conditioning_config.cpp
+          conditioning/conditioning_unit.cpp conditioning/decay_model.cpp conditioning/event.cpp
+          conditioning/frequency_model.cpp conditioning/grid.cpp conditioning/ground_truth.cpp
+          conditioning/learning_config.cpp conditioning/learning_model.cpp conditioning/memory.cpp
+          conditioning/models.cpp conditioning/oracle_model.cpp conditioning/pearce_hall_model.cpp
           conditioning/rescorla_wagner.cpp conditioning/rescorla_wagner_model.cpp conditioning/update.cpp
   DEPS groundhog::core)
 
@@ -45,8 +46,9 @@ groundhog_module(planning
 find_package(PNG REQUIRED)
 
 groundhog_module(io
-  SOURCES io/atomic_file.cpp io/days_file.cpp io/decay_formats.cpp io/frequency_formats.cpp io/map_server.cpp
-          io/memory_file.cpp io/model_file.cpp io/model_formats.cpp io/strict_yaml.cpp io/text_format.cpp
+  SOURCES io/atomic_file.cpp io/compound_format.cpp io/days_file.cpp io/decay_formats.cpp io/frequency_formats.cpp
+          io/map_server.cpp io/memory_file.cpp io/model_file.cpp io/model_formats.cpp io/pearce_hall_format.cpp
+          io/strict_yaml.cpp io/text_format.cpp
           io/text_reader.cpp io/trajectory_file.cpp
   DEPS groundhog::conditioning groundhog::sim_types yaml-cpp
   PRIVATE_DEPS yaml-cpp PNG::PNG)

@@ -1,18 +1,14 @@
 #include <cassert>
 
+#include <groundhog/conditioning/compound_model.h>
 #include <groundhog/conditioning/decay_model.h>
 #include <groundhog/conditioning/frequency_model.h>
 #include <groundhog/conditioning/models.h>
 #include <groundhog/conditioning/oracle_model.h>
+#include <groundhog/conditioning/pearce_hall_model.h>
 #include <groundhog/conditioning/rescorla_wagner_model.h>
 
 namespace groundhog::conditioning {
-
-bool model_available(ModelKind kind) {
-  return kind == ModelKind::kRescorlaWagner || kind == ModelKind::kNone || kind == ModelKind::kOracle ||
-         kind == ModelKind::kDecay || kind == ModelKind::kPermanent || kind == ModelKind::kFrequency ||
-         kind == ModelKind::kFremen;
-}
 
 std::unique_ptr<LearningModel> make_model(const LearningConfig& learning, const ConditioningConfig& config,
                                           const Grid& grid, std::shared_ptr<const GroundTruth> truth) {
@@ -31,13 +27,14 @@ std::unique_ptr<LearningModel> make_model(const LearningConfig& learning, const 
     case ModelKind::kFremen:
       return std::make_unique<FremenModel>(config, learning.fremen, grid);
     case ModelKind::kCompound:
+      return std::make_unique<CompoundModel>(learning.compound, config, grid);
     case ModelKind::kPearceHall:
-      break;
+      return std::make_unique<PearceHallModel>(learning.pearce_hall, config, grid);
     case ModelKind::kOracle:
       assert(truth != nullptr && truth->grid() == grid);
       return std::make_unique<OracleModel>(std::move(truth), config.lambda_present);
   }
-  assert(false && "find_problem(RunConfig) refuses a model this build does not have");
+  assert(false && "every kind of model is made above");
   return nullptr;
 }
 

@@ -52,12 +52,14 @@ std::string format_model(const LearningModel& model) {
       return detail::format_frequency(static_cast<const conditioning::FrequencyModel&>(model));
     case ModelKind::kFremen:
       return detail::format_fremen(static_cast<const conditioning::FremenModel&>(model));
-    case ModelKind::kNone:  // a run without learning holds the thesis's rule, untouched
     case ModelKind::kCompound:
+      return detail::format_compound(static_cast<const conditioning::CompoundModel&>(model));
     case ModelKind::kPearceHall:
-      break;
+      return detail::format_pearce_hall(static_cast<const conditioning::PearceHallModel&>(model));
     case ModelKind::kOracle:  // learns nothing: its truth is the scenario's
       return detail::model_header(model) + "end 0\n";
+    case ModelKind::kNone:  // no model is of this kind: a run without learning holds the thesis's rule
+      break;
   }
   assert(false && "every model has a format");
   return {};
@@ -102,10 +104,13 @@ std::unique_ptr<LearningModel> parse_model(std::string_view text, const std::str
       return detail::parse_frequency(in, learning, config, grid);
     case ModelKind::kFremen:
       return detail::parse_fremen(in, learning, config, grid);
+    case ModelKind::kCompound:
+      // A run that learns nothing keeps cues its own saliences would not present.
+      return detail::parse_compound(in, learning, config, grid, learning.model == ModelKind::kCompound);
+    case ModelKind::kPearceHall:
+      return detail::parse_pearce_hall(in, source, learning, config, grid);
     case ModelKind::kNone:
     case ModelKind::kRescorlaWagner:
-    case ModelKind::kCompound:
-    case ModelKind::kPearceHall:
       break;
     case ModelKind::kOracle: {
       in.end(in.next("'end 0'"), 0, "0");

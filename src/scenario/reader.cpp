@@ -5,7 +5,6 @@
 #include <limits>
 #include <memory>
 
-#include <groundhog/conditioning/models.h>
 #include <groundhog/core/input_error.h>
 #include <groundhog/io/map_server.h>
 #include <groundhog/io/text_format.h>
@@ -487,12 +486,10 @@ void Reader::read_learning(const StrictNode& node, conditioning::LearningConfig&
   if (auto model = node.optional("model")) {
     const std::string name = model->as_string();
     const std::optional<conditioning::ModelKind> kind = conditioning::parse_model_name(name);
-    if (!kind || !conditioning::model_available(*kind)) {
+    if (!kind) {
       std::string names;
-      for (conditioning::ModelKind k : conditioning::kAllModelKinds) {
-        if (!conditioning::model_available(k)) continue;
+      for (conditioning::ModelKind k : conditioning::kAllModelKinds)
         names += (names.empty() ? "" : ", ") + std::string(conditioning::model_name(k));
-      }
       model->fail("unknown model '" + name + "' (expected one of " + names + ")");
     }
     c.model = *kind;

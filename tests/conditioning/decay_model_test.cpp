@@ -170,7 +170,6 @@ TEST(PermanentModel, PassesAndTimeDoNothing) {
 TEST(Models, FactoryBuildsTheCellModels) {
   for (ModelKind kind :
        {ModelKind::kDecay, ModelKind::kPermanent, ModelKind::kFrequency, ModelKind::kFremen}) {
-    ASSERT_TRUE(model_available(kind));
     LearningConfig learning;
     learning.model = kind;
     EXPECT_EQ(make_model(learning, ConditioningConfig{}, kGrid)->kind(), kind);

@@ -9,7 +9,6 @@
 #include <nlohmann/json.hpp>
 
 #include <groundhog/conditioning/learning_model.h>
-#include <groundhog/conditioning/models.h>
 
 #include "groundhog_process.h"
 
@@ -29,14 +28,6 @@ const char* const kRunFiles[] = {"updates.csv",
                                  "memory.txt",
                                  "resolved_scenario.yaml",
                                  "days.png"};
-
-std::vector<ModelKind> available_models() {
-  std::vector<ModelKind> models;
-  for (ModelKind kind : conditioning::kAllModelKinds) {
-    if (conditioning::model_available(kind)) models.push_back(kind);
-  }
-  return models;
-}
 
 std::vector<std::string> one_day(const std::string& scenario, ModelKind model, const fs::path& out) {
   return {"run",
@@ -100,7 +91,7 @@ TEST_P(EveryModel, ItsMemoryIsDrawnWithoutNamingTheModel) {
   EXPECT_EQ(r.code, 0) << r.err;
 }
 
-INSTANTIATE_TEST_SUITE_P(Models, EveryModel, ::testing::ValuesIn(available_models()),
+INSTANTIATE_TEST_SUITE_P(Models, EveryModel, ::testing::ValuesIn(conditioning::kAllModelKinds),
                          [](const auto& param_info) {
                            return std::string(conditioning::model_name(param_info.param));
                          });

@@ -10,9 +10,6 @@
 
 namespace groundhog::conditioning {
 
-/// Whether this build has the model.
-bool model_available(ModelKind kind);
-
 /// A model of the configured kind with nothing learned yet, on `grid`. Both configurations must be sound.
 /// For learning.model none (nothing is learned, conditioning.enabled: false) it is the thesis's rule, which
 /// a run then neither tells nor asks: what it holds passes through unchanged.
