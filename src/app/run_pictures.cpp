@@ -104,11 +104,11 @@ void RunPictures::on_day_end(const mission::DayStats& day) {
     for (int hour = 0; hour < kHoursPerDay; ++hour) {
       const bool named = std::find(scenario_.pictures.hours.begin(), scenario_.pictures.hours.end(), hour) !=
                          scenario_.pictures.hours.end();
-      // Unnamed, the hours the day ran through whose map holds any V.
-      const bool wanted =
-          scenario_.pictures.hours.empty()
-              ? hours_.last_pose(hour) && !runner_.model().cost_map(hour_of(day, hour)).empty()
-              : named;
+      // Unnamed, the hours in which the robot moved or was hurt and whose map holds any V.
+      const bool active = hours_.trail(hour).size() > 1 || !hours_.events(hour).empty();
+      const bool wanted = scenario_.pictures.hours.empty()
+                              ? active && !runner_.model().cost_map(hour_of(day, hour)).empty()
+                              : named;
       if (wanted) draw_hour(day, hour);
     }
   }

@@ -1,5 +1,7 @@
 // Every learning model through the binary, as a user chooses it with --set learning.model=NAME: each runs
 // each shipped scenario and writes the same files; what it learned can be saved and continued.
+#include <algorithm>
+#include <cstdio>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -89,6 +91,26 @@ TEST_P(EveryModel, ItsMemoryIsDrawnWithoutNamingTheModel) {
                      scenario_path("office_week.yaml").string(), "--hour", "12", "--out",
                      (dir / "maps").string()});
   EXPECT_EQ(r.code, 0) << r.err;
+}
+
+// A model whose map holds V at every hour (the oracle: the stair edge) draws, unasked, only the hours in
+// which the robot moved or was hurt: office_week's working hours, 08 to 17, not the evening at the dock.
+TEST(ModelPictures, OnlyTheHoursTheRobotWorked) {
+  const fs::path dir = scratch("model_pictures");
+  const Result r = run_groundhog({"run", scenario_path("office_week.yaml").string(), "--quiet", "--days", "1",
+                                  "--set", "learning.model=oracle", "--out", (dir / "run").string()});
+  ASSERT_EQ(r.code, 0) << r.err;
+  std::vector<std::string> drawn;
+  for (const auto& entry : fs::directory_iterator(dir / "run" / "vmaps"))
+    drawn.push_back(entry.path().filename());
+  std::sort(drawn.begin(), drawn.end());
+  std::vector<std::string> expected;
+  for (int hour = 8; hour <= 17; ++hour) {
+    char name[32];
+    std::snprintf(name, sizeof name, "day1_Mon_h%02d.png", hour);
+    expected.push_back(name);
+  }
+  EXPECT_EQ(drawn, expected);
 }
 
 INSTANTIATE_TEST_SUITE_P(Models, EveryModel, ::testing::ValuesIn(conditioning::kAllModelKinds),
