@@ -88,7 +88,7 @@ add_dependencies(app_test groundhog)
 
 # The experiments of the thesis and the office week, checked from their outputs (label: regression).
 add_executable(regression_test regression/regression_test.cpp)
-target_link_libraries(regression_test PRIVATE GTest::gtest_main GTest::gmock)
+target_link_libraries(regression_test PRIVATE GTest::gtest_main GTest::gmock groundhog::conditioning)
 target_include_directories(regression_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(regression_test PRIVATE GROUNDHOG_BINARY="$<TARGET_FILE:groundhog>"
                                                    GROUNDHOG_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -1,5 +1,6 @@
 // The thesis's limit (c) through the conditioning unit, model by model: a hazard the robot's centre has
 // entered before it is hit (a box in a door), ten trials in a row.
+#include <cmath>
 #include <memory>
 #include <vector>
 
@@ -74,6 +75,23 @@ TEST(ModelLimits, FrequencyTendsToAHalfOnEntering) {
 TEST(ModelLimits, FremenTendsToAHalfOnEntering) {
   EXPECT_NEAR(after_ten_trials(ModelKind::kFremen, PassTiming::kEnter), 1000.0 / 19.0, 1e-9);
   EXPECT_NEAR(after_ten_trials(ModelKind::kFremen, PassTiming::kLeave), 100.0, 1e-9);
+}
+
+// rw_compound on entering: one extinction a pass (x 0.7 of the sum, the saliences adding to 1) and +30 a
+// trial, towards 30 / (1 - 0.7 x 0.7) = 58.82, 58.78 after ten; on leaving as the thesis's, 97.18.
+TEST(ModelLimits, CompoundRaisesTheCeilingOnEntering) {
+  EXPECT_NEAR(after_ten_trials(ModelKind::kCompound, PassTiming::kEnter),
+              30.0 / 0.51 * (1.0 - std::pow(0.49, 10)), 1e-9);
+  EXPECT_NEAR(after_ten_trials(ModelKind::kCompound, PassTiming::kLeave), 100.0 * (1.0 - std::pow(0.7, 10)),
+              1e-9);
+}
+
+// pearce_hall on entering keeps a ceiling too. Trial by trial, with S 0.5, gamma 0.5, alpha 1 at first:
+// the hit 0 -> 50 (alpha stays 1); the pass 50 -> 25 (alpha 0.75), the hit 25 -> 53.125 (alpha 0.75); ...
+// after ten trials V = 58.2936 with alpha 0.5869, tending to 58.6. On leaving it climbs past 90.
+TEST(ModelLimits, PearceHallHasACeilingOnEntering) {
+  EXPECT_NEAR(after_ten_trials(ModelKind::kPearceHall, PassTiming::kEnter), 58.29359, 1e-5);
+  EXPECT_GT(after_ten_trials(ModelKind::kPearceHall, PassTiming::kLeave), 90.0);
 }
 
 }  // namespace

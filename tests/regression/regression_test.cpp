@@ -16,6 +16,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <groundhog/conditioning/learning_model.h>
+
 #include "support/output_files.h"
 
 namespace {
@@ -449,6 +451,37 @@ TEST(Models, CompoundLearnsTheStairEdgeOnce) {
   EXPECT_EQ(thesis, 10);
   EXPECT_LE(3 * compound, thesis);
   EXPECT_EQ(runs.second.at(0).at("errands_ok"), runs.second.at(0).at("errands"));
+}
+
+// docs/models.md's table of the office week: each model's bumps and wheel drops a day, seed 7, as the
+// week's days.csv has them. A change of what a model does changes the table, on purpose.
+TEST(Models, OfficeWeekOfEachModelIsTheDocsTable) {
+  const std::string docs = slurp(fs::path(GROUNDHOG_SOURCE_DIR) / "docs" / "models.md");
+  const std::size_t section = docs.find("## On the office week");
+  ASSERT_NE(section, std::string::npos);
+  std::istringstream lines(docs.substr(section));
+  int models = 0;
+  for (std::string line; std::getline(lines, line);) {
+    if (!line.starts_with("| `")) continue;
+    const std::string model = line.substr(3, line.find('`', 3) - 3);
+    SCOPED_TRACE(model);
+    const fs::path out =
+        run("office_week.yaml", "week_" + model,
+            "--set pictures.vmaps=none --set pictures.learning_curve=false --set learning.model=" + model);
+    const RemovedIfPassed removed{out};
+    const std::vector<Row> days = read_csv(out / "days.csv");
+    ASSERT_EQ(days.size(), 5u);
+    std::istringstream cells(line);
+    std::string cell;
+    std::getline(cells, cell, '|');  // before the first bar
+    std::getline(cells, cell, '|');  // the model
+    for (const Row& day : days) {
+      std::getline(cells, cell, '|');
+      EXPECT_EQ(cell, " " + day.at("bumps") + " + " + day.at("dangers") + " ") << day.at("weekday");
+    }
+    ++models;
+  }
+  EXPECT_EQ(models, static_cast<int>(groundhog::conditioning::kAllModelKinds.size()));
 }
 
 // docs/scenarios.md: world.lazy_map_fixtures (only the map's rectangles near the robot as Box2D fixtures)
