@@ -7,7 +7,7 @@ groundhog_module(core
 
 groundhog_module(conditioning
   SOURCES conditioning/cell_table.cpp conditioning/compound_model.cpp conditioning/conditioning_config.cpp
-          conditioning/conditioning_unit.cpp conditioning/decay_model.cpp conditioning/event.cpp
+          conditioning/conditioning_unit.cpp conditioning/cost_map.cpp conditioning/decay_model.cpp conditioning/event.cpp
           conditioning/frequency_model.cpp conditioning/grid.cpp conditioning/ground_truth.cpp
           conditioning/learning_config.cpp conditioning/learning_model.cpp conditioning/memory.cpp
           conditioning/models.cpp conditioning/oracle_model.cpp conditioning/pearce_hall_model.cpp

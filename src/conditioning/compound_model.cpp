@@ -7,15 +7,7 @@
 #include <groundhog/conditioning/compound_model.h>
 
 namespace groundhog::conditioning {
-namespace {
-
-std::string hours_text(int hour) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%02d:00-%02d:00", hour, hour + 1);
-  return text;
-}
-
-}  // namespace
+namespace {}  // namespace
 
 CompoundModel::CompoundModel(const CompoundConfig& compound, const ConditioningConfig& config,
                              const Grid& grid)

@@ -7,13 +7,7 @@
 
 namespace groundhog::conditioning {
 
-namespace {
-
-double absolute_seconds(const WeekTime& t) {
-  return static_cast<double>(t.day) * kSecondsPerDay + t.second_of_day;
-}
-
-}  // namespace
+namespace {}  // namespace
 
 ConditioningUnit::ConditioningUnit(const ConditioningConfig& config, PassTiming pass,
                                    std::unique_ptr<LearningModel> model, const ExploreConfig& explore)
@@ -33,7 +27,7 @@ TickReport ConditioningUnit::tick(const TickInput& input) {
   const std::int64_t erases = model_->reported(UpdateKind::kErase);
   TickReport report;
   raised_this_tick_.clear();
-  if (!first_tick_) first_tick_ = absolute_seconds(input.now);
+  if (!first_tick_) first_tick_ = input.now.absolute_seconds();
   model_->on_time(input.now);
 
   // Algorithm 1: every event of the last second raises V where it happened, at the current hour.
@@ -94,15 +88,16 @@ void ConditioningUnit::judge_visit(const TickInput& input, std::optional<CellInd
 void ConditioningUnit::tried(CellIndex cell, const WeekTime& time) {
   if (explore_.after_s <= 0.0) return;
   const std::int64_t linear = model_->grid().linear(cell);
-  const double t = absolute_seconds(time);
+  const double t = time.absolute_seconds();
   tried_at_hour_[linear * kHoursPerDay + time.hour()] = t;
   tried_[linear] = t;
 }
 
 CostMap ConditioningUnit::cost_map(const WeekTime& now) const {
   CostMap map = model_->cost_map(now);
-  if (explore_.after_s <= 0.0) return map;
-  const double t = absolute_seconds(now);
+  // The oracle does not learn, so there is nothing to try again.
+  if (explore_.after_s <= 0.0 || model_->kind() == ModelKind::kOracle) return map;
+  const double t = now.absolute_seconds();
   const auto last_try = [&](CellIndex cell) -> std::optional<double> {
     const std::int64_t linear = model_->grid().linear(cell);
     if (const auto it = tried_at_hour_.find(linear * kHoursPerDay + now.hour()); it != tried_at_hour_.end())

@@ -51,7 +51,7 @@ double DecayModel::live_value(const Trace& trace, double t) const {
 double DecayModel::v(CellIndex cell, const WeekTime& when) const {
   if (!grid().contains(cell)) return config_.lambda_absent;
   const auto it = traces_.find(grid().linear(cell));
-  return it == traces_.end() ? config_.lambda_absent : live_value(it->second, seconds_since_day0(when));
+  return it == traces_.end() ? config_.lambda_absent : live_value(it->second, when.absolute_seconds());
 }
 
 void DecayModel::restore(CellIndex cell, Trace trace) {
@@ -76,7 +76,7 @@ void DecayModel::on_time(const WeekTime& now) {
   const std::int64_t hour = now.absolute_hour();
   if (hour == swept_hour_) return;
   swept_hour_ = hour;
-  const double t = seconds_since_day0(now);
+  const double t = now.absolute_seconds();
   for (auto it = traces_.begin(); it != traces_.end();) {
     const auto here = it++;
     if (live_value(here->second, t) == config_.lambda_absent) forget(here, now, value_at(here->second, t));
@@ -85,7 +85,7 @@ void DecayModel::on_time(const WeekTime& now) {
 
 void DecayModel::on_event(const ModelEvent& event) {
   last_robot_ = event.robot;
-  const double t = seconds_since_day0(event.time);
+  const double t = event.time.absolute_seconds();
   const std::int64_t linear = grid().linear(event.cell);
   auto it = traces_.find(linear);
   // A cell that has fallen below erase_below is forgotten before it is raised again, so that every
@@ -113,7 +113,7 @@ void DecayModel::on_pass(const ModelPass& pass) { last_robot_ = pass.robot; }
 
 CostMap DecayModel::cost_map(const WeekTime& when) const {
   CostMap map = empty_map(grid(), when, "V at " + moment_text(when) + " (decaying, every hour)");
-  const double t = seconds_since_day0(when);
+  const double t = when.absolute_seconds();
   for (const auto& [linear, trace] : traces_) {
     const double v = live_value(trace, t);
     if (v > config_.lambda_absent) map.cells.push_back({grid().from_linear(linear), v});

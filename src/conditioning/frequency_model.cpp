@@ -11,12 +11,6 @@
 namespace groundhog::conditioning {
 namespace {
 
-std::string hours_text(int hour) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%02d:00-%02d:00", hour, hour + 1);
-  return text;
-}
-
 // exp(-i 2 pi t / T), its phase taken from t mod T so that late times lose no precision.
 std::complex<double> rotation(double t, double period) {
   const double phase = 2.0 * std::numbers::pi * std::fmod(t, period) / period;
@@ -68,7 +62,7 @@ Update FrequencyModel::change(UpdateKind kind, const WeekTime& time, int layer, 
 }
 
 void FrequencyModel::on_event(const ModelEvent& event) {
-  const double t = seconds_since_day0(event.time);
+  const double t = event.time.absolute_seconds();
   const int layer = layer_of(event.time);
   const Key key{layer, grid().linear(event.cell)};
   if (t != last_trial_s_) {
@@ -113,9 +107,7 @@ CostMap FrequencyModel::cost_map(const WeekTime& when) const {
     if (v > 0.0) map.cells.push_back({grid().from_linear(it->first.second), v});
   }
   map.what = "share of trials with an event, layer " + std::to_string(layer) + " (" +
-             (map.weekday ? std::string(weekday_name(*map.weekday)) + " " + hours_text(map.hour)
-                          : hours_text(map.hour) + ", every weekday") +
-             ")";
+             hours_text(map.hour, map.weekday) + ")";
   return map;
 }
 
@@ -166,8 +158,7 @@ double FremenModel::probability(const Cell& cell, double t) const {
 double FremenModel::v(CellIndex cell, const WeekTime& when) const {
   if (!grid().contains(cell)) return 0.0;
   const auto it = cells_.find(grid().linear(cell));
-  return it == cells_.end() ? 0.0
-                            : config_.lambda_present * probability(it->second, seconds_since_day0(when));
+  return it == cells_.end() ? 0.0 : config_.lambda_present * probability(it->second, when.absolute_seconds());
 }
 
 void FremenModel::restore(CellIndex cell, const Cell& state) {
@@ -187,7 +178,7 @@ void FremenModel::observe(Cell& cell, double t, bool event) const {
 }
 
 void FremenModel::on_event(const ModelEvent& event) {
-  const double t = seconds_since_day0(event.time);
+  const double t = event.time.absolute_seconds();
   Cell& cell = cells_[grid().linear(event.cell)];
   Update u;
   u.kind = UpdateKind::kIncrease;
@@ -206,7 +197,7 @@ void FremenModel::on_event(const ModelEvent& event) {
 void FremenModel::on_pass(const ModelPass& pass) {
   const auto it = cells_.find(grid().linear(pass.cell));
   if (it == cells_.end()) return;
-  const double t = seconds_since_day0(pass.time);
+  const double t = pass.time.absolute_seconds();
   Update u;
   u.kind = UpdateKind::kDecrease;
   u.time = pass.time;
@@ -222,7 +213,8 @@ CostMap FremenModel::cost_map(const WeekTime& when) const {
   CostMap map;
   map.grid = grid();
   map.hour = when.hour();
-  const double t = seconds_since_day0(when);
+  map.weekday = when.weekday;  // the week's components tell weekdays apart
+  const double t = when.absolute_seconds();
   for (const auto& [linear, cell] : cells_) {
     const double v = config_.lambda_present * probability(cell, t);
     if (v > 0.0) map.cells.push_back({grid().from_linear(linear), v});

@@ -10,8 +10,8 @@ ConfigProblem find_problem(const LearningConfig& c) {
       .in(k.alpha_place, "rw_compound.alpha_place", 0.0, 1.0)
       .in(k.alpha_hour, "rw_compound.alpha_hour", 0.0, 1.0)
       .in(k.alpha_weekday_hour, "rw_compound.alpha_weekday_hour", 0.0, 1.0)
-      .that(k.alpha_place + k.alpha_hour + k.alpha_weekday_hour > 0.0, &k.alpha_place, "rw_compound.alpha_place",
-            "at least one cue must have a salience above 0")
+      .that(k.alpha_place + k.alpha_hour + k.alpha_weekday_hour > 0.0, &k.alpha_place,
+            "rw_compound.alpha_place", "at least one cue must have a salience above 0")
       .in(k.beta_absent, "rw_compound.beta_absent", 0.0, 1.0, true)
       .in(k.forget_below, "rw_compound.forget_below", 0.0, 100.0)
       .in(ph.salience, "pearce_hall.salience", 0.0, 1.0, true)

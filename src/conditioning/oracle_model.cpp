@@ -16,10 +16,7 @@ CostMap OracleModel::cost_map(const WeekTime& when) const {
   map.hour = when.hour();
   map.weekday = when.weekday;
   for (const CellIndex& cell : truth_->cells_in_hour(when)) map.cells.push_back({cell, lambda_present_});
-  char what[64];
-  std::snprintf(what, sizeof what, "the calendar's truth (%s %02d:00-%02d:00)",
-                std::string(weekday_name(when.weekday)).c_str(), map.hour, map.hour + 1);
-  map.what = what;
+  map.what = "the calendar's truth (" + hours_text(map.hour, map.weekday) + ")";
   return map;
 }
 

@@ -86,12 +86,7 @@ CostMap PearceHallModel::cost_map(const WeekTime& when) const {
   for (const auto& [cell, cue] : sorted_cues(layer)) {
     if (cue.v > 0.0) map.cells.push_back({cell, cue.v});
   }
-  char hours[32];
-  std::snprintf(hours, sizeof hours, "%02d:00-%02d:00", map.hour, map.hour + 1);
-  map.what = "V of layer " + std::to_string(layer) + " (" +
-             (map.weekday ? std::string(weekday_name(*map.weekday)) + " " + hours
-                          : hours + std::string(", every weekday")) +
-             ")";
+  map.what = "V of layer " + std::to_string(layer) + " (" + hours_text(map.hour, map.weekday) + ")";
   return map;
 }
 

@@ -5,13 +5,7 @@
 #include <groundhog/conditioning/rescorla_wagner_model.h>
 
 namespace groundhog::conditioning {
-namespace {
-
-double absolute_seconds(const WeekTime& t) {
-  return static_cast<double>(t.day) * kSecondsPerDay + t.second_of_day;
-}
-
-}  // namespace
+namespace {}  // namespace
 
 RescorlaWagnerModel::RescorlaWagnerModel(const ConditioningConfig& config, Memory memory, double refractory_s)
     : LearningModel(memory.grid()), config_(config), memory_(std::move(memory)), refractory_s_(refractory_s) {
@@ -33,7 +27,7 @@ Update RescorlaWagnerModel::change(UpdateKind kind, const WeekTime& time, int la
 bool RescorlaWagnerModel::refractory(const ModelEvent& event) {
   if (refractory_s_ <= 0.0) return false;
   const std::int64_t key = grid().linear(event.cell) * kEventTypeCount + index_of(event.type);
-  const double now = absolute_seconds(event.time);
+  const double now = event.time.absolute_seconds();
   const auto [it, fresh] = last_counted_.try_emplace(key, now);
   if (fresh) return false;
   if (now - it->second < refractory_s_) return true;
@@ -99,11 +93,7 @@ CostMap layer_cost_map(const Memory& memory, int layer) {
   for (const auto& [cell, state] : memory.sorted_cells(layer)) {
     if (state->v > 0.0) map.cells.push_back({cell, state->v});
   }
-  char hours[32];
-  std::snprintf(hours, sizeof hours, "%02d:00-%02d:00", map.hour, map.hour + 1);
-  map.what = "V of layer " + std::to_string(layer) + " (" +
-             (map.weekday ? std::string(weekday_name(*map.weekday)) + " " + hours : hours + std::string(", every weekday")) +
-             ")";
+  map.what = "V of layer " + std::to_string(layer) + " (" + hours_text(map.hour, map.weekday) + ")";
   return map;
 }
 

@@ -23,10 +23,15 @@ std::string duplicate(CellIndex cell, const char* where) {
 }
 
 // A count of at least `least`.
+// Counts up to 2^53, which doubles hold exactly and a run can add to without overflow.
+constexpr std::int64_t kMaxCount = std::int64_t{1} << 53;
+
 std::int64_t count(const TextReader& in, std::string_view word, const char* what, std::int64_t least) {
   const auto n = in.number<std::int64_t>(word, what);
-  if (n < least)
-    in.fail(std::string(what) + " must be >= " + std::to_string(least) + ", not " + std::string(word));
+  if (n < least || n > kMaxCount) {
+    in.fail(std::string(what) + " must be in " + std::to_string(least) + ".." + std::to_string(kMaxCount) +
+            ", not " + std::string(word));
+  }
   return n;
 }
 

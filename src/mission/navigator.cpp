@@ -152,13 +152,18 @@ void Navigator::refresh_learned_cost() {
   if (!config_.learns()) return;
   const WeekTime now = sim_->now();
   planned_key_ = unit_.model().map_key(now);
+  planned_hour_ = now.absolute_hour();
   planner_in_use().set_learned_cost(unit_.cost_map(now), config_.conditioning.lambda_present);
   learned_dirty_ = false;
 }
 
 bool Navigator::plan_to(const Pose2& goal) {
   goal_ = goal;
-  if (learned_dirty_ || (config_.learns() && map_key_now() != planned_key_)) refresh_learned_cost();
+  // Exploration lowers costs as time passes, without an update: the map is read again every hour.
+  const bool explore_due =
+      config_.learning.explore.after_s > 0.0 && sim_->now().absolute_hour() != planned_hour_;
+  if (learned_dirty_ || (config_.learns() && (map_key_now() != planned_key_ || explore_due)))
+    refresh_learned_cost();
   planning::GridPlanner& p = planner_in_use();
   planning::PlanResult result = p.plan(sim_->pose().p_W, goal.p_W);
   ++plans_;
@@ -306,6 +311,7 @@ void Navigator::skip_to(double t) {
 
 void Navigator::teleport(const Pose2& pose) {
   sim_->teleport(pose);
+  unit_.reset_robot_track();  // a carried robot's visit is cut short, not a pass
   last_position_ = sim_->true_pose().p_W;
 }
 

@@ -86,6 +86,16 @@ TEST(PassTiming, LeavingLiftsTheCeiling) {
   EXPECT_NEAR(unit.v(kDoor), 100.0 - 70.0 * 0.7 * 0.7 * 0.7 * 0.7, 1e-9);  // 83.193
 }
 
+// A visit cut short (the robot carried off, reset_robot_track) is not judged: nothing is lowered.
+TEST(PassTiming, AVisitCutShortIsNotJudged) {
+  Unit unit(PassTiming::kLeave);
+  unit.tick(at(Weekday::kMonday, 12, 0), kBelow, {EventType::kHitFront});
+  unit.tick(at(Weekday::kMonday, 12, 1), Pose2(1.0, 1.4, 0.0));  // a visit of (2, 3) begins
+  unit.unit().reset_robot_track();
+  unit.tick(at(Weekday::kMonday, 12, 5), Pose2(3.0, 3.0, 0.0));  // carried elsewhere
+  EXPECT_DOUBLE_EQ(unit.v(kDoor), 30.0);
+}
+
 // rescorla_wagner.refractory_s: a second hit of one type in one cell within 10 s is not counted; one at
 // 12 s is (30, then 30 + 0.3 x 70 = 51).
 TEST(Refractory, ASecondEventWithinTheTimeIsNotCounted) {
@@ -117,6 +127,44 @@ TEST(Explore, ACellNotTriedForLongCostsAShareOfItsV) {
   const CostMap next_day = unit.unit().cost_map({1, Weekday::kTuesday, 12 * kSecondsPerHour});
   ASSERT_EQ(next_day.cells.size(), 1u);
   EXPECT_DOUBLE_EQ(next_day.cells[0].v, 15.0);
+}
+
+// A memory learned at 14:00 before the run: a cell never tried at 14:00 counts from its last try at any
+// hour (passed at 12:00), not from the run's start (10:00). With after_s 3 h, at 14:30 it was tried 2.5 h
+// ago and costs all its V; at 15:30 (layer 15 holds it too) 3.5 h ago: half.
+TEST(Explore, ACellNeverTriedAtThisHourCountsFromItsLastTry) {
+  ExploreConfig explore;
+  explore.after_s = 3.0 * kSecondsPerHour;
+  Memory memory(Grid({0.0, 0.0}, 0.4, 10, 10), LayerKeying::kHourOfDay);
+  for (int layer : {14, 15}) {
+    CellState& learned = memory.touch(layer, kDoor);
+    learned.v = 40.0;
+    learned.add_entry(EventType::kDanger);
+  }
+  ConditioningUnit unit(ConditioningConfig{}, PassTiming::kEnter,
+                        std::make_unique<RescorlaWagnerModel>(ConditioningConfig{}, std::move(memory)),
+                        explore);
+  unit.tick({at(Weekday::kMonday, 10, 0), Pose2(3.0, 3.0, 0.0), {}});  // the run's first tick, elsewhere
+  unit.tick({at(Weekday::kMonday, 12, 0), Pose2(1.0, 1.4, 0.0), {}});  // passes kDoor, nothing at 12:00
+  EXPECT_DOUBLE_EQ(unit.cost_map(at(Weekday::kMonday, 14, 1800)).cells.at(0).v, 40.0);
+  EXPECT_DOUBLE_EQ(unit.cost_map(at(Weekday::kMonday, 15, 1800)).cells.at(0).v, 20.0);
+}
+
+// What a loaded memory holds and the run never tried counts from the run's first tick: with after_s
+// 30 min, all its V at 12:15, half at 12:45.
+TEST(Explore, ALoadedMemoryCountsFromTheRunsStart) {
+  ExploreConfig explore;
+  explore.after_s = 1800.0;
+  Memory memory(Grid({0.0, 0.0}, 0.4, 10, 10), LayerKeying::kHourOfDay);
+  CellState& learned = memory.touch(12, kDoor);
+  learned.v = 40.0;
+  learned.add_entry(EventType::kDanger);
+  ConditioningUnit unit(ConditioningConfig{}, PassTiming::kEnter,
+                        std::make_unique<RescorlaWagnerModel>(ConditioningConfig{}, std::move(memory)),
+                        explore);
+  unit.tick({at(Weekday::kMonday, 12, 0), Pose2(3.0, 3.0, 0.0), {}});  // the run's first tick, elsewhere
+  EXPECT_DOUBLE_EQ(unit.cost_map(at(Weekday::kMonday, 12, 900)).cells.at(0).v, 40.0);
+  EXPECT_DOUBLE_EQ(unit.cost_map(at(Weekday::kMonday, 12, 2700)).cells.at(0).v, 20.0);
 }
 
 // Off (the default), the cost map is the model's.

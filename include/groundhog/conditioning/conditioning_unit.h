@@ -57,6 +57,7 @@ class ConditioningUnit {
   /// The model's cost map at `now`, with ExploreConfig's rule applied: a cell not tried (passed or hurt
   /// in) at this hour of the day for explore.after_s — or, never tried at this hour, at any hour — costs
   /// explore.scale of its V, so that the planner goes there again and the model can learn that it changed.
+  /// The oracle's map is its own: it learns nothing.
   CostMap cost_map(const WeekTime& now) const;
   const ConditioningConfig& config() const { return config_; }
   /// Totals since construction.

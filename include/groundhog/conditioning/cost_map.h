@@ -12,7 +12,7 @@ namespace groundhog::conditioning {
 /// One cell's V in a cost map.
 struct CostCell {
   CellIndex cell;
-  double v = 0.0;  ///< lambda_absent < v <= lambda_present (0..100)
+  double v = 0.0;  ///< 0 < v <= lambda_present
 };
 
 /// The planner's question answered for one moment: V of each cell, the V-map of that moment. Cells not
@@ -28,5 +28,10 @@ struct CostMap {
 
   bool empty() const { return cells.empty(); }
 };
+
+/// "08:00-09:00": the span of an hour of the day, for what a map is.
+std::string hours_text(int hour);
+/// "Tue 08:00-09:00", or without a weekday "08:00-09:00, every weekday".
+std::string hours_text(int hour, std::optional<Weekday> weekday);
 
 }  // namespace groundhog::conditioning

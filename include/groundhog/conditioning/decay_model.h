@@ -10,11 +10,6 @@
 
 namespace groundhog::conditioning {
 
-/// Seconds since midnight of day 0 of a moment [s].
-inline double seconds_since_day0(const WeekTime& t) {
-  return static_cast<double>(t.day) * kSecondsPerDay + t.second_of_day;
-}
-
 /// STVL's decaying layer: one V a cell at every hour, raised by an event towards lambda_present from its
 /// decayed value and falling with time whether or not the cell is passed; passes do nothing. A cell whose V
 /// has fallen below erase_below costs nothing from then on and is forgotten, with an erase row, at the first

@@ -78,7 +78,9 @@ class LearningModel {
 
   /// The cost of each cell at `when`: V in lambda_absent..lambda_present.
   virtual CostMap cost_map(const WeekTime& when) const = 0;
-  /// Two moments with the same key have the same cost map, unless an update was reported between them.
+  /// Which map the planner holds: it asks for the map again when the key of the moment differs from the
+  /// key it asked at, or an update is reported with that key. A model whose map changes with time within a
+  /// key (decay, FreMEn) is seen as it was when last asked.
   virtual std::int64_t map_key(const WeekTime& when) const = 0;
   /// What it holds, for the summary: cells (or cues) stored.
   virtual std::size_t stored_count() const = 0;

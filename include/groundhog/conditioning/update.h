@@ -27,7 +27,8 @@ struct Update {
   std::optional<int> hour;
   /// The weekday of the layer or cue changed, when the model keys by weekday.
   std::optional<Weekday> weekday;
-  /// The key (LearningModel::map_key) of the cost maps the change alters.
+  /// The key (LearningModel::map_key) of the map of the change's moment, which it alters (it may alter
+  /// others too: a place cue is every hour's).
   std::int64_t map_key = 0;
   CellIndex cell;
   /// The event that raised V, or the stored entry whose beta lowered it; empty for an erase, which forgets

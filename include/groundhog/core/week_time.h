@@ -28,6 +28,8 @@ struct WeekTime {
   int hour() const { return static_cast<int>(second_of_day / kSecondsPerHour); }
   /// Hours since midnight of day 0; differs whenever the hour of the day changes, across days too.
   std::int64_t absolute_hour() const { return day * kHoursPerDay + hour(); }
+  /// Seconds since midnight of day 0 [s].
+  double absolute_seconds() const { return static_cast<double>(day) * kSecondsPerDay + second_of_day; }
 };
 
 /// The simulated calendar: weekdays back to back, each 24 h long, starting at midnight of day 0.

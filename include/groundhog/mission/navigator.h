@@ -143,6 +143,7 @@ class Navigator : conditioning::UpdateListener {
   double deadline_ = 0.0;  // [s] the drive's; a run ends before it
   bool has_path_ = false;
   std::optional<std::int64_t> planned_key_;  // the model's map key when the learned cost was last set
+  std::int64_t planned_hour_ = -1;           // and the absolute hour then
   bool learned_dirty_ = true;
   bool replan_wanted_ = false;      // V changed on the path ahead
   bool path_touched_ = false;       // ... and the hysteresis decides whether that is worth a new plan
