@@ -12,10 +12,6 @@ namespace {
 using conditioning::CellIndex;
 using conditioning::LayerKeying;
 
-std::string_view keying_name(LayerKeying keying) {
-  return keying == LayerKeying::kHourOfDay ? "hour_of_day" : "weekday_hour";
-}
-
 std::string cell_text(CellIndex cell) { return std::to_string(cell.x) + " " + std::to_string(cell.y); }
 
 std::string duplicate(CellIndex cell, const char* where) {
@@ -49,12 +45,7 @@ std::string format_frequency(const conditioning::FrequencyModel& model) {
   for (const auto& [key, counts] : model.counts()) {
     if (key.first != layer) {
       layer = key.first;
-      out += "layer ";
-      if (model.keying() == LayerKeying::kWeekdayHour) {
-        out += weekday_name(static_cast<Weekday>(layer / kHoursPerDay));
-        out += ' ';
-      }
-      out += std::to_string(layer % kHoursPerDay) + "\n";
+      out += layer_line(model.keying(), layer);
     }
     out += "cell " + cell_text(model.grid().from_linear(key.second)) + " " + std::to_string(counts.events) +
            " " + std::to_string(counts.passes) + "\n";
@@ -68,17 +59,7 @@ std::unique_ptr<conditioning::LearningModel> parse_frequency(TextReader& in,
                                                              const conditioning::ConditioningConfig& config,
                                                              const conditioning::Grid& grid) {
   auto model = std::make_unique<conditioning::FrequencyModel>(config, learning.frequency, grid);
-  const auto& keying = in.next("the keying line");
-  if (keying.size() != 2 || keying[0] != "keying")
-    in.fail("expected 'keying hour_of_day' or 'keying weekday_hour'");
-  if (keying[1] != keying_name(LayerKeying::kHourOfDay) &&
-      keying[1] != keying_name(LayerKeying::kWeekdayHour))
-    in.fail("unknown keying '" + std::string(keying[1]) + "' (expected hour_of_day or weekday_hour)");
-  if (keying[1] != keying_name(config.keying)) {
-    in.fail("the memory is keyed " + std::string(keying[1]) + ", the scenario's conditioning.keying is " +
-            std::string(keying_name(config.keying)));
-  }
-  const bool by_weekday = config.keying == LayerKeying::kWeekdayHour;
+  in.keying(config.keying);
   std::optional<int> layer;
   std::set<int> layers;
   while (true) {
@@ -88,17 +69,7 @@ std::unique_ptr<conditioning::LearningModel> parse_frequency(TextReader& in,
       return model;
     }
     if (words[0] == "layer") {
-      in.expect_words(words, by_weekday ? 3 : 2, by_weekday ? "layer WEEKDAY HOUR" : "layer HOUR");
-      Weekday weekday = Weekday::kMonday;
-      if (by_weekday) {
-        const std::optional<Weekday> parsed = parse_weekday(words[1]);
-        if (!parsed) in.fail("unknown weekday '" + std::string(words[1]) + "' (expected Mon..Fri)");
-        weekday = *parsed;
-      }
-      const int hour = in.number<int>(words.back(), "layer hour");
-      if (hour < 0 || hour >= kHoursPerDay)
-        in.fail("layer hour must be in 0..23, not " + std::to_string(hour));
-      layer = by_weekday ? static_cast<int>(weekday) * kHoursPerDay + hour : hour;
+      layer = in.layer(words, config.keying);
       if (!layers.insert(*layer).second) in.fail("layer appears twice");
       continue;
     }

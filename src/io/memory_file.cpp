@@ -26,20 +26,6 @@ constexpr std::string_view kMagic = "groundhog-memory";
 constexpr double kVMin = 0.0;
 constexpr double kVMax = 100.0;
 
-std::string_view keying_name(LayerKeying keying) {
-  return keying == LayerKeying::kHourOfDay ? "hour_of_day" : "weekday_hour";
-}
-
-void append_layer_header(std::string& out, const Memory& memory, int layer) {
-  out += "layer ";
-  if (memory.keying() == LayerKeying::kWeekdayHour) {
-    out += weekday_name(memory.weekday_of_layer(layer));
-    out += ' ';
-  }
-  out += std::to_string(memory.hour_of_layer(layer));
-  out += '\n';
-}
-
 class Parser {
  public:
   Parser(std::string_view text, const std::string& source) : in_(text, source) {}
@@ -47,7 +33,7 @@ class Parser {
   Memory parse() {
     expect_header();
     const Grid grid = in_.grid();
-    const LayerKeying keying = parse_keying();
+    const LayerKeying keying = in_.keying();
     Memory memory(grid, keying);
     parse_body(memory);
     return memory;
@@ -81,27 +67,8 @@ class Parser {
     }
   }
 
-  LayerKeying parse_keying() {
-    const auto& words = next("the keying line");
-    if (words.size() != 2 || words[0] != "keying")
-      fail("expected 'keying hour_of_day' or 'keying weekday_hour'");
-    if (words[1] == "hour_of_day") return LayerKeying::kHourOfDay;
-    if (words[1] == "weekday_hour") return LayerKeying::kWeekdayHour;
-    fail("unknown keying '" + std::string(words[1]) + "' (expected hour_of_day or weekday_hour)");
-  }
-
   int parse_layer(const Memory& memory, const std::vector<std::string_view>& words) const {
-    const bool by_weekday = memory.keying() == LayerKeying::kWeekdayHour;
-    expect_words(words, by_weekday ? 3 : 2, by_weekday ? "layer WEEKDAY HOUR" : "layer HOUR");
-    Weekday weekday = Weekday::kMonday;
-    if (by_weekday) {
-      const std::optional<Weekday> parsed = parse_weekday(words[1]);
-      if (!parsed) fail("unknown weekday '" + std::string(words[1]) + "' (expected Mon..Fri)");
-      weekday = *parsed;
-    }
-    const int hour = number<int>(words.back(), "layer hour");
-    if (hour < 0 || hour >= kHoursPerDay) fail("layer hour must be in 0..23, not " + std::to_string(hour));
-    return memory.layer_of(weekday, hour);
+    return in_.layer(words, memory.keying());
   }
 
   void parse_cell(Memory& memory, int layer, const std::vector<std::string_view>& words) const {
@@ -163,12 +130,12 @@ std::string format_memory(const Memory& memory) {
   out += "# groundhog conditioning memory: V per cell and hour layer (docs/memory-format.md)\n";
   out += std::string(kMagic) + " " + std::to_string(kMemoryFormatVersion) + "\n";
   out += detail::grid_line(grid);
-  out += "keying " + std::string(keying_name(memory.keying())) + "\n";
+  out += "keying " + std::string(detail::keying_name(memory.keying())) + "\n";
   std::size_t cells = 0;
   for (int layer = 0; layer < memory.layer_count(); ++layer) {
     const auto sorted = memory.sorted_cells(layer);
     if (sorted.empty()) continue;
-    append_layer_header(out, memory, layer);
+    out += detail::layer_line(memory.keying(), layer);
     for (const auto& [cell, state] : sorted) {
       out += "cell " + std::to_string(cell.x) + " " + std::to_string(cell.y) + " " + format_number(state->v);
       for (EventType type : state->entries()) {

@@ -108,7 +108,7 @@ std::unique_ptr<LearningModel> parse_model(std::string_view text, const std::str
       // A run that learns nothing keeps cues its own saliences would not present.
       return detail::parse_compound(in, learning, config, grid, learning.model == ModelKind::kCompound);
     case ModelKind::kPearceHall:
-      return detail::parse_pearce_hall(in, source, learning, config, grid);
+      return detail::parse_pearce_hall(in, learning, config, grid);
     case ModelKind::kNone:
     case ModelKind::kRescorlaWagner:
       break;

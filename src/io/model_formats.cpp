@@ -1,7 +1,7 @@
+#include "model_formats.h"
+
 #include <groundhog/io/memory_file.h>
 #include <groundhog/io/text_format.h>
-
-#include "model_formats.h"
 
 namespace groundhog::io::detail {
 
@@ -31,7 +31,8 @@ std::string grid_line(const conditioning::Grid& grid) {
 std::string model_header(const conditioning::LearningModel& model) {
   const std::string name(conditioning::model_name(model.kind()));
   return "# groundhog learning model: " + name + " (docs/memory-format.md)\n" + std::string(kModelMagic) +
-         " " + name + " " + std::to_string(model_format_version(model.kind())) + "\n" + grid_line(model.grid());
+         " " + name + " " + std::to_string(model_format_version(model.kind())) + "\n" +
+         grid_line(model.grid());
 }
 
 }  // namespace groundhog::io::detail

@@ -13,8 +13,6 @@
 
 #include "text_reader.h"
 
-#include "text_reader.h"
-
 namespace groundhog::io::detail {
 
 /// The version of each model's file format (the thesis rule's is kMemoryFormatVersion).
@@ -65,7 +63,7 @@ std::unique_ptr<conditioning::CompoundModel> parse_compound(TextReader& in,
 std::string format_pearce_hall(const conditioning::PearceHallModel& model);
 /// The lines after the grid line of a pearce_hall file, `in` just past it; the keying must be the config's.
 std::unique_ptr<conditioning::PearceHallModel> parse_pearce_hall(
-    TextReader& in, const std::string& source, const conditioning::LearningConfig& learning,
+    TextReader& in, const conditioning::LearningConfig& learning,
     const conditioning::ConditioningConfig& config, const conditioning::Grid& grid);
 
 }  // namespace groundhog::io::detail

@@ -14,34 +14,6 @@ using conditioning::CellIndex;
 using conditioning::LayerKeying;
 using conditioning::PearceHallModel;
 
-const char* keying_name(LayerKeying keying) {
-  return keying == LayerKeying::kHourOfDay ? "hour_of_day" : "weekday_hour";
-}
-
-LayerKeying read_keying(TextReader& in) {
-  const auto& words = in.next("the keying line");
-  if (words.size() != 2 || words[0] != "keying")
-    in.fail("expected 'keying hour_of_day' or 'keying weekday_hour'");
-  if (words[1] == "hour_of_day") return LayerKeying::kHourOfDay;
-  if (words[1] == "weekday_hour") return LayerKeying::kWeekdayHour;
-  in.fail("unknown keying '" + std::string(words[1]) + "' (expected hour_of_day or weekday_hour)");
-}
-
-int read_layer(const TextReader& in, const PearceHallModel& model,
-               const std::vector<std::string_view>& words) {
-  const bool by_weekday = model.keying() == LayerKeying::kWeekdayHour;
-  in.expect_words(words, by_weekday ? 3 : 2, by_weekday ? "layer WEEKDAY HOUR" : "layer HOUR");
-  Weekday weekday = Weekday::kMonday;
-  if (by_weekday) {
-    const std::optional<Weekday> parsed = parse_weekday(words[1]);
-    if (!parsed) in.fail("unknown weekday '" + std::string(words[1]) + "' (expected Mon..Fri)");
-    weekday = *parsed;
-  }
-  const int hour = in.number<int>(words.back(), "layer hour");
-  if (hour < 0 || hour >= kHoursPerDay) in.fail("layer hour must be in 0..23, not " + std::to_string(hour));
-  return model.layer_of(weekday, hour);
-}
-
 }  // namespace
 
 std::string format_pearce_hall(const PearceHallModel& model) {
@@ -51,10 +23,7 @@ std::string format_pearce_hall(const PearceHallModel& model) {
   for (int layer = 0; layer < model.layer_count(); ++layer) {
     const auto cues = model.sorted_cues(layer);
     if (cues.empty()) continue;
-    out += "layer ";
-    if (model.keying() == LayerKeying::kWeekdayHour)
-      out += std::string(weekday_name(model.weekday_of_layer(layer))) + " ";
-    out += std::to_string(model.hour_of_layer(layer)) + "\n";
+    out += layer_line(model.keying(), layer);
     for (const auto& [cell, cue] : cues) {
       out += "cue " + std::to_string(cell.x) + " " + std::to_string(cell.y) + " " + format_number(cue.v) +
              " " + format_number(cue.alpha) + "\n";
@@ -65,15 +34,11 @@ std::string format_pearce_hall(const PearceHallModel& model) {
   return out;
 }
 
-std::unique_ptr<PearceHallModel> parse_pearce_hall(TextReader& in, const std::string& source,
+std::unique_ptr<PearceHallModel> parse_pearce_hall(TextReader& in,
                                                    const conditioning::LearningConfig& learning,
                                                    const conditioning::ConditioningConfig& config,
                                                    const conditioning::Grid& grid) {
-  const LayerKeying keying = read_keying(in);
-  if (keying != config.keying) {
-    throw InputError(source + ": the memory's keying (" + keying_name(keying) + ") is not the scenario's (" +
-                     keying_name(config.keying) + ")");
-  }
+  in.keying(config.keying);
   auto model = std::make_unique<PearceHallModel>(learning.pearce_hall, config, grid);
   std::optional<int> layer;
   std::set<int> seen;
@@ -85,7 +50,7 @@ std::unique_ptr<PearceHallModel> parse_pearce_hall(TextReader& in, const std::st
       return model;
     }
     if (words[0] == "layer") {
-      layer = read_layer(in, *model, words);
+      layer = in.layer(words, config.keying);
       if (!seen.insert(*layer).second) in.fail("layer appears twice");
       continue;
     }

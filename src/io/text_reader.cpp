@@ -43,6 +43,50 @@ conditioning::CellIndex TextReader::cell(const std::vector<std::string_view>& wo
   return c;
 }
 
+conditioning::LayerKeying TextReader::keying() {
+  const auto& words = next("the keying line");
+  if (words.size() != 2 || words[0] != "keying")
+    fail("expected 'keying hour_of_day' or 'keying weekday_hour'");
+  if (words[1] == "hour_of_day") return conditioning::LayerKeying::kHourOfDay;
+  if (words[1] == "weekday_hour") return conditioning::LayerKeying::kWeekdayHour;
+  fail("unknown keying '" + std::string(words[1]) + "' (expected hour_of_day or weekday_hour)");
+}
+
+void TextReader::keying(conditioning::LayerKeying scenarios) {
+  const conditioning::LayerKeying held = keying();
+  if (held != scenarios) {
+    fail(std::string("the memory is keyed ") + keying_name(held) +
+         ", the scenario's conditioning.keying is " + keying_name(scenarios));
+  }
+}
+
+int TextReader::layer(const std::vector<std::string_view>& words, conditioning::LayerKeying keying) const {
+  const bool by_weekday = keying == conditioning::LayerKeying::kWeekdayHour;
+  expect_words(words, by_weekday ? 3 : 2, by_weekday ? "layer WEEKDAY HOUR" : "layer HOUR");
+  int weekday = 0;
+  if (by_weekday) {
+    const std::optional<Weekday> parsed = parse_weekday(words[1]);
+    if (!parsed) fail("unknown weekday '" + std::string(words[1]) + "' (expected Mon..Fri)");
+    weekday = static_cast<int>(*parsed);
+  }
+  const int hour = number<int>(words.back(), "layer hour");
+  if (hour < 0 || hour >= kHoursPerDay) fail("layer hour must be in 0..23, not " + std::to_string(hour));
+  return weekday * kHoursPerDay + hour;
+}
+
+const char* keying_name(conditioning::LayerKeying keying) {
+  return keying == conditioning::LayerKeying::kHourOfDay ? "hour_of_day" : "weekday_hour";
+}
+
+std::string layer_line(conditioning::LayerKeying keying, int layer) {
+  std::string line = "layer ";
+  if (keying == conditioning::LayerKeying::kWeekdayHour) {
+    line += weekday_name(static_cast<Weekday>(layer / kHoursPerDay));
+    line += ' ';
+  }
+  return line + std::to_string(layer % kHoursPerDay) + "\n";
+}
+
 void TextReader::end(const std::vector<std::string_view>& words, std::size_t read, const char* what) {
   expect_words(words, 2, (std::string("end ") + what).c_str());
   const auto count = number<std::int64_t>(words[1], "the end line's count");

@@ -8,6 +8,7 @@
 #include <type_traits>
 #include <vector>
 
+#include <groundhog/conditioning/conditioning_config.h>
 #include <groundhog/conditioning/grid.h>
 #include <groundhog/core/input_error.h>
 #include <groundhog/io/text_format.h>
@@ -49,6 +50,13 @@ class TextReader {
   /// A cell's two indices from words[first], checked to lie on the grid.
   conditioning::CellIndex cell(const std::vector<std::string_view>& words, std::size_t first,
                                const conditioning::Grid& grid) const;
+  /// "keying hour_of_day" or "keying weekday_hour".
+  conditioning::LayerKeying keying();
+  /// The keying line, which must be the scenario's.
+  void keying(conditioning::LayerKeying scenarios);
+  /// A "layer HOUR" line, or "layer WEEKDAY HOUR" under weekday keying: the layer as
+  /// weekday * 24 + hour (the hour alone under hour keying).
+  int layer(const std::vector<std::string_view>& words, conditioning::LayerKeying keying) const;
   /// "end COUNT", checked against what was read, and nothing after it.
   void end(const std::vector<std::string_view>& words, std::size_t read, const char* what);
 
@@ -56,5 +64,10 @@ class TextReader {
   LineReader lines_;
   const std::string& source_;
 };
+
+/// "hour_of_day", "weekday_hour".
+const char* keying_name(conditioning::LayerKeying keying);
+/// "layer 8\n", or "layer Tue 8\n" under weekday keying, of a layer numbered as TextReader::layer's.
+std::string layer_line(conditioning::LayerKeying keying, int layer);
 
 }  // namespace groundhog::io::detail

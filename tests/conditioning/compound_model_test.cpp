@@ -4,18 +4,13 @@
 
 #include <groundhog/conditioning/compound_model.h>
 
+#include "model_test_support.h"
+
 namespace groundhog::conditioning {
 namespace {
 
-class RecordingListener : public UpdateListener {
- public:
-  void on_update(const Update& update) override { updates.push_back(update); }
-  std::vector<Update> updates;
-};
-
-WeekTime at(Weekday day, int hour, double seconds = 0.0) {
-  return {static_cast<int>(day), day, hour * kSecondsPerHour + seconds};
-}
+using testing::at;
+using testing::RecordingListener;
 
 constexpr Cue kPlace{CueKind::kPlace, 0};
 

@@ -5,18 +5,13 @@
 #include <groundhog/conditioning/conditioning_unit.h>
 #include <groundhog/conditioning/rescorla_wagner_model.h>
 
+#include "model_test_support.h"
+
 namespace groundhog::conditioning {
 namespace {
 
-class RecordingListener : public UpdateListener {
- public:
-  void on_update(const Update& update) override { updates.push_back(update); }
-  std::vector<Update> updates;
-};
-
-WeekTime at(Weekday day, int hour, double seconds = 0.0) {
-  return {static_cast<int>(day), day, hour * kSecondsPerHour + seconds};
-}
+using testing::at;
+using testing::RecordingListener;
 
 // The thesis's grid (origin (0, 0), 0.40 m cells) and defaults; the robot faces north, so a front event
 // lies 0.25 m above it.

@@ -7,19 +7,13 @@
 
 #include <groundhog/conditioning/frequency_model.h>
 
+#include "model_test_support.h"
+
 namespace groundhog::conditioning {
 namespace {
 
-class RecordingListener : public UpdateListener {
- public:
-  void on_update(const Update& update) override { updates.push_back(update); }
-  std::vector<Update> updates;
-};
-
-// Day `day` of the calendar (day 0 a Monday), at an hour and seconds.
-WeekTime at(std::int64_t day, int hour, double seconds = 0.0) {
-  return {day, static_cast<Weekday>(day % kWeekdayCount), hour * kSecondsPerHour + seconds};
-}
+using testing::on_day;
+using testing::RecordingListener;
 
 const Grid kGrid({0.0, 0.0}, 0.4, 10, 10);
 const CellIndex kCell{2, 3};
@@ -32,11 +26,11 @@ ModelPass pass(const WeekTime& when, CellIndex cell = kCell) { return {cell, whe
 // 1 event and 3 passes with Beta(0, 1): (1 + 0) / (1 + 3 + 0 + 1) = 1/5, a cost of 20.
 TEST(FrequencyModel, OneEventAndThreePassesGiveAFifth) {
   FrequencyModel model(ConditioningConfig{}, FrequencyConfig{}, kGrid);
-  model.on_event(hit(at(0, 8)));
+  model.on_event(hit(on_day(0, 8)));
   EXPECT_DOUBLE_EQ(model.v(8, kCell), 50.0);  // 1 / 2
-  for (int day = 1; day <= 3; ++day) model.on_pass(pass(at(day, 8, 60.0)));
+  for (int day = 1; day <= 3; ++day) model.on_pass(pass(on_day(day, 8, 60.0)));
   EXPECT_DOUBLE_EQ(model.v(8, kCell), 20.0);
-  const CostMap map = model.cost_map(at(4, 8));
+  const CostMap map = model.cost_map(on_day(4, 8));
   ASSERT_EQ(map.cells.size(), 1u);
   EXPECT_DOUBLE_EQ(map.cells[0].v, 20.0);
 }
@@ -44,7 +38,7 @@ TEST(FrequencyModel, OneEventAndThreePassesGiveAFifth) {
 // The prior Beta(1, 1) makes one event (1 + 1) / (1 + 1 + 1) = 2/3: 66.667.
 TEST(FrequencyModel, ThePriorWeighsIn) {
   FrequencyModel model(ConditioningConfig{}, FrequencyConfig{1.0, 1.0}, kGrid);
-  model.on_event(hit(at(0, 8)));
+  model.on_event(hit(on_day(0, 8)));
   EXPECT_NEAR(model.v(8, kCell), 200.0 / 3.0, 1e-12);
 }
 
@@ -53,9 +47,9 @@ TEST(FrequencyModel, EventsOfOneTickInOneCellAreOneTrial) {
   FrequencyModel model(ConditioningConfig{}, FrequencyConfig{}, kGrid);
   RecordingListener listener;
   model.set_listener(&listener);
-  for (int i = 0; i < 3; ++i) model.on_event(hit(at(0, 8)));
-  model.on_event(hit(at(0, 8), {5, 5}));  // another cell at the same tick is its own trial
-  model.on_event(hit(at(0, 8, 1.0)));     // the next tick is another trial: 2/3
+  for (int i = 0; i < 3; ++i) model.on_event(hit(on_day(0, 8)));
+  model.on_event(hit(on_day(0, 8), {5, 5}));  // another cell at the same tick is its own trial
+  model.on_event(hit(on_day(0, 8, 1.0)));     // the next tick is another trial: 2/3
   EXPECT_NEAR(model.v(8, kCell), 200.0 / 3.0, 1e-12);
   EXPECT_DOUBLE_EQ(model.v(8, {5, 5}), 50.0);
   ASSERT_EQ(listener.updates.size(), 3u);
@@ -69,16 +63,16 @@ TEST(FrequencyModel, PassesCountOnlyInCellsHurtThere) {
   FrequencyModel model(ConditioningConfig{}, FrequencyConfig{}, kGrid);
   RecordingListener listener;
   model.set_listener(&listener);
-  model.on_event(hit(at(0, 8)));
-  model.on_pass(pass(at(0, 9)));  // another hour layer
-  model.on_pass(pass(at(0, 8, 30.0), {5, 5}));
+  model.on_event(hit(on_day(0, 8)));
+  model.on_pass(pass(on_day(0, 9)));  // another hour layer
+  model.on_pass(pass(on_day(0, 8, 30.0), {5, 5}));
   EXPECT_EQ(model.stored_count(), 1u);
-  model.on_pass(pass(at(0, 8, 30.0)));
+  model.on_pass(pass(on_day(0, 8, 30.0)));
   ASSERT_EQ(listener.updates.size(), 2u);
   EXPECT_EQ(listener.updates[1].kind, UpdateKind::kDecrease);
   EXPECT_DOUBLE_EQ(listener.updates[1].v_before, 50.0);
   EXPECT_NEAR(listener.updates[1].v_after, 100.0 / 3.0, 1e-12);
-  EXPECT_TRUE(model.cost_map(at(0, 9)).empty());
+  EXPECT_TRUE(model.cost_map(on_day(0, 9)).empty());
 }
 
 // Under weekday keying Monday's layer is not Tuesday's, and the map names its weekday.
@@ -86,11 +80,11 @@ TEST(FrequencyModel, WeekdayKeyingTellsDaysApart) {
   ConditioningConfig config;
   config.keying = LayerKeying::kWeekdayHour;
   FrequencyModel model(config, FrequencyConfig{}, kGrid);
-  model.on_event(hit(at(0, 8)));
-  EXPECT_EQ(model.cost_map(at(0, 8)).cells.size(), 1u);
-  EXPECT_EQ(model.cost_map(at(0, 8)).weekday, Weekday::kMonday);
-  EXPECT_TRUE(model.cost_map(at(1, 8)).empty());
-  EXPECT_EQ(model.map_key(at(5, 8)), model.map_key(at(0, 8)));
+  model.on_event(hit(on_day(0, 8)));
+  EXPECT_EQ(model.cost_map(on_day(0, 8)).cells.size(), 1u);
+  EXPECT_EQ(model.cost_map(on_day(0, 8)).weekday, Weekday::kMonday);
+  EXPECT_TRUE(model.cost_map(on_day(1, 8)).empty());
+  EXPECT_EQ(model.map_key(on_day(5, 8)), model.map_key(on_day(0, 8)));
 }
 
 // The candidate periods: the day and its harmonics, the week and its, each once.
@@ -105,7 +99,7 @@ TEST(FremenModel, CandidatePeriods) {
 void feed_daily_hazard(LearningModel& model) {
   for (int k = 0; k < 120; ++k) {
     const int hours = 8 + k;
-    const WeekTime when = at(hours / 24, hours % 24);
+    const WeekTime when = on_day(hours / 24, hours % 24);
     if (when.hour() == 8) {
       model.on_event(hit(when));
     } else {
@@ -121,9 +115,9 @@ TEST(FremenModel, RecoversADailyPeakAtItsHour) {
   fremen.order = 3;
   FremenModel model(ConditioningConfig{}, fremen, kGrid);
   feed_daily_hazard(model);
-  EXPECT_NEAR(model.v(kCell, at(7, 8)), 700.0 / 24.0, 1e-9);
-  EXPECT_NEAR(model.v(kCell, at(7, 20)), 0.0, 1e-9);
-  EXPECT_LT(model.v(kCell, at(7, 10)), model.v(kCell, at(7, 8)));
+  EXPECT_NEAR(model.v(kCell, on_day(7, 8)), 700.0 / 24.0, 1e-9);
+  EXPECT_NEAR(model.v(kCell, on_day(7, 20)), 0.0, 1e-9);
+  EXPECT_LT(model.v(kCell, on_day(7, 10)), model.v(kCell, on_day(7, 8)));
   const std::vector<std::complex<double>> gamma = model.spectrum(model.cells().begin()->second);
   EXPECT_NEAR(std::abs(gamma[0]), 1.0 / 24.0, 1e-12);
   EXPECT_NEAR(std::arg(gamma[0]), -2.0 * std::numbers::pi / 3.0, 1e-9);
@@ -137,12 +131,12 @@ TEST(FremenModel, OrderChoosesTheComponentsKept) {
   fremen.order = 1;
   FremenModel first(ConditioningConfig{}, fremen, kGrid);
   feed_daily_hazard(first);
-  EXPECT_NEAR(first.v(kCell, at(7, 8)), 12.5, 1e-9);
+  EXPECT_NEAR(first.v(kCell, on_day(7, 8)), 12.5, 1e-9);
   fremen.order = 0;
   FremenModel mean(ConditioningConfig{}, fremen, kGrid);
   feed_daily_hazard(mean);
-  EXPECT_NEAR(mean.v(kCell, at(7, 8)), 100.0 / 24.0, 1e-12);
-  EXPECT_NEAR(mean.v(kCell, at(7, 20)), 100.0 / 24.0, 1e-12);
+  EXPECT_NEAR(mean.v(kCell, on_day(7, 8)), 100.0 / 24.0, 1e-12);
+  EXPECT_NEAR(mean.v(kCell, on_day(7, 20)), 100.0 / 24.0, 1e-12);
 }
 
 // The running sums give the textbook spectrum with the mean of all observations, not of those before each.
@@ -151,7 +145,8 @@ TEST(FremenModel, RunningSumsAreExact) {
   const std::vector<std::pair<double, bool>> seen = {{30000.0, true},   {31000.0, false},  {118000.0, true},
                                                      {200000.0, false}, {201000.0, false}, {380000.0, true}};
   for (const auto& [t, event] : seen) {
-    const WeekTime when = at(static_cast<std::int64_t>(t / kSecondsPerDay), 0, std::fmod(t, kSecondsPerDay));
+    const WeekTime when =
+        on_day(static_cast<std::int64_t>(t / kSecondsPerDay), 0, std::fmod(t, kSecondsPerDay));
     if (event) {
       model.on_event(hit(when));
     } else {
@@ -176,9 +171,9 @@ TEST(FremenModel, RowsGiveTheCostAtTheirMoment) {
   FremenModel model(ConditioningConfig{}, fremen, kGrid);
   RecordingListener listener;
   model.set_listener(&listener);
-  model.on_event(hit(at(0, 8)));
-  EXPECT_DOUBLE_EQ(model.v(kCell, at(3, 17)), 100.0);
-  model.on_pass(pass(at(1, 8)));
+  model.on_event(hit(on_day(0, 8)));
+  EXPECT_DOUBLE_EQ(model.v(kCell, on_day(3, 17)), 100.0);
+  model.on_pass(pass(on_day(1, 8)));
   ASSERT_EQ(listener.updates.size(), 2u);
   EXPECT_EQ(listener.updates[0].kind, UpdateKind::kIncrease);
   EXPECT_EQ(listener.updates[0].v_before, 0.0);
@@ -191,9 +186,9 @@ TEST(FremenModel, RowsGiveTheCostAtTheirMoment) {
 // Passes in a cell never hurt are not stored, and it costs nothing.
 TEST(FremenModel, OnlyPassesStoreNothing) {
   FremenModel model(ConditioningConfig{}, FremenConfig{}, kGrid);
-  model.on_pass(pass(at(0, 8)));
+  model.on_pass(pass(on_day(0, 8)));
   EXPECT_EQ(model.stored_count(), 0u);
-  EXPECT_TRUE(model.cost_map(at(0, 8)).empty());
+  EXPECT_TRUE(model.cost_map(on_day(0, 8)).empty());
 }
 
 }  // namespace

@@ -5,12 +5,12 @@
 #include <groundhog/conditioning/conditioning_unit.h>
 #include <groundhog/conditioning/rescorla_wagner_model.h>
 
+#include "model_test_support.h"
+
 namespace groundhog::conditioning {
 namespace {
 
-WeekTime at(Weekday day, int hour, double seconds = 0.0) {
-  return {static_cast<int>(day), day, hour * kSecondsPerHour + seconds};
-}
+using testing::at;
 
 // The thesis's grid (0.4 m cells from (0, 0)); the robot faces north, its front event 0.25 m above it.
 const Pose2 kBelow{1.0, 1.0, deg_to_rad(90.0)};    // cell (2, 2)

@@ -5,18 +5,13 @@
 
 #include <groundhog/conditioning/pearce_hall_model.h>
 
+#include "model_test_support.h"
+
 namespace groundhog::conditioning {
 namespace {
 
-class RecordingListener : public UpdateListener {
- public:
-  void on_update(const Update& update) override { updates.push_back(update); }
-  std::vector<Update> updates;
-};
-
-WeekTime at(Weekday day, int hour, double seconds = 0.0) {
-  return {static_cast<int>(day), day, hour * kSecondsPerHour + seconds};
-}
+using testing::at;
+using testing::RecordingListener;
 
 // A 10 x 10 grid of 0.40 m cells, lambda 100 and 0, erase_below 10, S = 0.5, gamma = 0.5, a first alpha of 1.
 class PearceHallModelTest : public ::testing::Test {

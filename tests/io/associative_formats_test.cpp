@@ -194,7 +194,7 @@ TEST(AssociativeFormats, RefusesEachDamagedPearceHallFile) {
 TEST(AssociativeFormats, RefusesAnotherKeying) {
   EXPECT_EQ(problem(kPearceHallHead + "end 0\n", learning(ModelKind::kPearceHall),
                     keyed(LayerKeying::kWeekdayHour)),
-            "model.txt: the memory's keying (hour_of_day) is not the scenario's (weekday_hour)");
+            "model.txt:3: the memory is keyed hour_of_day, the scenario's conditioning.keying is weekday_hour");
 }
 
 // Another model's file, another version or another grid is refused.
