@@ -40,6 +40,12 @@ ModelKind model_in(std::string_view text, const std::string& source) {
   return read_header(text, source).kind;
 }
 
+conditioning::Grid grid_in(std::string_view text, const std::string& source) {
+  detail::TextReader in(text, source);
+  in.next("the header");
+  return in.grid();
+}
+
 std::string format_model(const LearningModel& model) {
   switch (model.kind()) {
     case ModelKind::kRescorlaWagner:

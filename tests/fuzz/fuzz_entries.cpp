@@ -2,11 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <stdexcept>
 #include <vector>
 
 #include <groundhog/io/map_server.h>
 #include <groundhog/io/memory_file.h>
+#include <groundhog/io/model_file.h>
 #include <groundhog/io/trajectory_file.h>
 #include <groundhog/scenario/scenario.h>
 
@@ -46,6 +48,22 @@ void override_entry(const std::string& bytes, const std::filesystem::path& ancho
 }
 
 void memory_entry(const std::string& bytes) {
+  // Another model's file, read on its own grid with the default configuration; saved, read and saved
+  // again, it gives the same text.
+  const conditioning::ModelKind kind = io::model_in(bytes, "fuzz.txt");
+  if (kind != conditioning::ModelKind::kRescorlaWagner) {
+    conditioning::LearningConfig learning;
+    learning.model = kind;
+    const conditioning::Grid grid = io::grid_in(bytes, "fuzz.txt");
+    const auto truth =
+        std::make_shared<const conditioning::GroundTruth>(grid, std::vector<conditioning::HarmRegion>{}, 0.0);
+    const conditioning::ConditioningConfig config;
+    const auto model = io::parse_model(bytes, "fuzz.txt", learning, config, grid, truth);
+    const std::string text = io::format_model(*model);
+    const auto again = io::parse_model(text, "formatted", learning, config, grid, truth);
+    require(io::format_model(*again) == text, "a model's memory saved twice gives the same text");
+    return;
+  }
   const conditioning::Memory memory = io::parse_memory(bytes, "fuzz.txt");
   const std::string text = io::format_memory(memory);
   const conditioning::Memory again = io::parse_memory(text, "formatted");

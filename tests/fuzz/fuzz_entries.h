@@ -18,7 +18,8 @@ void scenario_entry(const std::string& bytes, const std::filesystem::path& ancho
 /// the override grammar (KEY=VALUE, dotted keys, YAML values, the mappings they make).
 void override_entry(const std::string& bytes, const std::filesystem::path& anchor);
 
-/// io::parse_memory on the bytes; a memory that loads must save and load back to the same memory and text.
+/// io::parse_memory on the bytes, or io::parse_model when they name another model (on their own grid, the
+/// default configuration); a memory that loads must save and load back to the same memory and text.
 void memory_entry(const std::string& bytes);
 
 /// io::decode_map_image on the bytes with a fixed MapMetadata; a grid that decodes must be consistent.

@@ -1,5 +1,5 @@
-// libFuzzer target: the memory loader (io::parse_memory). Bad input must be refused with
-// groundhog::InputError; anything else is a bug that libFuzzer reports.
+// libFuzzer target: the memory loaders (io::parse_memory, and io::parse_model for every other model). Bad
+// input must be refused with groundhog::InputError; anything else is a bug that libFuzzer reports.
 #include <cstddef>
 #include <cstdint>
 #include <string>

@@ -29,6 +29,9 @@ std::unique_ptr<conditioning::LearningModel> parse_model(
 /// The model whose memory a file holds, from its header: the thesis's rule when it names none.
 conditioning::ModelKind model_in(std::string_view text, const std::string& source);
 
+/// The grid a memory file was learned on, from its grid line (any model's).
+conditioning::Grid grid_in(std::string_view text, const std::string& source);
+
 /// format_model written atomically to a file.
 void save_model(const conditioning::LearningModel& model, const std::filesystem::path& path);
 /// parse_model of a file; a missing or unreadable file is an InputError too.
