@@ -7,7 +7,6 @@
 #include <box2d/box2d.h>
 
 #include <groundhog/conditioning/rescorla_wagner_model.h>
-#include <groundhog/conditioning/rescorla_wagner_model.h>
 #include <groundhog/sim/map_fixtures.h>
 
 namespace groundhog::bench {

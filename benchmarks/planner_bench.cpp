@@ -28,8 +28,8 @@
 #include <boost/graph/compressed_sparse_row_graph.hpp>
 #include <boost/property_map/property_map.hpp>
 
-#include <groundhog/conditioning/rescorla_wagner_model.h>
 #include <groundhog/conditioning/memory.h>
+#include <groundhog/conditioning/rescorla_wagner_model.h>
 #include <groundhog/core/occupancy_grid.h>
 #include <groundhog/io/map_server.h>
 #include <groundhog/planning/grid_planner.h>

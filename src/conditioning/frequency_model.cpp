@@ -28,8 +28,7 @@ FrequencyModel::FrequencyModel(const ConditioningConfig& config, const Frequency
 }
 
 int FrequencyModel::layer_of(const WeekTime& when) const {
-  if (config_.keying == LayerKeying::kHourOfDay) return when.hour();
-  return static_cast<int>(when.weekday) * kHoursPerDay + when.hour();
+  return layer_index(config_.keying, when.weekday, when.hour());
 }
 
 double FrequencyModel::cost(const Counts& counts) const {

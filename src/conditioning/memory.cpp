@@ -11,12 +11,11 @@ namespace groundhog::conditioning {
 Memory::Memory(Grid grid, LayerKeying keying)
     : grid_(std::move(grid)),
       keying_(keying),
-      tables_(keying == LayerKeying::kHourOfDay ? kHoursPerDay : kHoursPerDay * kWeekdayCount) {}
+      tables_(static_cast<std::size_t>(conditioning::layer_count(keying))) {}
 
 int Memory::layer_of(Weekday weekday, int hour) const {
   assert(hour >= 0 && hour < kHoursPerDay);
-  if (keying_ == LayerKeying::kHourOfDay) return hour;
-  return static_cast<int>(weekday) * kHoursPerDay + hour;
+  return layer_index(keying_, weekday, hour);
 }
 
 int Memory::layer_of(const WeekTime& time) const { return layer_of(time.weekday, time.hour()); }

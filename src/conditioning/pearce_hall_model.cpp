@@ -13,14 +13,13 @@ PearceHallModel::PearceHallModel(const PearceHallConfig& pearce_hall, const Cond
     : LearningModel(grid),
       pearce_hall_(pearce_hall),
       config_(config),
-      layers_(config.keying == LayerKeying::kHourOfDay ? kHoursPerDay : kHoursPerDay * kWeekdayCount) {
+      layers_(static_cast<std::size_t>(conditioning::layer_count(config.keying))) {
   assert(!find_problem(config_));
 }
 
 int PearceHallModel::layer_of(Weekday weekday, int hour) const {
   assert(hour >= 0 && hour < kHoursPerDay);
-  if (config_.keying == LayerKeying::kHourOfDay) return hour;
-  return static_cast<int>(weekday) * kHoursPerDay + hour;
+  return layer_index(config_.keying, weekday, hour);
 }
 
 double PearceHallModel::trial(AssociativeCue& cue, double lambda) const {

@@ -10,18 +10,12 @@ namespace {
 
 using conditioning::CellIndex;
 
-std::string cell_text(CellIndex cell) { return std::to_string(cell.x) + " " + std::to_string(cell.y); }
-
-std::string duplicate(CellIndex cell) {
-  return "cell (" + std::to_string(cell.x) + ", " + std::to_string(cell.y) + ") appears twice";
-}
-
 }  // namespace
 
 std::string format_decay(const conditioning::DecayModel& model) {
   std::string out = model_header(model);
   for (const auto& [linear, trace] : model.traces()) {
-    out += "cell " + cell_text(model.grid().from_linear(linear)) + " " + format_number(trace.v0) + " " +
+    out += "cell " + cell_words(model.grid().from_linear(linear)) + " " + format_number(trace.v0) + " " +
            format_number(trace.t0) + "\n";
   }
   out += "end " + std::to_string(model.traces().size()) + "\n";
@@ -50,7 +44,7 @@ std::unique_ptr<conditioning::LearningModel> parse_decay(TextReader& in,
     }
     const double t0 = in.number<double>(words[4], "T0");
     if (t0 < 0.0) in.fail("T0 must be >= 0 s, not " + std::string(words[4]));
-    if (!seen.insert(grid.linear(cell)).second) in.fail(duplicate(cell));
+    if (!seen.insert(grid.linear(cell)).second) in.fail(twice(cell));
     model->restore(cell, {v, t0});
   }
 }
@@ -58,7 +52,7 @@ std::unique_ptr<conditioning::LearningModel> parse_decay(TextReader& in,
 std::string format_permanent(const conditioning::PermanentModel& model) {
   std::string out = model_header(model);
   for (const std::int64_t linear : model.marked())
-    out += "cell " + cell_text(model.grid().from_linear(linear)) + "\n";
+    out += "cell " + cell_words(model.grid().from_linear(linear)) + "\n";
   out += "end " + std::to_string(model.marked().size()) + "\n";
   return out;
 }
@@ -76,7 +70,7 @@ std::unique_ptr<conditioning::LearningModel> parse_permanent(TextReader& in,
     if (words[0] != "cell") in.fail("unknown line '" + std::string(words[0]) + "' (expected cell or end)");
     in.expect_words(words, 3, "cell X Y");
     const CellIndex cell = in.cell(words, 1, grid);
-    if (!model->restore(cell)) in.fail(duplicate(cell));
+    if (!model->restore(cell)) in.fail(twice(cell));
   }
 }
 

@@ -12,12 +12,6 @@ namespace {
 using conditioning::CellIndex;
 using conditioning::LayerKeying;
 
-std::string cell_text(CellIndex cell) { return std::to_string(cell.x) + " " + std::to_string(cell.y); }
-
-std::string duplicate(CellIndex cell, const char* where) {
-  return "cell (" + std::to_string(cell.x) + ", " + std::to_string(cell.y) + ") appears twice" + where;
-}
-
 // A count of at least `least`.
 // Counts up to 2^53, which doubles hold exactly and a run can add to without overflow.
 constexpr std::int64_t kMaxCount = std::int64_t{1} << 53;
@@ -47,7 +41,7 @@ std::string format_frequency(const conditioning::FrequencyModel& model) {
       layer = key.first;
       out += layer_line(model.keying(), layer);
     }
-    out += "cell " + cell_text(model.grid().from_linear(key.second)) + " " + std::to_string(counts.events) +
+    out += "cell " + cell_words(model.grid().from_linear(key.second)) + " " + std::to_string(counts.events) +
            " " + std::to_string(counts.passes) + "\n";
   }
   out += "end " + std::to_string(model.counts().size()) + "\n";
@@ -80,7 +74,7 @@ std::unique_ptr<conditioning::LearningModel> parse_frequency(TextReader& in,
     const CellIndex cell = in.cell(words, 1, grid);
     const std::int64_t events = count(in, words[3], "EVENTS", 1);
     const std::int64_t passes = count(in, words[4], "PASSES", 0);
-    if (model->counts().contains({*layer, grid.linear(cell)})) in.fail(duplicate(cell, " in this layer"));
+    if (model->counts().contains({*layer, grid.linear(cell)})) in.fail(twice(cell, " in this layer"));
     model->restore(*layer, cell, {events, passes});
   }
 }
@@ -97,7 +91,7 @@ std::string format_fremen(const conditioning::FremenModel& model) {
   out += '\n';
   for (const auto& [linear, cell] : model.cells()) {
     out += "cell";
-    word(cell_text(model.grid().from_linear(linear)));
+    word(cell_words(model.grid().from_linear(linear)));
     word(std::to_string(cell.observations));
     word(std::to_string(cell.events));
     for (std::size_t i = 0; i < model.periods().size(); ++i) {
@@ -153,7 +147,7 @@ std::unique_ptr<conditioning::LearningModel> parse_fremen(TextReader& in,
                 " exceed their counts: |A| <= EVENTS and |B| <= OBSERVATIONS");
       }
     }
-    if (model->cells().contains(grid.linear(cell))) in.fail(duplicate(cell, ""));
+    if (model->cells().contains(grid.linear(cell))) in.fail(twice(cell));
     model->restore(cell, state);
   }
 }

@@ -63,15 +63,23 @@ void TextReader::keying(conditioning::LayerKeying scenarios) {
 int TextReader::layer(const std::vector<std::string_view>& words, conditioning::LayerKeying keying) const {
   const bool by_weekday = keying == conditioning::LayerKeying::kWeekdayHour;
   expect_words(words, by_weekday ? 3 : 2, by_weekday ? "layer WEEKDAY HOUR" : "layer HOUR");
-  int weekday = 0;
+  Weekday weekday = Weekday::kMonday;
   if (by_weekday) {
     const std::optional<Weekday> parsed = parse_weekday(words[1]);
     if (!parsed) fail("unknown weekday '" + std::string(words[1]) + "' (expected Mon..Fri)");
-    weekday = static_cast<int>(*parsed);
+    weekday = *parsed;
   }
   const int hour = number<int>(words.back(), "layer hour");
   if (hour < 0 || hour >= kHoursPerDay) fail("layer hour must be in 0..23, not " + std::to_string(hour));
-  return weekday * kHoursPerDay + hour;
+  return conditioning::layer_index(keying, weekday, hour);
+}
+
+std::string cell_words(conditioning::CellIndex cell) {
+  return std::to_string(cell.x) + " " + std::to_string(cell.y);
+}
+
+std::string twice(conditioning::CellIndex cell, const char* where) {
+  return "cell (" + std::to_string(cell.x) + ", " + std::to_string(cell.y) + ") appears twice" + where;
 }
 
 const char* keying_name(conditioning::LayerKeying keying) {

@@ -65,6 +65,11 @@ class TextReader {
   const std::string& source_;
 };
 
+/// "X Y", a cell as the memory files write it.
+std::string cell_words(conditioning::CellIndex cell);
+/// "cell (X, Y) appears twice" and where.
+std::string twice(conditioning::CellIndex cell, const char* where = "");
+
 /// "hour_of_day", "weekday_hour".
 const char* keying_name(conditioning::LayerKeying keying);
 /// "layer 8\n", or "layer Tue 8\n" under weekday keying, of a layer numbered as TextReader::layer's.

@@ -103,7 +103,8 @@ std::string title_line(const VMapScene& scene) {
 }
 
 std::string subtitle_line(const VMapScene& scene, int coloured, double v_highest) {
-  std::string text = scene.v_map.what + "   " + std::to_string(coloured) + (coloured == 1 ? " cell" : " cells") + " with V > 0";
+  std::string text = scene.v_map.what + "   " + std::to_string(coloured) +
+                     (coloured == 1 ? " cell" : " cells") + " with V > 0";
   if (coloured > 0) text += ", highest " + fixed_text(v_highest, 1);
   return text;
 }

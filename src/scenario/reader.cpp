@@ -518,8 +518,9 @@ void Reader::read_learning(const StrictNode& node, conditioning::LearningConfig&
   }
   if (auto decay = node.optional("decay")) {
     if (auto shape = decay->optional("shape")) {
-      c.decay.shape = shape->as_choice<conditioning::DecayShape>(
-          {{"exponential", conditioning::DecayShape::kExponential}, {"linear", conditioning::DecayShape::kLinear}});
+      c.decay.shape =
+          shape->as_choice<conditioning::DecayShape>({{"exponential", conditioning::DecayShape::kExponential},
+                                                      {"linear", conditioning::DecayShape::kLinear}});
     }
     number(*decay, "time_s", c.decay.time_s);
     decay->finish();

@@ -4,8 +4,8 @@
 #include <vector>
 
 #include <groundhog/conditioning/conditioning_unit.h>
-#include <groundhog/core/version.h>
 #include <groundhog/conditioning/rescorla_wagner_model.h>
+#include <groundhog/core/version.h>
 #include <groundhog/io/model_file.h>
 #include <groundhog/sim/crowd_config.h>
 

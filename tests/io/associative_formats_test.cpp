@@ -192,9 +192,10 @@ TEST(AssociativeFormats, RefusesEachDamagedPearceHallFile) {
 
 // A Pearce-Hall memory of the other keying does not fit the scenario.
 TEST(AssociativeFormats, RefusesAnotherKeying) {
-  EXPECT_EQ(problem(kPearceHallHead + "end 0\n", learning(ModelKind::kPearceHall),
-                    keyed(LayerKeying::kWeekdayHour)),
-            "model.txt:3: the memory is keyed hour_of_day, the scenario's conditioning.keying is weekday_hour");
+  EXPECT_EQ(
+      problem(kPearceHallHead + "end 0\n", learning(ModelKind::kPearceHall),
+              keyed(LayerKeying::kWeekdayHour)),
+      "model.txt:3: the memory is keyed hour_of_day, the scenario's conditioning.keying is weekday_hour");
 }
 
 // Another model's file, another version or another grid is refused.

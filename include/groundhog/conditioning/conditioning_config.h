@@ -6,12 +6,22 @@
 #include <groundhog/conditioning/event.h>
 #include <groundhog/core/config_problem.h>
 #include <groundhog/core/pose2.h>
+#include <groundhog/core/week_time.h>
 
 namespace groundhog::conditioning {
 
 /// How hour layers are keyed: one per hour of the day shared by all weekdays ("same hour as yesterday"),
 /// or one per weekday and hour.
 enum class LayerKeying { kHourOfDay, kWeekdayHour };
+
+/// Layers of a keying: 24, or 120 for weekday and hour.
+constexpr int layer_count(LayerKeying keying) {
+  return keying == LayerKeying::kHourOfDay ? kHoursPerDay : kWeekdayCount * kHoursPerDay;
+}
+/// The layer holding an hour of a weekday: the hour, or weekday * 24 + hour.
+constexpr int layer_index(LayerKeying keying, Weekday weekday, int hour) {
+  return keying == LayerKeying::kHourOfDay ? hour : static_cast<int>(weekday) * kHoursPerDay + hour;
+}
 
 /// Which pose eq. 4.2 places an event from: the robot's at the once-a-second tick that reads the buffer (the
 /// thesis's rule, 5.2: V is located "according to the current position of the robot"), or the robot's when

@@ -42,9 +42,7 @@ class FrequencyModel final : public LearningModel {
   LayerKeying keying() const { return config_.keying; }
   /// 0..23 under hour-of-day keying, weekday * 24 + hour under weekday keying.
   int layer_of(const WeekTime& when) const;
-  int layer_count() const {
-    return config_.keying == LayerKeying::kHourOfDay ? kHoursPerDay : kWeekdayCount * kHoursPerDay;
-  }
+  int layer_count() const { return conditioning::layer_count(config_.keying); }
   /// lambda_present * p of a cell's counts.
   double cost(const Counts& counts) const;
   /// The cost of a cell in a layer; 0 for a cell never hurt there.

@@ -30,7 +30,8 @@ enum class RunStatus { kDone, kInterrupted };
 class WeekdayRunner {
  public:
   /// `model` continues what a saved model learned; its kind, grid (and keying) must be the configuration's.
-  explicit WeekdayRunner(const RunConfig& config, std::unique_ptr<conditioning::LearningModel> model = nullptr);
+  explicit WeekdayRunner(const RunConfig& config,
+                         std::unique_ptr<conditioning::LearningModel> model = nullptr);
   ~WeekdayRunner();
   WeekdayRunner(const WeekdayRunner&) = delete;
   WeekdayRunner& operator=(const WeekdayRunner&) = delete;

@@ -9,8 +9,8 @@
 #include <Eigen/Geometry>
 
 #include <groundhog/conditioning/conditioning_config.h>
-#include <groundhog/conditioning/event.h>
 #include <groundhog/conditioning/cost_map.h>
+#include <groundhog/conditioning/event.h>
 #include <groundhog/core/occupancy_grid.h>
 #include <groundhog/core/pose2.h>
 #include <groundhog/core/week_time.h>
