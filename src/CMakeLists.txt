@@ -64,7 +64,7 @@ groundhog_module(render
   PRIVATE_DEPS OpenCV::core OpenCV::imgproc OpenCV::imgcodecs OpenCV::videoio)
 
 groundhog_module(mission
-  SOURCES mission/calendar_truth.cpp mission/dock_watch.cpp mission/hour_recorder.cpp mission/navigator.cpp mission/run_config.cpp
+  SOURCES mission/calendar_truth.cpp mission/dock_watch.cpp mission/evaluation.cpp mission/hour_recorder.cpp mission/navigator.cpp mission/run_config.cpp
           mission/trip_watch.cpp
           mission/weekday_runner.cpp
   DEPS groundhog::planning groundhog::sim groundhog::conditioning)

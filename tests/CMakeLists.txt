@@ -76,13 +76,13 @@ groundhog_test(render_test
   DEPS groundhog::render)
 
 groundhog_test(mission_test
-  SOURCES mission/calendar_truth_test.cpp mission/hour_recorder_test.cpp mission/navigator_test.cpp
+  SOURCES mission/calendar_truth_test.cpp mission/evaluation_test.cpp mission/hour_recorder_test.cpp mission/navigator_test.cpp
           mission/trip_watch_test.cpp mission/weekday_runner_test.cpp
   DEPS groundhog::mission groundhog::scenario)
 
 groundhog_test(app_test
   SOURCES app/cli_test.cpp
-  DEPS groundhog::core groundhog::io)
+  DEPS groundhog::core groundhog::io nlohmann_json::nlohmann_json)
 target_compile_definitions(app_test PRIVATE GROUNDHOG_BINARY="$<TARGET_FILE:groundhog>")
 add_dependencies(app_test groundhog)
 

@@ -16,6 +16,7 @@
 #include <groundhog/mission/weekday_runner.h>
 #include <groundhog/scenario/scenario.h>
 
+#include "evaluation_files.h"
 #include "map_report.h"
 #include "run_folder.h"
 #include "run_outputs.h"
@@ -156,7 +157,8 @@ int run_scenario(const RunOptions& options) {
   Progress progress(s, !options.quiet && ::isatty(STDERR_FILENO) != 0);
   mission::WeekdayRunner runner(s.run, std::move(learned));
   RunPictures pictures(run_folder.staging(), s, runner);
-  mission::ObserverList observers({&outputs, &progress, &pictures});
+  mission::RunEvaluation evaluation(s.run, mission::reachable_cells(s.run, s.run.missions.dock.p_W));
+  mission::ObserverList observers({&outputs, &progress, &pictures, &evaluation});
   runner.set_observer(&observers);
 
   const mission::RunStatus status = runner.run(&g_stop);
@@ -166,6 +168,7 @@ int run_scenario(const RunOptions& options) {
   pictures.finish(runner.days(), baseline);
   abandon_if_asked_again(folder);
   const double wall = seconds_since(started);
+  write_evaluation(run_folder.staging(), evaluation, interrupted);
   outputs.commit(runner, interrupted, wall, pictures.seconds());
   abandon_if_asked_again(folder);
   run_folder.publish();

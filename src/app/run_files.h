@@ -15,8 +15,12 @@ inline constexpr std::string_view kSummary = "summary.json";
 inline constexpr std::string_view kResolvedScenario = "resolved_scenario.yaml";
 inline constexpr std::string_view kMemory = "memory.txt";
 inline constexpr std::string_view kLearningCurve = "days.png";
-inline constexpr std::array<std::string_view, 8> kAll = {
-    kUpdates, kEvents, kErrands, kDays, kSummary, kMemory, kResolvedScenario, kLearningCurve};
+inline constexpr std::string_view kEvaluationDays = "evaluation.csv";
+inline constexpr std::string_view kHarms = "harms.csv";
+inline constexpr std::string_view kEvaluation = "evaluation.json";
+inline constexpr std::array<std::string_view, 11> kAll = {
+    kUpdates,          kEvents,        kErrands,        kDays,  kSummary,   kMemory,
+    kResolvedScenario, kLearningCurve, kEvaluationDays, kHarms, kEvaluation};
 // The folder of V-maps, and a time-lapse's name: "day" + its 1-based day + ".mp4".
 inline constexpr std::string_view kVMaps = "vmaps";
 inline constexpr std::string_view kTimeLapsePrefix = "day";

@@ -43,3 +43,17 @@ bool LineReader::next() {
 }
 
 }  // namespace groundhog::io
+
+namespace groundhog::io {
+
+std::string csv_field(std::string_view text) {
+  if (text.find_first_of(",\"\r\n") == std::string_view::npos) return std::string(text);
+  std::string out = "\"";
+  for (const char c : text) {
+    if (c == '"') out += '"';
+    out += c;
+  }
+  return out + '"';
+}
+
+}  // namespace groundhog::io

@@ -65,6 +65,7 @@ void Navigator::start_afresh(double t) {
   path_touched_ = false;
   new_layer_ = false;
   last_position_ = sim_->true_pose().p_W;
+  motion_time_ = sim_->time();
 }
 
 void Navigator::drive_route(bool on) {
@@ -118,6 +119,11 @@ void Navigator::tick_due() {
 
 void Navigator::tick_at(double t) {
   const WeekTime now = calendar_.at(t);
+  if (observer_ != nullptr && now.absolute_hour() != observed_hour_) {
+    observed_hour_ = now.absolute_hour();
+    observer_->on_hour(now, config_.learns() ? unit_.cost_map(now)
+                                             : conditioning::CostMap{config_.grid, {}, now.hour(), {}, ""});
+  }
   placed_.clear();
   for (const conditioning::Event& event : second_events_) {
     const conditioning::Placement placed =
@@ -237,6 +243,11 @@ void Navigator::after_motion() {
   const Eigen::Vector2d p = sim_->true_pose().p_W;
   today_.distance += (p - last_position_).norm();
   last_position_ = p;
+  if (observer_ != nullptr) {
+    observer_->on_motion(
+        {sim_->time(), sim_->time() - motion_time_, p, config_.sim.robot.radius, sim_->world().people()});
+  }
+  motion_time_ = sim_->time();
   record_events();
   if (sim_->time() + 1e-9 < next_tick_) return;  // no tick due: most steps
   const std::int64_t hour_before = calendar_.at(next_tick_ - 1.0).absolute_hour();
@@ -306,6 +317,7 @@ void Navigator::skip_to(double t) {
   record_events();
   next_tick_ = std::max(next_tick_, std::ceil(t));
   last_position_ = sim_->true_pose().p_W;
+  motion_time_ = sim_->time();
   check_stop(t);
 }
 

@@ -14,6 +14,7 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <groundhog/io/text_format.h>
 
@@ -199,6 +200,49 @@ TEST(Cli, RenderDrawsTheScenariosView) {
   EXPECT_LT(view, whole);
 }
 
+// A day of the office: evaluation.csv counts the hurt days.csv counts (bumps, dangers, "approaches me"),
+// scores every reachable cell in each hour of the errands, and finds the robot near people.
+TEST(Cli, EvaluationCountsTheDaysHurtAndScoresEachWorkingHour) {
+  const fs::path out = scratch("evaluated");
+  const Result r = groundhog("run " + (kScenarios / "office_week.yaml").string() +
+                             " --days 1 --quiet --out " + out.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto days = read_csv(out / "days.csv");
+  const auto evaluated = read_csv(out / "evaluation.csv");
+  ASSERT_EQ(evaluated.size(), 1u);
+  ASSERT_EQ(days.size(), 1u);
+  EXPECT_EQ(std::stoi(evaluated[0].at("hurt")), std::stoi(days[0].at("bumps")) +
+                                                    std::stoi(days[0].at("dangers")) +
+                                                    std::stoi(days[0].at("approached")));
+  const nlohmann::json j = nlohmann::json::parse(slurp(out / "evaluation.json"));
+  const auto hours = j["prediction"]["scored_hours"].get<std::vector<int>>();
+  EXPECT_EQ(hours.front(), 8);  // errands from 08:00, the last at 17:45, each given 600 s
+  EXPECT_EQ(hours.back(), 17);
+  EXPECT_EQ(std::stoll(evaluated[0].at("scored_samples")),
+            j["prediction"]["reachable_cells"].get<std::int64_t>() * static_cast<std::int64_t>(hours.size()));
+  EXPECT_GT(std::stod(evaluated[0].at("within_1_2_s")), 0.0);  // the lunch crowd and the morning arrival
+  EXPECT_FALSE(j["prediction"]["auc"].is_null());
+}
+
+// The oracle's maps are the truth itself, scored perfect; none predicts no harm anywhere: chance, and a Brier
+// score of the share of harmful samples.
+TEST(Cli, TheOracleScoresPerfectAndNoneScoresChance) {
+  std::map<std::string, nlohmann::json> prediction;
+  for (const char* model : {"oracle", "none"}) {
+    const fs::path out = scratch(std::string("scored_") + model);
+    const Result r = groundhog("run " + (kScenarios / "office_week.yaml").string() +
+                               " --days 1 --quiet --set learning.model=" + model + " --out " + out.string());
+    ASSERT_EQ(r.code, 0) << r.err;
+    prediction[model] = nlohmann::json::parse(slurp(out / "evaluation.json"))["prediction"];
+  }
+  EXPECT_EQ(prediction["oracle"]["brier"].get<double>(), 0.0);
+  EXPECT_EQ(prediction["oracle"]["auc"].get<double>(), 1.0);
+  const nlohmann::json& none = prediction["none"];
+  EXPECT_EQ(none["auc"].get<double>(), 0.5);
+  EXPECT_DOUBLE_EQ(none["brier"].get<double>(),
+                   none["harm_samples"].get<double>() / none["samples"].get<double>());
+}
+
 // A two-day run writes every output; every updates.csv row obeys Rescorla-Wagner, and every event lies where
 // eq. 4.2 puts it from the robot's pose when it was sensed.
 TEST(Cli, TwoDayRunObeysTheRule) {
@@ -206,8 +250,9 @@ TEST(Cli, TwoDayRunObeysTheRule) {
   const Result r =
       groundhog("run " + (kScenarios / "corridor.yaml").string() + " --days 2 --quiet --out " + out.string());
   ASSERT_EQ(r.code, 0) << r.err;
-  for (const char* file : {"updates.csv", "events.csv", "days.csv", "errands.csv", "summary.json",
-                           "memory.txt", "resolved_scenario.yaml"}) {
+  for (const char* file :
+       {"updates.csv", "events.csv", "days.csv", "errands.csv", "summary.json", "memory.txt",
+        "resolved_scenario.yaml", "evaluation.csv", "harms.csv", "evaluation.json"}) {
     EXPECT_TRUE(fs::exists(out / file)) << file;
   }
   const auto days = read_csv(out / "days.csv");

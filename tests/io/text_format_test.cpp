@@ -46,3 +46,18 @@ TEST(LineReader, SkipsBlankAndCommentLines) {
 
 }  // namespace
 }  // namespace groundhog::io
+
+namespace groundhog::io {
+namespace {
+
+// RFC 4180: a field with a comma, a quote or a line break is quoted, its quotes doubled; others are as they are.
+TEST(CsvField, QuotesOnlyWhatNeedsIt) {
+  EXPECT_EQ(csv_field("stair edge"), "stair edge");
+  EXPECT_EQ(csv_field("crowd_flows[0]"), "crowd_flows[0]");
+  EXPECT_EQ(csv_field("box, big"), "\"box, big\"");
+  EXPECT_EQ(csv_field("the \"red\" box"), "\"the \"\"red\"\" box\"");
+  EXPECT_EQ(csv_field("two\nlines"), "\"two\nlines\"");
+}
+
+}  // namespace
+}  // namespace groundhog::io

@@ -14,6 +14,10 @@ std::string format_number(double value);
 /// A number with a fixed count of decimals, for CSV columns meant to be read by people too.
 std::string format_fixed(double value, int decimals);
 
+/// A CSV field as RFC 4180 writes it: as it is, or in double quotes (inner ones doubled) when it holds a
+/// comma, a quote or a line break.
+std::string csv_field(std::string_view text);
+
 /// The whole word as a number, or nothing (no sign games, no trailing text).
 template <typename T>
 std::optional<T> parse_number(std::string_view word) {

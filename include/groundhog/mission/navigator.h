@@ -150,6 +150,8 @@ class Navigator : conditioning::UpdateListener {
   std::vector<double> cost_ahead_;  // [m-equivalent] of each tail of the path, when planned
   bool new_layer_ = false;          // the hour changed: plan over its layer
   Eigen::Vector2d last_position_;
+  double motion_time_ = 0.0;         // [s] of the last motion an observer was told of
+  std::int64_t observed_hour_ = -1;  // the absolute hour an observer was last given the cost map of
   sim::DriveCommand last_command_;
   DayStats today_;
   std::int64_t plans_ = 0;

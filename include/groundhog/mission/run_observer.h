@@ -2,14 +2,19 @@
 
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
+#include <Eigen/Core>
+
+#include <groundhog/conditioning/cost_map.h>
 #include <groundhog/conditioning/event.h>
 #include <groundhog/conditioning/grid.h>
 #include <groundhog/conditioning/rescorla_wagner.h>
 #include <groundhog/conditioning/update.h>
 #include <groundhog/core/week_time.h>
+#include <groundhog/sim/person_state.h>
 
 namespace groundhog::mission {
 
@@ -62,6 +67,15 @@ struct PlacedEvent {
   conditioning::Placement placed;
 };
 
+/// Where the robot and the people are after a physics step (or a run of free steps).
+struct MotionSample {
+  double t = 0.0;   ///< [s] since midnight of day 0
+  double dt = 0.0;  ///< [s] since the sample before, within the same day's simulation
+  Eigen::Vector2d robot = Eigen::Vector2d::Zero();  ///< the robot's true position [m]
+  double robot_radius = 0.0;                        ///< [m]
+  std::span<const sim::PersonState> people;         ///< valid during the call
+};
+
 /// Receives what a run does, so that front ends can log it without the core knowing about files.
 class RunObserver {
  public:
@@ -73,6 +87,11 @@ class RunObserver {
   virtual void on_day_end(const DayStats&) {}
   /// Called about once per simulated second while driving, and at each skip.
   virtual void on_progress(double /*t*/, const DayStats& /*today*/) {}
+  /// After every physics step or run of free steps while the robot drives or stands (not while it waits
+  /// in a skip, where nothing can reach it).
+  virtual void on_motion(const MotionSample&) {}
+  /// At the first tick of each hour, before the tick learns: the cost map the planner reads then.
+  virtual void on_hour(const WeekTime& /*start*/, const conditioning::CostMap& /*map*/) {}
 };
 
 /// Passes everything on to several observers, in order.
@@ -93,6 +112,12 @@ class ObserverList : public RunObserver {
   }
   void on_progress(double t, const DayStats& today) override {
     for (RunObserver* o : observers_) o->on_progress(t, today);
+  }
+  void on_motion(const MotionSample& s) override {
+    for (RunObserver* o : observers_) o->on_motion(s);
+  }
+  void on_hour(const WeekTime& start, const conditioning::CostMap& map) override {
+    for (RunObserver* o : observers_) o->on_hour(start, map);
   }
 
  private:
