@@ -14,6 +14,11 @@ groundhog_module(conditioning
           conditioning/rescorla_wagner.cpp conditioning/rescorla_wagner_model.cpp conditioning/update.cpp
   DEPS groundhog::core)
 
+# Summaries and tests over seeds for comparing learning models: plain numbers, no files or pictures.
+groundhog_module(eval
+  SOURCES eval/statistics.cpp
+  DEPS groundhog::core)
+
 # The world's plain data, apart from the engine: configs, the states a front end reads, drive commands. Its
 # headers sit in include/groundhog/sim/ beside the engine's; it links no Box2D.
 groundhog_module(sim_types
@@ -74,8 +79,8 @@ groundhog_module(scenario
   DEPS groundhog::mission
   PRIVATE_DEPS groundhog::io)
 
-# The file formats, the pictures and the planner work on the world's plain data, never on the engine.
-set_target_properties(groundhog_sim_types groundhog_planning groundhog_io groundhog_render
+# The file formats, the pictures, the statistics and the planner work on plain data, never on the engine.
+set_target_properties(groundhog_sim_types groundhog_planning groundhog_io groundhog_render groundhog_eval
                       PROPERTIES GROUNDHOG_BOX2D OFF)
 
 add_subdirectory(app)

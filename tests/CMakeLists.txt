@@ -71,6 +71,10 @@ groundhog_test(scenario_test
   SOURCES scenario/scenario_test.cpp
   DEPS groundhog::scenario)
 
+groundhog_test(eval_test
+  SOURCES eval/statistics_test.cpp
+  DEPS groundhog::eval)
+
 groundhog_test(render_test
   SOURCES render/render_test.cpp
   DEPS groundhog::render)
