@@ -6,6 +6,8 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include <groundhog/core/config_problem.h>
+
 namespace groundhog::render::detail {
 namespace {
 
@@ -142,6 +144,62 @@ double nice_step(double span, int count) {
   const double fraction = raw / power;
   const double nice = fraction < 1.5 ? 1.0 : fraction < 3.5 ? 2.0 : fraction < 7.5 ? 5.0 : 10.0;
   return nice * power;
+}
+
+std::int64_t tick_every(double unit_px, double min_gap) {
+  std::int64_t every = 1;
+  for (std::int64_t power = 1; static_cast<double>(every) * unit_px < min_gap;) {
+    if (every == power) {
+      every = 2 * power;
+    } else if (every == 2 * power) {
+      every = 5 * power;
+    } else {
+      power *= 10;
+      every = power;
+    }
+  }
+  return every;
+}
+
+void draw_value_ticks(cv::Mat& canvas, const PlotAxes& axes, double step, const TextStyle& style,
+                      ValueAxis axis) {
+  const cv::Rect& plot = axes.plot;
+  const double lo = axis == ValueAxis::kY ? axes.y_lo : axes.x_lo;
+  const double hi = axis == ValueAxis::kY ? axes.y_hi : axes.x_hi;
+  const int decimals = std::max(0, static_cast<int>(std::ceil(-std::log10(step) - 1e-9)));
+  const int label_height = text_size("0", style).height;
+  // Multiples of the step, counted rather than summed so that no rounding creeps in.
+  const double first = std::ceil(lo / step - 1e-9);
+  for (int k = 0; (first + k) * step <= hi + 1e-9 * step; ++k) {
+    const double v = (first + k) * step;
+    const std::string label = fixed_text(v, decimals);
+    if (axis == ValueAxis::kY) {
+      const int y = static_cast<int>(std::lround(axes.at(0.0, v).y() - 0.5));
+      cv::line(canvas, {plot.x, y}, {plot.x + plot.width - 1, y}, scalar(kGridLine), 1, cv::LINE_8);
+      cv::line(canvas, {plot.x - 5, y}, {plot.x, y}, scalar(kText), 1, cv::LINE_8);
+      draw_text(canvas, label, plot.x - 9, y + label_height / 2, style, Align::kRight);
+    } else {
+      const int x = static_cast<int>(std::lround(axes.at(v, 0.0).x() - 0.5));
+      const int bottom = plot.y + plot.height;
+      cv::line(canvas, {x, plot.y}, {x, bottom - 1}, scalar(kGridLine), 1, cv::LINE_8);
+      cv::line(canvas, {x, bottom}, {x, bottom + 5}, scalar(kText), 1, cv::LINE_8);
+      draw_text(canvas, label, x, bottom + 10 + label_height, style, Align::kCenter);
+    }
+  }
+}
+
+void draw_vertical_text(cv::Mat& canvas, const std::string& text, int cx, int cy, const TextStyle& style) {
+  const cv::Size size = text_size(text, style);
+  Image strip(size.width + 4, size.height + 8, kWhite);
+  cv::Mat horizontal = as_mat(strip);
+  draw_text(horizontal, text, 2, size.height + 2, style);
+  cv::Mat vertical;
+  cv::rotate(horizontal, vertical, cv::ROTATE_90_COUNTERCLOCKWISE);
+  const cv::Rect target(cx - vertical.cols / 2, cy - vertical.rows / 2, vertical.cols, vertical.rows);
+  const cv::Rect inside = target & cv::Rect(0, 0, canvas.cols, canvas.rows);
+  if (inside.area() <= 0) return;
+  vertical(cv::Rect(inside.x - target.x, inside.y - target.y, inside.width, inside.height))
+      .copyTo(canvas(inside));
 }
 
 }  // namespace groundhog::render::detail

@@ -3,6 +3,7 @@
 // Drawing helpers shared by the renderers; private to the render module, so OpenCV stays out of the public
 // headers.
 
+#include <cstdint>
 #include <span>
 #include <string>
 
@@ -19,6 +20,14 @@ inline constexpr Bgr kText{30, 30, 30};         // near-black: body text
 inline constexpr Bgr kTextMuted{90, 90, 90};    // second lines, notes
 inline constexpr Bgr kFrame{150, 150, 150};     // plot frames
 inline constexpr Bgr kGridLine{210, 210, 210};  // light grey, visible on white and over colours
+
+// Okabe-Ito colours, which colour-blind eyes tell apart.
+inline constexpr Bgr kBlue{178, 114, 0};
+inline constexpr Bgr kVermillion{0, 94, 213};
+inline constexpr Bgr kBluishGreen{115, 158, 0};
+inline constexpr Bgr kReddishPurple{167, 121, 204};
+inline constexpr Bgr kOrange{0, 159, 230};
+inline constexpr Bgr kSkyBlue{233, 180, 86};
 
 /// A view of the picture's pixels as an OpenCV matrix, sharing them (no copy).
 cv::Mat as_mat(Image& image);
@@ -67,5 +76,32 @@ void draw_dashed_polyline(cv::Mat& canvas, std::span<const Eigen::Vector2d> poin
 
 /// A round step (1, 2 or 5 times a power of ten) that cuts `span` > 0 into about `count` pieces.
 double nice_step(double span, int count);
+
+/// How many units apart labelled ticks go, 1, 2, 5, 10, 20, 50 ..., so that labels `unit_px` px a unit
+/// apart are at least `min_gap` px apart.
+std::int64_t tick_every(double unit_px, double min_gap);
+
+/// Maps data (x to the right, y up) to continuous pixel coordinates of a plot rectangle.
+struct PlotAxes {
+  cv::Rect plot;
+  double x_lo, x_hi;
+  double y_lo, y_hi;
+
+  Eigen::Vector2d at(double x, double y) const {
+    return {plot.x + (x - x_lo) / (x_hi - x_lo) * plot.width,
+            plot.y + plot.height - (y - y_lo) / (y_hi - y_lo) * plot.height};
+  }
+};
+
+/// Which of a plot's axes carries the values that draw_value_ticks marks.
+enum class ValueAxis { kY, kX };
+
+/// A grid line, a tick and a label at every multiple of `step` in the axis's range: along y, rows labelled
+/// on the left; along x, columns labelled below. Labels carry as many decimals as the step needs.
+void draw_value_ticks(cv::Mat& canvas, const PlotAxes& axes, double step, const TextStyle& style,
+                      ValueAxis axis = ValueAxis::kY);
+
+/// Text turned a quarter left (reading upwards), its centre at (cx, cy).
+void draw_vertical_text(cv::Mat& canvas, const std::string& text, int cx, int cy, const TextStyle& style);
 
 }  // namespace groundhog::render::detail

@@ -20,6 +20,7 @@ namespace {
 using detail::Align;
 using detail::MarkerShape;
 using detail::TextStyle;
+using Axes = detail::PlotAxes;
 
 // Layout [px].
 constexpr int kPlotLeft = 72;         // room for the y tick labels and the y axis labels
@@ -43,16 +44,15 @@ struct Series {
   MarkerShape marker;
 };
 
-// Okabe-Ito colours, which colour-blind eyes tell apart.
 constexpr std::array<Series, 1> kBumps = {{
-    {"bumps", &DayRow::bumps, {0, 94, 213}, MarkerShape::kCircle},  // vermillion
+    {"bumps", &DayRow::bumps, detail::kVermillion, MarkerShape::kCircle},
 }};
 constexpr std::array<Series, 1> kDangers = {{
-    {"dangers", &DayRow::dangers, {167, 121, 204}, MarkerShape::kSquare},  // reddish purple
+    {"dangers", &DayRow::dangers, detail::kReddishPurple, MarkerShape::kSquare},
 }};
 constexpr std::array<Series, 2> kErrands = {{
-    {"errands done", &DayRow::errands_ok, {115, 158, 0}, MarkerShape::kTriangleUp},  // bluish green
-    {"time-outs", &DayRow::timeouts, {0, 159, 230}, MarkerShape::kDiamond},          // orange
+    {"errands done", &DayRow::errands_ok, detail::kBluishGreen, MarkerShape::kTriangleUp},
+    {"time-outs", &DayRow::timeouts, detail::kOrange, MarkerShape::kDiamond},
 }};
 
 // One panel a kind of count, each with its own scale: a day of 1,600 dangers must not flatten the bumps.
@@ -77,33 +77,6 @@ std::vector<DayRow> sorted(std::span<const DayRow> rows) {
   std::vector<DayRow> out(rows.begin(), rows.end());
   std::stable_sort(out.begin(), out.end(), [](const DayRow& a, const DayRow& b) { return a.day < b.day; });
   return out;
-}
-
-// Maps (day, count) to continuous pixel coordinates of the canvas.
-struct Axes {
-  cv::Rect plot;
-  double x_lo, x_hi;  // [day index]
-  double y_lo, y_hi;  // [count]
-
-  Eigen::Vector2d at(double day, double count) const {
-    return {plot.x + (day - x_lo) / (x_hi - x_lo) * plot.width,
-            plot.y + plot.height - (count - y_lo) / (y_hi - y_lo) * plot.height};
-  }
-};
-
-// Text turned a quarter left (reading upwards), its centre at (cx, cy).
-void draw_vertical_text(cv::Mat& canvas, const std::string& text, int cx, int cy, const TextStyle& style) {
-  const cv::Size size = detail::text_size(text, style);
-  Image strip(size.width + 4, size.height + 8, detail::kWhite);
-  cv::Mat horizontal = detail::as_mat(strip);
-  detail::draw_text(horizontal, text, 2, size.height + 2, style);
-  cv::Mat vertical;
-  cv::rotate(horizontal, vertical, cv::ROTATE_90_COUNTERCLOCKWISE);
-  const cv::Rect target(cx - vertical.cols / 2, cy - vertical.rows / 2, vertical.cols, vertical.rows);
-  const cv::Rect inside = target & cv::Rect(0, 0, canvas.cols, canvas.rows);
-  if (inside.area() <= 0) return;
-  vertical(cv::Rect(inside.x - target.x, inside.y - target.y, inside.width, inside.height))
-      .copyTo(canvas(inside));
 }
 
 void draw_series(cv::Mat& canvas, const Axes& axes, const std::vector<DayRow>& rows, const Series& series,
@@ -183,17 +156,7 @@ LearningCurvePicture render_learning_curve(std::span<const DayRow> days, std::sp
   const double x_hi = static_cast<double>(last) + 0.5;
   // x ticks: one a day, thinned to every 2nd, 5th, 10th ... day when they would crowd.
   const double day_px = plot_width / (x_hi - x_lo);
-  std::int64_t every = 1;  // 1, 2, 5, 10, 20, 50 ...
-  for (std::int64_t power = 1; static_cast<double>(every) * day_px < kMinDayLabelGap;) {
-    if (every == power) {
-      every = 2 * power;
-    } else if (every == 2 * power) {
-      every = 5 * power;
-    } else {
-      power *= 10;
-      every = power;
-    }
-  }
+  const std::int64_t every = detail::tick_every(day_px, kMinDayLabelGap);
   const auto labelled = [every](std::int64_t d) { return every == 1 || (d + 1) % every == 0; };
 
   for (int k = 0; k < panels; ++k) {
@@ -215,14 +178,7 @@ LearningCurvePicture render_learning_curve(std::span<const DayRow> days, std::sp
     picture.panels.push_back({spec.name, {plot.x, plot.y, plot.width, plot.height}, axes.y_lo, axes.y_hi});
 
     // Grid lines: a row a y tick, a column a labelled day, so the panels read across one another.
-    for (double v = 0.0; v <= y_hi + 1e-9; v += step) {
-      const int y = static_cast<int>(std::lround(axes.at(0.0, v).y() - 0.5));
-      cv::line(canvas, {plot.x, y}, {plot.x + plot.width - 1, y}, detail::scalar(detail::kGridLine), 1,
-               cv::LINE_8);
-      cv::line(canvas, {plot.x - 5, y}, {plot.x, y}, detail::scalar(detail::kText), 1, cv::LINE_8);
-      detail::draw_text(canvas, fixed_text(v, 0), plot.x - 9,
-                        y + detail::text_size("0", kTickStyle).height / 2, kTickStyle, Align::kRight);
-    }
+    detail::draw_value_ticks(canvas, axes, step, kTickStyle);
     for (std::int64_t d = first; any && d <= last; ++d) {
       const int x = static_cast<int>(std::lround(axes.at(static_cast<double>(d), 0.0).x() - 0.5));
       const int y = plot.y + plot.height;
@@ -232,7 +188,7 @@ LearningCurvePicture render_learning_curve(std::span<const DayRow> days, std::sp
       cv::line(canvas, {x, y}, {x, y + (labelled(d) ? 7 : 4)}, detail::scalar(detail::kText), 1, cv::LINE_8);
     }
     cv::rectangle(canvas, plot, detail::scalar(detail::kFrame), 1, cv::LINE_8);
-    draw_vertical_text(canvas, spec.axis_label, 18, plot.y + plot.height / 2, kAxisLabelStyle);
+    detail::draw_vertical_text(canvas, spec.axis_label, 18, plot.y + plot.height / 2, kAxisLabelStyle);
     if (!any) {
       detail::draw_text(canvas, "no days to plot", plot.x + plot.width / 2, plot.y + plot.height / 2,
                         kAxisLabelStyle, Align::kCenter);
