@@ -63,7 +63,8 @@ groundhog_module(io
 find_package(OpenCVHeadless 4 REQUIRED COMPONENTS core imgproc imgcodecs videoio)
 
 groundhog_module(render
-  SOURCES render/canvas.cpp render/color_map.cpp render/image.cpp render/learning_curve.cpp render/png.cpp
+  SOURCES render/canvas.cpp render/color_map.cpp render/comparison_chart.cpp render/image.cpp
+          render/learning_curve.cpp render/png.cpp
           render/time_lapse_writer.cpp render/v_map.cpp render/view_transform.cpp
   DEPS groundhog::conditioning groundhog::sim_types
   PRIVATE_DEPS OpenCV::core OpenCV::imgproc OpenCV::imgcodecs OpenCV::videoio)

@@ -76,7 +76,7 @@ groundhog_test(eval_test
   DEPS groundhog::eval)
 
 groundhog_test(render_test
-  SOURCES render/render_test.cpp
+  SOURCES render/render_test.cpp render/comparison_chart_test.cpp
   DEPS groundhog::render)
 
 groundhog_test(mission_test

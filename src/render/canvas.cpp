@@ -161,12 +161,14 @@ std::int64_t tick_every(double unit_px, double min_gap) {
   return every;
 }
 
+int tick_decimals(double step) { return std::max(0, static_cast<int>(std::ceil(-std::log10(step) - 1e-9))); }
+
 void draw_value_ticks(cv::Mat& canvas, const PlotAxes& axes, double step, const TextStyle& style,
                       ValueAxis axis) {
   const cv::Rect& plot = axes.plot;
   const double lo = axis == ValueAxis::kY ? axes.y_lo : axes.x_lo;
   const double hi = axis == ValueAxis::kY ? axes.y_hi : axes.x_hi;
-  const int decimals = std::max(0, static_cast<int>(std::ceil(-std::log10(step) - 1e-9)));
+  const int decimals = tick_decimals(step);
   const int label_height = text_size("0", style).height;
   // Multiples of the step, counted rather than summed so that no rounding creeps in.
   const double first = std::ceil(lo / step - 1e-9);

@@ -93,6 +93,9 @@ struct PlotAxes {
   }
 };
 
+/// Decimals that a tick label at multiples of `step` needs: 0 for whole steps, 1 for 0.5 and 0.2, and so on.
+int tick_decimals(double step);
+
 /// Which of a plot's axes carries the values that draw_value_ticks marks.
 enum class ValueAxis { kY, kX };
 

@@ -9,9 +9,9 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include <groundhog/conditioning/rescorla_wagner_model.h>
 #include <groundhog/conditioning/memory.h>
 #include <groundhog/conditioning/rescorla_wagner.h>
+#include <groundhog/conditioning/rescorla_wagner_model.h>
 #include <groundhog/core/input_error.h>
 #include <groundhog/core/occupancy_grid.h>
 #include <groundhog/render/color_map.h>
@@ -23,6 +23,8 @@
 #include <groundhog/sim/person_state.h>
 #include <groundhog/sim/world_config.h>
 
+#include "pixels.h"
+
 namespace groundhog::render {
 namespace {
 
@@ -32,6 +34,9 @@ using conditioning::EventType;
 using conditioning::Grid;
 using conditioning::LayerKeying;
 using conditioning::Memory;
+using pixel_probe::channel_distance;
+using pixel_probe::count_in;
+using pixel_probe::count_near;
 
 constexpr int kLayer = 10;
 constexpr Bgr kWhite{255, 255, 255};
@@ -51,10 +56,6 @@ Eigen::Vector2d cell_centre(const Memory& memory, CellIndex cell) { return memor
 Bgr pixel_at(const VMapPicture& picture, const Eigen::Vector2d& p_W) {
   const Eigen::Vector2i px = picture.transform.pixel_of(p_W);
   return picture.image.at(px.x(), px.y());
-}
-
-int channel_distance(Bgr a, Bgr b) {
-  return std::max({std::abs(a.b - b.b), std::abs(a.g - b.g), std::abs(a.r - b.r)});
 }
 
 // The corridor of the thesis's second experiment: a hall, a wall with a doorway, the box in it.
@@ -101,15 +102,6 @@ VMapPicture render_golden_scene() {
 std::string read_bytes(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
-// Pixels whose colour is within `tolerance` of `colour`, in a whole picture.
-int count_near(const Image& image, Bgr colour, int tolerance) {
-  int count = 0;
-  for (int y = 0; y < image.height; ++y) {
-    for (int x = 0; x < image.width; ++x) count += channel_distance(image.at(x, y), colour) <= tolerance;
-  }
-  return count;
 }
 
 // The colour map starts and ends on viridis's published end colours.
@@ -197,7 +189,8 @@ TEST(VMap, RobotDrawnGreenWhereItIs) {
   const Bgr c = pixel_at(picture, probe);
   EXPECT_GT(c.g, c.r + 60);
   EXPECT_GT(c.g, c.b + 60);
-  EXPECT_EQ(pixel_at(render_v_map(VMapScene(conditioning::layer_cost_map(memory, kLayer)), style), probe), kWhite);
+  EXPECT_EQ(pixel_at(render_v_map(VMapScene(conditioning::layer_cost_map(memory, kLayer)), style), probe),
+            kWhite);
 }
 
 // A person present is a blue ring of its radius, the cell under its middle left in sight.
@@ -458,16 +451,6 @@ std::pair<int, int> rows_with(const Image& image, const PixelRect& plot, Bgr col
   return {top, bottom};
 }
 
-// Pixels near a colour inside a panel's plot.
-int count_in(const Image& image, const PixelRect& plot, Bgr colour) {
-  int count = 0;
-  for (int y = plot.y; y < plot.y + plot.height; ++y) {
-    for (int x = plot.x; x < plot.x + plot.width; ++x)
-      count += channel_distance(image.at(x, y), colour) <= 10;
-  }
-  return count;
-}
-
 // One day, without and with a baseline.
 TEST(LearningCurve, RendersOneDay) {
   const std::vector<DayRow> one = days(1, 4);
@@ -587,7 +570,8 @@ TEST(TimeLapseWriter, WritesNonEmptyFile) {
     GTEST_SKIP() << "this OpenCV cannot write mp4v videos";
   }
   for (int layer = 8; layer < 12; ++layer)
-    EXPECT_TRUE(writer.append(render_v_map(VMapScene(conditioning::layer_cost_map(memory, layer)), style).image));
+    EXPECT_TRUE(
+        writer.append(render_v_map(VMapScene(conditioning::layer_cost_map(memory, layer)), style).image));
   EXPECT_EQ(writer.frame_count(), 4);
   writer.close();
   EXPECT_FALSE(writer.is_open());
