@@ -53,9 +53,9 @@ groundhog_test(planning_test
   DEPS groundhog::planning groundhog::sim)
 
 
-# io, planning and render call nothing of groundhog::sim: every object of each links with its own declared
-# dependencies alone, objects no test pulls in too. (src/CMakeLists.txt keeps Box2D out of those.)
-foreach(module io planning render)
+# io, planning, render and eval call nothing of groundhog::sim: every object of each links with its own
+# declared dependencies alone, objects no test pulls in too. (src/CMakeLists.txt keeps Box2D out of those.)
+foreach(module io planning render eval)
   add_executable(plain_${module}_link architecture/plain_module_main.cpp)
   target_link_libraries(plain_${module}_link PRIVATE "$<LINK_LIBRARY:WHOLE_ARCHIVE,groundhog::${module}>")
   groundhog_target_defaults(plain_${module}_link)

@@ -6,11 +6,12 @@
 namespace groundhog::eval {
 
 /// P(T <= t) for Student's t with `dof` > 0 degrees of freedom (not necessarily whole), from the regularized
-/// incomplete beta function; about 1e-14 relative in either tail.
+/// incomplete beta function; about 1e-13 relative in either tail up to 1000 dof, 1e-9 at a million (where
+/// log-gamma's large values cancel).
 double student_t_cdf(double t, double dof);
 
-/// The t with student_t_cdf(t, dof) = p, for 0 < p < 1 and dof > 0; found by bisection on the cdf, to about
-/// 1e-12 relative.
+/// The t with student_t_cdf(t, dof) = p, for 0 < p < 1 and dof > 0; found by bisection on the cdf, as
+/// accurate as the cdf allows (1e-12 relative or better at 0.975; 1e-10 at a million dof).
 double student_t_quantile(double p, double dof);
 
 /// P(Z <= z) for the standard normal distribution.
