@@ -208,6 +208,14 @@ void draw_mean(cv::Mat& canvas, const PlotAxes& axes, const BandSeries& s, Bgr c
   }
 }
 
+// The text, or as much of it as fits in `max_width` px followed by "...".
+std::string fit_text(const std::string& text, const TextStyle& style, int max_width) {
+  if (detail::text_size(text, style).width <= max_width) return text;
+  std::string cut = text;
+  while (!cut.empty() && detail::text_size(cut + "...", style).width > max_width) cut.pop_back();
+  return cut + "...";
+}
+
 // The title from `x`, or further left and then smaller when it would run off the picture.
 void draw_title(cv::Mat& canvas, const std::string& title, int x) {
   TextStyle style = kTitleStyle;
@@ -269,10 +277,13 @@ BandChartPicture render_band_chart(const BandChartSpec& spec) {
   ValueRange range;
   range.cover(values.lo, values.hi);
 
-  // The legend's width follows its longest name; the plot takes what is left.
+  // The legend's width follows its longest name, cut short past 30 % of the width; the plot takes the rest.
+  std::vector<std::string> names;
   int name_width = 0;
-  for (const BandSeries& s : spec.series)
-    name_width = std::max(name_width, detail::text_size(s.name, kLegendStyle).width);
+  for (const BandSeries& s : spec.series) {
+    names.push_back(fit_text(s.name, kLegendStyle, spec.width * 3 / 10));
+    name_width = std::max(name_width, detail::text_size(names.back(), kLegendStyle).width);
+  }
   const int legend_width = spec.series.empty() ? 0 : kLegendSwatch + 10 + name_width + 12;
   const int plot_left = std::max(kMinPlotLeft, kYTitleCentre + 14 + range.label_width(kTickStyle) + 12);
   const int plot_right = spec.width - kMargin - (legend_width > 0 ? kLegendGap + legend_width : 0);
@@ -376,7 +387,7 @@ BandChartPicture render_band_chart(const BandChartSpec& spec) {
                cv::LINE_AA, detail::kShift);
       detail::draw_marker(canvas, {x + kLegendSwatch / 2.0, y + 0.5}, kShapes[k % kShapes.size()],
                           kMarkerRadius, colour, colour);
-      detail::draw_text(canvas, s.name, x + kLegendSwatch + 10, y + text_half, kLegendStyle);
+      detail::draw_text(canvas, names[k], x + kLegendSwatch + 10, y + text_half, kLegendStyle);
     }
   }
   return picture;
@@ -403,16 +414,11 @@ BarChartPicture render_bar_chart(const BarChartSpec& spec) {
   ValueRange range;
   range.cover(values.lo, values.hi);
 
-  // Names left of the plot, right-aligned against it; cut with "..." past 40 % of the width.
-  const int max_name = spec.width * 2 / 5;
+  // Names left of the plot, right-aligned against it; cut short past 40 % of the width.
   std::vector<std::string> names;
   int name_width = 0;
   for (const Bar& bar : spec.bars) {
-    std::string name = bar.name;
-    while (name.size() > 1 && detail::text_size(name, kLegendStyle).width > max_name) {
-      name.erase(name.size() - (name.ends_with("...") ? 4 : 1));
-      if (!name.ends_with("...")) name += "...";
-    }
+    std::string name = fit_text(bar.name, kLegendStyle, spec.width * 2 / 5);
     name_width = std::max(name_width, detail::text_size(name, kLegendStyle).width);
     names.push_back(std::move(name));
   }

@@ -236,6 +236,14 @@ TEST(BandChart, NothingStillDrawsAxes) {
   EXPECT_NE(picture.image.at(picture.plot.x, picture.plot.y + picture.plot.height / 2), kWhite);
 }
 
+// A very long series name is cut short in the legend and leaves the plot most of the width.
+TEST(BandChart, LongNamesLeaveRoomForThePlot) {
+  const BandChartPicture picture =
+      render_band_chart(one_series_spec(flat_series(std::string(300, 'x').c_str(), 5, 1.0, 0.0, 2.0)));
+  EXPECT_GT(picture.plot.width, picture.image.width / 2);
+  EXPECT_LE(picture.legend.x + picture.legend.width, picture.image.width);
+}
+
 // A picture too small for a plot is refused, saying so.
 TEST(BandChart, RefusesTinyPictures) {
   BandChartSpec spec = one_series_spec(flat_series("a", 5, 1.0, 0.0, 2.0));
