@@ -14,6 +14,11 @@ groundhog_module(conditioning
           conditioning/rescorla_wagner.cpp conditioning/rescorla_wagner_model.cpp conditioning/update.cpp
   DEPS groundhog::core)
 
+# Summaries and tests over seeds for comparing learning models: plain numbers, no files or pictures.
+groundhog_module(eval
+  SOURCES eval/statistics.cpp
+  DEPS groundhog::core)
+
 # The world's plain data, apart from the engine: configs, the states a front end reads, drive commands. Its
 # headers sit in include/groundhog/sim/ beside the engine's; it links no Box2D.
 groundhog_module(sim_types
@@ -58,7 +63,8 @@ groundhog_module(io
 find_package(OpenCVHeadless 4 REQUIRED COMPONENTS core imgproc imgcodecs videoio)
 
 groundhog_module(render
-  SOURCES render/canvas.cpp render/color_map.cpp render/image.cpp render/learning_curve.cpp render/png.cpp
+  SOURCES render/canvas.cpp render/color_map.cpp render/comparison_chart.cpp render/image.cpp
+          render/learning_curve.cpp render/png.cpp
           render/time_lapse_writer.cpp render/v_map.cpp render/view_transform.cpp
   DEPS groundhog::conditioning groundhog::sim_types
   PRIVATE_DEPS OpenCV::core OpenCV::imgproc OpenCV::imgcodecs OpenCV::videoio)
@@ -74,8 +80,8 @@ groundhog_module(scenario
   DEPS groundhog::mission
   PRIVATE_DEPS groundhog::io)
 
-# The file formats, the pictures and the planner work on the world's plain data, never on the engine.
-set_target_properties(groundhog_sim_types groundhog_planning groundhog_io groundhog_render
+# The file formats, the pictures, the statistics and the planner work on plain data, never on the engine.
+set_target_properties(groundhog_sim_types groundhog_planning groundhog_io groundhog_render groundhog_eval
                       PROPERTIES GROUNDHOG_BOX2D OFF)
 
 add_subdirectory(app)
