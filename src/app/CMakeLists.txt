@@ -9,10 +9,10 @@ add_custom_target(groundhog_build_commit
   BYPRODUCTS ${commit_header}
   COMMENT "" VERBATIM)
 
-add_executable(groundhog main.cpp evaluation_files.cpp map_report.cpp render_command.cpp run_command.cpp run_folder.cpp run_outputs.cpp run_pictures.cpp)
+add_executable(groundhog main.cpp compare_command.cpp compare_file.cpp compare_table.cpp evaluation_files.cpp map_report.cpp render_command.cpp run_command.cpp run_folder.cpp run_outputs.cpp run_pictures.cpp)
 add_dependencies(groundhog groundhog_build_commit)
 target_include_directories(groundhog PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(groundhog PRIVATE groundhog::scenario groundhog::mission groundhog::render groundhog::io CLI11::CLI11
+target_link_libraries(groundhog PRIVATE groundhog::scenario groundhog::mission groundhog::render groundhog::eval groundhog::io CLI11::CLI11
                                         nlohmann_json::nlohmann_json)
 groundhog_target_defaults(groundhog)
 install(TARGETS groundhog RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -14,6 +14,7 @@
 #include <groundhog/core/version.h>
 #include <groundhog/scenario/scenario.h>
 
+#include "compare_command.h"
 #include "map_report.h"
 #include "render_command.h"
 #include "run_command.h"
@@ -89,6 +90,16 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0.0, 1000.0));
 
   std::vector<std::string> validate_files;
+  groundhog::app::CompareOptions compare_options;
+  CLI::App* compare = app.add_subcommand(
+      "compare", "Run every scenario x model x seed of a comparison file and tabulate them");
+  compare->add_option("COMPARE", compare_options.file, "Comparison file (YAML, docs/evaluation.md)")
+      ->required();
+  compare->add_option("--out", compare_options.out, "Output folder (default out/<comparison name>)");
+  compare->add_option("-j,--jobs", compare_options.jobs, "Runs at once (default: one per hardware thread)")
+      ->check(CLI::Range(1, 1024));
+  compare->add_flag("--quiet", compare_options.quiet, "No progress lines and no summary");
+
   CLI::App* validate = app.add_subcommand("validate", "Check scenario files without running them");
   validate->add_option("SCENARIO", validate_files, "Scenario files")->required();
 
@@ -110,6 +121,7 @@ int main(int argc, char** argv) {
     if (*run) return groundhog::app::run_scenario(run_options);
     if (*validate) return validate_scenarios(validate_files);
     if (*render) return groundhog::app::render_memory(render_options);
+    if (*compare) return groundhog::app::run_comparison(compare_options);
   } catch (const groundhog::InputError& e) {
     std::fprintf(stderr, "groundhog: error: %s\n", e.what());
     return kExitBadInput;

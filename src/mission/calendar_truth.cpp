@@ -33,7 +33,8 @@ conditioning::GroundTruth calendar_truth(const RunConfig& config) {
     for (std::size_t k = 0; k < used; ++k) {
       if (!box.placements[k]) continue;
       HarmRegion& r = regions.emplace_back();
-      r.name = box.name;
+      // A box that moves is an object at each of its placements, each of its own name.
+      r.name = used > 1 ? box.name + " (placement " + std::to_string(k + 1) + ")" : box.name;
       r.points = box_outline(*box.placements[k], box.size);
       open_in(r, box.window);
     }

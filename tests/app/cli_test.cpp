@@ -18,54 +18,21 @@
 
 #include <groundhog/io/text_format.h>
 
+#include "app/cli_support.h"
 #include "support/output_files.h"
 
 namespace {
 
+using groundhog::testing::groundhog;
 using groundhog::testing::read_csv;
+using groundhog::testing::Result;
+using groundhog::testing::scratch;
 using groundhog::testing::slurp;
 
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 
 const fs::path kScenarios = fs::path(GROUNDHOG_SOURCE_DIR) / "scenarios";
-
-struct Result {
-  int code = -1;
-  std::string out;
-  std::string err;
-};
-
-// Names of the files a test leaves in the temporary folder: its own, and its build tree's, so that the
-// suites of two trees running at once do not share them (a rerun in the same tree replaces them).
-std::string scratch_name(const std::string& name) {
-  const std::size_t tree = std::hash<std::string_view>{}(GROUNDHOG_BINARY);
-  return "groundhog_cli_" + name + "_" + std::to_string(tree % 1'000'000'007);
-}
-
-fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::path(::testing::TempDir()) / scratch_name(name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
-// Runs the groundhog binary with arguments (already quoted where needed).
-Result groundhog(const std::string& args) {
-  // CTest runs the cases in parallel: each gets files of its own.
-  const std::string name = ::testing::UnitTest::GetInstance()->current_test_info()->name();
-  const fs::path dir = fs::path(::testing::TempDir());
-  const fs::path out = dir / (scratch_name(name) + ".out");
-  const fs::path err = dir / (scratch_name(name) + ".err");
-  const std::string command =
-      std::string(GROUNDHOG_BINARY) + " " + args + " >" + out.string() + " 2>" + err.string() + " </dev/null";
-  const int status = std::system(command.c_str());
-  Result r;
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = slurp(out);
-  r.err = slurp(err);
-  return r;
-}
 
 // --version prints the version and succeeds.
 TEST(Cli, PrintsItsVersion) {

@@ -50,13 +50,36 @@ TEST(LineReader, SkipsBlankAndCommentLines) {
 namespace groundhog::io {
 namespace {
 
-// RFC 4180: a field with a comma, a quote or a line break is quoted, its quotes doubled; others are as they are.
+// RFC 4180: a field with a comma, a quote or a line break is quoted, its quotes doubled; others are as they
+// are.
 TEST(CsvField, QuotesOnlyWhatNeedsIt) {
   EXPECT_EQ(csv_field("stair edge"), "stair edge");
   EXPECT_EQ(csv_field("crowd_flows[0]"), "crowd_flows[0]");
   EXPECT_EQ(csv_field("box, big"), "\"box, big\"");
   EXPECT_EQ(csv_field("the \"red\" box"), "\"the \"\"red\"\" box\"");
   EXPECT_EQ(csv_field("two\nlines"), "\"two\nlines\"");
+}
+
+}  // namespace
+}  // namespace groundhog::io
+
+namespace groundhog::io {
+namespace {
+
+// What csv_field writes, parse_csv reads back; CRLF ends a record as LF does.
+TEST(ParseCsv, ReadsQuotedFieldsBack) {
+  const std::string text =
+      "name,hurt\r\n" + csv_field("box, \"big\"") + ",3\n" + csv_field("two\nlines") + ",\n";
+  const auto records = parse_csv(text);
+  ASSERT_EQ(records.size(), 3u);
+  EXPECT_EQ(records[0], (std::vector<std::string>{"name", "hurt"}));
+  EXPECT_EQ(records[1], (std::vector<std::string>{"box, \"big\"", "3"}));
+  EXPECT_EQ(records[2], (std::vector<std::string>{"two\nlines", ""}));
+}
+
+TEST(ParseCsv, ALastLineWithoutItsBreakIsARecord) {
+  EXPECT_EQ(parse_csv("a,b\n1,2"), (std::vector<std::vector<std::string>>{{"a", "b"}, {"1", "2"}}));
+  EXPECT_TRUE(parse_csv("").empty());
 }
 
 }  // namespace

@@ -17,6 +17,9 @@ std::string format_fixed(double value, int decimals);
 /// A CSV field as RFC 4180 writes it: as it is, or in double quotes (inner ones doubled) when it holds a
 /// comma, a quote or a line break.
 std::string csv_field(std::string_view text);
+/// The records of a CSV text as RFC 4180 has them (quoted fields may hold commas, quotes and line breaks);
+/// a line break is "\n" or "\r\n", a last line may lack it. Unbalanced quotes end with the text.
+std::vector<std::vector<std::string>> parse_csv(std::string_view text);
 
 /// The whole word as a number, or nothing (no sign games, no trailing text).
 template <typename T>

@@ -1,0 +1,432 @@
+#include "compare_table.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <set>
+
+#include <nlohmann/json.hpp>
+
+#include <groundhog/eval/statistics.h>
+#include <groundhog/io/atomic_file.h>
+#include <groundhog/io/text_format.h>
+#include <groundhog/render/comparison_chart.h>
+#include <groundhog/render/png.h>
+
+#include "run_files.h"
+
+namespace groundhog::app {
+namespace {
+
+namespace fs = std::filesystem;
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// The run-level metrics, in the order of compare.csv, with what table.md calls them.
+struct MetricInfo {
+  std::string_view name;
+  std::string_view title;
+};
+constexpr MetricInfo kRunMetrics[] = {
+    {"hurt", "hurt"},
+    {"bumps", "bumps"},
+    {"dangers", "dangers"},
+    {"approached", "approached"},
+    {"errands_done", "errands done"},
+    {"timeouts", "time-outs"},
+    {"mean_errand_s", "errand [s]"},
+    {"path_over_shortest", "path / shortest"},
+    {"min_person_gap_m", "min gap [m]"},
+    {"within_0_45_s", "< 0.45 m [s]"},
+    {"within_1_2_s", "< 1.2 m [s]"},
+    {"brier", "Brier"},
+    {"auc", "AUC"},
+};
+// Those table.md shows, each with its p-value against the baseline.
+constexpr std::string_view kShown[] = {"hurt",  "errands_done", "timeouts",         "path_over_shortest",
+                                       "brier", "auc",          "min_person_gap_m", "within_0_45_s"};
+// Per calendar object.
+constexpr std::string_view kHarmMetrics[] = {"hurt", "avoided", "days_until_avoided", "days_until_reused",
+                                             "detour_after_gone_m"};
+
+using Table = std::vector<std::map<std::string, std::string>>;
+
+Table read_table(const fs::path& file) {
+  const auto records = io::parse_csv(io::read_file(file));
+  Table rows;
+  if (records.empty()) return rows;
+  for (std::size_t r = 1; r < records.size(); ++r) {
+    std::map<std::string, std::string>& row = rows.emplace_back();
+    for (std::size_t c = 0; c < records[0].size() && c < records[r].size(); ++c)
+      row[records[0][c]] = records[r][c];
+  }
+  return rows;
+}
+
+std::optional<double> number(const std::string& text) {
+  if (text.empty()) return std::nullopt;
+  return io::parse_number<double>(text);
+}
+
+std::optional<double> json_number(const nlohmann::json& j) {
+  if (!j.is_number()) return std::nullopt;
+  return j.get<double>();
+}
+
+// FNV-1a, 64 bits: equal texts, equal prints.
+std::uint64_t fingerprint(std::uint64_t hash, std::string_view bytes) {
+  for (const unsigned char c : bytes) hash = (hash ^ c) * 1099511628211ull;
+  return hash;
+}
+
+// Four significant digits of the mean, and its interval's half-width to the same decimals.
+int decimals_for(double value) {
+  if (value == 0.0 || !std::isfinite(value)) return 0;
+  return std::clamp(3 - static_cast<int>(std::floor(std::log10(std::abs(value)))), 0, 6);
+}
+
+std::string format_value(double value, int decimals) {
+  if (std::isnan(value)) return "";
+  return io::format_fixed(value, decimals);
+}
+
+std::string format_p(const eval::TestResult& test) {
+  if (!test.defined) return "";
+  return test.p_value < 0.001 ? "<0.001" : io::format_fixed(test.p_value, 3);
+}
+
+struct Cell {
+  std::vector<double> values;  // one per run with a value, in seed order
+  std::vector<std::uint64_t> seeds;
+};
+
+// What table.csv says of one metric of one model in one scenario.
+struct Line {
+  eval::SampleSummary summary;
+  eval::TestResult wilcoxon;
+  eval::TestResult paired_t;
+};
+
+// The baseline's and a model's values on the seeds both have.
+std::pair<std::vector<double>, std::vector<double>> paired(const Cell& model, const Cell& baseline) {
+  std::pair<std::vector<double>, std::vector<double>> out;
+  for (std::size_t i = 0; i < model.seeds.size(); ++i) {
+    const auto at = std::find(baseline.seeds.begin(), baseline.seeds.end(), model.seeds[i]);
+    if (at == baseline.seeds.end()) continue;
+    out.first.push_back(model.values[i]);
+    out.second.push_back(baseline.values[static_cast<std::size_t>(at - baseline.seeds.begin())]);
+  }
+  return out;
+}
+
+// Mean, low and high per day over the runs, NaN where no run has a value.
+render::BandSeries day_band(const std::string& name, int colour,
+                            const std::vector<const std::vector<double>*>& runs) {
+  render::BandSeries band;
+  band.name = name;
+  band.colour = colour;
+  std::size_t days = 0;
+  for (const auto* run : runs) days = std::max(days, run->size());
+  for (std::size_t d = 0; d < days; ++d) {
+    std::vector<double> values;
+    for (const auto* run : runs)
+      if (d < run->size() && !std::isnan((*run)[d])) values.push_back((*run)[d]);
+    const eval::SampleSummary s = eval::summarize(values);
+    band.mean.push_back(values.empty() ? kNaN : s.mean);
+    band.low.push_back(s.interval_defined ? s.low : kNaN);
+    band.high.push_back(s.interval_defined ? s.high : kNaN);
+  }
+  return band;
+}
+
+}  // namespace
+
+RunResult read_run(const fs::path& folder) {
+  RunResult r;
+  if (!run_finished(folder)) return r;
+  r.finished = true;
+  std::uint64_t print = 1469598103934665603ull;
+  for (std::string_view file :
+       {run_files::kUpdates, run_files::kEvents, run_files::kDays, run_files::kErrands})
+    print = fingerprint(print, io::read_file(folder / file));
+  r.fingerprint = print;
+
+  const nlohmann::json summary = nlohmann::json::parse(io::read_file(folder / run_files::kSummary));
+  const nlohmann::json evaluation = nlohmann::json::parse(io::read_file(folder / run_files::kEvaluation));
+  const nlohmann::json& totals = summary.at("totals");
+  double errand_time = 0.0;
+  double driven = 0.0;
+  double shortest = 0.0;
+  int done = 0;
+  for (const auto& row : read_table(folder / run_files::kErrands)) {
+    if (row.at("status") != "done") continue;
+    ++done;
+    errand_time += number(row.at("duration_s")).value_or(0.0);
+    if (const double s = number(row.at("shortest_m")).value_or(0.0); s > 0.0) {
+      shortest += s;
+      driven += number(row.at("distance_m")).value_or(0.0);
+    }
+  }
+  const auto metric = [&](std::string_view name, std::optional<double> value) {
+    r.metrics.push_back({std::string(name), value});
+  };
+  metric("hurt", json_number(evaluation.at("hurt")));
+  metric("bumps", json_number(totals.at("bumps")));
+  metric("dangers", json_number(totals.at("dangers")));
+  metric("approached", json_number(totals.at("approached")));
+  metric("errands_done", json_number(totals.at("errands_ok")));
+  metric("timeouts", json_number(totals.at("timeouts")));
+  metric("mean_errand_s", done > 0 ? std::optional(errand_time / done) : std::nullopt);
+  metric("path_over_shortest", shortest > 0.0 ? std::optional(driven / shortest) : std::nullopt);
+  const nlohmann::json& people = evaluation.at("people");
+  metric("min_person_gap_m", json_number(people.at("min_gap_m")));
+  metric("within_0_45_s", json_number(people.at("within_0_45_s")));
+  metric("within_1_2_s", json_number(people.at("within_1_2_s")));
+  const nlohmann::json& prediction = evaluation.at("prediction");
+  metric("brier", json_number(prediction.at("brier")));
+  metric("auc", json_number(prediction.at("auc")));
+
+  for (const auto& row : read_table(folder / run_files::kHarms)) {
+    const std::string name = row.at("name") + ": ";
+    const std::optional<double> avoided = number(row.at("days_until_avoided"));
+    metric(name + "hurt", number(row.at("hurt")));
+    metric(name + "avoided", avoided ? 1.0 : 0.0);
+    metric(name + "days_until_avoided", avoided);
+    const std::optional<double> gone = number(row.at("gone_day"));
+    metric(name + "days_until_reused", number(row.at("days_until_reused")));
+    metric(name + "detour_after_gone_m", gone ? number(row.at("detour_after_gone_m")) : std::nullopt);
+    if (gone) r.schedule_changes.push_back(*gone);
+  }
+  for (const auto& row : read_table(folder / run_files::kEvaluationDays)) {
+    r.hurt_per_day.push_back(number(row.at("hurt")).value_or(kNaN));
+    r.brier_per_day.push_back(number(row.at("brier")).value_or(kNaN));
+  }
+  return r;
+}
+
+ComparisonReport write_comparison(const fs::path& out, const CompareSpec& spec,
+                                  const std::vector<ComparedRun>& runs) {
+  ComparisonReport report;
+  std::vector<RunResult> results;
+  for (const ComparedRun& run : runs) results.push_back(read_run(out / run.folder));
+
+  // compare.csv: one row per run.
+  std::string csv = "index,scenario,model,seed,folder,finished,fingerprint";
+  for (const MetricInfo& m : kRunMetrics) csv += ',' + std::string(m.name);
+  csv += '\n';
+  std::size_t missing = 0;
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    const ComparedRun& run = runs[i];
+    const RunResult& r = results[i];
+    missing += r.finished ? 0 : 1;
+    char print[17];
+    std::snprintf(print, sizeof print, "%016llx", static_cast<unsigned long long>(r.fingerprint));
+    csv += std::to_string(run.index) + ',' + io::csv_field(run.scenario) + ',' + io::csv_field(run.model) +
+           ',' + std::to_string(run.seed) + ',' + io::csv_field(run.folder.string()) + ',' +
+           (r.finished ? "true" : "false") + ',' + (r.finished ? print : "");
+    for (const MetricInfo& m : kRunMetrics) {
+      csv += ',';
+      const auto found = std::find_if(r.metrics.begin(), r.metrics.end(),
+                                      [&](const MetricValue& v) { return v.name == m.name; });
+      if (found != r.metrics.end() && found->value) csv += io::format_number(*found->value);
+    }
+    csv += '\n';
+  }
+  if (missing > 0)
+    report.warnings.push_back(
+        std::to_string(missing) + " of " + std::to_string(runs.size()) +
+        " runs are not finished: compare.csv lists them (finished false); the table leaves them out");
+
+  // Per scenario, model and metric: the values over seeds.
+  std::vector<std::string> scenarios;
+  for (const ComparedRun& run : runs)
+    if (std::find(scenarios.begin(), scenarios.end(), run.scenario) == scenarios.end())
+      scenarios.push_back(run.scenario);
+
+  std::string table =
+      "scenario,model,metric,n,distinct,mean,sd,ci_low,ci_high,half_width,baseline,pairs,wilcoxon_p,paired_t_"
+      "p\n";
+  std::string md = "# " + spec.name + "\n\n";
+  md +=
+      "Each value is the mean over seeds ± the half-width of its 95 % confidence interval (Student's t, n − "
+      "1 "
+      "degrees of freedom); n is the number of seeds with a value, *distinct* how many of those runs differ "
+      "at "
+      "all. p is the two-sided Wilcoxon signed-rank test against **" +
+      spec.baseline +
+      "** on the same seeds (paired t in table.csv). docs/evaluation.md defines the metrics.\n";
+
+  for (const std::string& scenario : scenarios) {
+    std::map<std::string, std::map<std::string, Cell>> cells;  // model -> metric -> values
+    std::map<std::string, std::set<std::uint64_t>> prints;
+    std::map<std::string, int> finished;
+    std::vector<std::string> metric_order;
+    std::map<std::string, std::vector<const std::vector<double>*>> hurt_days, brier_days;
+    std::set<double> changes;
+    for (std::size_t i = 0; i < runs.size(); ++i) {
+      const ComparedRun& run = runs[i];
+      const RunResult& r = results[i];
+      if (run.scenario != scenario || !r.finished) continue;
+      ++finished[run.model];
+      prints[run.model].insert(r.fingerprint);
+      for (const MetricValue& m : r.metrics) {
+        if (std::find(metric_order.begin(), metric_order.end(), m.name) == metric_order.end())
+          metric_order.push_back(m.name);
+        if (!m.value) continue;
+        Cell& c = cells[run.model][m.name];
+        c.values.push_back(*m.value);
+        c.seeds.push_back(run.seed);
+      }
+      hurt_days[run.model].push_back(&r.hurt_per_day);
+      brier_days[run.model].push_back(&r.brier_per_day);
+      changes.insert(r.schedule_changes.begin(), r.schedule_changes.end());
+    }
+
+    std::map<std::string, std::map<std::string, Line>> lines;
+    for (const CompareModel& model : spec.models) {
+      const std::string& label = model.label;
+      const int n = finished[label];
+      const auto distinct = static_cast<int>(prints[label].size());
+      if (n > 1 && distinct < n)
+        report.warnings.push_back(
+            scenario + " / " + label + ": " + std::to_string(n) + " seeds gave " + std::to_string(distinct) +
+            " distinct run" + (distinct == 1 ? "" : "s") +
+            (distinct == 1 ? ": nothing in it depends on the seed, its interval says nothing" : ""));
+      for (const std::string& metric : metric_order) {
+        const Cell& c = cells[label][metric];
+        Line& line = lines[label][metric];
+        line.summary = eval::summarize(c.values);
+        const bool compared = label != spec.baseline;
+        if (compared) {
+          const auto [a, b] = paired(c, cells[spec.baseline][metric]);
+          line.wilcoxon = eval::wilcoxon_signed_rank(a, b);
+          line.paired_t = eval::paired_t_test(a, b);
+        }
+        const eval::SampleSummary& s = line.summary;
+        table += io::csv_field(scenario) + ',' + io::csv_field(label) + ',' + io::csv_field(metric) + ',' +
+                 std::to_string(s.n) + ',' + std::to_string(distinct) + ',' +
+                 (s.n > 0 ? io::format_number(s.mean) : "") + ',' +
+                 (s.interval_defined ? io::format_number(s.sd) : "") + ',' +
+                 (s.interval_defined ? io::format_number(s.low) : "") + ',' +
+                 (s.interval_defined ? io::format_number(s.high) : "") + ',' +
+                 (s.interval_defined ? io::format_number(s.half_width) : "") + ',' +
+                 (compared ? spec.baseline : "") + ',' + (compared ? std::to_string(line.wilcoxon.n) : "") +
+                 ',' + (compared && line.wilcoxon.defined ? io::format_number(line.wilcoxon.p_value) : "") +
+                 ',' + (compared && line.paired_t.defined ? io::format_number(line.paired_t.p_value) : "") +
+                 '\n';
+      }
+    }
+
+    // table.md: the scenario's main metrics, then its calendar objects.
+    md += "\n## " + scenario + "\n\n| model | n | distinct |";
+    std::string rule = "|---|---|---|";
+    for (std::string_view name : kShown) {
+      const auto info = std::find_if(std::begin(kRunMetrics), std::end(kRunMetrics),
+                                     [&](const MetricInfo& m) { return m.name == name; });
+      md += ' ';
+      md += info->title;
+      md += " | p |";
+      rule += "---|---|";
+    }
+    md += "\n" + rule + "\n";
+    const auto shown = [&](const Line& line, bool compared) {
+      const eval::SampleSummary& s = line.summary;
+      const int decimals = decimals_for(s.mean);
+      std::string text = s.n == 0 ? "–" : format_value(s.mean, decimals);
+      if (s.interval_defined) text += " ± " + format_value(s.half_width, decimals);
+      return " " + text + " | " + (compared ? format_p(line.wilcoxon) : "") + " |";
+    };
+    for (const CompareModel& model : spec.models) {
+      const std::string& label = model.label;
+      md += "| " + label + " | " + std::to_string(finished[label]) + " | " +
+            std::to_string(prints[label].size()) + " |";
+      for (std::string_view name : kShown)
+        md += shown(lines[label][std::string(name)], label != spec.baseline);
+      md += "\n";
+    }
+    std::vector<std::string> objects;
+    for (const std::string& metric : metric_order) {
+      const std::size_t colon = metric.rfind(": ");
+      if (colon == std::string::npos) continue;
+      const std::string object = metric.substr(0, colon);
+      if (std::find(objects.begin(), objects.end(), object) == objects.end()) objects.push_back(object);
+    }
+    if (!objects.empty()) {
+      md +=
+          "\n| calendar object | model | hurt | p | avoided (share of runs) | days until avoided | days "
+          "until reused | "
+          "detour after gone [m] |\n|---|---|---|---|---|---|---|---|\n";
+      for (const std::string& object : objects) {
+        for (const CompareModel& model : spec.models) {
+          const auto& l = lines[model.label];
+          const auto value = [&](std::string_view metric) {
+            const auto found = l.find(object + ": " + std::string(metric));
+            if (found == l.end() || found->second.summary.n == 0) return std::string("–");
+            const eval::SampleSummary& s = found->second.summary;
+            const int decimals = decimals_for(s.mean);
+            return format_value(s.mean, decimals) +
+                   (s.interval_defined ? " ± " + format_value(s.half_width, decimals) : "") +
+                   (metric == "days_until_avoided" || metric == "days_until_reused"
+                        ? " (n " + std::to_string(s.n) + ")"
+                        : "");
+          };
+          const auto hurt = l.find(object + ": hurt");
+          md += "| " + object + " | " + model.label + " | " + value("hurt") + " | " +
+                (model.label != spec.baseline && hurt != l.end() ? format_p(hurt->second.wilcoxon) : "") +
+                " | " + value("avoided") + " | " + value("days_until_avoided") + " | " +
+                value("days_until_reused") + " | " + value("detour_after_gone_m") + " |\n";
+        }
+      }
+    }
+
+    // The plots: hurt per day and prediction per day, each model a band, the schedule's changes marked; the
+    // run's AUC per model.
+    std::vector<render::DayMarker> markers;
+    for (double day : changes) markers.push_back({day, "schedule changes"});
+    render::BandChartSpec hurt{
+        scenario + ": hurt per day (mean, 95 % CI over seeds)", "day", "hurt events", {}, markers};
+    render::BandChartSpec brier{scenario + ": Brier score of the hour's cost map per day (lower is better)",
+                                "day",
+                                "Brier score",
+                                {},
+                                markers};
+    render::BarChartSpec auc{
+        scenario + ": ROC AUC of the cost maps over the run (0.5 is chance)", "ROC AUC", {}};
+    for (std::size_t m = 0; m < spec.models.size(); ++m) {
+      const std::string& label = spec.models[m].label;
+      const int colour = static_cast<int>(m);
+      hurt.series.push_back(day_band(label, colour, hurt_days[label]));
+      brier.series.push_back(day_band(label, colour, brier_days[label]));
+      const eval::SampleSummary& s = lines[label]["auc"].summary;
+      if (s.n > 0) {
+        render::Bar bar{label, s.mean, std::nullopt, std::nullopt, colour};
+        if (s.interval_defined) {
+          bar.low = s.low;
+          bar.high = s.high;
+        }
+        auc.bars.push_back(bar);
+      }
+    }
+    if (finished.empty()) continue;
+    io::write_file_atomically(out / ("hurt_per_day_" + scenario + ".png"),
+                              render::encode_png(render::render_band_chart(hurt).image));
+    io::write_file_atomically(out / ("brier_per_day_" + scenario + ".png"),
+                              render::encode_png(render::render_band_chart(brier).image));
+    if (!auc.bars.empty())
+      io::write_file_atomically(out / ("auc_" + scenario + ".png"),
+                                render::encode_png(render::render_bar_chart(auc).image));
+    md += "\n![hurt per day](hurt_per_day_" + scenario + ".png)\n![Brier per day](brier_per_day_" + scenario +
+          ".png)\n";
+    if (!auc.bars.empty()) md += "![AUC](auc_" + scenario + ".png)\n";
+  }
+  if (!report.warnings.empty()) {
+    md += "\n## Warnings\n\n";
+    for (const std::string& w : report.warnings) md += "- " + w + "\n";
+  }
+  io::write_file_atomically(out / "compare.csv", csv);
+  io::write_file_atomically(out / "table.csv", table);
+  io::write_file_atomically(out / "table.md", md);
+  return report;
+}
+
+}  // namespace groundhog::app
