@@ -186,6 +186,7 @@ RunResult read_run(const fs::path& folder) {
   metric("brier", json_number(prediction.at("brier")));
   metric("auc", json_number(prediction.at("auc")));
 
+  const double first_run_day = json_number(summary.at("start").at("day")).value_or(1.0);
   for (const auto& row : read_table(folder / run_files::kHarms)) {
     const std::string name = row.at("name") + ": ";
     const std::optional<double> avoided = number(row.at("days_until_avoided"));
@@ -195,6 +196,9 @@ RunResult read_run(const fs::path& folder) {
     const std::optional<double> gone = number(row.at("gone_day"));
     metric(name + "days_until_reused", number(row.at("days_until_reused")));
     metric(name + "detour_after_gone_m", gone ? number(row.at("detour_after_gone_m")) : std::nullopt);
+    // A change: an object that came after the run's first day, or went before its last.
+    if (const std::optional<double> first = number(row.at("first_day")); first && *first > first_run_day)
+      r.schedule_changes.push_back(*first);
     if (gone) r.schedule_changes.push_back(*gone);
   }
   for (const auto& row : read_table(folder / run_files::kEvaluationDays)) {

@@ -58,11 +58,15 @@ void write_evaluation(const std::filesystem::path& folder, const mission::RunEva
   }
 
   std::string harms =
-      "name,days_present,hurt,days_hurt,days_until_avoided,gone_day,days_until_reused,detour_after_gone_m\n";
+      "name,days_present,first_day,last_day,hurt,days_hurt,days_until_avoided,gone_day,days_until_reused,"
+      "detour_after_gone_m\n";
+  const auto day_number = [](const std::optional<std::int64_t>& day) {
+    return day ? std::to_string(*day + 1) : std::string();
+  };
   for (const mission::HarmEvaluation& h : evaluation.harms()) {
     harms += io::csv_field(h.name) + ',' + std::to_string(h.days_present) + ',' + std::to_string(h.hurt) +
              ',' + std::to_string(h.days_hurt) + ',' + cell(h.days_until_avoided, 0) + ',' +
-             (h.gone_day ? std::to_string(*h.gone_day + 1) : "") + ',' + cell(h.days_until_reused, 0) + ',' +
+             day_number(h.gone_day) + ',' + cell(h.days_until_reused, 0) + ',' +
              io::format_fixed(h.detour_after_gone, 1) + '\n';
   }
 

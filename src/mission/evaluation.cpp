@@ -229,6 +229,10 @@ std::vector<HarmEvaluation> RunEvaluation::harms() const {
     HarmEvaluation& e = out.emplace_back();
     e.name = truth_.regions()[i].name;
     e.days_present = static_cast<int>(harm.present_days.size());
+    if (!harm.present_days.empty()) {
+      e.first_day = harm.present_days.front();
+      e.last_day = harm.present_days.back();
+    }
     for (const auto& [day, hurt] : harm.hurt_by_day) {
       e.hurt += hurt;
       ++e.days_hurt;

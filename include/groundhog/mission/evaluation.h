@@ -66,8 +66,10 @@ struct DayEvaluation {
 struct HarmEvaluation {
   std::string name;
   int days_present = 0;  ///< days on which it was there in some hour
-  int hurt = 0;          ///< hurt events placed in its cells while it was there
-  int days_hurt = 0;     ///< of its days, those on which it hurt the robot
+  /// The first and last of them (0-based calendar days); none if it never was.
+  std::optional<std::int64_t> first_day, last_day;
+  int hurt = 0;       ///< hurt events placed in its cells while it was there
+  int days_hurt = 0;  ///< of its days, those on which it hurt the robot
   /// Of its days, how many passed before the first from which on it never hurt the robot again; none when
   /// it hurt on its last day in the run.
   std::optional<int> days_until_avoided;
