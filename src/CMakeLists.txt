@@ -2,7 +2,7 @@ configure_file(${PROJECT_SOURCE_DIR}/cmake/version.h.in ${PROJECT_BINARY_DIR}/in
 
 groundhog_module(core
   SOURCES core/config_problem.cpp core/geometry.cpp core/input_error.cpp core/occupancy_grid.cpp core/pose2.cpp
-          core/week_time.cpp
+          core/week_time.cpp core/calendar_window.cpp
   DEPS Eigen3::Eigen)
 
 groundhog_module(conditioning

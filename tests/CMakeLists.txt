@@ -20,7 +20,7 @@ function(groundhog_test name)
 endfunction()
 
 groundhog_test(core_test
-  SOURCES core/week_time_test.cpp core/pose2_test.cpp core/geometry_test.cpp
+  SOURCES core/week_time_test.cpp core/calendar_window_test.cpp core/pose2_test.cpp core/geometry_test.cpp
   DEPS groundhog::core)
 
 groundhog_test(conditioning_test

@@ -53,11 +53,11 @@ GroundTruth::GroundTruth(const Grid& grid, std::vector<HarmRegion> regions, doub
   }
 }
 
-std::vector<CellIndex> GroundTruth::cells(Weekday weekday, double from, double to) const {
+std::vector<CellIndex> GroundTruth::cells(std::int64_t day, Weekday weekday, double from, double to) const {
   std::vector<std::int64_t> linear;
   for (std::size_t i = 0; i < regions_.size(); ++i) {
     const HarmRegion& r = regions_[i];
-    if (!r.weekdays[static_cast<std::size_t>(weekday)] || r.to <= from || r.from >= to) continue;
+    if (!r.window.on_day(day, weekday) || r.window.to <= from || r.window.from >= to) continue;
     linear.insert(linear.end(), region_cells_[i].begin(), region_cells_[i].end());
   }
   std::sort(linear.begin(), linear.end());
@@ -70,7 +70,7 @@ std::vector<CellIndex> GroundTruth::cells(Weekday weekday, double from, double t
 
 std::vector<CellIndex> GroundTruth::cells_in_hour(const WeekTime& when) const {
   const double start = when.hour() * kSecondsPerHour;
-  return cells(when.weekday, start, start + kSecondsPerHour);
+  return cells(when.day, when.weekday, start, start + kSecondsPerHour);
 }
 
 }  // namespace groundhog::conditioning

@@ -7,12 +7,6 @@ namespace {
 
 using conditioning::HarmRegion;
 
-void open_in(HarmRegion& region, const sim::CalendarWindow& window) {
-  region.weekdays = window.weekdays;
-  region.from = window.from;
-  region.to = window.to;
-}
-
 std::vector<Eigen::Vector2d> box_outline(const Pose2& pose, const Eigen::Vector2d& size) {
   const Eigen::Rotation2Dd rotation(pose.theta);
   std::vector<Eigen::Vector2d> corners;
@@ -35,13 +29,14 @@ conditioning::GroundTruth calendar_truth(const RunConfig& config) {
       HarmRegion& r = regions.emplace_back();
       r.name = box.name;
       r.points = box_outline(*box.placements[k], box.size);
-      open_in(r, box.window);
+      r.window = box.window;
     }
   }
   for (const sim::HazardConfig& hazard : world.hazards) {
     HarmRegion& r = regions.emplace_back();
     r.name = hazard.name;
     r.points = hazard.polygon;
+    r.window = hazard.window;
   }
   for (std::size_t i = 0; i < world.crowd_flows.size(); ++i) {
     const sim::CrowdFlowConfig& flow = world.crowd_flows[i];
@@ -50,7 +45,7 @@ conditioning::GroundTruth calendar_truth(const RunConfig& config) {
     r.points = flow.route;
     r.closed = false;
     r.radius = flow.lateral_spread + flow.radius;
-    open_in(r, flow.window);
+    r.window = flow.window;
   }
   for (std::size_t i = 0; i < world.crowd_replays.size(); ++i) {
     const sim::CrowdReplayConfig& replay = world.crowd_replays[i];
@@ -69,7 +64,7 @@ conditioning::GroundTruth calendar_truth(const RunConfig& config) {
     r.points = {seen.corner(Eigen::AlignedBox2d::BottomLeft), seen.corner(Eigen::AlignedBox2d::BottomRight),
                 seen.corner(Eigen::AlignedBox2d::TopRight), seen.corner(Eigen::AlignedBox2d::TopLeft)};
     r.radius = replay.radius;
-    open_in(r, replay.window);
+    r.window = replay.window;
   }
   return conditioning::GroundTruth(config.grid, std::move(regions), config.sim.robot.radius);
 }

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <limits>
 
+#include <groundhog/core/geometry.h>
+
 namespace groundhog::mission {
 namespace {
 
@@ -40,6 +42,13 @@ DockWatch::DockWatch(const Pose2& dock, const sim::SimulationConfig& config) {
       near_.push_back(replay.window);
     }
   }
+  // A hazard that comes and goes under a wheel drops it: step while it is there. One that is always there
+  // does the same to a waiting robot at every moment, so nothing a skip passes over changes.
+  const double wheel_reach = 0.5 * config.robot.drive.wheel_separation + kDockClearance;
+  for (const sim::HazardConfig& hazard : config.world.hazards) {
+    if (!hazard.window.always() && distance_to_polygon(dock.p_W, hazard.polygon) <= wheel_reach)
+      near_.push_back(hazard.window);
+  }
   for (const sim::BoxConfig& box : config.world.boxes) {
     for (const auto& placement : box.placements) {
       if (placement && (placement->p_W - dock.p_W).norm() <= 0.5 * box.size.norm() + reach) {
@@ -52,10 +61,10 @@ DockWatch::DockWatch(const Pose2& dock, const sim::SimulationConfig& config) {
 
 double DockWatch::first_busy(const WorkCalendar& calendar, double from, double to) const {
   double first = to;
-  for (const sim::CalendarWindow& window : near_) {
+  for (const CalendarWindow& window : near_) {
     for (std::int64_t day = calendar.at(from).day; WorkCalendar::start_of_day(day) < to; ++day) {
       const WeekTime start_of = calendar.at(WorkCalendar::start_of_day(day));
-      if (!window.on(start_of.weekday)) continue;
+      if (!window.on_day(day, start_of.weekday)) continue;
       const double open = WorkCalendar::start_of_day(day) + window.from;
       const double close = WorkCalendar::start_of_day(day) + window.to;
       if (close > from) first = std::min(first, std::max(open, from));

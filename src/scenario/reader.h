@@ -30,7 +30,7 @@ class Reader {
   void read_world(const io::StrictNode& node, sim::WorldConfig& world);
   void read_convex(const io::StrictNode& node, sim::ConvexObstacle& obstacle);
   void read_box(const io::StrictNode& node, sim::BoxConfig& box);
-  void read_window(const io::StrictNode& node, sim::CalendarWindow& window);
+  void read_window(const io::StrictNode& node, CalendarWindow& window);
   void read_flow(const io::StrictNode& node, sim::CrowdFlowConfig& flow);
   void read_replay(const io::StrictNode& node, sim::CrowdReplayConfig& replay);
   void read_robot(const io::StrictNode& node, sim::RobotConfig& robot);

@@ -1,5 +1,7 @@
 #include <algorithm>
+#include <cstdint>
 #include <memory>
+#include <utility>
 
 #include <groundhog/io/map_server.h>
 #include <groundhog/io/trajectory_file.h>
@@ -24,7 +26,7 @@ constexpr std::size_t kMaxReplays = 100;
 
 }  // namespace
 
-void Reader::read_window(const StrictNode& node, sim::CalendarWindow& window) {
+void Reader::read_window(const StrictNode& node, CalendarWindow& window) {
   origins_.section(window, node);
   if (auto days = node.optional("days")) {
     window.weekdays.fill(false);
@@ -35,6 +37,20 @@ void Reader::read_window(const StrictNode& node, sim::CalendarWindow& window) {
   if (auto to = node.optional("to")) window.to = to->as_time_of_day();
   // "from < to" is the window's own rule; it is told at the window.
   origins_.field(window.to, node);
+  if (auto weeks = node.optional("weeks")) {
+    const std::vector<StrictNode> items = weeks->items(1, static_cast<std::size_t>(kMaxCalendarWeek));
+    window.weeks.resize(items.size());
+    for (std::size_t i = 0; i < items.size(); ++i) whole(items[i], window.weeks[i]);
+    origins_.field(window.weeks, *weeks);
+  }
+  // Calendar days as the file counts them, from 1, checked by the window.
+  for (const auto& [key, day] :
+       {std::pair{"first_day", &window.first_day}, std::pair{"last_day", &window.last_day}}) {
+    if (auto given = node.optional(key)) {
+      *day = given->as_int(INT64_MIN, INT64_MAX);
+      origins_.field(*day, *given);
+    }
+  }
   node.finish();
 }
 
@@ -79,8 +95,10 @@ void Reader::read_world(const StrictNode& node, sim::WorldConfig& world) {
     for (std::size_t i = 0; i < items.size(); ++i) {
       sim::HazardConfig& h = world.hazards[i];
       h.name = items[i].get("name", std::string("hazard"));
+      origins_.section(h, items[i]);
       points(items[i]["polygon"], 3, 1000, h.polygon);
       origins_.field(h.polygon, items[i]["polygon"]);
+      if (auto window = items[i].optional("window")) read_window(*window, h.window);
       items[i].finish();
     }
   }
@@ -141,7 +159,21 @@ void Reader::read_flow(const StrictNode& node, sim::CrowdFlowConfig& flow) {
   origins_.field(flow.route, node["route"]);
   if (auto window = node.optional("window")) read_window(*window, flow.window);
   if (auto per_minute = node.optional("per_minute")) {
-    flow.spawn_rate = per_minute->as_double() / 60.0;
+    if (per_minute->is_map()) {
+      // A rate for each weekday named; a weekday left out has none.
+      for (int d = 0; d < kWeekdayCount; ++d) {
+        double& rate = flow.spawn_rate[static_cast<std::size_t>(d)];
+        rate = 0.0;
+        if (auto given = per_minute->optional(std::string(weekday_name(static_cast<Weekday>(d))))) {
+          rate = given->as_double() / 60.0;
+          origins_.field(rate, *given);
+        }
+      }
+      per_minute->finish();
+    } else {
+      flow.spawn_rate.fill(per_minute->as_double() / 60.0);
+      for (const double& rate : flow.spawn_rate) origins_.field(rate, *per_minute);
+    }
     origins_.field(flow.spawn_rate, *per_minute);
   }
   number(node, "speed", flow.speed_mean);

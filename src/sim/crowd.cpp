@@ -49,15 +49,18 @@ const std::vector<CrowdFlow::Walker>& CrowdFlow::walkers_of_day(std::int64_t day
   if (found != days_.end()) return found->second;
 
   std::vector<Walker>& walkers = days_[day];
-  if (config_.spawn_rate <= 0.0) return walkers;
-  // The day's walkers depend on the seed and the day alone, never on which days were generated before.
+  const double rate =
+      config_.spawn_rate[static_cast<int>(calendar_.at(WorkCalendar::start_of_day(day)).weekday)];
+  if (rate <= 0.0) return walkers;
+  // The day's walkers depend on the seed, the day and its weekday's rate alone, never on which days were
+  // generated before.
   Random draw(mix_seed(mix_seed(seed_) + static_cast<std::uint64_t>(day)));
   const double day_start = WorkCalendar::start_of_day(day);
   const double window_length = config_.window.to - config_.window.from;
-  walkers.reserve(static_cast<std::size_t>(config_.spawn_rate * window_length * 1.1) + 8);
+  walkers.reserve(static_cast<std::size_t>(rate * window_length * 1.1) + 8);
   double since_open = 0.0;  // [s] since the window opened
   for (std::int64_t rank = 0; rank < kIdsPerDay; ++rank) {
-    since_open += draw.exponential(config_.spawn_rate);
+    since_open += draw.exponential(rate);
     if (since_open >= window_length) break;
     const double spread = kSpeedClampSpreads * config_.speed_spread;
     double speed = config_.speed_mean + config_.speed_spread * draw.normal();
@@ -77,7 +80,7 @@ void CrowdFlow::people_at(double t, std::vector<PersonState>& out) const {
   const std::int64_t last_day = day_of(t);
   const std::int64_t first_day = std::max<std::int64_t>(0, day_of(std::max(earliest, 0.0)));
   for (std::int64_t day = first_day; day <= last_day; ++day) {
-    if (!config_.window.on(calendar_.at(WorkCalendar::start_of_day(day)).weekday)) continue;
+    if (!config_.window.on_day(day, calendar_.at(WorkCalendar::start_of_day(day)).weekday)) continue;
     const std::vector<Walker>& walkers = walkers_of_day(day);
     const auto spawned_before = [](const Walker& w, double time) { return w.spawn_time < time; };
     const auto begin = std::lower_bound(walkers.begin(), walkers.end(), earliest, spawned_before);

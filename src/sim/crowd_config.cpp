@@ -9,16 +9,6 @@
 #include <groundhog/sim/world_config.h>
 
 namespace groundhog::sim {
-namespace {}  // namespace
-
-ConfigProblem find_problem(const CalendarWindow& w) {
-  return std::move(ConfigCheck()
-                       .in(w.from, "from", 0.0, kSecondsPerDay)
-                       .in(w.to, "to", 0.0, kSecondsPerDay)
-                       .that(w.from < w.to, &w.to, "to", "the window must end after it starts (from < to)"))
-      .problem();
-}
-
 namespace {
 
 // The median time between consecutive samples of a track, over all tracks; 0 when no track has two.
@@ -52,11 +42,25 @@ ConfigProblem find_problem(const CrowdFlowConfig& c) {
     if (i > 0) length += (c.route[i] - c.route[i - 1]).norm();
   }
   check.that(length >= 1e-6, &c.route, "route", "the route has no length")
-      .part(find_problem(c.window), "window")
-      .that(c.spawn_rate > 0.0, &c.spawn_rate, "spawn_rate", "must be > 0")
-      .that(c.spawn_rate * (c.window.to - c.window.from) <= kMaxArrivalsPerWindow, &c.spawn_rate,
-            "spawn_rate", "too many people: more than 500000 arrivals in the window")
-      .in(c.speed_mean, "speed_mean", kMinWalkingSpeed, kMaxPersonSpeed, true)
+      .part(find_problem(c.window), "window");
+  const std::array<double, kWeekdayCount>& rates = c.spawn_rate;
+  if (std::all_of(rates.begin(), rates.end(), [&](double r) { return r == rates[0]; })) {
+    // One rate every weekday, as a single number gives it.
+    check.that(rates[0] > 0.0, &c.spawn_rate, "spawn_rate", "must be > 0");
+  } else {
+    for (int d = 0; d < kWeekdayCount; ++d) {
+      const std::string key = "spawn_rate." + std::string(weekday_name(static_cast<Weekday>(d)));
+      check.that(rates[d] >= 0.0, &rates[d], key, "must be >= 0");
+    }
+    check.that(std::any_of(rates.begin(), rates.end(), [](double r) { return r > 0.0; }), &c.spawn_rate,
+               "spawn_rate", "must be > 0 on at least one weekday");
+  }
+  for (int d = 0; d < kWeekdayCount; ++d) {
+    const std::string key = "spawn_rate." + std::string(weekday_name(static_cast<Weekday>(d)));
+    check.that(rates[d] * (c.window.to - c.window.from) <= kMaxArrivalsPerWindow, &rates[d], key,
+               "too many people: more than 500000 arrivals in the window");
+  }
+  check.in(c.speed_mean, "speed_mean", kMinWalkingSpeed, kMaxPersonSpeed, true)
       .in(c.speed_spread, "speed_spread", 0.0, kMaxPersonSpeed)
       .that(c.speed_mean + kSpeedClampSpreads * c.speed_spread <= kMaxPersonSpeed, &c.speed_spread,
             "speed_spread", "speed + 2 speed_sd must not exceed 10 m/s")

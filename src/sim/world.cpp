@@ -270,6 +270,7 @@ struct World::Impl {
     const b2Vec2 centre = robot_body->GetPosition();
     // The wheels stay within half the wheel separation of the centre.
     const double wheel_reach = 0.5 * robot_config.drive.wheel_separation + travel + kApartMargin;
+    // Every hazard, open or not: one whose window opens within the run would otherwise be missed.
     for (const HazardConfig& hazard : config.hazards) {
       if (distance_to_polygon(from_b2(centre), hazard.polygon) <= wheel_reach) return 0;
     }
@@ -454,7 +455,9 @@ std::array<Eigen::Vector2d, 2> World::wheel_positions() const {
 std::array<bool, 2> World::wheels_over_hazard() const {
   const auto wheels = wheel_positions();
   std::array<bool, 2> over = {false, false};
+  const WeekTime now = impl_->calendar.at(impl_->now_time());
   for (const HazardConfig& hazard : impl_->config.hazards) {
+    if (!hazard.window.active(now)) continue;
     for (int i = 0; i < 2; ++i) over[i] = over[i] || point_in_polygon(wheels[i], hazard.polygon);
   }
   return over;

@@ -110,8 +110,10 @@ ConfigProblem find_problem(const WorldConfig& w) {
     const std::string key = item("hazards", i) + ".polygon";
     check.that(hazard.polygon.size() >= 3, &hazard.polygon, key, "must have at least 3 points");
     check_points(check, hazard.polygon, key);
-    check.that(check.failed() || std::abs(polygon_area(hazard.polygon)) >= 1e-9, &hazard.polygon, key,
-               "the polygon has no area");
+    check
+        .that(check.failed() || std::abs(polygon_area(hazard.polygon)) >= 1e-9, &hazard.polygon, key,
+              "the polygon has no area")
+        .part(find_problem(hazard.window), item("hazards", i) + ".window");
   }
   for (std::size_t i = 0; i < w.crowd_flows.size(); ++i)
     check.part(find_problem(w.crowd_flows[i]), item("crowd_flows", i));

@@ -53,5 +53,41 @@ TEST_F(OfficeTruth, OnlyTheOracleIsGivenIt) {
   EXPECT_EQ(model_truth(oracle)->regions().size(), truth_.regions().size());
 }
 
+// A run's world by hand: a 4 m square grid, a spill (a hazard) on calendar day 3 from 09:00 to 10:00 and a
+// box that stands in the first week only.
+mission::RunConfig spill_and_box() {
+  mission::RunConfig run;
+  run.grid = conditioning::Grid({0.0, 0.0}, 0.4, 10, 10);
+  sim::HazardConfig spill{"spill", {{0.5, 0.5}, {0.7, 0.5}, {0.7, 0.7}, {0.5, 0.7}}, {}};
+  spill.window.first_day = 3;
+  spill.window.last_day = 3;
+  spill.window.from = 9 * kSecondsPerHour;
+  spill.window.to = 10 * kSecondsPerHour;
+  run.sim.world.hazards.push_back(spill);
+  sim::BoxConfig box;
+  box.size = {0.2, 0.2};
+  box.placements = {Pose2(3.0, 3.0, 0.0)};
+  box.window.weeks = {1};
+  run.sim.world.boxes.push_back(box);
+  return run;
+}
+
+// A hazard's window reaches the truth: the spill holds harm in its hour of its day, and at no other.
+TEST(CalendarTruth, AHazardHoldsHarmInItsWindowOnly) {
+  const mission::RunConfig run = spill_and_box();
+  const conditioning::GroundTruth truth = calendar_truth(run);
+  EXPECT_TRUE(holds(truth.cells_in_hour(at(2, Weekday::kWednesday, 9.5)), run.grid, 0.6, 0.6));
+  EXPECT_FALSE(holds(truth.cells_in_hour(at(2, Weekday::kWednesday, 10.5)), run.grid, 0.6, 0.6));
+  EXPECT_FALSE(holds(truth.cells_in_hour(at(7, Weekday::kWednesday, 9.5)), run.grid, 0.6, 0.6));
+}
+
+// A box's weeks reach the truth: there in week 1, gone in week 2.
+TEST(CalendarTruth, ABoxHoldsHarmInItsWeeksOnly) {
+  const mission::RunConfig run = spill_and_box();
+  const conditioning::GroundTruth truth = calendar_truth(run);
+  EXPECT_TRUE(holds(truth.cells_in_hour(at(4, Weekday::kFriday, 12.0)), run.grid, 3.0, 3.0));
+  EXPECT_FALSE(holds(truth.cells_in_hour(at(5, Weekday::kMonday, 12.0)), run.grid, 3.0, 3.0));
+}
+
 }  // namespace
 }  // namespace groundhog::mission

@@ -152,7 +152,7 @@ TEST(HourRecorder, KeepsThePeopleOfTheRobotsLastMomentInAnHour) {
   sim::SimulationConfig config;
   sim::CrowdFlowConfig flow;
   flow.route = {{-5.0, 1.0}, {5.0, 1.0}};
-  flow.spawn_rate = 2.0;
+  flow.spawn_rate.fill(2.0);
   config.world.crowd_flows.push_back(flow);
   sim::Simulation sim{config, 3, WorkCalendar(), tuesday_at(12.0)};
   for (int i = 0; i < 600; ++i) sim.step({0.0, 0.0});

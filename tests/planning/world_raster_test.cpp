@@ -230,7 +230,7 @@ TEST(RasterizeStaticWorld, LeavesOutBoxesHazardsAndCrowds) {
   box.name = "box";
   box.placements.push_back(Pose2(0.5, 0.5, 0.0));
   world.boxes.push_back(box);
-  world.hazards.push_back({"hole", {{0.1, 0.1}, {0.4, 0.1}, {0.4, 0.4}, {0.1, 0.4}}});
+  world.hazards.push_back({"hole", {{0.1, 0.1}, {0.4, 0.1}, {0.4, 0.4}, {0.1, 0.4}}, {}});
   const OccupancyGrid grid =
       rasterize_static_world(world, Eigen::AlignedBox2d(Eigen::Vector2d(0, 0), Eigen::Vector2d(1, 1)), 0.1);
   EXPECT_EQ(grid.count(Occupancy::kFree), 100);

@@ -117,9 +117,9 @@ sim::SimulationConfig golden_world() {
   config.world.boxes.push_back(box);
   sim::CrowdFlowConfig crowd;
   crowd.route = {{0.5, 4.0}, {9.5, 4.0}, {9.5, 7.0}};
-  crowd.spawn_rate = 0.05;
+  crowd.spawn_rate.fill(0.05);
   config.world.crowd_flows.push_back(crowd);
-  config.world.hazards.push_back({"hole", {{8.0, 1.0}, {9.0, 1.0}, {9.0, 2.0}, {8.0, 2.0}}});
+  config.world.hazards.push_back({"hole", {{8.0, 1.0}, {9.0, 1.0}, {9.0, 2.0}, {8.0, 2.0}}, {}});
   config.robot.start = Pose2(1.0, 1.0, 0.0);
   config.robot.odometry.translation = 0.02;
   config.robot.odometry.rotation = 0.02;

@@ -1,7 +1,9 @@
+#include <array>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <unistd.h>
+#include <vector>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -177,7 +179,7 @@ TEST(Scenario, OfficeWeekHasItsWorld) {
   ASSERT_NE(s.run.sim.world.map, nullptr);
   EXPECT_EQ(s.run.sim.world.map->width(), 604);
   EXPECT_EQ(s.run.sim.world.crowd_flows.size(), 1u);
-  EXPECT_NEAR(s.run.sim.world.crowd_flows[0].spawn_rate, 0.5, 1e-12);  // 30 a minute
+  EXPECT_NEAR(s.run.sim.world.crowd_flows[0].spawn_rate[4], 0.5, 1e-12);  // 30 a minute
   ASSERT_EQ(s.run.sim.world.crowd_replays.size(), 1u);
   EXPECT_EQ(s.run.sim.world.crowd_replays[0].tracks.size(), 148u);
   EXPECT_EQ(s.run.sim.world.hazards.size(), 1u);
@@ -357,6 +359,58 @@ TEST(Scenario, OverridesAreChecked) {
                InputError);
   EXPECT_THROW(load_scenario(kScenarios / "corridor.yaml", {parse_override("run.days=-1")}), InputError);
   EXPECT_THROW(parse_override("no_equals_sign"), InputError);
+}
+
+// A window's weeks and first and last days are read as written, in any window, a hazard's too.
+TEST(Scenario, ReadsWindowDateRanges) {
+  const Scenario s = parse_scenario(R"(
+robot: {start: [1, 1]}
+world:
+  boxes: [{pose: [3, 3], window: {weeks: [1, 2], days: [Tue, Thu], from: "08:00", to: "12:00"}}]
+  hazards: [{name: spill, polygon: [[2, 2], [3, 2], [3, 3]], window: {first_day: 3, last_day: 3, to: "11:00"}}]
+  crowds: [{route: [[0, 1], [4, 1]], window: {weeks: [3]}}]
+)",
+                                    "inline.yaml");
+  const sim::WorldConfig& w = s.run.sim.world;
+  EXPECT_EQ(w.boxes[0].window.weeks, (std::vector<int>{1, 2}));
+  EXPECT_EQ(w.boxes[0].window.first_day, 1);
+  EXPECT_EQ(w.hazards[0].window.first_day, 3);
+  EXPECT_EQ(w.hazards[0].window.last_day, 3);
+  EXPECT_DOUBLE_EQ(w.hazards[0].window.to, 11 * kSecondsPerHour);
+  EXPECT_EQ(w.crowd_flows[0].window.weeks, (std::vector<int>{3}));
+}
+
+// A run that starts on Wednesday, calendar day 8, is in week 2 of its calendar (days 1 and 6 were Mondays):
+// a window of weeks [2] is open on its first day, one of weeks [1] is not.
+TEST(Scenario, WeeksCountFromCalendarDayOneWhateverTheRunsStart) {
+  const Scenario s = parse_scenario(R"(
+run: {start: {weekday: Wed, day: 8}}
+robot: {start: [1, 1]}
+world:
+  boxes: [{pose: [3, 3], window: {weeks: [2]}}, {pose: [3, 3], window: {weeks: [1]}}]
+)",
+                                    "inline.yaml");
+  const WeekTime start = s.run.calendar().at(s.run.start());
+  EXPECT_EQ(start.day, 7);
+  EXPECT_EQ(start.weekday, Weekday::kWednesday);
+  EXPECT_TRUE(s.run.sim.world.boxes[0].window.active(start));
+  EXPECT_FALSE(s.run.sim.world.boxes[1].window.active(start));
+}
+
+// per_minute takes one number for every weekday, or a mapping of weekdays, those left out at 0.
+TEST(Scenario, ReadsPerWeekdayCrowdRates) {
+  const Scenario one = parse_scenario(
+      "robot: {start: [1, 1]}\nworld: {crowds: [{route: [[0, 1], [4, 1]], "
+      "per_minute: 12}]}\n",
+      "inline.yaml");
+  EXPECT_EQ(one.run.sim.world.crowd_flows[0].spawn_rate,
+            (std::array<double, kWeekdayCount>{0.2, 0.2, 0.2, 0.2, 0.2}));
+  const Scenario each = parse_scenario(
+      "robot: {start: [1, 1]}\nworld: {crowds: [{route: [[0, 1], [4, 1]], "
+      "per_minute: {Mon: 6, Wed: 30, Fri: 0}}]}\n",
+      "inline.yaml");
+  EXPECT_EQ(each.run.sim.world.crowd_flows[0].spawn_rate,
+            (std::array<double, kWeekdayCount>{0.1, 0.0, 0.5, 0.0, 0.0}));
 }
 
 // Every file in tests/data/invalid is refused with the message its first line gives.

@@ -22,7 +22,7 @@ CrowdFlowConfig corner_flow() {
   config.route = {{0.0, 0.0}, {8.0, 0.0}, {8.0, 6.0}};
   config.window.from = 8 * kHour;
   config.window.to = 8 * kHour + 600.0;
-  config.spawn_rate = 0.5;
+  config.spawn_rate.fill(0.5);
   return config;
 }
 
@@ -134,7 +134,7 @@ TEST(CrowdFlow, ArrivalsAverageRateTimesWindow) {
   config.route = {{0.0, 0.0}, {10.0, 0.0}};  // at least 6.9 s a walk: sampling each second sees everybody
   config.window.from = 12 * kHour;
   config.window.to = 12 * kHour + 600.0;
-  config.spawn_rate = 0.05;
+  config.spawn_rate.fill(0.05);
   const CrowdFlow flow(config, 2024, WorkCalendar());
   constexpr int kDays = 200;
   std::set<std::uint64_t> ids;
@@ -144,7 +144,7 @@ TEST(CrowdFlow, ArrivalsAverageRateTimesWindow) {
       for (const PersonState& person : people(flow, start + s)) ids.insert(person.id);
     }
   }
-  const double expected = kDays * config.spawn_rate * 600.0;  // 6000
+  const double expected = kDays * config.spawn_rate[0] * 600.0;  // 6000
   // Five standard deviations of a Poisson count (sqrt(6000) = 77): a sound flow is never further out.
   EXPECT_NEAR(static_cast<double>(ids.size()), expected, 5.0 * std::sqrt(expected));
 }
@@ -256,7 +256,7 @@ TEST(CrowdFlow, WalkersFromThePreviousDayCarryOnPastMidnight) {
   config.route = {{0.0, 0.0}, {100.0, 0.0}};  // 69 s to 118 s a walk
   config.window.weekdays = {true, false, false, false, false};
   config.window.from = kSecondsPerDay - 60.0;
-  config.spawn_rate = 0.5;
+  config.spawn_rate.fill(0.5);
   const CrowdFlow flow(config, 9, WorkCalendar(Weekday::kMonday));
   const double midnight = WorkCalendar::start_of_day(1);
   const std::vector<PersonState> before = people(flow, midnight - 1.0 / 60.0);
@@ -439,6 +439,61 @@ TEST(CrowdReplay, FindsAProblemInTimesThatGoBack) {
   EXPECT_FALSE(find_problem(config)) << find_problem(config).message();
   config.tracks[1].t = {3.0, 1.0};
   EXPECT_EQ(find_problem(config).message(), "tracks[1]: times must increase");
+}
+
+// A weekday whose rate is 0 has no walkers at any time; the others have theirs.
+TEST(CrowdFlow, NobodyOnAWeekdayWithoutArrivals) {
+  CrowdFlowConfig config = corner_flow();
+  config.spawn_rate = {0.5, 0.0, 0.5, 0.5, 0.5};  // none on Tuesdays
+  const CrowdFlow flow(config, 1, WorkCalendar(Weekday::kMonday));
+  for (double s = 0.0; s < kSecondsPerDay; s += 5.0)
+    ASSERT_TRUE(people(flow, WorkCalendar::start_of_day(1) + s).empty()) << s;
+  EXPECT_FALSE(people(flow, WorkCalendar::start_of_day(2) + config.window.from + 120.0).empty());
+}
+
+// A day's walkers are those of its own weekday's rate: changing Tuesday's leaves Monday's and Wednesday's
+// people the same, bit for bit.
+TEST(CrowdFlow, ADaysWalkersDependOnItsOwnRateAlone) {
+  CrowdFlowConfig quiet = corner_flow();
+  quiet.spawn_rate = {0.5, 0.1, 0.2, 0.5, 0.5};
+  CrowdFlowConfig busy = quiet;
+  busy.spawn_rate[1] = 2.0;
+  const CrowdFlow a(quiet, 9, WorkCalendar());
+  const CrowdFlow b(busy, 9, WorkCalendar());
+  for (std::int64_t day : {0, 2}) {
+    for (double s = 60.0; s < 600.0; s += 60.0) {
+      const double t = WorkCalendar::start_of_day(day) + quiet.window.from + s;
+      expect_identical(people(a, t), people(b, t));
+    }
+  }
+  const double tuesday = WorkCalendar::start_of_day(1) + quiet.window.from + 300.0;
+  EXPECT_GT(people(b, tuesday).size(), people(a, tuesday).size());
+}
+
+// Nobody walks outside the window's weeks: weeks [2] on a calendar starting on Monday opens on day 5.
+TEST(CrowdFlow, NobodyOutsideTheWindowsWeeks) {
+  CrowdFlowConfig config = corner_flow();
+  config.window.weeks = {2};
+  const CrowdFlow flow(config, 1, WorkCalendar());
+  const double open = config.window.from + 120.0;
+  EXPECT_TRUE(people(flow, WorkCalendar::start_of_day(0) + open).empty());
+  EXPECT_TRUE(people(flow, WorkCalendar::start_of_day(4) + open).empty());
+  EXPECT_FALSE(people(flow, WorkCalendar::start_of_day(5) + open).empty());
+  EXPECT_TRUE(people(flow, WorkCalendar::start_of_day(10) + open).empty());
+}
+
+// Per weekday, a rate is >= 0, one is > 0, and none brings more than the window can hold.
+TEST(CrowdFlow, FindsAProblemInPerWeekdayRates) {
+  CrowdFlowConfig config = corner_flow();
+  config.spawn_rate = {0.5, -0.1, 0.5, 0.5, 0.5};
+  EXPECT_EQ(find_problem(config).message(), "spawn_rate.Tue: must be >= 0");
+  config.spawn_rate = {0.0, 0.0, 0.0, 0.0, 0.0};
+  EXPECT_EQ(find_problem(config).message(), "spawn_rate: must be > 0");
+  config.spawn_rate = {0.0, 0.0, 0.1, 0.0, 0.0};
+  EXPECT_FALSE(find_problem(config)) << find_problem(config).message();
+  config.spawn_rate = {0.0, 0.0, 0.1, 0.0, 1000.0};  // 600000 in ten minutes
+  EXPECT_EQ(find_problem(config).message(),
+            "spawn_rate.Fri: too many people: more than 500000 arrivals in the window");
 }
 
 }  // namespace

@@ -1,4 +1,5 @@
 #include <cmath>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -58,7 +59,7 @@ TEST(Simulation, BumpersRaiseTheirEventsWhereTheObstacleIs) {
 TEST(Simulation, WheelOverAHoleRaisesDangerAndBacksOff) {
   SimulationConfig config;
   config.robot.start = Pose2(0, 0, 0);
-  config.world.hazards.push_back({"hole", {{0.5, -1}, {1.5, -1}, {1.5, 1}, {0.5, 1}}});
+  config.world.hazards.push_back({"hole", {{0.5, -1}, {1.5, -1}, {1.5, 1}, {0.5, 1}}, {}});
   Simulation sim(config, 1, WorkCalendar(), kNoon);
   const std::vector<conditioning::Event> events = run_until_event(sim, {0.3, 0.0});
   ASSERT_EQ(events.size(), 1u);
@@ -112,7 +113,7 @@ TEST(Simulation, APersonWalkingAtTheRobotApproachesIt) {
   config.robot.start = Pose2(0, 0, 0);
   CrowdFlowConfig flow;
   flow.route = {{4, 0}, {-4, 0}};
-  flow.spawn_rate = 0.02;
+  flow.spawn_rate.fill(0.02);
   flow.lateral_spread = 0.0;
   flow.speed_spread = 0.0;
   config.world.crowd_flows.push_back(flow);
@@ -168,6 +169,26 @@ TEST(Simulation, OdometryIsExactUnlessNoisy) {
   }
   EXPECT_GT((noisy.pose().p_W - noisy.true_pose().p_W).norm(), 1e-4);
   EXPECT_EQ(noisy.pose().p_W, again.pose().p_W);
+}
+
+// A hole whose window is shut is sound floor: driving over it raises nothing; open, it raises danger.
+TEST(Simulation, AHoleRaisesDangerOnlyInItsWindow) {
+  for (const bool open : {false, true}) {
+    SimulationConfig config;
+    config.robot.start = Pose2(0, 0, 0);
+    HazardConfig hole{"hole", {{0.5, -1}, {1.5, -1}, {1.5, 1}, {0.5, 1}}, {}};
+    hole.window.from = open ? 11 * kSecondsPerHour : 13 * kSecondsPerHour;
+    hole.window.to = hole.window.from + 2 * kSecondsPerHour;  // 11:00 to 13:00 holds noon, 13:00 on does not
+    config.world.hazards.push_back(hole);
+    Simulation sim(config, 1, WorkCalendar(), kNoon);
+    const std::vector<conditioning::Event> events = run_until_event(sim, {0.3, 0.0});
+    if (open) {
+      ASSERT_EQ(events.size(), 1u);
+      EXPECT_EQ(events[0].type, EventType::kDanger);
+    } else {
+      EXPECT_TRUE(events.empty()) << "passed the hole at x = " << sim.true_pose().x();
+    }
+  }
 }
 
 }  // namespace

@@ -71,7 +71,7 @@ WorldConfig cluttered_world() {
   }
   CrowdFlowConfig flow;
   flow.route = {{0.5, 4.0}, {11.5, 4.0}, {11.5, 0.5}};
-  flow.spawn_rate = 1.0;
+  flow.spawn_rate.fill(1.0);
   flow.lateral_spread = 2.0;
   config.crowd_flows.push_back(flow);
   return config;
@@ -207,7 +207,7 @@ TEST(World, ContactStopsTheRobot) {
 TEST(World, WheelOverHazard) {
   WorldConfig config;
   config.hazards.push_back(
-      {"hole", {{-1, 0.05}, {1, 0.05}, {1, 1}, {-1, 1}}});  // left of the robot facing +x
+      {"hole", {{-1, 0.05}, {1, 0.05}, {1, 1}, {-1, 1}}, {}});  // left of the robot facing +x
   World world(config, robot_at(Pose2(0, 0, 0)), 1, WorkCalendar(), kNoon);
   const auto over = world.wheels_over_hazard();
   EXPECT_TRUE(over[0]);
@@ -350,7 +350,7 @@ TEST(World, SameSeedSameTrajectory) {
     WorldConfig config = box_world({2.0, 0.3});
     CrowdFlowConfig flow;
     flow.route = {{-3, -1}, {3, 1}};
-    flow.spawn_rate = 0.5;
+    flow.spawn_rate.fill(0.5);
     config.crowd_flows.push_back(flow);
     World world(config, robot_at(Pose2(0, 0, 0.3)), 42, WorkCalendar(), kNoon);
     std::uint64_t hash = 1469598103934665603ull;
@@ -373,7 +373,7 @@ TEST(World, CrowdStepsAndSkipsAlike) {
   WorldConfig config;
   CrowdFlowConfig flow;
   flow.route = {{0, 5}, {10, 5}, {10, 0}};
-  flow.spawn_rate = 0.5;
+  flow.spawn_rate.fill(0.5);
   config.crowd_flows.push_back(flow);
   const double start = kNoon;
   World stepped(config, robot_at(Pose2(0, 0, 0)), 9, WorkCalendar(), start);
@@ -394,7 +394,7 @@ WorldConfig long_crowded_corridor(double person_body_margin) {
   config.walls = {{{-2.0, -2.0}, {60.0, -2.0}}, {{-2.0, 2.0}, {60.0, 2.0}}};
   CrowdFlowConfig flow;
   flow.route = {{58.0, 0.0}, {-1.5, 0.0}};
-  flow.spawn_rate = 0.3;
+  flow.spawn_rate.fill(0.3);
   flow.lateral_spread = 1.2;
   config.crowd_flows.push_back(flow);
   config.person_body_margin = person_body_margin;
@@ -557,7 +557,8 @@ TEST(World, NoRunWhereSomethingIsWithinReach) {
   wall.walls.push_back({{-1.0, -0.2}, {5.0, -0.2}});  // 2 cm from the robot's side
   EXPECT_EQ(longest_run(wall), 0);
   WorldConfig hazard;
-  hazard.hazards.push_back({"hole", {{-1.0, 0.2}, {1.0, 0.2}, {1.0, 1.0}, {-1.0, 1.0}}});  // beside a wheel
+  hazard.hazards.push_back(
+      {"hole", {{-1.0, 0.2}, {1.0, 0.2}, {1.0, 1.0}, {-1.0, 1.0}}, {}});  // beside a wheel
   EXPECT_EQ(longest_run(hazard), 0);
   WorldConfig config = open;
   config.skip_free_steps = false;
@@ -602,7 +603,7 @@ TEST(World, PeopleBumpIntoTheRobot) {
   WorldConfig config;
   CrowdFlowConfig flow;
   flow.route = {{3, 0}, {-3, 0}};  // walks straight at the robot's front
-  flow.spawn_rate = 0.01;
+  flow.spawn_rate.fill(0.01);
   flow.lateral_spread = 0.0;
   flow.speed_spread = 0.0;
   config.crowd_flows.push_back(flow);
@@ -613,6 +614,67 @@ TEST(World, PeopleBumpIntoTheRobot) {
     front = world.bumpers()[static_cast<int>(Bumper::kFront)];
   }
   EXPECT_TRUE(front);
+}
+
+// A box whose window has weeks [1, 2] stands through the first two weeks of a calendar that starts on a
+// Wednesday (days 0..7) and is gone from the third week's Monday (day 8).
+TEST(World, BoxStandsOnlyInItsWeeks) {
+  WorldConfig config = box_world({3.0, 3.0});
+  config.boxes[0].window.weeks = {1, 2};
+  World world(config, robot_at(Pose2(0, 0, 0)), 1, WorkCalendar(Weekday::kWednesday), kNoon);
+  EXPECT_EQ(world.boxes().size(), 1u);  // day 0, a Wednesday of week 1
+  world.skip_to(WorkCalendar::start_of_day(7) + kNoon);
+  EXPECT_EQ(world.boxes().size(), 1u);  // Friday of week 2
+  world.skip_to(WorkCalendar::start_of_day(8) + kNoon);
+  EXPECT_TRUE(world.boxes().empty());  // Monday of week 3
+}
+
+// A box whose window runs from calendar day 2 to day 3 stands on days 1 and 2 (0-based) only.
+TEST(World, BoxStandsFromItsFirstToItsLastDay) {
+  WorldConfig config = box_world({3.0, 3.0});
+  config.boxes[0].window.first_day = 2;
+  config.boxes[0].window.last_day = 3;
+  World world(config, robot_at(Pose2(0, 0, 0)), 1, WorkCalendar(), kNoon);
+  EXPECT_TRUE(world.boxes().empty());
+  world.skip_to(WorkCalendar::start_of_day(1) + kNoon);
+  EXPECT_EQ(world.boxes().size(), 1u);
+  world.skip_to(WorkCalendar::start_of_day(2) + kNoon);
+  EXPECT_EQ(world.boxes().size(), 1u);
+  world.skip_to(WorkCalendar::start_of_day(3) + kNoon);
+  EXPECT_TRUE(world.boxes().empty());
+}
+
+// A hazard is under a wheel only while its window is open: a spill on calendar day 2, 09:00 to 10:00.
+TEST(World, HazardIsThereOnlyInItsWindow) {
+  WorldConfig config;
+  HazardConfig spill{"spill", {{-1, 0.05}, {1, 0.05}, {1, 1}, {-1, 1}}, {}};  // under the left wheel
+  spill.window.first_day = 2;
+  spill.window.last_day = 2;
+  spill.window.from = 9 * kSecondsPerHour;
+  spill.window.to = 10 * kSecondsPerHour;
+  config.hazards.push_back(spill);
+  World world(config, robot_at(Pose2(0, 0, 0)), 1, WorkCalendar(), 9.5 * kSecondsPerHour);
+  EXPECT_FALSE(world.wheels_over_hazard()[0]);  // day 0
+  world.skip_to(WorkCalendar::start_of_day(1) + 8.99 * kSecondsPerHour);
+  EXPECT_FALSE(world.wheels_over_hazard()[0]);
+  world.skip_to(WorkCalendar::start_of_day(1) + 9.5 * kSecondsPerHour);
+  EXPECT_TRUE(world.wheels_over_hazard()[0]);
+  world.skip_to(WorkCalendar::start_of_day(1) + 10 * kSecondsPerHour);
+  EXPECT_FALSE(world.wheels_over_hazard()[0]);
+  world.skip_to(WorkCalendar::start_of_day(2) + 9.5 * kSecondsPerHour);
+  EXPECT_FALSE(world.wheels_over_hazard()[0]);
+}
+
+// A hazard outside its window still keeps runs from starting within the wheels' reach: it may open in the
+// run, and a run is never taken where a step could drop a wheel.
+TEST(World, NoRunBesideAHazardOutsideItsWindow) {
+  WorldConfig config;
+  HazardConfig later{"later", {{-1.0, 0.2}, {1.0, 0.2}, {1.0, 1.0}, {-1.0, 1.0}}, {}};  // beside a wheel
+  later.window.first_day = 5;
+  config.hazards.push_back(later);
+  World world(config, robot_at(Pose2(0, 0, 0)), 1, WorkCalendar(), kNoon);
+  world.step({});
+  EXPECT_EQ(world.run_free({0.7, 0.0}, kMaxFreeRunSteps), 0);
 }
 
 }  // namespace

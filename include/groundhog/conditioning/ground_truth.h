@@ -1,26 +1,24 @@
 #pragma once
 
-#include <array>
 #include <string>
 #include <vector>
 
 #include <Eigen/Core>
 
 #include <groundhog/conditioning/grid.h>
+#include <groundhog/core/calendar_window.h>
 #include <groundhog/core/week_time.h>
 
 namespace groundhog::conditioning {
 
 /// Where something that hurts the robot is, and when: a calendar object's shape, a polygon (closed) or a
-/// path (open) grown by a radius, present on some weekdays from one time of day to another.
+/// path (open) grown by a radius, present while its calendar window is open.
 struct HarmRegion {
   std::string name;
   std::vector<Eigen::Vector2d> points;  ///< [m], at least one
   bool closed = true;                   ///< a polygon's area; else the path through the points
   double radius = 0.0;                  ///< [m] grown around the shape
-  std::array<bool, kWeekdayCount> weekdays = {true, true, true, true, true};
-  double from = 0.0;           ///< [s] since midnight, inclusive
-  double to = kSecondsPerDay;  ///< [s] since midnight, exclusive
+  CalendarWindow window;                ///< when it is there: weeks, days, weekdays, times of day
 };
 
 /// The calendar's own truth, as the oracle and the scoring of predictions read it: a cell holds harm in an
@@ -31,9 +29,9 @@ class GroundTruth {
 
   const Grid& grid() const { return grid_; }
   const std::vector<HarmRegion>& regions() const { return regions_; }
-  /// The cells holding harm at some moment of [from, to) [s since midnight] of a weekday; row-major, each
-  /// once.
-  std::vector<CellIndex> cells(Weekday weekday, double from, double to) const;
+  /// The cells holding harm at some moment of [from, to) [s since midnight] of calendar day `day` (0-based,
+  /// as WeekTime::day), a `weekday`; row-major, each once.
+  std::vector<CellIndex> cells(std::int64_t day, Weekday weekday, double from, double to) const;
   /// Those of the hour that holds `when`.
   std::vector<CellIndex> cells_in_hour(const WeekTime& when) const;
 

@@ -8,11 +8,11 @@
 
 #include <Eigen/Core>
 
+#include <groundhog/core/calendar_window.h>
 #include <groundhog/core/pose2.h>
 #include <groundhog/core/week_time.h>
 #include <groundhog/mission/run_observer.h>
 #include <groundhog/sim/box_state.h>
-#include <groundhog/sim/calendar_window.h>
 #include <groundhog/sim/person_state.h>
 #include <groundhog/sim/simulation.h>
 
@@ -51,7 +51,7 @@ class HourRecorder {
   // A box that has a placement in its current turn.
   struct PlacedBox {
     sim::BoxState state;
-    sim::CalendarWindow window;
+    CalendarWindow window;
   };
 
   std::array<std::vector<Eigen::Vector2d>, kHoursPerDay> trail_;

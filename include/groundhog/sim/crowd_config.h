@@ -1,16 +1,17 @@
 #pragma once
 
+#include <array>
 #include <string>
 #include <vector>
 
 #include <Eigen/Core>
 
+#include <groundhog/core/calendar_window.h>
 #include <groundhog/core/config_problem.h>
-#include <groundhog/sim/calendar_window.h>
 
 namespace groundhog::sim {
 
-/// A flow expects at most this many arrivals in one day's window.
+/// A flow expects at most this many arrivals in one day's window, on any weekday.
 inline constexpr double kMaxArrivalsPerWindow = 500'000.0;
 /// Nobody walks slower than this [m/s], whatever the spread: a walker must reach the route's end.
 inline constexpr double kMinWalkingSpeed = 0.1;
@@ -23,7 +24,8 @@ inline constexpr double kSpeedClampSpreads = 2.0;
 struct CrowdFlowConfig {
   std::vector<Eigen::Vector2d> route;  ///< [m] polyline in the world frame, at least two points
   CalendarWindow window;
-  double spawn_rate = 0.1;      ///< mean arrivals at the route's start (a Poisson process) [1/s]
+  /// Mean arrivals at the route's start (a Poisson process) on each weekday, Mon..Fri [1/s]; 0 for none.
+  std::array<double, kWeekdayCount> spawn_rate = {0.1, 0.1, 0.1, 0.1, 0.1};
   double speed_mean = 1.15;     ///< walking speed [m/s] (median of the zara01 recording)
   double speed_spread = 0.15;   ///< standard deviation of the speed [m/s]; speeds stay within mean +- 2 sd
   double lateral_spread = 0.2;  ///< people walk up to this far left or right of the route [m]

@@ -68,7 +68,7 @@ class World {
   DriveCommand robot_velocity() const;
   /// The wheels' positions in the world [m]: left, right.
   std::array<Eigen::Vector2d, 2> wheel_positions() const;
-  /// Whether each wheel (left, right) is over a hazard polygon.
+  /// Whether each wheel (left, right) is over a hazard polygon whose window is open now.
   std::array<bool, 2> wheels_over_hazard() const;
   /// Whether each bumper is pressed: a touching contact lies in its sector.
   std::array<bool, kBumperCount> bumpers() const;

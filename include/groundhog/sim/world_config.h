@@ -9,11 +9,11 @@
 
 #include <Eigen/Core>
 
+#include <groundhog/core/calendar_window.h>
 #include <groundhog/core/config_problem.h>
 #include <groundhog/core/geometry.h>
 #include <groundhog/core/occupancy_grid.h>
 #include <groundhog/core/pose2.h>
-#include <groundhog/sim/calendar_window.h>
 #include <groundhog/sim/crowd_config.h>
 
 namespace groundhog::sim {
@@ -52,10 +52,12 @@ struct BoxConfig {
   std::string advance_on;  ///< trigger name, empty when the box never moves
 };
 
-/// Where a wheel drops: a hole or a stair edge, any simple polygon [m].
+/// Where a wheel drops: a hole or a stair edge, any simple polygon [m], there while its window is open (a
+/// spill on one morning); outside it the floor is sound.
 struct HazardConfig {
   std::string name;
   std::vector<Eigen::Vector2d> polygon;
+  CalendarWindow window;
 };
 
 /// What a map's unknown cells (a SLAM map's grey: never seen) are, as nav2's costmaps offer it.

@@ -1,0 +1,7 @@
+# error: $FILE:7:19: world.crowds[0].per_minute: must be > 0
+robot:
+  start: [1.0, 1.0, 0]
+world:
+  crowds:
+    - route: [[0, 0], [5, 0]]
+      per_minute: {Mon: 0, Fri: 0}
