@@ -344,7 +344,13 @@ void draw_world(cv::Mat& plot, const VMapScene& scene, const ViewTransform& loca
   apply_solid(plot, solid, coloured);
 
   if (scene.world != nullptr) {
+    const double hour_start = scene.v_map.hour * kSecondsPerHour;  // [s] since midnight
     for (const sim::HazardConfig& hazard : scene.world->hazards) {
+      // Within a run, a hazard is drawn in the hours its window is open on the day; outside one, always.
+      const CalendarWindow& w = hazard.window;
+      if (scene.day >= 0 &&
+          !(w.on_day(scene.day, scene.weekday) && w.from < hour_start + kSecondsPerHour && w.to > hour_start))
+        continue;
       const std::vector<cv::Point> polygon = fixed_polygon(local, hazard.polygon);
       cv::Mat tint = plot.clone();
       cv::fillPoly(tint, std::vector<std::vector<cv::Point>>{polygon}, detail::scalar(kHazard), cv::LINE_AA,

@@ -9,9 +9,9 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include <groundhog/conditioning/rescorla_wagner_model.h>
 #include <groundhog/conditioning/memory.h>
 #include <groundhog/conditioning/rescorla_wagner.h>
+#include <groundhog/conditioning/rescorla_wagner_model.h>
 #include <groundhog/core/input_error.h>
 #include <groundhog/core/occupancy_grid.h>
 #include <groundhog/render/color_map.h>
@@ -197,7 +197,8 @@ TEST(VMap, RobotDrawnGreenWhereItIs) {
   const Bgr c = pixel_at(picture, probe);
   EXPECT_GT(c.g, c.r + 60);
   EXPECT_GT(c.g, c.b + 60);
-  EXPECT_EQ(pixel_at(render_v_map(VMapScene(conditioning::layer_cost_map(memory, kLayer)), style), probe), kWhite);
+  EXPECT_EQ(pixel_at(render_v_map(VMapScene(conditioning::layer_cost_map(memory, kLayer)), style), probe),
+            kWhite);
 }
 
 // A person present is a blue ring of its radius, the cell under its middle left in sight.
@@ -215,6 +216,29 @@ TEST(VMap, PersonDrawnAsRingOfItsRadius) {
     EXPECT_LE(channel_distance(pixel_at(picture, c + side), kPersonBlue), 40);
   }
   EXPECT_EQ(pixel_at(picture, c), v_color(100.0));
+}
+
+// A hazard is drawn in the hours of a run's day its window is open, and always for a memory drawn outside a
+// run; a shut one leaves the floor as it is.
+TEST(VMap, HazardDrawnOnlyWhileItsWindowIsOpen) {
+  const Memory memory = small_memory();
+  sim::WorldConfig world;
+  sim::HazardConfig spill{"spill", {{0.5, 3.1}, {1.1, 3.1}, {1.1, 3.7}, {0.5, 3.7}}, {}};
+  spill.window.from = 8 * kSecondsPerHour;
+  spill.window.to = 9 * kSecondsPerHour;  // the map is of 10:00
+  world.hazards.push_back(spill);
+  VMapStyle style;
+  style.pixels_per_metre = 50.0;
+  const auto centre = [&](std::int64_t day) {
+    VMapScene scene(conditioning::layer_cost_map(memory, kLayer));
+    scene.world = &world;
+    scene.day = day;
+    return pixel_at(render_v_map(scene, style), {0.7, 3.3});  // off the grid lines
+  };
+  EXPECT_EQ(centre(0), kWhite);
+  EXPECT_NE(centre(-1), kWhite);
+  world.hazards[0].window.to = 11 * kSecondsPerHour;
+  EXPECT_NE(centre(0), kWhite);
 }
 
 // An event is marked at the position it is given: a hollow square of vermillion around it, and nowhere
@@ -587,7 +611,8 @@ TEST(TimeLapseWriter, WritesNonEmptyFile) {
     GTEST_SKIP() << "this OpenCV cannot write mp4v videos";
   }
   for (int layer = 8; layer < 12; ++layer)
-    EXPECT_TRUE(writer.append(render_v_map(VMapScene(conditioning::layer_cost_map(memory, layer)), style).image));
+    EXPECT_TRUE(
+        writer.append(render_v_map(VMapScene(conditioning::layer_cost_map(memory, layer)), style).image));
   EXPECT_EQ(writer.frame_count(), 4);
   writer.close();
   EXPECT_FALSE(writer.is_open());
