@@ -104,6 +104,40 @@ TEST(WeekdayRunner, SkippingAheadMatchesSteppingThrough) {
   }
 }
 
+// A spill under the waiting robot from 09:10 to 09:15 drops its wheels then: the dock watch steps through
+// the spill's window instead of skipping it, so that skipping and stepping through see the same dangers.
+TEST(WeekdayRunner, ASpillUnderTheWaitingRobotIsMetWhenSkipping) {
+  const scenario::Scenario s = scenario::parse_scenario(R"(
+run: {days: 1, start: {time: "08:50"}}
+robot: {start: [1, 1, 0]}
+world:
+  walls: [[[0, 0], [6, 0]], [[6, 0], [6, 6]], [[6, 6], [0, 6]], [[0, 6], [0, 0]]]
+  hazards: [{name: spill, polygon: [[0.6, 0.6], [1.4, 0.6], [1.4, 1.4], [0.6, 1.4]],
+             window: {first_day: 1, last_day: 1, from: "09:10", to: "09:15"}}]
+places: {goal: [5, 5]}
+missions: {errands: [{to: goal, at: ["09:30"]}]}
+)",
+                                                        kScenarios / "spill.yaml");
+  const auto dangers = [&](bool skip) {
+    scenario::Scenario copy = s;
+    copy.run.skip_idle = skip;
+    WeekdayRunner runner(copy.run);
+    Recorder recorder;
+    runner.set_observer(&recorder);
+    runner.run();
+    std::vector<double> times;
+    for (const PlacedEvent& e : recorder.events) {
+      if (e.event.type == EventType::kDanger) times.push_back(e.event.time.absolute_seconds());
+    }
+    return times;
+  };
+  const std::vector<double> skipped = dangers(true);
+  ASSERT_FALSE(skipped.empty());
+  EXPECT_GE(skipped.front(), 9 * kSecondsPerHour + 600.0);
+  EXPECT_LT(skipped.front(), 9 * kSecondsPerHour + 900.0);
+  EXPECT_EQ(skipped, dangers(false));
+}
+
 // The thesis's driver keeps out of a remembered cell of the hour when a way round it exists: with V in the
 // cell where the corridor's first leg met the box, the same leg does not meet it there again.
 TEST(WeekdayRunner, ThesisDriverKeepsOutOfRememberedCells) {
