@@ -124,6 +124,21 @@ TEST_F(HourRecorderTest, BoxIsThereOnlyOnItsWeekdays) {
   EXPECT_TRUE(hours.boxes(9).empty());
 }
 
+// A box is there only in the weeks of its window: the delivery box of weeks [2] is not there on the first
+// Tuesday (day 1), and is on the second (day 6).
+TEST(HourRecorder, BoxIsThereOnlyInItsWeeks) {
+  sim::SimulationConfig config = with_delivery_box();
+  config.world.boxes[0].window.weeks = {2};
+  const sim::Simulation sim(config, 1, WorkCalendar(), tuesday_at(9.0));
+  HourRecorder hours;
+  hours.on_progress(tuesday_at(9.5), tuesday(), sim);
+  EXPECT_TRUE(hours.boxes(9).empty());
+  DayStats next_tuesday = tuesday();
+  next_tuesday.day = 6;
+  hours.on_progress(WorkCalendar::start_of_day(6) + 9.5 * kSecondsPerHour, next_tuesday, sim);
+  EXPECT_EQ(hours.boxes(9).size(), 1u);
+}
+
 // A box that a trigger moved stands at its next placement.
 TEST_F(HourRecorderTest, BoxStandsWhereItsTurnPutsIt) {
   sim.world().fire_trigger("moved");
