@@ -1,8 +1,13 @@
 #include <string>
 
+#include <groundhog/core/calendar_window.h>
 #include <groundhog/mission/run_config.h>
 
 namespace groundhog::mission {
+
+// A window's days reach as far as a run can: its first day and its days, each at most kMaxDays.
+static_assert(kMaxCalendarDay == 2 * std::int64_t{kMaxDays}, "a window's days reach as far as a run");
+
 namespace {
 
 ConfigProblem find_problem(const MissionConfig& m) {
