@@ -129,8 +129,8 @@ DriveTask crowd_floor(int people) {
     flow.route = {a, b};
     flow.window.from = hours(7.0);
     flow.window.to = hours(10.0);
-    flow.spawn_rate.fill(static_cast<double>(people) /
-                         (kFlows * walk));  // Little's law: present = rate x stay
+    // Little's law: present = rate x stay.
+    flow.spawn_rate.fill(static_cast<double>(people) / (kFlows * walk));
     flow.speed_mean = kSpeedMean;
     flow.speed_spread = kSpeedSpread;
     flow.lateral_spread = kLateralSpread;

@@ -18,8 +18,8 @@ inline constexpr std::int64_t kMaxCalendarDay = 200'000;
 inline constexpr int kMaxCalendarWeek = static_cast<int>(kMaxCalendarDay / kWeekdayCount) + 1;
 
 /// The 0-based week of a calendar day (0-based, as WeekTime::day) falling on `weekday`: week 0 holds day 0,
-/// and each Monday starts a week. With only Mon..Fri simulated, day - weekday counts the Mondays before,
-/// five days a week, less the weekdays of week 0 before day 0: the ceiling of it over five is the week.
+/// and each Monday starts a week. With only Mon..Fri simulated, day - weekday is 5 k - w0 in week k, w0 the
+/// weekday of day 0 (0..4), whose ceiling over five is k.
 constexpr std::int64_t week_index(std::int64_t day, Weekday weekday) {
   const std::int64_t since_monday = day - static_cast<std::int64_t>(weekday);  // >= -4 on any calendar
   assert(day >= 0 && since_monday > -kWeekdayCount);
