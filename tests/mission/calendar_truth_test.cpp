@@ -89,5 +89,30 @@ TEST(CalendarTruth, ABoxHoldsHarmInItsWeeksOnly) {
   EXPECT_FALSE(holds(truth.cells_in_hour(at(5, Weekday::kMonday, 12.0)), run.grid, 3.0, 3.0));
 }
 
+// The changing schedule of tests/data/scenarios/changing_weeks.yaml, as the truth has it: lunch at 12:00 in
+// weeks 1 and 2 and at 13:00 from week 3 (day 11, 0-based 10); the delivery box on the first two weeks'
+// Tuesdays only; the spill on its one Wednesday morning.
+TEST(CalendarTruth, FollowsAScheduleThatChangesOverTheWeeks) {
+  const RunConfig run =
+      scenario::load_scenario(fs::path(GROUNDHOG_TEST_DATA_DIR) / "scenarios" / "changing_weeks.yaml").run;
+  const conditioning::GroundTruth truth = calendar_truth(run);
+  const conditioning::Grid& g = run.grid;
+  const auto harm = [&](std::int64_t day, double hour, double x, double y) {
+    const WeekTime t = run.calendar().at(WorkCalendar::start_of_day(day) + hour * kSecondsPerHour);
+    return holds(truth.cells_in_hour(t), g, x, y);
+  };
+  EXPECT_TRUE(harm(0, 12.5, 5.0, 4.0));
+  EXPECT_FALSE(harm(0, 13.5, 5.0, 4.0));
+  EXPECT_TRUE(harm(9, 12.5, 5.0, 4.0));
+  EXPECT_FALSE(harm(10, 12.5, 5.0, 4.0));
+  EXPECT_TRUE(harm(10, 13.5, 5.0, 4.0));
+  EXPECT_TRUE(harm(1, 9.0, 8.0, 5.5));    // week 1's Tuesday
+  EXPECT_TRUE(harm(8, 9.0, 8.0, 5.5));    // week 2's Thursday
+  EXPECT_FALSE(harm(11, 9.0, 8.0, 5.5));  // week 3's Tuesday
+  EXPECT_TRUE(harm(2, 9.5, 4.5, 1.5));
+  EXPECT_FALSE(harm(2, 11.5, 4.5, 1.5));
+  EXPECT_FALSE(harm(7, 9.5, 4.5, 1.5));  // the next Wednesday
+}
+
 }  // namespace
 }  // namespace groundhog::mission
