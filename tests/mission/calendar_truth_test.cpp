@@ -53,5 +53,66 @@ TEST_F(OfficeTruth, OnlyTheOracleIsGivenIt) {
   EXPECT_EQ(model_truth(oracle)->regions().size(), truth_.regions().size());
 }
 
+// A run's world by hand: a 4 m square grid, a spill (a hazard) on calendar day 3 from 09:00 to 10:00 and a
+// box that stands in the first week only.
+mission::RunConfig spill_and_box() {
+  mission::RunConfig run;
+  run.grid = conditioning::Grid({0.0, 0.0}, 0.4, 10, 10);
+  sim::HazardConfig spill{"spill", {{0.5, 0.5}, {0.7, 0.5}, {0.7, 0.7}, {0.5, 0.7}}, {}};
+  spill.window.first_day = 3;
+  spill.window.last_day = 3;
+  spill.window.from = 9 * kSecondsPerHour;
+  spill.window.to = 10 * kSecondsPerHour;
+  run.sim.world.hazards.push_back(spill);
+  sim::BoxConfig box;
+  box.size = {0.2, 0.2};
+  box.placements = {Pose2(3.0, 3.0, 0.0)};
+  box.window.weeks = {1};
+  run.sim.world.boxes.push_back(box);
+  return run;
+}
+
+// A hazard's window reaches the truth: the spill holds harm in its hour of its day, and at no other.
+TEST(CalendarTruth, AHazardHoldsHarmInItsWindowOnly) {
+  const mission::RunConfig run = spill_and_box();
+  const conditioning::GroundTruth truth = calendar_truth(run);
+  EXPECT_TRUE(holds(truth.cells_in_hour(at(2, Weekday::kWednesday, 9.5)), run.grid, 0.6, 0.6));
+  EXPECT_FALSE(holds(truth.cells_in_hour(at(2, Weekday::kWednesday, 10.5)), run.grid, 0.6, 0.6));
+  EXPECT_FALSE(holds(truth.cells_in_hour(at(7, Weekday::kWednesday, 9.5)), run.grid, 0.6, 0.6));
+}
+
+// A box's weeks reach the truth: there in week 1, gone in week 2.
+TEST(CalendarTruth, ABoxHoldsHarmInItsWeeksOnly) {
+  const mission::RunConfig run = spill_and_box();
+  const conditioning::GroundTruth truth = calendar_truth(run);
+  EXPECT_TRUE(holds(truth.cells_in_hour(at(4, Weekday::kFriday, 12.0)), run.grid, 3.0, 3.0));
+  EXPECT_FALSE(holds(truth.cells_in_hour(at(5, Weekday::kMonday, 12.0)), run.grid, 3.0, 3.0));
+}
+
+// The changing schedule of tests/data/scenarios/changing_weeks.yaml, as the truth has it: lunch at 12:00 in
+// weeks 1 and 2 and at 13:00 from week 3 (day 11, 0-based 10); the delivery box on the first two weeks'
+// Tuesdays only; the spill on its one Wednesday morning.
+TEST(CalendarTruth, FollowsAScheduleThatChangesOverTheWeeks) {
+  const RunConfig run =
+      scenario::load_scenario(fs::path(GROUNDHOG_TEST_DATA_DIR) / "scenarios" / "changing_weeks.yaml").run;
+  const conditioning::GroundTruth truth = calendar_truth(run);
+  const conditioning::Grid& g = run.grid;
+  const auto harm = [&](std::int64_t day, double hour, double x, double y) {
+    const WeekTime t = run.calendar().at(WorkCalendar::start_of_day(day) + hour * kSecondsPerHour);
+    return holds(truth.cells_in_hour(t), g, x, y);
+  };
+  EXPECT_TRUE(harm(0, 12.5, 5.0, 4.0));
+  EXPECT_FALSE(harm(0, 13.5, 5.0, 4.0));
+  EXPECT_TRUE(harm(9, 12.5, 5.0, 4.0));
+  EXPECT_FALSE(harm(10, 12.5, 5.0, 4.0));
+  EXPECT_TRUE(harm(10, 13.5, 5.0, 4.0));
+  EXPECT_TRUE(harm(1, 9.0, 8.0, 5.5));    // week 1's Tuesday
+  EXPECT_TRUE(harm(8, 9.0, 8.0, 5.5));    // week 2's Thursday
+  EXPECT_FALSE(harm(11, 9.0, 8.0, 5.5));  // week 3's Tuesday
+  EXPECT_TRUE(harm(2, 9.5, 4.5, 1.5));
+  EXPECT_FALSE(harm(2, 11.5, 4.5, 1.5));
+  EXPECT_FALSE(harm(7, 9.5, 4.5, 1.5));  // the next Wednesday
+}
+
 }  // namespace
 }  // namespace groundhog::mission

@@ -210,6 +210,29 @@ TEST(VMap, PersonDrawnAsRingOfItsRadius) {
   EXPECT_EQ(pixel_at(picture, c), v_color(100.0));
 }
 
+// A hazard is drawn in the hours of a run's day its window is open, and always for a memory drawn outside a
+// run; a shut one leaves the floor as it is.
+TEST(VMap, HazardDrawnOnlyWhileItsWindowIsOpen) {
+  const Memory memory = small_memory();
+  sim::WorldConfig world;
+  sim::HazardConfig spill{"spill", {{0.5, 3.1}, {1.1, 3.1}, {1.1, 3.7}, {0.5, 3.7}}, {}};
+  spill.window.from = 8 * kSecondsPerHour;
+  spill.window.to = 9 * kSecondsPerHour;  // the map is of 10:00
+  world.hazards.push_back(spill);
+  VMapStyle style;
+  style.pixels_per_metre = 50.0;
+  const auto centre = [&](std::int64_t day) {
+    VMapScene scene(conditioning::layer_cost_map(memory, kLayer));
+    scene.world = &world;
+    scene.day = day;
+    return pixel_at(render_v_map(scene, style), {0.7, 3.3});  // off the grid lines
+  };
+  EXPECT_EQ(centre(0), kWhite);
+  EXPECT_NE(centre(-1), kWhite);
+  world.hazards[0].window.to = 11 * kSecondsPerHour;
+  EXPECT_NE(centre(0), kWhite);
+}
+
 // An event is marked at the position it is given: a hollow square of vermillion around it, and nowhere
 // else.
 TEST(VMap, EventMarkedAtItsPosition) {
