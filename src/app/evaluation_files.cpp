@@ -64,10 +64,10 @@ void write_evaluation(const std::filesystem::path& folder, const mission::RunEva
     return day ? std::to_string(*day + 1) : std::string();
   };
   for (const mission::HarmEvaluation& h : evaluation.harms()) {
-    harms += io::csv_field(h.name) + ',' + std::to_string(h.days_present) + ',' + std::to_string(h.hurt) +
-             ',' + std::to_string(h.days_hurt) + ',' + cell(h.days_until_avoided, 0) + ',' +
-             day_number(h.gone_day) + ',' + cell(h.days_until_reused, 0) + ',' +
-             io::format_fixed(h.detour_after_gone, 1) + '\n';
+    harms += io::csv_field(h.name) + ',' + std::to_string(h.days_present) + ',' + day_number(h.first_day) +
+             ',' + day_number(h.last_day) + ',' + std::to_string(h.hurt) + ',' + std::to_string(h.days_hurt) +
+             ',' + cell(h.days_until_avoided, 0) + ',' + day_number(h.gone_day) + ',' +
+             cell(h.days_until_reused, 0) + ',' + io::format_fixed(h.detour_after_gone, 1) + '\n';
   }
 
   nlohmann::ordered_json hours = nlohmann::ordered_json::array();

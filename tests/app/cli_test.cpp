@@ -189,6 +189,18 @@ TEST(Cli, EvaluationCountsTheDaysHurtAndScoresEachWorkingHour) {
             j["prediction"]["reachable_cells"].get<std::int64_t>() * static_cast<std::int64_t>(hours.size()));
   EXPECT_GT(std::stod(evaluated[0].at("within_1_2_s")), 0.0);  // the lunch crowd and the morning arrival
   EXPECT_FALSE(j["prediction"]["auc"].is_null());
+  // The stair edge is there all day, every day: its one day is the run's.
+  bool stair = false;
+  for (const auto& row : read_csv(out / "harms.csv")) {
+    if (row.at("name") != "stair edge") continue;
+    stair = true;
+    EXPECT_EQ(row.at("days_present"), "1");
+    EXPECT_EQ(row.at("first_day"), "1");
+    EXPECT_EQ(row.at("last_day"), "1");
+    EXPECT_EQ(row.at("gone_day"), "");
+    EXPECT_EQ(row.at("detour_after_gone_m"), "0.0");
+  }
+  EXPECT_TRUE(stair);
 }
 
 // The oracle's maps are the truth itself, scored perfect; none predicts no harm anywhere: chance, and a Brier
