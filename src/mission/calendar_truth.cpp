@@ -42,7 +42,7 @@ conditioning::GroundTruth calendar_truth(const RunConfig& config) {
   for (std::size_t i = 0; i < world.crowd_flows.size(); ++i) {
     const sim::CrowdFlowConfig& flow = world.crowd_flows[i];
     HarmRegion& r = regions.emplace_back();
-    r.name = "crowd_flows[" + std::to_string(i) + "]";
+    r.name = flow.name.empty() ? "crowd_flows[" + std::to_string(i) + "]" : flow.name;
     r.points = flow.route;
     r.closed = false;
     r.radius = flow.lateral_spread + flow.radius;
@@ -61,7 +61,7 @@ conditioning::GroundTruth calendar_truth(const RunConfig& config) {
         walked.intersection(Eigen::AlignedBox2d(replay.region_min, replay.region_max));
     if (seen.isEmpty()) continue;
     HarmRegion& r = regions.emplace_back();
-    r.name = "crowd_replays[" + std::to_string(i) + "]";
+    r.name = replay.name.empty() ? "crowd_replays[" + std::to_string(i) + "]" : replay.name;
     r.points = {seen.corner(Eigen::AlignedBox2d::BottomLeft), seen.corner(Eigen::AlignedBox2d::BottomRight),
                 seen.corner(Eigen::AlignedBox2d::TopRight), seen.corner(Eigen::AlignedBox2d::TopLeft)};
     r.radius = replay.radius;

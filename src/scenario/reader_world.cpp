@@ -180,7 +180,7 @@ void Reader::read_flow(const StrictNode& node, sim::CrowdFlowConfig& flow) {
   number(node, "speed_sd", flow.speed_spread);
   number(node, "lateral_spread", flow.lateral_spread);
   number(node, "radius", flow.radius);
-  node.get("name", std::string());
+  flow.name = node.get("name", std::string());
   node.finish();
 }
 
@@ -204,7 +204,7 @@ void Reader::read_replay(const StrictNode& node, sim::CrowdReplayConfig& replay)
     region->finish();
   }
   number(node, "radius", replay.radius);
-  node.get("name", std::string());
+  replay.name = node.get("name", std::string());
   node.finish();
 }
 

@@ -22,6 +22,7 @@ inline constexpr double kSpeedClampSpreads = 2.0;
 
 /// People walking along a route while a calendar window is open.
 struct CrowdFlowConfig {
+  std::string name;                    ///< for people reading outputs; may be empty
   std::vector<Eigen::Vector2d> route;  ///< [m] polyline in the world frame, at least two points
   CalendarWindow window;
   /// Mean arrivals at the route's start (a Poisson process) on each weekday, Mon..Fri [1/s]; 0 for none.
@@ -48,6 +49,7 @@ double recording_duration(const std::vector<PedestrianTrack>& tracks);
 /// A real crowd replayed into the world: the recording rotated, scaled and moved into place, played from
 /// the window's opening each day it is open, looped while the window lasts.
 struct CrowdReplayConfig {
+  std::string name;  ///< for people reading outputs; may be empty
   std::vector<PedestrianTrack> tracks;
   Eigen::Vector2d offset = Eigen::Vector2d::Zero();  ///< where the recording's origin lands [m]
   double rotation = 0.0;                             ///< [rad], applied before the offset
