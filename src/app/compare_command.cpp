@@ -207,6 +207,12 @@ bool run_finished(const fs::path& folder) {
 int run_comparison(const CompareOptions& options) {
   const CompareSpec spec = load_compare(options.file);
   const std::vector<ComparedRun> runs = plan_runs(spec);
+  if (options.dry_run) {
+    std::string rows(kManifestHeader);
+    for (const ComparedRun& run : runs) rows += manifest_row(run);
+    std::fputs(rows.c_str(), stdout);
+    return 0;
+  }
   const fs::path out = options.out.empty() ? fs::path("out") / spec.name : fs::path(options.out);
   if (fs::exists(out) && !fs::is_directory(out)) throw InputError("--out " + out.string() + ": is a file");
   const int jobs =

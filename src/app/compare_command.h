@@ -9,6 +9,7 @@ struct CompareOptions {
   std::string out;  ///< default out/<the comparison's name>
   int jobs = 0;     ///< runs at once; 0: one per hardware thread
   bool quiet = false;
+  bool dry_run = false;  ///< check everything and print the runs (manifest.csv's rows), run nothing
 };
 
 /// `groundhog compare`: runs every scenario x model x seed of a comparison file, each `groundhog run` in a

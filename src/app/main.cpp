@@ -99,6 +99,8 @@ int main(int argc, char** argv) {
   compare->add_option("-j,--jobs", compare_options.jobs, "Runs at once (default: one per hardware thread)")
       ->check(CLI::Range(1, 1024));
   compare->add_flag("--quiet", compare_options.quiet, "No progress lines and no summary");
+  compare->add_flag("--dry-run", compare_options.dry_run,
+                    "Check the file and every run's scenario, print the runs, run nothing");
 
   CLI::App* validate = app.add_subcommand("validate", "Check scenario files without running them");
   validate->add_option("SCENARIO", validate_files, "Scenario files")->required();

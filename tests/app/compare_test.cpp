@@ -139,3 +139,25 @@ TEST(Compare, RefusesABadOverrideBeforeRunning) {
 }
 
 }  // namespace
+
+namespace {
+
+// docs/evaluation.md shows scenarios/bench/example.yaml as it is, and the file is a comparison that checks:
+// 2 scenarios x 3 models x 3 seeds, the variant's override after the model's name.
+TEST(Compare, TheDocsExampleIsAFileThatChecks) {
+  const std::string example = slurp(kScenarios / "bench" / "example.yaml");
+  EXPECT_THAT(slurp(fs::path(GROUNDHOG_SOURCE_DIR) / "docs" / "evaluation.md"),
+              HasSubstr("```yaml\n" + example + "```"));
+  const Result r = groundhog("compare " + (kScenarios / "bench" / "example.yaml").string() + " --dry-run");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const fs::path listed = scratch("compare_dry") / "runs.csv";
+  std::ofstream(listed) << r.out;
+  const auto runs = read_csv(listed);
+  ASSERT_EQ(runs.size(), 18u);
+  EXPECT_EQ(runs[3].at("model"), "decay_1h");
+  EXPECT_EQ(runs[3].at("overrides"), "pictures.vmaps=none learning.model=decay learning.decay.time_s=3600");
+  EXPECT_EQ(runs[9].at("scenario"), "gdc_week");
+  EXPECT_THAT(runs[9].at("overrides"), HasSubstr("run.days=15"));
+}
+
+}  // namespace
