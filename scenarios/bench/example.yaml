@@ -3,6 +3,7 @@ scenarios:                     # relative to this file
   - ../office_week.yaml
   - file: ../gdc_week.yaml
     set: [run.days=15]         # for this scenario's runs
+    seeds: [1, 2]              # its own seeds instead of the comparison's
 models:                        # a learning.model name, or a variant with a name of its own
   - rescorla_wagner
   - {name: decay_1h, model: decay, set: [learning.decay.time_s=3600]}

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <fcntl.h>
 #include <map>
+#include <set>
 #include <signal.h>
 #include <spawn.h>
 #include <sys/file.h>
@@ -54,35 +55,39 @@ std::vector<std::string> run_arguments(const ComparedRun& run, const fs::path& o
   return args;
 }
 
-std::string manifest_row(const ComparedRun& run) {
+// What makes a run the one it is: a finished run with the same key is not run again, wherever it is listed.
+std::string run_key(const ComparedRun& run) {
   std::string overrides;
-  for (const std::string& set : run.set) overrides += (overrides.empty() ? "" : " ") + set;
-  return std::to_string(run.index) + ',' + io::csv_field(run.scenario) + ',' + io::csv_field(run.model) +
-         ',' + std::to_string(run.seed) + ',' + io::csv_field(run.folder.string()) + ',' +
-         io::csv_field(run.scenario_file.string()) + ',' + io::csv_field(overrides) + '\n';
+  for (const std::string& set : run.set) {
+    if (!overrides.empty()) overrides += ' ';
+    overrides += set;
+  }
+  return io::csv_field(run.scenario) + ',' + io::csv_field(run.model) + ',' + std::to_string(run.seed) + ',' +
+         io::csv_field(run.folder.string()) + ',' + io::csv_field(run.scenario_file.string()) + ',' +
+         io::csv_field(overrides);
+}
+
+std::string manifest_row(const ComparedRun& run) {
+  return std::to_string(run.index) + ',' + run_key(run) + '\n';
 }
 
 constexpr std::string_view kManifestHeader = "index,scenario,model,seed,folder,scenario_file,overrides\n";
 
-// The rows of a previous manifest by folder: a run whose row changed is run again.
-std::map<std::string, std::string> old_rows(const fs::path& manifest) {
-  std::map<std::string, std::string> rows;
-  if (!fs::exists(manifest)) return rows;
-  const std::string text = io::read_file(manifest);
-  std::size_t start = text.find('\n');  // past the header
-  while (start != std::string::npos && start + 1 < text.size()) {
-    const std::size_t end = text.find('\n', start + 1);
-    const std::string row = text.substr(start + 1, end - start);
-    // The folder is the fifth field; folders and names hold no commas or quotes.
-    std::size_t field = 0;
-    for (int k = 0; k < 4 && field != std::string::npos; ++k) field = row.find(',', field + (k ? 1 : 0));
-    if (field != std::string::npos) {
-      const std::size_t next = row.find(',', field + 1);
-      rows[row.substr(field + 1, next - field - 1)] = row;
+// The runs a previous manifest listed, by their keys: a run whose key changed is run again.
+std::set<std::string> old_keys(const fs::path& manifest) {
+  std::set<std::string> keys;
+  if (!fs::exists(manifest)) return keys;
+  const auto records = io::parse_csv(io::read_file(manifest));
+  for (std::size_t r = 1; r < records.size(); ++r) {
+    if (records[r].size() != 7) continue;
+    std::string key;
+    for (std::size_t f = 1; f < 7; ++f) {
+      if (f > 1) key += ',';
+      key += io::csv_field(records[r][f]);
     }
-    start = end;
+    keys.insert(std::move(key));
   }
-  return rows;
+  return keys;
 }
 
 std::vector<ComparedRun> plan_runs(const CompareSpec& spec) {
@@ -99,7 +104,7 @@ std::vector<ComparedRun> plan_runs(const CompareSpec& spec) {
       std::vector<scenario::Override> overrides;
       for (const std::string& text : set) overrides.push_back(scenario::parse_override(text));
       const std::string name = scenario::load_scenario(file, overrides).name;
-      for (std::uint64_t seed : spec.seeds) {
+      for (std::uint64_t seed : scenario.seeds.empty() ? spec.seeds : scenario.seeds) {
         ComparedRun run;
         run.index = runs.size();
         run.scenario_file = file;
@@ -222,16 +227,13 @@ int run_comparison(const CompareOptions& options) {
   fs::create_directories(out / "logs");
   const FolderLock lock(out);
   const SignalGuard signals;
-  const std::map<std::string, std::string> before = old_rows(out / "manifest.csv");
+  const std::set<std::string> before = old_keys(out / "manifest.csv");
   std::string manifest(kManifestHeader);
   std::vector<const ComparedRun*> to_run;
   std::size_t resumed = 0;
   for (const ComparedRun& run : runs) {
-    const std::string row = manifest_row(run);
-    manifest += row;
-    const auto old = before.find(run.folder.string());
-    const bool same = old != before.end() && old->second == row;
-    if (same && run_finished(out / run.folder))
+    manifest += manifest_row(run);
+    if (before.count(run_key(run)) && run_finished(out / run.folder))
       ++resumed;
     else
       to_run.push_back(&run);

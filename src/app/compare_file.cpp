@@ -100,6 +100,7 @@ CompareSpec load_compare(const std::filesystem::path& file) {
     } else {
       scenario.file = item["file"].as_string();
       if (auto set = item.optional("set")) scenario.set = overrides(*set);
+      if (auto seeds = item.optional("seeds")) scenario.seeds = read_seeds(*seeds);
       item.finish();
     }
   }
@@ -118,7 +119,10 @@ CompareSpec load_compare(const std::filesystem::path& file) {
     spec.baseline = baseline->as_string();
     if (!labels.count(spec.baseline)) baseline->fail("names no model of `models`: '" + spec.baseline + "'");
   }
-  if (spec.scenarios.size() * spec.models.size() * spec.seeds.size() > kMaxRuns)
+  std::size_t count = 0;
+  for (const CompareScenario& scenario : spec.scenarios)
+    count += spec.models.size() * (scenario.seeds.empty() ? spec.seeds.size() : scenario.seeds.size());
+  if (count > kMaxRuns)
     seeds.fail("too many runs: more than " + std::to_string(kMaxRuns) + " scenarios x models x seeds");
   root.finish();
   return spec;

@@ -28,6 +28,7 @@ struct MetricInfo {
   std::string_view title;
 };
 constexpr MetricInfo kRunMetrics[] = {
+    {"bumps_dangers_per_day", "bumps + dangers / day"},
     {"hurt", "hurt"},
     {"bumps", "bumps"},
     {"dangers", "dangers"},
@@ -43,8 +44,9 @@ constexpr MetricInfo kRunMetrics[] = {
     {"auc", "AUC"},
 };
 // Those table.md shows, each with its p-value against the baseline.
-constexpr std::string_view kShown[] = {"hurt",  "errands_done", "timeouts",         "path_over_shortest",
-                                       "brier", "auc",          "min_person_gap_m", "within_0_45_s"};
+constexpr std::string_view kShown[] = {
+    "bumps_dangers_per_day", "mean_errand_s", "hurt", "errands_done",     "timeouts",
+    "path_over_shortest",    "brier",         "auc",  "min_person_gap_m", "within_0_45_s"};
 // Per calendar object.
 constexpr std::string_view kHarmMetrics[] = {"hurt", "avoided", "days_until_avoided", "days_until_reused",
                                              "detour_after_gone_m"};
@@ -170,6 +172,10 @@ RunResult read_run(const fs::path& folder) {
   const auto metric = [&](std::string_view name, std::optional<double> value) {
     r.metrics.push_back({std::string(name), value});
   };
+  const double days = std::max(1.0, json_number(summary.at("days")).value_or(1.0));
+  metric("bumps_dangers_per_day",
+         (json_number(totals.at("bumps")).value_or(0.0) + json_number(totals.at("dangers")).value_or(0.0)) /
+             days);
   metric("hurt", json_number(evaluation.at("hurt")));
   metric("bumps", json_number(totals.at("bumps")));
   metric("dangers", json_number(totals.at("dangers")));

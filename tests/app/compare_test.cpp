@@ -2,6 +2,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <string>
 
 #include <gmock/gmock.h>
@@ -25,10 +26,11 @@ const fs::path kScenarios = fs::path(GROUNDHOG_SOURCE_DIR) / "scenarios";
 
 // A comparison of one scenario, two models and some seeds, one simulated day each, no pictures.
 fs::path write_comparison(const fs::path& dir, const std::string& scenario, const std::string& seeds,
-                          const std::string& second_model = "none") {
+                          const std::string& second_model = "none",
+                          const std::string& first_model = "rescorla_wagner") {
   const fs::path file = dir / "quick.yaml";
   std::ofstream(file) << "scenarios: [" << (kScenarios / scenario).string() << "]\n"
-                      << "models: [rescorla_wagner, " << second_model << "]\n"
+                      << "models: [" << first_model << ", " << second_model << "]\n"
                       << "seeds: " << seeds << "\n"
                       << "set: [run.days=1, pictures.vmaps=none, pictures.learning_curve=false]\n";
   return file;
@@ -89,6 +91,24 @@ TEST(Compare, TabulatesTheMeanAndTIntervalOfTheRuns) {
   }
 }
 
+// Whatever the tuning, the oracle is hurt no more than a robot that learns nothing, on the same seeds.
+TEST(Compare, TheOracleIsHurtNoMoreThanNone) {
+  const fs::path dir = scratch("compare_oracle");
+  const fs::path file = write_comparison(dir, "office_week.yaml", "[1, 2, 3]", "none", "oracle");
+  const Result r = groundhog("compare " + file.string() + " --quiet --out " + (dir / "out").string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  std::map<std::string, double> hurt;
+  int rows = 0;
+  for (const auto& row : read_csv(dir / "out" / "table.csv")) {
+    ++rows;
+    EXPECT_EQ(row.at("scenario"), "office_week");
+    if (row.at("metric") == "hurt") hurt[row.at("model")] = std::stod(row.at("mean"));
+  }
+  EXPECT_EQ(rows % 2, 0);  // each metric once for each of the two models
+  ASSERT_EQ(hurt.size(), 2u);
+  EXPECT_LE(hurt["oracle"], hurt["none"]);
+}
+
 // Run again, a comparison does only what is missing: a run whose folder lost its summary, and the runs of a
 // model whose settings changed.
 TEST(Compare, ResumesDoingOnlyWhatIsMissing) {
@@ -143,7 +163,7 @@ TEST(Compare, RefusesABadOverrideBeforeRunning) {
 namespace {
 
 // docs/evaluation.md shows scenarios/bench/example.yaml as it is, and the file is a comparison that checks:
-// 2 scenarios x 3 models x 3 seeds, the variant's override after the model's name.
+// the office's 3 models x 3 seeds and the real floor's 3 x its own 2, the variant's override after the model's.
 TEST(Compare, TheDocsExampleIsAFileThatChecks) {
   const std::string example = slurp(kScenarios / "bench" / "example.yaml");
   EXPECT_THAT(slurp(fs::path(GROUNDHOG_SOURCE_DIR) / "docs" / "evaluation.md"),
@@ -153,10 +173,11 @@ TEST(Compare, TheDocsExampleIsAFileThatChecks) {
   const fs::path listed = scratch("compare_dry") / "runs.csv";
   std::ofstream(listed) << r.out;
   const auto runs = read_csv(listed);
-  ASSERT_EQ(runs.size(), 18u);
+  ASSERT_EQ(runs.size(), 15u);
   EXPECT_EQ(runs[3].at("model"), "decay_1h");
   EXPECT_EQ(runs[3].at("overrides"), "pictures.vmaps=none learning.model=decay learning.decay.time_s=3600");
   EXPECT_EQ(runs[9].at("scenario"), "gdc_week");
+  EXPECT_EQ(runs[10].at("seed"), "2");
   EXPECT_THAT(runs[9].at("overrides"), HasSubstr("run.days=15"));
 }
 
