@@ -266,6 +266,17 @@ ComparisonReport write_comparison(const fs::path& out, const CompareSpec& spec,
       spec.baseline +
       "** on the same seeds (paired t in table.csv). docs/evaluation.md defines the metrics.\n";
 
+  const auto shown = [&](const Line& line, bool compared) {
+    const eval::SampleSummary& s = line.summary;
+    const int decimals = decimals_for(s.mean);
+    std::string text = s.n == 0 ? "–" : format_value(s.mean, decimals);
+    if (s.interval_defined) text += " ± " + format_value(s.half_width, decimals);
+    return " " + text + " | " + (compared ? format_p(line.wilcoxon) : "") + " |";
+  };
+  std::string sections;
+  std::string headline =
+      "\n## Headline\n\n| scenario | model | bumps + dangers / day | p | errand [s] | p | Brier | p |\n"
+      "|---|---|---|---|---|---|---|---|\n";
   for (const std::string& scenario : scenarios) {
     std::map<std::string, std::map<std::string, Cell>> cells;  // model -> metric -> values
     std::map<std::string, std::set<std::uint64_t>> prints;
@@ -327,32 +338,33 @@ ComparisonReport write_comparison(const fs::path& out, const CompareSpec& spec,
       }
     }
 
+    for (const CompareModel& model : spec.models) {
+      const auto& l = lines[model.label];
+      headline += "| " + scenario + " | " + model.label + " |" +
+                  shown(l.at("bumps_dangers_per_day"), model.label != spec.baseline) +
+                  shown(l.at("mean_errand_s"), model.label != spec.baseline) +
+                  shown(l.at("brier"), model.label != spec.baseline) + "\n";
+    }
+
     // table.md: the scenario's main metrics, then its calendar objects.
-    md += "\n## " + scenario + "\n\n| model | n | distinct |";
+    sections += "\n## " + scenario + "\n\n| model | n | distinct |";
     std::string rule = "|---|---|---|";
     for (std::string_view name : kShown) {
       const auto info = std::find_if(std::begin(kRunMetrics), std::end(kRunMetrics),
                                      [&](const MetricInfo& m) { return m.name == name; });
-      md += ' ';
-      md += info->title;
-      md += " | p |";
+      sections += ' ';
+      sections += info->title;
+      sections += " | p |";
       rule += "---|---|";
     }
-    md += "\n" + rule + "\n";
-    const auto shown = [&](const Line& line, bool compared) {
-      const eval::SampleSummary& s = line.summary;
-      const int decimals = decimals_for(s.mean);
-      std::string text = s.n == 0 ? "–" : format_value(s.mean, decimals);
-      if (s.interval_defined) text += " ± " + format_value(s.half_width, decimals);
-      return " " + text + " | " + (compared ? format_p(line.wilcoxon) : "") + " |";
-    };
+    sections += "\n" + rule + "\n";
     for (const CompareModel& model : spec.models) {
       const std::string& label = model.label;
-      md += "| " + label + " | " + std::to_string(finished[label]) + " | " +
-            std::to_string(prints[label].size()) + " |";
+      sections += "| " + label + " | " + std::to_string(finished[label]) + " | " +
+                  std::to_string(prints[label].size()) + " |";
       for (std::string_view name : kShown)
-        md += shown(lines[label][std::string(name)], label != spec.baseline);
-      md += "\n";
+        sections += shown(lines[label][std::string(name)], label != spec.baseline);
+      sections += "\n";
     }
     std::vector<std::string> objects;
     for (const std::string& metric : metric_order) {
@@ -362,7 +374,7 @@ ComparisonReport write_comparison(const fs::path& out, const CompareSpec& spec,
       if (std::find(objects.begin(), objects.end(), object) == objects.end()) objects.push_back(object);
     }
     if (!objects.empty()) {
-      md +=
+      sections +=
           "\n| calendar object | model | hurt | p | avoided (share of runs) | days until avoided | days "
           "until reused | "
           "detour after gone [m] |\n|---|---|---|---|---|---|---|---|\n";
@@ -381,10 +393,11 @@ ComparisonReport write_comparison(const fs::path& out, const CompareSpec& spec,
                         : "");
           };
           const auto hurt = l.find(object + ": hurt");
-          md += "| " + object + " | " + model.label + " | " + value("hurt") + " | " +
-                (model.label != spec.baseline && hurt != l.end() ? format_p(hurt->second.wilcoxon) : "") +
-                " | " + value("avoided") + " | " + value("days_until_avoided") + " | " +
-                value("days_until_reused") + " | " + value("detour_after_gone_m") + " |\n";
+          sections +=
+              "| " + object + " | " + model.label + " | " + value("hurt") + " | " +
+              (model.label != spec.baseline && hurt != l.end() ? format_p(hurt->second.wilcoxon) : "") +
+              " | " + value("avoided") + " | " + value("days_until_avoided") + " | " +
+              value("days_until_reused") + " | " + value("detour_after_gone_m") + " |\n";
         }
       }
     }
@@ -425,10 +438,11 @@ ComparisonReport write_comparison(const fs::path& out, const CompareSpec& spec,
     if (!auc.bars.empty())
       io::write_file_atomically(out / ("auc_" + scenario + ".png"),
                                 render::encode_png(render::render_bar_chart(auc).image));
-    md += "\n![hurt per day](hurt_per_day_" + scenario + ".png)\n![Brier per day](brier_per_day_" + scenario +
-          ".png)\n";
-    if (!auc.bars.empty()) md += "![AUC](auc_" + scenario + ".png)\n";
+    sections += "\n![hurt per day](hurt_per_day_" + scenario + ".png)\n![Brier per day](brier_per_day_" +
+                scenario + ".png)\n";
+    if (!auc.bars.empty()) sections += "![AUC](auc_" + scenario + ".png)\n";
   }
+  md += headline + sections;
   if (!report.warnings.empty()) {
     md += "\n## Warnings\n\n";
     for (const std::string& w : report.warnings) md += "- " + w + "\n";
