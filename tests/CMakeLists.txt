@@ -91,7 +91,7 @@ target_compile_definitions(app_test PRIVATE GROUNDHOG_BINARY="$<TARGET_FILE:grou
 add_dependencies(app_test groundhog)
 
 # The experiments of the thesis and the office week, checked from their outputs (label: regression).
-add_executable(regression_test regression/regression_test.cpp)
+add_executable(regression_test regression/regression_test.cpp regression/comparison_docs_test.cpp)
 target_link_libraries(regression_test PRIVATE GTest::gtest_main GTest::gmock groundhog::conditioning)
 target_include_directories(regression_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(regression_test PRIVATE GROUNDHOG_BINARY="$<TARGET_FILE:groundhog>"

@@ -193,6 +193,7 @@ RunResult read_run(const fs::path& folder) {
   metric("auc", json_number(prediction.at("auc")));
 
   const double first_run_day = json_number(summary.at("start").at("day")).value_or(1.0);
+  const double last_run_day = first_run_day + json_number(summary.at("days")).value_or(1.0) - 1.0;
   for (const auto& row : read_table(folder / run_files::kHarms)) {
     const std::string name = row.at("name") + ": ";
     const std::optional<double> avoided = number(row.at("days_until_avoided"));
@@ -202,10 +203,13 @@ RunResult read_run(const fs::path& folder) {
     const std::optional<double> gone = number(row.at("gone_day"));
     metric(name + "days_until_reused", number(row.at("days_until_reused")));
     metric(name + "detour_after_gone_m", gone ? number(row.at("detour_after_gone_m")) : std::nullopt);
-    // A change: an object that came after the run's first day, or went before its last.
-    if (const std::optional<double> first = number(row.at("first_day")); first && *first > first_run_day)
-      r.schedule_changes.push_back(*first);
-    if (gone) r.schedule_changes.push_back(*gone);
+    // A change of schedule, not its weekly round: an object first there after the run's first week, or
+    // gone for good a week or more before its end.
+    if (const std::optional<double> first = number(row.at("first_day")); first && *first > first_run_day + 4)
+      r.schedule_changes.emplace_back(*first, row.at("name") + " came");
+    if (const std::optional<double> last = number(row.at("last_day"));
+        gone && last && *last < last_run_day - 4)
+      r.schedule_changes.emplace_back(*gone, row.at("name") + " went");
   }
   for (const auto& row : read_table(folder / run_files::kEvaluationDays)) {
     r.hurt_per_day.push_back(number(row.at("hurt")).value_or(kNaN));
@@ -283,7 +287,7 @@ ComparisonReport write_comparison(const fs::path& out, const CompareSpec& spec,
     std::map<std::string, int> finished;
     std::vector<std::string> metric_order;
     std::map<std::string, std::vector<const std::vector<double>*>> hurt_days, brier_days;
-    std::set<double> changes;
+    std::map<double, std::set<std::string>> changes;  // day -> what came or went
     for (std::size_t i = 0; i < runs.size(); ++i) {
       const ComparedRun& run = runs[i];
       const RunResult& r = results[i];
@@ -300,7 +304,7 @@ ComparisonReport write_comparison(const fs::path& out, const CompareSpec& spec,
       }
       hurt_days[run.model].push_back(&r.hurt_per_day);
       brier_days[run.model].push_back(&r.brier_per_day);
-      changes.insert(r.schedule_changes.begin(), r.schedule_changes.end());
+      for (const auto& [day, what] : r.schedule_changes) changes[day].insert(what);
     }
 
     std::map<std::string, std::map<std::string, Line>> lines;
@@ -405,7 +409,11 @@ ComparisonReport write_comparison(const fs::path& out, const CompareSpec& spec,
     // The plots: hurt per day and prediction per day, each model a band, the schedule's changes marked; the
     // run's AUC per model.
     std::vector<render::DayMarker> markers;
-    for (double day : changes) markers.push_back({day, "schedule changes"});
+    for (const auto& [day, what] : changes) {
+      std::string label;
+      for (const std::string& w : what) label += (label.empty() ? "" : ", ") + w;
+      markers.push_back({day, label});
+    }
     render::BandChartSpec hurt{
         scenario + ": hurt per day (mean, 95 % CI over seeds)", "day", "hurt events", {}, markers};
     render::BandChartSpec brier{scenario + ": Brier score of the hour's cost map per day (lower is better)",

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "compare_file.h"
@@ -24,7 +25,8 @@ struct RunResult {
   std::vector<MetricValue> metrics;  ///< the run's, then each calendar object's ("<name>: <metric>")
   std::vector<double> hurt_per_day;
   std::vector<double> brier_per_day;     ///< NaN where undefined
-  std::vector<double> schedule_changes;  ///< days (1-based) on which a calendar object came or went
+  /// Days (1-based) on which a calendar object came or went: "spill came", "lunch went".
+  std::vector<std::pair<double, std::string>> schedule_changes;
 };
 
 /// Reads a run's folder; a run not finished has `finished` false and nothing else.

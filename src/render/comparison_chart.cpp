@@ -25,9 +25,10 @@ using detail::MarkerShape;
 using detail::PlotAxes;
 using detail::TextStyle;
 
-constexpr std::array<Bgr, 7> kPalette = {detail::kBlue,          detail::kVermillion, detail::kBluishGreen,
+// Okabe-Ito's (bar its yellow, too light on white), then a mid grey and a brown: nine models, nine colours.
+constexpr std::array<Bgr, 9> kPalette = {detail::kBlue,          detail::kVermillion, detail::kBluishGreen,
                                          detail::kReddishPurple, detail::kOrange,     detail::kSkyBlue,
-                                         detail::kBlack};
+                                         detail::kBlack,         Bgr{128, 128, 128},  Bgr{10, 81, 140}};
 // A second cue beside the colour, for grey print and for the eyes that colours fail.
 constexpr std::array<MarkerShape, 6> kShapes = {MarkerShape::kCircle,       MarkerShape::kSquare,
                                                 MarkerShape::kTriangleUp,   MarkerShape::kDiamond,

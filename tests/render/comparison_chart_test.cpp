@@ -127,9 +127,11 @@ TEST(BandChart, SeriesHaveDistinctColours) {
 }
 
 // The palette comes round again after its seven colours.
+// Nine distinct colours, one for each learning model, then round again.
 TEST(BandChart, PaletteCycles) {
-  EXPECT_EQ(series_colour(7), series_colour(0));
-  EXPECT_NE(series_colour(1), series_colour(0));
+  for (int i = 0; i < 9; ++i)
+    for (int j = 0; j < i; ++j) EXPECT_NE(series_colour(i), series_colour(j)) << i << " " << j;
+  EXPECT_EQ(series_colour(9), series_colour(0));
 }
 
 // The legend shows each series' colour in a row of its own, with its name in dark text.

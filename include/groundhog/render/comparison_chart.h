@@ -9,8 +9,9 @@
 namespace groundhog::render {
 
 /// The colour of series `index` in the comparison charts: the Okabe-Ito colours, which colour-blind eyes tell
-/// apart, in a fixed order (blue, vermillion, bluish green, reddish purple, orange, sky blue, black), then
-/// round again. The band and bar charts use the same, so a model keeps its colour across figures.
+/// apart, in a fixed order (blue, vermillion, bluish green, reddish purple, orange, sky blue, black), then a
+/// mid grey and a brown, then round again. The band and bar charts use the same, so a model keeps its colour
+/// across figures.
 Bgr series_colour(int index);
 
 /// One model's mean per day with a confidence band around it.
