@@ -211,6 +211,11 @@ RunResult read_run(const fs::path& folder) {
         gone && last && *last < last_run_day - 4)
       r.schedule_changes.emplace_back(*gone, row.at("name") + " went");
   }
+  for (const auto& row : read_table(folder / run_files::kDays)) {
+    const std::optional<double> bumps = number(row.at("bumps"));
+    const std::optional<double> dangers = number(row.at("dangers"));
+    r.bumps_dangers_per_day.push_back(bumps && dangers ? *bumps + *dangers : kNaN);
+  }
   for (const auto& row : read_table(folder / run_files::kEvaluationDays)) {
     r.hurt_per_day.push_back(number(row.at("hurt")).value_or(kNaN));
     r.brier_per_day.push_back(number(row.at("brier")).value_or(kNaN));
@@ -286,7 +291,7 @@ ComparisonReport write_comparison(const fs::path& out, const CompareSpec& spec,
     std::map<std::string, std::set<std::uint64_t>> prints;
     std::map<std::string, int> finished;
     std::vector<std::string> metric_order;
-    std::map<std::string, std::vector<const std::vector<double>*>> hurt_days, brier_days;
+    std::map<std::string, std::vector<const std::vector<double>*>> hurt_days, harm_days, brier_days;
     std::map<double, std::set<std::string>> changes;  // day -> what came or went
     for (std::size_t i = 0; i < runs.size(); ++i) {
       const ComparedRun& run = runs[i];
@@ -303,6 +308,7 @@ ComparisonReport write_comparison(const fs::path& out, const CompareSpec& spec,
         c.seeds.push_back(run.seed);
       }
       hurt_days[run.model].push_back(&r.hurt_per_day);
+      harm_days[run.model].push_back(&r.bumps_dangers_per_day);
       brier_days[run.model].push_back(&r.brier_per_day);
       for (const auto& [day, what] : r.schedule_changes) changes[day].insert(what);
     }
@@ -416,6 +422,11 @@ ComparisonReport write_comparison(const fs::path& out, const CompareSpec& spec,
     }
     render::BandChartSpec hurt{
         scenario + ": hurt per day (mean, 95 % CI over seeds)", "day", "hurt events", {}, markers};
+    render::BandChartSpec harm{scenario + ": bumps + dangers per day (mean, 95 % CI over seeds)",
+                               "day",
+                               "bumps + dangers",
+                               {},
+                               markers};
     render::BandChartSpec brier{scenario + ": Brier score of the hour's cost map per day (lower is better)",
                                 "day",
                                 "Brier score",
@@ -427,6 +438,7 @@ ComparisonReport write_comparison(const fs::path& out, const CompareSpec& spec,
       const std::string& label = spec.models[m].label;
       const int colour = static_cast<int>(m);
       hurt.series.push_back(day_band(label, colour, hurt_days[label]));
+      harm.series.push_back(day_band(label, colour, harm_days[label]));
       brier.series.push_back(day_band(label, colour, brier_days[label]));
       const eval::SampleSummary& s = lines[label]["auc"].summary;
       if (s.n > 0) {
@@ -439,6 +451,8 @@ ComparisonReport write_comparison(const fs::path& out, const CompareSpec& spec,
       }
     }
     if (finished.empty()) continue;
+    io::write_file_atomically(out / ("bumps_dangers_per_day_" + scenario + ".png"),
+                              render::encode_png(render::render_band_chart(harm).image));
     io::write_file_atomically(out / ("hurt_per_day_" + scenario + ".png"),
                               render::encode_png(render::render_band_chart(hurt).image));
     io::write_file_atomically(out / ("brier_per_day_" + scenario + ".png"),
@@ -446,7 +460,8 @@ ComparisonReport write_comparison(const fs::path& out, const CompareSpec& spec,
     if (!auc.bars.empty())
       io::write_file_atomically(out / ("auc_" + scenario + ".png"),
                                 render::encode_png(render::render_bar_chart(auc).image));
-    sections += "\n![hurt per day](hurt_per_day_" + scenario + ".png)\n![Brier per day](brier_per_day_" +
+    sections += "\n![bumps and dangers per day](bumps_dangers_per_day_" + scenario +
+                ".png)\n![hurt per day](hurt_per_day_" + scenario + ".png)\n![Brier per day](brier_per_day_" +
                 scenario + ".png)\n";
     if (!auc.bars.empty()) sections += "![AUC](auc_" + scenario + ".png)\n";
   }

@@ -24,7 +24,8 @@ struct RunResult {
   std::uint64_t fingerprint = 0;     ///< of updates, events, days and errands: equal runs, equal prints
   std::vector<MetricValue> metrics;  ///< the run's, then each calendar object's ("<name>: <metric>")
   std::vector<double> hurt_per_day;
-  std::vector<double> brier_per_day;     ///< NaN where undefined
+  std::vector<double> bumps_dangers_per_day;
+  std::vector<double> brier_per_day;  ///< NaN where undefined
   /// Days (1-based) on which a calendar object came or went: "spill came", "lunch went".
   std::vector<std::pair<double, std::string>> schedule_changes;
 };

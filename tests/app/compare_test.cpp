@@ -54,8 +54,8 @@ TEST(Compare, RunsEveryCombinationOnceAndSaysWhichSeedsChangedNothing) {
     EXPECT_THAT(row.at("n"), ::testing::AnyOf("0", "2")) << row.at("metric");  // 0: nobody near
     EXPECT_EQ(row.at("distinct"), "1") << row.at("metric");
   }
-  for (const char* written :
-       {"table.md", "manifest.csv", "hurt_per_day_corridor.png", "brier_per_day_corridor.png"})
+  for (const char* written : {"table.md", "manifest.csv", "hurt_per_day_corridor.png",
+                              "bumps_dangers_per_day_corridor.png", "brier_per_day_corridor.png"})
     EXPECT_TRUE(fs::exists(dir / "out" / written)) << written;
 }
 
@@ -163,7 +163,8 @@ TEST(Compare, RefusesABadOverrideBeforeRunning) {
 namespace {
 
 // docs/evaluation.md shows scenarios/bench/example.yaml as it is, and the file is a comparison that checks:
-// the office's 3 models x 3 seeds and the real floor's 3 x its own 2, the variant's override after the model's.
+// the office's 3 models x 3 seeds and the real floor's 3 x its own 2, the variant's override after the
+// model's.
 TEST(Compare, TheDocsExampleIsAFileThatChecks) {
   const std::string example = slurp(kScenarios / "bench" / "example.yaml");
   EXPECT_THAT(slurp(fs::path(GROUNDHOG_SOURCE_DIR) / "docs" / "evaluation.md"),
