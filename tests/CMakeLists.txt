@@ -85,10 +85,18 @@ groundhog_test(mission_test
   DEPS groundhog::mission groundhog::scenario)
 
 groundhog_test(app_test
-  SOURCES app/cli_test.cpp app/compare_test.cpp
+  SOURCES app/cli_test.cpp
   DEPS groundhog::core groundhog::io nlohmann_json::nlohmann_json)
 target_compile_definitions(app_test PRIVATE GROUNDHOG_BINARY="$<TARGET_FILE:groundhog>")
 add_dependencies(app_test groundhog)
+
+# groundhog compare through the binary: whole comparisons of short runs (label: compare).
+groundhog_test(compare_test
+  SOURCES app/compare_test.cpp
+  DEPS groundhog::core
+  LABELS compare)
+target_compile_definitions(compare_test PRIVATE GROUNDHOG_BINARY="$<TARGET_FILE:groundhog>")
+add_dependencies(compare_test groundhog)
 
 # The experiments of the thesis and the office week, checked from their outputs (label: regression).
 add_executable(regression_test regression/regression_test.cpp regression/comparison_docs_test.cpp)

@@ -26,8 +26,9 @@ if [[ $sanitize == 1 ]]; then
   # them, and instrumented static libraries need the sanitizer runtime the consumer does not link; it tests
   # the package, not the code, and the normal run covers it. The regression runs whole scenarios for what
   # they show, which the normal run checks; under the sanitizers the unit and reliability suites (soaks,
-  # crashes, bad input) exercise the same code in a fraction of the time.
-  exclude=(-LE '^(install|regression)$')
+  # crashes, bad input) exercise the same code in a fraction of the time. The comparisons run whole
+  # scenarios too, many of them.
+  exclude=(-LE '^(install|regression|compare)$')
 else
   build="${GROUNDHOG_BUILD_DIR:-$GROUNDHOG_ROOT/build}"
 fi
