@@ -93,6 +93,7 @@ std::set<std::string> old_keys(const fs::path& manifest) {
 std::vector<ComparedRun> plan_runs(const CompareSpec& spec) {
   std::vector<ComparedRun> runs;
   const fs::path base = fs::absolute(spec.file).parent_path();
+  std::set<std::string> names;
   for (const CompareScenario& scenario : spec.scenarios) {
     const fs::path file = (base / scenario.file).lexically_normal();
     for (const CompareModel& model : spec.models) {
@@ -104,6 +105,11 @@ std::vector<ComparedRun> plan_runs(const CompareSpec& spec) {
       std::vector<scenario::Override> overrides;
       for (const std::string& text : set) overrides.push_back(scenario::parse_override(text));
       const std::string name = scenario::load_scenario(file, overrides).name;
+      // A scenario's runs are in a folder of its name.
+      if (&model == &spec.models.front() && !names.insert(name).second) {
+        throw InputError(scenario.where + ": a second scenario named '" + name +
+                         "': give it a name of its own (set: [name=...])");
+      }
       for (std::uint64_t seed : scenario.seeds.empty() ? spec.seeds : scenario.seeds) {
         ComparedRun run;
         run.index = runs.size();

@@ -95,6 +95,7 @@ CompareSpec load_compare(const std::filesystem::path& file) {
                       "'");
   for (const StrictNode& item : root["scenarios"].items(1, kMaxRuns)) {
     CompareScenario& scenario = spec.scenarios.emplace_back();
+    scenario.where = item.where();
     if (item.is_scalar()) {
       scenario.file = item.as_string();
     } else {

@@ -19,6 +19,7 @@ struct CompareScenario {
   std::filesystem::path file;        ///< as given, relative to the comparison file's folder
   std::vector<std::string> set;      ///< KEY=VALUE, applied after the comparison's own, before the model's
   std::vector<std::uint64_t> seeds;  ///< its own seeds; empty: the comparison's
+  std::string where;                 ///< where the file gives it, for messages: "file:line:column: key"
 };
 
 /// A comparison file (docs/evaluation.md): every scenario with every model and every seed.

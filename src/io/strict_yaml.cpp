@@ -114,11 +114,13 @@ StrictNode StrictNode::child(YAML::Node node, std::string path, const YAML::Node
 
 std::string StrictNode::position() const { return at_line_ ? at_mark(*source_, node_.Mark()) : *source_; }
 
-void StrictNode::fail(const std::string& message) const {
-  std::string where = position();
-  if (!path_.empty()) where += ": " + path_;
-  throw InputError(where + ": " + message);
+std::string StrictNode::where() const {
+  std::string at = position();
+  if (!path_.empty()) at += ": " + path_;
+  return at;
 }
+
+void StrictNode::fail(const std::string& message) const { throw InputError(where() + ": " + message); }
 
 void StrictNode::fail_key(const std::string& key, const std::string& message) const {
   for (const auto& item : node_) {

@@ -146,6 +146,19 @@ TEST(Compare, RefusesABadFileNamingItsLine) {
   EXPECT_FALSE(fs::exists(dir / "out"));
 }
 
+// Two scenarios of one name would share their runs' folders: the second is refused at its line.
+TEST(Compare, RefusesTwoScenariosOfOneName) {
+  const fs::path dir = scratch("compare_twice");
+  const fs::path file = dir / "twice.yaml";
+  const std::string corridor = (kScenarios / "corridor.yaml").string();
+  std::ofstream(file) << "scenarios:\n  - " << corridor << "\n  - {file: " << corridor
+                      << ", set: [run.days=2]}\nmodels: [rescorla_wagner]\nseeds: [1]\n";
+  const Result r = groundhog("compare " + file.string() + " --out " + (dir / "out").string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_THAT(r.err, HasSubstr(file.string() + ":3:5: scenarios[1]: a second scenario named 'corridor'"));
+  EXPECT_FALSE(fs::exists(dir / "out"));
+}
+
 // A scenario key a run would refuse is refused before any run starts.
 TEST(Compare, RefusesABadOverrideBeforeRunning) {
   const fs::path dir = scratch("compare_bad_set");

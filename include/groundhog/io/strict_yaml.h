@@ -42,6 +42,8 @@ class StrictNode {
   bool is_sequence() const { return node_.IsSequence(); }
   bool is_scalar() const { return node_.IsScalar(); }
 
+  /// Where this node is, as fail() tells it: "file:line:column: key.path".
+  std::string where() const;
   /// A problem with this node.
   [[noreturn]] void fail(const std::string& message) const;
   /// A problem with the key `key` of this mapping, told at the key.
