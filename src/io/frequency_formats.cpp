@@ -1,5 +1,4 @@
 #include <cmath>
-#include <set>
 #include <string>
 
 #include <groundhog/io/text_format.h>
@@ -54,8 +53,6 @@ std::unique_ptr<conditioning::LearningModel> parse_frequency(TextReader& in,
                                                              const conditioning::Grid& grid) {
   auto model = std::make_unique<conditioning::FrequencyModel>(config, learning.frequency, grid);
   in.keying(config.keying);
-  std::optional<int> layer;
-  std::set<int> layers;
   while (true) {
     const auto& words = in.next("'end'");
     if (words[0] == "end") {
@@ -63,19 +60,18 @@ std::unique_ptr<conditioning::LearningModel> parse_frequency(TextReader& in,
       return model;
     }
     if (words[0] == "layer") {
-      layer = in.layer(words, config.keying);
-      if (!layers.insert(*layer).second) in.fail("layer appears twice");
+      in.layer(words, config.keying);
       continue;
     }
     if (words[0] != "cell")
       in.fail("unknown line '" + std::string(words[0]) + "' (expected layer, cell or end)");
-    if (!layer) in.fail("a cell line before any layer line");
+    const int layer = in.current_layer("cell");
     in.expect_words(words, 5, "cell X Y EVENTS PASSES");
     const CellIndex cell = in.cell(words, 1, grid);
     const std::int64_t events = count(in, words[3], "EVENTS", 1);
     const std::int64_t passes = count(in, words[4], "PASSES", 0);
-    if (model->counts().contains({*layer, grid.linear(cell)})) in.fail(twice(cell, " in this layer"));
-    model->restore(*layer, cell, {events, passes});
+    if (model->counts().contains({layer, grid.linear(cell)})) in.fail(twice(cell, " in this layer"));
+    model->restore(layer, cell, {events, passes});
   }
 }
 

@@ -1,7 +1,6 @@
 #include <charconv>
 #include <cmath>
 #include <optional>
-#include <set>
 #include <vector>
 
 #include <groundhog/core/input_error.h>
@@ -67,10 +66,6 @@ class Parser {
     }
   }
 
-  int parse_layer(const Memory& memory, const std::vector<std::string_view>& words) const {
-    return in_.layer(words, memory.keying());
-  }
-
   void parse_cell(Memory& memory, int layer, const std::vector<std::string_view>& words) const {
     if (words.size() < 5) fail("expected 'cell X Y V EVENT...' with at least one event");
     const CellIndex cell = in_.cell(words, 1, memory.grid());
@@ -92,17 +87,13 @@ class Parser {
   }
 
   void parse_body(Memory& memory) {
-    std::optional<int> layer;
-    std::set<int> seen_layers;
     std::size_t cells = 0;
     while (true) {
       const auto& words = next("'end'");
       if (words[0] == "layer") {
-        layer = parse_layer(memory, words);
-        if (!seen_layers.insert(*layer).second) fail("layer appears twice");
+        in_.layer(words, memory.keying());
       } else if (words[0] == "cell") {
-        if (!layer) fail("a cell line before any layer line");
-        parse_cell(memory, *layer, words);
+        parse_cell(memory, in_.current_layer("cell"), words);
         ++cells;
       } else if (words[0] == "end") {
         expect_words(words, 2, "end CELL_COUNT");

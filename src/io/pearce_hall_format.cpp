@@ -1,5 +1,4 @@
 #include <optional>
-#include <set>
 #include <string>
 
 #include <groundhog/io/text_format.h>
@@ -40,8 +39,6 @@ std::unique_ptr<PearceHallModel> parse_pearce_hall(TextReader& in,
                                                    const conditioning::Grid& grid) {
   in.keying(config.keying);
   auto model = std::make_unique<PearceHallModel>(learning.pearce_hall, config, grid);
-  std::optional<int> layer;
-  std::set<int> seen;
   std::size_t read = 0;
   while (true) {
     const auto& words = in.next("'end'");
@@ -50,13 +47,12 @@ std::unique_ptr<PearceHallModel> parse_pearce_hall(TextReader& in,
       return model;
     }
     if (words[0] == "layer") {
-      layer = in.layer(words, config.keying);
-      if (!seen.insert(*layer).second) in.fail("layer appears twice");
+      in.layer(words, config.keying);
       continue;
     }
     if (words[0] != "cue")
       in.fail("unknown line '" + std::string(words[0]) + "' (expected layer, cue or end)");
-    if (!layer) in.fail("a cue line before any layer line");
+    const int layer = in.current_layer("cue");
     in.expect_words(words, 5, "cue X Y V ALPHA");
     const CellIndex cell = in.cell(words, 1, grid);
     AssociativeCue cue;
@@ -65,11 +61,11 @@ std::unique_ptr<PearceHallModel> parse_pearce_hall(TextReader& in,
     cue.alpha = in.number<double>(words[4], "the associability");
     if (cue.alpha < 0.0 || cue.alpha > 1.0)
       in.fail("the associability must be in 0..1, not " + std::string(words[4]));
-    if (model->find(*layer, cell) != nullptr) {
+    if (model->find(layer, cell) != nullptr) {
       in.fail("cell (" + std::to_string(cell.x) + ", " + std::to_string(cell.y) +
               ") appears twice in this layer");
     }
-    model->set(*layer, cell, cue);
+    model->set(layer, cell, cue);
     ++read;
   }
 }

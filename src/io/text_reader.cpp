@@ -60,7 +60,7 @@ void TextReader::keying(conditioning::LayerKeying scenarios) {
   }
 }
 
-int TextReader::layer(const std::vector<std::string_view>& words, conditioning::LayerKeying keying) const {
+int TextReader::layer(const std::vector<std::string_view>& words, conditioning::LayerKeying keying) {
   const bool by_weekday = keying == conditioning::LayerKeying::kWeekdayHour;
   expect_words(words, by_weekday ? 3 : 2, by_weekday ? "layer WEEKDAY HOUR" : "layer HOUR");
   Weekday weekday = Weekday::kMonday;
@@ -71,7 +71,9 @@ int TextReader::layer(const std::vector<std::string_view>& words, conditioning::
   }
   const int hour = number<int>(words.back(), "layer hour");
   if (hour < 0 || hour >= kHoursPerDay) fail("layer hour must be in 0..23, not " + std::to_string(hour));
-  return conditioning::layer_index(keying, weekday, hour);
+  layer_ = conditioning::layer_index(keying, weekday, hour);
+  if (!layers_.insert(*layer_).second) fail("layer appears twice");
+  return *layer_;
 }
 
 std::string cell_words(conditioning::CellIndex cell) {

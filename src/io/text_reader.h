@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstddef>
 #include <optional>
+#include <set>
 #include <string>
 #include <string_view>
 #include <type_traits>
@@ -55,14 +56,22 @@ class TextReader {
   /// The keying line, which must be the scenario's.
   void keying(conditioning::LayerKeying scenarios);
   /// A "layer HOUR" line, or "layer WEEKDAY HOUR" under weekday keying: the layer as
-  /// weekday * 24 + hour (the hour alone under hour keying).
-  int layer(const std::vector<std::string_view>& words, conditioning::LayerKeying keying) const;
+  /// weekday * 24 + hour (the hour alone under hour keying). It becomes the current layer; a layer given
+  /// twice in one text fails.
+  int layer(const std::vector<std::string_view>& words, conditioning::LayerKeying keying);
+  /// The layer of the last layer line, for a `line` ("cell", "cue") that belongs to one; fails before any.
+  int current_layer(const char* line) const {
+    if (!layer_) fail(std::string("a ") + line + " line before any layer line");
+    return *layer_;
+  }
   /// "end COUNT", checked against what was read, and nothing after it.
   void end(const std::vector<std::string_view>& words, std::size_t read, const char* what);
 
  private:
   LineReader lines_;
   const std::string& source_;
+  std::optional<int> layer_;  // the current layer
+  std::set<int> layers_;      // those given so far
 };
 
 /// "X Y", a cell as the memory files write it.
