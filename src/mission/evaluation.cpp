@@ -96,18 +96,20 @@ void PeopleExposure::add(const PeopleExposure& other) {
 
 // --- RunEvaluation ---
 
-RunEvaluation::RunEvaluation(const RunConfig& config, std::vector<bool> reachable)
+RunEvaluation::RunEvaluation(const RunConfig& config, const std::vector<bool>& reachable)
     : config_(config),
       calendar_(config.calendar()),
-      reachable_(std::move(reachable)),
-      truth_(calendar_truth(config)),
-      scored_hours_(working_hours(config.missions)) {
-  assert(static_cast<std::int64_t>(reachable_.size()) == config.grid.cell_count());
-  reachable_count_ = std::count(reachable_.begin(), reachable_.end(), true);
-  for (const conditioning::HarmRegion& region : truth_.regions()) {
+      scored_hours_(working_hours(config.missions)),
+      p_(reachable.size(), 0.0),
+      harmful_(reachable.size(), 0) {
+  assert(static_cast<std::int64_t>(reachable.size()) == config.grid.cell_count());
+  for (std::size_t k = 0; k < reachable.size(); ++k)
+    if (reachable[k]) reachable_.push_back(static_cast<std::int64_t>(k));
+  const conditioning::GroundTruth truth = calendar_truth(config);
+  for (const conditioning::HarmRegion& region : truth.regions()) {
     Harm& harm =
         harms_.emplace_back(conditioning::GroundTruth(config.grid, {region}, config.sim.robot.radius));
-    harm.ever.assign(reachable_.size(), false);
+    harm.ever.assign(reachable.size(), false);
   }
   first_day_ = calendar_.at(config.start()).day;
   last_day_ = first_day_ + config.days - 1;
@@ -149,17 +151,20 @@ void RunEvaluation::on_hour(const WeekTime& start, const conditioning::CostMap& 
   DayEvaluation& today = day(start);
   for (Harm& harm : harms_) harm.cells_now = linear_cells(config_.grid, harm.truth.cells_in_hour(start));
   if (!scored(start.hour())) return;
-  const conditioning::Grid& grid = config_.grid;
-  std::vector<double> p(reachable_.size(), 0.0);
+  // The hour's harm is its objects' together; the scratch planes are cleared where set, after the scoring.
   const double lambda = config_.conditioning.lambda_present;
   for (const conditioning::CostCell& c : map.cells)
-    p[static_cast<std::size_t>(grid.linear(c.cell))] = std::clamp(c.v / lambda, 0.0, 1.0);
-  std::vector<bool> harm(reachable_.size(), false);
-  for (const conditioning::CellIndex& c : truth_.cells_in_hour(start))
-    harm[static_cast<std::size_t>(grid.linear(c))] = true;
-  for (std::size_t k = 0; k < reachable_.size(); ++k) {
-    if (reachable_[k]) today.prediction.add(p[k], harm[k]);
+    p_[static_cast<std::size_t>(config_.grid.linear(c.cell))] = std::clamp(c.v / lambda, 0.0, 1.0);
+  for (const Harm& harm : harms_)
+    for (const std::int64_t k : harm.cells_now) harmful_[static_cast<std::size_t>(k)] = 1;
+  for (const std::int64_t k : reachable_) {
+    const auto i = static_cast<std::size_t>(k);
+    today.prediction.add(p_[i], harmful_[i] != 0);
   }
+  for (const conditioning::CostCell& c : map.cells)
+    p_[static_cast<std::size_t>(config_.grid.linear(c.cell))] = 0.0;
+  for (const Harm& harm : harms_)
+    for (const std::int64_t k : harm.cells_now) harmful_[static_cast<std::size_t>(k)] = 0;
 }
 
 void RunEvaluation::on_event(const PlacedEvent& e) {
@@ -224,10 +229,9 @@ std::vector<HarmEvaluation> RunEvaluation::harms() const {
   for (const auto& [d, evaluation] : open_)
     if (d <= last_day_) last_run_day = std::max(last_run_day, d);
   std::vector<HarmEvaluation> out;
-  for (std::size_t i = 0; i < harms_.size(); ++i) {
-    const Harm& harm = harms_[i];
+  for (const Harm& harm : harms_) {
     HarmEvaluation& e = out.emplace_back();
-    e.name = truth_.regions()[i].name;
+    e.name = harm.truth.regions().front().name;
     e.days_present = static_cast<int>(harm.present_days.size());
     if (!harm.present_days.empty()) {
       e.first_day = harm.present_days.front();

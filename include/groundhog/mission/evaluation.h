@@ -89,7 +89,7 @@ struct HarmEvaluation {
 class RunEvaluation : public RunObserver {
  public:
   /// `reachable`: per conditioning cell (row-major), whether the robot can reach it from its dock.
-  RunEvaluation(const RunConfig& config, std::vector<bool> reachable);
+  RunEvaluation(const RunConfig& config, const std::vector<bool>& reachable);
 
   void on_event(const PlacedEvent& event) override;
   void on_errand(const ErrandRecord& record) override;
@@ -105,7 +105,7 @@ class RunEvaluation : public RunObserver {
   std::vector<HarmEvaluation> harms() const;
   /// The hours of the day that are scored, ascending.
   const std::vector<int>& scored_hours() const { return scored_hours_; }
-  std::int64_t reachable_cells() const { return reachable_count_; }
+  std::int64_t reachable_cells() const { return static_cast<std::int64_t>(reachable_.size()); }
 
  private:
   struct Harm {
@@ -127,11 +127,11 @@ class RunEvaluation : public RunObserver {
 
   RunConfig config_;
   WorkCalendar calendar_;
-  std::vector<bool> reachable_;
-  std::int64_t reachable_count_ = 0;
-  conditioning::GroundTruth truth_;
+  std::vector<std::int64_t> reachable_;  // the reachable cells' linear indices, ascending
   std::vector<Harm> harms_;
   std::vector<int> scored_hours_;
+  std::vector<double> p_;       // scratch, per cell: the hour's prediction, 0 but where set
+  std::vector<char> harmful_;   // scratch, per cell: harm in the hour, 0 but where set
   std::int64_t first_day_ = 0;  // the run's days, 0-based calendar days
   std::int64_t last_day_ = 0;
   std::vector<DayEvaluation> days_;
