@@ -18,14 +18,6 @@ using io::StrictNode;
 constexpr std::size_t kMaxRuns = 100'000;
 constexpr std::int64_t kMaxSeedCount = 10'000;
 
-bool folder_name(const std::string& name) {
-  return !name.empty() && name.size() <= 100 && name != "." && name != ".." &&
-         std::all_of(name.begin(), name.end(), [](char c) {
-           return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' ||
-                  c == '-' || c == '.';
-         });
-}
-
 std::vector<std::string> overrides(const StrictNode& node) {
   std::vector<std::string> out;
   for (const StrictNode& item : node.items()) {
@@ -57,9 +49,8 @@ CompareModel read_model(const StrictNode& node) {
       known += std::string(known.empty() ? "" : ", ") + std::string(conditioning::model_name(kind));
     node.fail("unknown learning model '" + m.model + "' (known: " + known + ")");
   }
-  if (!folder_name(m.label))
-    node.fail("a model's name must be one folder name of letters, digits, '_', '-' and '.', not '" + m.label +
-              "'");
+  if (const std::string problem = scenario::folder_name_problem(m.label); !problem.empty())
+    node.fail("a model's name " + problem);
   return m;
 }
 
@@ -90,9 +81,8 @@ CompareSpec load_compare(const std::filesystem::path& file) {
   CompareSpec spec;
   spec.file = file;
   spec.name = root.get("name", file.stem().string());
-  if (!folder_name(spec.name))
-    root["name"].fail("must be one folder name of letters, digits, '_', '-' and '.', not '" + spec.name +
-                      "'");
+  if (const std::string problem = scenario::folder_name_problem(spec.name); !problem.empty())
+    root["name"].fail(problem);
   for (const StrictNode& item : root["scenarios"].items(1, kMaxRuns)) {
     CompareScenario& scenario = spec.scenarios.emplace_back();
     scenario.where = item.where();

@@ -18,42 +18,12 @@ using io::StrictNode;
 
 // Grid sides beyond this many cells are refused before the grid is built: its sides are 32-bit.
 constexpr std::int64_t kMaxGridCellsPerSide = 1'000'000;
-// A name is a folder's name in the outputs; longer ones are a mistake (NAME_MAX is 255 bytes).
-constexpr std::size_t kMaxNameLength = 100;
 // Errands a day, from all the entries together: a day has 86400 seconds.
 constexpr std::size_t kMaxErrandsPerDay = 10'000;
 constexpr std::size_t kMaxPlaces = 10'000;
 
-// The name becomes the default output folder, out/<name>: one folder, nothing above or beside it.
 void check_name(const StrictNode& node, const std::string& name) {
-  if (name.empty()) node.fail("must not be empty");
-  for (std::size_t i = 0; i < name.size();) {
-    // UTF-8: a lead byte and its continuation bytes; names are written back into JSON and folder names.
-    const auto byte = static_cast<unsigned char>(name[i]);
-    const std::size_t length = byte < 0x80           ? 1
-                               : (byte >> 5) == 0x6  ? 2
-                               : (byte >> 4) == 0xE  ? 3
-                               : (byte >> 3) == 0x1E ? 4
-                                                     : 0;
-    bool valid = length != 0 && i + length <= name.size();
-    for (std::size_t k = 1; valid && k < length; ++k)
-      valid = (static_cast<unsigned char>(name[i + k]) & 0xC0) == 0x80;
-    if (!valid) node.fail("must be valid UTF-8 text");
-    i += length;
-  }
-  const bool safe = std::all_of(name.begin(), name.end(), [](char c) {
-    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' ||
-           c == '-' || c == '.';
-  });
-  if (!safe || name == "." || name == "..") {
-    node.fail(
-        "must be one folder name of letters, digits, '_', '-' and '.' (it names the output folder "
-        "out/<name>), not '" +
-        name + "'");
-  }
-  if (name.size() > kMaxNameLength)
-    node.fail("must be at most " + std::to_string(kMaxNameLength) + " characters, not " +
-              std::to_string(name.size()));
+  if (const std::string problem = folder_name_problem(name); !problem.empty()) node.fail(problem);
 }
 
 // Everything the robot can reach or sense: the map, walls, obstacles, boxes, hazards, places.

@@ -135,6 +135,41 @@ ConfigProblem find_problem(const PictureConfig& c, int days, const sim::WorldCon
   return std::move(check).problem();
 }
 
+// A name is a folder's name in the outputs; longer ones are a mistake (NAME_MAX is 255 bytes).
+constexpr std::size_t kMaxNameLength = 100;
+
+std::string folder_name_problem(const std::string& name) {
+  if (name.empty()) return "must not be empty";
+  for (std::size_t i = 0; i < name.size();) {
+    // UTF-8: a lead byte and its continuation bytes; names are written back into JSON and folder names.
+    const auto byte = static_cast<unsigned char>(name[i]);
+    const std::size_t length = byte < 0x80           ? 1
+                               : (byte >> 5) == 0x6  ? 2
+                               : (byte >> 4) == 0xE  ? 3
+                               : (byte >> 3) == 0x1E ? 4
+                                                     : 0;
+    bool valid = length != 0 && i + length <= name.size();
+    for (std::size_t k = 1; valid && k < length; ++k)
+      valid = (static_cast<unsigned char>(name[i + k]) & 0xC0) == 0x80;
+    if (!valid) return "must be valid UTF-8 text";
+    i += length;
+  }
+  const bool safe = std::all_of(name.begin(), name.end(), [](char c) {
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' ||
+           c == '-' || c == '.';
+  });
+  if (!safe || name == "." || name == "..") {
+    return (
+        "must be one folder name of letters, digits, '_', '-' and '.' (it names the output folder "
+        "out/<name>), not '" +
+        name + "'");
+  }
+  if (name.size() > kMaxNameLength)
+    return "must be at most " + std::to_string(kMaxNameLength) + " characters, not " +
+           std::to_string(name.size());
+  return "";
+}
+
 Scenario load_scenario(const std::filesystem::path& file, const std::vector<Override>& overrides) {
   // Before reading it: a huge file would take its size many times over in the tree. What is not a regular
   // file has no size here; read_file refuses it.

@@ -47,6 +47,10 @@ struct Scenario {
   std::string resolved;
 };
 
+/// What is wrong with a name that becomes one output folder (a scenario's, out/<name>): empty, not UTF-8,
+/// other than letters, digits, '_', '-' and '.', "." or "..", longer than 100 characters; "" when nothing.
+std::string folder_name_problem(const std::string& name);
+
 /// An override of one key by its dotted path ("conditioning.enabled=false"), applied before checking.
 struct Override {
   std::string path;   ///< "conditioning.beta.hit_left"
