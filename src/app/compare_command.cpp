@@ -203,15 +203,17 @@ fs::path log_of(const fs::path& out, const ComparedRun& run) {
 
 }  // namespace
 
-bool run_finished(const fs::path& folder) {
+std::optional<nlohmann::json> finished_summary(const fs::path& folder) {
   const fs::path summary = folder / run_files::kSummary;
-  if (!fs::exists(summary) || !fs::exists(folder / run_files::kEvaluation)) return false;
+  if (!fs::exists(summary) || !fs::exists(folder / run_files::kEvaluation)) return std::nullopt;
   try {
-    const nlohmann::json j = nlohmann::json::parse(io::read_file(summary));
-    return !j.at("interrupted").get<bool>() &&
-           j.at("days").get<std::int64_t>() == j.at("days_requested").get<std::int64_t>();
+    nlohmann::json j = nlohmann::json::parse(io::read_file(summary));
+    if (j.at("interrupted").get<bool>() ||
+        j.at("days").get<std::int64_t>() != j.at("days_requested").get<std::int64_t>())
+      return std::nullopt;
+    return j;
   } catch (const std::exception&) {
-    return false;  // not a summary a run finished
+    return std::nullopt;  // not a summary a run finished
   }
 }
 

@@ -2,8 +2,11 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
+
+#include <nlohmann/json.hpp>
 
 namespace groundhog::app {
 
@@ -18,8 +21,9 @@ struct ComparedRun {
   std::filesystem::path folder;  ///< relative to the comparison's folder
 };
 
-/// Whether `folder` holds a finished run: a summary that says it ran every day it was asked to and was not
-/// interrupted, and the run's scores.
-bool run_finished(const std::filesystem::path& folder);
+/// The summary of the finished run `folder` holds: one that says it ran every day it was asked to and was
+/// not interrupted, beside the run's scores; none for anything else.
+std::optional<nlohmann::json> finished_summary(const std::filesystem::path& folder);
+inline bool run_finished(const std::filesystem::path& folder) { return finished_summary(folder).has_value(); }
 
 }  // namespace groundhog::app

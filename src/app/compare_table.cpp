@@ -145,7 +145,8 @@ render::BandSeries day_band(const std::string& name, int colour,
 
 RunResult read_run(const fs::path& folder) {
   RunResult r;
-  if (!run_finished(folder)) return r;
+  const std::optional<nlohmann::json> finished = finished_summary(folder);
+  if (!finished) return r;
   r.finished = true;
   std::uint64_t print = 1469598103934665603ull;
   for (std::string_view file :
@@ -153,7 +154,7 @@ RunResult read_run(const fs::path& folder) {
     print = fingerprint(print, io::read_file(folder / file));
   r.fingerprint = print;
 
-  const nlohmann::json summary = nlohmann::json::parse(io::read_file(folder / run_files::kSummary));
+  const nlohmann::json& summary = *finished;
   const nlohmann::json evaluation = nlohmann::json::parse(io::read_file(folder / run_files::kEvaluation));
   const nlohmann::json& totals = summary.at("totals");
   double errand_time = 0.0;
