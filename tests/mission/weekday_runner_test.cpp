@@ -33,6 +33,17 @@ class Recorder : public RunObserver {
   std::vector<ErrandRecord> errands;
 };
 
+// A scenario's run, skipping ahead where nothing can reach the robot or stepping through.
+Recorder run_skipping(const scenario::Scenario& s, bool skip) {
+  scenario::Scenario copy = s;
+  copy.run.skip_idle = skip;
+  WeekdayRunner runner(copy.run);
+  Recorder recorder;
+  runner.set_observer(&recorder);
+  runner.run();
+  return recorder;
+}
+
 // Experiment 1 (5.2.1): trial 1 goes straight to the goal; in trial 2 the obstacle on the path is hit, the
 // robot backs off, plans again and arrives; trial 3's path leaves out the cell of the trial-2 hit.
 TEST(WeekdayRunner, Experiment1) {
@@ -81,17 +92,8 @@ TEST(WeekdayRunner, SkippingAheadMatchesSteppingThrough) {
   const scenario::Scenario s = scenario::load_scenario(
       kScenarios / "experiment1.yaml", {scenario::parse_override("run.start.time=\"22:55\""),
                                         scenario::parse_override("missions.route.start=\"22:58\"")});
-  const auto run = [&](bool skip) {
-    scenario::Scenario copy = s;
-    copy.run.skip_idle = skip;
-    WeekdayRunner runner(copy.run);
-    Recorder recorder;
-    runner.set_observer(&recorder);
-    runner.run();
-    return recorder.updates;
-  };
-  const std::vector<conditioning::Update> skipped = run(true);
-  const std::vector<conditioning::Update> stepped = run(false);
+  const std::vector<conditioning::Update> skipped = run_skipping(s, true).updates;
+  const std::vector<conditioning::Update> stepped = run_skipping(s, false).updates;
   ASSERT_FALSE(skipped.empty());
   ASSERT_EQ(skipped.size(), stepped.size());
   for (std::size_t i = 0; i < skipped.size(); ++i) {
@@ -119,12 +121,7 @@ missions: {errands: [{to: goal, at: ["09:30"]}]}
 )",
                                                         kScenarios / "spill.yaml");
   const auto dangers = [&](bool skip) {
-    scenario::Scenario copy = s;
-    copy.run.skip_idle = skip;
-    WeekdayRunner runner(copy.run);
-    Recorder recorder;
-    runner.set_observer(&recorder);
-    runner.run();
+    const Recorder recorder = run_skipping(s, skip);
     std::vector<double> times;
     for (const PlacedEvent& e : recorder.events) {
       if (e.event.type == EventType::kDanger) times.push_back(e.event.time.absolute_seconds());
