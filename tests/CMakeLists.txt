@@ -90,13 +90,19 @@ groundhog_test(app_test
 target_compile_definitions(app_test PRIVATE GROUNDHOG_BINARY="$<TARGET_FILE:groundhog>")
 add_dependencies(app_test groundhog)
 
-# groundhog compare through the binary: whole comparisons of short runs (label: compare).
+# groundhog compare, sweep and aggregate through the binary: whole comparisons of short runs (label: compare).
 groundhog_test(compare_test
-  SOURCES app/compare_test.cpp
-  DEPS groundhog::core
+  SOURCES app/compare_test.cpp app/sweep_test.cpp
+  DEPS groundhog::core nlohmann_json::nlohmann_json
   LABELS compare)
 target_compile_definitions(compare_test PRIVATE GROUNDHOG_BINARY="$<TARGET_FILE:groundhog>")
 add_dependencies(compare_test groundhog)
+
+# A sweep run by a one-node Slurm cluster on this machine (label: slurm; exit 77, skipped, without Slurm
+# unless CI=true). Alone: it starts daemons and fills both cores.
+add_test(NAME slurm_sweep
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_test.sh $<TARGET_FILE:groundhog> ${PROJECT_SOURCE_DIR})
+set_tests_properties(slurm_sweep PROPERTIES LABELS slurm SKIP_RETURN_CODE 77 RUN_SERIAL TRUE TIMEOUT 900)
 
 # The experiments of the thesis and the office week, checked from their outputs (label: regression).
 add_executable(regression_test regression/regression_test.cpp regression/comparison_docs_test.cpp)

@@ -14,6 +14,10 @@ packages=(
 if [[ "${GROUNDHOG_WITH_CLANG:-0}" == 1 ]]; then
   packages+=(clang libclang-rt-14-dev)
 fi
+# The slurm test's one-node cluster (tools/test.sh asks for it).
+if [[ "${GROUNDHOG_WITH_SLURM:-0}" == 1 ]]; then
+  packages+=(slurm-wlm munge)
+fi
 
 missing=()
 for p in "${packages[@]}"; do
@@ -33,5 +37,14 @@ if [[ $(id -u) -ne 0 ]]; then
 fi
 
 echo "Installing ${missing[*]}" >&2
+# Slurm's and munge's packages would start their daemons: the slurm test starts its own cluster, with
+# its own key and configuration, and nothing of the machine's should run. A policy-rc.d refusing every
+# start, for the install only, unless the machine has one of its own.
+policy=/usr/sbin/policy-rc.d
+if [[ ! -e $policy ]]; then
+  printf '#!/bin/sh\nexit 101\n' >"$policy"
+  chmod 0755 "$policy"
+  trap 'rm -f "$policy"' EXIT
+fi
 apt-get update -qq
 DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${missing[@]}"

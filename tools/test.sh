@@ -27,10 +27,12 @@ if [[ $sanitize == 1 ]]; then
   # the package, not the code, and the normal run covers it. The regression runs whole scenarios for what
   # they show, which the normal run checks; under the sanitizers the unit and reliability suites (soaks,
   # crashes, bad input) exercise the same code in a fraction of the time. The comparisons run whole
-  # scenarios too, many of them.
-  exclude=(-LE '^(install|regression|compare)$')
+  # scenarios too, many of them, and the Slurm test runs whole sweeps through daemons of its own.
+  exclude=(-LE '^(install|regression|compare|slurm)$')
 else
   build="${GROUNDHOG_BUILD_DIR:-$GROUNDHOG_ROOT/build}"
+  # install-deps.sh adds Slurm and munge for the slurm test.
+  export GROUNDHOG_WITH_SLURM=1
 fi
 
 mkdir -p "$build"

@@ -9,7 +9,7 @@ add_custom_target(groundhog_build_commit
   BYPRODUCTS ${commit_header}
   COMMENT "" VERBATIM)
 
-add_executable(groundhog main.cpp compare_command.cpp compare_file.cpp compare_table.cpp evaluation_files.cpp map_report.cpp render_command.cpp run_command.cpp run_folder.cpp run_outputs.cpp run_pictures.cpp)
+add_executable(groundhog main.cpp compare_command.cpp compare_file.cpp compare_table.cpp evaluation_files.cpp map_report.cpp render_command.cpp run_command.cpp run_folder.cpp run_outputs.cpp run_batch.cpp run_pictures.cpp sweep_command.cpp slurm_script.cpp)
 add_dependencies(groundhog groundhog_build_commit)
 target_include_directories(groundhog PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(groundhog PRIVATE groundhog::scenario groundhog::mission groundhog::render groundhog::eval groundhog::io CLI11::CLI11

@@ -1,6 +1,8 @@
 #include "compare_file.h"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <set>
 
 #include <groundhog/conditioning/learning_model.h>
@@ -73,6 +75,106 @@ std::vector<std::uint64_t> read_seeds(const StrictNode& node) {
   return seeds;
 }
 
+// A number of a range, as short as it can be written: 0.1 + 2 x 0.1 is "0.3", not "0.30000000000000004".
+std::string range_value(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.12g", v == 0.0 ? 0.0 : v);
+  return text;
+}
+
+GridAxis read_axis(const StrictNode& node) {
+  GridAxis axis;
+  axis.key = node["key"].as_string();
+  if (auto values = node.optional("values")) {
+    if (node.has("range")) node.fail_key("range", "give `values` or `range`, not both");
+    for (const StrictNode& item : values->items(1, kMaxRuns)) {
+      if (!item.is_scalar()) item.fail("must be a value, as --set takes it");
+      axis.values.push_back(item.as_string());
+    }
+  } else {
+    const StrictNode range = node["range"];
+    const double from = range["from"].as_double();
+    const double to = range["to"].as_double();
+    const double step = range["step"].as_double(0.0, 1e300, true);
+    range.finish();
+    if (to < from) range["to"].fail("is below `from`");
+    // Inclusive of `to` within rounding: 0 to 1 by 0.1 has 11 values.
+    const double count = std::floor((to - from) / step * (1 + 1e-12) + 1e-9) + 1;
+    if (count > static_cast<double>(kMaxRuns))
+      range["step"].fail("makes more than " + std::to_string(kMaxRuns) + " values");
+    for (int k = 0; k < static_cast<int>(count); ++k) axis.values.push_back(range_value(from + k * step));
+  }
+  for (const std::string& value : axis.values) {
+    try {
+      scenario::parse_override(axis.key + "=" + value);
+    } catch (const InputError& e) {
+      node["key"].fail(e.what());
+    }
+  }
+  node.finish();
+  return axis;
+}
+
+// The part of a variant's name one axis gives: its key's last part (or the whole key when two axes end
+// alike) and the value, in the letters a folder name may hold.
+std::string axis_label(const std::vector<GridAxis>& grid, std::size_t a, const std::string& value) {
+  const auto last = [](const std::string& key) { return key.substr(key.rfind('.') + 1); };
+  std::string key = last(grid[a].key);
+  for (std::size_t b = 0; b < grid.size(); ++b)
+    if (b != a && last(grid[b].key) == key) key = grid[a].key;
+  std::string label = key + "-" + value;
+  for (char& c : label) {
+    const bool safe = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+                      c == '_' || c == '-' || c == '.';
+    if (!safe) c = '_';
+  }
+  return label;
+}
+
+// Every model at every point of the grid, the last axis varying fastest.
+std::vector<CompareModel> expand(const std::vector<CompareModel>& models, const std::vector<GridAxis>& grid) {
+  std::vector<CompareModel> out;
+  for (const CompareModel& model : models) {
+    std::vector<std::size_t> at(grid.size(), 0);
+    while (true) {
+      CompareModel variant = model;
+      for (std::size_t a = 0; a < grid.size(); ++a) {
+        variant.label += '_';
+        variant.label += axis_label(grid, a, grid[a].values[at[a]]);
+        variant.set.push_back(grid[a].key + "=" + grid[a].values[at[a]]);
+      }
+      out.push_back(std::move(variant));
+      std::size_t a = grid.size();
+      while (a > 0 && ++at[a - 1] == grid[a - 1].values.size()) at[--a] = 0;
+      if (a == 0) break;
+      if (out.size() > kMaxRuns) break;
+    }
+  }
+  return out;
+}
+
+SlurmSpec read_slurm(const StrictNode& node) {
+  SlurmSpec slurm;
+  if (auto limit = node.optional("limit")) slurm.limit = static_cast<int>(limit->as_int(1, 100'000));
+  if (auto time = node.optional("time_minutes"))
+    slurm.time_minutes = static_cast<int>(time->as_int(1, 525'600));
+  if (auto memory = node.optional("memory_mib"))
+    slurm.memory_mib = static_cast<int>(memory->as_int(1, 1 << 24));
+  if (auto sbatch = node.optional("sbatch")) {
+    for (const StrictNode& item : sbatch->items()) {
+      std::string option = item.as_string();
+      if (option.rfind("--", 0) != 0 || option.size() < 3 ||
+          option.find_first_of("\n\r") != std::string::npos)
+        item.fail("must be one sbatch option on one line, as `--partition=short`");
+      for (const char* owned : {"--array", "--output", "--error", "--dependency"})
+        if (option.rfind(owned, 0) == 0) item.fail(std::string("the sweep writes ") + owned + " itself");
+      slurm.sbatch.push_back(std::move(option));
+    }
+  }
+  node.finish();
+  return slurm;
+}
+
 }  // namespace
 
 CompareSpec load_compare(const std::filesystem::path& file) {
@@ -102,13 +204,36 @@ CompareSpec load_compare(const std::filesystem::path& file) {
       item.fail("the model name '" + m.label + "' is given twice (name each variant with `name`)");
     spec.models.push_back(std::move(m));
   }
+  if (auto grid = root.optional("grid")) {
+    std::size_t points = 1;
+    for (const StrictNode& item : grid->items(1, 16)) {
+      spec.grid.push_back(read_axis(item));
+      points *= spec.grid.back().values.size();
+      if (points * spec.models.size() > kMaxRuns)
+        item.fail("makes more than " + std::to_string(kMaxRuns) + " variants");
+    }
+    spec.models = expand(spec.models, spec.grid);
+    labels.clear();
+    for (const CompareModel& m : spec.models) {
+      if (!labels.insert(m.label).second)
+        grid->fail("two points of the grid are both named '" + m.label + "': give their values apart");
+      if (const std::string problem = scenario::folder_name_problem(m.label); !problem.empty())
+        grid->fail("a variant's name " + problem);
+    }
+  }
+  if (auto slurm = root.optional("slurm")) spec.slurm = read_slurm(*slurm);
   const StrictNode seeds = root["seeds"];
   spec.seeds = read_seeds(seeds);
   if (auto set = root.optional("set")) spec.set = overrides(*set);
   spec.baseline = spec.models.front().label;
   if (auto baseline = root.optional("baseline")) {
     spec.baseline = baseline->as_string();
-    if (!labels.count(spec.baseline)) baseline->fail("names no model of `models`: '" + spec.baseline + "'");
+    if (!labels.count(spec.baseline)) {
+      std::string known;
+      for (const CompareModel& m : spec.models) known += (known.empty() ? "" : ", ") + m.label;
+      baseline->fail("names no model of `models`" + std::string(spec.grid.empty() ? "" : " and the grid") +
+                     ": '" + spec.baseline + "' (known: " + known + ")");
+    }
   }
   std::size_t count = 0;
   for (const CompareScenario& scenario : spec.scenarios)

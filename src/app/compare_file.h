@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -22,15 +23,34 @@ struct CompareScenario {
   std::string where;                 ///< where the file gives it, for messages: "file:line:column: key"
 };
 
-/// A comparison file (docs/evaluation.md): every scenario with every model and every seed.
+/// One axis of a sweep's grid: a scenario key and the values it takes.
+struct GridAxis {
+  std::string key;                  ///< a dotted scenario key, as --set takes it
+  std::vector<std::string> values;  ///< as --set takes them
+};
+
+/// How `groundhog sweep --emit slurm` sizes and writes its job array (docs/sweeps.md).
+struct SlurmSpec {
+  std::optional<int> limit;         ///< array tasks running at once (`%limit`); none: Slurm's own
+  std::optional<int> time_minutes;  ///< a task's time limit; none: measured
+  std::optional<int> memory_mib;    ///< a task's memory; none: measured
+  std::vector<std::string> sbatch;  ///< options added as `#SBATCH` lines (partition, account)
+};
+
+/// A comparison or sweep file (docs/evaluation.md, docs/sweeps.md): every scenario with every model,
+/// every point of the grid and every seed.
 struct CompareSpec {
   std::filesystem::path file;
   std::string name;  ///< the default output folder is out/<name>
   std::vector<CompareScenario> scenarios;
+  /// The models as given, each expanded over the grid: a model's variants follow one another, the last
+  /// axis varying fastest.
   std::vector<CompareModel> models;
+  std::vector<GridAxis> grid;
   std::vector<std::uint64_t> seeds;
   std::vector<std::string> set;  ///< KEY=VALUE for every run
   std::string baseline;          ///< the label the paired tests compare with: the first model by default
+  SlurmSpec slurm;
 };
 
 /// Reads and checks a comparison file; bad input is an InputError naming the file, line and key.

@@ -18,6 +18,7 @@
 #include "map_report.h"
 #include "render_command.h"
 #include "run_command.h"
+#include "sweep_command.h"
 
 namespace {
 
@@ -102,6 +103,42 @@ int main(int argc, char** argv) {
   compare->add_flag("--dry-run", compare_options.dry_run,
                     "Check the file and every run's scenario, print the runs, run nothing");
 
+  groundhog::app::SweepOptions sweep_options;
+  CLI::App* sweep = app.add_subcommand(
+      "sweep", "Expand a sweep file into runs; run one (--task), all (--local) or emit a Slurm job array");
+  sweep->add_option("SWEEP", sweep_options.file, "Sweep or comparison file (YAML, docs/sweeps.md)")
+      ->required();
+  sweep->add_option("--out", sweep_options.out, "Output folder (default out/<sweep name>)");
+  CLI::Option* task = sweep
+                          ->add_option("--task", sweep_options.task,
+                                       "Run the manifest's row I (default: SLURM_ARRAY_TASK_ID when set)")
+                          ->check(CLI::Range(0LL, 100'000'000LL));
+  CLI::Option* local = sweep->add_flag("--local", sweep_options.local, "Run every row on this machine");
+  sweep
+      ->add_option("-j,--jobs", sweep_options.jobs,
+                   "With --local: runs at once (default: one per hardware thread)")
+      ->check(CLI::Range(1, 1024))
+      ->needs(local);
+  CLI::Option* emit = sweep->add_option("--emit", sweep_options.emit, "Write a job array's scripts: slurm")
+                          ->check(CLI::IsMember({"slurm"}));
+  CLI::Option* missing = sweep->add_flag("--missing", sweep_options.missing,
+                                         "Print the unfinished rows as sbatch --array takes them");
+  CLI::Option* dry_run = sweep->add_flag("--dry-run", sweep_options.dry_run,
+                                         "Check everything, print manifest.csv, write nothing");
+  sweep->add_flag("--quiet", sweep_options.quiet, "No progress lines and no summary");
+  task->excludes(local, emit, missing, dry_run);
+  local->excludes(emit, missing, dry_run);
+  emit->excludes(missing, dry_run);
+  missing->excludes(dry_run);
+
+  groundhog::app::AggregateOptions aggregate_options;
+  CLI::App* aggregate = app.add_subcommand(
+      "aggregate", "Tabulate and plot a sweep's or comparison's folder of runs; say which rows are missing");
+  aggregate->add_option("DIR", aggregate_options.folder, "The sweep's output folder (holding manifest.csv)")
+      ->required()
+      ->check(CLI::ExistingDirectory);
+  aggregate->add_flag("--quiet", aggregate_options.quiet, "No summary line");
+
   CLI::App* validate = app.add_subcommand("validate", "Check scenario files without running them");
   validate->add_option("SCENARIO", validate_files, "Scenario files")->required();
 
@@ -124,6 +161,8 @@ int main(int argc, char** argv) {
     if (*validate) return validate_scenarios(validate_files);
     if (*render) return groundhog::app::render_memory(render_options);
     if (*compare) return groundhog::app::run_comparison(compare_options);
+    if (*sweep) return groundhog::app::run_sweep(sweep_options);
+    if (*aggregate) return groundhog::app::run_aggregate(aggregate_options);
   } catch (const groundhog::InputError& e) {
     std::fprintf(stderr, "groundhog: error: %s\n", e.what());
     return kExitBadInput;

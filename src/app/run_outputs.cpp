@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <sys/resource.h>
 
 #include <nlohmann/json.hpp>
 
@@ -19,6 +20,13 @@
 
 namespace groundhog::app {
 namespace {
+
+// The process's peak resident memory so far [MiB]: what a cluster task must be given.
+double peak_memory_mib() {
+  rusage usage{};
+  ::getrusage(RUSAGE_SELF, &usage);
+  return static_cast<double>(usage.ru_maxrss) / 1024.0;  // Linux counts KiB
+}
 
 // Decimals of V and positions in the CSV files.
 constexpr int kVDecimals = 6;
@@ -232,6 +240,7 @@ void RunOutputs::commit(const mission::WeekdayRunner& runner, bool interrupted, 
   j["wall_time_s"] = wall_time;
   j["picture_time_s"] = picture_time;
   j["sim_time_s"] = runner.time() - s.run.start();
+  j["peak_memory_mib"] = peak_memory_mib();
   io::write_file_atomically(folder_ / run_files::kResolvedScenario, s.resolved);
   // A path or name that is not UTF-8 is written with U+FFFD for its bad bytes: JSON must be UTF-8.
   io::write_file_atomically(folder_ / run_files::kSummary,

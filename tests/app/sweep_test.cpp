@@ -1,0 +1,271 @@
+// `groundhog sweep` and `groundhog aggregate` as a user runs them: a grid expanded into rows, rows run one
+// by one or all at once with the same bytes, a stopped row run again and nothing else, scripts for Slurm.
+#include <chrono>
+#include <csignal>
+#include <fcntl.h>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <spawn.h>
+#include <string>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <thread>
+#include <unistd.h>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "app/cli_support.h"
+#include "support/output_files.h"
+
+extern char** environ;
+
+namespace {
+
+using groundhog::testing::groundhog;
+using groundhog::testing::read_csv;
+using groundhog::testing::Result;
+using groundhog::testing::scratch;
+using groundhog::testing::slurp;
+using ::testing::HasSubstr;
+using ::testing::Not;
+
+namespace fs = std::filesystem;
+const fs::path kScenarios = fs::path(GROUNDHOG_SOURCE_DIR) / "scenarios";
+
+// Models over a grid of two axes (2 x the days' points) and two seeds: 8 rows a model with one day value.
+fs::path write_sweep(const fs::path& dir, const std::string& scenario = "corridor.yaml",
+                     const std::string& days = "[1]", const std::string& extra = "",
+                     const std::string& models = "[rescorla_wagner, decay]") {
+  const fs::path file = dir / "sweep.yaml";
+  std::ofstream(file) << "name: grid\n"
+                      << "scenarios: [" << (kScenarios / scenario).string() << "]\n"
+                      << "models: " << models << "\n"
+                      << "grid:\n"
+                      << "  - {key: conditioning.alpha, range: {from: 0.25, to: 0.5, step: 0.25}}\n"
+                      << "  - {key: run.days, values: " << days << "}\n"
+                      << "seeds: [1, 2]\n"
+                      << "set: [pictures.vmaps=none, pictures.learning_curve=false]\n"
+                      << extra;
+  return file;
+}
+
+std::string run_folder(const fs::path& out, std::size_t row) {
+  return (out / read_csv(out / "manifest.csv").at(row).at("folder")).string();
+}
+
+// summary.json without what differs from one run to the next of the same row: timings and memory.
+nlohmann::json summary_without_timings(const fs::path& folder) {
+  nlohmann::json j = nlohmann::json::parse(slurp(folder / "summary.json"));
+  for (const char* key : {"wall_time_s", "picture_time_s", "peak_memory_mib"}) j.erase(key);
+  return j;
+}
+
+TEST(Sweep, ExpandsTheGridIntoRowsTheLastAxisFastest) {
+  const fs::path dir = scratch("sweep_rows");
+  const Result r = groundhog("sweep " + write_sweep(dir, "corridor.yaml", "[1, 2]").string() + " --dry-run");
+  ASSERT_EQ(r.code, 0) << r.err;
+  std::ofstream(dir / "manifest.csv") << r.out;
+  const auto rows = read_csv(dir / "manifest.csv");
+  ASSERT_EQ(rows.size(), 16u);
+  EXPECT_EQ(rows[0].at("model"), "rescorla_wagner_alpha-0.25_days-1");
+  EXPECT_EQ(rows[2].at("model"), "rescorla_wagner_alpha-0.25_days-2");
+  EXPECT_EQ(rows[4].at("model"), "rescorla_wagner_alpha-0.5_days-1");
+  EXPECT_EQ(rows[8].at("model"), "decay_alpha-0.25_days-1");
+  EXPECT_EQ(rows[1].at("seed"), "2");
+  EXPECT_THAT(rows[6].at("overrides"),
+              HasSubstr("learning.model=rescorla_wagner conditioning.alpha=0.5 run.days=2"));
+  for (std::size_t i = 0; i < rows.size(); ++i) EXPECT_EQ(rows[i].at("index"), std::to_string(i));
+  EXPECT_FALSE(fs::exists(dir / "out"));
+}
+
+TEST(Sweep, ARangeHoldsItsEndAndShortNumbers) {
+  const fs::path dir = scratch("sweep_range");
+  const fs::path file = dir / "range.yaml";
+  std::ofstream(file) << "scenarios: [" << (kScenarios / "corridor.yaml").string() << "]\n"
+                      << "models: [rescorla_wagner]\n"
+                      << "grid: [{key: conditioning.alpha, range: {from: 0.1, to: 0.3, step: 0.1}}]\n"
+                      << "seeds: [1]\n";
+  const Result r = groundhog("sweep " + file.string() + " --dry-run");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_THAT(r.out, HasSubstr("conditioning.alpha=0.1\n"));
+  EXPECT_THAT(r.out, HasSubstr("conditioning.alpha=0.2\n"));
+  EXPECT_THAT(r.out, HasSubstr("conditioning.alpha=0.3\n"));
+  EXPECT_THAT(r.out, Not(HasSubstr("0.30000")));
+}
+
+TEST(Sweep, RefusesABadGridNamingItsLineAndKey) {
+  const fs::path dir = scratch("sweep_bad");
+  const fs::path file = dir / "bad.yaml";
+  std::ofstream(file) << "scenarios: [" << (kScenarios / "corridor.yaml").string() << "]\n"
+                      << "models: [rescorla_wagner]\n"
+                      << "grid:\n"
+                      << "  - {key: conditioning.alpha, range: {from: 0.5, to: 0.1, step: 0.1}}\n"
+                      << "seeds: [1]\n";
+  const Result r = groundhog("sweep " + file.string() + " --local --out " + (dir / "out").string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_THAT(r.err, HasSubstr("bad.yaml:4:"));
+  EXPECT_THAT(r.err, HasSubstr("grid[0].range.to"));
+  EXPECT_FALSE(fs::exists(dir / "out"));
+}
+
+TEST(Sweep, RefusesATaskBeyondTheRows) {
+  const fs::path dir = scratch("sweep_task_range");
+  const Result r =
+      groundhog("sweep " + write_sweep(dir).string() + " --task 8 --out " + (dir / "out").string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_THAT(r.err, HasSubstr("the sweep has 8 rows, 0 to 7"));
+  EXPECT_FALSE(fs::exists(dir / "out"));
+}
+
+// Every file of a run is the same whether a local sweep ran it or a task did (SLURM_ARRAY_TASK_ID picking
+// the row as under Slurm); summary.json apart from its timings.
+TEST(Sweep, ATaskWritesTheBytesALocalSweepWrites) {
+  const fs::path dir = scratch("sweep_same");
+  const fs::path file = write_sweep(dir, "office_week.yaml");
+  const Result local =
+      groundhog("sweep " + file.string() + " --local -j 2 --quiet --out " + (dir / "local").string());
+  ASSERT_EQ(local.code, 0) << local.err;
+  for (int row = 0; row < 8; ++row) {
+    const Result task = groundhog("sweep " + file.string() + " --out " + (dir / "tasks").string() +
+                                  " --task " + std::to_string(row));
+    ASSERT_EQ(task.code, 0) << task.err;
+  }
+  for (std::size_t row = 0; row < 8; ++row) {
+    const fs::path a = run_folder(dir / "local", row);
+    const fs::path b = run_folder(dir / "tasks", row);
+    std::set<std::string> files;
+    for (const auto& entry : fs::directory_iterator(a)) files.insert(entry.path().filename().string());
+    for (const auto& entry : fs::directory_iterator(b))
+      EXPECT_TRUE(files.count(entry.path().filename().string()));
+    for (const std::string& name : files) {
+      if (name == "summary.json") continue;
+      EXPECT_EQ(slurp(a / name), slurp(b / name)) << row << " " << name;
+    }
+    EXPECT_EQ(summary_without_timings(a), summary_without_timings(b)) << row;
+  }
+  const Result aggregate = groundhog("aggregate " + (dir / "tasks").string());
+  ASSERT_EQ(aggregate.code, 0) << aggregate.err;
+  for (const char* name : {"table.csv", "table.md", "compare.csv"})
+    EXPECT_EQ(slurp(dir / "local" / name), slurp(dir / "tasks" / name)) << name;
+}
+
+TEST(Sweep, AFinishedRowIsNotRunAgain) {
+  const fs::path dir = scratch("sweep_skip");
+  const fs::path file = write_sweep(dir);
+  const std::string task = "sweep " + file.string() + " --out " + (dir / "out").string() + " --task 5";
+  ASSERT_EQ(groundhog(task).code, 0);
+  const fs::path summary = fs::path(run_folder(dir / "out", 5)) / "summary.json";
+  const auto written = fs::last_write_time(summary);
+  const Result again = groundhog(task);
+  ASSERT_EQ(again.code, 0) << again.err;
+  EXPECT_THAT(again.err, HasSubstr("finished before: nothing to do"));
+  EXPECT_EQ(fs::last_write_time(summary), written);
+}
+
+// Starts the binary without waiting for it.
+pid_t start(const std::vector<std::string>& args, const fs::path& log) {
+  std::vector<char*> argv;
+  argv.push_back(const_cast<char*>(GROUNDHOG_BINARY));
+  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t files;
+  posix_spawn_file_actions_init(&files);
+  posix_spawn_file_actions_addopen(&files, STDERR_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  pid_t pid = -1;
+  EXPECT_EQ(posix_spawn(&pid, GROUNDHOG_BINARY, &files, nullptr, argv.data(), environ), 0);
+  posix_spawn_file_actions_destroy(&files);
+  return pid;
+}
+
+// Whether a run has begun simulating: its staging folder is made once it catches signals.
+bool staging(const fs::path& folder) {
+  if (!fs::exists(folder.parent_path())) return false;
+  std::string prefix(1, '.');
+  prefix += folder.filename().string();
+  prefix += ".staging.";
+  for (const auto& entry : fs::directory_iterator(folder.parent_path()))
+    if (entry.path().filename().string().rfind(prefix, 0) == 0) return true;
+  return false;
+}
+
+// As `scancel` does: SIGTERM mid-run. The row keeps an interrupted summary, counts as missing, and is the
+// only one a second pass runs.
+TEST(Sweep, AStoppedRowIsMissingAndTheOnlyOneRunAgain) {
+  const fs::path dir = scratch("sweep_stopped");
+  const fs::path file = write_sweep(dir, "office_week.yaml", "[1, 8]", "", "[rescorla_wagner]");
+  const fs::path out = dir / "out";
+  const std::string base = "sweep " + file.string() + " --out " + out.string();
+  ASSERT_EQ(groundhog(base).code, 0);  // the manifest alone
+  for (int row : {0, 1, 4, 5}) ASSERT_EQ(groundhog(base + " --task " + std::to_string(row)).code, 0);
+  const fs::path stopped = run_folder(out, 3);
+  const pid_t pid = start({"sweep", file.string(), "--out", out.string(), "--task", "3"}, dir / "task3.log");
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  while (!staging(stopped) && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  ASSERT_TRUE(staging(stopped)) << slurp(dir / "task3.log");
+  ::kill(pid, SIGTERM);
+  int status = 0;
+  ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+  EXPECT_NE(WEXITSTATUS(status), 0);
+  EXPECT_TRUE(nlohmann::json::parse(slurp(stopped / "summary.json")).at("interrupted").get<bool>());
+
+  Result missing = groundhog(base + " --missing");
+  ASSERT_EQ(missing.code, 0) << missing.err;
+  EXPECT_EQ(missing.out, "2-3,6-7\n");
+  const Result partial = groundhog("aggregate " + out.string());
+  EXPECT_EQ(partial.code, 1);
+  EXPECT_THAT(partial.err, HasSubstr("4 of 8 runs are missing, rows 2-3,6-7"));
+
+  std::vector<fs::file_time_type> before;
+  for (int row : {0, 1, 4, 5})
+    before.push_back(fs::last_write_time(fs::path(run_folder(out, row)) / "summary.json"));
+  const Result rest = groundhog(base + " --local -j 2");
+  ASSERT_EQ(rest.code, 0) << rest.err;
+  EXPECT_THAT(rest.err, HasSubstr("8 runs, 4 finished before"));
+  std::size_t k = 0;
+  for (int row : {0, 1, 4, 5})
+    EXPECT_EQ(fs::last_write_time(fs::path(run_folder(out, row)) / "summary.json"), before[k++]) << row;
+  EXPECT_FALSE(nlohmann::json::parse(slurp(stopped / "summary.json")).at("interrupted").get<bool>());
+  missing = groundhog(base + " --missing");
+  EXPECT_EQ(missing.out, "\n");
+  EXPECT_EQ(groundhog("aggregate " + out.string()).code, 0);
+}
+
+TEST(Sweep, TasksRefuseAManifestOfAnotherSweep) {
+  const fs::path dir = scratch("sweep_other");
+  const fs::path out = dir / "out";
+  ASSERT_EQ(groundhog("sweep " + write_sweep(dir).string() + " --out " + out.string()).code, 0);
+  const fs::path other = write_sweep(dir, "corridor.yaml", "[1, 2]");
+  const Result r = groundhog("sweep " + other.string() + " --out " + out.string() + " --task 0");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_THAT(r.err, HasSubstr("lists other runs than the sweep file gives now"));
+}
+
+TEST(Sweep, EmitsAnArrayOfTheRowsSizedFromAMeasuredDay) {
+  const fs::path dir = scratch("sweep_emit");
+  const fs::path file = write_sweep(dir, "corridor.yaml", "[1]",
+                                    "slurm: {limit: 3, sbatch: [--partition=short, --account=lab]}\n");
+  const fs::path out = dir / "out";
+  const Result r = groundhog("sweep " + file.string() + " --emit slurm --out " + out.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("sweep: measured corridor: one day"));
+  const std::string array = slurp(out / "slurm" / "sweep.sbatch");
+  EXPECT_THAT(array, HasSubstr("#SBATCH --array=0-7%3\n"));
+  EXPECT_THAT(array, HasSubstr("#SBATCH --partition=short\n#SBATCH --account=lab\n"));
+  EXPECT_THAT(array, HasSubstr("#SBATCH --time=0-00:"));
+  EXPECT_THAT(array, ::testing::MatchesRegex("(.|\n)*#SBATCH --mem=[1-9][0-9]*M\n(.|\n)*"));
+  EXPECT_THAT(array, HasSubstr("--task \"$SLURM_ARRAY_TASK_ID\""));
+  EXPECT_THAT(slurp(out / "slurm" / "aggregate.sbatch"),
+              HasSubstr(" aggregate '" + fs::absolute(out).string()));
+  const std::string submit = slurp(out / "slurm" / "submit.sh");
+  EXPECT_THAT(submit, HasSubstr("--dependency=afterok:"));
+  EXPECT_TRUE((fs::status(out / "slurm" / "submit.sh").permissions() & fs::perms::owner_exec) !=
+              fs::perms::none);
+  EXPECT_FALSE(fs::exists(out / "slurm" / "probe"));
+  EXPECT_EQ(read_csv(out / "manifest.csv").size(), 8u);
+}
+
+}  // namespace
