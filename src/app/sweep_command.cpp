@@ -193,8 +193,8 @@ TaskSize size_tasks(const std::map<std::string, Cost>& costs, const SlurmSpec& s
 
 int emit_slurm(const fs::path& out, const CompareSpec& spec, const std::vector<ComparedRun>& runs,
                bool quiet) {
-  constexpr std::size_t kMaxArray = 1000;  // Slurm's default MaxArraySize is 1001: indices 0 to 1000
-  if (runs.size() > kMaxArray + 1) {
+  constexpr std::size_t kMaxArraySize = 1001;  // Slurm's default: indices 0 to 1000
+  if (runs.size() > kMaxArraySize) {
     throw InputError(
         spec.file.string() + ": " + std::to_string(runs.size()) +
         " runs are more than a job array of Slurm's default MaxArraySize (1001) holds: split the "

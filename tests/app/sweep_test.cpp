@@ -1,5 +1,6 @@
 // `groundhog sweep` and `groundhog aggregate` as a user runs them: a grid expanded into rows, rows run one
 // by one or all at once with the same bytes, a stopped row run again and nothing else, scripts for Slurm.
+#include <algorithm>
 #include <chrono>
 #include <csignal>
 #include <fcntl.h>
@@ -206,11 +207,25 @@ TEST(Sweep, AStoppedRowIsMissingAndTheOnlyOneRunAgain) {
   while (!staging(stopped) && std::chrono::steady_clock::now() < deadline)
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   ASSERT_TRUE(staging(stopped)) << slurp(dir / "task3.log");
+  const Result twice = groundhog(base + " --task 3");
+  EXPECT_EQ(twice.code, 1);
+  EXPECT_THAT(twice.err, HasSubstr("is being run by another process"));
   ::kill(pid, SIGTERM);
   int status = 0;
   ASSERT_EQ(::waitpid(pid, &status, 0), pid);
   EXPECT_NE(WEXITSTATUS(status), 0);
   EXPECT_TRUE(nlohmann::json::parse(slurp(stopped / "summary.json")).at("interrupted").get<bool>());
+
+  // Killed outright, a row leaves nothing that looks finished.
+  const fs::path killed = run_folder(out, 2);
+  const pid_t victim =
+      start({"sweep", file.string(), "--out", out.string(), "--task", "2"}, dir / "task2.log");
+  while (!staging(killed) && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  ASSERT_TRUE(staging(killed)) << slurp(dir / "task2.log");
+  ::kill(victim, SIGKILL);
+  ASSERT_EQ(::waitpid(victim, &status, 0), victim);
+  EXPECT_FALSE(fs::exists(killed / "summary.json"));
 
   Result missing = groundhog(base + " --missing");
   ASSERT_EQ(missing.code, 0) << missing.err;
@@ -232,6 +247,27 @@ TEST(Sweep, AStoppedRowIsMissingAndTheOnlyOneRunAgain) {
   missing = groundhog(base + " --missing");
   EXPECT_EQ(missing.out, "\n");
   EXPECT_EQ(groundhog("aggregate " + out.string()).code, 0);
+}
+
+TEST(Sweep, RefusesAnArrayLargerThanSlurmsDefault) {
+  const fs::path dir = scratch("sweep_too_many");
+  const fs::path file = dir / "many.yaml";
+  std::ofstream(file) << "scenarios: [" << (kScenarios / "corridor.yaml").string() << "]\n"
+                      << "models: [rescorla_wagner]\n"
+                      << "seeds: {first: 1, count: 1002}\n";
+  const Result r = groundhog("sweep " + file.string() + " --emit slurm --out " + (dir / "out").string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_THAT(r.err, HasSubstr("1002 runs are more than a job array of Slurm's default MaxArraySize (1001)"));
+  EXPECT_FALSE(fs::exists(dir / "out"));
+}
+
+// docs/sweeps.md's example: 2 models x 3 x 3 points x 10 seeds.
+TEST(Sweep, TheDocsExampleIsASweepOf180Rows) {
+  const Result r =
+      groundhog("sweep " + (kScenarios / "bench" / "sweep_example.yaml").string() + " --dry-run");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 181);
+  EXPECT_THAT(r.out, HasSubstr(",decay_1h_alpha-1_v_weight-8,10,"));
 }
 
 TEST(Sweep, TasksRefuseAManifestOfAnotherSweep) {

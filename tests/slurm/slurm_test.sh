@@ -106,4 +106,13 @@ for ((row = 0; row <= last; ++row)); do
     cmp "$scratch/local/$(folder_of $row)/$file" "$out/$(folder_of $row)/$file" || fail "row $row: $file differs"
   done
 done
+# With every row finished, submitting again aggregates and runs nothing.
+rm "$out/table.csv"
+"$out/slurm/submit.sh" 2>"$scratch/submit.err" >/dev/null || fail "submit.sh failed a third time"
+grep -q "every run is finished; aggregating" "$scratch/submit.err" || fail "the third submission was: $(cat "$scratch/submit.err")"
+cluster_wait_idle 120 || fail "the aggregation alone did not end"
+cmp "$scratch/local/table.csv" "$out/table.csv" || fail "the aggregation alone wrote another table.csv"
+for ((row = 0; row < last; ++row)); do
+  [[ "$(stat -c %y "$out/$(folder_of $row)/summary.json")" == "${before[$row]}" ]] || fail "row $row ran a third time"
+done
 say "passed: 6 tasks under Slurm gave the local table byte for byte; the cancelled row alone ran again"
