@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <set>
 
 #include <groundhog/conditioning/learning_model.h>
@@ -20,7 +21,12 @@ using io::StrictNode;
 constexpr std::size_t kMaxRuns = 100'000;
 constexpr std::int64_t kMaxSeedCount = 10'000;
 
-std::vector<std::string> overrides(const StrictNode& node) {
+// Remembers where an override was given, for the messages of the runs it makes.
+void given_at(CompareSpec& spec, const std::string& text, const StrictNode& node) {
+  spec.given_at.emplace(text, node.where());
+}
+
+std::vector<std::string> overrides(const StrictNode& node, CompareSpec& spec) {
   std::vector<std::string> out;
   for (const StrictNode& item : node.items()) {
     std::string text = item.as_string();
@@ -29,12 +35,13 @@ std::vector<std::string> overrides(const StrictNode& node) {
     } catch (const InputError& e) {
       item.fail(e.what());
     }
+    given_at(spec, text, item);
     out.push_back(std::move(text));
   }
   return out;
 }
 
-CompareModel read_model(const StrictNode& node) {
+CompareModel read_model(const StrictNode& node, CompareSpec& spec) {
   CompareModel m;
   if (node.is_scalar()) {
     m.model = node.as_string();
@@ -42,9 +49,10 @@ CompareModel read_model(const StrictNode& node) {
   } else {
     m.model = node["model"].as_string();
     m.label = node.get("name", m.model);
-    if (auto set = node.optional("set")) m.set = overrides(*set);
+    if (auto set = node.optional("set")) m.set = overrides(*set, spec);
     node.finish();
   }
+  given_at(spec, "learning.model=" + m.model, node);
   if (!conditioning::parse_model_name(m.model)) {
     std::string known;
     for (conditioning::ModelKind kind : conditioning::kAllModelKinds)
@@ -82,34 +90,62 @@ std::string range_value(double v) {
   return text;
 }
 
-GridAxis read_axis(const StrictNode& node) {
+// Two texts of one number (0.5 and 0.50, 1 and 1e0) would make two variants of the same runs.
+bool same_number(const std::string& a, const std::string& b) {
+  const auto number = [](const std::string& text) -> std::optional<double> {
+    char* end = nullptr;
+    const double v = std::strtod(text.c_str(), &end);
+    if (text.empty() || end != text.c_str() + text.size()) return std::nullopt;
+    return v;
+  };
+  const auto x = number(a);
+  const auto y = number(b);
+  return x && y && *x == *y;
+}
+
+GridAxis read_axis(const StrictNode& node, CompareSpec& spec) {
   GridAxis axis;
   axis.key = node["key"].as_string();
+  if (axis.key == "seed") node["key"].fail("the seeds are given by `seeds`, not by the grid");
+  std::vector<StrictNode> given;  // where each value is
   if (auto values = node.optional("values")) {
     if (node.has("range")) node.fail_key("range", "give `values` or `range`, not both");
     for (const StrictNode& item : values->items(1, kMaxRuns)) {
       if (!item.is_scalar()) item.fail("must be a value, as --set takes it");
       axis.values.push_back(item.as_string());
+      given.push_back(item);
     }
+  } else if (!node.has("range")) {
+    node.finish();  // names a misspelt key
+    node.fail("needs `values` (a list) or `range` ({from, to, step})");
   } else {
     const StrictNode range = node["range"];
     const double from = range["from"].as_double();
     const double to = range["to"].as_double();
-    const double step = range["step"].as_double(0.0, 1e300, true);
+    const double step = range["step"].as_positive();
     range.finish();
     if (to < from) range["to"].fail("is below `from`");
     // Inclusive of `to` within rounding: 0 to 1 by 0.1 has 11 values.
     const double count = std::floor((to - from) / step * (1 + 1e-12) + 1e-9) + 1;
     if (count > static_cast<double>(kMaxRuns))
       range["step"].fail("makes more than " + std::to_string(kMaxRuns) + " values");
-    for (int k = 0; k < static_cast<int>(count); ++k) axis.values.push_back(range_value(from + k * step));
+    for (int k = 0; k < static_cast<int>(count); ++k) {
+      axis.values.push_back(range_value(from + k * step));
+      given.push_back(range);
+    }
   }
-  for (const std::string& value : axis.values) {
+  for (std::size_t v = 0; v < axis.values.size(); ++v) {
+    for (std::size_t w = 0; w < v; ++w) {
+      if (axis.values[w] == axis.values[v] || same_number(axis.values[w], axis.values[v]))
+        given[v].fail("is the value '" + axis.values[w] + "' again: each point of the grid once");
+    }
+    const std::string text = axis.key + "=" + axis.values[v];
     try {
-      scenario::parse_override(axis.key + "=" + value);
+      scenario::parse_override(text);
     } catch (const InputError& e) {
       node["key"].fail(e.what());
     }
+    given_at(spec, text, given[v]);
   }
   node.finish();
   return axis;
@@ -192,14 +228,14 @@ CompareSpec load_compare(const std::filesystem::path& file) {
       scenario.file = item.as_string();
     } else {
       scenario.file = item["file"].as_string();
-      if (auto set = item.optional("set")) scenario.set = overrides(*set);
+      if (auto set = item.optional("set")) scenario.set = overrides(*set, spec);
       if (auto seeds = item.optional("seeds")) scenario.seeds = read_seeds(*seeds);
       item.finish();
     }
   }
   std::set<std::string> labels;
   for (const StrictNode& item : root["models"].items(1, kMaxRuns)) {
-    CompareModel m = read_model(item);
+    CompareModel m = read_model(item, spec);
     if (!labels.insert(m.label).second)
       item.fail("the model name '" + m.label + "' is given twice (name each variant with `name`)");
     spec.models.push_back(std::move(m));
@@ -207,7 +243,10 @@ CompareSpec load_compare(const std::filesystem::path& file) {
   if (auto grid = root.optional("grid")) {
     std::size_t points = 1;
     for (const StrictNode& item : grid->items(1, 16)) {
-      spec.grid.push_back(read_axis(item));
+      spec.grid.push_back(read_axis(item, spec));
+      for (std::size_t a = 0; a + 1 < spec.grid.size(); ++a)
+        if (spec.grid[a].key == spec.grid.back().key)
+          item["key"].fail("is the key of an axis before: one axis a key");
       points *= spec.grid.back().values.size();
       if (points * spec.models.size() > kMaxRuns)
         item.fail("makes more than " + std::to_string(kMaxRuns) + " variants");
@@ -216,7 +255,8 @@ CompareSpec load_compare(const std::filesystem::path& file) {
     labels.clear();
     for (const CompareModel& m : spec.models) {
       if (!labels.insert(m.label).second)
-        grid->fail("two points of the grid are both named '" + m.label + "': give their values apart");
+        grid->fail("two points of the grid are both named '" + m.label +
+                   "': their values differ only in characters a folder name cannot hold; write them apart");
       if (const std::string problem = scenario::folder_name_problem(m.label); !problem.empty())
         grid->fail("a variant's name " + problem);
     }
@@ -224,7 +264,7 @@ CompareSpec load_compare(const std::filesystem::path& file) {
   if (auto slurm = root.optional("slurm")) spec.slurm = read_slurm(*slurm);
   const StrictNode seeds = root["seeds"];
   spec.seeds = read_seeds(seeds);
-  if (auto set = root.optional("set")) spec.set = overrides(*set);
+  if (auto set = root.optional("set")) spec.set = overrides(*set, spec);
   spec.baseline = spec.models.front().label;
   if (auto baseline = root.optional("baseline")) {
     spec.baseline = baseline->as_string();

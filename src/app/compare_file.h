@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -51,6 +52,8 @@ struct CompareSpec {
   std::vector<std::string> set;  ///< KEY=VALUE for every run
   std::string baseline;          ///< the label the paired tests compare with: the first model by default
   SlurmSpec slurm;
+  /// Where the file gives each override ("file:line:column: key"), for the messages of the runs.
+  std::map<std::string, std::string> given_at;
 };
 
 /// Reads and checks a comparison file; bad input is an InputError naming the file, line and key.

@@ -252,8 +252,10 @@ ComparisonReport write_comparison(const fs::path& out, const CompareSpec& spec,
     }
     csv += '\n';
   }
+  report.unfinished = missing;
+  std::vector<std::string> md_warnings;
   if (missing > 0)
-    report.warnings.push_back(
+    md_warnings.push_back(
         std::to_string(missing) + " of " + std::to_string(runs.size()) +
         " runs are not finished: compare.csv lists them (finished false); the table leaves them out");
 
@@ -467,9 +469,10 @@ ComparisonReport write_comparison(const fs::path& out, const CompareSpec& spec,
     if (!auc.bars.empty()) sections += "![AUC](auc_" + scenario + ".png)\n";
   }
   md += headline + sections;
-  if (!report.warnings.empty()) {
+  md_warnings.insert(md_warnings.end(), report.warnings.begin(), report.warnings.end());
+  if (!md_warnings.empty()) {
     md += "\n## Warnings\n\n";
-    for (const std::string& w : report.warnings) md += "- " + w + "\n";
+    for (const std::string& w : md_warnings) md += "- " + w + "\n";
   }
   io::write_file_atomically(out / "compare.csv", csv);
   io::write_file_atomically(out / "table.csv", table);

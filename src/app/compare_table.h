@@ -34,7 +34,8 @@ struct RunResult {
 RunResult read_run(const std::filesystem::path& folder);
 
 struct ComparisonReport {
-  std::vector<std::string> warnings;  ///< seeds that changed nothing, runs missing
+  std::vector<std::string> warnings;  ///< seeds that changed nothing
+  std::size_t unfinished = 0;         ///< runs left out, not finished (table.md says so)
 };
 
 /// Writes compare.csv, table.csv, table.md and the plots of every scenario into `out`, from the runs'

@@ -13,6 +13,7 @@
 #include <spawn.h>
 #include <stdexcept>
 #include <sys/file.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -34,6 +35,7 @@ namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
 std::atomic<bool> g_stop{false};
+constexpr useconds_t kPollMicroseconds = 10'000;
 
 extern "C" void on_stop_signal(int) { g_stop.store(true); }
 
@@ -56,18 +58,6 @@ std::string run_key(const ComparedRun& run) {
 constexpr std::string_view kManifestHeader = "index,scenario,model,seed,folder,scenario_file,overrides";
 constexpr std::size_t kManifestFields = 7;
 constexpr const char* kPlanFile = "sweep.json";
-
-// The keys of the runs a previous manifest listed: a run whose key changed is run again.
-std::set<std::string> old_keys(const fs::path& manifest) {
-  std::set<std::string> keys;
-  if (!fs::exists(manifest)) return keys;
-  try {
-    for (const ComparedRun& run : read_manifest(manifest)) keys.insert(run_key(run));
-  } catch (const InputError&) {
-    // Not a manifest this version reads: every run is run again.
-  }
-  return keys;
-}
 
 pid_t spawn(const std::vector<std::string>& args, const fs::path& log) {
   posix_spawn_file_actions_t files;
@@ -93,26 +83,32 @@ pid_t spawn(const std::vector<std::string>& args, const fs::path& log) {
   return pid;
 }
 
-class SignalGuard {
+}  // namespace
+
+class StopSignals::Impl {
  public:
-  SignalGuard() {
+  Impl() {
     g_stop.store(false);
     struct sigaction action {};
     action.sa_handler = on_stop_signal;
     sigemptyset(&action.sa_mask);
-    action.sa_flags = SA_RESTART;
+    action.sa_flags = 0;  // a signal ends a wait at once
     for (std::size_t i = 0; i < std::size(kSignals); ++i) ::sigaction(kSignals[i], &action, &old_[i]);
   }
-  ~SignalGuard() {
+  ~Impl() {
     for (std::size_t i = 0; i < std::size(kSignals); ++i) ::sigaction(kSignals[i], &old_[i], nullptr);
   }
-  SignalGuard(const SignalGuard&) = delete;
-  SignalGuard& operator=(const SignalGuard&) = delete;
 
  private:
   static constexpr int kSignals[] = {SIGINT, SIGTERM, SIGHUP};
   struct sigaction old_[std::size(kSignals)]{};
 };
+
+StopSignals::StopSignals() : impl_(std::make_unique<Impl>()) {}
+StopSignals::~StopSignals() = default;
+bool StopSignals::stop_requested() const { return g_stop.load(); }
+
+namespace {
 
 int open_lock(const fs::path& file, bool inherit) {
   const int fd = ::open(file.c_str(), O_RDWR | O_CREAT | (inherit ? 0 : O_CLOEXEC), 0644);
@@ -128,21 +124,49 @@ int open_lock(const fs::path& file, bool inherit) {
 
 pid_t spawn_run(const std::vector<std::string>& args, const fs::path& log) { return spawn(args, log); }
 
+namespace {
+
+// A scenario with a variant's overrides; a bad override is told where the sweep file gives it.
+scenario::Scenario load_variant(const CompareSpec& spec, const fs::path& file,
+                                const std::vector<std::string>& set) {
+  std::vector<scenario::Override> overrides;
+  for (const std::string& text : set) overrides.push_back(scenario::parse_override(text));
+  try {
+    return scenario::load_scenario(file, overrides);
+  } catch (const InputError& e) {
+    const std::string message = e.what();
+    for (const std::string& text : set) {
+      const auto given = spec.given_at.find(text);
+      if (given != spec.given_at.end() && message.rfind("--set " + text + ":", 0) == 0)
+        throw InputError(given->second + ": " + message);
+    }
+    throw;
+  }
+}
+
+}  // namespace
+
 std::vector<ComparedRun> plan_runs(const CompareSpec& spec) {
   std::vector<ComparedRun> runs;
   const fs::path base = fs::absolute(spec.file).parent_path();
   std::set<std::string> names;
   for (const CompareScenario& scenario : spec.scenarios) {
     const fs::path file = (base / scenario.file).lexically_normal();
+    if (!fs::is_regular_file(file)) throw InputError(scenario.where + ": no scenario file " + file.string());
+    std::map<std::string, std::string> variant_of;  // each variant's scenario as resolved: none twice
     for (const CompareModel& model : spec.models) {
       std::vector<std::string> set = spec.set;
       set.insert(set.end(), scenario.set.begin(), scenario.set.end());
       set.push_back("learning.model=" + model.model);
       set.insert(set.end(), model.set.begin(), model.set.end());
       // Checked here, once per scenario and model, so that bad input stops everything before anything runs.
-      std::vector<scenario::Override> overrides;
-      for (const std::string& text : set) overrides.push_back(scenario::parse_override(text));
-      const scenario::Scenario loaded = scenario::load_scenario(file, overrides);
+      const scenario::Scenario loaded = load_variant(spec, file, set);
+      // Past its first line (the file and overrides), the scenario the runs read.
+      const std::string resolved = loaded.resolved.substr(loaded.resolved.find('\n') + 1);
+      if (const auto [same, inserted] = variant_of.emplace(resolved, model.label); !inserted) {
+        throw InputError(scenario.where + ": the variants '" + same->second + "' and '" + model.label +
+                         "' give the same scenario, so the same runs: a key of theirs changes nothing here");
+      }
       // A scenario's runs are in a folder of its name.
       if (&model == &spec.models.front() && !names.insert(loaded.name).second) {
         throw InputError(scenario.where + ": a second scenario named '" + loaded.name +
@@ -210,6 +234,21 @@ std::vector<ComparedRun> read_manifest(const fs::path& file) {
     runs.push_back(std::move(run));
   }
   return runs;
+}
+
+void write_manifest(const fs::path& out, const std::vector<ComparedRun>& runs) {
+  const fs::path manifest = out / "manifest.csv";
+  if (fs::exists(manifest)) {
+    std::set<std::string> before;
+    try {
+      for (const ComparedRun& run : read_manifest(manifest)) before.insert(run_key(run));
+    } catch (const InputError&) {
+      // Not a manifest this version reads: every row is new.
+    }
+    for (const ComparedRun& run : runs)
+      if (!before.count(run_key(run))) forget_run(out, run);
+  }
+  io::write_file_atomically(manifest, manifest_csv(runs));
 }
 
 void write_plan(const fs::path& out, const CompareSpec& spec, const std::vector<ComparedRun>& runs) {
@@ -320,19 +359,34 @@ std::optional<nlohmann::json> finished_summary(const fs::path& folder) {
   }
 }
 
+int wait_child(pid_t pid, const StopSignals& signals, rusage* usage) {
+  bool stop_sent = false;
+  while (true) {
+    int status = 0;
+    const pid_t done = ::wait4(pid, &status, WNOHANG, usage);
+    if (done == pid) return status;
+    if (done < 0 && errno != EINTR)
+      throw std::runtime_error("waiting for a run: " + std::string(std::strerror(errno)));
+    if (signals.stop_requested() && !stop_sent) {
+      ::kill(pid, SIGTERM);
+      stop_sent = true;
+    }
+    ::usleep(kPollMicroseconds);
+  }
+}
+
 BatchResult run_batch(const fs::path& out, const std::vector<ComparedRun>& runs, int jobs, bool quiet,
                       const char* tool) {
   BatchResult result;
-  const SignalGuard signals;
-  const std::set<std::string> before = old_keys(out / "manifest.csv");
+  const StopSignals signals;
+  write_manifest(out, runs);
   std::vector<const ComparedRun*> to_run;
   for (const ComparedRun& run : runs) {
-    if (before.count(run_key(run)) && run_done(out, run))
+    if (run_done(out, run))
       ++result.resumed;
     else
       to_run.push_back(&run);
   }
-  io::write_file_atomically(out / "manifest.csv", manifest_csv(runs));
   if (!quiet) {
     std::fprintf(stderr, "%s: %zu runs, %zu finished before, %d at once\n", tool, runs.size(), result.resumed,
                  jobs);
@@ -368,18 +422,22 @@ BatchResult run_batch(const fs::path& out, const std::vector<ComparedRun>& runs,
       stop_sent = true;
     }
     if (running.empty()) break;
+    // Polled, so that a signal is passed on at once, whatever the runs are doing.
     int status = 0;
-    const pid_t pid = ::waitpid(-1, &status, 0);
-    if (pid < 0) {
-      if (errno == EINTR) continue;
+    const pid_t pid = ::waitpid(-1, &status, WNOHANG);
+    if (pid < 0 && errno != EINTR)
       throw std::runtime_error("waiting for the runs: " + std::string(std::strerror(errno)));
+    if (pid <= 0) {
+      ::usleep(kPollMicroseconds);
+      continue;
     }
     const auto found = running.find(pid);
     if (found == running.end()) continue;
     const ComparedRun& run = *found->second.run;
     const double seconds = std::chrono::duration<double>(Clock::now() - found->second.started).count();
     running.erase(found);
-    const bool ok = WIFEXITED(status) && WEXITSTATUS(status) == 0 && run_done(out, run);
+    // A run the signal reached while it saved finished whole: its summary says so.
+    const bool ok = run_done(out, run);
     if (ok)
       ++result.done;
     else if (!g_stop.load())

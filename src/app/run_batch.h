@@ -2,7 +2,9 @@
 
 #include <cstddef>
 #include <filesystem>
+#include <memory>
 #include <string>
+#include <sys/resource.h>
 #include <sys/types.h>
 #include <vector>
 
@@ -20,6 +22,10 @@ std::vector<ComparedRun> plan_runs(const CompareSpec& spec);
 std::string manifest_csv(const std::vector<ComparedRun>& runs);
 /// The runs a manifest lists; an InputError naming the file and line when it is not one.
 std::vector<ComparedRun> read_manifest(const std::filesystem::path& file);
+
+/// Writes manifest.csv; a row that a previous manifest in `out` did not list as it is now loses its old
+/// summary first, so that nothing of an old plan looks finished in the new one.
+void write_manifest(const std::filesystem::path& out, const std::vector<ComparedRun>& runs);
 
 /// sweep.json, what `groundhog aggregate` needs beside the manifest: the name, the models in order, the
 /// baseline.
@@ -67,6 +73,23 @@ class FolderLock {
  private:
   int fd_ = -1;
 };
+
+/// While it lives, SIGINT, SIGTERM and SIGHUP ask the batch to stop rather than end the process.
+class StopSignals {
+ public:
+  StopSignals();
+  ~StopSignals();
+  StopSignals(const StopSignals&) = delete;
+  StopSignals& operator=(const StopSignals&) = delete;
+  bool stop_requested() const;
+
+ private:
+  class Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+/// Waits for the child `pid`, passing it one SIGTERM if a stop is asked meanwhile; its wait status.
+int wait_child(pid_t pid, const StopSignals& signals, rusage* usage);
 
 struct BatchResult {
   std::size_t done = 0;     ///< finished, including those finished before

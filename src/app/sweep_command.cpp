@@ -49,21 +49,10 @@ void check_manifest(const fs::path& out, const std::vector<ComparedRun>& runs) {
   }
 }
 
-// Writes the plan and the manifest; a run whose row changed since the last manifest loses its summary, so
-// that nothing of the old plan looks finished in the new one.
+// The plan and the manifest, whose changed rows lose their old summaries.
 void write_manifest(const fs::path& out, const CompareSpec& spec, const std::vector<ComparedRun>& runs) {
-  const fs::path manifest = out / "manifest.csv";
-  if (fs::exists(manifest)) {
-    std::set<std::string> before;
-    try {
-      for (const ComparedRun& run : read_manifest(manifest)) before.insert(manifest_csv({run}));
-    } catch (const InputError&) {
-    }
-    for (const ComparedRun& run : runs)
-      if (!before.count(manifest_csv({run}))) forget_run(out, run);
-  }
   write_plan(out, spec, runs);
-  io::write_file_atomically(manifest, manifest_csv(runs));
+  write_manifest(out, runs);
 }
 
 std::vector<std::size_t> unfinished(const fs::path& out, const std::vector<ComparedRun>& runs) {
@@ -76,10 +65,10 @@ std::vector<std::size_t> unfinished(const fs::path& out, const std::vector<Compa
 // One row, in this process: the task becomes `groundhog run`, holding the row's lock, its output in the
 // row's log as a local sweep has it.
 int run_task(const fs::path& out, const CompareSpec& spec, const std::vector<ComparedRun>& runs,
-             long long index) {
+             long long index, const std::string& given_by, bool quiet) {
   if (index < 0 || static_cast<std::size_t>(index) >= runs.size()) {
-    throw InputError("--task " + std::to_string(index) + ": the sweep has " + std::to_string(runs.size()) +
-                     " rows, 0 to " + std::to_string(runs.size() - 1));
+    throw InputError(given_by + ": the sweep has " + std::to_string(runs.size()) + " rows, 0 to " +
+                     std::to_string(runs.size() - 1));
   }
   fs::create_directories(out / "logs");
   check_manifest(out, runs);
@@ -92,15 +81,17 @@ int run_task(const fs::path& out, const CompareSpec& spec, const std::vector<Com
     return 1;
   }
   if (run_done(out, run)) {
-    std::fprintf(stderr, "sweep: row %lld (%s) finished before: nothing to do\n", index,
-                 describe(run).c_str());
+    if (!quiet)
+      std::fprintf(stderr, "sweep: row %lld (%s) finished before: nothing to do\n", index,
+                   describe(run).c_str());
     return 0;
   }
   forget_run(out, run);
   fs::create_directories((out / run.folder).parent_path());
   const fs::path log = log_of(out, run);
-  std::fprintf(stderr, "sweep: row %lld of %zu: %s, log %s\n", index, runs.size(), describe(run).c_str(),
-               log.c_str());
+  if (!quiet)
+    std::fprintf(stderr, "sweep: row %lld of %zu: %s, log %s\n", index, runs.size(), describe(run).c_str(),
+                 log.c_str());
   std::fflush(stderr);
   const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd < 0) throw std::runtime_error(log.string() + ": " + std::strerror(errno));
@@ -124,9 +115,31 @@ struct Cost {
   double memory_mib = 0.0;
 };
 
-// Runs the first row of each scenario for one simulated day, unless finished runs of it say already what a
-// whole run costs.
-std::map<std::string, Cost> measure(const fs::path& out, const std::vector<ComparedRun>& runs, bool quiet) {
+// A scratch folder of its own, removed with it.
+class ScratchFolder {
+ public:
+  ScratchFolder() {
+    std::string pattern = (fs::temp_directory_path() / "groundhog-probe.XXXXXX").string();
+    if (::mkdtemp(pattern.data()) == nullptr)
+      throw std::runtime_error("cannot make a scratch folder: " + std::string(std::strerror(errno)));
+    path_ = pattern;
+  }
+  ~ScratchFolder() {
+    std::error_code ignored;
+    fs::remove_all(path_, ignored);
+  }
+  ScratchFolder(const ScratchFolder&) = delete;
+  ScratchFolder& operator=(const ScratchFolder&) = delete;
+  const fs::path& path() const { return path_; }
+
+ private:
+  fs::path path_;
+};
+
+// Runs the first row of each scenario for one simulated day, as the sweep runs it, in a scratch folder;
+// unless finished runs of it in `out` say already what a whole run costs. Empty when a signal stopped it.
+std::optional<std::map<std::string, Cost>> measure(const fs::path& out, const std::vector<ComparedRun>& runs,
+                                                   bool quiet) {
   std::map<std::string, Cost> costs;
   std::set<std::string> measured;
   for (const ComparedRun& run : runs) {
@@ -140,40 +153,33 @@ std::map<std::string, Cost> measure(const fs::path& out, const std::vector<Compa
   std::map<std::string, int> days;  // the most of a scenario's rows
   for (const ComparedRun& run : runs)
     days[run.scenario] = std::max(days[run.scenario], std::max(1, run.days));
-  const fs::path probes = out / "slurm" / "probe";
+  const StopSignals signals;
+  const ScratchFolder probes;
   for (const ComparedRun& run : runs) {
     if (measured.count(run.scenario)) continue;
     measured.insert(run.scenario);
-    std::vector<std::string> args = run_arguments(run, probes);
+    std::vector<std::string> args = run_arguments(run, probes.path());
     args.push_back("--days");
     args.push_back("1");
-    args.push_back("--set");
-    args.push_back("pictures.vmaps=none");
-    fs::create_directories((probes / run.folder).parent_path());
+    fs::create_directories((probes.path() / run.folder).parent_path());
+    const fs::path log = probes.path() / "probe.log";
     const auto started = Clock::now();
-    const pid_t pid = spawn_run(args, probes / (run.scenario + ".log"));
-    int status = 0;
     rusage usage{};
-    while (::wait4(pid, &status, 0, &usage) < 0) {
-      if (errno != EINTR)
-        throw std::runtime_error("waiting for a probe: " + std::string(std::strerror(errno)));
-    }
+    const int status = wait_child(spawn_run(args, log), signals, &usage);
     const double seconds = std::chrono::duration<double>(Clock::now() - started).count();
-    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-      throw std::runtime_error("a day of " + describe(run) + " failed: see " +
-                               (probes / (run.scenario + ".log")).string());
-    }
+    if (signals.stop_requested()) return std::nullopt;
+    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
+      throw std::runtime_error("a day of " + describe(run) + " failed:\n" + io::read_file(log));
     // A day's cost times the days, which counts the start-up once a day: a bound from above.
     Cost& c = costs[run.scenario];
     c.seconds = seconds * days[run.scenario];
     c.memory_mib = static_cast<double>(usage.ru_maxrss) / 1024.0;
     if (!quiet) {
-      std::fprintf(stderr, "sweep: measured %s: one day %.2f s, %.0f MiB; %d days about %.0f s\n",
-                   run.scenario.c_str(), seconds, c.memory_mib, days[run.scenario], c.seconds);
+      std::fprintf(stderr, "sweep: measured %s: one day %.2f s, %.0f MiB; a run of %d day%s about %.1f s\n",
+                   run.scenario.c_str(), seconds, c.memory_mib, days[run.scenario],
+                   days[run.scenario] == 1 ? "" : "s", c.seconds);
     }
   }
-  std::error_code ignored;
-  fs::remove_all(probes, ignored);
   return costs;
 }
 
@@ -200,12 +206,20 @@ int emit_slurm(const fs::path& out, const CompareSpec& spec, const std::vector<C
         " runs are more than a job array of Slurm's default MaxArraySize (1001) holds: split the "
         "sweep into several files");
   }
+  std::map<std::string, Cost> costs;
+  if (!spec.slurm.time_minutes || !spec.slurm.memory_mib) {
+    const auto measured = measure(out, runs, quiet);
+    if (!measured) {
+      std::fprintf(stderr, "sweep: interrupted while measuring: nothing written\n");
+      return 1;
+    }
+    costs = *measured;
+  }
+  const TaskSize size = size_tasks(costs, spec.slurm);
+  // Nothing is written before this point.
   fs::create_directories(out / "logs");
   fs::create_directories(out / "slurm");
   write_manifest(out, spec, runs);
-  const bool measured = spec.slurm.time_minutes && spec.slurm.memory_mib;
-  const TaskSize size =
-      size_tasks(measured ? std::map<std::string, Cost>{} : measure(out, runs, quiet), spec.slurm);
   const fs::path binary = fs::read_symlink("/proc/self/exe");
   const fs::path abs_out = fs::absolute(out).lexically_normal();
   const SlurmScripts scripts = slurm_scripts(spec.name, binary, fs::absolute(spec.file).lexically_normal(),
@@ -255,6 +269,8 @@ int run_sweep(const SweepOptions& options) {
   }
   const fs::path out = out_folder(options, spec);
   std::optional<long long> task = options.task;
+  std::string task_given_by = task ? "--task " + std::to_string(*task) : "";
+  // Inside an array task the plain command runs the task's row, as --task would.
   if (!task && !options.local && options.emit.empty() && !options.missing) {
     if (const char* id = std::getenv("SLURM_ARRAY_TASK_ID"); id && *id) {
       char* end = nullptr;
@@ -263,6 +279,7 @@ int run_sweep(const SweepOptions& options) {
       if (errno != 0 || *end != '\0')
         throw InputError(std::string("SLURM_ARRAY_TASK_ID=") + id + ": not a row");
       task = value;
+      task_given_by = std::string("SLURM_ARRAY_TASK_ID=") + id;
     }
   }
   if (options.missing) {
@@ -270,7 +287,7 @@ int run_sweep(const SweepOptions& options) {
     std::printf("%s\n", array_ranges(unfinished(out, runs)).c_str());
     return 0;
   }
-  if (task) return run_task(out, spec, runs, *task);
+  if (task) return run_task(out, spec, runs, *task, task_given_by, options.quiet);
   if (options.emit == "slurm") return emit_slurm(out, spec, runs, options.quiet);
   if (options.local) {
     const int jobs =

@@ -169,8 +169,37 @@ bool StrictNode::has(const std::string& key) const {
   return static_cast<bool>(node_[key]);
 }
 
+namespace {
+
+// Edits (insertions, deletions, substitutions) from a to b: how a typed key may be a misspelt one.
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t above = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diagonal = above;
+    }
+  }
+  return row[b.size()];
+}
+
+}  // namespace
+
 StrictNode StrictNode::operator[](const std::string& key) const {
-  if (!has(key)) fail("missing required key '" + key + "'");
+  if (!has(key)) {
+    // A key given in its place, misspelt, is told at its line.
+    for (const auto& item : node_) {
+      const std::string& given = item.first.Scalar();
+      if (keys_->known.count(given) == 0 && edit_distance(given, key) <= 2)
+        child(item.first, child_path(given), item.second)
+            .fail("unknown key: is it '" + key + "', which is required here, misspelt?");
+    }
+    fail("missing required key '" + key + "'");
+  }
   keys_->used.insert(key);
   const YAML::Node value = node_[key];
   return child(value, child_path(key), value);

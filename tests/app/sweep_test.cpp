@@ -270,6 +270,49 @@ TEST(Sweep, TheDocsExampleIsASweepOf180Rows) {
   EXPECT_THAT(r.out, HasSubstr(",decay_1h_alpha-1_v_weight-8,10,"));
 }
 
+// A row changed in the file loses its old summary as soon as the new manifest is written: an interrupted
+// call must not leave the old run looking finished in the new plan.
+TEST(Sweep, AChangedRowLosesItsOldRunWithTheNewManifest) {
+  const fs::path dir = scratch("sweep_changed");
+  const fs::path out = dir / "out";
+  const fs::path file = write_sweep(dir);
+  ASSERT_EQ(groundhog("sweep " + file.string() + " --local -j 2 --quiet --out " + out.string()).code, 0);
+  const fs::path changed =
+      write_sweep(dir, "corridor.yaml", "[1]", "",
+                  "[rescorla_wagner, {name: decay, model: decay, set: [learning.decay.time_s=60]}]");
+  ASSERT_EQ(groundhog("sweep " + changed.string() + " --out " + out.string()).code, 0);  // the manifest alone
+  const Result missing = groundhog("sweep " + changed.string() + " --out " + out.string() + " --missing");
+  EXPECT_EQ(missing.out, "4-7\n");
+  EXPECT_FALSE(fs::exists(fs::path(run_folder(out, 4)) / "summary.json"));
+  EXPECT_TRUE(fs::exists(fs::path(run_folder(out, 0)) / "summary.json"));
+}
+
+// Ctrl-C reaches the runs under way at once, not when one of them ends.
+TEST(Sweep, AnInterruptStopsTheRunsUnderWay) {
+  const fs::path dir = scratch("sweep_interrupt");
+  const fs::path out = dir / "out";
+  const fs::path file = write_sweep(dir, "office_week.yaml", "[20]", "", "[rescorla_wagner]");
+  const pid_t pid =
+      start({"sweep", file.string(), "--local", "-j", "2", "--out", out.string()}, dir / "sweep.log");
+  const auto both_started = [&] {
+    return fs::exists(out / "manifest.csv") && staging(run_folder(out, 0)) && staging(run_folder(out, 1));
+  };
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  while (!both_started() && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  ASSERT_TRUE(both_started()) << slurp(dir / "sweep.log");
+  ::kill(pid, SIGINT);
+  int status = 0;
+  ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+  EXPECT_EQ(WEXITSTATUS(status), 1);
+  // Twenty weekdays take seconds; stopped, both runs write what they did at their next simulated second.
+  for (std::size_t row : {0u, 1u})
+    EXPECT_TRUE(nlohmann::json::parse(slurp(fs::path(run_folder(out, row)) / "summary.json"))
+                    .at("interrupted")
+                    .get<bool>());
+  EXPECT_THAT(slurp(dir / "sweep.log"), HasSubstr("interrupted: 0 of 4 runs finished"));
+}
+
 TEST(Sweep, TasksRefuseAManifestOfAnotherSweep) {
   const fs::path dir = scratch("sweep_other");
   const fs::path out = dir / "out";
