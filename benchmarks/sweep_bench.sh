@@ -10,13 +10,10 @@ root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 
-# Equal runs of the office week, so that two processes keep both cores busy to the end.
+# Equal runs of the office week, so that two processes keep both cores busy to the end; --quick measures
+# the same (about 50 s), as fewer runs would weigh the table written at the end more.
 seeds=12
 repetitions=2
-if [[ "$quick" == --quick ]]; then
-  seeds=8
-  repetitions=1
-fi
 cat >"$work/sweep.yaml" <<YAML
 name: sweep_bench
 scenarios: [$root/scenarios/office_week.yaml]

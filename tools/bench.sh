@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Builds the benchmarks (Release, tests off, in build-bench/) and runs them all: the conditioning tick, the
 # planner against Boost.Graph, the simulator against bare Box2D, whole weekdays, the scaling runs with
-# their CSV files and plots, and sweeps of runs with one and two processes. Ends with a summary: the
-# machine, the figures ("figure NAME VALUE UNIT"), then the ratio lines ("ratio NAME VALUE"), last.
+# their CSV files and plots, sweeps of runs with one and two processes, and a run from Python against the
+# command-line tool's. Ends with a summary: the machine, the figures ("figure NAME VALUE UNIT"), then the
+# ratio lines ("ratio NAME VALUE"), last.
 #
 # Usage: tools/bench.sh [--quick] [--out DIR] [Google Benchmark options]
 #   --quick  fewer and shorter runs (under 5 minutes on 2 cores, the build included); its CSV files and
@@ -32,12 +33,13 @@ mkdir -p "$build" "$out"
 out=$(cd "$out" && pwd)
 logs="$build/logs"
 
-# The benchmark programs, what they link and the command-line tool (for the sweep's figures); not the tests.
-"$GROUNDHOG_ROOT/tools/install-deps.sh"
+# The benchmark programs, what they link, the command-line tool and the Python module (for the sweep's
+# and Python's figures); not the tests.
+GROUNDHOG_WITH_PYTHON=1 "$GROUNDHOG_ROOT/tools/install-deps.sh"
 build_start=$SECONDS
 cmake -S "$GROUNDHOG_ROOT" -B "$build" -DCMAKE_BUILD_TYPE=Release -DGROUNDHOG_BUILD_TESTS=OFF \
-  -DGROUNDHOG_BUILD_BENCHMARKS=ON >"$build/configure.log" 2>&1 || { cat "$build/configure.log" >&2; exit 1; }
-cmake --build "$build" -j "$GROUNDHOG_JOBS" --target groundhog_benchmarks groundhog
+  -DGROUNDHOG_BUILD_BENCHMARKS=ON -DGROUNDHOG_BUILD_PYTHON=ON >"$build/configure.log" 2>&1 || { cat "$build/configure.log" >&2; exit 1; }
+cmake --build "$build" -j "$GROUNDHOG_JOBS" --target groundhog_benchmarks groundhog groundhog_python
 build_seconds=$((SECONDS - build_start))
 bin="$build/benchmarks"
 
@@ -106,6 +108,8 @@ run sim "$bin/sim_bench" "${mode[@]}" --benchmark_min_time="$min_time" "$@"
 run weekdays "$bin/weekday_bench" "${mode[@]}" --out "$out"
 run scaling "$bin/scaling_bench" "${mode[@]}" --out "$out"
 run sweep "$GROUNDHOG_ROOT/benchmarks/sweep_bench.sh" "$build/src/app/groundhog" "${mode[@]}"
+run python env PYTHONPATH="$build/python" /usr/bin/python3 "$GROUNDHOG_ROOT/benchmarks/python_bench.py" \
+  "$build/src/app/groundhog" "${mode[@]}"
 
 plot_all
 
@@ -120,7 +124,7 @@ summary_lines figure
 # The ratio lines, the headline ones first (docs/benchmarks.md has their goals).
 ratios=$(summary_lines ratio)
 headline=(sim_vs_box2d sim_vs_box2d_lunch sim_vs_box2d_gdc_week week_vs_box2d_steps astar_vs_boost replan_vs_fresh
-  memory_weekday_vs_hour sweep_j2_vs_j1)
+  memory_weekday_vs_hour sweep_j2_vs_j1 python_vs_cli)
 for name in "${headline[@]}"; do
   grep "^ratio $name " <<<"$ratios" || echo "ratio $name missing"
 done

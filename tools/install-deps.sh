@@ -14,6 +14,10 @@ packages=(
 if [[ "${GROUNDHOG_WITH_CLANG:-0}" == 1 ]]; then
   packages+=(clang libclang-rt-14-dev)
 fi
+# The Python module (Debian's python3), its tests and examples (tools/test.sh asks for them).
+if [[ "${GROUNDHOG_WITH_PYTHON:-0}" == 1 ]]; then
+  packages+=(pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib)
+fi
 # The slurm test's one-node cluster (tools/test.sh asks for it).
 if [[ "${GROUNDHOG_WITH_SLURM:-0}" == 1 ]]; then
   packages+=(slurm-wlm munge)

@@ -31,8 +31,11 @@ if [[ $sanitize == 1 ]]; then
   exclude=(-LE '^(install|regression|compare|slurm)$')
 else
   build="${GROUNDHOG_BUILD_DIR:-$GROUNDHOG_ROOT/build}"
-  # install-deps.sh adds Slurm and munge for the slurm test.
-  export GROUNDHOG_WITH_SLURM=1
+  # install-deps.sh adds Slurm and munge for the slurm test, pybind11, numpy, pytest and matplotlib for the
+  # Python module, its tests and examples. The sanitizer build leaves the module out: an instrumented
+  # extension does not load into an uninstrumented interpreter.
+  export GROUNDHOG_WITH_SLURM=1 GROUNDHOG_WITH_PYTHON=1
+  options+=(-DGROUNDHOG_BUILD_PYTHON=ON)
 fi
 
 mkdir -p "$build"

@@ -158,7 +158,9 @@ int run_scenario(const RunOptions& options) {
   mission::WeekdayRunner runner(s.run, std::move(learned));
   RunPictures pictures(run_folder.staging(), s, runner);
   mission::RunEvaluation evaluation(s.run, mission::reachable_cells(s.run, s.run.missions.dock.p_W));
-  mission::ObserverList observers({&outputs, &progress, &pictures, &evaluation});
+  std::vector<mission::RunObserver*> told = {&outputs, &progress, &pictures, &evaluation};
+  if (options.observer != nullptr) told.push_back(options.observer);
+  mission::ObserverList observers(std::move(told));
   runner.set_observer(&observers);
 
   const mission::RunStatus status = runner.run(&g_stop);
@@ -173,6 +175,7 @@ int run_scenario(const RunOptions& options) {
   abandon_if_asked_again(folder);
   run_folder.publish();
   if (!options.memory_out.empty()) io::save_model(runner.model(), options.memory_out);
+  if (options.on_finish) options.on_finish(runner.model());
   // A signal after the last simulated second: the outputs are the whole run's, but the run was asked to stop.
   const bool stopped = interrupted || g_signals.load() > 0;
 

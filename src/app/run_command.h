@@ -1,9 +1,17 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
+
+namespace groundhog::conditioning {
+class LearningModel;
+}
+namespace groundhog::mission {
+class RunObserver;
+}
 
 namespace groundhog::app {
 
@@ -17,6 +25,10 @@ struct RunOptions {
   std::vector<std::string> set;  ///< KEY=VALUE overrides
   std::string baseline;          ///< a baseline run's days.csv, drawn with this run's in days.png
   bool quiet = false;
+  /// Also told everything the run does (a front end that keeps the records, Python's); not owned.
+  mission::RunObserver* observer = nullptr;
+  /// Called with what was learned once the outputs are written.
+  std::function<void(const conditioning::LearningModel&)> on_finish;
 };
 
 /// `groundhog run`: checks everything first (bad input writes nothing), runs the scenario's weekdays and

@@ -9,11 +9,13 @@
 #include <groundhog/planning/grid_planner.h>
 
 namespace groundhog::mission {
-namespace {
 
 bool hurts(conditioning::EventType type) {
   return type != conditioning::EventType::kApproach;  // bumps, dangers, "something approaches me"
 }
+
+namespace {
+
 
 std::vector<std::int64_t> linear_cells(const conditioning::Grid& grid,
                                        const std::vector<conditioning::CellIndex>& cells) {

@@ -18,6 +18,10 @@ namespace groundhog::mission {
 inline constexpr double kIntimateDistance = 0.45;
 inline constexpr double kPersonalDistance = 1.2;
 
+/// Whether an event hurts the robot: a bump, a danger, "something approaches me" (not the robot's own
+/// approach).
+bool hurts(conditioning::EventType type);
+
 /// A model's cost maps scored against the calendar's truth: each sample is a cell of an hour, predicted with
 /// p = V / lambda_present of the map held at the hour's start, true when harm was there in that hour.
 class PredictionScore {

@@ -1,0 +1,67 @@
+"""Simulation: stepping with one's own controller, in the Gymnasium API's shape."""
+import numpy as np
+
+import groundhog
+from conftest import OFFICE, SHORT
+
+
+def drive(sim, seed, steps, command):
+    observations = []
+    obs, _ = sim.reset(seed=seed)
+    observations.append(obs)
+    rewards = []
+    for _ in range(steps):
+        obs, reward, terminated, truncated, info = sim.step(command)
+        observations.append(obs)
+        rewards.append(reward)
+    return observations, rewards, info
+
+
+def same(a, b):
+    return all(np.array_equal(np.asarray(a[k]), np.asarray(b[k]), equal_nan=True) for k in a)
+
+
+def test_the_observation_holds_pose_bumpers_wheel_drop_depth_and_v():
+    sim = groundhog.Simulation(groundhog.load_scenario(OFFICE, SHORT), patch_radius=2)
+    obs, info = sim.reset(seed=1)
+    assert obs["pose"].shape == (3,)
+    assert obs["bumpers"].shape == (3,) and obs["bumpers"].dtype == bool
+    assert obs["wheel_drop"] in (True, False)
+    assert obs["depth"].ndim == 1 and len(obs["depth"]) > 1
+    assert obs["v_patch"].shape == (5, 5)
+    assert info["clock"] == "07:30:00"
+
+
+def test_stepping_is_deterministic_for_a_seed():
+    s = groundhog.load_scenario(OFFICE, SHORT)
+    a, ra, _ = drive(groundhog.Simulation(s), 5, 300, (0.4, 0.3))
+    b, rb, _ = drive(groundhog.Simulation(s), 5, 300, (0.4, 0.3))
+    assert ra == rb
+    assert all(same(x, y) for x, y in zip(a, b))
+
+
+def test_driving_into_a_wall_is_hurt_and_learned():
+    # From the dock straight ahead for a minute: the robot meets the wall, its bumpers close.
+    sim = groundhog.Simulation(groundhog.load_scenario(OFFICE, SHORT), episode_s=60.0)
+    obs, info = sim.reset(seed=1)
+    total, bumps, truncated = 0.0, 0, False
+    while not truncated:
+        obs, reward, terminated, truncated, info = sim.step((0.5, 0.0))
+        assert terminated is False
+        total += reward
+        bumps += sum(e.startswith("hit_") for e in info["events"])
+    assert bumps > 0
+    assert total <= -bumps
+    assert sim.memory.stored_count > 0
+    assert info["time_s"] == 27060.0
+
+
+def test_reset_keeps_the_memory_only_when_asked():
+    sim = groundhog.Simulation(groundhog.load_scenario(OFFICE, SHORT), episode_s=30.0)
+    drive(sim, 1, 1800, (0.5, 0.0))
+    learned = sim.memory.stored_count
+    assert learned > 0
+    sim.reset(seed=1, keep_memory=True)
+    assert sim.memory.stored_count == learned
+    sim.reset(seed=1)
+    assert sim.memory.stored_count == 0
