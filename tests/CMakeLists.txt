@@ -62,9 +62,15 @@ foreach(module io planning render eval)
 endforeach()
 
 # The installed package works for a project of its own: install into a scratch prefix, then build a consumer.
+# With the Python module, the installed package imports from where it was installed.
+set(python_check)
+if(GROUNDHOG_BUILD_PYTHON)
+  set(python_check -DPYTHON=${Python_EXECUTABLE} -DPYTHON_DIR=${GROUNDHOG_PYTHON_INSTALL_DIR})
+endif()
 add_test(NAME cmake_consumer
   COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DCONSUMER_DIR=${CMAKE_CURRENT_SOURCE_DIR}/cmake_consumer
-          -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cmake_consumer -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake_consumer/check.cmake)
+          -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cmake_consumer ${python_check}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake_consumer/check.cmake)
 set_tests_properties(cmake_consumer PROPERTIES LABELS install)
 
 groundhog_test(scenario_test

@@ -14,3 +14,9 @@ run(${CMAKE_COMMAND} -S ${CONSUMER_DIR} -B ${WORK_DIR}/build -DCMAKE_PREFIX_PATH
     -DCMAKE_BUILD_TYPE=Release)
 run(${CMAKE_COMMAND} --build ${WORK_DIR}/build)
 run(${WORK_DIR}/build/consumer)
+
+# The Python package, when built: Debian's python3 imports it from the prefix alone.
+if(DEFINED PYTHON)
+  run(${CMAKE_COMMAND} -E env PYTHONPATH=${prefix}/${PYTHON_DIR} ${PYTHON} -c
+      "import groundhog, sys; assert groundhog.__file__.startswith('${prefix}'), groundhog.__file__; groundhog.load_scenario('${CONSUMER_DIR}/../../scenarios/corridor.yaml')")
+endif()
