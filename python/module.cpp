@@ -1,6 +1,8 @@
 // The Python module `groundhog._groundhog`: the library the command-line tool uses, for Python. Nothing is
 // computed here that the library does not compute; this file only carries values across (docs/python.md).
+#include <atomic>
 #include <cmath>
+#include <filesystem>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -10,6 +12,7 @@
 #include <pybind11/stl/filesystem.h>
 #include <regex>
 #include <string>
+#include <unistd.h>
 #include <vector>
 
 #include <groundhog/conditioning/conditioning_unit.h>
@@ -37,26 +40,42 @@ namespace {
 // --- input errors: a Python exception that carries the file, line, column and key ---
 
 PyObject* g_input_error = nullptr;
+std::atomic<int> g_scratch{0};
 
-void raise_input_error(const InputError& e) {
-  const std::string message = e.what();
+void raise_input_error(const std::string& message, const std::vector<std::string>& overrides = {}) {
   py::object error = py::reinterpret_borrow<py::object>(g_input_error)(message);
   // "file:line:column: key: reason", "file:line: reason" or just a reason.
   static const std::regex full(R"(^(.*?):(\d+):(\d+): ([A-Za-z_][\w.\[\]]*): (.*)$)");
+  static const std::regex at_column(R"(^(.*?):(\d+):(\d+): (.*)$)");
   static const std::regex line_only(R"(^(.*?):(\d+): (.*)$)");
-  static const std::regex override(R"(^--set [^=]*=.*?: ([A-Za-z_][\w.\[\]]*): (.*)$)");
+  static const std::regex key_reason(R"(^([A-Za-z_][\w.\[\]]*): (.*)$)");
   std::smatch m;
   py::object none = py::none();
   py::object file = none, line = none, column = none, key = none, reason = py::str(message);
-  if (std::regex_match(message, m, override)) {
-    key = py::str(m[1].str());
-    reason = py::str(m[2].str());
+  // An override's problem: "--set TEXT: key: reason", TEXT known, whatever it holds.
+  std::string rest;
+  for (const std::string& text : overrides) {
+    const std::string prefix = "--set " + text + ": ";
+    if (message.rfind(prefix, 0) == 0) rest = message.substr(prefix.size());
+  }
+  if (!rest.empty()) {
+    if (std::regex_match(rest, m, key_reason)) {
+      key = py::str(m[1].str());
+      reason = py::str(m[2].str());
+    } else {
+      reason = py::str(rest);
+    }
   } else if (std::regex_match(message, m, full)) {
     file = py::str(m[1].str());
     line = py::int_(std::stoi(m[2].str()));
     column = py::int_(std::stoi(m[3].str()));
     key = py::str(m[4].str());
     reason = py::str(m[5].str());
+  } else if (std::regex_match(message, m, at_column)) {
+    file = py::str(m[1].str());
+    line = py::int_(std::stoi(m[2].str()));
+    column = py::int_(std::stoi(m[3].str()));
+    reason = py::str(m[4].str());
   } else if (std::regex_match(message, m, line_only)) {
     file = py::str(m[1].str());
     line = py::int_(std::stoi(m[2].str()));
@@ -75,12 +94,14 @@ void raise_input_error(const InputError& e) {
 Weekday weekday_arg(const py::object& day) {
   if (py::isinstance<py::int_>(day)) {
     const int d = day.cast<int>();
-    if (d < 0 || d > 6) throw py::value_error("a weekday is 0 (Mon) to 6 (Sun), not " + std::to_string(d));
+    if (d < 0 || d >= kWeekdayCount)
+      throw py::value_error("a weekday is 0 (Mon) to 4 (Fri), not " + std::to_string(d));
     return static_cast<Weekday>(d);
   }
   const std::string name = py::str(day);
   if (const auto w = parse_weekday(name)) return *w;
-  throw py::value_error("a weekday is Mon, Tue, Wed, Thu, Fri, Sat or Sun (or 0 to 6), not '" + name + "'");
+  throw py::value_error(
+      "a weekday is Mon, Tue, Wed, Thu or Fri (the calendar has no weekends), or 0 to 4, not '" + name + "'");
 }
 
 // --- scenarios ---
@@ -90,10 +111,35 @@ struct Scenario {
   std::vector<std::string> overrides;  // KEY=VALUE, as given
 };
 
-Scenario load(const std::string& path, const std::vector<std::string>& overrides) {
-  std::vector<scenario::Override> parsed;
-  for (const std::string& text : overrides) parsed.push_back(scenario::parse_override(text));
-  return {std::make_shared<const scenario::Scenario>(scenario::load_scenario(path, parsed)), overrides};
+std::vector<scenario::Override> parsed(const std::vector<std::string>& overrides) {
+  std::vector<scenario::Override> out;
+  for (const std::string& text : overrides) out.push_back(scenario::parse_override(text));
+  return out;
+}
+
+Scenario load(const std::filesystem::path& path, const std::vector<std::string>& overrides) {
+  try {
+    return {std::make_shared<const scenario::Scenario>(
+                scenario::load_scenario(std::filesystem::absolute(path), parsed(overrides))),
+            overrides};
+  } catch (const InputError& e) {
+    raise_input_error(e.what(), overrides);
+    throw py::error_already_set();
+  }
+}
+
+// The scenario as it was read (not the file as it is now), with more overrides.
+Scenario reread(const Scenario& s, const std::vector<std::string>& more) {
+  std::vector<std::string> all = s.overrides;
+  all.insert(all.end(), more.begin(), more.end());
+  try {
+    return {std::make_shared<const scenario::Scenario>(
+                scenario::parse_scenario(s.s->resolved, s.s->file, parsed(more))),
+            all};
+  } catch (const InputError& e) {
+    raise_input_error(e.what(), more);
+    throw py::error_already_set();
+  }
 }
 
 py::dict grid_dict(const conditioning::Grid& g) {
@@ -306,28 +352,40 @@ class Collector : public mission::RunObserver {
 };
 
 py::dict run(const Scenario& scenario, std::optional<int> days, std::optional<std::uint64_t> seed,
-             std::optional<std::string> out, const Memory* memory) {
-  // The scenario as the run reads it: the overrides, then days and seed.
-  std::vector<std::string> set = scenario.overrides;
-  if (days) set.push_back("run.days=" + std::to_string(*days));
-  if (seed) set.push_back("seed=" + std::to_string(*seed));
-  const Scenario s = load(scenario.s->file.string(), set);
+             std::optional<std::filesystem::path> out, const Memory* memory) {
+  // The scenario as it was read, then days and seed.
+  std::vector<std::string> more;
+  if (days) more.push_back("run.days=" + std::to_string(*days));
+  if (seed) more.push_back("seed=" + std::to_string(*seed));
+  const Scenario s = more.empty() ? scenario : reread(scenario, more);
   Collector collector(s.s->run.calendar());
   std::shared_ptr<const conditioning::LearningModel> learned;
   int code = 0;
   if (out) {
     app::RunOptions options;
-    options.scenario = s.s->file.string();
-    options.set = set;
-    options.out = *out;
+    options.loaded = s.s;
+    options.out = out->string();
     options.quiet = true;
     options.observer = &collector;
     options.on_finish = [&](const conditioning::LearningModel& model) {
       learned = copy_of(model, s.s).model;
     };
-    if (memory) throw py::value_error("run(out=...) continues no memory yet: save it and give memory_in");
-    py::gil_scoped_release release;
-    code = app::run_scenario(options);
+    // The memory to continue from goes in as the command's --memory-in does: a file.
+    std::optional<std::filesystem::path> scratch;
+    if (memory) {
+      scratch = std::filesystem::temp_directory_path() / ("groundhog-memory-" + std::to_string(::getpid()) +
+                                                          "-" + std::to_string(++g_scratch) + ".txt");
+      io::save_model(*memory->model, *scratch);
+      options.memory_in = scratch->string();
+    }
+    try {
+      py::gil_scoped_release release;
+      code = app::run_scenario(options);
+    } catch (...) {
+      if (scratch) std::filesystem::remove(*scratch);
+      throw;
+    }
+    if (scratch) std::filesystem::remove(*scratch);
   } else {
     std::unique_ptr<conditioning::LearningModel> start;
     if (memory)
@@ -396,11 +454,12 @@ class Environment {
         refresh_cost();
       }
     }
-    double hurt = 0.0;
+    int hurt = 0;
     for (const conditioning::Event& e : raised)
-      if (mission::hurts(e.type)) hurt += 1.0;
+      if (mission::hurts(e.type)) ++hurt;
     const bool truncated = sim_->time() - start_ >= episode_s_ - 1e-9;
-    return py::make_tuple(observation(), -hurt, false, truncated, info(raised));
+    const double reward = hurt > 0 ? -static_cast<double>(hurt) : 0.0;  // not -0.0
+    return py::make_tuple(observation(), reward, false, truncated, info(raised));
   }
 
   Memory memory() const {
@@ -478,7 +537,7 @@ PYBIND11_MODULE(_groundhog, m) {
     try {
       if (p) std::rethrow_exception(p);
     } catch (const InputError& e) {
-      raise_input_error(e);
+      raise_input_error(e.what());
     }
   });
 
@@ -529,7 +588,7 @@ PYBIND11_MODULE(_groundhog, m) {
   m.def("_load_scenario", &load, py::arg("path"), py::arg("overrides"));
   m.def(
       "_load_memory",
-      [](const std::string& path, const Scenario& s) {
+      [](const std::filesystem::path& path, const Scenario& s) {
         const mission::RunConfig& run = s.s->run;
         return Memory{
             s.s, io::load_model(path, run.learning, run.conditioning, run.grid, mission::model_truth(run))};

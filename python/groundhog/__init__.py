@@ -35,9 +35,7 @@ def _yaml_text(value):
         return "true" if value else "false"
     if isinstance(value, (int, float)):
         return repr(value)
-    if isinstance(value, str):
-        return value
-    return _json.dumps(value)  # lists and mappings: JSON is YAML
+    return _json.dumps(value)  # texts quoted ("a: b" stays a text), lists and mappings: JSON is YAML
 
 
 def _override_texts(overrides):
@@ -45,7 +43,9 @@ def _override_texts(overrides):
         return []
     if isinstance(overrides, dict):
         return [f"{key}={_yaml_text(value)}" for key, value in overrides.items()]
-    return [str(text) for text in overrides]
+    if isinstance(overrides, (str, bytes)) or not all(isinstance(text, str) for text in overrides):
+        raise TypeError("overrides: a mapping {key: value} or a list of 'KEY=VALUE' texts")
+    return list(overrides)
 
 
 def load_scenario(path, overrides=None):
@@ -62,19 +62,18 @@ def load_memory(path, scenario):
     return _groundhog._load_memory(str(path), scenario)
 
 
+# The columns that hold texts and numbers with a fraction; every other column holds whole numbers.
+_TEXT = {"weekday", "clock", "start", "end", "place", "status", "event", "kind", "tick_clock"}
+_REAL = {"distance_m", "mean_errand_s", "path_over_shortest", "duration_s", "shortest_m", "second", "robot_x",
+         "robot_y", "robot_theta_deg", "event_x", "event_y", "v_before", "v_after"}
+
+
 def _table(columns, frames):
     names = list(columns)
+    arrays = [_np.array(columns[name], dtype=str if name in _TEXT else _np.float64 if name in _REAL else _np.int64)
+              for name in names]
     if frames and _pandas is not None:
-        return _pandas.DataFrame({name: columns[name] for name in names})
-    arrays = []
-    for name in names:
-        values = columns[name]
-        if values and isinstance(values[0], str):
-            arrays.append(_np.array(values, dtype=str))
-        elif values and isinstance(values[0], float):
-            arrays.append(_np.array(values, dtype=_np.float64))
-        else:
-            arrays.append(_np.array(values, dtype=_np.int64))
+        return _pandas.DataFrame(dict(zip(names, arrays)))
     return _np.rec.fromarrays(arrays, names=names)
 
 
@@ -99,9 +98,10 @@ class Result:
 def run(scenario, days=None, seed=None, out=None, memory=None, frames=True):
     """Runs the scenario's weekdays, as `groundhog run` does, without Python's GIL.
 
-    days, seed: override run.days and seed. out: a folder to write every output file into, as
-    `groundhog run --out` writes them (None: nothing is written). memory: a Memory to continue from
-    (not with out). frames: pandas DataFrames when pandas is importable, else numpy structured arrays.
+    The scenario is run as it was read, whatever its file holds now. days, seed: override run.days and
+    seed. out: a folder to write every output file into, as `groundhog run --out` writes them (None:
+    nothing is written). memory: a Memory to continue from, as --memory-in does (the calendar starts where
+    the scenario says). frames: pandas DataFrames when pandas is importable, else numpy structured arrays.
     """
     raw = _groundhog._run(scenario, days, seed, None if out is None else str(out), memory)
     return Result(raw, frames)
@@ -128,8 +128,12 @@ class Simulation:
         return self._env.reset(seed, keep_memory)
 
     def step(self, command):
-        v, omega = command
-        return self._env.step(float(v), float(omega))
+        """command: (v [m/s], omega [rad/s]), shaped by the robot's drive limits as in a run."""
+        try:
+            v, omega = (float(x) for x in command)
+        except (TypeError, ValueError):
+            raise TypeError(f"a command is (v [m/s], omega [rad/s]), not {command!r}") from None
+        return self._env.step(v, omega)
 
     @property
     def memory(self):

@@ -1,5 +1,8 @@
 """Simulation: stepping with one's own controller, in the Gymnasium API's shape."""
+import math
+
 import numpy as np
+import pytest
 
 import groundhog
 from conftest import OFFICE, SHORT
@@ -30,6 +33,21 @@ def test_the_observation_holds_pose_bumpers_wheel_drop_depth_and_v():
     assert obs["depth"].ndim == 1 and len(obs["depth"]) > 1
     assert obs["v_patch"].shape == (5, 5)
     assert info["clock"] == "07:30:00"
+
+
+def test_a_step_without_hurt_is_rewarded_plus_zero():
+    sim = groundhog.Simulation(groundhog.load_scenario(OFFICE, SHORT))
+    sim.reset(seed=1)
+    _, reward, _, _, info = sim.step((0.0, 0.0))
+    assert info["events"] == []
+    assert reward == 0.0 and math.copysign(1.0, reward) == 1.0
+
+
+def test_a_command_of_another_shape_is_a_type_error():
+    sim = groundhog.Simulation(groundhog.load_scenario(OFFICE, SHORT))
+    sim.reset(seed=1)
+    with pytest.raises(TypeError, match="v .m/s., omega"):
+        sim.step((1.0, 2.0, 3.0))
 
 
 def test_stepping_is_deterministic_for_a_seed():

@@ -63,3 +63,21 @@ def test_a_run_continues_a_memory():
     assert len(second.updates) > 0
     assert second.updates["v_before"][0] == first.memory.layer(int(second.updates["hour"][0]))[
         second.updates["cell_y"][0], second.updates["cell_x"][0]]
+
+
+def test_an_empty_table_keeps_its_columns_types():
+    s = groundhog.load_scenario(OFFICE, dict(SHORT, **{"learning.model": "none"}))
+    updates = groundhog.run(s, days=1, seed=3, frames=False).updates
+    assert len(updates) == 0
+    assert updates.dtype["v_after"] == np.float64
+    assert updates.dtype["kind"].kind == "U"
+
+
+def test_a_run_with_out_continues_a_memory(tmp_path):
+    first = run_office()
+    result = groundhog.run(groundhog.load_scenario(OFFICE, SHORT), seed=3, frames=False, memory=first.memory,
+                           out=tmp_path / "continued")
+    assert result.exit_code == 0
+    memory_in = groundhog.run(groundhog.load_scenario(OFFICE, SHORT), seed=3, frames=False, memory=first.memory)
+    assert (tmp_path / "continued" / "days.csv").exists()
+    assert list(result.updates["v_after"]) == list(memory_in.updates["v_after"])

@@ -48,3 +48,38 @@ def test_a_missing_file_is_an_input_error(tmp_path):
     with pytest.raises(groundhog.InputError) as caught:
         groundhog.load_scenario(tmp_path / "none.yaml")
     assert "none.yaml" in str(caught.value)
+
+
+def test_a_scenario_runs_as_it_was_read_whatever_its_file_holds_now(tmp_path):
+    path = tmp_path / "corridor.yaml"
+    text = (OFFICE.parent / "corridor.yaml").read_text()
+    seed = next(line for line in text.splitlines() if line.startswith("seed:"))
+    path.write_text(text.replace(seed, "seed: 7"))
+    s = groundhog.load_scenario(path)
+    path.write_text(text.replace(seed, "seed: 99"))
+    assert groundhog.run(s, days=1, frames=False).scenario.seed == 7
+    path.unlink()
+    assert len(groundhog.run(s, frames=False).days) == s.days
+
+
+def test_a_yaml_syntax_error_has_its_line_and_column_and_no_key(tmp_path):
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("name: broken\nrun: {days: [1, 2\n")
+    with pytest.raises(groundhog.InputError) as caught:
+        groundhog.load_scenario(bad)
+    e = caught.value
+    assert e.file == str(bad)
+    assert isinstance(e.line, int) and isinstance(e.column, int)
+    assert e.key is None
+
+
+def test_a_text_value_stays_a_text_whatever_it_holds():
+    with pytest.raises(groundhog.InputError) as caught:
+        groundhog.load_scenario(OFFICE, {"name": "a: b"})
+    assert caught.value.key == "name"
+    assert "folder name" in caught.value.reason
+
+
+def test_overrides_of_another_shape_are_a_type_error():
+    with pytest.raises(TypeError, match="KEY=VALUE"):
+        groundhog.load_scenario(OFFICE, "run.days=2")

@@ -131,7 +131,8 @@ int run_scenario(const RunOptions& options) {
   for (const std::string& text : options.set) overrides.push_back(scenario::parse_override(text));
   if (options.days) overrides.push_back({"run.days", std::to_string(*options.days)});
   if (options.seed) overrides.push_back({"seed", std::to_string(*options.seed)});
-  const scenario::Scenario s = scenario::load_scenario(options.scenario, overrides);
+  const scenario::Scenario s =
+      options.loaded ? *options.loaded : scenario::load_scenario(options.scenario, overrides);
   if (!options.quiet && s.run.sim.world.map) {
     std::fprintf(stderr, "groundhog: %s, read in %.2f s\n", describe_map(s.run.sim.world).c_str(),
                  seconds_since(started));

@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -11,6 +12,9 @@ class LearningModel;
 }
 namespace groundhog::mission {
 class RunObserver;
+}
+namespace groundhog::scenario {
+struct Scenario;
 }
 
 namespace groundhog::app {
@@ -25,6 +29,8 @@ struct RunOptions {
   std::vector<std::string> set;  ///< KEY=VALUE overrides
   std::string baseline;          ///< a baseline run's days.csv, drawn with this run's in days.png
   bool quiet = false;
+  /// The scenario already read (from Python): `scenario`, `set`, `days` and `seed` are then not read.
+  std::shared_ptr<const scenario::Scenario> loaded;
   /// Also told everything the run does (a front end that keeps the records, Python's); not owned.
   mission::RunObserver* observer = nullptr;
   /// Called with what was learned once the outputs are written.
