@@ -15,6 +15,7 @@
 #include <groundhog/scenario/scenario.h>
 
 #include "compare_command.h"
+#include "export_command.h"
 #include "map_report.h"
 #include "render_command.h"
 #include "run_command.h"
@@ -139,6 +140,31 @@ int main(int argc, char** argv) {
       ->check(CLI::ExistingDirectory);
   aggregate->add_flag("--quiet", aggregate_options.quiet, "No summary line");
 
+  groundhog::app::ExportOptions export_options;
+  CLI::App* export_ = app.add_subcommand(
+      "export", "Write a memory's V-maps for another navigation stack: nav2 costmap filter masks per hour");
+  export_->add_option("MEMORY", export_options.memory, "A memory file (memory.txt of a run, or --memory-out)")
+      ->required();
+  export_
+      ->add_option("--scenario", export_options.scenario,
+                   "The scenario it was learned in (its map, its grid)")
+      ->required();
+  export_
+      ->add_option("--format", export_options.format,
+                   "nav2: map_server masks for KeepoutFilter and SpeedFilter")
+      ->check(CLI::IsMember({"nav2"}));
+  export_->add_option("--out", export_options.out, "Output folder")->required();
+  export_->add_option("--hour", export_options.hours, "An hour of the day to export (default: all 24)")
+      ->check(CLI::Range(0, 23));
+  export_->add_option("--weekday", export_options.weekday,
+                      "With a memory keyed by weekday: that weekday alone");
+  export_
+      ->add_option("--day", export_options.day,
+                   "The calendar day (1-based) whose maps a time-dependent model gives (default 1)")
+      ->check(CLI::Range(1, 200000));
+  export_->add_option("--ceiling", export_options.ceiling,
+                      "V at and above this is lethal in the mask (default 100)");
+
   CLI::App* validate = app.add_subcommand("validate", "Check scenario files without running them");
   validate->add_option("SCENARIO", validate_files, "Scenario files")->required();
 
@@ -162,6 +188,7 @@ int main(int argc, char** argv) {
     if (*render) return groundhog::app::render_memory(render_options);
     if (*compare) return groundhog::app::run_comparison(compare_options);
     if (*sweep) return groundhog::app::run_sweep(sweep_options);
+    if (*export_) return groundhog::app::export_memory(export_options);
     if (*aggregate) return groundhog::app::run_aggregate(aggregate_options);
   } catch (const groundhog::InputError& e) {
     std::fprintf(stderr, "groundhog: error: %s\n", e.what());

@@ -15,11 +15,9 @@
 #include <groundhog/scenario/scenario.h>
 
 namespace groundhog::app {
-namespace {
 
-// Any model's memory draws, whatever the scenario's learning.model; the thesis rule's in any keying, as it
-// was kept.
-std::unique_ptr<conditioning::LearningModel> load(const std::string& path, mission::RunConfig run) {
+std::unique_ptr<conditioning::LearningModel> load_any_memory(const std::string& path,
+                                                             mission::RunConfig run) {
   const std::string text = io::read_file(path);
   run.learning.model = io::model_in(text, path);
   if (run.learning.model != conditioning::ModelKind::kRescorlaWagner)
@@ -32,11 +30,9 @@ std::unique_ptr<conditioning::LearningModel> load(const std::string& path, missi
   return std::make_unique<conditioning::RescorlaWagnerModel>(as_kept, std::move(memory));
 }
 
-}  // namespace
-
 int render_memory(const RenderOptions& options) {
   const scenario::Scenario s = scenario::load_scenario(options.scenario);
-  const std::unique_ptr<conditioning::LearningModel> model = load(options.memory, s.run);
+  const std::unique_ptr<conditioning::LearningModel> model = load_any_memory(options.memory, s.run);
   // The maps to draw: those of the hours asked for (each weekday's, when the model tells weekdays apart),
   // else every hour's that has any V.
   const bool by_weekday = model->cost_map(WeekTime{}).weekday.has_value();

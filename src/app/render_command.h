@@ -1,7 +1,11 @@
 #pragma once
 
+#include <memory>
 #include <string>
 #include <vector>
+
+#include <groundhog/conditioning/learning_model.h>
+#include <groundhog/mission/run_config.h>
 
 namespace groundhog::app {
 
@@ -12,6 +16,10 @@ struct RenderOptions {
   std::vector<int> hours;  ///< empty: every hour that has any V
   double pixels_per_metre = 0.0;
 };
+
+/// A memory file of any model, whatever the scenario's learning.model (the thesis rule's in any keying, as it
+/// was kept), on the scenario's grid; an InputError naming the file when it does not fit.
+std::unique_ptr<conditioning::LearningModel> load_any_memory(const std::string& path, mission::RunConfig run);
 
 /// `groundhog render`: draws V-maps of a saved memory over its scenario's world, without running anything.
 /// Everything is read and checked before the first picture is written. Returns the exit code; throws

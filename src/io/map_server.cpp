@@ -18,6 +18,14 @@
 namespace groundhog::io {
 namespace {
 
+// An image's pixels as cells, row-major from the bottom row.
+template <typename T>
+struct Raster {
+  int width = 0;
+  int height = 0;
+  std::vector<T> cells;
+};
+
 // Maps beyond this many pixels are refused as implausible: at 0.05 m a pixel that is 250 km^2, and the
 // decoded grid alone would take 100 MB.
 constexpr std::int64_t kMaxPixels = 100'000'000;
@@ -100,31 +108,59 @@ Occupancy classify(int level, int maxval, const MapMetadata& m) {
   return Occupancy::kUnknown;
 }
 
-// The classes of all grey levels of an image, computed once.
-std::vector<Occupancy> level_table(int maxval, const MapMetadata& m) {
-  std::vector<Occupancy> table(static_cast<std::size_t>(maxval) + 1);
+// The value nav2's map_server gives a grey level 0..maxval in its OccupancyGrid message: 0..100, or -1.
+std::int8_t nav2_value(int level, int maxval, const MapMetadata& m) {
+  if (m.mode == MapMode::kRaw) {
+    const double percent = std::round(level * 255.0 / maxval);
+    return percent > kRawPercentMax ? std::int8_t{-1} : static_cast<std::int8_t>(percent);
+  }
+  const double occupancy =
+      m.negate ? static_cast<double>(level) / maxval : static_cast<double>(maxval - level) / maxval;
+  if (occupancy > m.occupied_thresh) return 100;
+  if (occupancy < m.free_thresh) return 0;
+  if (m.mode == MapMode::kTrinary) return -1;
+  return static_cast<std::int8_t>(
+      std::rint((occupancy - m.free_thresh) / (m.occupied_thresh - m.free_thresh) * 100.0));
+}
+
+// What each grey level of an image becomes, computed once; and what a pixel not fully opaque becomes.
+template <typename T>
+struct LevelTable {
+  std::vector<T> of_level;
+  T not_opaque;
+};
+
+LevelTable<Occupancy> class_table(int maxval, const MapMetadata& m) {
+  LevelTable<Occupancy> table{std::vector<Occupancy>(static_cast<std::size_t>(maxval) + 1),
+                              Occupancy::kUnknown};
   for (int level = 0; level <= maxval; ++level)
-    table[static_cast<std::size_t>(level)] = classify(level, maxval, m);
+    table.of_level[static_cast<std::size_t>(level)] = classify(level, maxval, m);
   return table;
 }
 
-// Cells in the grid's order for image pixels in top-row-first order.
+LevelTable<std::int8_t> value_table(int maxval, const MapMetadata& m) {
+  LevelTable<std::int8_t> table{std::vector<std::int8_t>(static_cast<std::size_t>(maxval) + 1), -1};
+  for (int level = 0; level <= maxval; ++level)
+    table.of_level[static_cast<std::size_t>(level)] = nav2_value(level, maxval, m);
+  return table;
+}
+
+// Cells in the grid's order (row-major from the bottom row) for image pixels in top-row-first order.
+template <typename T>
 class CellWriter {
  public:
   CellWriter(int width, int height)
       : width_(width), height_(height), cells_(static_cast<std::size_t>(width) * height) {}
 
-  void set(int column, int image_row, Occupancy value) {
+  void set(int column, int image_row, T value) {
     cells_[static_cast<std::size_t>(height_ - 1 - image_row) * width_ + column] = value;
   }
-  OccupancyGrid grid(const MapMetadata& m) && {
-    return OccupancyGrid(width_, height_, m.resolution, m.origin, std::move(cells_));
-  }
+  Raster<T> raster() && { return {width_, height_, std::move(cells_)}; }
 
  private:
   int width_;
   int height_;
-  std::vector<Occupancy> cells_;
+  std::vector<T> cells_;
 };
 
 [[noreturn]] void fail_too_large(const std::string& source, std::string_view width, std::string_view height) {
@@ -139,7 +175,9 @@ class PgmReader {
  public:
   PgmReader(std::string_view bytes, const std::string& source) : bytes_(bytes), source_(source) {}
 
-  OccupancyGrid read(const MapMetadata& m) {
+  // `make_table(maxval)` gives what each grey level becomes.
+  template <typename T, typename MakeTable>
+  Raster<T> read(const MakeTable& make_table) {
     const bool plain = bytes_[1] == '2';
     pos_ = 2;
     if (pos_ < bytes_.size() && !is_space(bytes_[pos_]) && bytes_[pos_] != '#')
@@ -159,14 +197,14 @@ class PgmReader {
     height_ = static_cast<int>(height.value);
     maxval_ = static_cast<int>(maxval.value);
 
-    const std::vector<Occupancy> table = level_table(maxval_, m);
-    CellWriter cells(width_, height_);
+    const LevelTable<T> table = make_table(maxval_);
+    CellWriter<T> cells(width_, height_);
     if (plain) {
-      read_plain_raster(table, cells);
+      read_plain_raster(table.of_level, cells);
     } else {
-      read_binary_raster(table, cells);
+      read_binary_raster(table.of_level, cells);
     }
-    return std::move(cells).grid(m);
+    return std::move(cells).raster();
   }
 
  private:
@@ -228,7 +266,8 @@ class PgmReader {
          ", column " + std::to_string(index % width_ + 1) + " exceeds maxval " + std::to_string(maxval_));
   }
 
-  void read_binary_raster(const std::vector<Occupancy>& table, CellWriter& cells) {
+  template <typename T>
+  void read_binary_raster(const std::vector<T>& table, CellWriter<T>& cells) {
     // Exactly one whitespace character ends the header; a comment there ends with its newline.
     if (pos_ < bytes_.size()) {
       if (bytes_[pos_] == '#') {
@@ -259,7 +298,8 @@ class PgmReader {
     }
   }
 
-  void read_plain_raster(const std::vector<Occupancy>& table, CellWriter& cells) {
+  template <typename T>
+  void read_plain_raster(const std::vector<T>& table, CellWriter<T>& cells) {
     const std::int64_t pixels = static_cast<std::int64_t>(width_) * height_;
     std::int64_t index = 0;
     for (int row = 0; row < height_; ++row) {
@@ -369,7 +409,8 @@ PngResult decode_png(PngDecode& d) {
   return PngResult::kDecoded;
 }
 
-OccupancyGrid decode_png_map(std::string_view bytes, const MapMetadata& m, const std::string& source) {
+template <typename T, typename MakeTable>
+Raster<T> decode_png_map(std::string_view bytes, const MakeTable& make_table, const std::string& source) {
   PngDecode d;
   d.bytes = bytes;
   const PngResult result = decode_png(d);
@@ -380,7 +421,7 @@ OccupancyGrid decode_png_map(std::string_view bytes, const MapMetadata& m, const
     fail_unreadable(source);
 
   const int maxval = d.bit_depth == 8 ? 255 : 65535;
-  const std::vector<Occupancy> table = level_table(maxval, m);
+  const LevelTable<T> table = make_table(maxval);
   // Grey, grey and alpha, colour, colour and alpha.
   const int channels = d.channels;
   const bool has_alpha = channels == 2 || channels == 4;
@@ -391,31 +432,54 @@ OccupancyGrid decode_png_map(std::string_view bytes, const MapMetadata& m, const
   };
   const int width = static_cast<int>(d.width);
   const int height = static_cast<int>(d.height);
-  CellWriter cells(width, height);
+  CellWriter<T> cells(width, height);
   for (int row = 0; row < height; ++row) {
     const unsigned char* pixel = d.rows[static_cast<std::size_t>(row)];
     for (int column = 0; column < width; ++column, pixel += channels * sample_bytes) {
       // As map_server: a pixel not fully opaque is unknown, a colour pixel is the mean of its channels.
       if (has_alpha && sample(pixel + colours * sample_bytes) < maxval) {
-        cells.set(column, row, Occupancy::kUnknown);
+        cells.set(column, row, table.not_opaque);
         continue;
       }
       int sum = 0;
       for (int c = 0; c < colours; ++c) sum += sample(pixel + c * sample_bytes);
-      cells.set(column, row, table[static_cast<std::size_t>(sum / colours)]);
+      cells.set(column, row, table.of_level[static_cast<std::size_t>(sum / colours)]);
     }
   }
-  return std::move(cells).grid(m);
+  return std::move(cells).raster();
+}
+
+template <typename T, typename MakeTable>
+Raster<T> decode_image(const std::string& bytes, const MakeTable& make_table, const std::string& source) {
+  if (bytes.size() >= 2 && bytes[0] == 'P' && (bytes[1] == '5' || bytes[1] == '2'))
+    return PgmReader(bytes, source).read<T>(make_table);
+  if (is_png(bytes)) return decode_png_map<T>(bytes, make_table, source);
+  fail_unreadable(source);
+}
+
+// The image a map's YAML file names, read.
+std::string read_image(const ParsedMetadata& parsed) {
+  const std::filesystem::path& image = parsed.metadata.image;
+  std::error_code error;
+  if (!std::filesystem::exists(image, error)) parsed.image.fail("no such image file: " + image.string());
+  return read_file(image);
 }
 
 }  // namespace
 
 OccupancyGrid decode_map_image(const std::string& bytes, const MapMetadata& metadata,
                                const std::string& source) {
-  if (bytes.size() >= 2 && bytes[0] == 'P' && (bytes[1] == '5' || bytes[1] == '2'))
-    return PgmReader(bytes, source).read(metadata);
-  if (is_png(bytes)) return decode_png_map(bytes, metadata, source);
-  fail_unreadable(source);
+  Raster<Occupancy> r = decode_image<Occupancy>(
+      bytes, [&](int maxval) { return class_table(maxval, metadata); }, source);
+  return OccupancyGrid(r.width, r.height, metadata.resolution, metadata.origin, std::move(r.cells));
+}
+
+MapValues load_map_values(const std::filesystem::path& yaml_path) {
+  const ParsedMetadata parsed = parse_metadata(yaml_path);
+  const MapMetadata& m = parsed.metadata;
+  Raster<std::int8_t> r = decode_image<std::int8_t>(
+      read_image(parsed), [&](int maxval) { return value_table(maxval, m); }, m.image.string());
+  return {r.width, r.height, m.resolution, m.origin, std::move(r.cells)};
 }
 
 MapMetadata read_map_metadata(const std::filesystem::path& yaml_path) {
@@ -424,10 +488,7 @@ MapMetadata read_map_metadata(const std::filesystem::path& yaml_path) {
 
 OccupancyGrid load_map_server(const std::filesystem::path& yaml_path) {
   const ParsedMetadata parsed = parse_metadata(yaml_path);
-  const std::filesystem::path& image = parsed.metadata.image;
-  std::error_code error;
-  if (!std::filesystem::exists(image, error)) parsed.image.fail("no such image file: " + image.string());
-  return decode_map_image(read_file(image), parsed.metadata, image.string());
+  return decode_map_image(read_image(parsed), parsed.metadata, parsed.metadata.image.string());
 }
 
 }  // namespace groundhog::io

@@ -1,7 +1,9 @@
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include <groundhog/core/occupancy_grid.h>
 
@@ -36,6 +38,18 @@ struct MapMetadata {
 /// The image's top row becomes the grid's top row (highest y). In images with alpha, a pixel that is not
 /// fully opaque is unknown; a colour pixel is the mean of its colour channels, as in map_server.
 OccupancyGrid load_map_server(const std::filesystem::path& yaml_path);
+
+/// A map's pixels as nav2's map_server puts them in its OccupancyGrid message, in all three modes: 0 free to
+/// 100 occupied, graded between the thresholds in scale mode, -1 unknown (docs/interop.md).
+struct MapValues {
+  int width = 0;
+  int height = 0;
+  double resolution = 0.05;                          ///< [m] per pixel
+  Eigen::Vector2d origin = Eigen::Vector2d::Zero();  ///< [m] the lower-left pixel's corner
+  std::vector<std::int8_t> values;                   ///< row-major from the bottom row, as OccupancyGrid
+};
+/// Reads a map_server YAML file and its image as nav2 reads them, grey levels kept.
+MapValues load_map_values(const std::filesystem::path& yaml_path);
 
 /// Reads only the YAML part.
 MapMetadata read_map_metadata(const std::filesystem::path& yaml_path);
