@@ -20,6 +20,7 @@
 #include "render_command.h"
 #include "run_command.h"
 #include "sweep_command.h"
+#include "trace_command.h"
 
 namespace {
 
@@ -165,6 +166,15 @@ int main(int argc, char** argv) {
   export_->add_option("--ceiling", export_options.ceiling,
                       "V at and above this is lethal in the mask (default 100)");
 
+  groundhog::app::TraceOptions trace_options;
+  CLI::App* trace =
+      app.add_subcommand("trace", "Draw one cell's V after every update of a run, a line per hour layer");
+  trace->add_option("OUT", trace_options.run, "A run's output folder (holding updates.csv)")->required();
+  trace->add_option("--cell", trace_options.cell, "X,Y: the cell, as updates.csv's cell_x, cell_y")
+      ->required();
+  trace->add_option("--hour", trace_options.hour, "That hour's layer alone")->check(CLI::Range(0, 23));
+  trace->add_option("--out", trace_options.out, "Where trace_cell_X_Y.csv and .png go (default: OUT)");
+
   CLI::App* validate = app.add_subcommand("validate", "Check scenario files without running them");
   validate->add_option("SCENARIO", validate_files, "Scenario files")->required();
 
@@ -189,6 +199,7 @@ int main(int argc, char** argv) {
     if (*compare) return groundhog::app::run_comparison(compare_options);
     if (*sweep) return groundhog::app::run_sweep(sweep_options);
     if (*export_) return groundhog::app::export_memory(export_options);
+    if (*trace) return groundhog::app::trace_cell(trace_options);
     if (*aggregate) return groundhog::app::run_aggregate(aggregate_options);
   } catch (const groundhog::InputError& e) {
     std::fprintf(stderr, "groundhog: error: %s\n", e.what());

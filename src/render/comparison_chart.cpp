@@ -485,4 +485,102 @@ BarChartPicture render_bar_chart(const BarChartSpec& spec) {
   return picture;
 }
 
+Image render_trace_chart(const TraceChartSpec& spec) {
+  ValueRange range;
+  double top = spec.v_max;
+  for (const TraceSeries& s : spec.series)
+    for (const TracePoint& p : s.points) top = std::max({top, p.v_before, p.v_after});
+  range.cover(0.0, top);
+  std::vector<std::string> names;
+  int name_width = 0;
+  for (const TraceSeries& s : spec.series) {
+    names.push_back(fit_text(s.name, kLegendStyle, spec.width * 3 / 10));
+    name_width = std::max(name_width, detail::text_size(names.back(), kLegendStyle).width);
+  }
+  const int legend_width = spec.series.empty() ? 0 : kLegendSwatch + 10 + name_width + 12;
+  const int plot_left = std::max(kMinPlotLeft, kYTitleCentre + 14 + range.label_width(kTickStyle) + 12);
+  const int plot_right = spec.width - kMargin - (legend_width > 0 ? kLegendGap + legend_width : 0);
+  const cv::Rect plot(plot_left, kPlotTop, plot_right - plot_left, spec.height - kPlotBottom - kPlotTop);
+  throw_if_small("trace chart", spec.width, spec.height, plot.width, plot.height);
+  const int days = std::max(1, spec.days);
+
+  Image image(spec.width, spec.height, detail::kWhite);
+  cv::Mat canvas = detail::as_mat(image);
+  const PlotAxes axes{plot, 0.0, static_cast<double>(days), range.lo, range.hi};
+  draw_title(canvas, spec.title, plot.x);
+  detail::draw_value_ticks(canvas, axes, range.step, kTickStyle);
+  // Each day a column between its boundaries, labelled at its middle while the labels stay apart.
+  const double day_px = static_cast<double>(plot.width) / days;
+  const std::int64_t every = detail::tick_every(day_px, kMinDayLabelGap);
+  const int bottom = plot.y + plot.height;
+  for (int d = 0; d <= days; ++d) {
+    const int x = static_cast<int>(std::lround(axes.at(d, 0.0).x() - 0.5));
+    if (d > 0 && d < days && day_px >= 3.0)
+      cv::line(canvas, {x, plot.y}, {x, bottom - 1}, detail::scalar(detail::kGridLine), 1, cv::LINE_8);
+    if (d < days && ((d + 1) % every == 0 || every == 1)) {
+      const int centre = static_cast<int>(std::lround(axes.at(d + 0.5, 0.0).x()));
+      detail::draw_text(canvas, std::to_string(d + 1), centre, bottom + 22, kTickStyle, Align::kCenter);
+    }
+  }
+  detail::draw_text(canvas, "simulated day", plot.x + plot.width / 2, spec.height - 14, kAxisTitleStyle,
+                    Align::kCenter);
+  detail::draw_vertical_text(canvas, spec.y_title, kYTitleCentre, plot.y + plot.height / 2, kAxisTitleStyle);
+
+  const auto shape_of = [](TracePoint::Kind kind) {
+    return kind == TracePoint::Kind::kIncrease   ? MarkerShape::kTriangleUp
+           : kind == TracePoint::Kind::kDecrease ? MarkerShape::kTriangleDown
+                                                 : MarkerShape::kCross;
+  };
+  for (std::size_t k = 0; k < spec.series.size(); ++k) {
+    const TraceSeries& s = spec.series[k];
+    const Bgr colour = colour_of(-1, k);
+    if (s.points.empty()) continue;
+    // V holds between updates: a step at each, and on to the run's end after the last.
+    double v = s.points.front().v_before;
+    std::vector<Eigen::Vector2d> line = {axes.at(s.points.front().day, v)};
+    for (const TracePoint& p : s.points) {
+      line.push_back(axes.at(p.day, v));
+      line.push_back(axes.at(p.day, p.v_after));
+      v = p.v_after;
+    }
+    line.push_back(axes.at(days, v));
+    std::vector<cv::Point> fixed;
+    for (const Eigen::Vector2d& q : line) fixed.push_back(detail::fixed_point(q));
+    cv::polylines(canvas, fixed, false, detail::scalar(colour), 2, cv::LINE_AA, detail::kShift);
+    for (const TracePoint& p : s.points)
+      detail::draw_marker(canvas, axes.at(p.day, p.v_after), shape_of(p.kind), kMarkerRadius, colour, colour);
+  }
+  cv::rectangle(canvas, plot, detail::scalar(detail::kFrame), 1, cv::LINE_8);
+  bool any = false;
+  for (const TraceSeries& s : spec.series) any = any || !s.points.empty();
+  if (!any) {
+    detail::draw_text(canvas, "no update of this cell", plot.x + plot.width / 2, plot.y + plot.height / 2,
+                      kNoteStyle, Align::kCenter);
+  }
+  if (!spec.series.empty()) {
+    const int x = plot.x + plot.width + kLegendGap;
+    const int text_half = detail::text_size("A", kLegendStyle).height / 2;
+    for (std::size_t k = 0; k < spec.series.size(); ++k) {
+      const int y = plot.y + 6 + kLegendRow * static_cast<int>(k) + kLegendRow / 2;
+      cv::line(canvas, detail::fixed_point({x + 0.5, y + 0.5}),
+               detail::fixed_point({x + kLegendSwatch - 0.5, y + 0.5}), detail::scalar(colour_of(-1, k)), 2,
+               cv::LINE_AA, detail::kShift);
+      detail::draw_text(canvas, names[k], x + kLegendSwatch + 10, y + text_half, kLegendStyle);
+    }
+    // What the markers mean, under the legend.
+    const int y0 = plot.y + 6 + kLegendRow * static_cast<int>(spec.series.size()) + kLegendRow;
+    const std::array<std::pair<MarkerShape, const char*>, 3> keys = {
+        {{MarkerShape::kTriangleUp, "increase"},
+         {MarkerShape::kTriangleDown, "decrease"},
+         {MarkerShape::kCross, "erase"}}};
+    for (std::size_t k = 0; k < keys.size(); ++k) {
+      const int y = y0 + kLegendRow * static_cast<int>(k);
+      detail::draw_marker(canvas, {x + kLegendSwatch / 2.0, y + 0.5}, keys[k].first, kMarkerRadius,
+                          detail::kTextMuted, detail::kTextMuted);
+      detail::draw_text(canvas, keys[k].second, x + kLegendSwatch + 10, y + text_half, kLegendStyle);
+    }
+  }
+  return image;
+}
+
 }  // namespace groundhog::render

@@ -98,4 +98,33 @@ struct BarChartPicture {
 /// Throws InputError when the size is too small.
 BarChartPicture render_bar_chart(const BarChartSpec& spec);
 
+/// One change of V in a trace: when, what V became, and which way.
+struct TracePoint {
+  double day = 0.0;  ///< [day] since the run's first midnight: 1.5 is day 2 at noon
+  double v_before = 0.0;
+  double v_after = 0.0;
+  enum class Kind { kIncrease, kDecrease, kErase } kind = Kind::kIncrease;
+};
+
+/// One layer's (or cue's) V of a cell over time.
+struct TraceSeries {
+  std::string name;                ///< in the legend: "12:00-13:00"
+  std::vector<TracePoint> points;  ///< in time order
+};
+
+struct TraceChartSpec {
+  std::string title;
+  std::string y_title = "V";
+  std::vector<TraceSeries> series;
+  int days = 1;          ///< the run's days: the x axis spans 0 .. days, a boundary line between days
+  double v_max = 100.0;  ///< the value axis reaches at least this
+  int width = 960;       ///< [px]
+  int height = 480;      ///< [px]
+};
+
+/// V after every update of one cell, a line per series that holds between updates (steps), increases marked
+/// with an upward triangle, decreases with a downward one, erases with a cross; the days' boundaries are
+/// vertical lines, each day labelled. Throws InputError when the size is too small for a plot.
+Image render_trace_chart(const TraceChartSpec& spec);
+
 }  // namespace groundhog::render
