@@ -109,6 +109,22 @@ RunOutputs::RunOutputs(const std::filesystem::path& folder, const scenario::Scen
       "cell_y\n");
   errands_.write("day,weekday,start,end,place,status,duration_s,distance_m,shortest_m,bumps,replans\n");
   days_.write(io::kDaysHeader);
+  if (scenario.outputs.trajectory) {
+    trajectory_.emplace(folder / run_files::kTrajectory);
+    trajectory_->write("day,weekday,clock,x,y,heading_deg\n");
+  }
+}
+
+// The first pose at or after each whole second of simulated time the robot drives or stands through.
+void RunOutputs::on_motion(const mission::MotionSample& s) {
+  if (!trajectory_ || s.t + 1e-9 < next_trajectory_s_) return;
+  const double second = std::floor(s.t + 1e-9);
+  row_.clear();
+  append_day(row_, scenario_.run.calendar().at(second));
+  append_pose(row_, Pose2(s.robot.x(), s.robot.y(), s.robot_heading));
+  row_ += '\n';
+  trajectory_->write(row_);
+  next_trajectory_s_ = second + 1.0;
 }
 
 void RunOutputs::on_update(const conditioning::Update& u) {
@@ -250,6 +266,7 @@ void RunOutputs::commit(const mission::WeekdayRunner& runner, bool interrupted, 
   events_.commit();
   errands_.commit();
   days_.commit();
+  if (trajectory_) trajectory_->commit();
 }
 
 }  // namespace groundhog::app

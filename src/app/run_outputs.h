@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include <groundhog/io/atomic_file.h>
@@ -24,6 +25,7 @@ class RunOutputs : public mission::RunObserver {
   void on_errand(const mission::ErrandRecord& record) override;
   void on_day_end(const mission::DayStats& day) override;
   void on_progress(double t, const mission::DayStats& today) override;
+  void on_motion(const mission::MotionSample& sample) override;
 
   /// The run's totals: the days completed, and after an interrupt also the day cut short, as far as the files
   /// have it (its errands, updates and events are the rows written; distance and replans as last reported).
@@ -39,8 +41,10 @@ class RunOutputs : public mission::RunObserver {
   io::AtomicFileWriter events_;
   io::AtomicFileWriter errands_;
   io::AtomicFileWriter days_;
-  mission::DayStats unfinished_;  // the day under way, counted from what was written of it
-  std::string row_;               // reused
+  std::optional<io::AtomicFileWriter> trajectory_;  // with outputs.trajectory
+  double next_trajectory_s_ = 0.0;                  // [s] the next whole second to write
+  mission::DayStats unfinished_;                    // the day under way, counted from what was written of it
+  std::string row_;                                 // reused
 };
 
 /// The version of what a run writes: raised on every change of an output's columns, statuses or formats that

@@ -240,12 +240,13 @@ int Navigator::longest_run() const {
 }
 
 void Navigator::after_motion() {
-  const Eigen::Vector2d p = sim_->true_pose().p_W;
+  const Pose2 pose = sim_->true_pose();
+  const Eigen::Vector2d p = pose.p_W;
   today_.distance += (p - last_position_).norm();
   last_position_ = p;
   if (observer_ != nullptr) {
-    observer_->on_motion(
-        {sim_->time(), sim_->time() - motion_time_, p, config_.sim.robot.radius, sim_->world().people()});
+    observer_->on_motion({sim_->time(), sim_->time() - motion_time_, p, config_.sim.robot.radius,
+                          sim_->world().people(), pose.theta});
   }
   motion_time_ = sim_->time();
   record_events();

@@ -103,6 +103,7 @@ Scenario Reader::read(const StrictNode& root) {
   run.follower.max_turn_rate = std::min(run.follower.max_turn_rate, run.sim.robot.drive.max_turn_rate);
   if (auto follower = root.optional("follower")) read_follower(*follower, run.follower);
   if (auto pictures = root.optional("pictures")) read_pictures(*pictures, s.pictures);
+  if (auto outputs = root.optional("outputs")) read_outputs(*outputs, s.outputs);
   const std::optional<StrictNode> learning = root.optional("learning");
   if (learning) read_learning(*learning, run.learning);
   const std::optional<StrictNode> conditioning = root.optional("conditioning");
@@ -426,6 +427,12 @@ void Reader::read_pictures(const StrictNode& node, PictureConfig& c) {
     number(*video, "fps", c.time_lapse_fps);
     video->finish();
   }
+  node.finish();
+}
+
+void Reader::read_outputs(const StrictNode& node, OutputConfig& c) {
+  origins_.section(c, node);
+  flag(node, "trajectory", c.trajectory);
   node.finish();
 }
 

@@ -41,6 +41,7 @@ class Reader {
   void read_missions(const io::StrictNode& node, Scenario& s);
   void read_errand(const io::StrictNode& node, Scenario& s);
   void read_pictures(const io::StrictNode& node, PictureConfig& c);
+  void read_outputs(const io::StrictNode& node, OutputConfig& c);
   void read_planner(const io::StrictNode& node, planning::PlannerConfig& c);
   void read_follower(const io::StrictNode& node, planning::FollowerConfig& c);
   void read_learning(const io::StrictNode& node, conditioning::LearningConfig& c);

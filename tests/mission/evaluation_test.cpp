@@ -153,8 +153,8 @@ TEST(RunEvaluation, TimeNearPeopleIsMeasuredBetweenOutlines) {
   const double t = at(0, 9.0).absolute_seconds();
   const std::vector<sim::PersonState> both{near, farther};
   const std::vector<sim::PersonState> one{farther};
-  evaluation.on_motion({t, 0.5, {2.0, 2.0}, 0.18, both});
-  evaluation.on_motion({t + 0.25, 0.25, {2.0, 2.0}, 0.18, one});
+  evaluation.on_motion({t, 0.5, {2.0, 2.0}, 0.18, both, 0.0});
+  evaluation.on_motion({t + 0.25, 0.25, {2.0, 2.0}, 0.18, one, 0.0});
   evaluation.on_day_end(day_stats(0));
   const PeopleExposure& p = evaluation.days()[0].people;
   ASSERT_TRUE(p.min_gap);
@@ -181,7 +181,7 @@ TEST(RunEvaluation, ACalendarObjectIsFollowedUntilItsCellsAreUsedAgain) {
     detour.distance = 14.0;
     detour.shortest = 12.0;
     evaluation.on_errand(detour);
-    if (day == 2) evaluation.on_motion({at(day, 9.05).absolute_seconds(), 0.1, {6.2, 2.2}, 0.18, {}});
+    if (day == 2) evaluation.on_motion({at(day, 9.05).absolute_seconds(), 0.1, {6.2, 2.2}, 0.18, {}, 0.0});
     evaluation.on_day_end(day_stats(day));
   }
   const std::vector<HarmEvaluation> harms = evaluation.harms();

@@ -74,6 +74,7 @@ struct MotionSample {
   Eigen::Vector2d robot = Eigen::Vector2d::Zero();  ///< the robot's true position [m]
   double robot_radius = 0.0;                        ///< [m]
   std::span<const sim::PersonState> people;         ///< valid during the call
+  double robot_heading = 0.0;                       ///< the robot's true heading [rad]
 };
 
 /// Receives what a run does, so that front ends can log it without the core knowing about files.

@@ -28,6 +28,11 @@ struct PictureConfig {
   double time_lapse_fps = 10.0;     ///< frames a second of video
 };
 
+/// Which optional files a run writes (docs/outputs.md).
+struct OutputConfig {
+  bool trajectory = false;  ///< trajectory.csv: the robot's pose once a simulated second
+};
+
 /// The first thing wrong with the pictures of a run of `days` weekdays in `world` with the conditioning
 /// `grid`, or none: a V-map too large to draw among them.
 ConfigProblem find_problem(const PictureConfig& config, int days, const sim::WorldConfig& world,
@@ -42,6 +47,7 @@ struct Scenario {
   mission::RunConfig run;               ///< what mission::WeekdayRunner takes, as it is
   std::map<std::string, Pose2> places;  ///< named poses (the dock, errand goals)
   PictureConfig pictures;
+  OutputConfig outputs;
   /// The scenario as read, after the overrides, with file paths made absolute: YAML that load_scenario takes
   /// back to this same scenario (what a run writes as resolved_scenario.yaml).
   std::string resolved;
