@@ -4,8 +4,9 @@
 # Usage: tools/same-outputs.sh --record DIR | --compare DIR
 #   --record DIR   builds, runs every scenario of scenarios/ into DIR
 #   --compare DIR  builds, runs them again into a scratch folder and compares every file with DIR's: all
-#                  bytes the same except summary.json's wall_time_s, picture_time_s and commit, which say how
-#                  long the run took and which build made it. Exits 1 and lists the files that differ.
+#                  bytes the same except summary.json's wall_time_s, picture_time_s, peak_memory_mib and
+#                  commit, which say how long the run took, what memory it needed and which build made it.
+#                  Exits 1 and lists the files that differ.
 # GROUNDHOG_BUILD_DIR picks another build folder (default build/).
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
@@ -37,7 +38,7 @@ run_all() {
 # checkout's own folder in its absolute paths.
 comparable() {
   case "$1" in
-    */summary.json) grep -v -E '"(wall_time_s|picture_time_s|commit)":' "$1" ;;
+    */summary.json) grep -v -E '"(wall_time_s|picture_time_s|peak_memory_mib|commit)":' "$1" | sed 's/,$//' ;;
     */resolved_scenario.yaml) sed "s|$2/||g" "$1" ;;
     *) cat "$1" ;;
   esac
