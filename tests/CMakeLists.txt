@@ -91,7 +91,7 @@ groundhog_test(mission_test
   DEPS groundhog::mission groundhog::scenario)
 
 groundhog_test(app_test
-  SOURCES app/cli_test.cpp app/export_test.cpp app/trace_test.cpp app/trajectory_test.cpp
+  SOURCES app/cli_test.cpp app/export_test.cpp app/trace_test.cpp app/trajectory_test.cpp app/preview_test.cpp
   DEPS groundhog::core groundhog::io nlohmann_json::nlohmann_json)
 target_compile_definitions(app_test PRIVATE GROUNDHOG_BINARY="$<TARGET_FILE:groundhog>")
 add_dependencies(app_test groundhog)

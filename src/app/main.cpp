@@ -80,11 +80,16 @@ int main(int argc, char** argv) {
 
   groundhog::app::RenderOptions render_options;
   CLI::App* render = app.add_subcommand("render", "Draw V-maps of a saved memory, without running anything");
-  render->add_option("MEMORY", render_options.memory, "A memory file (memory.txt of a run, or --memory-out)")
+  CLI::Option* memory_file = render->add_option("MEMORY", render_options.memory,
+                                                "A memory file (memory.txt of a run, or --memory-out)");
+  CLI::Option* memory_scenario =
+      render->add_option("--scenario", render_options.scenario, "The scenario the memory was learned in");
+  CLI::Option* preview = render->add_option("--preview", render_options.preview,
+                                            "Draw this scenario's world, places, calendar objects and "
+                                            "hazards before anything runs, into --out FILE.png");
+  preview->excludes(memory_file)->excludes(memory_scenario);
+  render->add_option("--out", render_options.out, "Output folder (with --preview: the picture's file)")
       ->required();
-  render->add_option("--scenario", render_options.scenario, "The scenario the memory was learned in")
-      ->required();
-  render->add_option("--out", render_options.out, "Output folder")->required();
   render
       ->add_option("--hour", render_options.hours,
                    "An hour to draw, 0..23 (repeatable; default: every hour with V)")
@@ -195,6 +200,9 @@ int main(int argc, char** argv) {
     }
     if (*run) return groundhog::app::run_scenario(run_options);
     if (*validate) return validate_scenarios(validate_files);
+    if (*render && !render_options.preview.empty()) return groundhog::app::render_preview(render_options);
+    if (*render && (render_options.memory.empty() || render_options.scenario.empty()))
+      throw groundhog::InputError("render: give MEMORY and --scenario, or --preview SCENARIO");
     if (*render) return groundhog::app::render_memory(render_options);
     if (*compare) return groundhog::app::run_comparison(compare_options);
     if (*sweep) return groundhog::app::run_sweep(sweep_options);

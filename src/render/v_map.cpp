@@ -90,6 +90,7 @@ std::string two_digits(int value) {
 }
 
 std::string title_line(const VMapScene& scene) {
+  if (!scene.title.empty()) return scene.title;
   const int hour = scene.v_map.hour;
   std::string title = scene.scenario_name.empty() ? "" : scene.scenario_name + " - ";
   if (scene.day < 0) {
@@ -395,9 +396,40 @@ void draw_world(cv::Mat& plot, const VMapScene& scene, const ViewTransform& loca
     detail::draw_hollow_marker(plot, local.to_pixel(event.p_W), look.shape, marker, look.fill, kMarkerEdge);
   }
   under.copyTo(plot, cell_rims(plot, cells, cell_px));
+  for (const std::vector<Eigen::Vector2d>& route : scene.routes) {
+    std::vector<Eigen::Vector2d> px;
+    for (const Eigen::Vector2d& p : route) px.push_back(local.to_pixel(p));
+    detail::draw_dashed_polyline(plot, px, kPerson, 2, 8.0, 5.0);
+  }
   if (scene.robot) {
     draw_robot(plot, local.to_pixel(scene.robot->p_W), scene.robot->theta,
                std::max(kMinRobotPx, scene.robot_radius * local.pixels_per_metre()));
+  }
+  // Labels last, each on a white halo so that it reads over walls and cells; left of its dot where it would
+  // leave the plot, and moved down a line while it would cover one drawn before.
+  std::vector<cv::Rect> taken;
+  const detail::TextStyle text_style{0.42, detail::kText, false};
+  for (const MapLabel& label : scene.labels) {
+    const Eigen::Vector2d at = local.to_pixel(label.p_W);
+    cv::circle(plot, detail::fixed_point(at), detail::fixed_length(3.0), detail::scalar(detail::kText), -1,
+               cv::LINE_AA, detail::kShift);
+    const cv::Size size = detail::text_size(label.text, text_style);
+    int x = static_cast<int>(std::lround(at.x())) + 6;
+    if (x + size.width > plot.cols - 2)
+      x = std::max(2, static_cast<int>(std::lround(at.x())) - 6 - size.width);
+    int y = static_cast<int>(std::lround(at.y())) + 4;
+    const auto overlaps = [&](int top) {
+      const cv::Rect box(x - 1, top - size.height - 2, size.width + 2, size.height + 5);
+      for (const cv::Rect& r : taken)
+        if ((box & r).area() > 0) return true;
+      return false;
+    };
+    for (int tries = 0; tries < 20 && overlaps(y); ++tries) y += size.height + 5;
+    taken.emplace_back(x - 1, y - size.height - 2, size.width + 2, size.height + 5);
+    const detail::TextStyle halo{0.42, detail::kWhite, false};
+    for (const auto& [dx, dy] : {std::pair{-1, 0}, std::pair{1, 0}, std::pair{0, -1}, std::pair{0, 1}})
+      detail::draw_text(plot, label.text, x + dx, y + dy, halo);
+    detail::draw_text(plot, label.text, x, y, text_style);
   }
 }
 

@@ -29,6 +29,12 @@ struct EventMarker {
   Eigen::Vector2d p_W = Eigen::Vector2d::Zero();
 };
 
+/// A text pinned to a point of the world: a place's name, a calendar object's window.
+struct MapLabel {
+  Eigen::Vector2d p_W = Eigen::Vector2d::Zero();  ///< [m] where the dot goes; the text starts beside it
+  std::string text;
+};
+
 /// What a V-map shows: a model's cost map (for the thesis's rule, one hour layer of the memory) over the
 /// world, at one moment (the thesis's Fig 4.3). Apart from the map it only refers to what it shows: the
 /// world, map and spans must outlive render_v_map().
@@ -52,12 +58,18 @@ struct VMapScene {
   /// Where the robot has been, oldest first [m]: a polyline.
   std::span<const Eigen::Vector2d> trail;
 
+  /// Routes to draw dashed (the crowds' walks) [m], each a polyline.
+  std::span<const std::vector<Eigen::Vector2d>> routes;
+  /// Texts pinned to points, drawn over everything.
+  std::span<const MapLabel> labels;
+
   /// Events to mark, one marker shape and colour a type.
   std::span<const EventMarker> events;
   /// Its lambda_present is the top of the colour scale (100 by default).
   conditioning::ConditioningConfig conditioning;
 
-  /// The title: "<scenario> - day <day + 1>, <weekday> <hour of the map>:00".
+  /// The title: "<scenario> - day <day + 1>, <weekday> <hour of the map>:00", unless `title` gives one.
+  std::string title;
   std::string scenario_name;
   std::int64_t day = 0;  ///< 0-based index of the simulated weekday, as WeekTime::day; shown counted from 1;
                          ///< negative for a memory drawn outside a run (the title then gives only the hour)
