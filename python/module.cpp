@@ -4,7 +4,6 @@
 #include <cmath>
 #include <filesystem>
 #include <memory>
-#include <mutex>
 #include <optional>
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
@@ -222,14 +221,9 @@ class Collector : public mission::RunObserver {
  public:
   explicit Collector(WorkCalendar calendar) : calendar_(calendar) {}
 
-  void on_update(const conditioning::Update& u) override {
-    std::lock_guard lock(mutex_);
-    updates_.push_back(u);
-  }
-  void on_event(const mission::PlacedEvent& e) override {
-    std::lock_guard lock(mutex_);
-    events_.push_back(e);
-  }
+  // Called on the run's own thread alone, as every observer is.
+  void on_update(const conditioning::Update& u) override { updates_.push_back(u); }
+  void on_event(const mission::PlacedEvent& e) override { events_.push_back(e); }
   void on_errand(const mission::ErrandRecord& r) override { errands_.push_back(r); }
   void on_day_end(const mission::DayStats& d) override { days_.push_back(d); }
 
@@ -344,7 +338,6 @@ class Collector : public mission::RunObserver {
   }
 
   WorkCalendar calendar_;
-  std::mutex mutex_;
   std::vector<conditioning::Update> updates_;
   std::vector<mission::PlacedEvent> events_;
   std::vector<mission::ErrandRecord> errands_;

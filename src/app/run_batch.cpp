@@ -59,7 +59,9 @@ constexpr std::string_view kManifestHeader = "index,scenario,model,seed,folder,s
 constexpr std::size_t kManifestFields = 7;
 constexpr const char* kPlanFile = "sweep.json";
 
-pid_t spawn(const std::vector<std::string>& args, const fs::path& log) {
+}  // namespace
+
+pid_t spawn_run(const std::vector<std::string>& args, const fs::path& log) {
   posix_spawn_file_actions_t files;
   posix_spawn_file_actions_init(&files);
   posix_spawn_file_actions_addopen(&files, STDOUT_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
@@ -82,8 +84,6 @@ pid_t spawn(const std::vector<std::string>& args, const fs::path& log) {
   if (error != 0) throw std::runtime_error("cannot start a run: " + std::string(std::strerror(error)));
   return pid;
 }
-
-}  // namespace
 
 class StopSignals::Impl {
  public:
@@ -119,12 +119,6 @@ int open_lock(const fs::path& file, bool inherit) {
   }
   return fd;
 }
-
-}  // namespace
-
-pid_t spawn_run(const std::vector<std::string>& args, const fs::path& log) { return spawn(args, log); }
-
-namespace {
 
 // A scenario with a variant's overrides; a bad override is told where the sweep file gives it.
 scenario::Scenario load_variant(const CompareSpec& spec, const fs::path& file,
@@ -414,7 +408,7 @@ BatchResult run_batch(const fs::path& out, const std::vector<ComparedRun>& runs,
       }
       forget_run(out, run);
       fs::create_directories((out / run.folder).parent_path());
-      const pid_t pid = spawn(run_arguments(run, out), log_of(out, run));
+      const pid_t pid = spawn_run(run_arguments(run, out), log_of(out, run));
       running.emplace(pid, Running{&run, Clock::now(), std::move(lock)});
     }
     if (g_stop.load() && !stop_sent) {

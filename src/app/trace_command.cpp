@@ -54,7 +54,7 @@ int trace_cell(const TraceOptions& options) {
   std::map<std::string, std::size_t> column;
   for (std::size_t i = 0; i < records[0].size(); ++i) column[records[0][i]] = i;
   for (const char* name :
-       {"day", "clock", "hour", "kind", "event", "cell_x", "cell_y", "v_before", "v_after"})
+       {"day", "weekday", "clock", "hour", "kind", "event", "cell_x", "cell_y", "v_before", "v_after"})
     if (!column.count(name)) throw InputError(updates_file.string() + ":1: no column " + name);
   const auto field = [&](const std::vector<std::string>& r, const char* name) -> const std::string& {
     return r.at(column.at(name));
@@ -100,7 +100,7 @@ int trace_cell(const TraceOptions& options) {
       layers[name].name = name;
     }
     layers[name].points.push_back(p);
-    csv += std::to_string(++n) + ',' + field(row, "day") + ',' + row.at(column.at("weekday")) + ',' +
+    csv += std::to_string(++n) + ',' + field(row, "day") + ',' + field(row, "weekday") + ',' +
            field(row, "clock") + ',' + io::format_number(time) + ',' + hour_text + ',' + weekday + ',' +
            kind + ',' + field(row, "event") + ',' + field(row, "v_before") + ',' + field(row, "v_after") +
            '\n';

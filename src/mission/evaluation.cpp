@@ -16,7 +16,6 @@ bool hurts(conditioning::EventType type) {
 
 namespace {
 
-
 std::vector<std::int64_t> linear_cells(const conditioning::Grid& grid,
                                        const std::vector<conditioning::CellIndex>& cells) {
   std::vector<std::int64_t> out;

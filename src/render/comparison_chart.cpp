@@ -254,6 +254,28 @@ void stack_labels(std::vector<MarkerLabel>& labels) {
   }
 }
 
+// The legend's names, cut short past 30 % of the width, and the columns the plot and the legend take.
+struct LegendLayout {
+  std::vector<std::string> names;
+  int legend_width = 0;
+  int plot_left = 0;
+  int plot_right = 0;
+};
+
+template <typename Series>
+LegendLayout legend_layout(const std::vector<Series>& series, int width, const ValueRange& range) {
+  LegendLayout l;
+  int name_width = 0;
+  for (const Series& s : series) {
+    l.names.push_back(fit_text(s.name, kLegendStyle, width * 3 / 10));
+    name_width = std::max(name_width, detail::text_size(l.names.back(), kLegendStyle).width);
+  }
+  l.legend_width = series.empty() ? 0 : kLegendSwatch + 10 + name_width + 12;
+  l.plot_left = std::max(kMinPlotLeft, kYTitleCentre + 14 + range.label_width(kTickStyle) + 12);
+  l.plot_right = width - kMargin - (l.legend_width > 0 ? kLegendGap + l.legend_width : 0);
+  return l;
+}
+
 }  // namespace
 
 Bgr series_colour(int index) {
@@ -278,16 +300,11 @@ BandChartPicture render_band_chart(const BandChartSpec& spec) {
   ValueRange range;
   range.cover(values.lo, values.hi);
 
-  // The legend's width follows its longest name, cut short past 30 % of the width; the plot takes the rest.
-  std::vector<std::string> names;
-  int name_width = 0;
-  for (const BandSeries& s : spec.series) {
-    names.push_back(fit_text(s.name, kLegendStyle, spec.width * 3 / 10));
-    name_width = std::max(name_width, detail::text_size(names.back(), kLegendStyle).width);
-  }
-  const int legend_width = spec.series.empty() ? 0 : kLegendSwatch + 10 + name_width + 12;
-  const int plot_left = std::max(kMinPlotLeft, kYTitleCentre + 14 + range.label_width(kTickStyle) + 12);
-  const int plot_right = spec.width - kMargin - (legend_width > 0 ? kLegendGap + legend_width : 0);
+  const LegendLayout layout = legend_layout(spec.series, spec.width, range);
+  const std::vector<std::string>& names = layout.names;
+  const int legend_width = layout.legend_width;
+  const int plot_left = layout.plot_left;
+  const int plot_right = layout.plot_right;
 
   const double x_lo = 0.5;
   const double x_hi = static_cast<double>(std::max<std::size_t>(days, 1)) + 0.5;
@@ -491,16 +508,10 @@ Image render_trace_chart(const TraceChartSpec& spec) {
   for (const TraceSeries& s : spec.series)
     for (const TracePoint& p : s.points) top = std::max({top, p.v_before, p.v_after});
   range.cover(0.0, top);
-  std::vector<std::string> names;
-  int name_width = 0;
-  for (const TraceSeries& s : spec.series) {
-    names.push_back(fit_text(s.name, kLegendStyle, spec.width * 3 / 10));
-    name_width = std::max(name_width, detail::text_size(names.back(), kLegendStyle).width);
-  }
-  const int legend_width = spec.series.empty() ? 0 : kLegendSwatch + 10 + name_width + 12;
-  const int plot_left = std::max(kMinPlotLeft, kYTitleCentre + 14 + range.label_width(kTickStyle) + 12);
-  const int plot_right = spec.width - kMargin - (legend_width > 0 ? kLegendGap + legend_width : 0);
-  const cv::Rect plot(plot_left, kPlotTop, plot_right - plot_left, spec.height - kPlotBottom - kPlotTop);
+  const LegendLayout layout = legend_layout(spec.series, spec.width, range);
+  const std::vector<std::string>& names = layout.names;
+  const cv::Rect plot(layout.plot_left, kPlotTop, layout.plot_right - layout.plot_left,
+                      spec.height - kPlotBottom - kPlotTop);
   throw_if_small("trace chart", spec.width, spec.height, plot.width, plot.height);
   const int days = std::max(1, spec.days);
 
