@@ -92,7 +92,8 @@ groundhog_test(mission_test
 
 groundhog_test(app_test
   SOURCES app/cli_test.cpp app/export_test.cpp app/trace_test.cpp app/trajectory_test.cpp app/preview_test.cpp
-  DEPS groundhog::core groundhog::io nlohmann_json::nlohmann_json)
+          app/report_test.cpp app/report_html_test.cpp
+  DEPS groundhog_app groundhog::core groundhog::io nlohmann_json::nlohmann_json)
 target_compile_definitions(app_test PRIVATE GROUNDHOG_BINARY="$<TARGET_FILE:groundhog>")
 add_dependencies(app_test groundhog)
 
@@ -103,6 +104,14 @@ groundhog_test(compare_test
   LABELS compare)
 target_compile_definitions(compare_test PRIVATE GROUNDHOG_BINARY="$<TARGET_FILE:groundhog>")
 add_dependencies(compare_test groundhog)
+
+# A run's report.html in headless Chromium (label: browser; skipped without a Chromium unless CI=true).
+groundhog_test(browser_test
+  SOURCES browser/chromium.cpp browser/report_browser_test.cpp
+  DEPS groundhog::core nlohmann_json::nlohmann_json
+  LABELS browser)
+target_compile_definitions(browser_test PRIVATE GROUNDHOG_BINARY="$<TARGET_FILE:groundhog>")
+add_dependencies(browser_test groundhog)
 
 # A sweep run by a one-node Slurm cluster on this machine (label: slurm; exit 77, skipped, without Slurm
 # unless CI=true). Alone: it starts daemons and fills both cores.

@@ -18,6 +18,10 @@ fi
 if [[ "${GROUNDHOG_WITH_PYTHON:-0}" == 1 ]]; then
   packages+=(pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib)
 fi
+# Headless Chromium for the browser test of report.html (tools/test.sh asks for it).
+if [[ "${GROUNDHOG_WITH_BROWSER:-0}" == 1 ]]; then
+  packages+=(chromium)
+fi
 # The slurm test's one-node cluster (tools/test.sh asks for it).
 if [[ "${GROUNDHOG_WITH_SLURM:-0}" == 1 ]]; then
   packages+=(slurm-wlm munge)

@@ -5,7 +5,8 @@
 #   --record DIR   builds, runs every scenario of scenarios/ into DIR
 #   --compare DIR  builds, runs them again into a scratch folder and compares every file with DIR's: all
 #                  bytes the same except summary.json's wall_time_s, picture_time_s, peak_memory_mib and
-#                  commit, which say how long the run took, what memory it needed and which build made it.
+#                  commit, which say how long the run took, what memory it needed and which build made it,
+#                  and the commit report.html shows.
 #                  Exits 1 and lists the files that differ.
 # GROUNDHOG_BUILD_DIR picks another build folder (default build/).
 set -euo pipefail
@@ -40,6 +41,7 @@ comparable() {
   case "$1" in
     */summary.json) grep -v -E '"(wall_time_s|picture_time_s|peak_memory_mib|commit)":' "$1" | sed 's/,$//' ;;
     */resolved_scenario.yaml) sed "s|$2/||g" "$1" ;;
+    */report.html) sed 's|<span class="commit">[^<]*</span>||' "$1" ;;
     *) cat "$1" ;;
   esac
 }

@@ -27,14 +27,15 @@ if [[ $sanitize == 1 ]]; then
   # the package, not the code, and the normal run covers it. The regression runs whole scenarios for what
   # they show, which the normal run checks; under the sanitizers the unit and reliability suites (soaks,
   # crashes, bad input) exercise the same code in a fraction of the time. The comparisons run whole
-  # scenarios too, many of them, and the Slurm test runs whole sweeps through daemons of its own.
-  exclude=(-LE '^(install|regression|compare|slurm)$')
+  # scenarios too, many of them, and the Slurm test runs whole sweeps through daemons of its own; the
+  # browser test checks a page's script, which the sanitizers do not see.
+  exclude=(-LE '^(install|regression|compare|slurm|browser)$')
 else
   build="${GROUNDHOG_BUILD_DIR:-$GROUNDHOG_ROOT/build}"
   # install-deps.sh adds Slurm and munge for the slurm test, pybind11, numpy, pytest and matplotlib for the
-  # Python module, its tests and examples. The sanitizer build leaves the module out: an instrumented
-  # extension does not load into an uninstrumented interpreter.
-  export GROUNDHOG_WITH_SLURM=1 GROUNDHOG_WITH_PYTHON=1
+  # Python module, its tests and examples, Chromium for the browser test. The sanitizer build leaves the
+  # module out: an instrumented extension does not load into an uninstrumented interpreter.
+  export GROUNDHOG_WITH_SLURM=1 GROUNDHOG_WITH_PYTHON=1 GROUNDHOG_WITH_BROWSER=1
   options+=(-DGROUNDHOG_BUILD_PYTHON=ON)
 fi
 

@@ -12,7 +12,7 @@ add_custom_target(groundhog_build_commit
 # Everything of the command but its entry point: the command-line tool and the Python module share it.
 add_library(groundhog_app STATIC compare_command.cpp compare_file.cpp compare_table.cpp evaluation_files.cpp export_command.cpp trace_command.cpp
                                  map_report.cpp render_command.cpp run_batch.cpp run_command.cpp run_folder.cpp
-                                 run_outputs.cpp run_pictures.cpp slurm_script.cpp sweep_command.cpp)
+                                 report_html.cpp run_outputs.cpp run_pictures.cpp run_report.cpp run_report_script.cpp slurm_script.cpp sweep_command.cpp)
 add_dependencies(groundhog_app groundhog_build_commit)
 target_include_directories(groundhog_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
                                          PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)

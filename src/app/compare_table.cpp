@@ -14,6 +14,7 @@
 #include <groundhog/render/comparison_chart.h>
 #include <groundhog/render/png.h>
 
+#include "report_html.h"
 #include "run_files.h"
 
 namespace groundhog::app {
@@ -223,6 +224,38 @@ RunResult read_run(const fs::path& folder) {
   }
   return r;
 }
+
+namespace {
+
+// report.html of a comparison: table.md's tables and plots, then every run, linked to its own report.
+std::string comparison_page(const CompareSpec& spec, const std::vector<ComparedRun>& runs,
+                            const std::vector<RunResult>& results, const std::string& md) {
+  std::string body = "<header>\n<h1>" + report_html::escape(spec.name) + "</h1>\n<p>" +
+                     std::to_string(runs.size()) + " runs: " + std::to_string(spec.models.size()) +
+                     " models against " + report_html::escape(spec.baseline) + "</p>\n</header>\n<main>\n";
+  // The Markdown's own title is the page's header.
+  body += report_html::markdown(md.substr(md.find('\n') + 1));
+  body +=
+      "<h2>Runs</h2>\n<div class=\"scroll\"><table>\n<tr><th>run</th><th>scenario</th><th>model</th>"
+      "<th>seed</th><th>finished</th></tr>\n";
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    const ComparedRun& run = runs[i];
+    const std::string folder = report_html::escape(run.folder.generic_string());
+    body += "<tr><td class=\"num\">" + std::to_string(run.index) + "</td><td>" +
+            report_html::escape(run.scenario) + "</td><td>" + report_html::escape(run.model) +
+            "</td><td class=\"num\">" + std::to_string(run.seed) + "</td><td>" +
+            (results[i].finished
+                 ? "<a href=\"" + folder + "/" + std::string(run_files::kReport) + "\">" + folder + "</a>"
+                 : "no") +
+            "</td></tr>\n";
+  }
+  body +=
+      "</table></div>\n<p class=\"muted\">compare.csv and table.csv hold every figure; docs/report.md says "
+      "what this page shows.</p>\n</main>\n";
+  return report_html::page(spec.name + " - groundhog comparison", body);
+}
+
+}  // namespace
 
 ComparisonReport write_comparison(const fs::path& out, const CompareSpec& spec,
                                   const std::vector<ComparedRun>& runs) {
@@ -477,6 +510,7 @@ ComparisonReport write_comparison(const fs::path& out, const CompareSpec& spec,
   io::write_file_atomically(out / "compare.csv", csv);
   io::write_file_atomically(out / "table.csv", table);
   io::write_file_atomically(out / "table.md", md);
+  io::write_file_atomically(out / run_files::kReport, comparison_page(spec, runs, results, md));
   return report;
 }
 

@@ -21,6 +21,7 @@
 #include "run_folder.h"
 #include "run_outputs.h"
 #include "run_pictures.h"
+#include "run_report.h"
 
 namespace groundhog::app {
 namespace {
@@ -159,7 +160,8 @@ int run_scenario(const RunOptions& options) {
   mission::WeekdayRunner runner(s.run, std::move(learned));
   RunPictures pictures(run_folder.staging(), s, runner);
   mission::RunEvaluation evaluation(s.run, mission::reachable_cells(s.run, s.run.missions.dock.p_W));
-  std::vector<mission::RunObserver*> told = {&outputs, &progress, &pictures, &evaluation};
+  RunReport report(s);
+  std::vector<mission::RunObserver*> told = {&outputs, &progress, &pictures, &evaluation, &report};
   if (options.observer != nullptr) told.push_back(options.observer);
   mission::ObserverList observers(std::move(told));
   runner.set_observer(&observers);
@@ -172,7 +174,9 @@ int run_scenario(const RunOptions& options) {
   abandon_if_asked_again(folder);
   const double wall = seconds_since(started);
   write_evaluation(run_folder.staging(), evaluation, interrupted);
-  outputs.commit(runner, interrupted, wall, pictures.seconds());
+  const nlohmann::ordered_json summary = outputs.summary(runner, interrupted, wall, pictures.seconds());
+  outputs.commit(runner, summary);
+  report.write(run_folder.staging(), summary, runner.days(), pictures.vmaps());
   abandon_if_asked_again(folder);
   run_folder.publish();
   if (!options.memory_out.empty()) io::save_model(runner.model(), options.memory_out);

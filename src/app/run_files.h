@@ -19,9 +19,10 @@ inline constexpr std::string_view kEvaluationDays = "evaluation.csv";
 inline constexpr std::string_view kHarms = "harms.csv";
 inline constexpr std::string_view kEvaluation = "evaluation.json";
 inline constexpr std::string_view kTrajectory = "trajectory.csv";  // with outputs.trajectory
-inline constexpr std::array<std::string_view, 12> kAll = {
-    kUpdates,          kEvents,        kErrands,        kDays,  kSummary,    kMemory,
-    kResolvedScenario, kLearningCurve, kEvaluationDays, kHarms, kEvaluation, kTrajectory};
+inline constexpr std::string_view kReport = "report.html";
+inline constexpr std::array<std::string_view, 13> kAll = {
+    kUpdates,       kEvents,         kErrands, kDays,       kSummary,    kMemory, kResolvedScenario,
+    kLearningCurve, kEvaluationDays, kHarms,   kEvaluation, kTrajectory, kReport};
 // The folder of V-maps, and a time-lapse's name: "day" + its 1-based day + ".mp4".
 inline constexpr std::string_view kVMaps = "vmaps";
 inline constexpr std::string_view kTimeLapsePrefix = "day";

@@ -204,8 +204,8 @@ mission::DayStats RunOutputs::totals(const mission::WeekdayRunner& runner, bool 
   return t;
 }
 
-void RunOutputs::commit(const mission::WeekdayRunner& runner, bool interrupted, double wall_time,
-                        double picture_time) {
+nlohmann::ordered_json RunOutputs::summary(const mission::WeekdayRunner& runner, bool interrupted,
+                                           double wall_time, double picture_time) const {
   const scenario::Scenario& s = scenario_;
   const mission::DayStats t = totals(runner, interrupted);
   nlohmann::ordered_json j;
@@ -257,6 +257,11 @@ void RunOutputs::commit(const mission::WeekdayRunner& runner, bool interrupted, 
   j["picture_time_s"] = picture_time;
   j["sim_time_s"] = runner.time() - s.run.start();
   j["peak_memory_mib"] = peak_memory_mib();
+  return j;
+}
+
+void RunOutputs::commit(const mission::WeekdayRunner& runner, const nlohmann::ordered_json& j) {
+  const scenario::Scenario& s = scenario_;
   io::write_file_atomically(folder_ / run_files::kResolvedScenario, s.resolved);
   // A path or name that is not UTF-8 is written with U+FFFD for its bad bytes: JSON must be UTF-8.
   io::write_file_atomically(folder_ / run_files::kSummary,

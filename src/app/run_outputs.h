@@ -5,6 +5,8 @@
 #include <optional>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 #include <groundhog/io/atomic_file.h>
 #include <groundhog/io/days_file.h>
 #include <groundhog/mission/run_observer.h>
@@ -31,8 +33,12 @@ class RunOutputs : public mission::RunObserver {
   /// have it (its errands, updates and events are the rows written; distance and replans as last reported).
   mission::DayStats totals(const mission::WeekdayRunner& runner, bool interrupted) const;
 
-  /// Writes summary.json and memory.txt, and commits every file. Times are wall seconds.
-  void commit(const mission::WeekdayRunner& runner, bool interrupted, double wall_time, double picture_time);
+  /// What summary.json holds. Times are wall seconds.
+  nlohmann::ordered_json summary(const mission::WeekdayRunner& runner, bool interrupted, double wall_time,
+                                 double picture_time) const;
+
+  /// Writes summary.json and memory.txt, and commits every file.
+  void commit(const mission::WeekdayRunner& runner, const nlohmann::ordered_json& summary);
 
  private:
   std::filesystem::path folder_;

@@ -124,6 +124,8 @@ void RunPictures::draw_hour(const mission::DayStats& day, int hour) {
   std::snprintf(name, sizeof name, "day%lld_%s_h%02d.png", static_cast<long long>(day.day + 1),
                 std::string(weekday_name(day.weekday)).c_str(), hour);
   io::write_file_atomically(folder_ / run_files::kVMaps / name, render::encode_png(picture.image));
+  drawn_.push_back({day.day, day.weekday, hour, std::string(run_files::kVMaps) + "/" + name,
+                    picture.image.width, picture.image.height, picture.transform, picture.plot});
 }
 
 void RunPictures::finish(const std::vector<mission::DayStats>& days,

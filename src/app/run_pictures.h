@@ -12,6 +12,8 @@
 #include <groundhog/render/v_map.h>
 #include <groundhog/scenario/scenario.h>
 
+#include "run_report.h"
+
 namespace groundhog::app {
 
 /// The pictures of a run (docs/pictures.md): at the end of each weekday a V-map for every hour that has any
@@ -31,6 +33,8 @@ class RunPictures : public mission::RunObserver {
 
   /// Wall time spent drawing and encoding [s].
   double seconds() const { return seconds_; }
+  /// The V-maps written, in the order drawn.
+  const std::vector<DrawnVMap>& vmaps() const { return drawn_; }
 
  private:
   void draw_hour(const mission::DayStats& day, int hour);
@@ -49,6 +53,7 @@ class RunPictures : public mission::RunObserver {
   double next_frame_ = 0.0;
   bool video_failed_ = false;
   double seconds_ = 0.0;
+  std::vector<DrawnVMap> drawn_;
 };
 
 }  // namespace groundhog::app

@@ -60,6 +60,22 @@ TEST(Compare, RunsEveryCombinationOnceAndSaysWhichSeedsChangedNothing) {
 }
 
 // The table's mean and interval are those of the runs' values: t with n - 1 = 2 degrees of freedom.
+// report.html: table.md's tables and plots as a page, and every run linked to its own report.
+TEST(Compare, WritesAPageLinkingEveryRunsReport) {
+  const fs::path dir = scratch("compare_page");
+  const fs::path file = write_comparison(dir, "corridor.yaml", "[1]");
+  const Result r = groundhog("compare " + file.string() + " --out " + (dir / "out").string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string page = slurp(dir / "out" / "report.html");
+  EXPECT_THAT(page, HasSubstr("<h2>Headline</h2>"));
+  EXPECT_THAT(page, HasSubstr("<img alt=\"hurt per day\" src=\"hurt_per_day_corridor.png\">"));
+  for (const auto& run : read_csv(dir / "out" / "compare.csv")) {
+    const std::string link = run.at("folder") + "/report.html";
+    EXPECT_THAT(page, HasSubstr("href=\"" + link + "\"")) << link;
+    EXPECT_TRUE(fs::exists(dir / "out" / link)) << link;
+  }
+}
+
 TEST(Compare, TabulatesTheMeanAndTIntervalOfTheRuns) {
   const fs::path dir = scratch("compare_table");
   const fs::path file = write_comparison(dir, "office_week.yaml", "[1, 2, 3]", "decay");

@@ -1,0 +1,188 @@
+#include "run_report.h"
+
+#include <cmath>
+#include <map>
+
+#include <groundhog/io/atomic_file.h>
+#include <groundhog/io/days_file.h>
+#include <groundhog/io/text_format.h>
+
+#include "report_html.h"
+#include "run_files.h"
+#include "run_outputs.h"
+#include "run_report_script.h"
+
+namespace groundhog::app {
+namespace {
+
+namespace fs = std::filesystem;
+using report_html::escape;
+
+// V to a millionth, as updates.csv has it.
+double rounded(double v) { return std::round(v * 1e6) / 1e6; }
+
+std::string number_text(const nlohmann::ordered_json& j) {
+  if (j.is_number_float()) return io::format_fixed(j.get<double>(), 1);
+  if (j.is_string()) return j.get<std::string>();
+  return j.dump();
+}
+
+std::string summary_section(const nlohmann::ordered_json& s) {
+  struct Row {
+    const char* key;
+    const char* title;
+  };
+  constexpr Row kTotals[] = {{"errands_ok", "errands done"},
+                             {"errands", "errands set"},
+                             {"timeouts", "time-outs"},
+                             {"bumps", "bumps"},
+                             {"dangers", "dangers"},
+                             {"approaches", "approaches"},
+                             {"approached", "approached"},
+                             {"distance_m", "driven [m]"},
+                             {"replans", "replans"},
+                             {"updates", "changes of V"},
+                             {"memory_cells", "cells remembered"}};
+  std::string out = "<h2>Summary</h2>\n<table class=\"summary\">\n";
+  const nlohmann::ordered_json& totals = s.at("totals");
+  for (const Row& row : kTotals)
+    if (totals.contains(row.key))
+      out += std::string("<tr><th>") + row.title + "</th><td class=\"num\">" +
+             number_text(totals.at(row.key)) + "</td></tr>\n";
+  out += "</table>\n";
+  return out;
+}
+
+std::string header(const nlohmann::ordered_json& s) {
+  const nlohmann::ordered_json& start = s.at("start");
+  std::string facts = "seed " + s.at("seed").dump() + " · " + s.at("days").dump() + " of " +
+                      s.at("days_requested").dump() + " weekdays from day " + start.at("day").dump() + ", " +
+                      start.at("weekday").get<std::string>() + " " + start.at("time").get<std::string>() +
+                      " · ";
+  facts += s.contains("learning_model") ? s.at("learning_model").get<std::string>() : "rescorla_wagner";
+  if (!s.at("conditioning_enabled").get<bool>()) facts += " (conditioning off)";
+  facts +=
+      " · layers " + s.at("keying").get<std::string>() + " · groundhog " + s.at("version").get<std::string>();
+  // The commit in an element of its own: tools/same-outputs.sh compares the page without it.
+  std::string out = "<header>\n<h1>" + escape(s.at("scenario").get<std::string>()) + "</h1>\n<p>" +
+                    escape(facts) + " <span class=\"commit\">(" + escape(s.at("commit").get<std::string>()) +
+                    ")</span></p>\n";
+  if (s.at("interrupted").get<bool>())
+    out += "<p><strong>Interrupted:</strong> the outputs hold what was done until then.</p>\n";
+  return out + "</header>\n";
+}
+
+constexpr std::string_view kViewer = R"html(
+<h2>V-maps</h2>
+<p class="muted" id="no-maps" hidden>This run drew no V-maps (<code>pictures.vmaps_end_of_day: false</code>); the
+traces below still show any cell's V.</p>
+<div id="viewer">
+<div class="controls">
+  <span id="shown"></span>
+  <label>day <input type="range" id="day-slider" min="0" max="0" value="0"></label>
+  <label>hour <input type="range" id="hour-slider" min="0" max="0" value="0"></label>
+  <span class="muted">keys: ← → hour, ↑ ↓ day; click a cell for its V over the run</span>
+</div>
+<div class="viewer">
+  <div class="map"><img id="vmap" alt="V-map"><div id="cell-box"></div></div>
+  <aside><h3 id="events-title"></h3><ol id="events"></ol></aside>
+</div>
+<h3>Day × hour</h3>
+<div class="scroll"><table class="hours" id="hours"></table></div>
+</div>
+<h2>V of one cell</h2>
+<form id="cell-form">cell <input id="cell-input" size="8" placeholder="X,Y"> <button>show</button>
+<span class="muted">(cell indices as in updates.csv)</span></form>
+<div id="trace"></div>
+)html";
+
+}  // namespace
+
+RunReport::RunReport(const scenario::Scenario& scenario) : scenario_(scenario) {}
+
+void RunReport::on_update(const conditioning::Update& u) {
+  const auto event = u.event ? static_cast<int>(*u.event) : -1;
+  updates_.push_back({static_cast<double>(u.time.day) * kSecondsPerDay + u.time.second_of_day,
+                      u.hour.value_or(-1), u.weekday ? static_cast<int>(*u.weekday) : -1, u.kind, event,
+                      u.cell, u.v_before, u.v_after});
+}
+
+void RunReport::on_event(const mission::PlacedEvent& e) {
+  events_.push_back({e.tick.day, e.tick.hour(), e.event.time.second_of_day, e.event.type, e.placed.cell});
+}
+
+void RunReport::write(const fs::path& folder, const nlohmann::ordered_json& summary,
+                      const std::vector<mission::DayStats>& days, const std::vector<DrawnVMap>& vmaps) const {
+  nlohmann::ordered_json data;
+  data["grid"] = summary.at("grid");
+  data["top"] = scenario_.run.conditioning.lambda_present;
+  data["keyed_by_weekday"] = scenario_.run.conditioning.keying == conditioning::LayerKeying::kWeekdayHour;
+  data["weekday_names"] = nlohmann::ordered_json::array();
+  for (int w = 0; w < kWeekdayCount; ++w)
+    data["weekday_names"].push_back(std::string(weekday_name(static_cast<Weekday>(w))));
+  data["days"] = nlohmann::ordered_json::array();
+  for (const mission::DayStats& d : days)
+    data["days"].push_back({{"day", d.day + 1}, {"weekday", std::string(weekday_name(d.weekday))}});
+  data["maps"] = nlohmann::ordered_json::array();
+  for (const DrawnVMap& m : vmaps) {
+    const render::ViewTransform& t = m.transform;
+    data["maps"].push_back(
+        {{"day", m.day + 1},
+         {"weekday", std::string(weekday_name(m.weekday))},
+         {"hour", m.hour},
+         {"src", m.file},
+         {"w", m.width},
+         {"h", m.height},
+         {"view",
+          {t.view().min().x(), t.view().max().y(), t.pixels_per_metre(), t.top_left().x(), t.top_left().y()}},
+         {"plot", {m.plot.x, m.plot.y, m.plot.width, m.plot.height}}});
+  }
+  data["events"] = nlohmann::ordered_json::array();
+  for (const EventRow& e : events_) {
+    nlohmann::ordered_json row = {e.day + 1, e.hour, std::floor(e.sensed_s * 1000.0) / 1000.0,
+                                  std::string(conditioning::event_name(e.type))};
+    if (e.cell) {
+      row.push_back(e.cell->x);
+      row.push_back(e.cell->y);
+    } else {
+      row.push_back(nullptr);
+      row.push_back(nullptr);
+    }
+    data["events"].push_back(std::move(row));
+  }
+  // Per cell, in the order of updates.csv: time, hour, weekday, kind, V before, V after, event.
+  std::map<std::pair<int, int>, nlohmann::ordered_json> cells;
+  for (const UpdateRow& u : updates_) {
+    cells[{u.cell.x, u.cell.y}].push_back({u.time_s, u.hour, u.weekday, static_cast<int>(u.kind),
+                                           rounded(u.v_before), rounded(u.v_after), u.event});
+  }
+  data["updates"] = nlohmann::ordered_json::object();
+  for (auto& [cell, rows] : cells)
+    data["updates"][std::to_string(cell.first) + "," + std::to_string(cell.second)] = std::move(rows);
+
+  std::string body = header(summary) + "<main>\n" + std::string(kViewer);
+  body += "<div class=\"overview\">\n<div>" + summary_section(summary) + "</div>\n";
+  if (fs::exists(folder / run_files::kLearningCurve))
+    body += "<div><h2>Learning curve</h2>\n<img id=\"curve\" src=\"" +
+            std::string(run_files::kLearningCurve) + "\" alt=\"learning curve\"></div>\n";
+  body += "</div>\n";
+  std::string csv(io::kDaysHeader);
+  for (const mission::DayStats& d : days) csv += io::format_day(day_record(d));
+  body += "<h2>Days</h2>\n" + report_html::csv_table(csv);
+  body += "<h2>Files</h2>\n<ul>\n";
+  for (const std::string_view name : run_files::kAll)
+    if (name != run_files::kReport && fs::exists(folder / name))
+      body += "<li><a href=\"" + std::string(name) + "\">" + std::string(name) + "</a></li>\n";
+  body += "</ul>\n<p class=\"muted\">docs/report.md says what this page shows.</p>\n</main>\n";
+  body += "<style>" + std::string(kRunReportStyle) + "</style>\n";
+  body +=
+      "<script type=\"application/json\" id=\"report-data\">" +
+      report_html::script_safe(data.dump(-1, ' ', false, nlohmann::ordered_json::error_handler_t::replace)) +
+      "</script>\n";
+  io::write_file_atomically(
+      folder / run_files::kReport,
+      report_html::page(summary.at("scenario").get<std::string>() + " - groundhog report", body,
+                        kRunReportScript));
+}
+
+}  // namespace groundhog::app
