@@ -18,7 +18,7 @@ read -r cell day hour < <(awk -F, 'NR > 1 { n[$7 "," $8]++; if ($5 == "increase"
   END { for (c in n) if (n[c] > best || (n[c] == best && c < pick)) { best = n[c]; pick = c }
         print pick, last[pick] }' "$scratch/office_week/updates.csv")
 # Root has no sandbox: Chromium refuses to start as root with one.
-chromium --headless --no-sandbox --disable-gpu --hide-scrollbars --window-size=1500,1420 \
+chromium --headless --no-sandbox --disable-gpu --disable-dev-shm-usage --hide-scrollbars --window-size=1500,1420 \
   --screenshot="$shot" "file://$scratch/office_week/report.html#day=$day&hour=$hour&cell=$cell" >"$scratch/chromium.log" 2>&1 \
   || { cat "$scratch/chromium.log" >&2; exit 1; }
 echo "report.html at day $day, hour $hour, cell $cell: $shot"

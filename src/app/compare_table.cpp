@@ -230,14 +230,19 @@ namespace {
 // report.html of a comparison: table.md's tables and plots, then every run, linked to its own report.
 std::string comparison_page(const CompareSpec& spec, const std::vector<ComparedRun>& runs,
                             const std::vector<RunResult>& results, const std::string& md) {
+  std::string facts = std::to_string(runs.size()) + " runs of " + std::to_string(spec.models.size()) +
+                      " models; the tests compare each with " + spec.baseline;
+  if (!spec.set.empty()) {
+    facts += " · every run with";
+    for (const std::string& s : spec.set) facts += " --set " + s;
+  }
   std::string body = "<header>\n<h1>" + report_html::escape(spec.name) + "</h1>\n<p>" +
-                     std::to_string(runs.size()) + " runs: " + std::to_string(spec.models.size()) +
-                     " models against " + report_html::escape(spec.baseline) + "</p>\n</header>\n<main>\n";
+                     report_html::escape(facts) + "</p>\n</header>\n<main>\n";
   // The Markdown's own title is the page's header.
   body += report_html::markdown(md.substr(md.find('\n') + 1));
   body +=
       "<h2>Runs</h2>\n<div class=\"scroll\"><table>\n<tr><th>run</th><th>scenario</th><th>model</th>"
-      "<th>seed</th><th>finished</th></tr>\n";
+      "<th>seed</th><th>report</th></tr>\n";
   for (std::size_t i = 0; i < runs.size(); ++i) {
     const ComparedRun& run = runs[i];
     const std::string folder = report_html::escape(run.folder.generic_string());
@@ -246,7 +251,7 @@ std::string comparison_page(const CompareSpec& spec, const std::vector<ComparedR
             "</td><td class=\"num\">" + std::to_string(run.seed) + "</td><td>" +
             (results[i].finished
                  ? "<a href=\"" + folder + "/" + std::string(run_files::kReport) + "\">" + folder + "</a>"
-                 : "no") +
+                 : "not finished") +
             "</td></tr>\n";
   }
   body +=

@@ -74,8 +74,8 @@ std::string header(const nlohmann::ordered_json& s) {
 
 constexpr std::string_view kViewer = R"html(
 <h2>V-maps</h2>
-<p class="muted" id="no-maps" hidden>This run drew no V-maps (<code>pictures.vmaps_end_of_day: false</code>); the
-traces below still show any cell's V.</p>
+<p class="muted" id="no-maps" hidden>This run drew no V-maps: @WHY@. The events and the traces below still
+show where it was hurt and any cell's V.</p>
 <div id="viewer">
 <div class="controls">
   <span id="shown"></span>
@@ -92,8 +92,18 @@ traces below still show any cell's V.</p>
 </div>
 <h2>V of one cell</h2>
 <form id="cell-form">cell <input id="cell-input" size="8" placeholder="X,Y"> <button>show</button>
-<span class="muted">(cell indices as in updates.csv)</span></form>
+<span class="muted">(cell indices as in updates.csv)</span>
+<label class="muted"><input type="checkbox" id="trace-fit"> fit the time axis to the cell's updates</label></form>
+<p id="cell-note" class="muted"></p>
 <div id="trace"></div>
+<h3>The cells most updated</h3>
+<div class="scroll"><table id="busiest"></table></div>
+<h2>Events</h2>
+<p class="controls"><label>show <select id="event-scope"><option value="all">every day</option>
+<option value="day">the day shown</option><option value="hour">the hour shown</option></select></label>
+<label>type <select id="event-type"><option value="">any</option></select></label>
+<span id="event-count" class="muted"></span></p>
+<div class="scroll events-table"><table id="event-table"></table></div>
 )html";
 
 }  // namespace
@@ -106,6 +116,8 @@ void RunReport::on_update(const conditioning::Update& u) {
                       u.hour.value_or(-1), u.weekday ? static_cast<int>(*u.weekday) : -1, u.kind, event,
                       u.cell, u.v_before, u.v_after});
 }
+
+void RunReport::on_progress(double /*t*/, const mission::DayStats& today) { today_ = today; }
 
 void RunReport::on_event(const mission::PlacedEvent& e) {
   events_.push_back({e.tick.day, e.tick.hour(), e.event.time.second_of_day, e.event.type, e.placed.cell});
@@ -120,9 +132,18 @@ void RunReport::write(const fs::path& folder, const nlohmann::ordered_json& summ
   data["weekday_names"] = nlohmann::ordered_json::array();
   for (int w = 0; w < kWeekdayCount; ++w)
     data["weekday_names"].push_back(std::string(weekday_name(static_cast<Weekday>(w))));
+  // By the type's value, which the updates' event column holds.
+  data["event_names"] = nlohmann::ordered_json::array();
+  for (conditioning::EventType type : conditioning::kAllEventTypes)
+    data["event_names"][static_cast<std::size_t>(type)] = std::string(conditioning::event_name(type));
   data["days"] = nlohmann::ordered_json::array();
   for (const mission::DayStats& d : days)
     data["days"].push_back({{"day", d.day + 1}, {"weekday", std::string(weekday_name(d.weekday))}});
+  // An interrupted run's day cut short: its events and updates are the page's too.
+  if (summary.at("interrupted").get<bool>() && today_ && (days.empty() || today_->day > days.back().day))
+    data["days"].push_back({{"day", today_->day + 1},
+                            {"weekday", std::string(weekday_name(today_->weekday))},
+                            {"cut_short", true}});
   data["maps"] = nlohmann::ordered_json::array();
   for (const DrawnVMap& m : vmaps) {
     const render::ViewTransform& t = m.transform;
@@ -160,7 +181,12 @@ void RunReport::write(const fs::path& folder, const nlohmann::ordered_json& summ
   for (auto& [cell, rows] : cells)
     data["updates"][std::to_string(cell.first) + "," + std::to_string(cell.second)] = std::move(rows);
 
-  std::string body = header(summary) + "<main>\n" + std::string(kViewer);
+  std::string viewer(kViewer);
+  const std::string why = scenario_.pictures.vmaps_end_of_day
+                              ? "no hour the robot worked in held any V"
+                              : "the scenario turns them off (<code>pictures.vmaps: none</code>)";
+  viewer.replace(viewer.find("@WHY@"), 5, why);
+  std::string body = header(summary) + "<main>\n" + viewer;
   body += "<div class=\"overview\">\n<div>" + summary_section(summary) + "</div>\n";
   if (fs::exists(folder / run_files::kLearningCurve))
     body += "<div><h2>Learning curve</h2>\n<img id=\"curve\" src=\"" +

@@ -40,6 +40,7 @@ class RunReport : public mission::RunObserver {
 
   void on_update(const conditioning::Update& update) override;
   void on_event(const mission::PlacedEvent& e) override;
+  void on_progress(double t, const mission::DayStats& today) override;
 
   /// Writes report.html into `folder`, atomically. `summary` is summary.json's content.
   void write(const std::filesystem::path& folder, const nlohmann::ordered_json& summary,
@@ -65,6 +66,7 @@ class RunReport : public mission::RunObserver {
   };
 
   const scenario::Scenario& scenario_;
+  std::optional<mission::DayStats> today_;  // the day under way, as last reported
   std::vector<EventRow> events_;
   std::vector<UpdateRow> updates_;
 };

@@ -103,7 +103,9 @@ TEST(Report, SaysSoWhenTheRunDrewNoVMaps) {
   const std::string html = slurp(run / "report.html");
   EXPECT_TRUE(page_data(html).at("maps").empty());
   EXPECT_GT(page_data(html).at("updates").size(), 0u);
-  EXPECT_THAT(html, HasSubstr("This run drew no V-maps"));
+  EXPECT_THAT(
+      html,
+      HasSubstr("This run drew no V-maps: the scenario turns them off (<code>pictures.vmaps: none</code>)"));
 }
 
 }  // namespace

@@ -80,6 +80,7 @@ Chromium::Chromium(const fs::path& binary, const fs::path& scratch, int width, i
                                    "--no-first-run",
                                    "--no-default-browser-check",
                                    "--disable-extensions",
+                                   "--disable-dev-shm-usage",
                                    "--remote-debugging-pipe",
                                    data_dir,
                                    size,

@@ -213,6 +213,41 @@ TEST_F(Report, ClickOnACellShowsItsTrace) {
   EXPECT_NEAR(box[1].get<double>(), py * scale, 2.0);
 }
 
+// Typing a link's view into the address bar of a loaded page shows it.
+TEST_F(Report, FollowsAnAddressEditedOnThePage) {
+  browser_->open(url());
+  ASSERT_EQ(shown_src(), maps_[0].src);
+  const VMapFile& chosen = maps_.back();
+  browser_->eval("location.hash = '#day=" + std::to_string(chosen.day) +
+                 "&hour=" + std::to_string(chosen.hour) + "'");
+  ASSERT_TRUE(
+      browser_->wait_for("document.getElementById('vmap').getAttribute('src') === '" + chosen.src + "'"));
+  EXPECT_EQ(shown_src(), chosen.src);
+}
+
+// The events table lists every event of the run, whatever hours were drawn.
+TEST_F(Report, ListsEveryEventOfTheRun) {
+  browser_->open(url());
+  EXPECT_EQ(browser_->eval("document.querySelectorAll('#event-table tr').length - 1").get<std::size_t>(),
+            read_csv(run_ / "events.csv").size());
+  browser_->eval(
+      "(() => { const s = document.getElementById('event-scope'); s.value = 'hour';"
+      " s.dispatchEvent(new Event('change')); })()");
+  EXPECT_EQ(browser_->eval("document.querySelectorAll('#event-table tr').length - 1").get<int>(),
+            events_in(maps_[0].day, maps_[0].hour));
+}
+
+// A cell typed off the grid is named as such, not traced as a cell without updates.
+TEST_F(Report, SaysWhenATypedCellIsOffTheGrid) {
+  browser_->open(url());
+  browser_->eval(
+      "(() => { document.getElementById('cell-input').value = '999 -3';"
+      " document.getElementById('cell-form').requestSubmit(); })()");
+  ASSERT_TRUE(browser_->wait_for("document.getElementById('cell-note').textContent !== ''"));
+  EXPECT_THAT(browser_->eval("document.getElementById('cell-note').textContent").get<std::string>(),
+              HasSubstr("999,-3 is off the grid"));
+}
+
 // Everything the page loads, stepping through every hour, comes from the run's folder.
 TEST_F(Report, LoadsNothingFromOutsideItsFolder) {
   browser_->call("Network.enable");

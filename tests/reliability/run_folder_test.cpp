@@ -210,6 +210,29 @@ TEST(RunFolder, InterruptedSummaryCountsWhatWasWritten) {
   EXPECT_THAT(slurp(out), HasSubstr("/" + std::to_string(errands) + " errands done"));
 }
 
+// After an interrupt, report.html steps through the day cut short too: its events and updates are the page's.
+TEST(RunFolder, InterruptedReportShowsTheDayCutShort) {
+  const fs::path dir = scratch("interrupted_report");
+  const pid_t pid = start_groundhog_logged({"run", scenario_path("office_week.yaml").string(), "--days", "2",
+                                            "--quiet", "--out", (dir / "out").string()},
+                                           dir / "stdout.txt", dir / "stderr.txt");
+  wait_until(pid, std::chrono::seconds(60),
+             [&] { return fs::exists(dir / ".out.lock") || fs::exists(dir / "out"); });
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  ::kill(pid, SIGINT);
+  ASSERT_EQ(wait_for(pid), 1);
+  ASSERT_GT(rows(dir / "out" / "errands.csv"), 0u) << "the interrupt came before the first errand ended";
+  const std::string html = slurp(dir / "out" / "report.html");
+  const std::string open = "id=\"report-data\">";
+  const std::size_t start = html.find(open) + open.size();
+  const nlohmann::json data =
+      nlohmann::json::parse(html.substr(start, html.find("</script>", start) - start));
+  const std::size_t complete = rows(dir / "out" / "days.csv");
+  ASSERT_EQ(data["days"].size(), complete + 1);
+  EXPECT_TRUE(data["days"].back().value("cut_short", false));
+  EXPECT_EQ(data["days"].back()["day"].get<std::size_t>(), complete + 1);
+}
+
 // A second run into a folder that a run is writing is refused at once: exit 2, the holder's process named.
 TEST(RunFolder, SecondRunIntoALockedFolderIsRefused) {
   const fs::path dir = scratch("locked");
