@@ -289,7 +289,8 @@ const std::string_view kRunReportScript = R"js(
     }
     // Day boundaries, and the end of the day shown, when its V-map was drawn.
     for (let d = Math.ceil(t0 / 86400); d * 86400 <= t1; ++d)
-      svg('line', { x1: sx(d * 86400), x2: sx(d * 86400), y1: T, y2: H - B, stroke: d === state.day ? '#e0218a' : '#c9ced6' }, chart);
+      svg('line', d === state.day ? { x1: sx(d * 86400), x2: sx(d * 86400), y1: T, y2: H - B, stroke: '#1d2430', 'stroke-dasharray': '5 4' }
+                                  : { x1: sx(d * 86400), x2: sx(d * 86400), y1: T, y2: H - B, stroke: '#c9ced6' }, chart);
     for (const tick of timeTicks(t0, t1)) {
       const x = tick.day ? sx(Math.min(tick.t + 43200, t1)) : sx(tick.t);
       if (!tick.day) svg('line', { x1: x, x2: x, y1: H - B, y2: H - B + 4, stroke: '#5b6472' }, chart);
@@ -323,7 +324,7 @@ const std::string_view kRunReportScript = R"js(
     }
     box.append(legend);
     const note = element('p', undefined, 'muted');
-    note.append('▲ increase, ▼ decrease, ○ erase (hover for each one); the pink line is the end of the day shown, ' +
+    note.append('▲ increase, ▼ decrease, ○ erase (hover for each one); the dashed line is the end of the day shown, ' +
         'when its V-map was drawn. As CSV and PNG: ');
     // The folder this page is in, wherever the run's folder was moved.
     const folder = decodeURIComponent(location.pathname.replace(/\/[^/]*$/, '')) || '.';
