@@ -18,6 +18,7 @@
 
 #include "evaluation_files.h"
 #include "map_report.h"
+#include "run_files.h"
 #include "run_folder.h"
 #include "run_outputs.h"
 #include "run_pictures.h"
@@ -192,6 +193,7 @@ int run_scenario(const RunOptions& options) {
                 t.bumps, t.dangers, runner.model().stored_count());
     std::printf("outputs in %s (%.2f s, of which pictures %.2f s)\n", folder.string().c_str(), wall,
                 pictures.seconds());
+    std::printf("open %s in a web browser to look at the run\n", (folder / run_files::kReport).c_str());
   }
   if (stopped && !interrupted)
     std::fprintf(stderr, "groundhog: a signal came while saving; the outputs hold the whole run\n");

@@ -50,6 +50,16 @@ std::vector<std::string> references(const std::string& html) {
   return found;
 }
 
+// The run's last line says where its page is.
+TEST(Report, TheRunSaysWhereItIs) {
+  const fs::path out = scratch("report_said") / "run";
+  const Result r = groundhog("run " + kOffice.string() + " --days 1 --out " + out.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_THAT(r.out, ::testing::EndsWith("open " + (out / "report.html").string() +
+                                         " in a web browser to look at the run\n"));
+  EXPECT_TRUE(fs::exists(out / "report.html"));
+}
+
 TEST(Report, RefersOnlyToFilesOfItsFolder) {
   const fs::path run = run_office(scratch("report_refs") / "run");
   const std::string html = slurp(run / "report.html");
