@@ -11,11 +11,13 @@
 
 #include "app/cli_support.h"
 #include "support/output_files.h"
+#include "support/report_data.h"
 
 namespace {
 
 using groundhog::testing::groundhog;
 using groundhog::testing::read_csv;
+using groundhog::testing::report_data;
 using groundhog::testing::Result;
 using groundhog::testing::scratch;
 using groundhog::testing::slurp;
@@ -29,15 +31,6 @@ fs::path run_office(const fs::path& out, const std::string& extra = "") {
       groundhog("run " + kOffice.string() + " --days 1 --quiet " + extra + " --out " + out.string());
   EXPECT_EQ(r.code, 0) << r.err;
   return out;
-}
-
-// What the page's data element holds.
-nlohmann::json page_data(const std::string& html) {
-  const std::string open = "<script type=\"application/json\" id=\"report-data\">";
-  const std::size_t start = html.find(open);
-  if (start == std::string::npos) return nullptr;
-  const std::size_t end = html.find("</script>", start);
-  return nlohmann::json::parse(html.substr(start + open.size(), end - start - open.size()));
 }
 
 // Every src="..." and href="..." of a page.
@@ -63,7 +56,7 @@ TEST(Report, TheRunSaysWhereItIs) {
 TEST(Report, RefersOnlyToFilesOfItsFolder) {
   const fs::path run = run_office(scratch("report_refs") / "run");
   const std::string html = slurp(run / "report.html");
-  const nlohmann::json data = page_data(html);
+  const nlohmann::json data = report_data(html);
   ASSERT_FALSE(data.is_null());
   std::vector<std::string> refs = references(html);
   for (const auto& m : data.at("maps")) refs.push_back(m.at("src"));
@@ -77,7 +70,7 @@ TEST(Report, RefersOnlyToFilesOfItsFolder) {
 
 TEST(Report, HoldsEveryVMapEventAndUpdateOfTheRun) {
   const fs::path run = run_office(scratch("report_all") / "run");
-  const nlohmann::json data = page_data(slurp(run / "report.html"));
+  const nlohmann::json data = report_data(slurp(run / "report.html"));
   std::vector<std::string> drawn;
   for (const auto& entry : fs::directory_iterator(run / "vmaps"))
     drawn.push_back("vmaps/" + entry.path().filename().string());
@@ -111,8 +104,8 @@ TEST(Report, TheSameRunWritesTheSamePage) {
 TEST(Report, SaysSoWhenTheRunDrewNoVMaps) {
   const fs::path run = run_office(scratch("report_none") / "run", "--set pictures.vmaps=none");
   const std::string html = slurp(run / "report.html");
-  EXPECT_TRUE(page_data(html).at("maps").empty());
-  EXPECT_GT(page_data(html).at("updates").size(), 0u);
+  EXPECT_TRUE(report_data(html).at("maps").empty());
+  EXPECT_GT(report_data(html).at("updates").size(), 0u);
   EXPECT_THAT(
       html,
       HasSubstr("This run drew no V-maps: the scenario turns them off (<code>pictures.vmaps: none</code>)"));

@@ -19,6 +19,7 @@
 #include <groundhog/io/memory_file.h>
 
 #include "groundhog_process.h"
+#include "support/report_data.h"
 
 namespace groundhog::reliability {
 namespace {
@@ -222,11 +223,7 @@ TEST(RunFolder, InterruptedReportShowsTheDayCutShort) {
   ::kill(pid, SIGINT);
   ASSERT_EQ(wait_for(pid), 1);
   ASSERT_GT(rows(dir / "out" / "errands.csv"), 0u) << "the interrupt came before the first errand ended";
-  const std::string html = slurp(dir / "out" / "report.html");
-  const std::string open = "id=\"report-data\">";
-  const std::size_t start = html.find(open) + open.size();
-  const nlohmann::json data =
-      nlohmann::json::parse(html.substr(start, html.find("</script>", start) - start));
+  const nlohmann::json data = groundhog::testing::report_data(slurp(dir / "out" / "report.html"));
   const std::size_t complete = rows(dir / "out" / "days.csv");
   ASSERT_EQ(data["days"].size(), complete + 1);
   EXPECT_TRUE(data["days"].back().value("cut_short", false));
