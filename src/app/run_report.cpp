@@ -53,7 +53,13 @@ std::string summary_section(const nlohmann::ordered_json& s) {
   return out;
 }
 
-std::string header(const nlohmann::ordered_json& s) {
+// The scenario file and its overrides, as resolved_scenario.yaml's first line names them.
+std::string read_as(const std::string& resolved) {
+  if (resolved.rfind("# ", 0) != 0) return {};
+  return resolved.substr(2, resolved.find('\n') - 2);
+}
+
+std::string header(const nlohmann::ordered_json& s, const std::string& scenario_read_as) {
   const nlohmann::ordered_json& start = s.at("start");
   std::string facts = "seed " + s.at("seed").dump() + " · " + s.at("days").dump() + " of " +
                       s.at("days_requested").dump() + " weekdays from day " + start.at("day").dump() + ", " +
@@ -67,6 +73,9 @@ std::string header(const nlohmann::ordered_json& s) {
   std::string out = "<header>\n<h1>" + escape(s.at("scenario").get<std::string>()) + "</h1>\n<p>" +
                     escape(facts) + " <span class=\"commit\">(" + escape(s.at("commit").get<std::string>()) +
                     ")</span></p>\n";
+  if (!scenario_read_as.empty())
+    out += "<p>" + escape(scenario_read_as) + " (<a href=\"" + std::string(run_files::kResolvedScenario) +
+           "\">" + std::string(run_files::kResolvedScenario) + "</a>)</p>\n";
   if (s.at("interrupted").get<bool>())
     out += "<p><strong>Interrupted:</strong> the outputs hold what was done until then.</p>\n";
   return out + "</header>\n";
@@ -186,7 +195,7 @@ void RunReport::write(const fs::path& folder, const nlohmann::ordered_json& summ
                               ? "no hour the robot worked in held any V"
                               : "the scenario turns them off (<code>pictures.vmaps: none</code>)";
   viewer.replace(viewer.find("@WHY@"), 5, why);
-  std::string body = header(summary) + "<main>\n" + viewer;
+  std::string body = header(summary, read_as(scenario_.resolved)) + "<main>\n" + viewer;
   body += "<div class=\"overview\">\n<div>" + summary_section(summary) + "</div>\n";
   if (fs::exists(folder / run_files::kLearningCurve))
     body += "<div><h2>Learning curve</h2>\n<img id=\"curve\" src=\"" +

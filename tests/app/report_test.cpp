@@ -53,6 +53,14 @@ TEST(Report, TheRunSaysWhereItIs) {
   EXPECT_TRUE(fs::exists(out / "report.html"));
 }
 
+// The header says which file the run read and with which overrides, as resolved_scenario.yaml does.
+TEST(Report, NamesTheScenarioAndItsOverrides) {
+  const fs::path run = run_office(scratch("report_overrides") / "run", "--seed 3");
+  EXPECT_THAT(slurp(run / "report.html"),
+              HasSubstr("<p>office_week.yaml as this run read it, with --set run.days=1 --set seed=3 (<a "
+                        "href=\"resolved_scenario.yaml\">"));
+}
+
 TEST(Report, RefersOnlyToFilesOfItsFolder) {
   const fs::path run = run_office(scratch("report_refs") / "run");
   const std::string html = slurp(run / "report.html");
