@@ -90,10 +90,13 @@ show where it was hurt and any cell's V.</p>
   <span id="shown"></span>
   <label>day <input type="range" id="day-slider" min="0" max="0" value="0"></label>
   <label>hour <input type="range" id="hour-slider" min="0" max="0" value="0"></label>
+  <label>zoom <select id="zoom"><option value="fit">fit</option><option value="1">100 %</option>
+  <option value="2">200 %</option><option value="4">400 %</option></select></label>
   <span class="muted">keys: ← → hour, ↑ ↓ day; click a cell for its V over the run</span>
 </div>
 <div class="viewer">
-  <div class="map"><img id="vmap" alt="V-map"><div id="cell-box"></div></div>
+  <div class="map"><div class="frame" id="frame"><img id="vmap" alt="V-map"><div id="cell-box"></div></div>
+  <div id="hover" class="muted">&nbsp;</div></div>
   <aside><h3 id="events-title"></h3><ol id="events"></ol></aside>
 </div>
 <h3>Day × hour</h3>
@@ -137,6 +140,10 @@ void RunReport::write(const fs::path& folder, const nlohmann::ordered_json& summ
   nlohmann::ordered_json data;
   data["grid"] = summary.at("grid");
   data["top"] = scenario_.run.conditioning.lambda_present;
+  // Whether a cell's V in a layer is its last update's, as the page reads it under the mouse: not for
+  // models whose V decays between updates or that sum cues of several layers.
+  data["v_from_updates"] = scenario_.run.learning.model == conditioning::ModelKind::kRescorlaWagner ||
+                           scenario_.run.learning.model == conditioning::ModelKind::kPearceHall;
   data["keyed_by_weekday"] = scenario_.run.conditioning.keying == conditioning::LayerKeying::kWeekdayHour;
   data["weekday_names"] = nlohmann::ordered_json::array();
   for (int w = 0; w < kWeekdayCount; ++w)

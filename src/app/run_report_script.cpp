@@ -6,8 +6,10 @@ const std::string_view kRunReportStyle = R"css(
 .overview { display: flex; gap: 40px; align-items: flex-start; flex-wrap: wrap; }
 .overview img { max-width: 760px; }
 .viewer { display: flex; gap: 18px; align-items: flex-start; flex-wrap: wrap; }
-.map { position: relative; flex: 1 1 600px; min-width: 320px; }
-.map img { display: block; max-width: 100%; cursor: crosshair; border: 1px solid var(--line); }
+.map { flex: 1 1 600px; min-width: 320px; }
+.frame { position: relative; overflow: auto; max-height: 85vh; border: 1px solid var(--line); }
+.frame img { display: block; max-width: 100%; cursor: crosshair; }
+.frame img.zoomed { max-width: none; }
 #cell-box { position: absolute; border: 2px solid #e0218a; pointer-events: none; display: none; }
 aside { flex: 0 1 340px; min-width: 240px; background: var(--panel); padding: 8px 12px; border-radius: 6px; }
 aside ol { margin: 0; padding-left: 22px; max-height: 420px; overflow-y: auto; font-size: 13px; }
@@ -115,6 +117,24 @@ const std::string_view kRunReportScript = R"js(
     const g = D.grid;
     const cell = [Math.floor((x - g.origin_x) / g.cell_size_m), Math.floor((y - g.origin_y) / g.cell_size_m)];
     return onGrid(cell) ? cell : null;
+  }
+
+  // V of a cell in the layer the shown V-map draws, as that V-map has it: after the last update before the
+  // end of its day; null where no update reached it.
+  function shownV(cell, m) {
+    const ups = D.updates[cell.join(',')] || [];
+    const weekday = D.keyed_by_weekday ? D.weekday_names.indexOf(m.weekday) : -1;
+    let v = null;
+    for (const u of ups)
+      if (u[0] < m.day * 86400 && u[1] === m.hour && u[2] === weekday) v = u[5];
+    return v;
+  }
+
+  function applyZoom() {
+    const img = $('vmap'), m = mapAt(state.day, state.hour), z = $('zoom').value;
+    img.classList.toggle('zoomed', z !== 'fit');
+    img.style.width = z === 'fit' || !m ? '' : m.w * Number(z) + 'px';
+    placeCellBox();
   }
 
   function placeCellBox() {
@@ -407,7 +427,15 @@ const std::string_view kRunReportScript = R"js(
     $('event-type').addEventListener('change', listAllEvents);
     $('trace-fit').checked = days.length === 1;
     $('trace-fit').addEventListener('change', drawTrace);
-    $('vmap').addEventListener('load', placeCellBox);
+    $('vmap').addEventListener('load', applyZoom);
+    $('zoom').addEventListener('change', applyZoom);
+    $('vmap').addEventListener('mousemove', (e) => {
+      const m = mapAt(state.day, state.hour), r = e.currentTarget.getBoundingClientRect();
+      const cell = m && cellAt(m, (e.clientX - r.left) * m.w / r.width, (e.clientY - r.top) * m.h / r.height);
+      const v = cell && D.v_from_updates ? shownV(cell, m) : null;
+      $('hover').textContent = !cell ? '\u00a0' : 'cell ' + cell.join(',') +
+          (!D.v_from_updates ? '' : v === null ? ', no V' : ', V ' + v.toFixed(1));
+    });
     window.addEventListener('resize', placeCellBox);
     window.addEventListener('hashchange', followHash);
     $('vmap').addEventListener('click', (e) => {

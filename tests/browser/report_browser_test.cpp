@@ -169,48 +169,126 @@ TEST_F(Report, OpensAtTheDayAndHourItsLinkNames) {
   EXPECT_EQ(events_listed(), events_in(chosen.day, chosen.hour));
 }
 
-// A click on a cell of the V-map shows that cell's V over the run, every one of its updates. Where to click
-// is worked out here from the picture's scale and origin, the way the renderer placed the cell.
-TEST_F(Report, ClickOnACellShowsItsTrace) {
-  const auto updates = read_csv(run_ / "updates.csv");
-  ASSERT_FALSE(updates.empty());
-  const std::string cell_x = updates[0].at("cell_x");
-  const std::string cell_y = updates[0].at("cell_y");
-  const int day = std::stoi(updates[0].at("day"));
-  const int hour = std::stoi(updates[0].at("hour"));
-  const auto count = std::count_if(updates.begin(), updates.end(), [&](const auto& row) {
-    return row.at("cell_x") == cell_x && row.at("cell_y") == cell_y;
+// The first update's cell, the day and hour of its V-map, and how many updates the cell has.
+struct UpdatedCell {
+  std::string x, y;
+  int day = 0;
+  int hour = 0;
+  long updates = 0;
+};
+
+UpdatedCell first_updated_cell(const fs::path& run) {
+  const auto updates = read_csv(run / "updates.csv");
+  UpdatedCell c;
+  if (updates.empty()) return c;
+  c.x = updates[0].at("cell_x");
+  c.y = updates[0].at("cell_y");
+  c.day = std::stoi(updates[0].at("day"));
+  c.hour = std::stoi(updates[0].at("hour"));
+  c.updates = std::count_if(updates.begin(), updates.end(), [&](const auto& row) {
+    return row.at("cell_x") == c.x && row.at("cell_y") == c.y;
   });
-  browser_->open(url("#day=" + std::to_string(day) + "&hour=" + std::to_string(hour)));
-  ASSERT_THAT(shown_src(), HasSubstr("_h" + std::string(hour < 10 ? "0" : "") + std::to_string(hour)));
+  return c;
+}
+
+// Where a cell's centre is drawn on the shown V-map: its pixel in the picture, worked out here from the
+// picture's scale and origin as the renderer placed it; and, the map's frame scrolled to it, on the screen.
+struct CellPoint {
+  double picture_x = 0.0;  // [px of the displayed picture, from its corner]
+  double picture_y = 0.0;
+  double screen_x = 0.0;  // [CSS px of the viewport]
+  double screen_y = 0.0;
+};
+
+CellPoint cell_point(Chromium& browser, const fs::path& run, const UpdatedCell& cell) {
   const nlohmann::json grid =
-      nlohmann::json::parse(groundhog::testing::slurp(run_ / "summary.json")).at("grid");
-  const nlohmann::json m = browser_->eval(
+      nlohmann::json::parse(groundhog::testing::slurp(run / "summary.json")).at("grid");
+  const nlohmann::json m = browser.eval(
       "(() => { const D = JSON.parse(document.getElementById('report-data').textContent);"
-      " const img = document.getElementById('vmap'); const r = img.getBoundingClientRect();"
+      " const img = document.getElementById('vmap');"
       " const m = D.maps.find((m) => img.getAttribute('src') === m.src);"
-      " return {view: m.view, w: m.w, left: r.left, top: r.top, width: r.width}; })()");
-  const double x =
-      grid.at("origin_x").get<double>() + (std::stoi(cell_x) + 0.5) * grid.at("cell_size_m").get<double>();
-  const double y =
-      grid.at("origin_y").get<double>() + (std::stoi(cell_y) + 0.5) * grid.at("cell_size_m").get<double>();
+      " return {view: m.view, w: m.w, width: img.getBoundingClientRect().width}; })()");
+  const double size = grid.at("cell_size_m").get<double>();
+  const double x = grid.at("origin_x").get<double>() + (std::stoi(cell.x) + 0.5) * size;
+  const double y = grid.at("origin_y").get<double>() + (std::stoi(cell.y) + 0.5) * size;
   const auto& view = m.at("view");
   const double scale = m.at("width").get<double>() / m.at("w").get<double>();
-  const double px = view[3].get<double>() + (x - view[0].get<double>()) * view[2].get<double>();
-  const double py = view[4].get<double>() + (view[1].get<double>() - y) * view[2].get<double>();
-  browser_->click(m.at("left").get<double>() + px * scale, m.at("top").get<double>() + py * scale);
+  CellPoint p;
+  p.picture_x = (view[3].get<double>() + (x - view[0].get<double>()) * view[2].get<double>()) * scale;
+  p.picture_y = (view[4].get<double>() + (view[1].get<double>() - y) * view[2].get<double>()) * scale;
+  const nlohmann::json corner = browser.eval(
+      "(() => { const f = document.getElementById('frame'); f.scrollLeft = " + std::to_string(p.picture_x) +
+      " - f.clientWidth / 2; f.scrollTop = " + std::to_string(p.picture_y) +
+      " - f.clientHeight / 2; f.scrollIntoView({block: 'nearest'});"
+      " const r = document.getElementById('vmap').getBoundingClientRect(); return [r.left, r.top]; })()");
+  p.screen_x = corner[0].get<double>() + p.picture_x;
+  p.screen_y = corner[1].get<double>() + p.picture_y;
+  return p;
+}
+
+// A click on a cell of the V-map shows that cell's V over the run, every one of its updates.
+TEST_F(Report, ClickOnACellShowsItsTrace) {
+  const UpdatedCell cell = first_updated_cell(run_);
+  ASSERT_GT(cell.updates, 0);
+  browser_->open(url("#day=" + std::to_string(cell.day) + "&hour=" + std::to_string(cell.hour)));
+  ASSERT_THAT(shown_src(),
+              HasSubstr("_h" + std::string(cell.hour < 10 ? "0" : "") + std::to_string(cell.hour)));
+  const CellPoint p = cell_point(*browser_, run_, cell);
+  browser_->click(p.screen_x, p.screen_y);
   ASSERT_TRUE(browser_->wait_for("document.getElementById('trace').dataset.cell"));
   EXPECT_EQ(browser_->eval("document.getElementById('trace').dataset.cell").get<std::string>(),
-            cell_x + "," + cell_y);
-  EXPECT_EQ(browser_->eval("Number(document.getElementById('trace').dataset.updates)").get<long>(), count);
+            cell.x + "," + cell.y);
+  EXPECT_EQ(browser_->eval("Number(document.getElementById('trace').dataset.updates)").get<long>(),
+            cell.updates);
   EXPECT_TRUE(browser_->eval("document.querySelector('#trace svg path') !== null").get<bool>());
   // The clicked cell is outlined where it was clicked, on the picture (the page may have scrolled since).
   const nlohmann::json box = browser_->eval(
       "(() => { const r = document.getElementById('cell-box').getBoundingClientRect();"
       " const i = document.getElementById('vmap').getBoundingClientRect();"
       " return [r.left + r.width / 2 - i.left, r.top + r.height / 2 - i.top]; })()");
-  EXPECT_NEAR(box[0].get<double>(), px * scale, 2.0);
-  EXPECT_NEAR(box[1].get<double>(), py * scale, 2.0);
+  EXPECT_NEAR(box[0].get<double>(), p.picture_x, 2.0);
+  EXPECT_NEAR(box[1].get<double>(), p.picture_y, 2.0);
+}
+
+// Zoomed in, the picture is drawn four times its size in a frame that scrolls, and a click still finds its
+// cell.
+TEST_F(Report, ZoomedInAClickStillFindsItsCell) {
+  const UpdatedCell cell = first_updated_cell(run_);
+  ASSERT_GT(cell.updates, 0);
+  browser_->open(url("#day=" + std::to_string(cell.day) + "&hour=" + std::to_string(cell.hour)));
+  shown_src();
+  browser_->eval(
+      "(() => { const z = document.getElementById('zoom'); z.value = '4';"
+      " z.dispatchEvent(new Event('change')); })()");
+  EXPECT_EQ(browser_->eval("document.getElementById('vmap').getBoundingClientRect().width").get<double>(),
+            4.0 * png_width(run_ / browser_->eval("document.getElementById('vmap').getAttribute('src')")
+                                       .get<std::string>()));
+  const CellPoint p = cell_point(*browser_, run_, cell);
+  browser_->click(p.screen_x, p.screen_y);
+  ASSERT_TRUE(browser_->wait_for("document.getElementById('trace').dataset.cell"));
+  EXPECT_EQ(browser_->eval("document.getElementById('trace').dataset.cell").get<std::string>(),
+            cell.x + "," + cell.y);
+}
+
+// Under the mouse, the page names the cell and its V in the shown V-map's layer: its last update's before
+// the end of that V-map's day.
+TEST_F(Report, HoverNamesTheCellAndItsV) {
+  const UpdatedCell cell = first_updated_cell(run_);
+  ASSERT_GT(cell.updates, 0);
+  std::string v;
+  for (const auto& row : read_csv(run_ / "updates.csv"))
+    if (row.at("cell_x") == cell.x && row.at("cell_y") == cell.y && std::stoi(row.at("hour")) == cell.hour &&
+        std::stoi(row.at("day")) <= cell.day)
+      v = row.at("v_after");
+  browser_->open(url("#day=" + std::to_string(cell.day) + "&hour=" + std::to_string(cell.hour)));
+  shown_src();
+  const CellPoint p = cell_point(*browser_, run_, cell);
+  browser_->call("Input.dispatchMouseEvent", {{"type", "mouseMoved"}, {"x", p.screen_x}, {"y", p.screen_y}});
+  char expected[64];
+  std::snprintf(expected, sizeof expected, "cell %s,%s, V %.1f", cell.x.c_str(), cell.y.c_str(),
+                std::stod(v));
+  ASSERT_TRUE(browser_->wait_for("document.getElementById('hover').textContent.startsWith('cell')"));
+  EXPECT_EQ(browser_->eval("document.getElementById('hover').textContent").get<std::string>(), expected);
 }
 
 // Typing a link's view into the address bar of a loaded page shows it.
