@@ -284,6 +284,10 @@ void DepthFan::scan_reference(const b2World& world, const Pose2& pose, double ti
   fan_ranges(closest_, out);
 }
 
+double DepthFan::ray_angle(int i) const {
+  return depth_.rays == 1 ? 0.0 : -0.5 * depth_.field_of_view + depth_.field_of_view * i / (depth_.rays - 1);
+}
+
 // The rays of a scan from `pose`, their angles and the time written into `out`.
 const FanRays& DepthFan::fan_rays(const Pose2& pose, double time, DepthScan& out) {
   const Eigen::Vector2d origin = pose.p_W + Eigen::Rotation2Dd(pose.theta) * depth_.mount;
@@ -294,13 +298,24 @@ const FanRays& DepthFan::fan_rays(const Pose2& pose, double time, DepthScan& out
   rays_.origin = to_b2(origin);
   rays_.ends.resize(rays);
   rays_.wedge = depth_.field_of_view < kPi;
-  for (int i = 0; i < depth_.rays; ++i) {
-    const double angle =
-        depth_.rays == 1 ? 0.0 : -0.5 * depth_.field_of_view + depth_.field_of_view * i / (depth_.rays - 1);
-    const Eigen::Vector2d end = origin + depth_.max_range * Eigen::Vector2d(std::cos(pose.theta + angle),
-                                                                            std::sin(pose.theta + angle));
-    out.angle[static_cast<std::size_t>(i)] = angle;
-    rays_.ends[static_cast<std::size_t>(i)] = to_b2(end);
+  // One sine and cosine a scan, not one a ray: each ray's direction in the sensor's frame, turned by the
+  // heading. That differs from the cosine and sine of the summed angle by an ulp of a double or so, which the
+  // rays' float ends almost never keep.
+  if (directions_.size() != rays) {
+    directions_.resize(rays);
+    for (std::size_t i = 0; i < rays; ++i) {
+      const double angle = ray_angle(static_cast<int>(i));
+      directions_[i] = Eigen::Vector2d(std::cos(angle), std::sin(angle));
+    }
+  }
+  const double c = std::cos(pose.theta);
+  const double s = std::sin(pose.theta);
+  for (std::size_t i = 0; i < rays; ++i) {
+    const Eigen::Vector2d& d = directions_[i];
+    const Eigen::Vector2d end =
+        origin + depth_.max_range * Eigen::Vector2d(c * d.x() - s * d.y(), s * d.x() + c * d.y());
+    out.angle[i] = ray_angle(static_cast<int>(i));
+    rays_.ends[i] = to_b2(end);
   }
   return rays_;
 }

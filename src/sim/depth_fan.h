@@ -94,11 +94,14 @@ class DepthFan {
 
  private:
   const FanRays& fan_rays(const Pose2& pose, double time, DepthScan& out);
+  // The angle of ray i from the sensor's axis [rad].
+  double ray_angle(int i) const;
   void fan_ranges(const std::vector<float>& closest, DepthScan& out) const;
 
   DepthConfig depth_;
   const MapRects* map_ = nullptr;
   FanRays rays_;
+  std::vector<Eigen::Vector2d> directions_;  // each ray's unit direction in the sensor's frame
   FanCaster caster_;
   std::vector<float> closest_;
   std::vector<float> closest_static_;
