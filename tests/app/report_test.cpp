@@ -1,7 +1,6 @@
 // report.html: what a run's page holds and refers to, read from the file (the browser test steps it).
 #include <algorithm>
 #include <filesystem>
-#include <regex>
 #include <string>
 #include <vector>
 
@@ -36,10 +35,12 @@ fs::path run_office(const fs::path& out, const std::string& extra = "") {
 // Every src="..." and href="..." of a page.
 std::vector<std::string> references(const std::string& html) {
   std::vector<std::string> found;
-  const std::regex attribute(R"re((?:src|href)="([^"]*)")re");
-  for (auto it = std::sregex_iterator(html.begin(), html.end(), attribute); it != std::sregex_iterator();
-       ++it)
-    found.push_back((*it)[1]);
+  for (const std::string attribute : {" src=\"", " href=\""}) {
+    for (std::size_t at = html.find(attribute); at != std::string::npos; at = html.find(attribute, at + 1)) {
+      const std::size_t start = at + attribute.size();
+      found.push_back(html.substr(start, html.find('"', start) - start));
+    }
+  }
   return found;
 }
 
