@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -241,6 +242,8 @@ TEST_F(Report, ClickOnACellShowsItsTrace) {
   EXPECT_EQ(browser_->eval("Number(document.getElementById('trace').dataset.updates)").get<long>(),
             cell.updates);
   EXPECT_TRUE(browser_->eval("document.querySelector('#trace svg path') !== null").get<bool>());
+  // A marker an update, each with its tooltip.
+  EXPECT_EQ(browser_->eval("document.querySelectorAll('#trace svg title').length").get<long>(), cell.updates);
   // The clicked cell is outlined where it was clicked, on the picture (the page may have scrolled since).
   const nlohmann::json box = browser_->eval(
       "(() => { const r = document.getElementById('cell-box').getBoundingClientRect();"
@@ -289,6 +292,22 @@ TEST_F(Report, HoverNamesTheCellAndItsV) {
                 std::stod(v));
   ASSERT_TRUE(browser_->wait_for("document.getElementById('hover').textContent.startsWith('cell')"));
   EXPECT_EQ(browser_->eval("document.getElementById('hover').textContent").get<std::string>(), expected);
+}
+
+// The cells most updated: ten at most, the most updated first, as updates.csv counts them.
+TEST_F(Report, ListsTheCellsMostUpdated) {
+  std::map<std::string, long> counts;
+  for (const auto& row : read_csv(run_ / "updates.csv")) ++counts[row.at("cell_x") + "," + row.at("cell_y")];
+  long most = 0;
+  for (const auto& [cell, n] : counts) most = std::max(most, n);
+  browser_->open(url());
+  EXPECT_EQ(browser_->eval("document.querySelectorAll('#busiest tr').length - 1").get<std::size_t>(),
+            std::min<std::size_t>(10, counts.size()));
+  const std::string first =
+      browser_->eval("document.querySelector('#busiest tr:nth-child(2) button').textContent")
+          .get<std::string>();
+  ASSERT_TRUE(first.starts_with("cell "));
+  EXPECT_EQ(counts[first.substr(5)], most);
 }
 
 // Typing a link's view into the address bar of a loaded page shows it.
