@@ -370,6 +370,7 @@ py::dict run(const Scenario& scenario, std::optional<int> days, std::optional<st
                                                           "-" + std::to_string(++g_scratch) + ".txt");
       io::save_model(*memory->model, *scratch);
       options.memory_in = scratch->string();
+      options.memory_in_name = "(a groundhog.Memory given to run)";
     }
     try {
       py::gil_scoped_release release;

@@ -1,4 +1,5 @@
 """groundhog.run: the same run as `groundhog run`, its records as arrays."""
+import json
 import math
 
 import numpy as np
@@ -81,3 +82,11 @@ def test_a_run_with_out_continues_a_memory(tmp_path):
     memory_in = groundhog.run(groundhog.load_scenario(OFFICE, SHORT), seed=3, frames=False, memory=first.memory)
     assert (tmp_path / "continued" / "days.csv").exists()
     assert list(result.updates["v_after"]) == list(memory_in.updates["v_after"])
+
+
+def test_a_continued_runs_summary_says_a_memory_was_given(tmp_path):
+    first = run_office()
+    groundhog.run(groundhog.load_scenario(OFFICE, SHORT), seed=3, frames=False, memory=first.memory,
+                  out=tmp_path / "continued")
+    summary = json.loads((tmp_path / "continued" / "summary.json").read_text())
+    assert summary["memory_in"] == "(a groundhog.Memory given to run)"

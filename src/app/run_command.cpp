@@ -157,6 +157,9 @@ int run_scenario(const RunOptions& options) {
   RunFolder run_folder(folder);
   if (!options.memory_out.empty()) remove_stale_temporaries(options.memory_out);
   RunOutputs outputs(run_folder.staging(), s);
+  if (!options.memory_in.empty())
+    outputs.continues(options.memory_in_name.empty() ? std::filesystem::absolute(options.memory_in).string()
+                                                     : options.memory_in_name);
   Progress progress(s, !options.quiet && ::isatty(STDERR_FILENO) != 0);
   mission::WeekdayRunner runner(s.run, std::move(learned));
   RunPictures pictures(run_folder.staging(), s, runner);

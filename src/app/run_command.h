@@ -25,6 +25,8 @@ struct RunOptions {
   std::optional<int> days;
   std::optional<std::uint64_t> seed;
   std::string memory_in;
+  /// What summary.json calls the memory the run continues: memory_in's absolute path when empty.
+  std::string memory_in_name;
   std::string memory_out;
   std::vector<std::string> set;  ///< KEY=VALUE overrides
   std::string baseline;          ///< a baseline run's days.csv, drawn with this run's in days.png

@@ -215,6 +215,8 @@ nlohmann::ordered_json RunOutputs::summary(const mission::WeekdayRunner& runner,
   j["version"] = kVersion;
   j["commit"] = GROUNDHOG_COMMIT;
   j["seed"] = s.run.seed;
+  // Only for a run that continues a memory, so that other summaries stay as they were.
+  if (!memory_in_.empty()) j["memory_in"] = memory_in_;
   j["days"] = runner.days().size();
   j["days_requested"] = s.run.days;
   j["start"] = {{"weekday", std::string(weekday_name(s.run.start_weekday))},

@@ -33,6 +33,9 @@ class RunOutputs : public mission::RunObserver {
   /// have it (its errands, updates and events are the rows written; distance and replans as last reported).
   mission::DayStats totals(const mission::WeekdayRunner& runner, bool interrupted) const;
 
+  /// The memory the run continues, as summary.json names it (`memory_in`); none by default.
+  void continues(std::string memory) { memory_in_ = std::move(memory); }
+
   /// What summary.json holds. Times are wall seconds.
   nlohmann::ordered_json summary(const mission::WeekdayRunner& runner, bool interrupted, double wall_time,
                                  double picture_time) const;
@@ -51,6 +54,7 @@ class RunOutputs : public mission::RunObserver {
   double next_trajectory_s_ = 0.0;                  // [s] the next whole second to write
   mission::DayStats unfinished_;                    // the day under way, counted from what was written of it
   std::string row_;                                 // reused
+  std::string memory_in_;
 };
 
 /// The version of what a run writes: raised on every change of an output's columns, statuses or formats that

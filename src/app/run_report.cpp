@@ -76,6 +76,8 @@ std::string header(const nlohmann::ordered_json& s, const std::string& scenario_
   if (!scenario_read_as.empty())
     out += "<p>" + escape(scenario_read_as) + " (<a href=\"" + std::string(run_files::kResolvedScenario) +
            "\">" + std::string(run_files::kResolvedScenario) + "</a>)</p>\n";
+  if (s.contains("memory_in"))
+    out += "<p>It continues the memory " + escape(s.at("memory_in").get<std::string>()) + ".</p>\n";
   if (s.at("interrupted").get<bool>())
     out += "<p><strong>Interrupted:</strong> the outputs hold what was done until then.</p>\n";
   return out + "</header>\n";

@@ -62,6 +62,19 @@ TEST(Report, NamesTheScenarioAndItsOverrides) {
                         "href=\"resolved_scenario.yaml\">"));
 }
 
+// A run that continues a memory says which, in summary.json and on its page; others say nothing of it.
+TEST(Report, NamesTheMemoryItContinues) {
+  const fs::path dir = scratch("report_memory");
+  const fs::path memory = dir / "monday.txt";
+  const fs::path first = run_office(dir / "first", "--memory-out " + memory.string());
+  const fs::path next = run_office(dir / "next", "--memory-in " + memory.string());
+  const auto summary = nlohmann::json::parse(slurp(next / "summary.json"));
+  EXPECT_EQ(summary.at("memory_in").get<std::string>(), fs::absolute(memory).string());
+  EXPECT_THAT(slurp(next / "report.html"),
+              HasSubstr("<p>It continues the memory " + memory.string() + ".</p>"));
+  EXPECT_FALSE(nlohmann::json::parse(slurp(first / "summary.json")).contains("memory_in"));
+}
+
 TEST(Report, RefersOnlyToFilesOfItsFolder) {
   const fs::path run = run_office(scratch("report_refs") / "run");
   const std::string html = slurp(run / "report.html");
