@@ -145,11 +145,13 @@ std::string script_safe(std::string_view json) {
   return out;
 }
 
-std::string page(std::string_view title, std::string_view body, std::string_view script) {
+std::string page(std::string_view title, std::string_view body, std::string_view script,
+                 std::string_view style) {
   std::string out = "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>";
   out += escape(title);
   out += "</title>\n<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n<style>";
   out += kStyle;
+  out += style;
   out += "</style>\n</head>\n<body>\n";
   out += body;
   if (!script.empty()) {

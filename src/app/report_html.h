@@ -12,8 +12,9 @@ std::string escape(std::string_view text);
 std::string script_safe(std::string_view json);
 
 /// A whole page: one file, its style inline, nothing fetched from a network. `body` is HTML; `script`, if
-/// any, goes last, inline.
-std::string page(std::string_view title, std::string_view body, std::string_view script = {});
+/// any, goes last, inline; `style` is added to the common one.
+std::string page(std::string_view title, std::string_view body, std::string_view script = {},
+                 std::string_view style = {});
 
 /// A CSV text (its first row the header) as a <table>; cells that read as numbers are aligned right.
 std::string csv_table(std::string_view csv);

@@ -12,9 +12,19 @@
 #include <groundhog/render/v_map.h>
 #include <groundhog/scenario/scenario.h>
 
-#include "run_report.h"
-
 namespace groundhog::app {
+
+/// A V-map a run drew, and how its pixels map to the world, so that a report can tell the cell under a click.
+struct DrawnVMap {
+  std::int64_t day = 0;  ///< 0-based
+  Weekday weekday = Weekday::kMonday;
+  int hour = 0;
+  std::string file;  ///< relative to the run's folder, '/'-separated
+  int width = 0;     ///< [px]
+  int height = 0;    ///< [px]
+  render::ViewTransform transform;
+  render::PixelRect plot;
+};
 
 /// The pictures of a run (docs/pictures.md): at the end of each weekday a V-map for every hour that has any
 /// V (or the hours the scenario names), as vmaps/day<D>_<Weekday>_h<HH>.png, each with that hour's trail and

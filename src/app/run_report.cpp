@@ -3,6 +3,7 @@
 #include <cmath>
 #include <map>
 
+#include <groundhog/conditioning/learning_model.h>
 #include <groundhog/io/atomic_file.h>
 #include <groundhog/io/days_file.h>
 #include <groundhog/io/text_format.h>
@@ -22,9 +23,7 @@ using report_html::escape;
 double rounded(double v) { return std::round(v * 1e6) / 1e6; }
 
 std::string number_text(const nlohmann::ordered_json& j) {
-  if (j.is_number_float()) return io::format_fixed(j.get<double>(), 1);
-  if (j.is_string()) return j.get<std::string>();
-  return j.dump();
+  return j.is_number_float() ? io::format_fixed(j.get<double>(), 1) : j.dump();
 }
 
 std::string summary_section(const nlohmann::ordered_json& s) {
@@ -59,13 +58,13 @@ std::string read_as(const std::string& resolved) {
   return resolved.substr(2, resolved.find('\n') - 2);
 }
 
-std::string header(const nlohmann::ordered_json& s, const std::string& scenario_read_as) {
+std::string header(const nlohmann::ordered_json& s, const scenario::Scenario& scenario) {
   const nlohmann::ordered_json& start = s.at("start");
   std::string facts = "seed " + s.at("seed").dump() + " · " + s.at("days").dump() + " of " +
                       s.at("days_requested").dump() + " weekdays from day " + start.at("day").dump() + ", " +
                       start.at("weekday").get<std::string>() + " " + start.at("time").get<std::string>() +
                       " · ";
-  facts += s.contains("learning_model") ? s.at("learning_model").get<std::string>() : "rescorla_wagner";
+  facts += conditioning::model_name(scenario.run.learning.model);
   if (!s.at("conditioning_enabled").get<bool>()) facts += " (conditioning off)";
   facts +=
       " · layers " + s.at("keying").get<std::string>() + " · groundhog " + s.at("version").get<std::string>();
@@ -73,9 +72,9 @@ std::string header(const nlohmann::ordered_json& s, const std::string& scenario_
   std::string out = "<header>\n<h1>" + escape(s.at("scenario").get<std::string>()) + "</h1>\n<p>" +
                     escape(facts) + " <span class=\"commit\">(" + escape(s.at("commit").get<std::string>()) +
                     ")</span></p>\n";
-  if (!scenario_read_as.empty())
-    out += "<p>" + escape(scenario_read_as) + " (<a href=\"" + std::string(run_files::kResolvedScenario) +
-           "\">" + std::string(run_files::kResolvedScenario) + "</a>)</p>\n";
+  if (const std::string read = read_as(scenario.resolved); !read.empty())
+    out += "<p>" + escape(read) + " (<a href=\"" + std::string(run_files::kResolvedScenario) + "\">" +
+           std::string(run_files::kResolvedScenario) + "</a>)</p>\n";
   if (s.contains("memory_in"))
     out += "<p>It continues the memory " + escape(s.at("memory_in").get<std::string>()) + ".</p>\n";
   if (s.at("interrupted").get<bool>())
@@ -204,7 +203,7 @@ void RunReport::write(const fs::path& folder, const nlohmann::ordered_json& summ
                               ? "no hour the robot worked in held any V"
                               : "the scenario turns them off (<code>pictures.vmaps: none</code>)";
   viewer.replace(viewer.find("@WHY@"), 5, why);
-  std::string body = header(summary, read_as(scenario_.resolved)) + "<main>\n" + viewer;
+  std::string body = header(summary, scenario_) + "<main>\n" + viewer;
   body += "<div class=\"overview\">\n<div>" + summary_section(summary) + "</div>\n";
   if (fs::exists(folder / run_files::kLearningCurve))
     body += "<div><h2>Learning curve</h2>\n<img id=\"curve\" src=\"" +
@@ -218,7 +217,6 @@ void RunReport::write(const fs::path& folder, const nlohmann::ordered_json& summ
     if (name != run_files::kReport && fs::exists(folder / name))
       body += "<li><a href=\"" + std::string(name) + "\">" + std::string(name) + "</a></li>\n";
   body += "</ul>\n<p class=\"muted\">docs/report.md says what this page shows.</p>\n</main>\n";
-  body += "<style>" + std::string(kRunReportStyle) + "</style>\n";
   body +=
       "<script type=\"application/json\" id=\"report-data\">" +
       report_html::script_safe(data.dump(-1, ' ', false, nlohmann::ordered_json::error_handler_t::replace)) +
@@ -226,7 +224,7 @@ void RunReport::write(const fs::path& folder, const nlohmann::ordered_json& summ
   io::write_file_atomically(
       folder / run_files::kReport,
       report_html::page(summary.at("scenario").get<std::string>() + " - groundhog report", body,
-                        kRunReportScript));
+                        kRunReportScript, kRunReportStyle));
 }
 
 }  // namespace groundhog::app

@@ -12,23 +12,11 @@
 #include <groundhog/conditioning/update.h>
 #include <groundhog/core/week_time.h>
 #include <groundhog/mission/run_observer.h>
-#include <groundhog/render/image.h>
-#include <groundhog/render/view_transform.h>
 #include <groundhog/scenario/scenario.h>
 
-namespace groundhog::app {
+#include "run_pictures.h"
 
-/// A V-map a run drew, and how its pixels map to the world, so that a report can tell the cell under a click.
-struct DrawnVMap {
-  std::int64_t day = 0;  ///< 0-based
-  Weekday weekday = Weekday::kMonday;
-  int hour = 0;
-  std::string file;  ///< relative to the run's folder, '/'-separated
-  int width = 0;     ///< [px]
-  int height = 0;    ///< [px]
-  render::ViewTransform transform;
-  render::PixelRect plot;
-};
+namespace groundhog::app {
 
 /// report.html (docs/report.md): one self-contained page over a run's outputs — the summary, the learning
 /// curve, the V-maps on a day × hour grid stepped by slider or keys with each hour's events beside them, the

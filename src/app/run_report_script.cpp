@@ -119,6 +119,17 @@ const std::string_view kRunReportScript = R"js(
     return onGrid(cell) ? cell : null;
   }
 
+  // The cell under the mouse of a pointer event on the shown picture, or null.
+  function cellUnder(e) {
+    const m = mapAt(state.day, state.hour), r = e.currentTarget.getBoundingClientRect();
+    return m && cellAt(m, (e.clientX - r.left) * m.w / r.width, (e.clientY - r.top) * m.h / r.height);
+  }
+
+  function offGridNote(cell) {
+    return 'Cell ' + cell.join(',') + ' is off the grid, which has ' + D.grid.cols + ' × ' + D.grid.rows +
+        ' cells (0,0 to ' + (D.grid.cols - 1) + ',' + (D.grid.rows - 1) + ').';
+  }
+
   // V of a cell in the layer the shown V-map draws, as that V-map has it: after the last update before the
   // end of its day; null where no update reached it.
   function shownV(cell, m) {
@@ -216,8 +227,7 @@ const std::string_view kRunReportScript = R"js(
 
   function selectCell(cell) {
     state.cell = cell;
-    state.note = onGrid(cell) ? '' : 'Cell ' + cell.join(',') + ' is off the grid, which has ' + D.grid.cols +
-        ' × ' + D.grid.rows + ' cells (0,0 to ' + (D.grid.cols - 1) + ',' + (D.grid.rows - 1) + ').';
+    state.note = onGrid(cell) ? '' : offGridNote(cell);
     render();
     $('trace').scrollIntoView({ block: 'nearest' });
   }
@@ -308,9 +318,11 @@ const std::string_view kRunReportScript = R"js(
       svg('text', { x: L - 6, y: sy(v) + 4, 'text-anchor': 'end', 'font-size': 11, fill: '#5b6472' }, chart).textContent = v;
     }
     // Day boundaries, and the end of the day shown, when its V-map was drawn.
-    for (let d = Math.ceil(t0 / 86400); d * 86400 <= t1; ++d)
-      svg('line', d === state.day ? { x1: sx(d * 86400), x2: sx(d * 86400), y1: T, y2: H - B, stroke: '#1d2430', 'stroke-dasharray': '5 4' }
-                                  : { x1: sx(d * 86400), x2: sx(d * 86400), y1: T, y2: H - B, stroke: '#c9ced6' }, chart);
+    for (let d = Math.ceil(t0 / 86400); d * 86400 <= t1; ++d) {
+      const line = { x1: sx(d * 86400), x2: sx(d * 86400), y1: T, y2: H - B, stroke: '#c9ced6' };
+      if (d === state.day) Object.assign(line, { stroke: '#1d2430', 'stroke-dasharray': '5 4' });
+      svg('line', line, chart);
+    }
     for (const tick of timeTicks(t0, t1)) {
       const x = tick.day ? sx(Math.min(tick.t + 43200, t1)) : sx(tick.t);
       if (!tick.day) svg('line', { x1: x, x2: x, y1: H - B, y2: H - B + 4, stroke: '#5b6472' }, chart);
@@ -403,8 +415,7 @@ const std::string_view kRunReportScript = R"js(
       const cell = parseCell(asked.get('cell'));
       if (cell) state.cell = cell; else notes.push('The link\'s cell "' + asked.get('cell') + '" is not X,Y.');
     }
-    if (state.cell && !onGrid(state.cell))
-      notes.push('Cell ' + state.cell.join(',') + ' is off the grid, which has ' + D.grid.cols + ' × ' + D.grid.rows + ' cells.');
+    if (state.cell && !onGrid(state.cell)) notes.push(offGridNote(state.cell));
     const day = Number(asked.get('day')), hour = Number(asked.get('hour'));
     if (asked.has('day') && !days.includes(day)) notes.push('The run has no day ' + asked.get('day') + '.');
     state.note = notes.join(' ');
@@ -430,17 +441,15 @@ const std::string_view kRunReportScript = R"js(
     $('vmap').addEventListener('load', applyZoom);
     $('zoom').addEventListener('change', applyZoom);
     $('vmap').addEventListener('mousemove', (e) => {
-      const m = mapAt(state.day, state.hour), r = e.currentTarget.getBoundingClientRect();
-      const cell = m && cellAt(m, (e.clientX - r.left) * m.w / r.width, (e.clientY - r.top) * m.h / r.height);
-      const v = cell && D.v_from_updates ? shownV(cell, m) : null;
+      const cell = cellUnder(e);
+      const v = cell && D.v_from_updates ? shownV(cell, mapAt(state.day, state.hour)) : null;
       $('hover').textContent = !cell ? '\u00a0' : 'cell ' + cell.join(',') +
           (!D.v_from_updates ? '' : v === null ? ', no V' : ', V ' + v.toFixed(1));
     });
     window.addEventListener('resize', placeCellBox);
     window.addEventListener('hashchange', followHash);
     $('vmap').addEventListener('click', (e) => {
-      const m = mapAt(state.day, state.hour), img = e.currentTarget, r = img.getBoundingClientRect();
-      const cell = m && cellAt(m, (e.clientX - r.left) * m.w / r.width, (e.clientY - r.top) * m.h / r.height);
+      const cell = cellUnder(e);
       if (cell) selectCell(cell);
     });
     $('cell-form').addEventListener('submit', (e) => {

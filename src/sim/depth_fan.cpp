@@ -284,37 +284,36 @@ void DepthFan::scan_reference(const b2World& world, const Pose2& pose, double ti
   fan_ranges(closest_, out);
 }
 
-double DepthFan::ray_angle(int i) const {
-  return depth_.rays == 1 ? 0.0 : -0.5 * depth_.field_of_view + depth_.field_of_view * i / (depth_.rays - 1);
+// One sine and cosine a scan, not one a ray: each ray's direction in the sensor's frame, made here and turned
+// by the heading at each scan. That differs from the cosine and sine of the summed angle by an ulp of a
+// double or so, which the rays' float ends almost never keep.
+DepthFan::DepthFan(const DepthConfig& depth) : depth_(depth) {
+  for (int i = 0; i < depth_.rays; ++i) {
+    const double angle =
+        depth_.rays == 1 ? 0.0 : -0.5 * depth_.field_of_view + depth_.field_of_view * i / (depth_.rays - 1);
+    angles_.push_back(angle);
+    directions_.emplace_back(std::cos(angle), std::sin(angle));
+  }
 }
 
 // The rays of a scan from `pose`, their angles and the time written into `out`.
 const FanRays& DepthFan::fan_rays(const Pose2& pose, double time, DepthScan& out) {
-  const Eigen::Vector2d origin = pose.p_W + Eigen::Rotation2Dd(pose.theta) * depth_.mount;
-  const auto rays = static_cast<std::size_t>(std::max(depth_.rays, 0));
+  const double c = std::cos(pose.theta);
+  const double s = std::sin(pose.theta);
+  const Eigen::Vector2d& mount = depth_.mount;
+  const Eigen::Vector2d origin =
+      pose.p_W + Eigen::Vector2d(c * mount.x() - s * mount.y(), s * mount.x() + c * mount.y());
+  const std::size_t rays = angles_.size();
   out.time = time;
-  out.angle.resize(rays);
+  out.angle = angles_;
   out.range.resize(rays);
   rays_.origin = to_b2(origin);
   rays_.ends.resize(rays);
   rays_.wedge = depth_.field_of_view < kPi;
-  // One sine and cosine a scan, not one a ray: each ray's direction in the sensor's frame, turned by the
-  // heading. That differs from the cosine and sine of the summed angle by an ulp of a double or so, which the
-  // rays' float ends almost never keep.
-  if (directions_.size() != rays) {
-    directions_.resize(rays);
-    for (std::size_t i = 0; i < rays; ++i) {
-      const double angle = ray_angle(static_cast<int>(i));
-      directions_[i] = Eigen::Vector2d(std::cos(angle), std::sin(angle));
-    }
-  }
-  const double c = std::cos(pose.theta);
-  const double s = std::sin(pose.theta);
   for (std::size_t i = 0; i < rays; ++i) {
     const Eigen::Vector2d& d = directions_[i];
     const Eigen::Vector2d end =
         origin + depth_.max_range * Eigen::Vector2d(c * d.x() - s * d.y(), s * d.x() + c * d.y());
-    out.angle[i] = ray_angle(static_cast<int>(i));
     rays_.ends[i] = to_b2(end);
   }
   return rays_;

@@ -81,7 +81,7 @@ class FanCaster : public b2QueryCallback {
 // The depth scans of one robot, with their scratch kept to spare allocations.
 class DepthFan {
  public:
-  explicit DepthFan(const DepthConfig& depth) : depth_(depth) {}
+  explicit DepthFan(const DepthConfig& depth);
   // The world's map rectangles, outliving the fan: the scans cast the map from them.
   void use_map(const MapRects* map) { map_ = map; }
 
@@ -94,13 +94,12 @@ class DepthFan {
 
  private:
   const FanRays& fan_rays(const Pose2& pose, double time, DepthScan& out);
-  // The angle of ray i from the sensor's axis [rad].
-  double ray_angle(int i) const;
   void fan_ranges(const std::vector<float>& closest, DepthScan& out) const;
 
   DepthConfig depth_;
   const MapRects* map_ = nullptr;
   FanRays rays_;
+  std::vector<double> angles_;               // [rad] each ray's from the sensor's axis
   std::vector<Eigen::Vector2d> directions_;  // each ray's unit direction in the sensor's frame
   FanCaster caster_;
   std::vector<float> closest_;

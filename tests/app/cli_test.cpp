@@ -24,6 +24,7 @@
 namespace {
 
 using groundhog::testing::groundhog;
+using groundhog::testing::png_width;
 using groundhog::testing::read_csv;
 using groundhog::testing::Result;
 using groundhog::testing::scratch;
@@ -132,16 +133,6 @@ TEST(Cli, RenderRefusesAnOutFolderItCannotCreate) {
   EXPECT_EQ(r.code, 2) << r.err;
   EXPECT_THAT(r.err,
               HasSubstr("--out " + (dir / "file" / "pictures").string() + ": cannot create the folder"));
-}
-
-// The width of a PNG file, from its header [px].
-std::uint32_t png_width(const fs::path& png) {
-  const std::string bytes = slurp(png);
-  if (bytes.size() < 24) return 0;
-  std::uint32_t width = 0;
-  for (int k = 16; k < 20; ++k)
-    width = (width << 8) | static_cast<unsigned char>(bytes[static_cast<std::size_t>(k)]);
-  return width;
 }
 
 // `groundhog render` draws the scenario's pictures.view: a 2 m square of the corridor comes out narrower

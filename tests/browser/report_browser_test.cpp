@@ -1,14 +1,13 @@
 // report.html in a real browser: headless Chromium opens a run's report, the test steps it with the keys
 // and the mouse as a user would, and reads from the page's DOM what it shows (label: browser).
 #include <algorithm>
-#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <optional>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include <gmock/gmock.h>
@@ -22,6 +21,7 @@ namespace {
 
 using groundhog::testing::Chromium;
 using groundhog::testing::groundhog;
+using groundhog::testing::png_width;
 using groundhog::testing::read_csv;
 using groundhog::testing::Result;
 using groundhog::testing::scratch;
@@ -51,14 +51,6 @@ std::vector<VMapFile> vmap_files(const fs::path& run) {
     return std::tie(a.day, a.hour) < std::tie(b.day, b.hour);
   });
   return files;
-}
-
-// A PNG's width from its IHDR chunk [px].
-int png_width(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  unsigned char header[24] = {};
-  in.read(reinterpret_cast<char*>(header), sizeof header);
-  return (header[16] << 24) | (header[17] << 16) | (header[18] << 8) | header[19];
 }
 
 int hour_of(const std::string& clock) { return std::stoi(clock.substr(0, 2)); }
@@ -113,7 +105,7 @@ class Report : public ::testing::Test {
 TEST_F(Report, OpensOnTheFirstVMapWithItsHoursEvents) {
   browser_->open(url());
   EXPECT_EQ(shown_src(), maps_[0].src);
-  EXPECT_EQ(browser_->eval("document.getElementById('vmap').naturalWidth").get<int>(),
+  EXPECT_EQ(browser_->eval("document.getElementById('vmap').naturalWidth").get<std::uint32_t>(),
             png_width(run_ / maps_[0].src));
   EXPECT_EQ(events_listed(), events_in(maps_[0].day, maps_[0].hour));
 }
@@ -123,7 +115,7 @@ TEST_F(Report, ArrowRightShowsTheNextHour) {
   ASSERT_EQ(shown_src(), maps_[0].src);
   browser_->press("ArrowRight");
   EXPECT_EQ(shown_src(), maps_[1].src);
-  EXPECT_EQ(browser_->eval("document.getElementById('vmap').naturalWidth").get<int>(),
+  EXPECT_EQ(browser_->eval("document.getElementById('vmap').naturalWidth").get<std::uint32_t>(),
             png_width(run_ / maps_[1].src));
   char hours[32];
   std::snprintf(hours, sizeof hours, "%02d:00-%02d:00", maps_[1].hour, maps_[1].hour + 1);

@@ -2,6 +2,7 @@
 
 // Reading a run's output files back in tests.
 #include <algorithm>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -19,6 +20,15 @@ inline std::string slurp(const std::filesystem::path& file) {
   std::stringstream s;
   s << in.rdbuf();
   return s.str();
+}
+
+/// The width of a PNG file, from its header [px]; 0 for a file too short to be one.
+inline std::uint32_t png_width(const std::filesystem::path& png) {
+  const std::string bytes = slurp(png);
+  if (bytes.size() < 24) return 0;
+  std::uint32_t width = 0;
+  for (std::size_t k = 16; k < 20; ++k) width = (width << 8) | static_cast<unsigned char>(bytes[k]);
+  return width;
 }
 
 /// The rows of a CSV file with a header line (the outputs have no quoted fields).
