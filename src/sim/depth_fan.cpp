@@ -1,6 +1,7 @@
 #include "depth_fan.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <limits>
 
@@ -22,23 +23,6 @@ class ClosestHit : public b2RayCastCallback {
   float closest = 1.0f;
 };
 
-// A ray's direction prepared for slab tests: the inverse of each component, infinite along an axis the ray
-// does not move along.
-struct RaySlab {
-  float inverse[2];
-  bool moves[2];
-};
-
-RaySlab ray_slab(const b2Vec2& p, const b2Vec2& q) {
-  RaySlab slab{};
-  const float d[2] = {q.x - p.x, q.y - p.y};
-  for (int axis = 0; axis < 2; ++axis) {
-    slab.moves[axis] = std::abs(d[axis]) >= 1e-12f;
-    slab.inverse[axis] = slab.moves[axis] ? 1.0f / d[axis] : 0.0f;
-  }
-  return slab;
-}
-
 // Whether the segment p + u (q - p), u in [0, u_max], meets the box, with a slack so that rounding (here and
 // in multiplying by the inverse direction) never drops a box the fixture's own ray cast would hit.
 bool segment_meets(const b2Vec2& p, const RaySlab& slab, float u_max, const b2AABB& box) {
@@ -49,7 +33,7 @@ bool segment_meets(const b2Vec2& p, const RaySlab& slab, float u_max, const b2AA
   const float l[2] = {box.lowerBound.x - kSlack, box.lowerBound.y - kSlack};
   const float u[2] = {box.upperBound.x + kSlack, box.upperBound.y + kSlack};
   for (int axis = 0; axis < 2; ++axis) {
-    if (!slab.moves[axis]) {
+    if (slab.inverse[axis] == 0.0f) {  // the ray does not move along this axis
       if (o[axis] < l[axis] || o[axis] > u[axis]) return false;
       continue;
     }
@@ -100,65 +84,43 @@ inline float pseudo_angle(float x, float y) {
 
 }  // namespace
 
-void FanCaster::sort_into_rays(const FanRays& rays) {
-  const std::size_t n = rays.ends.size();
-  ray_range_.resize(2 * candidates_.size());
-  ray_begin_.assign(n + 1, 0);
-  // Angles in the frame of the fan's middle ray, so that the fan lies well away from the cut behind it.
-  const b2Vec2& p = rays.origin;
-  b2Vec2 axis = rays.ends[n / 2] - p;
-  axis.Normalize();
-  const auto angle_of = [&](const b2Vec2& v) { return pseudo_angle(b2Dot(axis, v), b2Cross(axis, v)); };
-  ray_angle_.resize(n);
-  for (std::size_t i = 0; i < n; ++i) ray_angle_[i] = angle_of(rays.ends[i] - p);
+void FanCaster::rays_of(const FanRays& rays, const Candidate& c, std::size_t& first,
+                        std::size_t& last) const {
+  const std::size_t n = ray_angle_.size();
+  first = 0;
+  last = n - 1;
   constexpr float kNear = 0.05f;  // [m]: a box nearer than this is given to every ray, against rounding
-  for (std::uint32_t k = 0; k < candidates_.size(); ++k) {
-    const b2AABB& box = candidates_[k].box;
-    std::size_t first = 0;
-    std::size_t last = n - 1;
-    if (candidates_[k].distance >= kNear) {
-      const b2Vec2 corners[4] = {box.lowerBound - p, b2Vec2(box.upperBound.x, box.lowerBound.y) - p,
-                                 box.upperBound - p, b2Vec2(box.lowerBound.x, box.upperBound.y) - p};
-      float lo = 2.0f;
-      float hi = -2.0f;
-      bool left = false;
-      bool right = false;
-      bool behind = false;
-      for (const b2Vec2& c : corners) {
-        const float x = b2Dot(axis, c);
-        const float y = b2Cross(axis, c);
-        left = left || y > 0.0f;
-        right = right || y < 0.0f;
-        behind = behind || x < 0.0f;
-        const float a = pseudo_angle(x, y);
-        lo = std::min(lo, a);
-        hi = std::max(hi, a);
-      }
-      // A box reaching behind the origin on both sides may span the cut: every ray tries it.
-      if (!(left && right && behind)) {
-        first = static_cast<std::size_t>(std::lower_bound(ray_angle_.begin(), ray_angle_.end(), lo) -
-                                         ray_angle_.begin());
-        last = static_cast<std::size_t>(std::upper_bound(ray_angle_.begin(), ray_angle_.end(), hi) -
-                                        ray_angle_.begin());
-        // One ray of slack each side, against rounding.
-        first = first > 0 ? first - 1 : 0;
-        last = std::min(last, n - 1);
-      }
-    }
-    ray_range_[2 * k] = static_cast<std::uint32_t>(first);
-    ray_range_[2 * k + 1] = static_cast<std::uint32_t>(last);
-    for (std::size_t i = first; i <= last; ++i) ++ray_begin_[i + 1];
+  if (c.distance < kNear) return;
+  const b2Vec2& p = rays.origin;
+  const b2AABB& box = c.box;
+  const b2Vec2 corners[4] = {box.lowerBound - p, b2Vec2(box.upperBound.x, box.lowerBound.y) - p,
+                             box.upperBound - p, b2Vec2(box.lowerBound.x, box.upperBound.y) - p};
+  float lo = 2.0f;
+  float hi = -2.0f;
+  bool left = false;
+  bool right = false;
+  bool behind = false;
+  for (const b2Vec2& corner : corners) {
+    const float x = b2Dot(axis_, corner);
+    const float y = b2Cross(axis_, corner);
+    left = left || y > 0.0f;
+    right = right || y < 0.0f;
+    behind = behind || x < 0.0f;
+    const float a = pseudo_angle(x, y);
+    lo = std::min(lo, a);
+    hi = std::max(hi, a);
   }
-  // One flat list, ray after ray, each in the candidates' order (nearest first).
-  for (std::size_t i = 0; i < n; ++i) ray_begin_[i + 1] += ray_begin_[i];
-  ray_candidates_.resize(ray_begin_[n]);
-  for (std::uint32_t k = 0; k < candidates_.size(); ++k) {
-    for (std::uint32_t i = ray_range_[2 * k]; i <= ray_range_[2 * k + 1]; ++i)
-      ray_candidates_[ray_begin_[i]++] = k;
-  }
-  // Filling moved each ray's begin to the next ray's: move them back.
-  for (std::size_t i = n; i > 0; --i) ray_begin_[i] = ray_begin_[i - 1];
-  ray_begin_[0] = 0;
+  // A box reaching behind the origin on both sides may span the cut: every ray tries it.
+  if (left && right && behind) return;
+  // The rays of the bins lo and hi fall in, one ray of slack each side against rounding.
+  const auto bin_of = [&](float a) {
+    const float b = (a - ray_angle_.front()) * bin_scale_;
+    return b <= 0.0f ? std::size_t{0} : std::min(static_cast<std::size_t>(b), bin_first_.size() - 2);
+  };
+  first = bin_first_[bin_of(lo)];
+  last = bin_first_[bin_of(hi) + 1];
+  first = first > 0 ? first - 1 : 0;
+  last = std::min(last, n - 1);
 }
 
 void FanCaster::cast(const b2World& world, const MapRects* map, std::span<const b2Body* const> movable,
@@ -212,46 +174,136 @@ void FanCaster::cast(const b2World& world, const MapRects* map, std::span<const 
     for (const b2Fixture* f = body->GetFixtureList(); f != nullptr; f = f->GetNext())
       consider(f, -1, f->GetAABB(0), true);
   }
-  std::sort(candidates_.begin(), candidates_.end(),
-            [](const Candidate& a, const Candidate& b) { return a.distance < b.distance; });
-  constexpr float kSlack = 1e-3f;  // [m]: a box this little beyond the hit is still tried
   const b2Vec2& p = rays.origin;
-  const bool both = closest_static != nullptr;
-  if (rays.wedge) sort_into_rays(rays);
-  for (std::size_t i = 0; i < rays.ends.size(); ++i) {
-    const b2Vec2& q = rays.ends[i];
-    const float length = (q - p).Length();
-    const RaySlab slab = ray_slab(p, q);
-    // The nearest hit of all fixtures, and of the static ones alone. Each hit's fraction does not depend on
-    // the fraction it is tried against, so both are the minimum of the same values a ray-by-ray cast finds.
-    float nearest = 1.0f;
-    float nearest_static = 1.0f;
-    const std::size_t begin = rays.wedge ? ray_begin_[i] : 0;
-    const std::size_t end = rays.wedge ? ray_begin_[i + 1] : candidates_.size();
-    for (std::size_t k = begin; k < end; ++k) {
-      const Candidate& c = candidates_[rays.wedge ? ray_candidates_[k] : k];
-      if (c.distance > (both ? nearest_static : nearest) * length + kSlack) break;  // all later lie beyond
-      const float limit = c.movable || !both ? nearest : nearest_static;
-      if (c.movable && c.distance > nearest * length + kSlack) continue;
-      if (!segment_meets(p, slab, limit, c.box)) continue;
-      float fraction;
-      if (c.rect >= 0) {
-        if (!ray_cast_rect(map->rects()[static_cast<std::size_t>(c.rect)], p, q, limit, fraction)) continue;
-      } else {
-        b2RayCastInput input;
-        input.p1 = p;
-        input.p2 = q;
-        input.maxFraction = limit;
-        b2RayCastOutput hit;
-        if (!c.fixture->RayCast(&hit, input, 0)) continue;
-        fraction = hit.fraction;
-      }
-      if (fraction >= limit) continue;
-      nearest = std::min(nearest, fraction);
-      if (!c.movable) nearest_static = fraction;
+  const std::size_t n = rays.ends.size();
+  // Each ray's length and inverse direction, in loops the compiler can vectorise.
+  ray_length_.resize(n);
+  ray_slab_.resize(n);
+  const auto inverse_of = [](float d) { return std::abs(d) >= 1e-12f ? 1.0f / d : 0.0f; };
+  for (std::size_t i = 0; i < n; ++i) {
+    const b2Vec2 d = rays.ends[i] - p;
+    ray_slab_[i].inverse[0] = inverse_of(d.x);
+    ray_slab_[i].inverse[1] = inverse_of(d.y);
+    ray_length_[i] = d.Length();
+  }
+  const float longest = *std::max_element(ray_length_.begin(), ray_length_.end());  // [m]
+  if (rays.wedge) {
+    // Angles in the frame of the fan's middle ray, so that the fan lies well away from the cut behind it.
+    axis_ = rays.ends[n / 2] - p;
+    axis_.Normalize();
+    ray_angle_.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const b2Vec2 v = rays.ends[i] - p;
+      ray_angle_[i] = pseudo_angle(b2Dot(axis_, v), b2Cross(axis_, v));
     }
-    closest[i] = nearest;
-    if (both) (*closest_static)[i] = nearest_static;
+    // Bins of equal width from the first ray's angle to the last's, with the rays below each bin's start
+    // counted: a box's rays are then two look-ups, not two binary searches.
+    const std::size_t bins = 4 * n;
+    const float width = (ray_angle_.back() - ray_angle_.front()) / static_cast<float>(bins);
+    bin_scale_ = width > 0.0f ? 1.0f / width : 0.0f;
+    bin_first_.resize(bins + 1);
+    std::size_t below = 0;
+    for (std::size_t b = 0; b <= bins; ++b) {
+      const float start = ray_angle_.front() + static_cast<float>(b) * width;
+      while (below < n && ray_angle_[below] < start) ++below;
+      bin_first_[b] = static_cast<std::uint32_t>(below);
+    }
+  }
+  constexpr float kSlack = 1e-3f;  // [m]: a box this little beyond the hit is still tried
+  // The candidates in bands of distance, those beyond every ray's end left out: a band is sorted only when
+  // the rays reach it, and most never are.
+  const float band_width = (longest + kSlack) / static_cast<float>(kBands);
+  const auto band_of = [&](float distance) {
+    return std::min(static_cast<std::size_t>(distance / band_width), std::size_t{kBands - 1});
+  };
+  band_begin_.assign(kBands + 1, 0);
+  for (const Candidate& c : candidates_) {
+    if (c.distance <= longest + kSlack) ++band_begin_[band_of(c.distance) + 1];
+  }
+  for (std::size_t b = 0; b < kBands; ++b) band_begin_[b + 1] += band_begin_[b];
+  in_bands_.resize(band_begin_[kBands]);
+  for (std::uint32_t k = 0; k < candidates_.size(); ++k) {
+    const float d = candidates_[k].distance;
+    if (d <= longest + kSlack) in_bands_[band_begin_[band_of(d)]++] = k;
+  }
+  // Filling moved each band's begin to the next band's: move them back.
+  for (std::size_t b = kBands; b > 0; --b) band_begin_[b] = band_begin_[b - 1];
+  band_begin_[0] = 0;
+  const bool both = closest_static != nullptr;
+  std::vector<float>& reach_of = both ? *closest_static : closest;  // the fractions a ray stops at
+  // The rays that may still meet a box `distance` [m] from the origin or farther, as bits in `open_`; false
+  // when there are none: then no later candidate can be hit, for they lie farther still.
+  const std::size_t words = (n + 63) / 64;
+  open_.resize(words);
+  const auto rays_open_at = [&](float distance) {
+    std::uint64_t any = 0;
+    for (std::size_t w = 0; w < words; ++w) {
+      std::uint64_t bits = 0;
+      const std::size_t end = std::min(n, 64 * w + 64);
+      for (std::size_t i = 64 * w; i < end; ++i)
+        bits |= static_cast<std::uint64_t>(reach_of[i] * ray_length_[i] + kSlack >= distance) << (i & 63);
+      open_[w] = bits;
+      any |= bits;
+    }
+    return any != 0;
+  };
+  // Tries candidate c on ray i. The nearest hit of all fixtures, and of the static ones alone: each hit's
+  // fraction does not depend on the fraction it is tried against, nor on the order the candidates are tried
+  // in, so both are the minimum of the same values a ray-by-ray cast finds.
+  const auto try_ray = [&](const Candidate& c, std::size_t i) {
+    float& nearest = closest[i];
+    if (c.distance > reach_of[i] * ray_length_[i] + kSlack) return;  // the ray stops before the box
+    const float limit = c.movable || !both ? nearest : (*closest_static)[i];
+    if (c.movable && c.distance > nearest * ray_length_[i] + kSlack) return;
+    if (!segment_meets(p, ray_slab_[i], limit, c.box)) return;
+    const b2Vec2& q = rays.ends[i];
+    float fraction;
+    if (c.rect >= 0) {
+      if (!ray_cast_rect(map->rects()[static_cast<std::size_t>(c.rect)], p, q, limit, fraction)) return;
+    } else {
+      b2RayCastInput input;
+      input.p1 = p;
+      input.p2 = q;
+      input.maxFraction = limit;
+      b2RayCastOutput hit;
+      if (!c.fixture->RayCast(&hit, input, 0)) return;
+      fraction = hit.fraction;
+    }
+    if (fraction >= limit) return;
+    nearest = std::min(nearest, fraction);
+    if (both && !c.movable) (*closest_static)[i] = fraction;
+  };
+  // Tries candidate c on the rays its box reaches that are still open.
+  const auto try_candidate = [&](const Candidate& c) {
+    std::size_t first = 0;
+    std::size_t last = n - 1;
+    if (rays.wedge) rays_of(rays, c, first, last);
+    for (std::size_t w = first >> 6; w <= last >> 6; ++w) {
+      std::uint64_t bits = open_[w];
+      if (w == first >> 6) bits &= ~std::uint64_t{0} << (first & 63);
+      if (w == last >> 6 && (last & 63) != 63) bits &= (std::uint64_t{1} << ((last & 63) + 1)) - 1;
+      for (; bits != 0; bits &= bits - 1) {
+        const std::size_t i = (w << 6) | static_cast<std::size_t>(std::countr_zero(bits));
+        try_ray(c, i);
+      }
+    }
+  };
+  constexpr std::size_t kRefresh = 8;  // candidates between two looks at which rays are still open
+  std::size_t tried = 0;
+  for (std::size_t b = 0; b < kBands; ++b) {
+    const auto begin = in_bands_.begin() + band_begin_[b];
+    const auto end = in_bands_.begin() + band_begin_[b + 1];
+    if (begin == end) continue;
+    if (!rays_open_at(static_cast<float>(b) * band_width)) return;  // no ray reaches this band
+    tried = 1;
+    std::sort(begin, end, [&](std::uint32_t i, std::uint32_t j) {
+      return candidates_[i].distance < candidates_[j].distance;
+    });
+    for (auto it = begin; it != end; ++it) {
+      const Candidate& c = candidates_[*it];
+      if (tried++ % kRefresh == 0 && !rays_open_at(c.distance)) return;  // every later one lies farther
+      try_candidate(c);
+    }
   }
 }
 

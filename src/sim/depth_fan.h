@@ -25,17 +25,23 @@ struct FanRays {
   bool wedge = false;  // narrower than half a turn: nothing wholly outside the edge rays can be hit
 };
 
+// A ray's direction prepared for slab tests: the inverse of each component, or 0 along an axis the ray does
+// not move along.
+struct RaySlab {
+  float inverse[2];
+};
+
 // Casts a fan of rays without walking Box2D's tree once a ray (the walk dominated the step). The static
 // fixtures near the fan come from one tree query over a box around it and the map's rectangles from their
 // compact store (MapRects), kept while later fans stay inside that box (static fixtures never move); the
-// boxes and people are few and are taken from their bodies. The
-// fixtures whose boxes meet the fan's box and reach between its edge rays are sorted by how near they come
-// to the origin; in a fan narrower than half a turn, each ray is given those whose boxes' angular extent
-// from the origin reaches it (one ray of slack each side), and tries them nearest first until the next box
-// lies beyond its hit. Every hit is the same b2Fixture::RayCast of the same segment that b2World::RayCast
-// makes (for a map rectangle, ray_cast_rect: the same float operations on the same shape) and the closest
-// is their minimum, so the fractions equal b2World::RayCast's bit for bit with every map rectangle a fixture
-// (DepthFan::scan_reference).
+// boxes and people are few and are taken from their bodies. The fixtures whose boxes meet the fan's box and
+// reach between its edge rays are taken in order of how near they come to the origin, in bands of distance;
+// in a fan narrower than half a turn, each is tried on the rays its box's angular extent from the origin
+// reaches (one ray of slack each side) whose hit so far lies beyond it, and none is looked at once every
+// ray's hit lies nearer than it. Every hit is the same b2Fixture::RayCast of the same segment that
+// b2World::RayCast makes (for a map rectangle, ray_cast_rect: the same float operations on the same shape)
+// and the closest is their minimum, which no order of trying them changes, so the fractions equal
+// b2World::RayCast's bit for bit with every map rectangle a fixture (DepthFan::scan_reference).
 class FanCaster : public b2QueryCallback {
  public:
   // The closest fraction of each ray (1: no hit); `movable` are the bodies other than the static one and
@@ -56,15 +62,21 @@ class FanCaster : public b2QueryCallback {
     float distance;            // from the origin to the box [m]
     bool movable;
   };
+  // The first and last ray candidate k's box can reach, with a ray of slack each side.
+  void rays_of(const FanRays& rays, const Candidate& c, std::size_t& first, std::size_t& last) const;
 
-  // The rays' pseudo-angles (increasing along the fan) and, per ray, the candidates it tries, nearest first.
-  void sort_into_rays(const FanRays& rays);
+  static constexpr std::size_t kBands = 16;  // of distance, over the rays' length
 
   std::vector<Candidate> candidates_;
-  std::vector<float> ray_angle_;
-  std::vector<std::uint32_t> ray_range_;  // per candidate: its first and last ray
-  std::vector<std::uint32_t> ray_begin_;  // per ray, into ray_candidates_; one more entry than rays
-  std::vector<std::uint32_t> ray_candidates_;
+  std::vector<std::uint32_t> band_begin_;  // per band of distance, into in_bands_; one more entry than bands
+  std::vector<std::uint32_t> in_bands_;    // the candidates band after band
+  b2Vec2 axis_{1.0f, 0.0f};                // the fan's middle ray, for angles
+  std::vector<float> ray_angle_;           // the rays' pseudo-angles from axis_, increasing along the fan
+  std::vector<std::uint32_t> bin_first_;   // per bin of pseudo-angle, the rays below its start; and n
+  float bin_scale_ = 0.0f;                 // bins per unit of pseudo-angle
+  std::vector<float> ray_length_;          // [m]
+  std::vector<RaySlab> ray_slab_;
+  std::vector<std::uint64_t> open_;  // bit i: ray i may still meet the candidates to come
   bool cached_ = false;
   b2AABB cache_box_{};
   // The static fixtures whose tree boxes meet cache_box_, with their own boxes beside them (they never move):
