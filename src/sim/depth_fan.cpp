@@ -86,7 +86,7 @@ inline float pseudo_angle(float x, float y) {
 
 void FanCaster::rays_of(const FanRays& rays, const Candidate& c, std::size_t& first,
                         std::size_t& last) const {
-  const std::size_t n = ray_angle_.size();
+  const std::size_t n = rays.ends.size();
   first = 0;
   last = n - 1;
   constexpr float kNear = 0.05f;  // [m]: a box nearer than this is given to every ray, against rounding
@@ -114,11 +114,11 @@ void FanCaster::rays_of(const FanRays& rays, const Candidate& c, std::size_t& fi
   if (left && right && behind) return;
   // The rays of the bins lo and hi fall in, one ray of slack each side against rounding.
   const auto bin_of = [&](float a) {
-    const float b = (a - ray_angle_.front()) * bin_scale_;
-    return b <= 0.0f ? std::size_t{0} : std::min(static_cast<std::size_t>(b), bin_first_.size() - 2);
+    const float b = (a - rays.angle.front()) * rays.bin_scale;
+    return b <= 0.0f ? std::size_t{0} : std::min(static_cast<std::size_t>(b), rays.bin_first.size() - 2);
   };
-  first = bin_first_[bin_of(lo)];
-  last = bin_first_[bin_of(hi) + 1];
+  first = rays.bin_first[bin_of(lo)];
+  last = rays.bin_first[bin_of(hi) + 1];
   first = first > 0 ? first - 1 : 0;
   last = std::min(last, n - 1);
 }
@@ -191,23 +191,6 @@ void FanCaster::cast(const b2World& world, const MapRects* map, std::span<const 
     // Angles in the frame of the fan's middle ray, so that the fan lies well away from the cut behind it.
     axis_ = rays.ends[n / 2] - p;
     axis_.Normalize();
-    ray_angle_.resize(n);
-    for (std::size_t i = 0; i < n; ++i) {
-      const b2Vec2 v = rays.ends[i] - p;
-      ray_angle_[i] = pseudo_angle(b2Dot(axis_, v), b2Cross(axis_, v));
-    }
-    // Bins of equal width from the first ray's angle to the last's, with the rays below each bin's start
-    // counted: a box's rays are then two look-ups, not two binary searches.
-    const std::size_t bins = 4 * n;
-    const float width = (ray_angle_.back() - ray_angle_.front()) / static_cast<float>(bins);
-    bin_scale_ = width > 0.0f ? 1.0f / width : 0.0f;
-    bin_first_.resize(bins + 1);
-    std::size_t below = 0;
-    for (std::size_t b = 0; b <= bins; ++b) {
-      const float start = ray_angle_.front() + static_cast<float>(b) * width;
-      while (below < n && ray_angle_[below] < start) ++below;
-      bin_first_[b] = static_cast<std::uint32_t>(below);
-    }
   }
   constexpr float kSlack = 1e-3f;  // [m]: a box this little beyond the hit is still tried
   // The candidates in bands of distance, those beyond every ray's end left out: a band is sorted only when
@@ -345,6 +328,25 @@ DepthFan::DepthFan(const DepthConfig& depth) : depth_(depth) {
         depth_.rays == 1 ? 0.0 : -0.5 * depth_.field_of_view + depth_.field_of_view * i / (depth_.rays - 1);
     angles_.push_back(angle);
     directions_.emplace_back(std::cos(angle), std::sin(angle));
+  }
+  // The rays' pseudo-angles from the middle ray, as each scan's float rays give them to within rounding,
+  // which the ray of slack each side of a box's rays covers.
+  const std::size_t n = angles_.size();
+  if (n == 0) return;
+  for (const double angle : angles_) {
+    const double from_middle = angle - angles_[n / 2];
+    rays_.angle.push_back(
+        pseudo_angle(static_cast<float>(std::cos(from_middle)), static_cast<float>(std::sin(from_middle))));
+  }
+  const std::size_t bins = 4 * n;
+  const float width = (rays_.angle.back() - rays_.angle.front()) / static_cast<float>(bins);
+  rays_.bin_scale = width > 0.0f ? 1.0f / width : 0.0f;
+  rays_.bin_first.resize(bins + 1);
+  std::size_t below = 0;
+  for (std::size_t b = 0; b <= bins; ++b) {
+    const float start = rays_.angle.front() + static_cast<float>(b) * width;
+    while (below < n && rays_.angle[below] < start) ++below;
+    rays_.bin_first[b] = static_cast<std::uint32_t>(below);
   }
 }
 

@@ -23,6 +23,11 @@ struct FanRays {
   b2Vec2 origin{0.0f, 0.0f};
   std::vector<b2Vec2> ends;
   bool wedge = false;  // narrower than half a turn: nothing wholly outside the edge rays can be hit
+  // Made once for a wedge: each ray's pseudo-angle from the middle ray (n / 2), increasing along the fan, and
+  // bins of equal width from the first ray's to the last's with the rays below each bin's start counted.
+  std::vector<float> angle;
+  std::vector<std::uint32_t> bin_first;  // one more entry than bins
+  float bin_scale = 0.0f;                // bins per unit of pseudo-angle
 };
 
 // A ray's direction prepared for slab tests: the inverse of each component, or 0 along an axis the ray does
@@ -71,9 +76,6 @@ class FanCaster : public b2QueryCallback {
   std::vector<std::uint32_t> band_begin_;  // per band of distance, into in_bands_; one more entry than bands
   std::vector<std::uint32_t> in_bands_;    // the candidates band after band
   b2Vec2 axis_{1.0f, 0.0f};                // the fan's middle ray, for angles
-  std::vector<float> ray_angle_;           // the rays' pseudo-angles from axis_, increasing along the fan
-  std::vector<std::uint32_t> bin_first_;   // per bin of pseudo-angle, the rays below its start; and n
-  float bin_scale_ = 0.0f;                 // bins per unit of pseudo-angle
   std::vector<float> ray_length_;          // [m]
   std::vector<RaySlab> ray_slab_;
   std::vector<std::uint64_t> open_;  // bit i: ray i may still meet the candidates to come
