@@ -55,23 +55,22 @@ bool contains(const b2AABB& outer, const b2AABB& inner) {
 
 // Whether the box lies wholly beyond the first (rightmost) or wholly beyond the last (leftmost) ray. Inline:
 // it is asked of every fixture near the fan, every scan.
+// The cross product of an edge ray with a box's corners is linear in the corner, so its largest and smallest
+// are at the corners the ray's direction picks: one corner a test, not four.
 inline bool outside_wedge(const FanRays& rays, const b2AABB& box) {
   constexpr float kSlack = 1e-4f;  // [m^2] of cross product, against rounding
   const b2Vec2& p = rays.origin;
   const b2Vec2 right = rays.ends.front() - p;
   const b2Vec2 left = rays.ends.back() - p;
-  const b2Vec2 corners[4] = {box.lowerBound,
-                             {box.upperBound.x, box.lowerBound.y},
-                             box.upperBound,
-                             {box.lowerBound.x, box.upperBound.y}};
-  bool beyond_right = true;
-  bool beyond_left = true;
-  for (const b2Vec2& corner : corners) {
-    const b2Vec2 v = corner - p;
-    beyond_right = beyond_right && b2Cross(right, v) < -kSlack;
-    beyond_left = beyond_left && b2Cross(left, v) > kSlack;
-  }
-  return beyond_right || beyond_left;
+  const float lx = box.lowerBound.x - p.x;
+  const float ly = box.lowerBound.y - p.y;
+  const float ux = box.upperBound.x - p.x;
+  const float uy = box.upperBound.y - p.y;
+  // Wholly right of the rightmost ray: even the corner most to its left is right of it.
+  const b2Vec2 most_left(right.y > 0.0f ? lx : ux, right.x > 0.0f ? uy : ly);
+  if (b2Cross(right, most_left) < -kSlack) return true;
+  const b2Vec2 most_right(left.y > 0.0f ? ux : lx, left.x > 0.0f ? ly : uy);
+  return b2Cross(left, most_right) > kSlack;
 }
 
 // A monotonic stand-in for the angle of (x, y) in (-pi, pi], in (-2, 2]: cheaper than atan2, and all that
@@ -93,8 +92,31 @@ void FanCaster::rays_of(const FanRays& rays, const Candidate& c, std::size_t& fi
   if (c.distance < kNear) return;
   const b2Vec2& p = rays.origin;
   const b2AABB& box = c.box;
-  const b2Vec2 corners[4] = {box.lowerBound - p, b2Vec2(box.upperBound.x, box.lowerBound.y) - p,
-                             box.upperBound - p, b2Vec2(box.lowerBound.x, box.upperBound.y) - p};
+  // The box's angular extent from the origin, which lies outside it, is that of its two corners on the
+  // outline seen from there: on one side of the box, those of that side; beyond a corner, the two beside it.
+  const float lx = box.lowerBound.x - p.x;
+  const float ly = box.lowerBound.y - p.y;
+  const float ux = box.upperBound.x - p.x;
+  const float uy = box.upperBound.y - p.y;
+  const int sx = ux < 0.0f ? 1 : (lx > 0.0f ? -1 : 0);  // the origin's side of the box along x
+  const int sy = uy < 0.0f ? 1 : (ly > 0.0f ? -1 : 0);
+  if (sx == 0 && sy == 0) return;  // not outside the box after all
+  b2Vec2 corners[2];
+  if (sx == 0) {
+    const float y = sy < 0 ? ly : uy;
+    corners[0].Set(lx, y);
+    corners[1].Set(ux, y);
+  } else if (sy == 0) {
+    const float x = sx < 0 ? lx : ux;
+    corners[0].Set(x, ly);
+    corners[1].Set(x, uy);
+  } else if (sx == sy) {
+    corners[0].Set(ux, ly);
+    corners[1].Set(lx, uy);
+  } else {
+    corners[0].Set(lx, ly);
+    corners[1].Set(ux, uy);
+  }
   float lo = 2.0f;
   float hi = -2.0f;
   bool left = false;
