@@ -177,28 +177,9 @@ void FanCaster::cast(const b2World& world, const MapRects* map, std::span<const 
     }
     cached_ = true;
   }
-  candidates_.clear();
-  // A candidate if its box meets the fan's box (every ray lies in it) and reaches between the edge rays.
-  const auto consider = [&](const b2Fixture* fixture, std::int32_t rect, const b2AABB& box, bool is_movable) {
-    constexpr float kSlack = 1e-4f;  // [m], against rounding
-    if (box.lowerBound.x > fan_box.upperBound.x + kSlack ||
-        box.lowerBound.y > fan_box.upperBound.y + kSlack ||
-        box.upperBound.x < fan_box.lowerBound.x - kSlack || box.upperBound.y < fan_box.lowerBound.y - kSlack)
-      return;
-    if (rays.wedge && outside_wedge(rays, box)) return;
-    const b2Vec2& p = rays.origin;
-    const float dx = std::max({box.lowerBound.x - p.x, 0.0f, p.x - box.upperBound.x});
-    const float dy = std::max({box.lowerBound.y - p.y, 0.0f, p.y - box.upperBound.y});
-    candidates_.push_back({fixture, rect, box, std::sqrt(dx * dx + dy * dy), is_movable});
-  };
-  for (const StaticFixture& s : static_) consider(s.fixture, s.rect, s.box, false);
-  for (const b2Body* body : movable) {
-    for (const b2Fixture* f = body->GetFixtureList(); f != nullptr; f = f->GetNext())
-      consider(f, -1, f->GetAABB(0), true);
-  }
   const b2Vec2& p = rays.origin;
   const std::size_t n = rays.ends.size();
-  // Each ray's length and inverse direction, in loops the compiler can vectorise.
+  // Each ray's length and inverse direction.
   ray_length_.resize(n);
   ray_slab_.resize(n);
   const auto inverse_of = [](float d) { return std::abs(d) >= 1e-12f ? 1.0f / d : 0.0f; };
@@ -209,28 +190,45 @@ void FanCaster::cast(const b2World& world, const MapRects* map, std::span<const 
     ray_length_[i] = d.Length();
   }
   const float longest = *std::max_element(ray_length_.begin(), ray_length_.end());  // [m]
+  constexpr float kSlack = 1e-3f;        // [m]: a box this little beyond the hit is still tried
+  const float reach = longest + kSlack;  // [m] no ray reaches farther
+  candidates_.clear();
+  // A candidate if its box meets the fan's box (every ray lies in it) and reaches between the edge rays.
+  const auto consider = [&](const b2Fixture* fixture, std::int32_t rect, const b2AABB& box, bool is_movable) {
+    constexpr float kBoxSlack = 1e-4f;  // [m], against rounding
+    if (box.lowerBound.x > fan_box.upperBound.x + kBoxSlack ||
+        box.lowerBound.y > fan_box.upperBound.y + kBoxSlack ||
+        box.upperBound.x < fan_box.lowerBound.x - kBoxSlack ||
+        box.upperBound.y < fan_box.lowerBound.y - kBoxSlack)
+      return;
+    if (rays.wedge && outside_wedge(rays, box)) return;
+    const float dx = std::max({box.lowerBound.x - p.x, 0.0f, p.x - box.upperBound.x});
+    const float dy = std::max({box.lowerBound.y - p.y, 0.0f, p.y - box.upperBound.y});
+    const float distance = std::sqrt(dx * dx + dy * dy);
+    if (distance > reach) return;  // beyond every ray's end
+    candidates_.push_back({fixture, rect, box, distance, is_movable});
+  };
+  for (const StaticFixture& s : static_) consider(s.fixture, s.rect, s.box, false);
+  for (const b2Body* body : movable) {
+    for (const b2Fixture* f = body->GetFixtureList(); f != nullptr; f = f->GetNext())
+      consider(f, -1, f->GetAABB(0), true);
+  }
   if (rays.wedge) {
     // Angles in the frame of the fan's middle ray, so that the fan lies well away from the cut behind it.
     axis_ = rays.ends[n / 2] - p;
     axis_.Normalize();
   }
-  constexpr float kSlack = 1e-3f;  // [m]: a box this little beyond the hit is still tried
-  // The candidates in bands of distance, those beyond every ray's end left out: a band is sorted only when
-  // the rays reach it, and most never are.
+  // The candidates in bands of distance: a band is sorted only when the rays reach it, and most never are.
   const float band_width = (longest + kSlack) / static_cast<float>(kBands);
   const auto band_of = [&](float distance) {
     return std::min(static_cast<std::size_t>(distance / band_width), std::size_t{kBands - 1});
   };
   band_begin_.assign(kBands + 1, 0);
-  for (const Candidate& c : candidates_) {
-    if (c.distance <= longest + kSlack) ++band_begin_[band_of(c.distance) + 1];
-  }
+  for (const Candidate& c : candidates_) ++band_begin_[band_of(c.distance) + 1];
   for (std::size_t b = 0; b < kBands; ++b) band_begin_[b + 1] += band_begin_[b];
   in_bands_.resize(band_begin_[kBands]);
-  for (std::uint32_t k = 0; k < candidates_.size(); ++k) {
-    const float d = candidates_[k].distance;
-    if (d <= longest + kSlack) in_bands_[band_begin_[band_of(d)]++] = k;
-  }
+  for (std::uint32_t k = 0; k < candidates_.size(); ++k)
+    in_bands_[band_begin_[band_of(candidates_[k].distance)]++] = k;
   // Filling moved each band's begin to the next band's: move them back.
   for (std::size_t b = kBands; b > 0; --b) band_begin_[b] = band_begin_[b - 1];
   band_begin_[0] = 0;
