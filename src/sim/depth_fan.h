@@ -67,7 +67,7 @@ class FanCaster : public b2QueryCallback {
     float distance;            // from the origin to the box [m]
     bool movable;
   };
-  // The first and last ray candidate k's box can reach, with a ray of slack each side.
+  // The first and last ray candidate c's box can reach, with a ray of slack each side.
   void rays_of(const FanRays& rays, const Candidate& c, std::size_t& first, std::size_t& last) const;
 
   static constexpr std::size_t kBands = 16;  // of distance, over the rays' length

@@ -88,6 +88,17 @@ TEST_P(MapFan, WideFanEqualsTheReferenceCast) {
   EXPECT_EQ(d.mapped, 0);
 }
 
+// A wedge of more rays than one word of the caster's open-ray bits holds, with rays a fraction of a degree
+// apart: each box's rays span words.
+TEST_P(MapFan, DenseWedgeEqualsTheReferenceCast) {
+  DepthConfig depth;
+  depth.rays = 301;
+  const Differences d = compare_on_map(GetParam(), UnknownSpace::kSolid, depth, 300, 13);
+  EXPECT_EQ(d.scans, 0);
+  EXPECT_EQ(d.mapped, 0);
+  EXPECT_GT(d.hits, 9000);  // a tenth of the rays hit something
+}
+
 // Rays from the corners of cells along the grid's lines and diagonals graze the edges and corners that
 // adjacent rectangles share.
 TEST_P(MapFan, RaysAlongCellEdgesEqualTheReferenceCast) {
