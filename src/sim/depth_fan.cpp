@@ -134,15 +134,15 @@ void FanCaster::rays_of(const FanRays& rays, const Candidate& c, std::size_t& fi
   }
   // A box reaching behind the origin on both sides may span the cut: every ray tries it.
   if (left && right && behind) return;
-  // The rays of the bins lo and hi fall in, one ray of slack each side against rounding.
+  // The rays of the bins lo and hi fall in, slack_ rays more each side against rounding.
   const auto bin_of = [&](float a) {
     const float b = (a - rays.angle.front()) * rays.bin_scale;
     return b <= 0.0f ? std::size_t{0} : std::min(static_cast<std::size_t>(b), rays.bin_first.size() - 2);
   };
   first = rays.bin_first[bin_of(lo)];
   last = rays.bin_first[bin_of(hi) + 1];
-  first = first > 0 ? first - 1 : 0;
-  last = std::min(last, n - 1);
+  first = first > slack_ ? first - slack_ : 0;
+  last = std::min(last + slack_ - 1, n - 1);
 }
 
 void FanCaster::cast(const b2World& world, const MapRects* map, std::span<const b2Body* const> movable,
@@ -193,7 +193,8 @@ void FanCaster::cast(const b2World& world, const MapRects* map, std::span<const 
   constexpr float kSlack = 1e-3f;        // [m]: a box this little beyond the hit is still tried
   const float reach = longest + kSlack;  // [m] no ray reaches farther
   candidates_.clear();
-  // A candidate if its box meets the fan's box (every ray lies in it) and reaches between the edge rays.
+  // A candidate if its box meets the fan's box (every ray lies in it), reaches between the edge rays and lies
+  // within the longest ray's reach.
   const auto consider = [&](const b2Fixture* fixture, std::int32_t rect, const b2AABB& box, bool is_movable) {
     constexpr float kBoxSlack = 1e-4f;  // [m], against rounding
     if (box.lowerBound.x > fan_box.upperBound.x + kBoxSlack ||
@@ -217,6 +218,14 @@ void FanCaster::cast(const b2World& world, const MapRects* map, std::span<const 
     // Angles in the frame of the fan's middle ray, so that the fan lies well away from the cut behind it.
     axis_ = rays.ends[n / 2] - p;
     axis_.Normalize();
+    // The float rays' and axis's directions are off the fan's exact angles by the rounding of their ends and
+    // origin, at most a few float epsilons of their coordinates over the rays' length. One ray of slack
+    // covers an error below a ray's spacing; each spacing it spans (far from the world's origin, short rays)
+    // adds a ray.
+    const double coordinate = std::max(std::abs(p.x), std::abs(p.y)) + longest;     // [m]
+    const double error = 8.0 * std::numeric_limits<float>::epsilon() * coordinate;  // [m], across a ray
+    const double spacings = longest > 0.0f ? error / longest * rays.rays_per_radian : static_cast<double>(n);
+    slack_ = 1 + static_cast<std::size_t>(std::min(spacings, static_cast<double>(n)));
   }
   // The candidates in bands of distance: a band is sorted only when the rays reach it, and most never are.
   const float band_width = (longest + kSlack) / static_cast<float>(kBands);
@@ -251,8 +260,9 @@ void FanCaster::cast(const b2World& world, const MapRects* map, std::span<const 
     return any != 0;
   };
   // Tries candidate c on ray i. The nearest hit of all fixtures, and of the static ones alone: each hit's
-  // fraction does not depend on the fraction it is tried against, nor on the order the candidates are tried
-  // in, so both are the minimum of the same values a ray-by-ray cast finds.
+  // fraction does not depend on the fraction it is tried against, which only refuses hits beyond it (to
+  // within the rounding of Box2D's comparison, as b2World::RayCast's own clipping), so both are the minimum
+  // of the same values a ray-by-ray cast finds. Each ray still meets its candidates nearest first.
   const auto try_ray = [&](const Candidate& c, std::size_t i) {
     float& nearest = closest[i];
     if (c.distance > reach_of[i] * ray_length_[i] + kSlack) return;  // the ray stops before the box
@@ -349,8 +359,8 @@ DepthFan::DepthFan(const DepthConfig& depth) : depth_(depth) {
     angles_.push_back(angle);
     directions_.emplace_back(std::cos(angle), std::sin(angle));
   }
-  // The rays' pseudo-angles from the middle ray, as each scan's float rays give them to within rounding,
-  // which the ray of slack each side of a box's rays covers.
+  // The rays' pseudo-angles from the middle ray, exact: a scan's float rays differ from them by their
+  // rounding, which FanCaster::cast widens each box's rays by.
   const std::size_t n = angles_.size();
   if (n == 0) return;
   for (const double angle : angles_) {
@@ -358,9 +368,17 @@ DepthFan::DepthFan(const DepthConfig& depth) : depth_(depth) {
     rays_.angle.push_back(
         pseudo_angle(static_cast<float>(std::cos(from_middle)), static_cast<float>(std::sin(from_middle))));
   }
+  rays_.rays_per_radian =
+      n > 1 && depth_.field_of_view > 0.0 ? static_cast<double>(n - 1) / depth_.field_of_view : 0.0;
   const std::size_t bins = 4 * n;
   const float width = (rays_.angle.back() - rays_.angle.front()) / static_cast<float>(bins);
-  rays_.bin_scale = width > 0.0f ? 1.0f / width : 0.0f;
+  if (!(width > 0.0f) || !std::isfinite(1.0f / width)) {
+    // Rays all (or all but) along one line: one bin, every box given every ray.
+    rays_.bin_first = {0, static_cast<std::uint32_t>(n)};
+    rays_.bin_scale = 0.0f;
+    return;
+  }
+  rays_.bin_scale = 1.0f / width;
   rays_.bin_first.resize(bins + 1);
   std::size_t below = 0;
   for (std::size_t b = 0; b <= bins; ++b) {

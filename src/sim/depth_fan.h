@@ -23,11 +23,13 @@ struct FanRays {
   b2Vec2 origin{0.0f, 0.0f};
   std::vector<b2Vec2> ends;
   bool wedge = false;  // narrower than half a turn: nothing wholly outside the edge rays can be hit
-  // Made once for a wedge: each ray's pseudo-angle from the middle ray (n / 2), increasing along the fan, and
-  // bins of equal width from the first ray's to the last's with the rays below each bin's start counted.
+  // Made once with the fan, from its exact angles: each ray's pseudo-angle from the middle ray (n / 2),
+  // increasing along the fan, and bins of equal width from the first ray's to the last's with the rays below
+  // each bin's start counted (one bin holding every ray where they all lie along one line).
   std::vector<float> angle;
   std::vector<std::uint32_t> bin_first;  // one more entry than bins
   float bin_scale = 0.0f;                // bins per unit of pseudo-angle
+  double rays_per_radian = 0.0;          // [1/rad], 0 for a single ray
 };
 
 // A ray's direction prepared for slab tests: the inverse of each component, or 0 along an axis the ray does
@@ -39,13 +41,14 @@ struct RaySlab {
 // Casts a fan of rays without walking Box2D's tree once a ray (the walk dominated the step). The static
 // fixtures near the fan come from one tree query over a box around it and the map's rectangles from their
 // compact store (MapRects), kept while later fans stay inside that box (static fixtures never move); the
-// boxes and people are few and are taken from their bodies. The fixtures whose boxes meet the fan's box and
-// reach between its edge rays are taken in order of how near they come to the origin, in bands of distance;
-// in a fan narrower than half a turn, each is tried on the rays its box's angular extent from the origin
-// reaches (one ray of slack each side) whose hit so far lies beyond it, and none is looked at once every
+// boxes and people are few and are taken from their bodies. The fixtures whose boxes meet the fan's box,
+// reach between its edge rays and lie within the longest ray's reach are taken in order of how near they
+// come to the origin, in bands of distance; in a fan narrower than half a turn, each is tried on the rays its
+// box's angular extent from the origin reaches (with rays of slack each side against rounding) whose hit so
+// far lies beyond it, and none is looked at once every
 // ray's hit lies nearer than it. Every hit is the same b2Fixture::RayCast of the same segment that
 // b2World::RayCast makes (for a map rectangle, ray_cast_rect: the same float operations on the same shape)
-// and the closest is their minimum, which no order of trying them changes, so the fractions equal
+// and the closest is their minimum, which the order of trying them does not change, so the fractions equal
 // b2World::RayCast's bit for bit with every map rectangle a fixture (DepthFan::scan_reference).
 class FanCaster : public b2QueryCallback {
  public:
@@ -79,6 +82,7 @@ class FanCaster : public b2QueryCallback {
   std::vector<float> ray_length_;          // [m]
   std::vector<RaySlab> ray_slab_;
   std::vector<std::uint64_t> open_;  // bit i: ray i may still meet the candidates to come
+  std::size_t slack_ = 1;            // rays added each side of a box's rays, against rounding
   bool cached_ = false;
   b2AABB cache_box_{};
   // The static fixtures whose tree boxes meet cache_box_, with their own boxes beside them (they never move):

@@ -89,7 +89,7 @@ TEST_P(MapFan, WideFanEqualsTheReferenceCast) {
 }
 
 // A wedge of more rays than one word of the caster's open-ray bits holds, with rays a fraction of a degree
-// apart: each box's rays span words.
+// apart: a box whose rays cross a multiple of 64 has them in two words.
 TEST_P(MapFan, DenseWedgeEqualsTheReferenceCast) {
   DepthConfig depth;
   depth.rays = 301;

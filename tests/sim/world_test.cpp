@@ -40,8 +40,9 @@ std::array<bool, kBumperCount> drive_until_bump(World& world, double speed, int 
 }
 
 // A cluttered room for the depth fan: a random map of blocked cells, closed by its border, rotated
-// obstacles, walls, two boxes and a crowd walking through, so that rays end on every kind of fixture.
-WorldConfig cluttered_world() {
+// obstacles, walls, two boxes and a crowd walking through, so that rays end on every kind of fixture; its
+// lower-left corner at `at` [m].
+WorldConfig cluttered_world(const Eigen::Vector2d& at = Eigen::Vector2d::Zero()) {
   WorldConfig config;
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
@@ -51,9 +52,9 @@ WorldConfig cluttered_world() {
   for (Occupancy& cell : cells) {
     if (unit(rng) < 0.04) cell = Occupancy::kOccupied;
   }
-  config.map = std::make_shared<const OccupancyGrid>(width, height, 0.1, Eigen::Vector2d(0.0, 0.0), cells);
+  config.map = std::make_shared<const OccupancyGrid>(width, height, 0.1, at, cells);
   for (int i = 0; i < 12; ++i) {
-    const Eigen::Vector2d centre(1.0 + 10.0 * unit(rng), 1.0 + 6.0 * unit(rng));
+    const Eigen::Vector2d centre = at + Eigen::Vector2d(1.0 + 10.0 * unit(rng), 1.0 + 6.0 * unit(rng));
     const Eigen::Rotation2Dd turn(kPi * unit(rng));
     ConvexObstacle obstacle;
     for (const Eigen::Vector2d& corner : {Eigen::Vector2d(-0.2, -0.1), Eigen::Vector2d(0.2, -0.1),
@@ -61,16 +62,18 @@ WorldConfig cluttered_world() {
       obstacle.vertices.push_back(centre + turn * corner);
     config.obstacles.push_back(obstacle);
   }
-  config.walls.push_back({{2.0, 2.0}, {4.0, 3.5}});
-  config.walls.push_back({{9.0, 1.0}, {9.0, 6.0}});
-  for (const Eigen::Vector2d& centre : {Eigen::Vector2d(5.0, 4.0), Eigen::Vector2d(7.5, 2.5)}) {
+  config.walls.push_back({at + Eigen::Vector2d(2.0, 2.0), at + Eigen::Vector2d(4.0, 3.5)});
+  config.walls.push_back({at + Eigen::Vector2d(9.0, 1.0), at + Eigen::Vector2d(9.0, 6.0)});
+  for (const Eigen::Vector2d& offset : {Eigen::Vector2d(5.0, 4.0), Eigen::Vector2d(7.5, 2.5)}) {
+    const Eigen::Vector2d centre = at + offset;
     BoxConfig box;
     box.size = {0.6, 0.4};
     box.placements = {Pose2(centre.x(), centre.y(), 0.4)};
     config.boxes.push_back(box);
   }
   CrowdFlowConfig flow;
-  flow.route = {{0.5, 4.0}, {11.5, 4.0}, {11.5, 0.5}};
+  flow.route = {at + Eigen::Vector2d(0.5, 4.0), at + Eigen::Vector2d(11.5, 4.0),
+                at + Eigen::Vector2d(11.5, 0.5)};
   flow.spawn_rate.fill(1.0);
   flow.lateral_spread = 2.0;
   config.crowd_flows.push_back(flow);
@@ -86,13 +89,16 @@ bool same_ranges(const DepthScan& a, const DepthScan& b) {
   return true;
 }
 
-// Scans from many poses in the cluttered room as the crowd walks; how many differ from the reference.
-int scans_differing_from_reference(const DepthConfig& depth, int poses) {
-  RobotConfig robot = robot_at(Pose2(6.0, 4.0, 0.0));
+// Scans from many poses in the cluttered room (its corner at `at`) as the crowd walks; how many differ from
+// the reference.
+int scans_differing_from_reference(const DepthConfig& depth, int poses,
+                                   const Eigen::Vector2d& at = Eigen::Vector2d::Zero()) {
+  RobotConfig robot = robot_at(Pose2(at.x() + 6.0, at.y() + 4.0, 0.0));
   robot.depth = depth;
-  World world(cluttered_world(), robot, 5, WorkCalendar(), kNoon);
+  World world(cluttered_world(at), robot, 5, WorkCalendar(), kNoon);
   std::mt19937 rng(17);
-  std::uniform_real_distribution<double> x(0.2, 11.8), y(0.2, 7.8), theta(-kPi, kPi);
+  std::uniform_real_distribution<double> x(at.x() + 0.2, at.x() + 11.8), y(at.y() + 0.2, at.y() + 7.8),
+      theta(-kPi, kPi);
   DepthScan fast;
   DepthScan reference;
   int differing = 0;
@@ -258,6 +264,32 @@ TEST(World, WideDepthFanEqualsRayByRayCasts) {
   depth.field_of_view = deg_to_rad(240.0);
   depth.rays = 61;
   EXPECT_EQ(scans_differing_from_reference(depth, 1000), 0);
+}
+
+// So does a wedge of more rays than one word of the caster's bits holds, among the boxes and the crowd.
+TEST(World, DenseDepthFanEqualsRayByRayCasts) {
+  DepthConfig depth;
+  depth.rays = 301;
+  EXPECT_EQ(scans_differing_from_reference(depth, 300), 0);
+}
+
+// And a fan whose rays all lie along one line.
+TEST(World, ZeroWidthDepthFanEqualsRayByRayCasts) {
+  DepthConfig depth;
+  depth.field_of_view = 0.0;
+  depth.rays = 5;
+  EXPECT_EQ(scans_differing_from_reference(depth, 1000), 0);
+}
+
+// And short, dense rays 3 km from the world's origin, where the floats' rounding of the rays' ends is about
+// a ray's spacing.
+TEST(World, FarFromTheOriginDenseShortFanEqualsRayByRayCasts) {
+  DepthConfig depth;
+  depth.field_of_view = deg_to_rad(10.0);
+  depth.rays = 500;
+  depth.min_range = 0.02;
+  depth.max_range = 0.3;
+  EXPECT_EQ(scans_differing_from_reference(depth, 1000, Eigen::Vector2d(3000.0, 2000.0)), 0);
 }
 
 // The cluttered room's scans hit things, so that the comparisons above are not of empty scans.
