@@ -136,7 +136,7 @@ void FanCaster::rays_of(const FanRays& rays, const Candidate& c, std::size_t& fi
   if (left && right && behind) return;
   // The rays of the bins lo and hi fall in, slack_ rays more each side against rounding.
   const auto bin_of = [&](float a) {
-    const float b = (a - rays.angle.front()) * rays.bin_scale;
+    const float b = (a - rays.first_angle) * rays.bin_scale;
     return b <= 0.0f ? std::size_t{0} : std::min(static_cast<std::size_t>(b), rays.bin_first.size() - 2);
   };
   first = rays.bin_first[bin_of(lo)];
@@ -361,17 +361,20 @@ DepthFan::DepthFan(const DepthConfig& depth) : depth_(depth) {
   }
   // The rays' pseudo-angles from the middle ray, exact: a scan's float rays differ from them by their
   // rounding, which FanCaster::cast widens each box's rays by.
+  rays_.wedge = depth_.field_of_view < kPi;
   const std::size_t n = angles_.size();
   if (n == 0) return;
-  for (const double angle : angles_) {
-    const double from_middle = angle - angles_[n / 2];
-    rays_.angle.push_back(
+  std::vector<float> angle;
+  for (const double a : angles_) {
+    const double from_middle = a - angles_[n / 2];
+    angle.push_back(
         pseudo_angle(static_cast<float>(std::cos(from_middle)), static_cast<float>(std::sin(from_middle))));
   }
+  rays_.first_angle = angle.front();
   rays_.rays_per_radian =
       n > 1 && depth_.field_of_view > 0.0 ? static_cast<double>(n - 1) / depth_.field_of_view : 0.0;
   const std::size_t bins = 4 * n;
-  const float width = (rays_.angle.back() - rays_.angle.front()) / static_cast<float>(bins);
+  const float width = (angle.back() - angle.front()) / static_cast<float>(bins);
   if (!(width > 0.0f) || !std::isfinite(1.0f / width)) {
     // Rays all (or all but) along one line: one bin, every box given every ray.
     rays_.bin_first = {0, static_cast<std::uint32_t>(n)};
@@ -382,8 +385,8 @@ DepthFan::DepthFan(const DepthConfig& depth) : depth_(depth) {
   rays_.bin_first.resize(bins + 1);
   std::size_t below = 0;
   for (std::size_t b = 0; b <= bins; ++b) {
-    const float start = rays_.angle.front() + static_cast<float>(b) * width;
-    while (below < n && rays_.angle[below] < start) ++below;
+    const float start = angle.front() + static_cast<float>(b) * width;
+    while (below < n && angle[below] < start) ++below;
     rays_.bin_first[b] = static_cast<std::uint32_t>(below);
   }
 }
@@ -401,7 +404,6 @@ const FanRays& DepthFan::fan_rays(const Pose2& pose, double time, DepthScan& out
   out.range.resize(rays);
   rays_.origin = to_b2(origin);
   rays_.ends.resize(rays);
-  rays_.wedge = depth_.field_of_view < kPi;
   for (std::size_t i = 0; i < rays; ++i) {
     const Eigen::Vector2d& d = directions_[i];
     const Eigen::Vector2d end =

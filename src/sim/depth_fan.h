@@ -22,11 +22,12 @@ namespace groundhog::sim::detail {
 struct FanRays {
   b2Vec2 origin{0.0f, 0.0f};
   std::vector<b2Vec2> ends;
+  // The rest is made once with the fan.
   bool wedge = false;  // narrower than half a turn: nothing wholly outside the edge rays can be hit
-  // Made once with the fan, from its exact angles: each ray's pseudo-angle from the middle ray (n / 2),
-  // increasing along the fan, and bins of equal width from the first ray's to the last's with the rays below
-  // each bin's start counted (one bin holding every ray where they all lie along one line).
-  std::vector<float> angle;
+  // From the fan's exact angles: bins of equal width in pseudo-angle from the middle ray (n / 2), from the
+  // first ray's to the last's, with the rays below each bin's start counted (one bin holding every ray where
+  // they all lie along one line).
+  float first_angle = 0.0f;              // the first ray's pseudo-angle, where bin 0 starts
   std::vector<std::uint32_t> bin_first;  // one more entry than bins
   float bin_scale = 0.0f;                // bins per unit of pseudo-angle
   double rays_per_radian = 0.0;          // [1/rad], 0 for a single ray
@@ -45,11 +46,11 @@ struct RaySlab {
 // reach between its edge rays and lie within the longest ray's reach are taken in order of how near they
 // come to the origin, in bands of distance; in a fan narrower than half a turn, each is tried on the rays its
 // box's angular extent from the origin reaches (with rays of slack each side against rounding) whose hit so
-// far lies beyond it, and none is looked at once every
-// ray's hit lies nearer than it. Every hit is the same b2Fixture::RayCast of the same segment that
-// b2World::RayCast makes (for a map rectangle, ray_cast_rect: the same float operations on the same shape)
-// and the closest is their minimum, which the order of trying them does not change, so the fractions equal
-// b2World::RayCast's bit for bit with every map rectangle a fixture (DepthFan::scan_reference).
+// far lies beyond it, and none is looked at once every ray's hit lies nearer than it. Every hit is the same
+// b2Fixture::RayCast of the same segment that b2World::RayCast makes (for a map rectangle, ray_cast_rect: the
+// same float operations on the same shape) and the closest is their minimum, which the order of trying them
+// does not change, so the fractions equal b2World::RayCast's bit for bit with every map rectangle a fixture
+// (DepthFan::scan_reference).
 class FanCaster : public b2QueryCallback {
  public:
   // The closest fraction of each ray (1: no hit); `movable` are the bodies other than the static one and
@@ -70,7 +71,7 @@ class FanCaster : public b2QueryCallback {
     float distance;            // from the origin to the box [m]
     bool movable;
   };
-  // The first and last ray candidate c's box can reach, with a ray of slack each side.
+  // The first and last ray candidate c's box can reach, with slack_ rays more each side.
   void rays_of(const FanRays& rays, const Candidate& c, std::size_t& first, std::size_t& last) const;
 
   static constexpr std::size_t kBands = 16;  // of distance, over the rays' length
