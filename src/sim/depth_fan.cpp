@@ -5,6 +5,10 @@
 #include <cmath>
 #include <limits>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 #include <Eigen/Geometry>
 
 #include "box2d_glue.h"
@@ -227,7 +231,7 @@ void FanCaster::cast(const b2World& world, const MapRects* map, std::span<const 
     const double spacings = longest > 0.0f ? error / longest * rays.rays_per_radian : static_cast<double>(n);
     slack_ = 1 + static_cast<std::size_t>(std::min(spacings, static_cast<double>(n)));
   }
-  // The candidates in bands of distance: a band is sorted only when the rays reach it, and most never are.
+  // The candidates in bands of distance, counted into place: nearer bands first, and no sort within a band.
   const float band_width = (longest + kSlack) / static_cast<float>(kBands);
   const auto band_of = [&](float distance) {
     return std::min(static_cast<std::size_t>(distance / band_width), std::size_t{kBands - 1});
@@ -247,14 +251,22 @@ void FanCaster::cast(const b2World& world, const MapRects* map, std::span<const 
   // when there are none: then no later candidate can be hit, for they lie farther still.
   const std::size_t words = (n + 63) / 64;
   open_.resize(words);
+  // Each ray's reach [m] with the slack, kept as its hit comes nearer; padded to whole groups of four with
+  // rays that reach nowhere.
+  stop_.assign((n + 3) & ~std::size_t{3}, -std::numeric_limits<float>::infinity());
+  for (std::size_t i = 0; i < n; ++i) stop_[i] = reach_of[i] * ray_length_[i] + kSlack;
   const auto rays_open_at = [&](float distance) {
+    std::fill(open_.begin(), open_.end(), std::uint64_t{0});
     std::uint64_t any = 0;
-    for (std::size_t w = 0; w < words; ++w) {
+    for (std::size_t i = 0; i < n; i += 4) {
+#if defined(__SSE2__)
+      const auto bits = static_cast<std::uint64_t>(
+          _mm_movemask_ps(_mm_cmpge_ps(_mm_loadu_ps(&stop_[i]), _mm_set1_ps(distance))));
+#else
       std::uint64_t bits = 0;
-      const std::size_t end = std::min(n, 64 * w + 64);
-      for (std::size_t i = 64 * w; i < end; ++i)
-        bits |= static_cast<std::uint64_t>(reach_of[i] * ray_length_[i] + kSlack >= distance) << (i & 63);
-      open_[w] = bits;
+      for (std::size_t k = 0; k < 4; ++k) bits |= static_cast<std::uint64_t>(stop_[i + k] >= distance) << k;
+#endif
+      open_[i >> 6] |= bits << (i & 63);
       any |= bits;
     }
     return any != 0;
@@ -262,10 +274,10 @@ void FanCaster::cast(const b2World& world, const MapRects* map, std::span<const 
   // Tries candidate c on ray i. The nearest hit of all fixtures, and of the static ones alone: each hit's
   // fraction does not depend on the fraction it is tried against, which only refuses hits beyond it (to
   // within the rounding of Box2D's comparison, as b2World::RayCast's own clipping), so both are the minimum
-  // of the same values a ray-by-ray cast finds. Each ray still meets its candidates nearest first.
+  // of the same values a ray-by-ray cast finds, in whatever order they are tried.
   const auto try_ray = [&](const Candidate& c, std::size_t i) {
     float& nearest = closest[i];
-    if (c.distance > reach_of[i] * ray_length_[i] + kSlack) return;  // the ray stops before the box
+    if (c.distance > stop_[i]) return;  // the ray stops before the box
     const float limit = c.movable || !both ? nearest : (*closest_static)[i];
     if (c.movable && c.distance > nearest * ray_length_[i] + kSlack) return;
     if (!segment_meets(p, ray_slab_[i], limit, c.box)) return;
@@ -285,6 +297,7 @@ void FanCaster::cast(const b2World& world, const MapRects* map, std::span<const 
     if (fraction >= limit) return;
     nearest = std::min(nearest, fraction);
     if (both && !c.movable) (*closest_static)[i] = fraction;
+    stop_[i] = reach_of[i] * ray_length_[i] + kSlack;
   };
   // Tries candidate c on the rays its box reaches that are still open.
   const auto try_candidate = [&](const Candidate& c) {
@@ -302,20 +315,13 @@ void FanCaster::cast(const b2World& world, const MapRects* map, std::span<const 
     }
   };
   constexpr std::size_t kRefresh = 8;  // candidates between two looks at which rays are still open
-  std::size_t tried = 0;
   for (std::size_t b = 0; b < kBands; ++b) {
-    const auto begin = in_bands_.begin() + band_begin_[b];
-    const auto end = in_bands_.begin() + band_begin_[b + 1];
-    if (begin == end) continue;
-    if (!rays_open_at(static_cast<float>(b) * band_width)) return;  // no ray reaches this band
-    tried = 1;
-    std::sort(begin, end, [&](std::uint32_t i, std::uint32_t j) {
-      return candidates_[i].distance < candidates_[j].distance;
-    });
-    for (auto it = begin; it != end; ++it) {
-      const Candidate& c = candidates_[*it];
-      if (tried++ % kRefresh == 0 && !rays_open_at(c.distance)) return;  // every later one lies farther
-      try_candidate(c);
+    const std::uint32_t begin = band_begin_[b];
+    const std::uint32_t end = band_begin_[b + 1];
+    const float band_start = static_cast<float>(b) * band_width;  // [m]
+    for (std::uint32_t k = begin; k < end; ++k) {
+      if ((k - begin) % kRefresh == 0 && !rays_open_at(band_start)) return;  // no ray reaches this band
+      try_candidate(candidates_[in_bands_[k]]);
     }
   }
 }

@@ -43,8 +43,8 @@ struct RaySlab {
 // fixtures near the fan come from one tree query over a box around it and the map's rectangles from their
 // compact store (MapRects), kept while later fans stay inside that box (static fixtures never move); the
 // boxes and people are few and are taken from their bodies. The fixtures whose boxes meet the fan's box,
-// reach between its edge rays and lie within the longest ray's reach are taken in order of how near they
-// come to the origin, in bands of distance; in a fan narrower than half a turn, each is tried on the rays its
+// reach between its edge rays and lie within the longest ray's reach are taken band by band of how near
+// they come to the origin; in a fan narrower than half a turn, each is tried on the rays its
 // box's angular extent from the origin reaches (with rays of slack each side against rounding) whose hit so
 // far lies beyond it, and none is looked at once every ray's hit lies nearer than it. Every hit is the same
 // b2Fixture::RayCast of the same segment that b2World::RayCast makes (for a map rectangle, ray_cast_rect: the
@@ -74,7 +74,9 @@ class FanCaster : public b2QueryCallback {
   // The first and last ray candidate c's box can reach, with slack_ rays more each side.
   void rays_of(const FanRays& rays, const Candidate& c, std::size_t& first, std::size_t& last) const;
 
-  static constexpr std::size_t kBands = 16;  // of distance, over the rays' length
+  // Bands of distance over the rays' length: fine enough that their order is nearly nearest first without a
+  // sort within them.
+  static constexpr std::size_t kBands = 32;
 
   std::vector<Candidate> candidates_;
   std::vector<std::uint32_t> band_begin_;  // per band of distance, into in_bands_; one more entry than bands
@@ -83,6 +85,7 @@ class FanCaster : public b2QueryCallback {
   std::vector<float> ray_length_;          // [m]
   std::vector<RaySlab> ray_slab_;
   std::vector<std::uint64_t> open_;  // bit i: ray i may still meet the candidates to come
+  std::vector<float> stop_;          // per ray, how far it reaches [m] with a slack, padded to fours
   std::size_t slack_ = 1;            // rays added each side of a box's rays, against rounding
   bool cached_ = false;
   b2AABB cache_box_{};
