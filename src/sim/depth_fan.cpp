@@ -27,15 +27,17 @@ class ClosestHit : public b2RayCastCallback {
   float closest = 1.0f;
 };
 
+// [m] a segment this near a box may still hit it: Box2D's ray cast rounds too.
+constexpr float kHitSlack = 1e-4f;
+
 // Whether the segment p + u (q - p), u in [0, u_max], meets the box, with a slack so that rounding (here and
 // in multiplying by the inverse direction) never drops a box the fixture's own ray cast would hit.
 bool segment_meets(const b2Vec2& p, const RaySlab& slab, float u_max, const b2AABB& box) {
-  constexpr float kSlack = 1e-4f;  // [m]
   float lo = 0.0f;
   float hi = u_max;
   const float o[2] = {p.x, p.y};
-  const float l[2] = {box.lowerBound.x - kSlack, box.lowerBound.y - kSlack};
-  const float u[2] = {box.upperBound.x + kSlack, box.upperBound.y + kSlack};
+  const float l[2] = {box.lowerBound.x - kHitSlack, box.lowerBound.y - kHitSlack};
+  const float u[2] = {box.upperBound.x + kHitSlack, box.upperBound.y + kHitSlack};
   for (int axis = 0; axis < 2; ++axis) {
     if (slab.inverse[axis] == 0.0f) {  // the ray does not move along this axis
       if (o[axis] < l[axis] || o[axis] > u[axis]) return false;
@@ -87,11 +89,9 @@ inline float pseudo_angle(float x, float y) {
 
 }  // namespace
 
-void FanCaster::rays_of(const FanRays& rays, const Candidate& c, std::size_t& first,
-                        std::size_t& last) const {
-  const std::size_t n = rays.ends.size();
+void FanCaster::rays_of(const FanRays& rays, const Candidate& c, std::size_t& first, std::size_t& end) const {
   first = 0;
-  last = n - 1;
+  end = rays.ends.size();
   constexpr float kNear = 0.05f;  // [m]: a box nearer than this is given to every ray, against rounding
   if (c.distance < kNear) return;
   const b2Vec2& p = rays.origin;
@@ -138,15 +138,16 @@ void FanCaster::rays_of(const FanRays& rays, const Candidate& c, std::size_t& fi
   }
   // A box reaching behind the origin on both sides may span the cut: every ray tries it.
   if (left && right && behind) return;
-  // The rays of the bins lo and hi fall in, slack_ rays more each side against rounding.
+  // The rays of the bins lo and hi fall in, widened by how far rounding can turn a ray or a corner (a
+  // pseudo-angle turns no faster than the angle): the box's own slack and its corners' rounding seen from
+  // this near, the rays' own, and the bins' arithmetic.
+  const float widen = corner_error_ / c.distance + ray_error_;
   const auto bin_of = [&](float a) {
     const float b = (a - rays.first_angle) * rays.bin_scale;
     return b <= 0.0f ? std::size_t{0} : std::min(static_cast<std::size_t>(b), rays.bin_first.size() - 2);
   };
-  first = rays.bin_first[bin_of(lo)];
-  last = rays.bin_first[bin_of(hi) + 1];
-  first = first > slack_ ? first - slack_ : 0;
-  last = std::min(last + slack_ - 1, n - 1);
+  first = rays.bin_first[bin_of(lo - widen)];
+  end = rays.bin_first[bin_of(hi + widen) + 1];
 }
 
 void FanCaster::cast(const b2World& world, const MapRects* map, std::span<const b2Body* const> movable,
@@ -223,13 +224,12 @@ void FanCaster::cast(const b2World& world, const MapRects* map, std::span<const 
     axis_ = rays.ends[n / 2] - p;
     axis_.Normalize();
     // The float rays' and axis's directions are off the fan's exact angles by the rounding of their ends and
-    // origin, at most a few float epsilons of their coordinates over the rays' length. One ray of slack
-    // covers an error below a ray's spacing; each spacing it spans (far from the world's origin, short rays)
-    // adds a ray.
+    // origin, at most a few float epsilons of their coordinates over the rays' length; a corner's direction
+    // by a few epsilons of its coordinates over its distance.
     const double coordinate = std::max(std::abs(p.x), std::abs(p.y)) + longest;     // [m]
     const double error = 8.0 * std::numeric_limits<float>::epsilon() * coordinate;  // [m], across a ray
-    const double spacings = longest > 0.0f ? error / longest * rays.rays_per_radian : static_cast<double>(n);
-    slack_ = 1 + static_cast<std::size_t>(std::min(spacings, static_cast<double>(n)));
+    corner_error_ = kHitSlack + static_cast<float>(error);
+    ray_error_ = longest > 0.0f ? static_cast<float>(error / longest) + 1e-6f : 4.0f;
   }
   // The candidates in bands of distance, counted into place: nearer bands first, and no sort within a band.
   const float band_width = (longest + kSlack) / static_cast<float>(kBands);
@@ -302,8 +302,10 @@ void FanCaster::cast(const b2World& world, const MapRects* map, std::span<const 
   // Tries candidate c on the rays its box reaches that are still open.
   const auto try_candidate = [&](const Candidate& c) {
     std::size_t first = 0;
-    std::size_t last = n - 1;
-    if (rays.wedge) rays_of(rays, c, first, last);
+    std::size_t end = n;
+    if (rays.wedge) rays_of(rays, c, first, end);
+    if (first >= end) return;
+    const std::size_t last = end - 1;
     for (std::size_t w = first >> 6; w <= last >> 6; ++w) {
       std::uint64_t bits = open_[w];
       if (w == first >> 6) bits &= ~std::uint64_t{0} << (first & 63);
@@ -377,9 +379,7 @@ DepthFan::DepthFan(const DepthConfig& depth) : depth_(depth) {
         pseudo_angle(static_cast<float>(std::cos(from_middle)), static_cast<float>(std::sin(from_middle))));
   }
   rays_.first_angle = angle.front();
-  rays_.rays_per_radian =
-      n > 1 && depth_.field_of_view > 0.0 ? static_cast<double>(n - 1) / depth_.field_of_view : 0.0;
-  const std::size_t bins = 4 * n;
+  const std::size_t bins = 8 * n;
   const float width = (angle.back() - angle.front()) / static_cast<float>(bins);
   if (!(width > 0.0f) || !std::isfinite(1.0f / width)) {
     // Rays all (or all but) along one line: one bin, every box given every ray.
@@ -390,11 +390,12 @@ DepthFan::DepthFan(const DepthConfig& depth) : depth_(depth) {
   rays_.bin_scale = 1.0f / width;
   rays_.bin_first.resize(bins + 1);
   std::size_t below = 0;
-  for (std::size_t b = 0; b <= bins; ++b) {
+  for (std::size_t b = 0; b < bins; ++b) {
     const float start = angle.front() + static_cast<float>(b) * width;
     while (below < n && angle[below] < start) ++below;
     rays_.bin_first[b] = static_cast<std::uint32_t>(below);
   }
+  rays_.bin_first[bins] = static_cast<std::uint32_t>(n);  // the last bin ends with the last ray, included
 }
 
 // The rays of a scan from `pose`, their angles and the time written into `out`.

@@ -30,7 +30,6 @@ struct FanRays {
   float first_angle = 0.0f;              // the first ray's pseudo-angle, where bin 0 starts
   std::vector<std::uint32_t> bin_first;  // one more entry than bins
   float bin_scale = 0.0f;                // bins per unit of pseudo-angle
-  double rays_per_radian = 0.0;          // [1/rad], 0 for a single ray
 };
 
 // A ray's direction prepared for slab tests: the inverse of each component, or 0 along an axis the ray does
@@ -43,10 +42,10 @@ struct RaySlab {
 // fixtures near the fan come from one tree query over a box around it and the map's rectangles from their
 // compact store (MapRects), kept while later fans stay inside that box (static fixtures never move); the
 // boxes and people are few and are taken from their bodies. The fixtures whose boxes meet the fan's box,
-// reach between its edge rays and lie within the longest ray's reach are taken band by band of how near
-// they come to the origin; in a fan narrower than half a turn, each is tried on the rays its
-// box's angular extent from the origin reaches (with rays of slack each side against rounding) whose hit so
-// far lies beyond it, and none is looked at once every ray's hit lies nearer than it. Every hit is the same
+// reach between its edge rays and lie within the longest ray's reach are taken band by band of how near they
+// come to the origin; in a fan narrower than half a turn, each is tried on the rays its box's angular extent
+// from the origin reaches (widened by what rounding can turn a ray or a corner) whose hit so far lies beyond
+// it, and none is looked at once every ray's hit lies nearer than it. Every hit is the same
 // b2Fixture::RayCast of the same segment that b2World::RayCast makes (for a map rectangle, ray_cast_rect: the
 // same float operations on the same shape) and the closest is their minimum, which the order of trying them
 // does not change, so the fractions equal b2World::RayCast's bit for bit with every map rectangle a fixture
@@ -71,8 +70,8 @@ class FanCaster : public b2QueryCallback {
     float distance;            // from the origin to the box [m]
     bool movable;
   };
-  // The first and last ray candidate c's box can reach, with slack_ rays more each side.
-  void rays_of(const FanRays& rays, const Candidate& c, std::size_t& first, std::size_t& last) const;
+  // The rays [first, end) candidate c's box can reach, rounding included.
+  void rays_of(const FanRays& rays, const Candidate& c, std::size_t& first, std::size_t& end) const;
 
   // Bands of distance over the rays' length: fine enough that their order is nearly nearest first without a
   // sort within them.
@@ -86,7 +85,8 @@ class FanCaster : public b2QueryCallback {
   std::vector<RaySlab> ray_slab_;
   std::vector<std::uint64_t> open_;  // bit i: ray i may still meet the candidates to come
   std::vector<float> stop_;          // per ray, how far it reaches [m] with a slack, padded to fours
-  std::size_t slack_ = 1;            // rays added each side of a box's rays, against rounding
+  float corner_error_ = 0.0f;        // [m] how far rounding can move a box's corner across its direction
+  float ray_error_ = 0.0f;           // [rad] how far it can turn a ray
   bool cached_ = false;
   b2AABB cache_box_{};
   // The static fixtures whose tree boxes meet cache_box_, with their own boxes beside them (they never move):

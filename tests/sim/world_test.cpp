@@ -292,6 +292,46 @@ TEST(World, FarFromTheOriginDenseShortFanEqualsRayByRayCasts) {
   EXPECT_EQ(scans_differing_from_reference(depth, 1000, Eigen::Vector2d(3000.0, 2000.0)), 0);
 }
 
+// Far from the origin the float rays turn by rounding as much as their spacing: a dense short fan swept over
+// small squares' corners, so that rays graze them on either side at every offset, still gives the reference's
+// ranges.
+TEST(World, FarFromTheOriginRaysGrazingCornersEqualRayByRayCasts) {
+  const Eigen::Vector2d at(3000.0, 2000.0);
+  WorldConfig config;
+  const std::vector<Eigen::Vector2d> corners = {{0.15, 0.0}, {0.25, 0.03}, {0.32, -0.02}};
+  double turn = 0.0;
+  for (const Eigen::Vector2d& corner : corners) {
+    ConvexObstacle square;
+    const Eigen::Rotation2Dd rotation(turn);
+    for (const Eigen::Vector2d& offset : {Eigen::Vector2d(0.0, 0.0), Eigen::Vector2d(0.01, 0.0),
+                                          Eigen::Vector2d(0.01, 0.01), Eigen::Vector2d(0.0, 0.01)})
+      square.vertices.push_back(at + corner + rotation * offset);
+    config.obstacles.push_back(square);
+    turn += 0.7;
+  }
+  RobotConfig robot = robot_at(Pose2(at.x() - 0.05, at.y(), 0.0));  // the sensor at `at`
+  robot.depth.field_of_view = deg_to_rad(10.0);
+  robot.depth.rays = 500;
+  robot.depth.min_range = 0.02;
+  robot.depth.max_range = 0.3;
+  World world(config, robot, 5, WorkCalendar(), kNoon);
+  std::mt19937 rng(23);
+  std::uniform_real_distribution<double> theta(deg_to_rad(-8.0), deg_to_rad(8.0));
+  DepthScan fast;
+  DepthScan reference;
+  int differing = 0;
+  int hits = 0;
+  for (int i = 0; i < 3000; ++i) {
+    world.set_robot_pose(Pose2(at.x() - 0.05, at.y(), theta(rng)));
+    world.scan_depth(fast);
+    world.scan_depth_reference(reference);
+    if (!same_ranges(fast, reference)) ++differing;
+    for (double range : reference.range) hits += std::isfinite(range) ? 1 : 0;
+  }
+  EXPECT_EQ(differing, 0);
+  EXPECT_GT(hits, 100000);
+}
+
 // The cluttered room's scans hit things, so that the comparisons above are not of empty scans.
 TEST(World, ClutteredRoomScansHitThings) {
   World world(cluttered_world(), robot_at(Pose2(6.0, 4.0, 0.0)), 5, WorkCalendar(), kNoon);
