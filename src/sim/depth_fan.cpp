@@ -59,15 +59,13 @@ bool contains(const b2AABB& outer, const b2AABB& inner) {
          inner.upperBound.x <= outer.upperBound.x && inner.upperBound.y <= outer.upperBound.y;
 }
 
-// Whether the box lies wholly beyond the first (rightmost) or wholly beyond the last (leftmost) ray. Inline:
+// Whether the box lies wholly beyond the rightmost ray (`right`, from the origin p) or wholly beyond the
+// leftmost (`left`). Inline:
 // it is asked of every fixture near the fan, every scan.
 // The cross product of an edge ray with a box's corners is linear in the corner, so its largest and smallest
 // are at the corners the ray's direction picks: one corner a test, not four.
-inline bool outside_wedge(const FanRays& rays, const b2AABB& box) {
+inline bool outside_wedge(const b2Vec2& p, const b2Vec2& right, const b2Vec2& left, const b2AABB& box) {
   constexpr float kSlack = 1e-4f;  // [m^2] of cross product, against rounding
-  const b2Vec2& p = rays.origin;
-  const b2Vec2 right = rays.ends.front() - p;
-  const b2Vec2 left = rays.ends.back() - p;
   const float lx = box.lowerBound.x - p.x;
   const float ly = box.lowerBound.y - p.y;
   const float ux = box.upperBound.x - p.x;
@@ -150,8 +148,9 @@ void FanCaster::rays_of(const FanRays& rays, const Candidate& c, std::size_t& fi
   end = rays.bin_first[bin_of(hi + widen) + 1];
 }
 
-void FanCaster::cast(const b2World& world, const MapRects* map, std::span<const b2Body* const> movable,
-                     const FanRays& rays, std::vector<float>& closest, std::vector<float>* closest_static) {
+void FanCaster::cast(std::span<const b2Fixture* const> statics, const MapRects* map,
+                     std::span<const b2Body* const> movable, const FanRays& rays, std::vector<float>& closest,
+                     std::vector<float>* closest_static) {
   closest.assign(rays.ends.size(), 1.0f);
   if (closest_static != nullptr) closest_static->assign(rays.ends.size(), 1.0f);
   if (rays.ends.empty()) return;
@@ -166,7 +165,11 @@ void FanCaster::cast(const b2World& world, const MapRects* map, std::span<const 
     cache_box_.lowerBound = fan_box.lowerBound - b2Vec2(kCacheMargin, kCacheMargin);
     cache_box_.upperBound = fan_box.upperBound + b2Vec2(kCacheMargin, kCacheMargin);
     static_.clear();
-    world.QueryAABB(this, cache_box_);
+    // The fixtures' own boxes: one that misses the cache's box misses every fan's within it.
+    for (const b2Fixture* fixture : statics) {
+      const b2AABB& box = fixture->GetAABB(0);
+      if (b2TestOverlap(box, cache_box_)) static_.push_back({box, fixture, -1});
+    }
     if (map != nullptr) {
       // The map's rectangles from the compact store, with the boxes Box2D would give their fixtures.
       map_ids_.clear();
@@ -200,14 +203,20 @@ void FanCaster::cast(const b2World& world, const MapRects* map, std::span<const 
   candidates_.clear();
   // A candidate if its box meets the fan's box (every ray lies in it), reaches between the edge rays and lies
   // within the longest ray's reach.
-  const auto consider = [&](const b2Fixture* fixture, std::int32_t rect, const b2AABB& box, bool is_movable) {
-    constexpr float kBoxSlack = 1e-4f;  // [m], against rounding
-    if (box.lowerBound.x > fan_box.upperBound.x + kBoxSlack ||
-        box.lowerBound.y > fan_box.upperBound.y + kBoxSlack ||
-        box.upperBound.x < fan_box.lowerBound.x - kBoxSlack ||
-        box.upperBound.y < fan_box.lowerBound.y - kBoxSlack)
+  // Read for every fixture near the fan, so held apart from what the loop writes.
+  constexpr float kBoxSlack = 1e-4f;  // [m], against rounding
+  const float x0 = fan_box.lowerBound.x - kBoxSlack;
+  const float y0 = fan_box.lowerBound.y - kBoxSlack;
+  const float x1 = fan_box.upperBound.x + kBoxSlack;
+  const float y1 = fan_box.upperBound.y + kBoxSlack;
+  const bool wedge = rays.wedge;
+  const b2Vec2 right = rays.ends.front() - p;
+  const b2Vec2 left = rays.ends.back() - p;
+  const auto consider = [&, p](const b2Fixture* fixture, std::int32_t rect, const b2AABB& box,
+                               bool is_movable) {
+    if (box.lowerBound.x > x1 || box.lowerBound.y > y1 || box.upperBound.x < x0 || box.upperBound.y < y0)
       return;
-    if (rays.wedge && outside_wedge(rays, box)) return;
+    if (wedge && outside_wedge(p, right, left, box)) return;
     const float dx = std::max({box.lowerBound.x - p.x, 0.0f, p.x - box.upperBound.x});
     const float dy = std::max({box.lowerBound.y - p.y, 0.0f, p.y - box.upperBound.y});
     const float distance = std::sqrt(dx * dx + dy * dy);
@@ -328,14 +337,11 @@ void FanCaster::cast(const b2World& world, const MapRects* map, std::span<const 
   }
 }
 
-bool FanCaster::ReportFixture(b2Fixture* fixture) {
-  if (kind_of(fixture) == FixtureKind::kStatic) static_.push_back({fixture->GetAABB(0), fixture, -1});
-  return true;
-}
-
-void DepthFan::scan(const b2World& world, std::span<const b2Body* const> movable, const Pose2& pose,
-                    double time, DepthScan& out, DepthScan* mapped) {
-  caster_.cast(world, map_, movable, fan_rays(pose, time, out), closest_,
+void DepthFan::scan(std::span<const b2Body* const> movable, const Pose2& pose, double time, DepthScan& out,
+                    DepthScan* mapped) {
+  caster_.cast(statics_ != nullptr ? std::span<const b2Fixture* const>(*statics_)
+                                   : std::span<const b2Fixture* const>(),
+               map_, movable, fan_rays(pose, time, out), closest_,
                mapped != nullptr ? &closest_static_ : nullptr);
   fan_ranges(closest_, out);
   if (mapped != nullptr) {

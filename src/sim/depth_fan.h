@@ -39,8 +39,9 @@ struct RaySlab {
 };
 
 // Casts a fan of rays without walking Box2D's tree once a ray (the walk dominated the step). The static
-// fixtures near the fan come from one tree query over a box around it and the map's rectangles from their
-// compact store (MapRects), kept while later fans stay inside that box (static fixtures never move); the
+// fixtures near the fan come from the world's few walls and obstacles and the map's rectangles from their
+// compact store (MapRects), each for a box around the fan and kept while later fans stay inside that box
+// (static fixtures never move): Box2D's tree, which holds every map rectangle's fixture, is not walked. The
 // boxes and people are few and are taken from their bodies. The fixtures whose boxes meet the fan's box,
 // reach between its edge rays and lie within the longest ray's reach are taken band by band of how near they
 // come to the origin; in a fan narrower than half a turn, each is tried on the rays its box's angular extent
@@ -50,17 +51,16 @@ struct RaySlab {
 // same float operations on the same shape) and the closest is their minimum, which the order of trying them
 // does not change, so the fractions equal b2World::RayCast's bit for bit with every map rectangle a fixture
 // (DepthFan::scan_reference).
-class FanCaster : public b2QueryCallback {
+class FanCaster {
  public:
-  // The closest fraction of each ray (1: no hit); `movable` are the bodies other than the static one and
-  // the robot's. With `closest_static`, the same over the static fixtures alone, in the same pass. With
-  // `map`, the map's rectangles are cast from it (ray_cast_rect, the same float operations as their
-  // fixtures') and their fixtures, all or some (WorldConfig::lazy_map_fixtures), left out.
-  void cast(const b2World& world, const MapRects* map, std::span<const b2Body* const> movable,
-            const FanRays& rays, std::vector<float>& closest, std::vector<float>* closest_static = nullptr);
-
-  // The static fixtures in the cache's box, but the map's.
-  bool ReportFixture(b2Fixture* fixture) override;
+  // The closest fraction of each ray (1: no hit); `statics` are the static fixtures but the map's, `movable`
+  // the bodies other than the static one and the robot's. With `closest_static`, the same over the static
+  // fixtures alone, in the same pass. With `map`, the map's rectangles are cast from it (ray_cast_rect, the
+  // same float operations as their fixtures') and their fixtures, all or some
+  // (WorldConfig::lazy_map_fixtures), left out.
+  void cast(std::span<const b2Fixture* const> statics, const MapRects* map,
+            std::span<const b2Body* const> movable, const FanRays& rays, std::vector<float>& closest,
+            std::vector<float>* closest_static = nullptr);
 
  private:
   struct Candidate {
@@ -97,7 +97,7 @@ class FanCaster : public b2QueryCallback {
     std::int32_t rect;         // the map rectangle's index, or -1
   };
   std::vector<StaticFixture> static_;
-  std::vector<std::uint32_t> map_ids_;  // scratch of the cache's query
+  std::vector<std::uint32_t> map_ids_;  // scratch of the map's query
 };
 
 // The depth scans of one robot, with their scratch kept to spare allocations.
@@ -106,11 +106,14 @@ class DepthFan {
   explicit DepthFan(const DepthConfig& depth);
   // The world's map rectangles, outliving the fan: the scans cast the map from them.
   void use_map(const MapRects* map) { map_ = map; }
+  // The world's static fixtures but the map's, outliving the fan (a few walls and obstacles: a scan filters
+  // them rather than walk Box2D's tree, which holds the map's too).
+  void use_statics(const std::vector<const b2Fixture*>* statics) { statics_ = statics; }
 
   // The scan from the robot's `pose` at `time` through FanCaster; `movable` are the bodies other than the
   // static one and the robot's. With `mapped`, the same rays on the static world alone, in the same pass.
-  void scan(const b2World& world, std::span<const b2Body* const> movable, const Pose2& pose, double time,
-            DepthScan& out, DepthScan* mapped = nullptr);
+  void scan(std::span<const b2Body* const> movable, const Pose2& pose, double time, DepthScan& out,
+            DepthScan* mapped = nullptr);
   // The same fan cast ray by ray through b2World::RayCast: the reference scan must equal bit for bit.
   void scan_reference(const b2World& world, const Pose2& pose, double time, DepthScan& out);
 
@@ -120,6 +123,7 @@ class DepthFan {
 
   DepthConfig depth_;
   const MapRects* map_ = nullptr;
+  const std::vector<const b2Fixture*>* statics_ = nullptr;
   FanRays rays_;
   std::vector<double> angles_;               // [rad] each ray's from the sensor's axis
   std::vector<Eigen::Vector2d> directions_;  // each ray's unit direction in the sensor's frame

@@ -111,6 +111,7 @@ struct World::Impl {
     static_body = b2.CreateBody(&def);
     map_fixtures = std::make_unique<MapFixtures>(config, static_body, robot_config.start.p_W);
     depth_fan.use_map(&map_fixtures->rects());
+    depth_fan.use_statics(&static_fixtures);
     bounds = map_fixtures->bounds();
     if (config.map) {
       const OccupancyGrid& map = *config.map;
@@ -140,7 +141,7 @@ struct World::Impl {
     const b2AABB box = fixture->GetAABB(0);
     bounds.extend(from_b2(box.lowerBound));
     bounds.extend(from_b2(box.upperBound));
-    ++static_fixtures;
+    static_fixtures.push_back(fixture);
   }
 
   void add_wall(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
@@ -360,7 +361,7 @@ struct World::Impl {
   std::vector<std::size_t> box_placement;
   detail::People people;
   Eigen::AlignedBox2d bounds;
-  int static_fixtures = 0;  // but the map's
+  std::vector<const b2Fixture*> static_fixtures;  // but the map's
   // The map's rectangles and their fixtures; the fan casts against the rectangles directly.
   std::unique_ptr<MapFixtures> map_fixtures;
   detail::DepthFan depth_fan;
@@ -489,12 +490,12 @@ void World::scan_depth(DepthScan& out, DepthScan* mapped) const {
     if (body->IsEnabled()) w.movable_bodies.push_back(body);
   }
   w.people.append_bodies(w.movable_bodies);
-  w.depth_fan.scan(w.b2, w.movable_bodies, w.pose(), w.now_time(), out, mapped);
+  w.depth_fan.scan(w.movable_bodies, w.pose(), w.now_time(), out, mapped);
 }
 
 void World::scan_static_depth(DepthScan& out) const {
   Impl& w = *impl_;
-  w.depth_fan.scan(w.b2, {}, w.pose(), w.now_time(), out);
+  w.depth_fan.scan({}, w.pose(), w.now_time(), out);
 }
 
 void World::scan_depth_reference(DepthScan& out) const {
@@ -521,7 +522,7 @@ std::optional<Pose2> World::box_placement(int index) const {
 
 const Eigen::AlignedBox2d& World::static_bounds() const { return impl_->bounds; }
 int World::static_fixture_count() const {
-  return impl_->static_fixtures + impl_->map_fixtures->fixture_count();
+  return static_cast<int>(impl_->static_fixtures.size()) + impl_->map_fixtures->fixture_count();
 }
 
 void World::set_robot_pose(const Pose2& pose) {
