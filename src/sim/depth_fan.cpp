@@ -29,6 +29,8 @@ class ClosestHit : public b2RayCastCallback {
 
 // [m] a segment this near a box may still hit it: Box2D's ray cast rounds too.
 constexpr float kHitSlack = 1e-4f;
+// [m^2] of cross product by which a box may seem beyond an edge ray and still be tried, against rounding.
+constexpr float kCrossSlack = 1e-4f;
 
 // Whether the segment p + u (q - p), u in [0, u_max], meets the box, with a slack so that rounding (here and
 // in multiplying by the inverse direction) never drops a box the fixture's own ray cast would hit.
@@ -65,16 +67,15 @@ bool contains(const b2AABB& outer, const b2AABB& inner) {
 // The cross product of an edge ray with a box's corners is linear in the corner, so its largest and smallest
 // are at the corners the ray's direction picks: one corner a test, not four.
 inline bool outside_wedge(const b2Vec2& p, const b2Vec2& right, const b2Vec2& left, const b2AABB& box) {
-  constexpr float kSlack = 1e-4f;  // [m^2] of cross product, against rounding
   const float lx = box.lowerBound.x - p.x;
   const float ly = box.lowerBound.y - p.y;
   const float ux = box.upperBound.x - p.x;
   const float uy = box.upperBound.y - p.y;
   // Wholly right of the rightmost ray: even the corner most to its left is right of it.
   const b2Vec2 most_left(right.y > 0.0f ? lx : ux, right.x > 0.0f ? uy : ly);
-  if (b2Cross(right, most_left) < -kSlack) return true;
+  if (b2Cross(right, most_left) < -kCrossSlack) return true;
   const b2Vec2 most_right(left.y > 0.0f ? ux : lx, left.x > 0.0f ? ly : uy);
-  return b2Cross(left, most_right) > kSlack;
+  return b2Cross(left, most_right) > kCrossSlack;
 }
 
 // A monotonic stand-in for the angle of (x, y) in (-pi, pi], in (-2, 2]: cheaper than atan2, and all that
@@ -183,6 +184,17 @@ void FanCaster::cast(std::span<const b2Fixture* const> statics, const MapRects* 
         static_.push_back({box, nullptr, static_cast<std::int32_t>(k)});
       }
     }
+    // Their bounds apart, four to a group (the last one filled with boxes beyond everything), so that a scan
+    // tests four against the fan's box at once.
+    const std::size_t groups = (static_.size() + 3) / 4;
+    for (std::vector<float>* bound : {&static_x0_, &static_y0_, &static_x1_, &static_y1_})
+      bound->assign(4 * groups, std::numeric_limits<float>::infinity());
+    for (std::size_t k = 0; k < static_.size(); ++k) {
+      static_x0_[k] = static_[k].box.lowerBound.x;
+      static_y0_[k] = static_[k].box.lowerBound.y;
+      static_x1_[k] = static_[k].box.upperBound.x;
+      static_y1_[k] = static_[k].box.upperBound.y;
+    }
     cached_ = true;
   }
   const b2Vec2& p = rays.origin;
@@ -212,10 +224,13 @@ void FanCaster::cast(std::span<const b2Fixture* const> statics, const MapRects* 
   const bool wedge = rays.wedge;
   const b2Vec2 right = rays.ends.front() - p;
   const b2Vec2 left = rays.ends.back() - p;
+  const auto meets_fan_box = [&](const b2AABB& box) {
+    return !(box.lowerBound.x > x1 || box.lowerBound.y > y1 || box.upperBound.x < x0 ||
+             box.upperBound.y < y0);
+  };
+  // The rest, of a box that meets the fan's box.
   const auto consider = [&, p](const b2Fixture* fixture, std::int32_t rect, const b2AABB& box,
                                bool is_movable) {
-    if (box.lowerBound.x > x1 || box.lowerBound.y > y1 || box.upperBound.x < x0 || box.upperBound.y < y0)
-      return;
     if (wedge && outside_wedge(p, right, left, box)) return;
     const float dx = std::max({box.lowerBound.x - p.x, 0.0f, p.x - box.upperBound.x});
     const float dy = std::max({box.lowerBound.y - p.y, 0.0f, p.y - box.upperBound.y});
@@ -223,10 +238,52 @@ void FanCaster::cast(std::span<const b2Fixture* const> statics, const MapRects* 
     if (distance > reach) return;  // beyond every ray's end
     candidates_.push_back({fixture, rect, box, distance, is_movable});
   };
-  for (const StaticFixture& s : static_) consider(s.fixture, s.rect, s.box, false);
+  for (std::size_t k = 0; k < static_x0_.size(); k += 4) {
+#if defined(__SSE2__)
+    // consider's tests, four boxes at once, with the same float operations.
+    const __m128 bx0 = _mm_loadu_ps(&static_x0_[k]);
+    const __m128 by0 = _mm_loadu_ps(&static_y0_[k]);
+    const __m128 bx1 = _mm_loadu_ps(&static_x1_[k]);
+    const __m128 by1 = _mm_loadu_ps(&static_y1_[k]);
+    __m128 out = _mm_or_ps(_mm_or_ps(_mm_cmpgt_ps(bx0, _mm_set1_ps(x1)), _mm_cmpgt_ps(by0, _mm_set1_ps(y1))),
+                           _mm_or_ps(_mm_cmplt_ps(bx1, _mm_set1_ps(x0)), _mm_cmplt_ps(by1, _mm_set1_ps(y0))));
+    if (_mm_movemask_ps(out) == 15) continue;
+    const __m128 px = _mm_set1_ps(p.x);
+    const __m128 py = _mm_set1_ps(p.y);
+    const __m128 lx = _mm_sub_ps(bx0, px);
+    const __m128 ly = _mm_sub_ps(by0, py);
+    const __m128 ux = _mm_sub_ps(bx1, px);
+    const __m128 uy = _mm_sub_ps(by1, py);
+    if (wedge) {
+      const __m128 right_cross = _mm_sub_ps(_mm_mul_ps(_mm_set1_ps(right.x), right.x > 0.0f ? uy : ly),
+                                            _mm_mul_ps(_mm_set1_ps(right.y), right.y > 0.0f ? lx : ux));
+      const __m128 left_cross = _mm_sub_ps(_mm_mul_ps(_mm_set1_ps(left.x), left.x > 0.0f ? ly : uy),
+                                           _mm_mul_ps(_mm_set1_ps(left.y), left.y > 0.0f ? ux : lx));
+      out = _mm_or_ps(out, _mm_or_ps(_mm_cmplt_ps(right_cross, _mm_set1_ps(-kCrossSlack)),
+                                     _mm_cmpgt_ps(left_cross, _mm_set1_ps(kCrossSlack))));
+    }
+    const __m128 zero = _mm_setzero_ps();
+    const __m128 dx = _mm_max_ps(_mm_max_ps(lx, zero), _mm_sub_ps(px, bx1));
+    const __m128 dy = _mm_max_ps(_mm_max_ps(ly, zero), _mm_sub_ps(py, by1));
+    const __m128 distance = _mm_sqrt_ps(_mm_add_ps(_mm_mul_ps(dx, dx), _mm_mul_ps(dy, dy)));
+    out = _mm_or_ps(out, _mm_cmpgt_ps(distance, _mm_set1_ps(reach)));
+    float distances[4];
+    _mm_storeu_ps(distances, distance);
+    for (unsigned in = ~static_cast<unsigned>(_mm_movemask_ps(out)) & 15u; in != 0; in &= in - 1) {
+      const std::size_t j = static_cast<std::size_t>(std::countr_zero(in));
+      const StaticFixture& s = static_[k + j];
+      candidates_.push_back({s.fixture, s.rect, s.box, distances[j], false});
+    }
+#else
+    for (std::size_t j = k; j < std::min(k + 4, static_.size()); ++j) {
+      if (meets_fan_box(static_[j].box)) consider(static_[j].fixture, static_[j].rect, static_[j].box, false);
+    }
+#endif
+  }
   for (const b2Body* body : movable) {
-    for (const b2Fixture* f = body->GetFixtureList(); f != nullptr; f = f->GetNext())
-      consider(f, -1, f->GetAABB(0), true);
+    for (const b2Fixture* f = body->GetFixtureList(); f != nullptr; f = f->GetNext()) {
+      if (meets_fan_box(f->GetAABB(0))) consider(f, -1, f->GetAABB(0), true);
+    }
   }
   if (rays.wedge) {
     // Angles in the frame of the fan's middle ray, so that the fan lies well away from the cut behind it.

@@ -97,6 +97,8 @@ class FanCaster {
     std::int32_t rect;         // the map rectangle's index, or -1
   };
   std::vector<StaticFixture> static_;
+  // Their boxes' bounds [m], in groups of four.
+  std::vector<float> static_x0_, static_y0_, static_x1_, static_y1_;
   std::vector<std::uint32_t> map_ids_;  // scratch of the map's query
 };
 
