@@ -141,9 +141,12 @@ void FanCaster::rays_of(const FanRays& rays, const Candidate& c, std::size_t& fi
   // pseudo-angle turns no faster than the angle): the box's own slack and its corners' rounding seen from
   // this near, the rays' own, and the bins' arithmetic.
   const float widen = corner_error_ / c.distance + ray_error_;
+  const std::size_t last_bin = rays.bin_first.size() - 2;
   const auto bin_of = [&](float a) {
     const float b = (a - rays.first_angle) * rays.bin_scale;
-    return b <= 0.0f ? std::size_t{0} : std::min(static_cast<std::size_t>(b), rays.bin_first.size() - 2);
+    // Clamped before the conversion, which a value beyond size_t's range would make undefined.
+    if (!(b > 0.0f)) return std::size_t{0};
+    return b >= static_cast<float>(last_bin) ? last_bin : static_cast<std::size_t>(b);
   };
   first = rays.bin_first[bin_of(lo - widen)];
   end = rays.bin_first[bin_of(hi + widen) + 1];
@@ -314,7 +317,8 @@ void FanCaster::cast(std::span<const b2Fixture* const> statics, const MapRects* 
   const bool both = closest_static != nullptr;
   std::vector<float>& reach_of = both ? *closest_static : closest;  // the fractions a ray stops at
   // The rays that may still meet a box `distance` [m] from the origin or farther, as bits in `open_`; false
-  // when there are none: then no later candidate can be hit, for they lie farther still.
+  // when there are none: then no later candidate can be hit, for they lie farther still (to within the
+  // rounding of which band a distance falls in, far below the rays' slack).
   const std::size_t words = (n + 63) / 64;
   open_.resize(words);
   // Each ray's reach [m] with the slack, kept as its hit comes nearer; padded to whole groups of four with

@@ -25,8 +25,8 @@ struct FanRays {
   // The rest is made once with the fan.
   bool wedge = false;  // narrower than half a turn: nothing wholly outside the edge rays can be hit
   // From the fan's exact angles: bins of equal width in pseudo-angle from the middle ray (n / 2), from the
-  // first ray's to the last's, with the rays below each bin's start counted (one bin holding every ray where
-  // they all lie along one line).
+  // first ray's to the last's, with the rays below each bin's start counted and every ray below the last
+  // bin's end (one bin holding every ray where they all lie along one line).
   float first_angle = 0.0f;              // the first ray's pseudo-angle, where bin 0 starts
   std::vector<std::uint32_t> bin_first;  // one more entry than bins
   float bin_scale = 0.0f;                // bins per unit of pseudo-angle
@@ -89,8 +89,8 @@ class FanCaster {
   float ray_error_ = 0.0f;           // [rad] how far it can turn a ray
   bool cached_ = false;
   b2AABB cache_box_{};
-  // The static fixtures whose tree boxes meet cache_box_, with their own boxes beside them (they never move):
-  // read every scan, so kept in one array.
+  // The static fixtures whose own boxes meet cache_box_, with the boxes beside them (they never move): read
+  // every scan, so kept in one array.
   struct StaticFixture {
     b2AABB box;
     const b2Fixture* fixture;  // null for a map rectangle
@@ -108,8 +108,8 @@ class DepthFan {
   explicit DepthFan(const DepthConfig& depth);
   // The world's map rectangles, outliving the fan: the scans cast the map from them.
   void use_map(const MapRects* map) { map_ = map; }
-  // The world's static fixtures but the map's, outliving the fan (a few walls and obstacles: a scan filters
-  // them rather than walk Box2D's tree, which holds the map's too).
+  // The world's static fixtures but the map's, outliving the fan (a few walls and obstacles: the fan's cache
+  // is filled from them rather than by walking Box2D's tree, which holds the map's too).
   void use_statics(const std::vector<const b2Fixture*>* statics) { statics_ = statics; }
 
   // The scan from the robot's `pose` at `time` through FanCaster; `movable` are the bodies other than the

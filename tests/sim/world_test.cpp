@@ -292,13 +292,13 @@ TEST(World, FarFromTheOriginDenseShortFanEqualsRayByRayCasts) {
   EXPECT_EQ(scans_differing_from_reference(depth, 1000, Eigen::Vector2d(3000.0, 2000.0)), 0);
 }
 
-// Far from the origin the float rays turn by rounding as much as their spacing: a dense short fan swept over
-// small squares' corners, so that rays graze them on either side at every offset, still gives the reference's
-// ranges.
+// Far from the origin the float rays turn by rounding as much as their spacing: a dense short fan turned to
+// random headings over small squares' corners, so that rays graze them on either side, still gives the
+// reference's ranges (the edge rays of a box's angular extent are the ones at stake).
 TEST(World, FarFromTheOriginRaysGrazingCornersEqualRayByRayCasts) {
   const Eigen::Vector2d at(3000.0, 2000.0);
   WorldConfig config;
-  const std::vector<Eigen::Vector2d> corners = {{0.15, 0.0}, {0.25, 0.03}, {0.32, -0.02}};
+  const std::vector<Eigen::Vector2d> corners = {{0.15, 0.0}, {0.25, 0.03}, {0.27, -0.02}};
   double turn = 0.0;
   for (const Eigen::Vector2d& corner : corners) {
     ConvexObstacle square;
@@ -309,7 +309,7 @@ TEST(World, FarFromTheOriginRaysGrazingCornersEqualRayByRayCasts) {
     config.obstacles.push_back(square);
     turn += 0.7;
   }
-  RobotConfig robot = robot_at(Pose2(at.x() - 0.05, at.y(), 0.0));  // the sensor at `at`
+  RobotConfig robot = robot_at(Pose2(at.x() - 0.05, at.y(), 0.0));  // the sensor at `at`, heading 0
   robot.depth.field_of_view = deg_to_rad(10.0);
   robot.depth.rays = 500;
   robot.depth.min_range = 0.02;
