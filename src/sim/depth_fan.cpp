@@ -27,19 +27,20 @@ class ClosestHit : public b2RayCastCallback {
   float closest = 1.0f;
 };
 
-// [m] a segment this near a box may still hit it: Box2D's ray cast rounds too.
+// [m] a segment this near a box may still hit it: Box2D's ray cast rounds too. Far from the origin, where
+// a float's step is coarser, the caster widens it to a few steps.
 constexpr float kHitSlack = 1e-4f;
 // [m^2] of cross product by which a box may seem beyond an edge ray and still be tried, against rounding.
 constexpr float kCrossSlack = 1e-4f;
 
 // Whether the segment p + u (q - p), u in [0, u_max], meets the box, with a slack so that rounding (here and
 // in multiplying by the inverse direction) never drops a box the fixture's own ray cast would hit.
-bool segment_meets(const b2Vec2& p, const RaySlab& slab, float u_max, const b2AABB& box) {
+bool segment_meets(const b2Vec2& p, const RaySlab& slab, float u_max, const b2AABB& box, float slack) {
   float lo = 0.0f;
   float hi = u_max;
   const float o[2] = {p.x, p.y};
-  const float l[2] = {box.lowerBound.x - kHitSlack, box.lowerBound.y - kHitSlack};
-  const float u[2] = {box.upperBound.x + kHitSlack, box.upperBound.y + kHitSlack};
+  const float l[2] = {box.lowerBound.x - slack, box.lowerBound.y - slack};
+  const float u[2] = {box.upperBound.x + slack, box.upperBound.y + slack};
   for (int axis = 0; axis < 2; ++axis) {
     if (slab.inverse[axis] == 0.0f) {  // the ray does not move along this axis
       if (o[axis] < l[axis] || o[axis] > u[axis]) return false;
@@ -216,14 +217,17 @@ void FanCaster::cast(std::span<const b2Fixture* const> statics, const MapRects* 
   constexpr float kSlack = 1e-3f;        // [m]: a box this little beyond the hit is still tried
   const float reach = longest + kSlack;  // [m] no ray reaches farther
   candidates_.clear();
-  // A candidate if its box meets the fan's box (every ray lies in it), reaches between the edge rays and lies
-  // within the longest ray's reach.
-  // Read for every fixture near the fan, so held apart from what the loop writes.
-  constexpr float kBoxSlack = 1e-4f;  // [m], against rounding
-  const float x0 = fan_box.lowerBound.x - kBoxSlack;
-  const float y0 = fan_box.lowerBound.y - kBoxSlack;
-  const float x1 = fan_box.upperBound.x + kBoxSlack;
-  const float y1 = fan_box.upperBound.y + kBoxSlack;
+  // A candidate if its box meets the fan's box (every ray lies in it), grown by what rounding can move a
+  // ray's points (a few float epsilons of the coordinates, at least kHitSlack), reaches between the edge rays
+  // and lies within the longest ray's reach. Read for every fixture near the fan, so held apart from what the
+  // loop writes.
+  const double coordinate = std::max(std::abs(p.x), std::abs(p.y)) + longest;     // [m]
+  const double error = 8.0 * std::numeric_limits<float>::epsilon() * coordinate;  // [m]
+  const float hit_slack = std::max(kHitSlack, static_cast<float>(error));         // [m]
+  const float x0 = fan_box.lowerBound.x - hit_slack;
+  const float y0 = fan_box.lowerBound.y - hit_slack;
+  const float x1 = fan_box.upperBound.x + hit_slack;
+  const float y1 = fan_box.upperBound.y + hit_slack;
   const bool wedge = rays.wedge;
   const b2Vec2 right = rays.ends.front() - p;
   const b2Vec2 left = rays.ends.back() - p;
@@ -293,11 +297,8 @@ void FanCaster::cast(std::span<const b2Fixture* const> statics, const MapRects* 
     axis_ = rays.ends[n / 2] - p;
     axis_.Normalize();
     // The float rays' and axis's directions are off the fan's exact angles by the rounding of their ends and
-    // origin, at most a few float epsilons of their coordinates over the rays' length; a corner's direction
-    // by a few epsilons of its coordinates over its distance.
-    const double coordinate = std::max(std::abs(p.x), std::abs(p.y)) + longest;     // [m]
-    const double error = 8.0 * std::numeric_limits<float>::epsilon() * coordinate;  // [m], across a ray
-    corner_error_ = kHitSlack + static_cast<float>(error);
+    // origin, at most `error` over the rays' length; a corner's direction by that over its distance.
+    corner_error_ = hit_slack + static_cast<float>(error);
     ray_error_ = longest > 0.0f ? static_cast<float>(error / longest) + 1e-6f : 4.0f;
   }
   // The candidates in bands of distance, counted into place: nearer bands first, and no sort within a band.
@@ -350,7 +351,7 @@ void FanCaster::cast(std::span<const b2Fixture* const> statics, const MapRects* 
     if (c.distance > stop_[i]) return;  // the ray stops before the box
     const float limit = c.movable || !both ? nearest : (*closest_static)[i];
     if (c.movable && c.distance > nearest * ray_length_[i] + kSlack) return;
-    if (!segment_meets(p, ray_slab_[i], limit, c.box)) return;
+    if (!segment_meets(p, ray_slab_[i], limit, c.box, hit_slack)) return;
     const b2Vec2& q = rays.ends[i];
     float fraction;
     if (c.rect >= 0) {
