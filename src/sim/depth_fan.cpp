@@ -324,8 +324,9 @@ void FanCaster::cast(std::span<const b2Fixture* const> statics, const MapRects* 
   open_.resize(words);
   // Each ray's reach [m] with the slack, kept as its hit comes nearer; padded to whole groups of four with
   // rays that reach nowhere.
+  const auto reach_now = [&](std::size_t i) { return reach_of[i] * ray_length_[i] + kSlack; };
   stop_.assign((n + 3) & ~std::size_t{3}, -std::numeric_limits<float>::infinity());
-  for (std::size_t i = 0; i < n; ++i) stop_[i] = reach_of[i] * ray_length_[i] + kSlack;
+  for (std::size_t i = 0; i < n; ++i) stop_[i] = reach_now(i);
   const auto rays_open_at = [&](float distance) {
     std::fill(open_.begin(), open_.end(), std::uint64_t{0});
     std::uint64_t any = 0;
@@ -368,7 +369,7 @@ void FanCaster::cast(std::span<const b2Fixture* const> statics, const MapRects* 
     if (fraction >= limit) return;
     nearest = std::min(nearest, fraction);
     if (both && !c.movable) (*closest_static)[i] = fraction;
-    stop_[i] = reach_of[i] * ray_length_[i] + kSlack;
+    stop_[i] = reach_now(i);
   };
   // Tries candidate c on the rays its box reaches that are still open.
   const auto try_candidate = [&](const Candidate& c) {
