@@ -200,13 +200,13 @@ conditioning::Memory filled_memory(const conditioning::Grid& grid, conditioning:
   Random draw(mix_seed(seed));
   const std::int64_t wanted = std::min(cells_per_layer, grid.cell_count());
   for (int layer = 0; layer < memory.layer_count(); ++layer) {
-    while (static_cast<std::int64_t>(memory.cell_count(layer)) < wanted) {
+    for (std::int64_t stored = 0; stored < wanted;) {
       const auto index = static_cast<std::int64_t>(draw.uniform() * static_cast<double>(grid.cell_count()));
-      conditioning::CellState& state = memory.touch(layer, grid.from_linear(index));
-      if (state.entries().empty()) {
-        state.v = draw.uniform(1.0, 100.0);
-        state.add_entry(conditioning::EventType::kHitFront);
-      }
+      const conditioning::CellIndex cell = grid.from_linear(index);
+      if (memory.find(layer, cell) != nullptr) continue;
+      memory.store(layer, cell,
+                   conditioning::CellState(draw.uniform(1.0, 100.0), {conditioning::EventType::kHitFront}));
+      ++stored;
     }
   }
   return memory;
@@ -234,19 +234,18 @@ std::vector<std::vector<MonthVisit>> month_visits(const conditioning::Grid& grid
 
 conditioning::Memory month_memory(const std::vector<std::vector<MonthVisit>>& visits,
                                   const conditioning::Grid& grid,
-                                  const conditioning::ConditioningConfig& config) {
-  constexpr int kWeeks = 4;
+                                  const conditioning::ConditioningConfig& config, int weekdays) {
   conditioning::Memory memory(grid, config.keying);
-  for (int week = 0; week < kWeeks; ++week) {
-    for (int day = 0; day < kWeekdayCount; ++day) {
-      for (int hour = 0; hour < kHoursPerDay; ++hour) {
-        const int layer = memory.layer_of(static_cast<Weekday>(day), hour);
-        for (const MonthVisit& visit : visits[static_cast<std::size_t>(hour)]) {
-          conditioning::CellState& state = memory.touch(layer, visit.cell);
-          state.v = conditioning::rescorla_wagner(state.v, config.alpha, config.beta_of(visit.type),
-                                                  config.lambda_present);
-          if (state.count_of(visit.type) < config.max_entries_per_type) state.add_entry(visit.type);
-        }
+  for (int day = 0; day < weekdays; ++day) {
+    for (int hour = 0; hour < kHoursPerDay; ++hour) {
+      const int layer = memory.layer_of(static_cast<Weekday>(day % kWeekdayCount), hour);
+      for (const MonthVisit& visit : visits[static_cast<std::size_t>(hour)]) {
+        const conditioning::CellState* stored = memory.find(layer, visit.cell);
+        conditioning::CellState state = stored != nullptr ? *stored : conditioning::CellState{};
+        state.v = conditioning::rescorla_wagner(state.v, config.alpha, config.beta_of(visit.type),
+                                                config.lambda_present);
+        if (state.count_of(visit.type) < config.max_entries_per_type) state.add_entry(visit.type);
+        memory.store(layer, visit.cell, state);
       }
     }
   }

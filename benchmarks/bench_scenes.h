@@ -67,12 +67,12 @@ struct MonthVisit {
 /// with its own event type.
 std::vector<std::vector<MonthVisit>> month_visits(const conditioning::Grid& grid, std::int64_t cells_per_hour,
                                                   std::uint64_t seed);
-/// A memory after a month of four weeks of five weekdays in which, in every hour of every day, the robot met
-/// the hour's `visits`: every visit is one trial of Algorithm 1 at that cell in the hour's layer. With hour
-/// keying each layer ends with its hour's cells; with weekday keying each weekday's layer of that hour holds
-/// its own copy of them.
+/// A memory after `weekdays` weekdays from a Monday (a month: 20) in which, in every hour of every day, the
+/// robot met the hour's `visits`: every visit is one trial of Algorithm 1 at that cell in the hour's layer.
+/// With hour keying each layer ends with its hour's cells; with weekday keying each weekday's layer of that
+/// hour holds them too, with the states of as many trials as that weekday has had.
 conditioning::Memory month_memory(const std::vector<std::vector<MonthVisit>>& visits,
                                   const conditioning::Grid& grid,
-                                  const conditioning::ConditioningConfig& config);
+                                  const conditioning::ConditioningConfig& config, int weekdays);
 
 }  // namespace groundhog::bench

@@ -145,8 +145,8 @@ Case make_case(int size, bool maze) {
     for (std::int32_t x = 0; x < cols; ++x) {
       if (rng() % 5 == 0) {
         const double value = v(rng);
-        c.memory->touch(0, {x, y}).v = value;
-        c.memory->touch(1, {x, y}).v = value;
+        c.memory->store(0, {x, y}, conditioning::CellState(value));
+        c.memory->store(1, {x, y}, conditioning::CellState(value));
       }
     }
   }
@@ -163,13 +163,14 @@ Case make_case(int size, bool maze) {
   }
   for (int k = 1; k <= 5; ++k) {
     const Eigen::Vector2d& p = first.path[first.path.size() * static_cast<std::size_t>(k) / 6];
-    if (const auto cell = c.memory->grid().cell_of(p)) c.memory->touch(1, *cell).v = 100.0;
+    if (const auto cell = c.memory->grid().cell_of(p))
+      c.memory->store(1, *cell, conditioning::CellState(100.0));
   }
   c.planner_b = std::make_unique<GridPlanner>(map, 0.0, bench_config());
   c.planner_b->set_learned_cost(conditioning::layer_cost_map(*c.memory, 1));
   // Layer 2: a cell of no V beside the middle of the path, holding none of its cells, becomes V = 100.
   c.memory->for_each_cell(0, [&](conditioning::CellIndex cell, const conditioning::CellState& state) {
-    c.memory->touch(2, cell).v = state.v;
+    c.memory->store(2, cell, conditioning::CellState(state.v));
   });
   const conditioning::Grid& grid = c.memory->grid();
   const conditioning::CellIndex middle = *grid.cell_of(first.path[first.path.size() / 2]);
@@ -184,7 +185,7 @@ Case make_case(int size, bool maze) {
           return held && held->x == next.x && held->y == next.y;
         }))
       continue;
-    c.memory->touch(2, next).v = 100.0;
+    c.memory->store(2, next, conditioning::CellState(100.0));
     placed = true;
   }
   if (!placed) {

@@ -108,10 +108,10 @@ int child_map_memory(double side, bool lazy) {
   return 0;
 }
 
-// A month of memory on the 1 km building with the given keying (month_memory: every hour the same
-// kCellsPerLayer cells, every weekday), then the peak of a WeekdayRunner given it, as child_map_memory runs.
-// plan_kib is taken once the visits are drawn, so that memory_kib - plan_kib is the memory's own.
-int child_month_memory(const std::string& keying) {
+// `weekdays` weekdays of memory on the 1 km building with the given keying (month_memory: every hour the
+// same kCellsPerLayer cells, every weekday), then the peak of a WeekdayRunner given it, as child_map_memory
+// runs. plan_kib is taken once the visits are drawn, so that memory_kib - plan_kib is the memory's own.
+int child_month_memory(const std::string& keying, int weekdays) {
   report("start_kib", kib_now());
   DriveTask task = generated_building(1000.0, kMapSeed);
   mission::RunConfig& config = task.config;
@@ -122,10 +122,11 @@ int child_month_memory(const std::string& keying) {
   {
     const std::vector<std::vector<MonthVisit>> visits = month_visits(config.grid, kCellsPerLayer, kMapSeed);
     report("plan_kib", kib_now());
-    memory.emplace(month_memory(visits, config.grid, config.conditioning));
+    memory.emplace(month_memory(visits, config.grid, config.conditioning, weekdays));
     report("memory_kib", kib_now());
   }
   report("memory_cells", static_cast<double>(memory->cell_count()));
+  report("memory_states", static_cast<double>(memory->state_count()));
   report("memory_bytes", static_cast<double>(memory->allocated_bytes()));
   one_errand_at_night(task);
   mission::WeekdayRunner runner(config, memory ? std::make_unique<conditioning::RescorlaWagnerModel>(
@@ -326,25 +327,31 @@ void map_scaling(bool quick, const std::string& out) {
 
 // A month of memory on the 1 km building, keyed by weekday and hour against keyed by hour: the heap its
 // tables take (exact), the growth of resident memory while it was filled, and the peak of a run given it.
+// The month ends on a Friday, when every weekday has had the same trials; two days before, Monday to
+// Wednesday are a trial ahead of Thursday and Friday, which is as far apart as the weekdays get.
 void month_memory_scaling() {
+  constexpr int kMonth = 4 * kWeekdayCount;
+  constexpr int kWednesday = kMonth - 2;
   std::printf(
       "\nA month (4 weeks of 5 weekdays) on the 1 km building, the same %lld cells met every hour of every "
       "day:\n",
       static_cast<long long>(kCellsPerLayer));
-  std::printf("%-13s %7s %10s %9s %10s %9s %10s %9s\n", "keying", "layers", "cells", "heap MiB",
-              "heap B/cell", "RSS MiB", "RSS B/cell", "peak MiB");
-  std::map<std::string, std::map<std::string, double>> by_keying;
-  for (const std::string keying : {"hour_of_day", "weekday_hour"}) {
-    std::map<std::string, double> m = run_child({"--child-month-memory", keying});
-    const double rss_mib = (m["memory_kib"] - m["plan_kib"]) / kKiB;
-    std::printf("%-13s %7d %10.0f %9.1f %10.1f %9.1f %10.1f %9.1f\n", keying.c_str(),
-                keying == "hour_of_day" ? kHoursPerDay : kHoursPerDay * kWeekdayCount, m["memory_cells"],
-                m["memory_bytes"] / (kKiB * kKiB), m["memory_bytes"] / m["memory_cells"], rss_mib,
-                rss_mib * kKiB * kKiB / m["memory_cells"], m["peak_kib"] / kKiB);
-    by_keying[keying] = m;
+  std::printf("%-13s %8s %7s %10s %10s %9s %11s %9s %9s\n", "keying", "weekdays", "layers", "cells", "states",
+              "heap MiB", "heap B/cell", "RSS MiB", "peak MiB");
+  std::map<std::pair<int, std::string>, std::map<std::string, double>> runs;
+  for (const int weekdays : {kMonth, kWednesday}) {
+    for (const std::string keying : {"hour_of_day", "weekday_hour"}) {
+      std::map<std::string, double> m = run_child({"--child-month-memory", keying, std::to_string(weekdays)});
+      const double rss_mib = (m["memory_kib"] - m["plan_kib"]) / kKiB;
+      std::printf("%-13s %8d %7d %10.0f %10.0f %9.1f %11.1f %9.1f %9.1f\n", keying.c_str(), weekdays,
+                  keying == "hour_of_day" ? kHoursPerDay : kHoursPerDay * kWeekdayCount, m["memory_cells"],
+                  m["memory_states"], m["memory_bytes"] / (kKiB * kKiB),
+                  m["memory_bytes"] / m["memory_cells"], rss_mib, m["peak_kib"] / kKiB);
+      runs[{weekdays, keying}] = m;
+    }
   }
-  std::map<std::string, double>& hour = by_keying["hour_of_day"];
-  std::map<std::string, double>& weekday = by_keying["weekday_hour"];
+  std::map<std::string, double>& hour = runs[{kMonth, "hour_of_day"}];
+  std::map<std::string, double>& weekday = runs[{kMonth, "weekday_hour"}];
   print_figure("month_1km_hour_memory_mib", hour["memory_bytes"] / (kKiB * kKiB), "MiB");
   print_figure("month_1km_weekday_memory_mib", weekday["memory_bytes"] / (kKiB * kKiB), "MiB");
   print_figure("month_1km_hour_memory_rss_mib", (hour["memory_kib"] - hour["plan_kib"]) / kKiB, "MiB");
@@ -352,10 +359,13 @@ void month_memory_scaling() {
                "MiB");
   print_figure("month_1km_hour_cells", hour["memory_cells"], "cells");
   print_figure("month_1km_weekday_cells", weekday["memory_cells"], "cells");
+  print_figure("month_1km_weekday_states", weekday["memory_states"], "states");
   print_figure("month_1km_hour_runner_peak_mib", hour["peak_kib"] / kKiB, "MiB");
   print_figure("month_1km_weekday_runner_peak_mib", weekday["peak_kib"] / kKiB, "MiB");
   print_ratio("memory_weekday_vs_hour", weekday["memory_bytes"] / hour["memory_bytes"]);
   print_ratio("peak_weekday_vs_hour", weekday["peak_kib"] / hour["peak_kib"]);
+  print_ratio("memory_weekday_vs_hour_wednesday", runs[{kWednesday, "weekday_hour"}]["memory_bytes"] /
+                                                      runs[{kWednesday, "hour_of_day"}]["memory_bytes"]);
 }
 
 int run(int argc, char** argv) {
@@ -392,7 +402,8 @@ int main(int argc, char** argv) {
     return child_map_memory(std::atof(argv[2]), lazy);
   if ((argc == 3 || lazy) && std::strcmp(argv[1], "--child-map-parts") == 0)
     return child_map_parts(std::atof(argv[2]), lazy);
-  if (argc == 3 && std::strcmp(argv[1], "--child-month-memory") == 0) return child_month_memory(argv[2]);
+  if (argc == 4 && std::strcmp(argv[1], "--child-month-memory") == 0)
+    return child_month_memory(argv[2], std::atoi(argv[3]));
   if (argc == 5 && std::strcmp(argv[1], "--profile-map") == 0)
     return profile_map(std::atof(argv[2]), std::atof(argv[3]), std::atoi(argv[4]));
   return run(argc, argv);

@@ -40,6 +40,9 @@ int count_flags(std::uint64_t flags) {
 constexpr std::size_t kFullPercent = 80;
 constexpr std::size_t kGrownPercent = 70;
 constexpr std::size_t kMinGrowth = 8;  // slots, so that small tables do not grow one slot at a time
+// Below this, erasing gives slots back (to kGrownPercent full): a weekday's own states of an hour go once
+// the other weekdays catch up, and their slots with them.
+constexpr std::size_t kEmptiedPercent = 25;
 
 }  // namespace
 
@@ -64,16 +67,18 @@ void CellState::add_entry(EventType type) {
   set_fields(fields() | (static_cast<std::uint64_t>(type) + 1) << (kFieldBits * count));
 }
 
-CellState& CellTable::add(Key key) {
+template <typename Value>
+Value& BasicCellTable<Value>::add(Key key) {
   assert(key < (Key{1} << kKeyBits));
   if ((size_ + 1) * 100 > slots_.size() * kFullPercent)
     rehash(std::max(slots_.size() + kMinGrowth, (size_ + 1) * 100 / kGrownPercent));
-  return insert(key, CellState{});
+  return insert(key, Value{});
 }
 
-CellState& CellTable::insert(Key key, const CellState& state) {
+template <typename Value>
+Value& BasicCellTable<Value>::insert(Key key, const Value& value) {
   Slot moving;
-  static_cast<CellState&>(moving) = state;
+  static_cast<Value&>(moving) = value;
   set_key(moving, key);
   Slot* placed = nullptr;
   std::size_t i = home(key);
@@ -96,7 +101,8 @@ CellState& CellTable::insert(Key key, const CellState& state) {
   }
 }
 
-bool CellTable::erase(Key key) {
+template <typename Value>
+bool BasicCellTable<Value>::erase(Key key) {
   std::size_t i = index_of(key);
   if (i == slots_.size()) return false;
   // Backward shift: the cells after it that are away from home move one slot nearer.
@@ -106,10 +112,18 @@ bool CellTable::erase(Key key) {
   }
   slots_[i].high_ = kVacant;
   --size_;
+  if (size_ == 0) {
+    std::vector<Slot>().swap(slots_);
+    reach_ = 0;
+  } else if (size_ * 100 < slots_.size() * kEmptiedPercent) {
+    const std::size_t capacity = std::max(kMinGrowth, size_ * 100 / kGrownPercent);
+    if (capacity < slots_.size()) rehash(capacity);
+  }
   return true;
 }
 
-void CellTable::rehash(std::size_t capacity) {
+template <typename Value>
+void BasicCellTable<Value>::rehash(std::size_t capacity) {
   assert(capacity > size_ && capacity <= std::numeric_limits<std::uint32_t>::max());
   std::vector<Slot> old(capacity);
   old.swap(slots_);
@@ -121,13 +135,17 @@ void CellTable::rehash(std::size_t capacity) {
   }
 }
 
-bool CellTable::within(const CellTable& other) const {
+template <typename Value>
+bool BasicCellTable<Value>::within(const BasicCellTable& other) const {
   for (const Slot& slot : slots_) {
     if (vacant(slot)) continue;
-    const CellState* there = other.find(key_of(slot));
-    if (there == nullptr || !(*there == slot)) return false;
+    const Value* there = other.find(key_of(slot));
+    if (there == nullptr || !(*there == static_cast<const Value&>(slot))) return false;
   }
   return true;
 }
+
+template class BasicCellTable<CellState>;
+template class BasicCellTable<WeekdayGroup>;
 
 }  // namespace groundhog::conditioning

@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <bit>
 #include <cassert>
 #include <charconv>
 #include <string>
@@ -11,7 +12,9 @@ namespace groundhog::conditioning {
 Memory::Memory(Grid grid, LayerKeying keying)
     : grid_(std::move(grid)),
       keying_(keying),
-      tables_(static_cast<std::size_t>(conditioning::layer_count(keying))) {}
+      hours_(keying == LayerKeying::kHourOfDay ? static_cast<std::size_t>(kHoursPerDay) : 0),
+      groups_(keying == LayerKeying::kWeekdayHour ? static_cast<std::size_t>(kHoursPerDay * kWeekdayCount)
+                                                  : 0) {}
 
 int Memory::layer_of(Weekday weekday, int hour) const {
   assert(hour >= 0 && hour < kHoursPerDay);
@@ -25,63 +28,90 @@ double Memory::v(int layer, CellIndex cell) const {
   return state ? state->v : 0.0;
 }
 
-namespace {
-
-std::int64_t page_of(std::int64_t linear) { return linear >> CellTable::kKeyBits; }
-CellTable::Key key_of(std::int64_t linear) {
-  return static_cast<CellTable::Key>(linear & ((std::int64_t{1} << CellTable::kKeyBits) - 1));
+void Memory::store(int layer, CellIndex cell, const CellState& state) {
+  assert(grid_.contains(cell));
+  const std::int64_t linear = grid_.linear(cell);
+  if (keying_ == LayerKeying::kHourOfDay) {
+    hours_.touch(layer, linear) = state;
+    return;
+  }
+  // The group holding this weekday, the group already holding this state, and how many groups there are.
+  const std::uint8_t bit = weekday_bit(layer);
+  int mine = -1;
+  int same = -1;
+  int groups = 0;
+  for (; groups < kWeekdayCount; ++groups) {
+    const WeekdayGroup* group = groups_.find(group_table(layer, groups), linear);
+    if (group == nullptr) break;
+    if ((group->weekdays & bit) != 0) mine = groups;
+    if (static_cast<const CellState&>(*group) == state) same = groups;
+  }
+  if (same >= 0) {
+    if (same == mine) return;
+    groups_.touch(group_table(layer, same), linear).weekdays |= bit;
+    if (mine >= 0) leave(layer, linear, mine, groups);
+    return;
+  }
+  if (mine >= 0) {
+    WeekdayGroup& group = groups_.touch(group_table(layer, mine), linear);
+    if (group.weekdays == bit) {
+      static_cast<CellState&>(group) = state;
+      return;
+    }
+    group.weekdays = static_cast<std::uint8_t>(group.weekdays & ~bit);
+  }
+  // Another weekday's group holds more than one weekday, so there is room for a new one.
+  assert(groups < kWeekdayCount);
+  WeekdayGroup& fresh = groups_.touch(group_table(layer, groups), linear);
+  static_cast<CellState&>(fresh) = state;
+  fresh.weekdays = bit;
 }
 
-}  // namespace
-
-const CellState* Memory::find_far(int layer, std::int64_t linear) const {
-  const auto it = far_.find({layer, page_of(linear)});
-  return it == far_.end() ? nullptr : it->second.find(key_of(linear));
-}
-
-CellState& Memory::touch_far(int layer, std::int64_t linear) {
-  return far_[{layer, page_of(linear)}].touch(key_of(linear));
+void Memory::leave(int layer, std::int64_t linear, int group, int groups) {
+  WeekdayGroup& left = groups_.touch(group_table(layer, group), linear);
+  left.weekdays = static_cast<std::uint8_t>(left.weekdays & ~weekday_bit(layer));
+  if (left.weekdays != 0) return;
+  const int last = groups - 1;
+  if (group != last) left = *groups_.find(group_table(layer, last), linear);
+  groups_.erase(group_table(layer, last), linear);
 }
 
 void Memory::erase(int layer, CellIndex cell) {
   const std::int64_t linear = grid_.linear(cell);
-  const std::int64_t page = page_of(linear);
-  if (page == 0) {
-    tables_[static_cast<std::size_t>(layer)].erase(key_of(linear));
+  if (keying_ == LayerKeying::kHourOfDay) {
+    hours_.erase(layer, linear);
     return;
   }
-  const auto it = far_.find({layer, page});
-  if (it == far_.end()) return;
-  it->second.erase(key_of(linear));
-  if (it->second.size() == 0) far_.erase(it);
+  const std::uint8_t bit = weekday_bit(layer);
+  int mine = -1;
+  int groups = 0;
+  for (; groups < kWeekdayCount; ++groups) {
+    const WeekdayGroup* group = groups_.find(group_table(layer, groups), linear);
+    if (group == nullptr) break;
+    if ((group->weekdays & bit) != 0) mine = groups;
+  }
+  if (mine >= 0) leave(layer, linear, mine, groups);
 }
 
 std::size_t Memory::cell_count(int layer) const {
-  std::size_t count = tables_[static_cast<std::size_t>(layer)].size();
-  for (auto it = far_.lower_bound({layer, 1}); it != far_.end() && it->first.first == layer; ++it)
-    count += it->second.size();
+  if (keying_ == LayerKeying::kHourOfDay) return hours_.size(layer);
+  std::size_t count = 0;
+  for_each_cell(layer, [&](CellIndex, const CellState&) { ++count; });
   return count;
 }
 
 std::size_t Memory::cell_count() const {
+  if (keying_ == LayerKeying::kHourOfDay) return hours_.size();
   std::size_t count = 0;
-  for (const CellTable& cells : tables_) count += cells.size();
-  for (const auto& [where, cells] : far_) count += cells.size();
+  groups_.for_each_value(
+      [&](const WeekdayGroup& group) { count += static_cast<std::size_t>(std::popcount(group.weekdays)); });
   return count;
 }
 
-std::size_t Memory::allocated_bytes() const {
-  std::size_t bytes = tables_.capacity() * sizeof(CellTable);
-  for (const CellTable& cells : tables_) bytes += cells.allocated_bytes();
-  // A map node: the key and table, and about four pointers' worth of tree links and allocation.
-  for (const auto& [where, cells] : far_)
-    bytes += sizeof(where) + sizeof(cells) + 32 + cells.allocated_bytes();
-  return bytes;
-}
+std::size_t Memory::allocated_bytes() const { return hours_.allocated_bytes() + groups_.allocated_bytes(); }
 
 std::vector<std::pair<CellIndex, const CellState*>> Memory::sorted_cells(int layer) const {
   std::vector<std::pair<std::int64_t, const CellState*>> by_index;
-  by_index.reserve(cell_count(layer));
   for_each_cell(layer, [&](CellIndex cell, const CellState& state) {
     by_index.emplace_back(grid_.linear(cell), &state);
   });
@@ -93,8 +123,19 @@ std::vector<std::pair<CellIndex, const CellState*>> Memory::sorted_cells(int lay
 }
 
 bool operator==(const Memory& a, const Memory& b) {
-  // far_ holds no empty table (erase drops it), so that equal memories have the same pages.
-  return a.grid_ == b.grid_ && a.keying_ == b.keying_ && a.tables_ == b.tables_ && a.far_ == b.far_;
+  if (a.grid_ != b.grid_ || a.keying_ != b.keying_) return false;
+  if (a.keying_ == LayerKeying::kHourOfDay) return a.hours_ == b.hours_;
+  // The groups of a cell may stand in another order: compare what each layer reads.
+  for (int layer = 0; layer < a.layer_count(); ++layer) {
+    if (a.cell_count(layer) != b.cell_count(layer)) return false;
+    bool same = true;
+    a.for_each_cell(layer, [&](CellIndex cell, const CellState& state) {
+      const CellState* there = b.find(layer, cell);
+      same = same && there != nullptr && *there == state;
+    });
+    if (!same) return false;
+  }
+  return true;
 }
 
 namespace {

@@ -5,7 +5,6 @@
 #include <groundhog/conditioning/rescorla_wagner_model.h>
 
 namespace groundhog::conditioning {
-namespace {}  // namespace
 
 RescorlaWagnerModel::RescorlaWagnerModel(const ConditioningConfig& config, Memory memory, double refractory_s)
     : LearningModel(memory.grid()), config_(config), memory_(std::move(memory)), refractory_s_(refractory_s) {
@@ -38,12 +37,14 @@ bool RescorlaWagnerModel::refractory(const ModelEvent& event) {
 void RescorlaWagnerModel::on_event(const ModelEvent& event) {
   if (refractory(event)) return;
   const int layer = memory_.layer_of(event.time);
-  CellState& state = memory_.touch(layer, event.cell);
+  const CellState* stored = memory_.find(layer, event.cell);
+  CellState state = stored != nullptr ? *stored : CellState{};
   Update u = change(UpdateKind::kIncrease, event.time, layer, event.cell);
   u.event = event.type;
   u.v_before = state.v;
   state.v = rescorla_wagner(state.v, config_.alpha, config_.beta_of(event.type), config_.lambda_present);
   if (state.count_of(event.type) < config_.max_entries_per_type) state.add_entry(event.type);
+  memory_.store(layer, event.cell, state);
   u.v_after = state.v;
   u.robot = event.robot;
   u.event_position = event.position;
@@ -53,8 +54,9 @@ void RescorlaWagnerModel::on_event(const ModelEvent& event) {
 
 void RescorlaWagnerModel::on_pass(const ModelPass& pass) {
   const int layer = memory_.layer_of(pass.time);
-  if (memory_.find(layer, pass.cell) == nullptr) return;
-  CellState& state = memory_.touch(layer, pass.cell);
+  const CellState* stored = memory_.find(layer, pass.cell);
+  if (stored == nullptr) return;
+  CellState state = *stored;
   // One extinction trial for every stored entry (Fig 5.9: 51 x 0.7 x 0.7 = 24.99).
   for (EventType type : state.entries()) {
     Update u = change(UpdateKind::kDecrease, pass.time, layer, pass.cell);
@@ -72,7 +74,9 @@ void RescorlaWagnerModel::on_pass(const ModelPass& pass) {
     u.robot = pass.robot;
     report(u);
     memory_.erase(layer, pass.cell);
+    return;
   }
+  memory_.store(layer, pass.cell, state);
 }
 
 CostMap RescorlaWagnerModel::cost_map(const WeekTime& when) const {

@@ -83,7 +83,7 @@ class Parser {
       if (state.count_of(*type) >= 2) fail("event " + std::string(words[i]) + " is stored more than twice");
       state.add_entry(*type);
     }
-    memory.touch(layer, cell) = state;
+    memory.store(layer, cell, state);
   }
 
   void parse_body(Memory& memory) {

@@ -159,6 +159,18 @@ TEST(CellTable, EmptiesAndRefills) {
   EXPECT_EQ(table.find(5)->v, 1.0);
 }
 
+// Erasing gives the slots back: all of them once the table is empty, most once it is a tenth full.
+TEST(CellTable, GivesSlotsBackAsItEmpties) {
+  CellTable table;
+  for (CellTable::Key key = 0; key < 10'000; ++key) table.touch(key * 7).v = key;
+  const std::size_t full = table.allocated_bytes();
+  for (CellTable::Key key = 1'000; key < 10'000; ++key) ASSERT_TRUE(table.erase(key * 7));
+  EXPECT_LT(table.allocated_bytes(), full / 5);
+  for (CellTable::Key key = 0; key < 1'000; ++key) ASSERT_EQ(table.find(key * 7)->v, key);
+  for (CellTable::Key key = 0; key < 1'000; ++key) ASSERT_TRUE(table.erase(key * 7));
+  EXPECT_EQ(table.allocated_bytes(), 0u);
+}
+
 // for_each visits every stored key once, with its state.
 TEST(CellTable, VisitsEveryCellOnce) {
   CellTable table;
@@ -197,8 +209,9 @@ TEST(Memory, SortedCellsDoNotDependOnInsertionOrder) {
   std::mt19937 rng(5);
   std::uniform_int_distribution<std::int32_t> x(0, 299), y(0, 199);
   for (int i = 0; i < 4'000; ++i) cells.push_back({x(rng), y(rng)});
-  for (const CellIndex& cell : cells) forward.touch(7, cell).v = cell.x + 1000.0 * cell.y;
-  for (auto it = cells.rbegin(); it != cells.rend(); ++it) backward.touch(7, *it).v = it->x + 1000.0 * it->y;
+  for (const CellIndex& cell : cells) forward.store(7, cell, CellState(cell.x + 1000.0 * cell.y));
+  for (auto it = cells.rbegin(); it != cells.rend(); ++it)
+    backward.store(7, *it, CellState(it->x + 1000.0 * it->y));
   const auto a = forward.sorted_cells(7);
   const auto b = backward.sorted_cells(7);
   ASSERT_EQ(a.size(), b.size());
@@ -219,9 +232,9 @@ TEST(Memory, HoldsCellsOfFarPages) {
   const CellIndex first{0, 0};
   const CellIndex last{999'999, 999'999};
   const CellIndex middle{967'296, 4'294};  // linear index 2^32: page 256's first cell
-  memory.touch(100, last).v = 3.0;
-  memory.touch(100, first).v = 1.0;
-  memory.touch(100, middle).v = 2.0;
+  memory.store(100, last, CellState(3.0));
+  memory.store(100, first, CellState(1.0));
+  memory.store(100, middle, CellState(2.0));
   EXPECT_EQ(memory.cell_count(100), 3u);
   EXPECT_EQ(memory.cell_count(99), 0u);
   EXPECT_EQ(memory.v(100, last), 3.0);
@@ -239,7 +252,7 @@ TEST(Memory, HoldsCellsOfFarPages) {
   EXPECT_EQ(visited.size(), 3u);
   // A memory that never reached the far pages equals one whose cells there were erased.
   Memory near(grid, LayerKeying::kWeekdayHour);
-  near.touch(100, first).v = 1.0;
+  near.store(100, first, CellState(1.0));
   memory.erase(100, last);
   memory.erase(100, middle);
   EXPECT_TRUE(memory == near);
@@ -255,7 +268,7 @@ TEST(Memory, BytesPerCellStayWithinTwentyThreeBytes) {
   std::mt19937 rng(6);
   std::uniform_int_distribution<std::int64_t> index(0, grid.cell_count() - 1);
   while (one_layer.cell_count() < 100'000) {
-    one_layer.touch(3, grid.from_linear(index(rng)));
+    one_layer.store(3, grid.from_linear(index(rng)), CellState());
     const std::size_t n = one_layer.cell_count();
     if (n < 1'000) continue;
     const double per_cell = static_cast<double>(one_layer.allocated_bytes() - fixed) / static_cast<double>(n);
@@ -264,7 +277,7 @@ TEST(Memory, BytesPerCellStayWithinTwentyThreeBytes) {
   }
   Memory all(grid, LayerKeying::kHourOfDay);
   for (int layer = 0; layer < all.layer_count(); ++layer) {
-    while (all.cell_count(layer) < 10'000) all.touch(layer, grid.from_linear(index(rng)));
+    while (all.cell_count(layer) < 10'000) all.store(layer, grid.from_linear(index(rng)), CellState());
   }
   EXPECT_LE(static_cast<double>(all.allocated_bytes()) / static_cast<double>(all.cell_count()), 23.0);
 }

@@ -236,11 +236,7 @@ TEST(ConditioningUnit, EventPlacedFromTheSensedPoseWhenAsked) {
 // the tick at 10:59:59 lowers nothing in layer 10, the tick at 11:00:00 lowers layer 11 once.
 TEST_F(ConditioningUnitTest, StandingAcrossTheHourLowersOnlyTheNewLayer) {
   Memory memory(Grid({0.0, 0.0}, 0.4, 10, 10), LayerKeying::kHourOfDay);
-  for (int layer : {10, 11}) {
-    CellState& cell = memory.touch(layer, hit_cell_);
-    cell.v = 30.0;
-    cell.add_entry(EventType::kHitFront);
-  }
+  for (int layer : {10, 11}) memory.store(layer, hit_cell_, CellState(30.0, {EventType::kHitFront}));
   ConditioningUnit unit(ConditioningConfig{}, std::move(memory));
   RecordingListener listener;
   unit.set_listener(&listener);

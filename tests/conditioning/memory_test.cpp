@@ -1,3 +1,10 @@
+#include <algorithm>
+#include <cstdint>
+#include <map>
+#include <random>
+#include <utility>
+#include <vector>
+
 #include <gtest/gtest.h>
 
 #include <groundhog/conditioning/memory.h>
@@ -10,7 +17,7 @@ TEST(Memory, IsSparse) {
   Memory memory(Grid({0.0, 0.0}, 0.4, 2500, 2500), LayerKeying::kHourOfDay);
   EXPECT_EQ(memory.cell_count(), 0u);
   EXPECT_EQ(memory.v(12, {2499, 2499}), 0.0);
-  memory.touch(12, {2499, 2499}).v = 30.0;
+  memory.store(12, {2499, 2499}, CellState(30.0));
   EXPECT_EQ(memory.cell_count(), 1u);
   EXPECT_EQ(memory.cell_count(11), 0u);
 }
@@ -32,9 +39,9 @@ TEST(Memory, LayerKeying) {
 // Cells come out row by row, whatever order they went in.
 TEST(Memory, SortedCellsAreRowMajor) {
   Memory memory(Grid({0.0, 0.0}, 0.4, 4, 4), LayerKeying::kHourOfDay);
-  memory.touch(3, {2, 3}).v = 1;
-  memory.touch(3, {3, 0}).v = 2;
-  memory.touch(3, {0, 3}).v = 3;
+  memory.store(3, {2, 3}, CellState(1));
+  memory.store(3, {3, 0}, CellState(2));
+  memory.store(3, {0, 3}, CellState(3));
   const auto sorted = memory.sorted_cells(3);
   ASSERT_EQ(sorted.size(), 3u);
   EXPECT_EQ(sorted[0].first, (CellIndex{3, 0}));
@@ -45,11 +52,109 @@ TEST(Memory, SortedCellsAreRowMajor) {
 // Erasing forgets the cell at that layer only.
 TEST(Memory, EraseForgetsOneLayer) {
   Memory memory(Grid({0.0, 0.0}, 0.4, 4, 4), LayerKeying::kHourOfDay);
-  memory.touch(3, {1, 1}).v = 40;
-  memory.touch(4, {1, 1}).v = 50;
+  memory.store(3, {1, 1}, CellState(40));
+  memory.store(4, {1, 1}, CellState(50));
   memory.erase(3, {1, 1});
   EXPECT_EQ(memory.find(3, {1, 1}), nullptr);
   EXPECT_EQ(memory.v(4, {1, 1}), 50.0);
+}
+
+const Grid kSmall({0.0, 0.0}, 0.4, 4, 4);
+
+// Keyed by weekday and hour, the weekdays of an hour that hold a cell's same state share one copy of it.
+TEST(Memory, WeekdaysHoldingTheSameStateShareIt) {
+  Memory memory(kSmall, LayerKeying::kWeekdayHour);
+  for (int d = 0; d < kWeekdayCount; ++d)
+    memory.store(memory.layer_of(static_cast<Weekday>(d), 12), {1, 2},
+                 CellState(30.0, {EventType::kHitLeft}));
+  EXPECT_EQ(memory.cell_count(), 5u);
+  EXPECT_EQ(memory.state_count(), 1u);
+  EXPECT_EQ(memory.cell_count(memory.layer_of(Weekday::kWednesday, 12)), 1u);
+  EXPECT_EQ(memory.v(memory.layer_of(Weekday::kFriday, 12), {1, 2}), 30.0);
+  EXPECT_EQ(memory.find(memory.layer_of(Weekday::kFriday, 11), {1, 2}), nullptr);
+}
+
+// A weekday whose state changes holds its own copy until the others hold the same again.
+TEST(Memory, AWeekdayThatChangesHoldsItsOwnState) {
+  Memory memory(kSmall, LayerKeying::kWeekdayHour);
+  const auto layer = [&](int d) { return memory.layer_of(static_cast<Weekday>(d), 9); };
+  for (int d = 0; d < kWeekdayCount; ++d) memory.store(layer(d), {0, 0}, CellState(30.0));
+  memory.store(layer(0), {0, 0}, CellState(51.0));
+  EXPECT_EQ(memory.state_count(), 2u);
+  EXPECT_EQ(memory.v(layer(0), {0, 0}), 51.0);
+  EXPECT_EQ(memory.v(layer(1), {0, 0}), 30.0);
+  for (int d = 1; d < kWeekdayCount; ++d) memory.store(layer(d), {0, 0}, CellState(51.0));
+  EXPECT_EQ(memory.state_count(), 1u);
+  EXPECT_EQ(memory.cell_count(), 5u);
+}
+
+// Erasing a weekday's cell leaves the other weekdays' alone; erasing every one leaves nothing allocated.
+TEST(Memory, ErasingAWeekdayKeepsTheOthers) {
+  Memory memory(kSmall, LayerKeying::kWeekdayHour);
+  const std::size_t empty = memory.allocated_bytes();
+  const auto layer = [&](int d) { return memory.layer_of(static_cast<Weekday>(d), 9); };
+  for (int d = 0; d < kWeekdayCount; ++d) memory.store(layer(d), {3, 3}, CellState(d < 2 ? 10.0 : 20.0));
+  memory.erase(layer(1), {3, 3});
+  EXPECT_EQ(memory.find(layer(1), {3, 3}), nullptr);
+  EXPECT_EQ(memory.v(layer(0), {3, 3}), 10.0);
+  EXPECT_EQ(memory.v(layer(4), {3, 3}), 20.0);
+  EXPECT_EQ(memory.cell_count(), 4u);
+  for (int d = 0; d < kWeekdayCount; ++d) memory.erase(layer(d), {3, 3});
+  EXPECT_EQ(memory.cell_count(), 0u);
+  EXPECT_EQ(memory.state_count(), 0u);
+  EXPECT_EQ(memory.allocated_bytes(), empty);
+}
+
+// Random stores and erases of five states read back as a plain map of every layer and cell would, and
+// an hour's cell holds each distinct state of its weekdays once.
+TEST(Memory, SharedWeekdayStatesReadAsSeparateLayers) {
+  Memory memory(kSmall, LayerKeying::kWeekdayHour);
+  std::map<std::pair<int, std::int64_t>, CellState> expected;
+  std::mt19937 rng(11);
+  const CellState states[] = {CellState(30.0), CellState(30.0, {EventType::kDanger}), CellState(51.0),
+                              CellState(0.5), CellState(100.0)};
+  for (int step = 0; step < 20'000; ++step) {
+    const int layer =
+        memory.layer_of(static_cast<Weekday>(rng() % kWeekdayCount), static_cast<int>(rng() % 2));
+    const CellIndex cell{static_cast<std::int32_t>(rng() % 2), 0};
+    if (rng() % 4 == 0) {
+      memory.erase(layer, cell);
+      expected.erase({layer, kSmall.linear(cell)});
+    } else {
+      const CellState& state = states[rng() % 5];  // five: every weekday its own
+      memory.store(layer, cell, state);
+      expected[{layer, kSmall.linear(cell)}] = state;
+    }
+    std::map<std::pair<int, std::int64_t>, std::vector<CellState>> distinct;  // by hour and cell
+    for (const auto& [where, state] : expected) {
+      std::vector<CellState>& seen = distinct[{memory.hour_of_layer(where.first), where.second}];
+      if (std::find(seen.begin(), seen.end(), state) == seen.end()) seen.push_back(state);
+    }
+    std::size_t distinct_count = 0;
+    for (const auto& [where, seen] : distinct) distinct_count += seen.size();
+    ASSERT_EQ(memory.state_count(), distinct_count) << "step " << step;
+    ASSERT_EQ(memory.cell_count(), expected.size()) << "step " << step;
+    for (const auto& [where, state] : expected) {
+      const CellState* held = memory.find(where.first, kSmall.from_linear(where.second));
+      ASSERT_NE(held, nullptr) << "step " << step;
+      ASSERT_EQ(*held, state) << "step " << step;
+    }
+  }
+}
+
+// Two weekday memories are equal when every layer reads the same, whichever weekday came first.
+TEST(Memory, EqualityIgnoresTheOrderWeekdaysCameIn) {
+  Memory a(kSmall, LayerKeying::kWeekdayHour);
+  Memory b(kSmall, LayerKeying::kWeekdayHour);
+  const int monday = a.layer_of(Weekday::kMonday, 8);
+  const int tuesday = a.layer_of(Weekday::kTuesday, 8);
+  a.store(monday, {2, 2}, CellState(30.0));
+  a.store(tuesday, {2, 2}, CellState(51.0));
+  b.store(tuesday, {2, 2}, CellState(51.0));
+  b.store(monday, {2, 2}, CellState(30.0));
+  EXPECT_TRUE(a == b);
+  b.store(monday, {2, 2}, CellState(51.0));
+  EXPECT_FALSE(a == b);
 }
 
 // A cell's entries count per type.

@@ -136,11 +136,7 @@ TEST(Explore, ACellNeverTriedAtThisHourCountsFromItsLastTry) {
   ExploreConfig explore;
   explore.after_s = 3.0 * kSecondsPerHour;
   Memory memory(Grid({0.0, 0.0}, 0.4, 10, 10), LayerKeying::kHourOfDay);
-  for (int layer : {14, 15}) {
-    CellState& learned = memory.touch(layer, kDoor);
-    learned.v = 40.0;
-    learned.add_entry(EventType::kDanger);
-  }
+  for (int layer : {14, 15}) memory.store(layer, kDoor, CellState(40.0, {EventType::kDanger}));
   ConditioningUnit unit(ConditioningConfig{}, PassTiming::kEnter,
                         std::make_unique<RescorlaWagnerModel>(ConditioningConfig{}, std::move(memory)),
                         explore);
@@ -156,9 +152,7 @@ TEST(Explore, ALoadedMemoryCountsFromTheRunsStart) {
   ExploreConfig explore;
   explore.after_s = 1800.0;
   Memory memory(Grid({0.0, 0.0}, 0.4, 10, 10), LayerKeying::kHourOfDay);
-  CellState& learned = memory.touch(12, kDoor);
-  learned.v = 40.0;
-  learned.add_entry(EventType::kDanger);
+  memory.store(12, kDoor, CellState(40.0, {EventType::kDanger}));
   ConditioningUnit unit(ConditioningConfig{}, PassTiming::kEnter,
                         std::make_unique<RescorlaWagnerModel>(ConditioningConfig{}, std::move(memory)),
                         explore);

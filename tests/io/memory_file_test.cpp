@@ -24,13 +24,13 @@ Memory sample_memory(LayerKeying keying) {
   hit.v = 100.0 / 3.0;  // needs all 17 digits to read back exactly
   hit.add_entry(EventType::kHitRight);
   hit.add_entry(EventType::kHitRight);
-  memory.touch(memory.layer_of(Weekday::kTuesday, 12), {4, 5}) = hit;
+  memory.store(memory.layer_of(Weekday::kTuesday, 12), {4, 5}, hit);
   CellState danger;
   danger.v = 40;
   danger.add_entry(EventType::kDanger);
   danger.add_entry(EventType::kHitLeft);
-  memory.touch(memory.layer_of(Weekday::kFriday, 8), {19, 11}) = danger;
-  memory.touch(memory.layer_of(Weekday::kTuesday, 12), {0, 0}) = danger;
+  memory.store(memory.layer_of(Weekday::kFriday, 8), {19, 11}, danger);
+  memory.store(memory.layer_of(Weekday::kTuesday, 12), {0, 0}, danger);
   return memory;
 }
 

@@ -22,9 +22,7 @@ const Grid kGrid({-1.5, 0.25}, 0.4, 20, 12);
 
 conditioning::Memory one_hit() {
   conditioning::Memory memory(kGrid, conditioning::LayerKeying::kHourOfDay);
-  conditioning::CellState& hit = memory.touch(12, {4, 5});
-  hit.v = 30.0;
-  hit.add_entry(conditioning::EventType::kHitFront);
+  memory.store(12, {4, 5}, conditioning::CellState(30.0, {conditioning::EventType::kHitFront}));
   return memory;
 }
 

@@ -65,11 +65,11 @@ Navigator through_remembered_cells(double replan_hysteresis) {
   conditioning::Memory memory(config.grid, config.conditioning.keying);
   const int layer = memory.layer_of(Weekday::kMonday, 14);
   for (std::int64_t k = 0; k < config.grid.cell_count(); ++k) {
-    conditioning::CellState& cell = memory.touch(layer, config.grid.from_linear(k));
-    cell.v = 30.0;
-    cell.add_entry(conditioning::EventType::kHitFront);
+    memory.store(layer, config.grid.from_linear(k),
+                 conditioning::CellState(30.0, {conditioning::EventType::kHitFront}));
   }
-  return Navigator(config, std::make_unique<conditioning::RescorlaWagnerModel>(config.conditioning, std::move(memory)));
+  return Navigator(
+      config, std::make_unique<conditioning::RescorlaWagnerModel>(config.conditioning, std::move(memory)));
 }
 
 // Without hysteresis every fall of V on the path ahead plans again; with it, V falling never does.
@@ -103,11 +103,11 @@ TEST(Navigator, SkippingTicksAtHourChanges) {
   conditioning::Memory memory(config.grid, config.conditioning.keying);
   const conditioning::CellIndex start_cell = *config.grid.cell_of(config.sim.robot.start.p_W);
   for (int hour : {14, 15, 16}) {
-    conditioning::CellState& cell = memory.touch(memory.layer_of(Weekday::kMonday, hour), start_cell);
-    cell.v = 30.0;
-    cell.add_entry(conditioning::EventType::kHitFront);
+    memory.store(memory.layer_of(Weekday::kMonday, hour), start_cell,
+                 conditioning::CellState(30.0, {conditioning::EventType::kHitFront}));
   }
-  Navigator nav(config, std::make_unique<conditioning::RescorlaWagnerModel>(config.conditioning, std::move(memory)));
+  Navigator nav(config,
+                std::make_unique<conditioning::RescorlaWagnerModel>(config.conditioning, std::move(memory)));
   nav.skip_to(16.0 * kSecondsPerHour);
   const conditioning::Memory& m = conditioning::memory_of(nav.model());
   EXPECT_DOUBLE_EQ(m.v(m.layer_of(Weekday::kMonday, 14), start_cell), 21.0);  // the first tick: entering

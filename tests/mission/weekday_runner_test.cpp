@@ -155,7 +155,7 @@ TEST(WeekdayRunner, ThesisDriverKeepsOutOfRememberedCells) {
   ASSERT_FALSE(fresh.updates.empty());
   const conditioning::CellIndex hit = fresh.updates.front().cell;
   conditioning::Memory memory(s.run.grid, s.run.conditioning.keying);
-  memory.touch(memory.layer_of(Weekday::kMonday, 10), hit).v = 30.0;
+  memory.store(memory.layer_of(Weekday::kMonday, 10), hit, conditioning::CellState(30.0));
   const Recorder remembered = first_leg(&memory);
   for (const conditioning::Update& u : remembered.updates)
     EXPECT_FALSE(u.kind == conditioning::UpdateKind::kIncrease && u.cell == hit);

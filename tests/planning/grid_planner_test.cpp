@@ -4,8 +4,8 @@
 
 #include <gtest/gtest.h>
 
-#include <groundhog/conditioning/rescorla_wagner_model.h>
 #include <groundhog/conditioning/memory.h>
+#include <groundhog/conditioning/rescorla_wagner_model.h>
 #include <groundhog/core/occupancy_grid.h>
 #include <groundhog/planning/grid_planner.h>
 
@@ -100,7 +100,7 @@ TEST(GridPlanner, CopyPlansAlikeAndOwnsItsTiles) {
   GridPlanner copy = original;
   EXPECT_EQ(copy.plan(at(0, 0), at(7, 2)).path, before.path);
   Memory memory = fine_memory(8, 3);
-  memory.touch(0, {1, 1}).v = 100.0;
+  memory.store(0, {1, 1}, conditioning::CellState(100.0));
   copy.set_learned_cost(conditioning::layer_cost_map(memory, 0));
   EXPECT_GT(copy.plan(at(0, 0), at(7, 2)).cost, before.cost - 1e-12);
   const PlanResult again = original.plan(at(0, 0), at(7, 2));

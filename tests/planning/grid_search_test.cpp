@@ -11,8 +11,8 @@
 
 #include <gtest/gtest.h>
 
-#include <groundhog/conditioning/rescorla_wagner_model.h>
 #include <groundhog/conditioning/memory.h>
+#include <groundhog/conditioning/rescorla_wagner_model.h>
 #include <groundhog/core/occupancy_grid.h>
 #include <groundhog/planning/grid_planner.h>
 
@@ -124,7 +124,7 @@ Memory random_memory(int w, int h, double p, std::mt19937& rng, double cell = 0.
   Memory memory(Grid({0.0, 0.0}, cell, cols, rows), LayerKeying::kHourOfDay);
   for (std::int32_t j = 0; j < rows; ++j) {
     for (std::int32_t i = 0; i < cols; ++i) {
-      if (unit(rng) < p) memory.touch(0, {i, j}).v = 100.0 * unit(rng);
+      if (unit(rng) < p) memory.store(0, {i, j}, conditioning::CellState(100.0 * unit(rng)));
     }
   }
   return memory;
@@ -370,7 +370,8 @@ TEST(GridPlanner, BreaksTiesAsTheReferenceOrder) {
       for (char& c : row) c = unit(rng) < p_blocked ? '#' : '.';
     }
     GridPlanner planner(map_from_rows(rows), 0.0, exact_config(4.0 * unit(rng)));
-    planner.set_learned_cost(conditioning::layer_cost_map(random_memory(w, h, trial % 4 == 0 ? 0.0 : 0.2, rng, 0.4), 0));
+    planner.set_learned_cost(
+        conditioning::layer_cost_map(random_memory(w, h, trial % 4 == 0 ? 0.0 : 0.2, rng, 0.4), 0));
     const Eigen::Vector2i s(static_cast<int>(rng() % w), static_cast<int>(rng() % h));
     const Eigen::Vector2i g(static_cast<int>(rng() % w), static_cast<int>(rng() % h));
     if (planner.blocked(s.x(), s.y()) || planner.blocked(g.x(), g.y())) continue;
@@ -425,9 +426,13 @@ TEST(GridPlanner, KeptPathsCostWhatFreshPlansCost) {
                                                 : Eigen::Vector2d(0.1 * w * unit(rng), 0.1 * h * unit(rng));
       const auto c = grid.cell_of(p + Eigen::Vector2d(0.3 * (unit(rng) - 0.5), 0.3 * (unit(rng) - 0.5)));
       if (!c) continue;
-      double& v = memory.touch(0, *c).v;
+      const double v = memory.v(0, *c);
       const double r = unit(rng);
-      v = r < 0.4 ? v + 100.0 * unit(rng) : r < 0.7 ? v * unit(rng) : r < 0.85 ? 0.0 : 100.0 * unit(rng);
+      memory.store(0, *c,
+                   conditioning::CellState(r < 0.4    ? v + 100.0 * unit(rng)
+                                           : r < 0.7  ? v * unit(rng)
+                                           : r < 0.85 ? 0.0
+                                                      : 100.0 * unit(rng)));
       reusing.set_learned_cost(conditioning::layer_cost_map(memory, 0));
       GridPlanner fresh(map_from_rows(rows), 0.0, exact_config(4.0, forbid_above));
       fresh.set_learned_cost(conditioning::layer_cost_map(memory, 0));
@@ -458,7 +463,7 @@ TEST(GridPlanner, KeepsThePathWhenTheChangeIsBeyondTheSearch) {
   GridPlanner planner(map_from_rows(rows), 0.0, reusing_config(4.0, 101.0));
   planner.set_learned_cost(conditioning::layer_cost_map(memory, 0));
   const PlanResult first = planner.plan(at(0, 0), at(8, 4));
-  memory.touch(0, {15, 2}).v = 90.0;  // behind the wall, which the search never reaches
+  memory.store(0, {15, 2}, conditioning::CellState(90.0));  // behind the wall, which the search never reaches
   planner.set_learned_cost(conditioning::layer_cost_map(memory, 0));
   const PlanResult again = planner.plan(at(0, 0), at(8, 4));
   GridPlanner fresh(map_from_rows(rows), 0.0, exact_config());
@@ -474,17 +479,17 @@ TEST(GridPlanner, KeepsThePathWhenTheChangeIsBeyondTheSearch) {
 // V rising on the path, or falling where the search looked, makes the planner search again.
 TEST(GridPlanner, SearchesAgainWhenTheChangeCanMatter) {
   Memory memory = fine_memory(9, 5);
-  memory.touch(0, {4, 0}).v = 50.0;
+  memory.store(0, {4, 0}, conditioning::CellState(50.0));
   GridPlanner planner(map_from_rows(test::kCorridor), 0.0, reusing_config(8.0, 101.0));
   planner.set_learned_cost(conditioning::layer_cost_map(memory, 0));
   const PlanResult first = planner.plan(at(0, 2), at(8, 2));
   ASSERT_TRUE(visits(first, 4, 2));
-  memory.touch(0, {4, 2}).v = 90.0;  // on the straight way
+  memory.store(0, {4, 2}, conditioning::CellState(90.0));  // on the straight way
   planner.set_learned_cost(conditioning::layer_cost_map(memory, 0));
   const PlanResult risen = planner.plan(at(0, 2), at(8, 2));
   EXPECT_FALSE(risen.reused);
   EXPECT_FALSE(visits(risen, 4, 2));
-  memory.touch(0, {4, 2}).v = 0.0;  // back as it was: a fall where the search looked
+  memory.store(0, {4, 2}, conditioning::CellState(0.0));  // back as it was: a fall where the search looked
   planner.set_learned_cost(conditioning::layer_cost_map(memory, 0));
   const PlanResult fallen = planner.plan(at(0, 2), at(8, 2));
   EXPECT_FALSE(fallen.reused);
@@ -512,7 +517,7 @@ TEST(GridPlanner, SearchAllocatesOnlyTheTilesItReaches) {
 TEST(GridPlanner, ChangesReachTilesAllocatedBefore) {
   const std::vector<std::string> rows(90, std::string(150, '.'));
   Memory memory = fine_memory(150, 90);
-  for (int j = 20; j < 70; ++j) memory.touch(0, {75, j}).v = 80.0;
+  for (int j = 20; j < 70; ++j) memory.store(0, {75, j}, conditioning::CellState(80.0));
   PlannerConfig config = exact_config(4.0, 70.0);
   GridPlanner early(map_from_rows(rows), 0.0, config);
   GridPlanner late(map_from_rows(rows), 0.0, config);

@@ -4,8 +4,8 @@
 
 #include <gtest/gtest.h>
 
-#include <groundhog/conditioning/rescorla_wagner_model.h>
 #include <groundhog/conditioning/memory.h>
+#include <groundhog/conditioning/rescorla_wagner_model.h>
 #include <groundhog/core/occupancy_grid.h>
 #include <groundhog/planning/grid_planner.h>
 
@@ -30,7 +30,7 @@ TEST(GridPlanner, LearnedCostStampsCellsByTheirCentres) {
   GridPlanner planner(OccupancyGrid(20, 20, 0.1, {0.0, 0.0}, std::vector<Occupancy>(400, Occupancy::kFree)),
                       0.0, exact_config(4.0));
   Memory memory(Grid({0.0, 0.0}, 0.4, 5, 5), LayerKeying::kHourOfDay);
-  memory.touch(3, {1, 2}).v = 50.0;
+  memory.store(3, {1, 2}, conditioning::CellState(50.0));
   planner.set_learned_cost(conditioning::layer_cost_map(memory, 3));
   int stamped = 0;
   for (int j = 0; j < 20; ++j) {
@@ -53,7 +53,7 @@ TEST(GridPlanner, LearnedCostOnAnOffsetMemoryGrid) {
   GridPlanner planner(OccupancyGrid(10, 10, 0.1, {0.0, 0.0}, std::vector<Occupancy>(100, Occupancy::kFree)),
                       0.0, exact_config(1.0));
   Memory memory(Grid({0.13, 0.13}, 0.4, 2, 2), LayerKeying::kHourOfDay);
-  memory.touch(0, {0, 0}).v = 100.0;  // covers 0.13..0.53: centres 0.15 .. 0.45
+  memory.store(0, {0, 0}, conditioning::CellState(100.0));  // covers 0.13..0.53: centres 0.15 .. 0.45
   planner.set_learned_cost(conditioning::layer_cost_map(memory, 0));
   EXPECT_EQ(planner.learned(0, 1), 0.0f);
   EXPECT_EQ(planner.learned(1, 1), 1.0f);
@@ -66,7 +66,7 @@ TEST(GridPlanner, LearnedCostOnAnOffsetMemoryGrid) {
 TEST(GridPlanner, LearnedCostIsNormalisedByLambdaPresent) {
   GridPlanner planner(map_from_rows({".....", "....."}), 0.0, exact_config(4.0));
   Memory memory = fine_memory(5, 2);
-  memory.touch(0, {2, 0}).v = 25.0;
+  memory.store(0, {2, 0}, conditioning::CellState(25.0));
   planner.set_learned_cost(conditioning::layer_cost_map(memory, 0));
   EXPECT_EQ(planner.learned(2, 0), 1.0f);
   planner.set_learned_cost(conditioning::layer_cost_map(memory, 0), 50.0);
@@ -81,7 +81,9 @@ TEST(GridPlanner, SpreadLearnedCostReachesTheRobotsRadius) {
   const OccupancyGrid map(20, 20, 0.1, {0.0, 0.0}, std::vector<Occupancy>(400, Occupancy::kFree));
   GridPlanner planner(map, 0.17, config);
   Memory memory(Grid({0.0, 0.0}, 0.4, 5, 5), LayerKeying::kHourOfDay);
-  memory.touch(0, {1, 1}).v = 50.0;  // the square 0.4..0.8 m: centres 0.25..0.95 m are within 0.17 m of it
+  memory.store(
+      0, {1, 1},
+      conditioning::CellState(50.0));  // the square 0.4..0.8 m: centres 0.25..0.95 m are within 0.17 m of it
   planner.set_learned_cost(conditioning::layer_cost_map(memory, 0));
   for (int i = 0; i < 20; ++i) {
     const bool near = i >= 2 && i <= 9;
@@ -94,8 +96,8 @@ TEST(GridPlanner, SpreadLearnedCostReachesTheRobotsRadius) {
 TEST(GridPlanner, CostAlongChargesEveryCellCrossed) {
   GridPlanner planner(map_from_rows({".....", "....."}), 0.0, exact_config(2.0));
   Memory memory = fine_memory(5, 2);
-  memory.touch(0, {2, 0}).v = 50.0;
-  memory.touch(0, {3, 0}).v = 25.0;
+  memory.store(0, {2, 0}, conditioning::CellState(50.0));
+  memory.store(0, {3, 0}, conditioning::CellState(25.0));
   planner.set_learned_cost(conditioning::layer_cost_map(memory, 0));
   const double r = planner.resolution();
   // One straight leg from the left edge of cell 0 to the right edge of cell 4 along row 0: cells 2 and 3
@@ -115,7 +117,9 @@ TEST(GridPlanner, SpreadLearnedClosesAOneCellGap) {
   const OccupancyGrid map(60, 32, 0.1, {0.0, 0.0}, std::vector<Occupancy>(60 * 32, Occupancy::kFree));
   Memory memory(Grid({0.0, 0.0}, 0.4, 15, 8), LayerKeying::kHourOfDay);
   for (int x = 1; x <= 8; ++x) {
-    if (x != 4) memory.touch(0, {x, 4}).v = 100.0;  // a row of remembered cells with a gap at x = 4
+    if (x != 4)
+      memory.store(0, {x, 4},
+                   conditioning::CellState(100.0));  // a row of remembered cells with a gap at x = 4
   }
   const Eigen::Vector2d below(1.8, 0.6);
   const Eigen::Vector2d above(1.8, 2.8);
@@ -143,7 +147,7 @@ TEST(GridPlanner, SpreadLearnedClosesAOneCellGap) {
 GridPlanner corridor_with_v(const PlannerConfig& config, double v) {
   GridPlanner planner(map_from_rows(kCorridor), 0.0, config);
   Memory memory = fine_memory(9, 5);
-  memory.touch(0, {4, 2}).v = v;
+  memory.store(0, {4, 2}, conditioning::CellState(v));
   planner.set_learned_cost(conditioning::layer_cost_map(memory, 0));
   return planner;
 }
@@ -180,7 +184,7 @@ TEST(GridPlanner, ForbiddenCellIsUsedWhenThereIsNoOtherWay) {
   GridPlanner planner(map_from_rows({"#########", "#########", ".........", "#########"}), 0.0,
                       exact_config(0.0, 50.0));
   Memory memory = fine_memory(9, 4);
-  memory.touch(0, {4, 1}).v = 50.0;  // at the threshold: forbidden
+  memory.store(0, {4, 1}, conditioning::CellState(50.0));  // at the threshold: forbidden
   planner.set_learned_cost(conditioning::layer_cost_map(memory, 0));
   const PlanResult result = planner.plan(at(0, 1), at(8, 1));
   ASSERT_EQ(result.status, PlanStatus::kOkThroughForbidden);
@@ -193,7 +197,7 @@ TEST(GridPlanner, ForbiddenCellIsUsedWhenThereIsNoOtherWay) {
 TEST(GridPlanner, ForbiddenGoalIsReachedThroughForbidden) {
   GridPlanner planner(map_from_rows({".....", "....."}), 0.0, exact_config(0.0, 50.0));
   Memory memory = fine_memory(5, 2);
-  memory.touch(0, {4, 0}).v = 90.0;
+  memory.store(0, {4, 0}, conditioning::CellState(90.0));
   planner.set_learned_cost(conditioning::layer_cost_map(memory, 0));
   EXPECT_EQ(planner.plan(at(0, 0), at(4, 0)).status, PlanStatus::kOkThroughForbidden);
 }

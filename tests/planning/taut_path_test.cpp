@@ -4,8 +4,8 @@
 
 #include <gtest/gtest.h>
 
-#include <groundhog/conditioning/rescorla_wagner_model.h>
 #include <groundhog/conditioning/memory.h>
+#include <groundhog/conditioning/rescorla_wagner_model.h>
 #include <groundhog/core/occupancy_grid.h>
 #include <groundhog/planning/grid_planner.h>
 #include <groundhog/planning/taut_path.h>
@@ -69,7 +69,7 @@ TEST(TautPath, DoesNotCutThroughLearnedCost) {
   config.forbid_above = 10.0;  // every remembered cell is avoided while a way round exists
   GridPlanner planner(map_from_rows(std::vector<std::string>(20, std::string(20, '.'))), 0.15, config);
   Memory memory(Grid({0.0, 0.0}, 0.4, 5, 5), LayerKeying::kHourOfDay);
-  memory.touch(0, {2, 2}).v = 30.0;  // the middle of the room, on the straight way
+  memory.store(0, {2, 2}, conditioning::CellState(30.0));  // the middle of the room, on the straight way
   planner.set_learned_cost(conditioning::layer_cost_map(memory, 0));
   const PlanResult grid = planner.plan({1.0, 0.2}, {1.0, 1.8});
   ASSERT_TRUE(grid.ok());

@@ -44,10 +44,10 @@ constexpr Bgr kWhite{255, 255, 255};
 // A 4 m x 4 m grid of 0.4 m cells with a few V values at 10:00.
 Memory small_memory() {
   Memory memory(Grid({0.0, 0.0}, 0.4, 10, 10), LayerKeying::kHourOfDay);
-  memory.touch(kLayer, {3, 4}).v = 100.0;
-  memory.touch(kLayer, {4, 5}).v = 51.0;
-  memory.touch(kLayer, {6, 5}).v = 30.0;
-  memory.touch(kLayer, {2, 2}).v = 24.99;
+  memory.store(kLayer, {3, 4}, conditioning::CellState(100.0));
+  memory.store(kLayer, {4, 5}, conditioning::CellState(51.0));
+  memory.store(kLayer, {6, 5}, conditioning::CellState(30.0));
+  memory.store(kLayer, {2, 2}, conditioning::CellState(24.99));
   return memory;
 }
 
@@ -71,11 +71,11 @@ sim::WorldConfig corridor_world() {
 // The golden scene: every kind of thing a V-map draws, at a scale where V is printed in the cells.
 VMapPicture render_golden_scene() {
   Memory memory(Grid({0.0, 0.0}, 0.4, 10, 10), LayerKeying::kHourOfDay);
-  memory.touch(kLayer, {3, 4}).v = 51.0;   // step 1 of trial 1: two hits
-  memory.touch(kLayer, {4, 5}).v = 24.99;  // step 3, after one pass (Fig 5.9)
-  memory.touch(kLayer, {6, 4}).v = 30.0;
-  memory.touch(kLayer, {6, 5}).v = 100.0;
-  memory.touch(kLayer, {5, 4}).v = 75.99;
+  memory.store(kLayer, {3, 4}, conditioning::CellState(51.0));   // step 1 of trial 1: two hits
+  memory.store(kLayer, {4, 5}, conditioning::CellState(24.99));  // step 3, after one pass (Fig 5.9)
+  memory.store(kLayer, {6, 4}, conditioning::CellState(30.0));
+  memory.store(kLayer, {6, 5}, conditioning::CellState(100.0));
+  memory.store(kLayer, {5, 4}, conditioning::CellState(75.99));
   const sim::WorldConfig world = corridor_world();
   const std::vector<sim::BoxState> boxes = {{0, Pose2(1.95, 2.29, 0.0), {0.32, 0.48}}};
   const std::vector<sim::PersonState> people = {{1, {3.2, 3.1}, {0.0, 0.0}, 0.25}};
@@ -288,7 +288,8 @@ TEST(VMap, BusyHourHidesNoCell) {
   std::vector<CellIndex> cells;
   for (int j = 1; j < 9; ++j) {
     for (int i = 1; i < 9; i += 1 + (j % 2)) {
-      memory.touch(kLayer, {i, j}).v = 2.0 + 98.0 * static_cast<double>(cells.size() % 13) / 12.0;
+      memory.store(kLayer, {i, j},
+                   conditioning::CellState(2.0 + 98.0 * static_cast<double>(cells.size() % 13) / 12.0));
       cells.push_back({i, j});
     }
   }

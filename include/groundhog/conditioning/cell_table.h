@@ -3,6 +3,8 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <initializer_list>
+#include <type_traits>
 #include <vector>
 
 #include <groundhog/conditioning/event.h>
@@ -33,6 +35,12 @@ class CellState {
   /// Room for every type at most twice; a config may allow fewer, never more (find_problem checks).
   static constexpr int kCapacity = kCellEntryCapacity;
 
+  CellState() = default;
+  /// V and the entries in the order given.
+  explicit CellState(double v_in, std::initializer_list<EventType> stored = {}) : v(v_in) {
+    for (EventType type : stored) add_entry(type);
+  }
+
   double v = 0.0;  ///< associative strength, lambda_absent..lambda_present
 
   EntryList entries() const;
@@ -49,7 +57,8 @@ class CellState {
   }
 
  private:
-  friend class CellTable;
+  template <typename>
+  friend class BasicCellTable;
 
   // The entries in 3-bit fields from the lowest, type + 1 each and 0 past the last: 36 bits, so that a state
   // is 13 B and the 3 B its alignment leaves hold the table's key.
@@ -63,10 +72,24 @@ class CellState {
   std::uint8_t high_ = 0;  // and their high 4
 };
 
-/// The cells of one layer by a 24-bit key: an open-addressing hash table (Robin Hood, linear probing) of
-/// 16 B slots kept between 70 % and 80 % full, so that a stored cell costs 20 to 23 B. Adding or erasing a
-/// cell moves others: a pointer into the table holds until the next touch of a new key or erase.
-class CellTable {
+/// A state that some weekdays of one hour hold alike (weekday-and-hour keying keeps each distinct state of
+/// an hour and cell once, with the weekdays that hold it). It sits in the state's tail padding: 14 B.
+struct WeekdayGroup : CellState {
+  std::uint8_t weekdays = 0;  ///< bit d for Weekday d; never 0 in a table
+
+  friend bool operator==(const WeekdayGroup& a, const WeekdayGroup& b) {
+    return static_cast<const CellState&>(a) == static_cast<const CellState&>(b) && a.weekdays == b.weekdays;
+  }
+};
+
+/// Cells by a 24-bit key: an open-addressing hash table (Robin Hood, linear probing) of slots kept between
+/// 70 % and 80 % full as it grows, and given back as it empties. A CellTable holds a state in 16 B slots, so
+/// that a stored cell costs 20 to 23 B; a GroupTable a WeekdayGroup in 24 B. Adding or erasing a cell moves
+/// others: a pointer into the table holds until the next touch of a new key or erase.
+template <typename Value>
+class BasicCellTable {
+  static_assert(std::is_base_of_v<CellState, Value>, "a table holds states");
+
  public:
   using Key = std::uint32_t;
   static constexpr int kKeyBits = 24;
@@ -77,37 +100,40 @@ class CellTable {
   /// Heap the slots take [B].
   std::size_t allocated_bytes() const { return slots_.capacity() * sizeof(Slot); }
 
-  const CellState* find(Key key) const {
+  const Value* find(Key key) const {
     const std::size_t i = index_of(key);
     return i == slots_.size() ? nullptr : &slots_[i];
   }
-  CellState* find(Key key) { return const_cast<CellState*>(static_cast<const CellTable&>(*this).find(key)); }
-  /// The key's state, added empty if it was not there.
-  CellState& touch(Key key) {
+  Value* find(Key key) { return const_cast<Value*>(static_cast<const BasicCellTable&>(*this).find(key)); }
+  /// The key's value, added empty if it was not there.
+  Value& touch(Key key) {
     const std::size_t i = index_of(key);
     return i == slots_.size() ? add(key) : slots_[i];
   }
-  /// Forgets the key; false if it was not there.
+  /// Forgets the key, and gives slots back once the table is a quarter full; false if it was not there.
   bool erase(Key key);
 
-  /// f(Key, const CellState&) for every cell, in slot order (which depends on the keys and their history).
+  /// f(Key, const Value&) for every cell, in slot order (which depends on the keys and their history).
   template <typename F>
   void for_each(F&& f) const {
     for (const Slot& slot : slots_) {
-      if (!vacant(slot)) f(key_of(slot), static_cast<const CellState&>(slot));
+      if (!vacant(slot)) f(key_of(slot), static_cast<const Value&>(slot));
     }
   }
 
-  /// The same keys with the same states, in whatever slots.
-  friend bool operator==(const CellTable& a, const CellTable& b) { return a.size_ == b.size_ && a.within(b); }
+  /// The same keys with the same values, in whatever slots.
+  friend bool operator==(const BasicCellTable& a, const BasicCellTable& b) {
+    return a.size_ == b.size_ && a.within(b);
+  }
 
  private:
-  // A state with its key in the state's tail padding (a non-POD base's padding may hold a derived class's
-  // members), so that assigning a CellState through touch() leaves the key alone.
-  struct Slot : CellState {
+  // A value with its key in the value's tail padding (a non-POD base's padding may hold a derived class's
+  // members), so that assigning a value through touch() leaves the key alone.
+  struct Slot : Value {
     std::array<std::uint8_t, 3> key{};  // little end first
   };
-  static_assert(sizeof(Slot) == 16, "a slot is a state and its key in 16 B");
+  static_assert(sizeof(Slot) == (std::is_same_v<Value, CellState> ? 16 : 24),
+                "a slot is a value and its key: 16 B for a state, 24 B for a weekday group");
 
   // high_ of a slot that holds no cell: a state's is below 16.
   static constexpr std::uint8_t kVacant = 0xFF;
@@ -143,16 +169,21 @@ class CellTable {
     return slots_.size();
   }
   // Adds a key that is not there, growing the table first if it is full.
-  CellState& add(Key key);
+  Value& add(Key key);
   // Puts a new key in; it must not be there and there must be a vacant slot.
-  CellState& insert(Key key, const CellState& state);
+  Value& insert(Key key, const Value& value);
   void rehash(std::size_t capacity);
-  // Whether every cell here is in `other` with the same state.
-  bool within(const CellTable& other) const;
+  // Whether every cell here is in `other` with the same value.
+  bool within(const BasicCellTable& other) const;
 
   std::vector<Slot> slots_;  // sized exactly: never pushed to, so its capacity is its size
   std::size_t size_ = 0;
   std::size_t reach_ = 0;  // no cell is further than this from its home (slots); Robin Hood keeps it small
 };
+
+using CellTable = BasicCellTable<CellState>;
+using GroupTable = BasicCellTable<WeekdayGroup>;
+extern template class BasicCellTable<CellState>;
+extern template class BasicCellTable<WeekdayGroup>;
 
 }  // namespace groundhog::conditioning
