@@ -8,32 +8,14 @@
 namespace groundhog::conditioning {
 namespace {
 
-constexpr int kFieldBits = 3;
-// A 1 in the lowest bit of each entry's field.
-constexpr std::uint64_t field_ones() {
-  std::uint64_t ones = 0;
-  for (int i = 0; i < kCellEntryCapacity; ++i) ones |= std::uint64_t{1} << (kFieldBits * i);
-  return ones;
+constexpr std::uint32_t kBase = kEventTypeCount;
+// The largest number of kCellEntryCapacity digits, each at most kBase.
+constexpr std::uint64_t largest_digits() {
+  std::uint64_t n = 0;
+  for (int i = 0; i < kCellEntryCapacity; ++i) n = n * kBase + kBase;
+  return n;
 }
-constexpr std::uint64_t kFieldOnes = field_ones();
-static_assert(kEventTypeCount + 1 < (1 << kFieldBits), "a type + 1 fits a field, and 0 is no entry");
-static_assert(kFieldBits * kCellEntryCapacity <= 36, "the entries fit low_ and the low half of high_");
-
-// A 1 in the lowest bit of each field that is not 0.
-std::uint64_t nonzero_fields(std::uint64_t fields) {
-  return (fields | fields >> 1 | fields >> 2) & kFieldOnes;
-}
-
-// How many of nonzero_fields' flags are set, without a popcount instruction (the build targets plain
-// x86-64): multiplying six flags by six field ones sums them into the sixth field, where at most 6 fits.
-int count_flags(std::uint64_t flags) {
-  constexpr int kHalf = kCellEntryCapacity / 2;
-  constexpr std::uint64_t kHalfOnes = kFieldOnes & ((std::uint64_t{1} << (kFieldBits * kHalf)) - 1);
-  const auto sum = [&](std::uint64_t six) {
-    return static_cast<int>((six * kHalfOnes) >> (kFieldBits * (kHalf - 1)) & 7);
-  };
-  return sum(flags & kHalfOnes) + sum(flags >> (kFieldBits * kHalf));
-}
+static_assert(largest_digits() < 0xFFFF'FFFFu, "every list of entries is a number below the vacant mark");
 
 // Slots at most this full before the table grows, and this full after it grew: fuller tables probe further
 // on a look-up, and the conditioning tick of a few events a second slows by 10 % at 90 %.
@@ -48,23 +30,30 @@ constexpr std::size_t kEmptiedPercent = 25;
 
 EntryList CellState::entries() const {
   EntryList list;
-  std::uint64_t f = fields();
   std::size_t n = 0;
-  for (; f != 0; f >>= kFieldBits) list.items_[n++] = static_cast<EventType>((f & 7) - 1);
+  for (std::uint32_t rest = digits_; rest != 0; rest = (rest - 1) / kBase)
+    list.items_[n++] = static_cast<EventType>((rest - 1) % kBase);
   list.size_ = static_cast<std::uint8_t>(n);
   return list;
 }
 
 int CellState::count_of(EventType type) const {
-  // The fields equal to type + 1 become 0; the fields past the last entry become type + 1, not 0.
-  const std::uint64_t differ = fields() ^ (kFieldOnes * (static_cast<std::uint64_t>(type) + 1));
-  return kCellEntryCapacity - count_flags(nonzero_fields(differ));
+  int count = 0;
+  for (std::uint32_t rest = digits_; rest != 0; rest = (rest - 1) / kBase)
+    count += (rest - 1) % kBase == static_cast<std::uint32_t>(type) ? 1 : 0;
+  return count;
 }
 
 void CellState::add_entry(EventType type) {
-  const int count = count_flags(nonzero_fields(fields()));
+  // The new entry is the highest digit: type + 1 times the base to the power of the entries stored.
+  std::uint32_t place = 1;
+  int count = 0;
+  for (std::uint32_t rest = digits_; rest != 0; rest = (rest - 1) / kBase) {
+    place *= kBase;
+    ++count;
+  }
   assert(count < kCapacity);
-  set_fields(fields() | (static_cast<std::uint64_t>(type) + 1) << (kFieldBits * count));
+  digits_ += (static_cast<std::uint32_t>(type) + 1) * place;
 }
 
 template <typename Value>
@@ -110,7 +99,7 @@ bool BasicCellTable<Value>::erase(Key key) {
     slots_[i] = slots_[j];
     i = j;
   }
-  slots_[i].high_ = kVacant;
+  slots_[i].digits_ = kVacant;
   --size_;
   if (size_ == 0) {
     std::vector<Slot>().swap(slots_);
@@ -127,7 +116,7 @@ void BasicCellTable<Value>::rehash(std::size_t capacity) {
   assert(capacity > size_ && capacity <= std::numeric_limits<std::uint32_t>::max());
   std::vector<Slot> old(capacity);
   old.swap(slots_);
-  for (Slot& slot : slots_) slot.high_ = kVacant;
+  for (Slot& slot : slots_) slot.digits_ = kVacant;
   size_ = 0;
   reach_ = 0;
   for (const Slot& slot : old) {

@@ -47,33 +47,24 @@ class CellState {
   int count_of(EventType type) const;
   /// Stores the type; the caller keeps the per-type limit.
   void add_entry(EventType type);
-  void clear_entries() {
-    low_ = 0;
-    high_ = 0;
-  }
+  void clear_entries() { digits_ = 0; }
 
   friend bool operator==(const CellState& a, const CellState& b) {
-    return a.v == b.v && a.low_ == b.low_ && a.high_ == b.high_;
+    return a.v == b.v && a.digits_ == b.digits_;
   }
 
  private:
   template <typename>
   friend class BasicCellTable;
 
-  // The entries in 3-bit fields from the lowest, type + 1 each and 0 past the last: 36 bits, so that a state
-  // is 13 B and the 3 B its alignment leaves hold the table's key.
-  std::uint64_t fields() const { return low_ | std::uint64_t{high_} << 32; }
-  void set_fields(std::uint64_t fields) {
-    low_ = static_cast<std::uint32_t>(fields);
-    high_ = static_cast<std::uint8_t>(fields >> 32);
-  }
-
-  std::uint32_t low_ = 0;  // the fields' low 32 bits
-  std::uint8_t high_ = 0;  // and their high 4
+  // The entries as the digits of a bijective base-6 numeral, type + 1 each, the first entry the lowest: every
+  // list of up to 12 entries has one number below 2^32, so that a state is 12 B and the 4 B its alignment
+  // leaves hold a table's key (and a weekday group's weekdays).
+  std::uint32_t digits_ = 0;
 };
 
 /// A state that some weekdays of one hour hold alike (weekday-and-hour keying keeps each distinct state of
-/// an hour and cell once, with the weekdays that hold it). It sits in the state's tail padding: 14 B.
+/// an hour and cell once, with the weekdays that hold it). The weekdays sit in the state's tail padding.
 struct WeekdayGroup : CellState {
   std::uint8_t weekdays = 0;  ///< bit d for Weekday d; never 0 in a table
 
@@ -83,9 +74,9 @@ struct WeekdayGroup : CellState {
 };
 
 /// Cells by a 24-bit key: an open-addressing hash table (Robin Hood, linear probing) of slots kept between
-/// 70 % and 80 % full as it grows, and given back as it empties. A CellTable holds a state in 16 B slots, so
-/// that a stored cell costs 20 to 23 B; a GroupTable a WeekdayGroup in 24 B. Adding or erasing a cell moves
-/// others: a pointer into the table holds until the next touch of a new key or erase.
+/// 70 % and 80 % full as it grows, and given back as it empties. Its slots are 16 B, a state or a weekday
+/// group and the key, so that a stored cell costs 20 to 23 B. Adding or erasing a cell moves others: a
+/// pointer into the table holds until the next touch of a new key or erase.
 template <typename Value>
 class BasicCellTable {
   static_assert(std::is_base_of_v<CellState, Value>, "a table holds states");
@@ -132,12 +123,11 @@ class BasicCellTable {
   struct Slot : Value {
     std::array<std::uint8_t, 3> key{};  // little end first
   };
-  static_assert(sizeof(Slot) == (std::is_same_v<Value, CellState> ? 16 : 24),
-                "a slot is a value and its key: 16 B for a state, 24 B for a weekday group");
+  static_assert(sizeof(Slot) == 16, "a slot is a value and its key in 16 B");
 
-  // high_ of a slot that holds no cell: a state's is below 16.
-  static constexpr std::uint8_t kVacant = 0xFF;
-  static bool vacant(const Slot& slot) { return slot.high_ == kVacant; }
+  // digits_ of a slot that holds no cell: no list of entries has it.
+  static constexpr std::uint32_t kVacant = 0xFFFF'FFFF;
+  static bool vacant(const Slot& slot) { return slot.digits_ == kVacant; }
   static Key key_of(const Slot& slot) {
     return Key{slot.key[0]} | Key{slot.key[1]} << 8 | Key{slot.key[2]} << 16;
   }
