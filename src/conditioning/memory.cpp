@@ -28,24 +28,27 @@ double Memory::v(int layer, CellIndex cell) const {
   return state ? state->v : 0.0;
 }
 
-void Memory::store(int layer, CellIndex cell, const CellState& state) {
+Memory::Groups Memory::groups_of(int layer, std::int64_t linear, const CellState* state) const {
+  const std::uint8_t bit = weekday_bit(layer);
+  Groups groups;
+  for (; groups.count < kWeekdayCount; ++groups.count) {
+    const WeekdayGroup* group = groups_.find(group_table(layer, groups.count), linear);
+    if (group == nullptr) break;
+    if ((group->weekdays & bit) != 0) groups.mine = groups.count;
+    if (state != nullptr && static_cast<const CellState&>(*group) == *state) groups.same = groups.count;
+  }
+  return groups;
+}
+
+void Memory::store(int layer, CellIndex cell, CellState state) {
   assert(grid_.contains(cell));
   const std::int64_t linear = grid_.linear(cell);
   if (keying_ == LayerKeying::kHourOfDay) {
     hours_.touch(layer, linear) = state;
     return;
   }
-  // The group holding this weekday, the group already holding this state, and how many groups there are.
   const std::uint8_t bit = weekday_bit(layer);
-  int mine = -1;
-  int same = -1;
-  int groups = 0;
-  for (; groups < kWeekdayCount; ++groups) {
-    const WeekdayGroup* group = groups_.find(group_table(layer, groups), linear);
-    if (group == nullptr) break;
-    if ((group->weekdays & bit) != 0) mine = groups;
-    if (static_cast<const CellState&>(*group) == state) same = groups;
-  }
+  const auto [mine, same, groups] = groups_of(layer, linear, &state);
   if (same >= 0) {
     if (same == mine) return;
     groups_.touch(group_table(layer, same), linear).weekdays |= bit;
@@ -82,15 +85,8 @@ void Memory::erase(int layer, CellIndex cell) {
     hours_.erase(layer, linear);
     return;
   }
-  const std::uint8_t bit = weekday_bit(layer);
-  int mine = -1;
-  int groups = 0;
-  for (; groups < kWeekdayCount; ++groups) {
-    const WeekdayGroup* group = groups_.find(group_table(layer, groups), linear);
-    if (group == nullptr) break;
-    if ((group->weekdays & bit) != 0) mine = groups;
-  }
-  if (mine >= 0) leave(layer, linear, mine, groups);
+  const Groups groups = groups_of(layer, linear, nullptr);
+  if (groups.mine >= 0) leave(layer, linear, groups.mine, groups.count);
 }
 
 std::size_t Memory::cell_count(int layer) const {

@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <map>
 #include <random>
@@ -105,26 +106,15 @@ TEST(Memory, ErasingAWeekdayKeepsTheOthers) {
   EXPECT_EQ(memory.allocated_bytes(), empty);
 }
 
-// Random stores and erases of five states read back as a plain map of every layer and cell would, and
-// an hour's cell holds each distinct state of its weekdays once.
+// Random stores and erases of five states over 400 cells read back as a plain map of every layer and cell
+// would, layer by layer in row-major order, while the group tables grow, shift and shrink; an hour's cell
+// holds each distinct state of its weekdays once, and a memory emptied again holds no slot.
 TEST(Memory, SharedWeekdayStatesReadAsSeparateLayers) {
-  Memory memory(kSmall, LayerKeying::kWeekdayHour);
-  std::map<std::pair<int, std::int64_t>, CellState> expected;
-  std::mt19937 rng(11);
-  const CellState states[] = {CellState(30.0), CellState(30.0, {EventType::kDanger}), CellState(51.0),
-                              CellState(0.5), CellState(100.0)};
-  for (int step = 0; step < 20'000; ++step) {
-    const int layer =
-        memory.layer_of(static_cast<Weekday>(rng() % kWeekdayCount), static_cast<int>(rng() % 2));
-    const CellIndex cell{static_cast<std::int32_t>(rng() % 2), 0};
-    if (rng() % 4 == 0) {
-      memory.erase(layer, cell);
-      expected.erase({layer, kSmall.linear(cell)});
-    } else {
-      const CellState& state = states[rng() % 5];  // five: every weekday its own
-      memory.store(layer, cell, state);
-      expected[{layer, kSmall.linear(cell)}] = state;
-    }
+  const Grid grid({0.0, 0.0}, 0.4, 20, 20);
+  Memory memory(grid, LayerKeying::kWeekdayHour);
+  const std::size_t empty = memory.allocated_bytes();
+  std::map<std::pair<int, std::int64_t>, CellState> expected;  // by layer and linear index
+  const auto matches = [&](int step) {
     std::map<std::pair<int, std::int64_t>, std::vector<CellState>> distinct;  // by hour and cell
     for (const auto& [where, state] : expected) {
       std::vector<CellState>& seen = distinct[{memory.hour_of_layer(where.first), where.second}];
@@ -132,14 +122,66 @@ TEST(Memory, SharedWeekdayStatesReadAsSeparateLayers) {
     }
     std::size_t distinct_count = 0;
     for (const auto& [where, seen] : distinct) distinct_count += seen.size();
-    ASSERT_EQ(memory.state_count(), distinct_count) << "step " << step;
-    ASSERT_EQ(memory.cell_count(), expected.size()) << "step " << step;
-    for (const auto& [where, state] : expected) {
-      const CellState* held = memory.find(where.first, kSmall.from_linear(where.second));
-      ASSERT_NE(held, nullptr) << "step " << step;
-      ASSERT_EQ(*held, state) << "step " << step;
+    EXPECT_EQ(memory.state_count(), distinct_count) << "step " << step;
+    EXPECT_EQ(memory.cell_count(), expected.size()) << "step " << step;
+    for (int layer = 0; layer < memory.layer_count(); ++layer) {
+      std::vector<std::pair<CellIndex, CellState>> want;
+      for (auto it = expected.lower_bound({layer, 0}); it != expected.end() && it->first.first == layer; ++it)
+        want.emplace_back(grid.from_linear(it->first.second), it->second);
+      const auto held = memory.sorted_cells(layer);
+      EXPECT_EQ(memory.cell_count(layer), want.size()) << "step " << step << ", layer " << layer;
+      if (held.size() != want.size()) return false;
+      for (std::size_t i = 0; i < held.size(); ++i) {
+        EXPECT_EQ(held[i].first, want[i].first) << "step " << step << ", layer " << layer;
+        EXPECT_EQ(*held[i].second, want[i].second) << "step " << step << ", layer " << layer;
+        if (held[i].first != want[i].first || !(*held[i].second == want[i].second)) return false;
+      }
+    }
+    return !::testing::Test::HasFailure();
+  };
+  std::mt19937 rng(11);
+  const CellState states[] = {CellState(30.0), CellState(30.0, {EventType::kDanger}), CellState(51.0),
+                              CellState(0.5), CellState(100.0)};  // five: every weekday its own
+  for (int step = 0; step < 40'000; ++step) {
+    const int layer =
+        memory.layer_of(static_cast<Weekday>(rng() % kWeekdayCount), static_cast<int>(rng() % 2));
+    const CellIndex cell = grid.from_linear(static_cast<std::int64_t>(rng() % 400));
+    if (rng() % 4 == 0) {
+      memory.erase(layer, cell);
+      expected.erase({layer, grid.linear(cell)});
+    } else {
+      const CellState& state = states[rng() % 5];
+      memory.store(layer, cell, state);
+      expected[{layer, grid.linear(cell)}] = state;
+    }
+    if (step % 1'000 == 0) {
+      ASSERT_TRUE(matches(step));
     }
   }
+  ASSERT_TRUE(matches(40'000));
+  // Emptied in another order than filled, looking on the way down.
+  std::vector<std::pair<int, std::int64_t>> left;
+  for (const auto& [where, state] : expected) left.push_back(where);
+  std::shuffle(left.begin(), left.end(), rng);
+  for (std::size_t i = 0; i < left.size(); ++i) {
+    memory.erase(left[i].first, grid.from_linear(left[i].second));
+    expected.erase(left[i]);
+    if (i % 500 == 0) {
+      ASSERT_TRUE(matches(static_cast<int>(40'000 + i)));
+    }
+  }
+  EXPECT_EQ(memory.cell_count(), 0u);
+  EXPECT_EQ(memory.allocated_bytes(), empty);
+}
+
+// V equal as numbers but not to the bit, 0 and -0, are not shared: each weekday reads back what it stored.
+TEST(Memory, ZeroAndMinusZeroAreNotShared) {
+  Memory memory(kSmall, LayerKeying::kWeekdayHour);
+  memory.store(memory.layer_of(Weekday::kMonday, 8), {1, 1}, CellState(0.0, {EventType::kHitFront}));
+  memory.store(memory.layer_of(Weekday::kTuesday, 8), {1, 1}, CellState(-0.0, {EventType::kHitFront}));
+  EXPECT_EQ(memory.state_count(), 2u);
+  EXPECT_FALSE(std::signbit(memory.v(memory.layer_of(Weekday::kMonday, 8), {1, 1})));
+  EXPECT_TRUE(std::signbit(memory.v(memory.layer_of(Weekday::kTuesday, 8), {1, 1})));
 }
 
 // Two weekday memories are equal when every layer reads the same, whichever weekday came first.

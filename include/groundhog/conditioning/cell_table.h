@@ -1,6 +1,7 @@
 #pragma once
 
 #include <array>
+#include <bit>
 #include <cstddef>
 #include <cstdint>
 #include <initializer_list>
@@ -49,8 +50,9 @@ class CellState {
   void add_entry(EventType type);
   void clear_entries() { digits_ = 0; }
 
+  /// The same V to the bit (0 and -0 differ, as the memory file writes them) and the same entries.
   friend bool operator==(const CellState& a, const CellState& b) {
-    return a.v == b.v && a.digits_ == b.digits_;
+    return std::bit_cast<std::uint64_t>(a.v) == std::bit_cast<std::uint64_t>(b.v) && a.digits_ == b.digits_;
   }
 
  private:

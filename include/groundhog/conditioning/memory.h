@@ -124,7 +124,8 @@ class Memory {
 
   /// V of a cell in a layer; 0 for a cell never touched.
   double v(int layer, CellIndex cell) const;
-  /// The cell's state in a layer, or null; the pointer holds until the memory next changes.
+  /// The cell's state in a layer, or null. The pointer holds until the memory next changes: by weekday and
+  /// hour, a store in another weekday's layer of the same hour may move it.
   const CellState* find(int layer, CellIndex cell) const {
     if (!grid_.contains(cell)) return nullptr;
     const std::int64_t linear = grid_.linear(cell);
@@ -132,7 +133,8 @@ class Memory {
     return group_of(layer, linear);
   }
   /// Sets the cell's state in a layer, adding the cell if it was not there. The cell must be on the grid.
-  void store(int layer, CellIndex cell, const CellState& state);
+  /// The state is taken by value, so that it may be one the memory holds.
+  void store(int layer, CellIndex cell, CellState state);
   /// Forgets a cell in a layer.
   void erase(int layer, CellIndex cell);
 
@@ -147,7 +149,8 @@ class Memory {
   std::size_t allocated_bytes() const;
   /// A layer's cells in row-major order, for output that must not depend on hashing.
   std::vector<std::pair<CellIndex, const CellState*>> sorted_cells(int layer) const;
-  /// Visits every stored cell of a layer in unspecified order: f(CellIndex, const CellState&).
+  /// Visits every stored cell of a layer in unspecified order: f(CellIndex, const CellState&). f must not
+  /// change the memory.
   template <typename F>
   void for_each_cell(int layer, F&& f) const {
     if (keying_ == LayerKeying::kHourOfDay) {
@@ -182,6 +185,14 @@ class Memory {
     }
     return nullptr;
   }
+  // Where a cell's groups of the layer's hour stand: the one holding the layer's weekday, the one holding
+  // `state` (when given), each -1 when none does, and how many there are.
+  struct Groups {
+    int mine = -1;
+    int same = -1;
+    int count = 0;
+  };
+  Groups groups_of(int layer, std::int64_t linear, const CellState* state) const;
   // Takes the layer's weekday out of group `group` of the `groups` the cell has, dropping the group when
   // no weekday is left in it (the last group moves into its place).
   void leave(int layer, std::int64_t linear, int group, int groups);
