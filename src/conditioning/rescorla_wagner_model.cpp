@@ -37,15 +37,14 @@ bool RescorlaWagnerModel::refractory(const ModelEvent& event) {
 void RescorlaWagnerModel::on_event(const ModelEvent& event) {
   if (refractory(event)) return;
   const int layer = memory_.layer_of(event.time);
-  const CellState* stored = memory_.find(layer, event.cell);
-  CellState state = stored != nullptr ? *stored : CellState{};
   Update u = change(UpdateKind::kIncrease, event.time, layer, event.cell);
   u.event = event.type;
-  u.v_before = state.v;
-  state.v = rescorla_wagner(state.v, config_.alpha, config_.beta_of(event.type), config_.lambda_present);
-  if (state.count_of(event.type) < config_.max_entries_per_type) state.add_entry(event.type);
-  memory_.store(layer, event.cell, state);
-  u.v_after = state.v;
+  memory_.update(layer, event.cell, [&](CellState& state) {
+    u.v_before = state.v;
+    state.v = rescorla_wagner(state.v, config_.alpha, config_.beta_of(event.type), config_.lambda_present);
+    if (state.count_of(event.type) < config_.max_entries_per_type) state.add_entry(event.type);
+    u.v_after = state.v;
+  });
   u.robot = event.robot;
   u.event_position = event.position;
   u.sensed = event.sensed;
@@ -54,29 +53,29 @@ void RescorlaWagnerModel::on_event(const ModelEvent& event) {
 
 void RescorlaWagnerModel::on_pass(const ModelPass& pass) {
   const int layer = memory_.layer_of(pass.time);
-  const CellState* stored = memory_.find(layer, pass.cell);
-  if (stored == nullptr) return;
-  CellState state = *stored;
-  // One extinction trial for every stored entry (Fig 5.9: 51 x 0.7 x 0.7 = 24.99).
-  for (EventType type : state.entries()) {
-    Update u = change(UpdateKind::kDecrease, pass.time, layer, pass.cell);
-    u.event = type;
-    u.v_before = state.v;
-    state.v = rescorla_wagner(state.v, config_.alpha, config_.beta_of(type), config_.lambda_absent);
-    u.v_after = state.v;
-    u.robot = pass.robot;
-    report(u);
-  }
-  if (state.v < config_.erase_below) {
+  if (memory_.find(layer, pass.cell) == nullptr) return;
+  double v = 0.0;
+  memory_.update(layer, pass.cell, [&](CellState& state) {
+    // One extinction trial for every stored entry (Fig 5.9: 51 x 0.7 x 0.7 = 24.99).
+    for (EventType type : state.entries()) {
+      Update u = change(UpdateKind::kDecrease, pass.time, layer, pass.cell);
+      u.event = type;
+      u.v_before = state.v;
+      state.v = rescorla_wagner(state.v, config_.alpha, config_.beta_of(type), config_.lambda_absent);
+      u.v_after = state.v;
+      u.robot = pass.robot;
+      report(u);
+    }
+    v = state.v;
+  });
+  if (v < config_.erase_below) {
     Update u = change(UpdateKind::kErase, pass.time, layer, pass.cell);
-    u.v_before = state.v;
+    u.v_before = v;
     u.v_after = config_.lambda_absent;
     u.robot = pass.robot;
     report(u);
     memory_.erase(layer, pass.cell);
-    return;
   }
-  memory_.store(layer, pass.cell, state);
 }
 
 CostMap RescorlaWagnerModel::cost_map(const WeekTime& when) const {

@@ -135,6 +135,20 @@ class Memory {
   /// Sets the cell's state in a layer, adding the cell if it was not there. The cell must be on the grid.
   /// The state is taken by value, so that it may be one the memory holds.
   void store(int layer, CellIndex cell, CellState state);
+  /// Changes the cell's state in a layer by f(CellState&), adding the cell empty first if it was not there;
+  /// the same as storing the changed copy, in place when the layer's state is not shared.
+  template <typename F>
+  void update(int layer, CellIndex cell, F&& f) {
+    assert(grid_.contains(cell));
+    if (keying_ == LayerKeying::kHourOfDay) {
+      f(hours_.touch(layer, grid_.linear(cell)));
+      return;
+    }
+    const CellState* held = find(layer, cell);
+    CellState state = held != nullptr ? *held : CellState{};
+    f(state);
+    store(layer, cell, state);
+  }
   /// Forgets a cell in a layer.
   void erase(int layer, CellIndex cell);
 
