@@ -316,6 +316,10 @@ void map_scaling(bool quick, const std::string& out) {
           side, lm["peak_kib"] / kKiB, (lp["simulation_kib"] - lp["map_kib"]) / kKiB,
           (lp["box2d_kib"] - lp["planner_used_kib"]) / kKiB);
       print_figure("map_1km_runner_peak_lazy_fixtures_mib", lm["peak_kib"] / kKiB, "MiB");
+      CsvWriter lazy_csv(out + "/map_memory_lazy.csv",
+                         {"side_m", "runner_peak_mib", "simulation_mib", "box2d_mib"});
+      lazy_csv.row({side, lm["peak_kib"] / kKiB, (lp["simulation_kib"] - lp["map_kib"]) / kKiB,
+                    (lp["box2d_kib"] - lp["planner_used_kib"]) / kKiB});
       print_figure("map_1km_simulation_mib", (p["simulation_kib"] - p["map_kib"]) / kKiB, "MiB");
       print_figure("map_1km_simulation_lazy_fixtures_mib", (lp["simulation_kib"] - lp["map_kib"]) / kKiB,
                    "MiB");
