@@ -240,12 +240,11 @@ conditioning::Memory month_memory(const std::vector<std::vector<MonthVisit>>& vi
     for (int hour = 0; hour < kHoursPerDay; ++hour) {
       const int layer = memory.layer_of(static_cast<Weekday>(day % kWeekdayCount), hour);
       for (const MonthVisit& visit : visits[static_cast<std::size_t>(hour)]) {
-        const conditioning::CellState* stored = memory.find(layer, visit.cell);
-        conditioning::CellState state = stored != nullptr ? *stored : conditioning::CellState{};
-        state.v = conditioning::rescorla_wagner(state.v, config.alpha, config.beta_of(visit.type),
-                                                config.lambda_present);
-        if (state.count_of(visit.type) < config.max_entries_per_type) state.add_entry(visit.type);
-        memory.store(layer, visit.cell, state);
+        memory.update(layer, visit.cell, [&](conditioning::CellState& state) {
+          state.v = conditioning::rescorla_wagner(state.v, config.alpha, config.beta_of(visit.type),
+                                                  config.lambda_present);
+          if (state.count_of(visit.type) < config.max_entries_per_type) state.add_entry(visit.type);
+        });
       }
     }
   }

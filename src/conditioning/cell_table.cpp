@@ -17,6 +17,12 @@ constexpr std::uint64_t largest_digits() {
 }
 static_assert(largest_digits() < 0xFFFF'FFFFu, "every list of entries is a number below the vacant mark");
 
+// f(type index) for each entry of the number, the first entry first.
+template <typename F>
+void for_each_digit(std::uint32_t digits, F&& f) {
+  for (std::uint32_t rest = digits; rest != 0; rest = (rest - 1) / kBase) f((rest - 1) % kBase);
+}
+
 // Slots at most this full before the table grows, and this full after it grew: fuller tables probe further
 // on a look-up, and the conditioning tick of a few events a second slows by 10 % at 90 %.
 constexpr std::size_t kFullPercent = 80;
@@ -31,16 +37,14 @@ constexpr std::size_t kEmptiedPercent = 25;
 EntryList CellState::entries() const {
   EntryList list;
   std::size_t n = 0;
-  for (std::uint32_t rest = digits_; rest != 0; rest = (rest - 1) / kBase)
-    list.items_[n++] = static_cast<EventType>((rest - 1) % kBase);
+  for_each_digit(digits_, [&](std::uint32_t type) { list.items_[n++] = static_cast<EventType>(type); });
   list.size_ = static_cast<std::uint8_t>(n);
   return list;
 }
 
 int CellState::count_of(EventType type) const {
   int count = 0;
-  for (std::uint32_t rest = digits_; rest != 0; rest = (rest - 1) / kBase)
-    count += (rest - 1) % kBase == static_cast<std::uint32_t>(type) ? 1 : 0;
+  for_each_digit(digits_, [&](std::uint32_t t) { count += t == static_cast<std::uint32_t>(type) ? 1 : 0; });
   return count;
 }
 
@@ -48,10 +52,10 @@ void CellState::add_entry(EventType type) {
   // The new entry is the highest digit: type + 1 times the base to the power of the entries stored.
   std::uint32_t place = 1;
   int count = 0;
-  for (std::uint32_t rest = digits_; rest != 0; rest = (rest - 1) / kBase) {
+  for_each_digit(digits_, [&](std::uint32_t) {
     place *= kBase;
     ++count;
-  }
+  });
   assert(count < kCapacity);
   digits_ += (static_cast<std::uint32_t>(type) + 1) * place;
 }

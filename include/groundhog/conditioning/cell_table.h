@@ -84,6 +84,7 @@ class BasicCellTable {
   static_assert(std::is_base_of_v<CellState, Value>, "a table holds states");
 
  public:
+  using value_type = Value;
   using Key = std::uint32_t;
   static constexpr int kKeyBits = 24;
 

@@ -6,7 +6,6 @@
 #include <map>
 #include <optional>
 #include <string>
-#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -24,11 +23,10 @@ namespace groundhog::conditioning {
 template <typename Table>
 class PagedTables {
  public:
-  using Value = std::remove_cvref_t<decltype(*std::declval<Table&>().find(0))>;
+  using Value = typename Table::value_type;
 
   explicit PagedTables(std::size_t count) : near_(count) {}
 
-  std::size_t count() const { return near_.size(); }
   const Value* find(int table, std::int64_t linear) const {
     if (page_of(linear) != 0) {
       const auto it = far_.find({table, page_of(linear)});
