@@ -10,68 +10,161 @@
 namespace groundhog::planning::detail {
 namespace {
 
-// A radix heap (Ahuja, Mehlhorn, Orlin and Tarjan, 1990) on the bits of f. With a consistent heuristic A*
-// takes f values out in non-decreasing order, which is all a radix heap needs; a push is O(1) and a pop
-// moves entries down a few buckets, without the unpredictable branches of a binary heap's sift-down.
-// Bucket b holds keys whose highest bit differing from `last_` is bit b - 1; bucket 0 holds keys equal to
-// it, taken last in, first out. It lives on the stack of one search, over the search's reused buckets, so
-// that the compiler can keep its counters in registers.
-class RadixQueue {
+// A bucket queue on f. Bucket i holds the keys f with floor(f / width) = i; the buckets ahead of the one
+// taken from lie in a ring of kQueueSlots slots, and keys beyond the ring are kept aside until it reaches
+// them. With a consistent heuristic A* takes f out in non-decreasing order, so an entry is queued into its
+// bucket and moved once more, when the bucket comes to be taken from and is sorted: the smallest f first
+// and, of equal f, the entry queued last (the order BreaksTiesAsTheReferenceOrder pins). Unlike a radix
+// heap's, an entry is not moved again each time the smallest key changes. It lives on the stack of one
+// search, over the search's reused storage, so that the compiler can keep its counters in registers.
+class BucketQueue {
  public:
-  explicit RadixQueue(std::array<std::vector<QueueEntry>, kQueueBuckets>& buckets) : buckets_(buckets) {
-    for (std::vector<QueueEntry>& bucket : buckets_) bucket.clear();
+  // A queue holding `first` alone, with buckets of `width` [m-equivalent].
+  BucketQueue(QueueStorage& storage, double width, QueueEntry first)
+      : s_(storage), scale_(1.0 / width), last_(first.key), current_index_(index_of(first.key)) {
+    if (s_.slots.empty()) s_.slots.resize(kQueueSlots);
+    for (std::vector<QueueEntry>& slot : s_.slots) slot.clear();
+    s_.filled.fill(0);
+    s_.current.assign(1, first);
+    s_.ahead.clear();
   }
 
   void push(QueueEntry entry) {
     // f can come out one rounding error below the f just taken out, where exact arithmetic would give it
     // equal: it is queued as equal, which cannot change the search beyond that rounding error.
     entry.key = std::max(entry.key, last_);
-    const int b = bucket_of(entry.key);
-    buckets_[b].push_back(entry);
-    note(b, entry.key);
+    const std::int64_t index = index_of(entry.key);
+    const auto ahead = static_cast<std::uint64_t>(index - current_index_);
+    if (ahead == 0) {
+      insert_current(entry);
+    } else if (ahead < kQueueSlots) {
+      const auto slot = static_cast<std::size_t>(index) & kSlotMask;
+      s_.slots[slot].push_back(entry);
+      s_.filled[slot >> 6] |= std::uint64_t{1} << (slot & 63);
+    } else {
+      ahead_index_ = s_.ahead.empty() ? index : std::min(ahead_index_, index);
+      s_.ahead.push_back(entry);
+    }
   }
 
   // Takes out an entry of the smallest key into `out`; false when the queue is empty. Entries that
-  // stale(entry) says are useless (their cell is expanded already) are dropped when met while refilling
-  // bucket 0, rather than moved down again and taken out later.
+  // stale(entry) says are useless (their cell is expanded already) are dropped when their bucket comes to
+  // be taken from.
   template <typename Stale>
   bool pop(QueueEntry& out, const Stale& stale) {
-    while ((filled_ & 1) == 0) {
-      if (filled_ == 0) return false;
-      // Refill bucket 0: the lowest filled bucket's smallest key becomes last_, and its entries all move
-      // to lower buckets, those equal to it to bucket 0.
-      const int b = std::countr_zero(filled_);
-      std::vector<QueueEntry>& from = buckets_[b];
-      last_ = smallest_[b];
-      filled_ &= ~(std::uint64_t{1} << b);
-      for (const QueueEntry& e : from) {
-        if (stale(e)) continue;
-        const int to = bucket_of(e.key);
-        buckets_[to].push_back(e);
-        note(to, e.key);
-      }
-      from.clear();
+    std::vector<QueueEntry>& current = s_.current;
+    while (current.empty()) {
+      if (!next_bucket(stale)) return false;
     }
-    std::vector<QueueEntry>& first = buckets_[0];
-    out = first.back();
-    first.pop_back();
-    if (first.empty()) filled_ &= ~std::uint64_t{1};
+    out = current.back();
+    current.pop_back();
+    last_ = out.key;
     return true;
   }
 
  private:
-  int bucket_of(std::uint64_t key) const { return 64 - std::countl_zero(key ^ last_); }  // 0 when equal
-  // Bucket b has received a key: it is filled, and its smallest key is known without a scan.
-  void note(int b, std::uint64_t key) {
-    const std::uint64_t bit = std::uint64_t{1} << b;
-    smallest_[b] = (filled_ & bit) == 0 || key < smallest_[b] ? key : smallest_[b];
-    filled_ |= bit;
+  static constexpr std::size_t kSlotMask = kQueueSlots - 1;
+  static constexpr std::size_t kInsertionSortMax = 32;
+
+  // Non-decreasing in the key, as the order needs; keys past 2^62 buckets share the last, still in order.
+  std::int64_t index_of(std::uint64_t key) const {
+    return static_cast<std::int64_t>(std::min(std::bit_cast<double>(key) * scale_, 0x1p62));
   }
 
-  std::array<std::vector<QueueEntry>, kQueueBuckets>& buckets_;
-  std::array<std::uint64_t, kQueueBuckets> smallest_{};  // the smallest key of each filled bucket
-  std::uint64_t filled_ = 0;                             // bit b set when bucket b holds entries
-  std::uint64_t last_ = 0;                               // the key taken out last
+  // The bucket taken from is kept sorted by key, descending, entries of equal key in the order queued, so
+  // that its back is the next to take out.
+  void insert_current(const QueueEntry& entry) {
+    std::vector<QueueEntry>& current = s_.current;
+    if (current.empty() || entry.key <= current.back().key) {
+      current.push_back(entry);
+      return;
+    }
+    // After the entries of larger or equal key.
+    const auto at = std::partition_point(current.begin(), current.end(),
+                                         [&](const QueueEntry& e) { return e.key >= entry.key; });
+    current.insert(at, entry);
+  }
+
+  // Sorts by key, descending, entries of equal key kept in their order.
+  static void sort_descending(std::vector<QueueEntry>& entries) {
+    if (entries.size() > kInsertionSortMax) {
+      std::stable_sort(entries.begin(), entries.end(),
+                       [](const QueueEntry& a, const QueueEntry& b) { return a.key > b.key; });
+      return;
+    }
+    for (auto it = entries.begin() + (entries.empty() ? 0 : 1); it != entries.end(); ++it) {
+      const QueueEntry e = *it;
+      auto at = it;
+      for (; at != entries.begin() && (at - 1)->key < e.key; --at) *at = *(at - 1);
+      *at = e;
+    }
+  }
+
+  // Moves to the next filled bucket, sorted into s_.current; false when there is none.
+  template <typename Stale>
+  bool next_bucket(const Stale& stale) {
+    std::int64_t next = next_filled();
+    if (next < 0) {
+      if (s_.ahead.empty()) return false;
+      next = ahead_index_;
+    }
+    current_index_ = next;
+    if (!s_.ahead.empty() && ahead_index_ - current_index_ < static_cast<std::int64_t>(kQueueSlots))
+      bring_in_ahead();
+    const auto slot = static_cast<std::size_t>(current_index_) & kSlotMask;
+    s_.filled[slot >> 6] &= ~(std::uint64_t{1} << (slot & 63));
+    std::vector<QueueEntry>& from = s_.slots[slot];
+    std::vector<QueueEntry>& current = s_.current;
+    for (const QueueEntry& e : from) {
+      if (!stale(e)) current.push_back(e);
+    }
+    from.clear();
+    sort_descending(current);
+    return true;
+  }
+
+  // The index of the first filled slot after the current bucket's, or -1 when every slot is empty.
+  std::int64_t next_filled() const {
+    const std::size_t from = (static_cast<std::size_t>(current_index_) + 1) & kSlotMask;
+    std::size_t word = from >> 6;
+    std::uint64_t bits = s_.filled[word] & (~std::uint64_t{0} << (from & 63));
+    for (std::size_t n = 0; n <= kQueueSlots / 64; ++n) {
+      if (bits != 0) {
+        const std::size_t slot = (word << 6) | static_cast<std::size_t>(std::countr_zero(bits));
+        return current_index_ + 1 + static_cast<std::int64_t>((slot - from) & kSlotMask);
+      }
+      word = (word + 1) % s_.filled.size();
+      bits = s_.filled[word];
+    }
+    return -1;
+  }
+
+  // The ring has moved on: the entries kept aside that now fall within it go to their slots, in the order
+  // they were queued. No entry was queued there yet, since the ring did not reach those buckets.
+  void bring_in_ahead() {
+    std::vector<QueueEntry>& ahead = s_.ahead;
+    std::size_t kept = 0;
+    std::int64_t lowest = 0;
+    for (const QueueEntry& e : ahead) {
+      const std::int64_t index = index_of(e.key);
+      if (index - current_index_ < static_cast<std::int64_t>(kQueueSlots)) {
+        const auto slot = static_cast<std::size_t>(index) & kSlotMask;
+        s_.slots[slot].push_back(e);
+        s_.filled[slot >> 6] |= std::uint64_t{1} << (slot & 63);
+      } else {
+        lowest = kept == 0 ? index : std::min(lowest, index);
+        ahead[kept++] = e;
+      }
+    }
+    ahead.resize(kept);
+    ahead_index_ = lowest;
+  }
+
+  QueueStorage& s_;
+  double scale_;                  // 1 / the buckets' width [1/m-equivalent]
+  std::uint64_t last_;            // the key taken out last
+  std::int64_t current_index_;    // the bucket taken from
+  std::int64_t ahead_index_ = 0;  // the lowest bucket of the entries kept aside, when there are any
 };
 
 }  // namespace
@@ -138,7 +231,6 @@ bool GridSearch::run(std::int32_t start, std::int32_t goal, std::uint32_t avoid,
       1, -1, kTileSide, -kTileSide, kTileSide + 1, kTileSide - 1, -kTileSide + 1, -kTileSide - 1};
   constexpr std::uint32_t kKeepBelowStamp = (std::uint32_t{1} << kStampShift) - 1;
 
-  RadixQueue queue(buckets_);
   const int start_x = start % stride;
   const int start_y = start / stride;
   {
@@ -147,7 +239,8 @@ bool GridSearch::run(std::int32_t start, std::int32_t goal, std::uint32_t avoid,
     t.g[l] = 0.0;
     t.state[l] = (t.state[l] & kFlagMask) | (reached << kStampShift);
   }
-  queue.push({std::bit_cast<std::uint64_t>(heuristic(start_x, start_y)), start_x, start_y});
+  BucketQueue queue(queue_, straight / kBucketsPerStep,
+                    {std::bit_cast<std::uint64_t>(heuristic(start_x, start_y)), start_x, start_y});
   std::int64_t count = 0;
   bool found = false;
   // Popped entries lie in tiles that exist: they were reached.
@@ -257,7 +350,9 @@ bool GridSearch::expanded_within(int x0, int y0, int x1, int y1) const {
 
 std::size_t GridSearch::bytes() const {
   std::size_t bytes = trace_.capacity() * sizeof(std::int32_t) + tiles_.bytes();
-  for (const std::vector<QueueEntry>& bucket : buckets_) bytes += bucket.capacity() * sizeof(QueueEntry);
+  for (const std::vector<QueueEntry>& slot : queue_.slots) bytes += slot.capacity() * sizeof(QueueEntry);
+  bytes += queue_.slots.capacity() * sizeof(std::vector<QueueEntry>) +
+           (queue_.current.capacity() + queue_.ahead.capacity()) * sizeof(QueueEntry);
   return bytes;
 }
 

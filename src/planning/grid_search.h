@@ -3,6 +3,7 @@
 // The A* search over the planning grid, with its tiles and its queue; private to the planning module.
 
 #include <array>
+#include <bit>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -26,7 +27,17 @@ struct QueueEntry {
   std::int32_t x;     // padded column and row of the cell
   std::int32_t y;
 };
-inline constexpr int kQueueBuckets = 65;  // a radix heap's over 64-bit keys
+inline constexpr std::size_t kQueueSlots = 1024;  // the queue's ring of buckets ahead, a power of 2
+inline constexpr int kBucketsPerStep = 32;        // the queue's buckets in a straight step's length of f
+static_assert(std::has_single_bit(kQueueSlots));
+
+// The queue's storage, kept between searches.
+struct QueueStorage {
+  std::vector<std::vector<QueueEntry>> slots;            // the ring, kQueueSlots buckets once used
+  std::array<std::uint64_t, kQueueSlots / 64> filled{};  // bit k set when slot k holds entries
+  std::vector<QueueEntry> current;                       // the bucket taken from, sorted
+  std::vector<QueueEntry> ahead;                         // entries beyond the ring, in the order queued
+};
 
 // A* on the 8-connected padded grid with the octile heuristic and no corner cutting, in tiles allocated when
 // first reached and kept between searches: a stamp marks what belongs to the current one, so nothing is
@@ -64,7 +75,7 @@ class GridSearch {
   int stride_ = 0;
   std::array<std::int32_t, 8> offsets_{};  // +x, -x, +y, -y, then the diagonals +x+y, -x+y, +x-y, -x-y
   Tiles tiles_;
-  std::array<std::vector<QueueEntry>, kQueueBuckets> buckets_;  // the queue's, reused
+  QueueStorage queue_;
   std::vector<std::int32_t> trace_;
   std::uint32_t stamp_ = 0;  // this search reaches cells with stamp_ and expands them with stamp_ + 1
 };

@@ -355,10 +355,11 @@ TEST(GridPlanner, MatchesDijkstraAcrossTiles) {
   EXPECT_GT(paths, 4);
 }
 
-// Of the many paths of equal cost on open ground, the planner picks the one the reference order picks,
-// cell for cell and to the last bit of the cost, on grids of several tiles with learned cost in patches.
-TEST(GridPlanner, BreaksTiesAsTheReferenceOrder) {
-  std::mt19937 rng(4242);
+// Plans on random grids of several tiles with learned cost in patches, v_weight up to `max_weight`, and
+// checks each against the reference order, cell for cell and to the last bit of the cost; the number of
+// trials that had a path.
+int paths_as_the_reference_order(std::uint32_t seed, double max_weight) {
+  std::mt19937 rng(seed);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   int paths = 0;
   for (int trial = 0; trial < 24; ++trial) {
@@ -369,7 +370,7 @@ TEST(GridPlanner, BreaksTiesAsTheReferenceOrder) {
     for (std::string& row : rows) {
       for (char& c : row) c = unit(rng) < p_blocked ? '#' : '.';
     }
-    GridPlanner planner(map_from_rows(rows), 0.0, exact_config(4.0 * unit(rng)));
+    GridPlanner planner(map_from_rows(rows), 0.0, exact_config(max_weight * unit(rng)));
     planner.set_learned_cost(
         conditioning::layer_cost_map(random_memory(w, h, trial % 4 == 0 ? 0.0 : 0.2, rng, 0.4), 0));
     const Eigen::Vector2i s(static_cast<int>(rng() % w), static_cast<int>(rng() % h));
@@ -378,13 +379,42 @@ TEST(GridPlanner, BreaksTiesAsTheReferenceOrder) {
     double cost = kInf;
     const std::vector<Eigen::Vector2i> expected = reference_search(planner, s, g, cost);
     const PlanResult result = planner.plan(at(s.x(), s.y()), at(g.x(), g.y()));
-    ASSERT_EQ(result.ok(), !expected.empty()) << "trial " << trial;
-    if (!result.ok()) continue;
+    EXPECT_EQ(result.ok(), !expected.empty()) << "trial " << trial;
+    if (!result.ok() || expected.empty()) continue;
     EXPECT_EQ(cells_of(planner, result), expected) << "trial " << trial;
     EXPECT_EQ(result.cost, cost) << "trial " << trial;
     ++paths;
   }
-  EXPECT_GT(paths, 12);
+  return paths;
+}
+
+// Of the many paths of equal cost on open ground, the planner picks the one the reference order picks.
+TEST(GridPlanner, BreaksTiesAsTheReferenceOrder) { EXPECT_GT(paths_as_the_reference_order(4242, 4.0), 12); }
+
+// The same where a step into a cell of high V raises f by hundreds of steps' length, beyond the buckets the
+// queue keeps in its ring: the entries kept aside come back in the same order. On ground of one high V
+// everywhere every step goes beyond the ring, among paths of equal cost in every direction.
+TEST(GridPlanner, BreaksTiesAsTheReferenceOrderUnderSteepCosts) {
+  EXPECT_GT(paths_as_the_reference_order(4343, 1000.0), 12);
+  const int side = 70;
+  Memory memory(Grid({0.0, 0.0}, 0.4, side / 4 + 1, side / 4 + 1), LayerKeying::kHourOfDay);
+  for (std::int32_t j = 0; j <= side / 4; ++j) {
+    for (std::int32_t i = 0; i <= side / 4; ++i) memory.store(0, {i, j}, conditioning::CellState(50.0));
+  }
+  GridPlanner planner(map_from_rows(std::vector<std::string>(side, std::string(side, '.'))), 0.0,
+                      exact_config(1000.0));
+  planner.set_learned_cost(conditioning::layer_cost_map(memory, 0));
+  std::mt19937 rng(17);
+  for (int trial = 0; trial < 6; ++trial) {
+    const Eigen::Vector2i s(static_cast<int>(rng() % side), static_cast<int>(rng() % side));
+    const Eigen::Vector2i g(static_cast<int>(rng() % side), static_cast<int>(rng() % side));
+    double cost = kInf;
+    const std::vector<Eigen::Vector2i> expected = reference_search(planner, s, g, cost);
+    const PlanResult result = planner.plan(at(s.x(), s.y()), at(g.x(), g.y()));
+    ASSERT_TRUE(result.ok()) << "trial " << trial;
+    EXPECT_EQ(cells_of(planner, result), expected) << "trial " << trial;
+    EXPECT_EQ(result.cost, cost) << "trial " << trial;
+  }
 }
 
 // ---- Keeping the last path (PlannerConfig::reuse_plan)
