@@ -29,6 +29,11 @@ class BucketQueue {
     s_.ahead.clear();
   }
 
+  // Queues `count` entries, in their order.
+  [[gnu::noinline]] void push(const QueueEntry* entries, int count) {
+    for (int i = 0; i < count; ++i) push(entries[i]);
+  }
+
   void push(QueueEntry entry) {
     // f can come out one rounding error below the f just taken out, where exact arithmetic would give it
     // equal: it is queued as equal, which cannot change the search beyond that rounding error.
@@ -261,6 +266,10 @@ bool GridSearch::run(std::int32_t start, std::int32_t goal, std::uint32_t avoid,
       break;
     }
     const double g = tile.g[cell];
+    // The cells this expansion reaches or reaches more cheaply, queued together after it in the order
+    // reached: one call into the queue an expansion, so the loop keeps its registers.
+    std::array<QueueEntry, 8> reached_now;
+    int reached_count = 0;
     // Expands the cell, with neighbour(k) giving the tile and local index of move k's cell.
     const auto expand = [&](const auto& neighbour) {
       // Relaxes the move k (a compile-time constant, so that its step and direction fold away).
@@ -277,7 +286,7 @@ bool GridSearch::run(std::int32_t start, std::int32_t goal, std::uint32_t avoid,
             (s & kFlagMask) | (static_cast<std::uint32_t>(k) << kDirectionShift) | (reached << kStampShift);
         const int x = top.x + kDx[k];
         const int y = top.y + kDy[k];
-        queue.push({std::bit_cast<std::uint64_t>(next_g + heuristic(x, y)), x, y});
+        reached_now[reached_count++] = {std::bit_cast<std::uint64_t>(next_g + heuristic(x, y)), x, y};
       };
       const auto open = [&](int k) {
         const auto [t, next] = neighbour(k);
@@ -309,6 +318,7 @@ bool GridSearch::run(std::int32_t start, std::int32_t goal, std::uint32_t avoid,
         return std::pair<Tile*, int>(&tile_at(x, y, sources), tile_local(x, y));
       });
     }
+    queue.push(reached_now.data(), reached_count);
   }
   expanded += count;
   return found;
