@@ -177,7 +177,17 @@ class BucketQueue {
 GridSearch::GridSearch(const StaticPlanes& planes)
     : stride_(planes.stride()),
       offsets_{1, -1, stride_, -stride_, stride_ + 1, stride_ - 1, -stride_ + 1, -stride_ - 1},
-      tiles_((stride_ + kTileSide - 1) / kTileSide, (planes.height() + 2 + kTileSide - 1) / kTileSide) {}
+      tiles_((stride_ + kTileSide - 1) / kTileSide, (planes.height() + 2 + kTileSide - 1) / kTileSide) {
+  const double straight = planes.resolution();
+  const double diagonal = straight * std::numbers::sqrt2;
+  const auto n = static_cast<std::size_t>(std::max(stride_, planes.height() + 2));
+  straight_runs_.resize(n);
+  diagonal_runs_.resize(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    straight_runs_[k] = straight * static_cast<double>(k);
+    diagonal_runs_[k] = diagonal * static_cast<double>(k);
+  }
+}
 
 Tile& GridSearch::add_tile(int tx, int ty, const TileSources& sources) {
   Tile& tile = tiles_.add(tx, ty);
@@ -223,11 +233,13 @@ bool GridSearch::run(std::int32_t start, std::int32_t goal, std::uint32_t avoid,
   const int goal_x = goal % stride;
   const int goal_y = goal / stride;
   // Octile distance [m]: exact on an empty grid, so admissible and consistent when costs are >= length.
+  const double* const straight_run = straight_runs_.data();
+  const double* const diagonal_run = diagonal_runs_.data();
   const auto heuristic = [=](int x, int y) {
     const int dx = std::abs(x - goal_x);
     const int dy = std::abs(y - goal_y);
     const int lo = std::min(dx, dy);
-    return straight * (dx + dy - 2 * lo) + diagonal * lo;
+    return straight_run[dx + dy - 2 * lo] + diagonal_run[lo];
   };
   static constexpr std::array<int, 8> kDx = {1, -1, 0, 0, 1, -1, 1, -1};
   static constexpr std::array<int, 8> kDy = {0, 0, 1, -1, 1, 1, -1, -1};
@@ -359,7 +371,8 @@ bool GridSearch::expanded_within(int x0, int y0, int x1, int y1) const {
 }
 
 std::size_t GridSearch::bytes() const {
-  std::size_t bytes = trace_.capacity() * sizeof(std::int32_t) + tiles_.bytes();
+  std::size_t bytes = trace_.capacity() * sizeof(std::int32_t) + tiles_.bytes() +
+                      (straight_runs_.capacity() + diagonal_runs_.capacity()) * sizeof(double);
   for (const std::vector<QueueEntry>& slot : queue_.slots) bytes += slot.capacity() * sizeof(QueueEntry);
   bytes += queue_.slots.capacity() * sizeof(std::vector<QueueEntry>) +
            (queue_.current.capacity() + queue_.ahead.capacity()) * sizeof(QueueEntry);

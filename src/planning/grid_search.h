@@ -76,6 +76,10 @@ class GridSearch {
   std::array<std::int32_t, 8> offsets_{};  // +x, -x, +y, -y, then the diagonals +x+y, -x+y, +x-y, -x-y
   Tiles tiles_;
   QueueStorage queue_;
+  // straight_runs_[n] and diagonal_runs_[n] the length of n straight or diagonal moves [m], as the
+  // heuristic sums them.
+  std::vector<double> straight_runs_;
+  std::vector<double> diagonal_runs_;
   std::vector<std::int32_t> trace_;
   std::uint32_t stamp_ = 0;  // this search reaches cells with stamp_ and expands them with stamp_ + 1
 };
