@@ -90,9 +90,11 @@ class BucketQueue {
     current.insert(at, entry);
   }
 
-  // Sorts by key, descending, entries of equal key kept in their order.
+  // Sorts entries taken in the reverse of the order queued by key, descending, and of equal keys the one
+  // queued first first. Keys are queued mostly in ascending order, so that most entries stay where they are.
   static void sort_descending(std::vector<QueueEntry>& entries) {
     if (entries.size() > kInsertionSortMax) {
+      std::reverse(entries.begin(), entries.end());
       std::stable_sort(entries.begin(), entries.end(),
                        [](const QueueEntry& a, const QueueEntry& b) { return a.key > b.key; });
       return;
@@ -100,7 +102,7 @@ class BucketQueue {
     for (auto it = entries.begin() + (entries.empty() ? 0 : 1); it != entries.end(); ++it) {
       const QueueEntry e = *it;
       auto at = it;
-      for (; at != entries.begin() && (at - 1)->key < e.key; --at) *at = *(at - 1);
+      for (; at != entries.begin() && (at - 1)->key <= e.key; --at) *at = *(at - 1);
       *at = e;
     }
   }
@@ -120,8 +122,8 @@ class BucketQueue {
     s_.filled[slot >> 6] &= ~(std::uint64_t{1} << (slot & 63));
     std::vector<QueueEntry>& from = s_.slots[slot];
     std::vector<QueueEntry>& current = s_.current;
-    for (const QueueEntry& e : from) {
-      if (!stale(e)) current.push_back(e);
+    for (auto e = from.rbegin(); e != from.rend(); ++e) {
+      if (!stale(*e)) current.push_back(*e);
     }
     from.clear();
     sort_descending(current);
