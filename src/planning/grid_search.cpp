@@ -90,8 +90,8 @@ class BucketQueue {
     current.insert(at, entry);
   }
 
-  // Sorts entries taken in the reverse of the order queued by key, descending, and of equal keys the one
-  // queued first first. Keys are queued mostly in ascending order, so that most entries stay where they are.
+  // Sorts entries given newest first by key, descending, those of equal key oldest first: the back is then
+  // the smallest key queued last. Keys are mostly queued in rising order, so few entries move.
   static void sort_descending(std::vector<QueueEntry>& entries) {
     if (entries.size() > kInsertionSortMax) {
       std::reverse(entries.begin(), entries.end());
