@@ -311,20 +311,19 @@ void map_scaling(bool quick, const std::string& out) {
       // The same with only the map's fixtures near the robot (world.lazy_map_fixtures).
       std::map<std::string, double> lm = run_child({"--child-map-memory", s, "lazy"});
       std::map<std::string, double> lp = run_child({"--child-map-parts", s, "lazy"});
+      const double lazy_peak = lm["peak_kib"] / kKiB;
+      const double lazy_simulation = (lp["simulation_kib"] - lp["map_kib"]) / kKiB;
+      const double lazy_box2d = (lp["box2d_kib"] - lp["planner_used_kib"]) / kKiB;
       std::printf(
           "%6.0f with world.lazy_map_fixtures: peak %.1f MiB, Simulation %.1f MiB, Box2D alone %.1f MiB\n",
-          side, lm["peak_kib"] / kKiB, (lp["simulation_kib"] - lp["map_kib"]) / kKiB,
-          (lp["box2d_kib"] - lp["planner_used_kib"]) / kKiB);
-      print_figure("map_1km_runner_peak_lazy_fixtures_mib", lm["peak_kib"] / kKiB, "MiB");
+          side, lazy_peak, lazy_simulation, lazy_box2d);
+      print_figure("map_1km_runner_peak_lazy_fixtures_mib", lazy_peak, "MiB");
       CsvWriter lazy_csv(out + "/map_memory_lazy.csv",
                          {"side_m", "runner_peak_mib", "simulation_mib", "box2d_mib"});
-      lazy_csv.row({side, lm["peak_kib"] / kKiB, (lp["simulation_kib"] - lp["map_kib"]) / kKiB,
-                    (lp["box2d_kib"] - lp["planner_used_kib"]) / kKiB});
+      lazy_csv.row({side, lazy_peak, lazy_simulation, lazy_box2d});
       print_figure("map_1km_simulation_mib", (p["simulation_kib"] - p["map_kib"]) / kKiB, "MiB");
-      print_figure("map_1km_simulation_lazy_fixtures_mib", (lp["simulation_kib"] - lp["map_kib"]) / kKiB,
-                   "MiB");
-      print_figure("map_1km_box2d_lazy_fixtures_mib", (lp["box2d_kib"] - lp["planner_used_kib"]) / kKiB,
-                   "MiB");
+      print_figure("map_1km_simulation_lazy_fixtures_mib", lazy_simulation, "MiB");
+      print_figure("map_1km_box2d_lazy_fixtures_mib", lazy_box2d, "MiB");
     }
   }
 }

@@ -68,12 +68,13 @@ plot_all() {
   fi
   if [[ -f "$out/map_memory.csv" ]]; then
     # The goal's line names the largest map's peak with world.lazy_map_fixtures, from the same run's CSV.
-    local goal="32=goal at 1 km: 32 MiB" lazy=""
+    local goal_mib=32 lazy=""
+    local goal="$goal_mib=goal at 1 km: $goal_mib MiB"
     if [[ -f "$out/map_memory_lazy.csv" ]]; then
       lazy=$(awk -F, 'NR == 2 { printf "%.1f", $2 }' "$out/map_memory_lazy.csv")
     fi
     if [[ -n $lazy ]]; then
-      goal+=" ($(awk -v p="$lazy" 'BEGIN { print (p <= 32 ? "met" : "not met") }') with world.lazy_map_fixtures: $lazy)"
+      goal+=" ($(awk -v p="$lazy" -v g="$goal_mib" 'BEGIN { print (p <= g ? "met" : "not met") }') with world.lazy_map_fixtures: $lazy)"
     fi
     plot --csv "$out/map_memory.csv" --out "$out/map_memory.png" --x side_m --logx --logy \
       --series "runner_peak_mib=peak of a WeekdayRunner run (VmHWM);peak_before_planner_mib=peak before the planner is built;planner_grid_mib=planner as built (bit planes, 0.1 m cells);planner_used_mib=planner after one errand's plan;simulation_mib=Simulation (Box2D world);memory_mib=memory, every hour layer in use;start_mib=program and libraries at start" \

@@ -39,13 +39,10 @@ class BucketQueue {
     // equal: it is queued as equal, which cannot change the search beyond that rounding error.
     entry.key = std::max(entry.key, last_);
     const std::int64_t index = index_of(entry.key);
-    const auto ahead = static_cast<std::uint64_t>(index - current_index_);
-    if (ahead == 0) {
+    if (index == current_index_) {
       insert_current(entry);
-    } else if (ahead < kQueueSlots) {
-      const auto slot = static_cast<std::size_t>(index) & kSlotMask;
-      s_.slots[slot].push_back(entry);
-      s_.filled[slot >> 6] |= std::uint64_t{1} << (slot & 63);
+    } else if (in_ring(index)) {
+      add_to_slot(index, entry);
     } else {
       ahead_index_ = s_.ahead.empty() ? index : std::min(ahead_index_, index);
       s_.ahead.push_back(entry);
@@ -74,6 +71,17 @@ class BucketQueue {
   // Non-decreasing in the key, as the order needs; keys past 2^62 buckets share the last, still in order.
   std::int64_t index_of(std::uint64_t key) const {
     return static_cast<std::int64_t>(std::min(std::bit_cast<double>(key) * scale_, 0x1p62));
+  }
+
+  // Whether bucket `index`, at or after the one taken from, lies in the ring.
+  bool in_ring(std::int64_t index) const {
+    return index - current_index_ < static_cast<std::int64_t>(kQueueSlots);
+  }
+
+  void add_to_slot(std::int64_t index, const QueueEntry& entry) {
+    const auto slot = static_cast<std::size_t>(index) & kSlotMask;
+    s_.slots[slot].push_back(entry);
+    s_.filled[slot >> 6] |= std::uint64_t{1} << (slot & 63);
   }
 
   // The bucket taken from is kept sorted by key, descending, entries of equal key in the order queued, so
@@ -116,8 +124,7 @@ class BucketQueue {
       next = ahead_index_;
     }
     current_index_ = next;
-    if (!s_.ahead.empty() && ahead_index_ - current_index_ < static_cast<std::int64_t>(kQueueSlots))
-      bring_in_ahead();
+    if (!s_.ahead.empty() && in_ring(ahead_index_)) bring_in_ahead();
     const auto slot = static_cast<std::size_t>(current_index_) & kSlotMask;
     s_.filled[slot >> 6] &= ~(std::uint64_t{1} << (slot & 63));
     std::vector<QueueEntry>& from = s_.slots[slot];
@@ -154,10 +161,8 @@ class BucketQueue {
     std::int64_t lowest = 0;
     for (const QueueEntry& e : ahead) {
       const std::int64_t index = index_of(e.key);
-      if (index - current_index_ < static_cast<std::int64_t>(kQueueSlots)) {
-        const auto slot = static_cast<std::size_t>(index) & kSlotMask;
-        s_.slots[slot].push_back(e);
-        s_.filled[slot >> 6] |= std::uint64_t{1} << (slot & 63);
+      if (in_ring(index)) {
+        add_to_slot(index, e);
       } else {
         lowest = kept == 0 ? index : std::min(lowest, index);
         ahead[kept++] = e;
