@@ -22,8 +22,12 @@ class BucketQueue {
   // A queue holding `first` alone, with buckets of `width` [m-equivalent].
   BucketQueue(QueueStorage& storage, double width, QueueEntry first)
       : s_(storage), scale_(1.0 / width), last_(first.key), current_index_(index_of(first.key)) {
-    if (s_.slots.empty()) s_.slots.resize(kQueueSlots);
-    for (std::vector<QueueEntry>& slot : s_.slots) slot.clear();
+    // Only slots marked filled hold entries, those a search that ended at its goal left behind.
+    s_.slots.resize(kQueueSlots);
+    for (std::size_t word = 0; word < s_.filled.size(); ++word) {
+      for (std::uint64_t bits = s_.filled[word]; bits != 0; bits &= bits - 1)
+        s_.slots[(word << 6) | static_cast<std::size_t>(std::countr_zero(bits))].clear();
+    }
     s_.filled.fill(0);
     s_.current.assign(1, first);
     s_.ahead.clear();
