@@ -37,3 +37,26 @@ groundhog_target_defaults(bench_plot)
 # Every benchmark program, for tools/bench.sh to build in one go (the tool and the tests are not needed).
 add_custom_target(groundhog_benchmarks)
 add_dependencies(groundhog_benchmarks conditioning_bench planner_bench sim_bench weekday_bench scaling_bench bench_plot)
+
+# planner_ab: this tree's planner against another's, in one program (see planner_ab.cpp and
+# tools/planner-ab.sh). GROUNDHOG_AB_BASE is a directory holding the other tree's src/ and include/. Each
+# side is the planner's sources and those they build on, compiled with the namespace renamed.
+set(GROUNDHOG_AB_BASE "" CACHE PATH "Sources of the tree planner_ab compares this one with")
+if(GROUNDHOG_AB_BASE)
+  function(groundhog_ab_side side root)
+    file(GLOB sources ${root}/src/core/*.cpp ${root}/src/conditioning/*.cpp ${root}/src/planning/*.cpp)
+    add_library(planner_ab_${side} STATIC ${sources} ${root}/src/sim/crowd_config.cpp
+                                          ${root}/src/sim/world_config.cpp planner_ab_side.cpp)
+    target_include_directories(planner_ab_${side} PRIVATE ${root}/include ${root}/src
+                                                          ${PROJECT_BINARY_DIR}/include)
+    target_compile_definitions(planner_ab_${side} PRIVATE groundhog=groundhog_ab_${side}
+                                                          GROUNDHOG_AB_SIDE=${side})
+    target_link_libraries(planner_ab_${side} PRIVATE Eigen3::Eigen)
+    groundhog_target_defaults(planner_ab_${side})
+  endfunction()
+  groundhog_ab_side(base ${GROUNDHOG_AB_BASE})
+  groundhog_ab_side(tree ${PROJECT_SOURCE_DIR})
+  add_executable(planner_ab planner_ab.cpp)
+  target_link_libraries(planner_ab PRIVATE planner_ab_base planner_ab_tree)
+  groundhog_target_defaults(planner_ab)
+endif()
