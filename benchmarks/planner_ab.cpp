@@ -15,7 +15,10 @@
 #include <cstdlib>
 #include <cstring>
 #include <memory>
+#include <string>
 #include <vector>
+
+#include "bench_util.h"
 
 namespace {
 
@@ -25,11 +28,6 @@ struct Grid {
   bool maze;
   int plans;  // timed a side's turn, so that a turn takes a few milliseconds
 };
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v.empty() ? 0.0 : v[v.size() / 2];
-}
 
 int run(int rounds) {
   static constexpr Grid kGrids[] = {{"open_250", 250, false, 20},
@@ -48,28 +46,32 @@ int run(int rounds) {
     }
     base->shortest(grid.plans);  // each side's first timed turn starts warm
     tree->shortest(grid.plans);
-    std::vector<double> base_times;
-    std::vector<double> tree_times;
+    double base_best = 1e300;
+    double tree_best = 1e300;
     std::vector<double> ratios;
     for (int r = 0; r < rounds; ++r) {
-      const bool base_first = r % 2 == 0;
-      double b = base_first ? base->shortest(grid.plans) : 0.0;
-      const double t = tree->shortest(grid.plans);
-      if (!base_first) b = base->shortest(grid.plans);
+      double b = 0.0;
+      double t = 0.0;
+      if (r % 2 == 0) {
+        b = base->shortest(grid.plans);
+        t = tree->shortest(grid.plans);
+      } else {
+        t = tree->shortest(grid.plans);
+        b = base->shortest(grid.plans);
+      }
       if (b < 0.0 || t < 0.0) {
         std::fprintf(stderr, "planner_ab: %s: a plan's cost changed between repetitions\n", grid.name);
         return 1;
       }
-      base_times.push_back(b);
-      tree_times.push_back(t);
+      base_best = std::min(base_best, b);
+      tree_best = std::min(tree_best, t);
       ratios.push_back(t / b);
     }
-    const double ratio = median(ratios);
+    const double ratio = groundhog::bench::median(ratios);
     std::printf("%-10s base %9.4f ms  tree %9.4f ms (shortest)  tree/base %.3f (median of %d rounds)%s\n",
-                grid.name, 1e3 * *std::min_element(base_times.begin(), base_times.end()),
-                1e3 * *std::min_element(tree_times.begin(), tree_times.end()), ratio, rounds,
+                grid.name, 1e3 * base_best, 1e3 * tree_best, ratio, rounds,
                 base->expanded() == tree->expanded() ? "" : "  expansions differ");
-    std::printf("ratio ab_%s %.3f\n", grid.name, ratio);
+    groundhog::bench::print_ratio(std::string("ab_") + grid.name, ratio);
   }
   return status;
 }

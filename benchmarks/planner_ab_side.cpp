@@ -2,13 +2,9 @@
 // -Dgroundhog=groundhog_ab_<side> so that the two trees' planners live side by side in one program, and
 // GROUNDHOG_AB_SIDE naming the functions below.
 #include <algorithm>
-#include <chrono>
 #include <memory>
 
-#include <groundhog/conditioning/memory.h>
-#include <groundhog/conditioning/rescorla_wagner_model.h>
-#include <groundhog/planning/grid_planner.h>
-
+#include "bench_util.h"
 #include "planner_ab.h"
 #include "planner_grids.h"
 
@@ -18,10 +14,7 @@ using namespace groundhog;
 
 struct Side final : planner_ab::Planner {
   Side(int size, bool maze) : grid(bench::make_planner_grid(size, maze)) {
-    planning::PlannerConfig config;
-    config.resolution = bench::kGridResolution;
-    config.inflation_margin = 0.0;  // as planner_bench: the planning grid is the map, cell for cell
-    planner = std::make_unique<planning::GridPlanner>(grid.map, 0.0, config);
+    planner = std::make_unique<planning::GridPlanner>(grid.map, 0.0, bench::planner_config());
     planner->set_learned_cost(conditioning::layer_cost_map(*grid.memory, 0));
     const planning::PlanResult first = planner->plan(grid.start, grid.goal);
     planned = first.ok() ? first.cost : -1.0;
@@ -32,11 +25,11 @@ struct Side final : planner_ab::Planner {
   double shortest(int plans) override {
     double best = 1e300;
     for (int i = 0; i < plans; ++i) {
-      const auto t0 = std::chrono::steady_clock::now();
+      const bench::Stopwatch watch;
       const planning::PlanResult result = planner->plan(grid.start, grid.goal);
-      const auto t1 = std::chrono::steady_clock::now();
+      const double seconds = watch.seconds();
       if (result.cost != planned) return -1.0;  // not the same search as the first
-      best = std::min(best, std::chrono::duration<double>(t1 - t0).count());
+      best = std::min(best, seconds);
     }
     return best;
   }

@@ -41,6 +41,7 @@ namespace groundhog::planning {
 namespace {
 
 using bench::make_maze;
+using bench::planner_config;
 constexpr double kResolution = bench::kGridResolution;
 constexpr int kRepetitions = 5;
 
@@ -58,13 +59,6 @@ struct Case {
   Eigen::Vector2d goal;
 };
 
-PlannerConfig bench_config() {
-  PlannerConfig config;
-  config.resolution = kResolution;
-  config.inflation_margin = 0.0;  // with a robot of radius 0: the planning grid is the map, cell for cell
-  return config;
-}
-
 Case make_case(int size, bool maze) {
   bench::PlannerGrid planner_grid = bench::make_planner_grid(size, maze);
   Case c;
@@ -73,7 +67,7 @@ Case make_case(int size, bool maze) {
   c.memory = std::move(planner_grid.memory);
   c.start = planner_grid.start;
   c.goal = planner_grid.goal;
-  c.planner = std::make_unique<GridPlanner>(map, 0.0, bench_config());
+  c.planner = std::make_unique<GridPlanner>(map, 0.0, planner_config());
   c.planner->set_learned_cost(conditioning::layer_cost_map(*c.memory, 0));
   // Layer 1: five cells along the path of layer 0 become V = 100.
   const PlanResult first = c.planner->plan(c.start, c.goal);
@@ -86,7 +80,7 @@ Case make_case(int size, bool maze) {
     if (const auto cell = c.memory->grid().cell_of(p))
       c.memory->store(1, *cell, conditioning::CellState(100.0));
   }
-  c.planner_b = std::make_unique<GridPlanner>(map, 0.0, bench_config());
+  c.planner_b = std::make_unique<GridPlanner>(map, 0.0, planner_config());
   c.planner_b->set_learned_cost(conditioning::layer_cost_map(*c.memory, 1));
   // Layer 2: a cell of no V beside the middle of the path, holding none of its cells, becomes V = 100.
   c.memory->for_each_cell(0, [&](conditioning::CellIndex cell, const conditioning::CellState& state) {
@@ -112,9 +106,9 @@ Case make_case(int size, bool maze) {
     std::fprintf(stderr, "planner_bench: no free cell beside the path on %s\n", c.name.c_str());
     std::abort();
   }
-  c.planner_c = std::make_unique<GridPlanner>(map, 0.0, bench_config());
+  c.planner_c = std::make_unique<GridPlanner>(map, 0.0, planner_config());
   c.planner_c->set_learned_cost(conditioning::layer_cost_map(*c.memory, 2));
-  PlannerConfig reuse = bench_config();
+  PlannerConfig reuse = planner_config();
   reuse.reuse_plan = true;
   c.reusing = std::make_unique<GridPlanner>(map, 0.0, reuse);
   return c;

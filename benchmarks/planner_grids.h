@@ -15,6 +15,7 @@
 #include <groundhog/conditioning/memory.h>
 #include <groundhog/conditioning/rescorla_wagner_model.h>
 #include <groundhog/core/occupancy_grid.h>
+#include <groundhog/planning/grid_planner.h>
 
 namespace groundhog::bench {
 
@@ -85,6 +86,15 @@ inline OccupancyGrid make_maze(int size, std::mt19937& rng) {
 inline OccupancyGrid make_open(int size) {
   return OccupancyGrid(size, size, kGridResolution, Eigen::Vector2d::Zero(),
                        std::vector<Occupancy>(static_cast<std::size_t>(size) * size, Occupancy::kFree));
+}
+
+// The planner's settings on these grids: their resolution, and with a robot of radius 0 no margin, so that
+// the planning grid is the map, cell for cell.
+inline planning::PlannerConfig planner_config() {
+  planning::PlannerConfig config;
+  config.resolution = kGridResolution;
+  config.inflation_margin = 0.0;
+  return config;
 }
 
 // One grid of the benchmarks and its learned cost: V on one memory cell in five, the same V in layers 0
