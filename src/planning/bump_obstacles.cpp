@@ -13,7 +13,7 @@ void update_flags(Tiles& tiles, int stride, std::int32_t k, std::uint32_t set, s
   Tile* tile = tiles.find_cell(x, y);
   if (tile == nullptr) return;
   const auto l = static_cast<std::size_t>(tile_local(x, y));
-  tile->state[l] = (tile->state[l] & ~clear) | set;
+  tile->cell[l].state = (tile->cell[l].state & ~clear) | set;
 }
 
 }  // namespace
@@ -53,7 +53,8 @@ void BumpObstacles::stamp(Tile& tile, int stride, int x0, int y0, int x1, int y1
     for (auto it = std::lower_bound(cells_.begin(), cells_.end(), lo,
                                     [](std::int32_t c, std::int64_t v) { return c < v; });
          it != cells_.end() && *it < hi; ++it) {
-      tile.state[static_cast<std::size_t>(((y - y0) << kTileShift) | static_cast<int>(*it - lo))] |= kBumped;
+      tile.cell[static_cast<std::size_t>(((y - y0) << kTileShift) | static_cast<int>(*it - lo))].state |=
+          kBumped;
     }
   }
 }

@@ -206,12 +206,11 @@ Tile& GridSearch::add_tile(int tx, int ty, const TileSources& sources) {
   const int y0 = ty * kTileSide;
   const int x1 = std::min(x0 + kTileSide, stride_);
   const int y1 = std::min(y0 + kTileSide, sources.planes.height() + 2);
-  tile.state.fill(kBlockedStatic);  // the part beyond the padded grid, never reached
-  tile.learned.fill(0.0f);
+  tile.cell.fill({kBlockedStatic, 0.0f});  // the part beyond the padded grid, never reached
   for (int y = y0; y < y1; ++y) {
     for (int x = x0; x < x1; ++x) {
       // The search needs no more than blocked or not.
-      tile.state[static_cast<std::size_t>(((y - y0) << kTileShift) | (x - x0))] =
+      tile.cell[static_cast<std::size_t>(((y - y0) << kTileShift) | (x - x0))].state =
           sources.planes.blocked(static_cast<std::int64_t>(y) * stride_ + x) ? kBlockedStatic : 0;
     }
   }
@@ -226,7 +225,7 @@ void GridSearch::next_stamp() {
   constexpr std::uint32_t kMaxStamp = (std::uint32_t{1} << (32 - kStampShift)) - 1;
   if (stamp_ + 3 > kMaxStamp) {
     tiles_.for_each([](int, int, Tile& tile) {
-      for (std::uint32_t& state : tile.state) state &= (std::uint32_t{1} << kStampShift) - 1;
+      for (TileCell& c : tile.cell) c.state &= (std::uint32_t{1} << kStampShift) - 1;
     });
     stamp_ = 0;
   }
@@ -265,7 +264,7 @@ bool GridSearch::run(std::int32_t start, std::int32_t goal, std::uint32_t avoid,
     Tile& t = tile_at(start_x, start_y, sources);
     const int l = tile_local(start_x, start_y);
     t.g[l] = 0.0;
-    t.state[l] = (t.state[l] & kFlagMask) | (reached << kStampShift);
+    t.cell[l].state = (t.cell[l].state & kFlagMask) | (reached << kStampShift);
   }
   BucketQueue queue(queue_, straight / kBucketsPerStep,
                     {std::bit_cast<std::uint64_t>(heuristic(start_x, start_y)), start_x, start_y});
@@ -273,16 +272,16 @@ bool GridSearch::run(std::int32_t start, std::int32_t goal, std::uint32_t avoid,
   bool found = false;
   // Popped entries lie in tiles that exist: they were reached.
   const auto expanded_already = [&](const QueueEntry& e) {
-    return (tiles_.find(e.x >> kTileShift, e.y >> kTileShift)->state[tile_local(e.x, e.y)] >> kStampShift) ==
-           closed;
+    return (tiles_.find(e.x >> kTileShift, e.y >> kTileShift)->cell[tile_local(e.x, e.y)].state >>
+            kStampShift) == closed;
   };
   QueueEntry top{};
   while (queue.pop(top, expanded_already)) {
     Tile& tile = *tiles_.find(top.x >> kTileShift, top.y >> kTileShift);
     const int cell = tile_local(top.x, top.y);
-    const std::uint32_t state = tile.state[cell];
+    const std::uint32_t state = tile.cell[cell].state;
     if ((state >> kStampShift) == closed) continue;  // a stale entry: the cell was expanded at a lower cost
-    tile.state[cell] = (state & kKeepBelowStamp) | (closed << kStampShift);
+    tile.cell[cell].state = (state & kKeepBelowStamp) | (closed << kStampShift);
     ++count;
     if (top.x == goal_x && top.y == goal_y) {
       found = true;
@@ -298,14 +297,14 @@ bool GridSearch::run(std::int32_t start, std::int32_t goal, std::uint32_t avoid,
       // Relaxes the move k (a compile-time constant, so that its step and direction fold away).
       const auto relax = [&]<int k>(std::integral_constant<int, k>) {
         const auto [t, next] = neighbour(k);
-        const std::uint32_t s = t->state[next];
+        const std::uint32_t s = t->cell[next].state;
         const std::uint32_t stamp = s >> kStampShift;
         if (stamp == closed) return;
         const double step = k < 4 ? straight : diagonal;
-        const double next_g = g + step * (1.0 + static_cast<double>(t->learned[next]));
+        const double next_g = g + step * (1.0 + static_cast<double>(t->cell[next].learned));
         if (stamp == reached && next_g >= t->g[next]) return;
         t->g[next] = next_g;
-        t->state[next] =
+        t->cell[next].state =
             (s & kFlagMask) | (static_cast<std::uint32_t>(k) << kDirectionShift) | (reached << kStampShift);
         const int x = top.x + kDx[k];
         const int y = top.y + kDy[k];
@@ -313,7 +312,7 @@ bool GridSearch::run(std::int32_t start, std::int32_t goal, std::uint32_t avoid,
       };
       const auto open = [&](int k) {
         const auto [t, next] = neighbour(k);
-        return (t->state[next] & avoid) == 0;
+        return (t->cell[next].state & avoid) == 0;
       };
       // A diagonal move needs the two orthogonal cells beside it open.
       const bool px = open(0);
@@ -355,7 +354,8 @@ const std::vector<std::int32_t>& GridSearch::trace(std::int32_t start, std::int3
     if (cell == start) break;
     const int x = cell % stride_;
     const int y = cell / stride_;
-    const std::uint32_t state = tiles_.find_cell(x, y)->state[static_cast<std::size_t>(tile_local(x, y))];
+    const std::uint32_t state =
+        tiles_.find_cell(x, y)->cell[static_cast<std::size_t>(tile_local(x, y))].state;
     cell -= offsets_[(state >> kDirectionShift) & 7];
   }
   return trace_;
@@ -374,7 +374,7 @@ bool GridSearch::expanded_within(int x0, int y0, int x1, int y1) const {
     for (int x = std::max(x0, 0); x <= std::min(x1, stride_ - 1); ++x) {
       const Tile* tile = tiles_.find_cell(x, y);
       if (tile != nullptr &&
-          (tile->state[static_cast<std::size_t>(tile_local(x, y))] >> kStampShift) == closed)
+          (tile->cell[static_cast<std::size_t>(tile_local(x, y))].state >> kStampShift) == closed)
         return true;
     }
   }

@@ -110,11 +110,11 @@ void LearnedCost::apply(Tiles& tiles, bool set) const {
         if (tile == nullptr) continue;
         const auto k = static_cast<std::size_t>(tile_local(x, y));
         if (set) {
-          tile->learned[k] = std::max(tile->learned[k], s.extra);
-          if (s.forbid) tile->state[k] |= kForbidden;
+          tile->cell[k].learned = std::max(tile->cell[k].learned, s.extra);
+          if (s.forbid) tile->cell[k].state |= kForbidden;
         } else {
-          tile->learned[k] = 0.0f;
-          tile->state[k] &= ~kForbidden;
+          tile->cell[k].learned = 0.0f;
+          tile->cell[k].state &= ~kForbidden;
         }
       }
     }
@@ -152,9 +152,9 @@ void LearnedCost::stamp(Tile& tile, int x0, int y0, int x1, int y1) const {
   for_each_stamp_at(x0, y0, [&](const Stamp& stamp) {
     for (int y = std::max(stamp.y0, y0); y <= std::min(stamp.y1, y1 - 1); ++y) {
       for (int x = std::max(stamp.x0, x0); x <= std::min(stamp.x1, x1 - 1); ++x) {
-        float& learned = tile.learned[local(x - x0, y - y0)];
+        float& learned = tile.cell[local(x - x0, y - y0)].learned;
         learned = std::max(learned, stamp.extra);
-        if (stamp.forbid) tile.state[local(x - x0, y - y0)] |= kForbidden;
+        if (stamp.forbid) tile.cell[local(x - x0, y - y0)].state |= kForbidden;
       }
     }
   });

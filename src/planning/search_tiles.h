@@ -30,10 +30,16 @@ inline constexpr std::uint32_t kFlagMask = 15;
 inline constexpr int kDirectionShift = 4;  // 3 bits: index of the move that reached the cell
 inline constexpr int kStampShift = 7;      // the search stamp, in the remaining 25 bits
 
+// A cell's state and learned cost side by side, read together by each move: one cache line holds eight
+// cells of both.
+struct TileCell {
+  std::uint32_t state;
+  float learned;  // the learned cost's extra over the move's length [1]
+};
+
 // The search's cells of one tile, row-major; g [m-equivalent] is valid where the stamp is the search's.
 struct Tile {
-  std::array<std::uint32_t, kTileCells> state;
-  std::array<float, kTileCells> learned;
+  std::array<TileCell, kTileCells> cell;
   std::array<double, kTileCells> g;
 };
 
