@@ -7,6 +7,8 @@
 #include <string>
 #include <string_view>
 #include <sys/wait.h>
+#include <system_error>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -20,17 +22,39 @@ struct Result {
   std::string err;
 };
 
-// Names of the files a test leaves in the temporary folder: its own, and its build tree's, so that the
-// suites of two trees running at once do not share them (a rerun in the same tree replaces them).
+// Names of the files a test makes in the temporary folder: its own, and its build tree's, so that the
+// suites of two trees running at once do not share them.
 inline std::string scratch_name(const std::string& name) {
   const std::size_t tree = std::hash<std::string_view>{}(GROUNDHOG_BINARY);
   return "groundhog_cli_" + name + "_" + std::to_string(tree % 1'000'000'007);
 }
 
+// The files and folders the running test made, removed when it passes; a failed test's stay, to be read.
+inline std::vector<std::filesystem::path>& scratch_made() {
+  static std::vector<std::filesystem::path> made;
+  return made;
+}
+
+class ScratchRemover : public ::testing::EmptyTestEventListener {
+  void OnTestEnd(const ::testing::TestInfo& info) override {
+    if (info.result()->Passed()) {
+      std::error_code ignored;
+      for (const std::filesystem::path& path : scratch_made()) std::filesystem::remove_all(path, ignored);
+    }
+    scratch_made().clear();
+  }
+};
+
+inline const bool kScratchRemoverAdded = [] {
+  ::testing::UnitTest::GetInstance()->listeners().Append(new ScratchRemover);  // gtest owns it
+  return true;
+}();
+
 inline std::filesystem::path scratch(const std::string& name) {
   const std::filesystem::path dir = std::filesystem::path(::testing::TempDir()) / scratch_name(name);
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
+  scratch_made().push_back(dir);
   return dir;
 }
 
@@ -41,6 +65,8 @@ inline Result groundhog(const std::string& args) {
   const std::filesystem::path dir = std::filesystem::path(::testing::TempDir());
   const std::filesystem::path out = dir / (scratch_name(name) + ".out");
   const std::filesystem::path err = dir / (scratch_name(name) + ".err");
+  scratch_made().push_back(out);
+  scratch_made().push_back(err);
   const std::string command =
       std::string(GROUNDHOG_BINARY) + " " + args + " >" + out.string() + " 2>" + err.string() + " </dev/null";
   const int status = std::system(command.c_str());
