@@ -257,6 +257,9 @@ bool GridSearch::run(std::int32_t start, std::int32_t goal, std::uint32_t avoid,
   static constexpr std::array<int, 8> kLocal = {
       1, -1, kTileSide, -kTileSide, kTileSide + 1, kTileSide - 1, -kTileSide + 1, -kTileSide - 1};
   constexpr std::uint32_t kKeepBelowStamp = (std::uint32_t{1} << kStampShift) - 1;
+  // No cell holds a stamp above `closed`, so that a state at or above these words holds the stamp.
+  const std::uint32_t closed_state = closed << kStampShift;
+  const std::uint32_t reached_state = reached << kStampShift;
 
   const int start_x = start % stride;
   const int start_y = start / stride;
@@ -272,15 +275,15 @@ bool GridSearch::run(std::int32_t start, std::int32_t goal, std::uint32_t avoid,
   bool found = false;
   // Popped entries lie in tiles that exist: they were reached.
   const auto expanded_already = [&](const QueueEntry& e) {
-    return (tiles_.find(e.x >> kTileShift, e.y >> kTileShift)->cell[tile_local(e.x, e.y)].state >>
-            kStampShift) == closed;
+    return tiles_.find(e.x >> kTileShift, e.y >> kTileShift)->cell[tile_local(e.x, e.y)].state >=
+           closed_state;
   };
   QueueEntry top{};
   while (queue.pop(top, expanded_already)) {
     Tile& tile = *tiles_.find(top.x >> kTileShift, top.y >> kTileShift);
     const int cell = tile_local(top.x, top.y);
     const std::uint32_t state = tile.cell[cell].state;
-    if ((state >> kStampShift) == closed) continue;  // a stale entry: the cell was expanded at a lower cost
+    if (state >= closed_state) continue;  // a stale entry: the cell was expanded at a lower cost
     tile.cell[cell].state = (state & kKeepBelowStamp) | (closed << kStampShift);
     ++count;
     if (top.x == goal_x && top.y == goal_y) {
@@ -298,11 +301,10 @@ bool GridSearch::run(std::int32_t start, std::int32_t goal, std::uint32_t avoid,
       const auto relax = [&]<int k>(std::integral_constant<int, k>) {
         const auto [t, next] = neighbour(k);
         const std::uint32_t s = t->cell[next].state;
-        const std::uint32_t stamp = s >> kStampShift;
-        if (stamp == closed) return;
+        if (s >= closed_state) return;
         const double step = k < 4 ? straight : diagonal;
         const double next_g = g + step * (1.0 + static_cast<double>(t->cell[next].learned));
-        if (stamp == reached && next_g >= t->g[next]) return;
+        if (s >= reached_state && next_g >= t->g[next]) return;
         t->g[next] = next_g;
         t->cell[next].state =
             (s & kFlagMask) | (static_cast<std::uint32_t>(k) << kDirectionShift) | (reached << kStampShift);
