@@ -257,7 +257,8 @@ bool GridSearch::run(std::int32_t start, std::int32_t goal, std::uint32_t avoid,
   static constexpr std::array<int, 8> kLocal = {
       1, -1, kTileSide, -kTileSide, kTileSide + 1, kTileSide - 1, -kTileSide + 1, -kTileSide - 1};
   constexpr std::uint32_t kKeepBelowStamp = (std::uint32_t{1} << kStampShift) - 1;
-  // No cell holds a stamp above `closed`, so that a state at or above these words holds the stamp.
+  // No cell holds a stamp above `closed`: a state at or above closed_state is expanded, and one at or above
+  // reached_state that is not expanded is reached.
   const std::uint32_t closed_state = closed << kStampShift;
   const std::uint32_t reached_state = reached << kStampShift;
 

@@ -29,15 +29,13 @@ inline std::string scratch_name(const std::string& name) {
   return "groundhog_cli_" + name + "_" + std::to_string(tree % 1'000'000'007);
 }
 
-// The files and folders the running test made, removed when it passes; a failed test's stay, to be read.
-inline std::vector<std::filesystem::path>& scratch_made() {
-  static std::vector<std::filesystem::path> made;
-  return made;
-}
+// The files and folders the running test made, removed unless it failed; a failed test's stay, to be read.
+// Registered with gtest before the first is recorded.
+inline std::vector<std::filesystem::path>& scratch_made();
 
 class ScratchRemover : public ::testing::EmptyTestEventListener {
   void OnTestEnd(const ::testing::TestInfo& info) override {
-    if (info.result()->Passed()) {
+    if (!info.result()->Failed()) {
       std::error_code ignored;
       for (const std::filesystem::path& path : scratch_made()) std::filesystem::remove_all(path, ignored);
     }
@@ -45,10 +43,15 @@ class ScratchRemover : public ::testing::EmptyTestEventListener {
   }
 };
 
-inline const bool kScratchRemoverAdded = [] {
-  ::testing::UnitTest::GetInstance()->listeners().Append(new ScratchRemover);  // gtest owns it
-  return true;
-}();
+inline std::vector<std::filesystem::path>& scratch_made() {
+  static const bool registered = [] {
+    ::testing::UnitTest::GetInstance()->listeners().Append(new ScratchRemover);  // gtest owns it
+    return true;
+  }();
+  static std::vector<std::filesystem::path> made;
+  (void)registered;
+  return made;
+}
 
 inline std::filesystem::path scratch(const std::string& name) {
   const std::filesystem::path dir = std::filesystem::path(::testing::TempDir()) / scratch_name(name);
