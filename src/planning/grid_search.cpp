@@ -268,7 +268,7 @@ bool GridSearch::run(std::int32_t start, std::int32_t goal, std::uint32_t avoid,
     Tile& t = tile_at(start_x, start_y, sources);
     const int l = tile_local(start_x, start_y);
     t.g[l] = 0.0;
-    t.cell[l].state = (t.cell[l].state & kFlagMask) | (reached << kStampShift);
+    t.cell[l].state = (t.cell[l].state & kFlagMask) | reached_state;
   }
   BucketQueue queue(queue_, straight / kBucketsPerStep,
                     {std::bit_cast<std::uint64_t>(heuristic(start_x, start_y)), start_x, start_y});
@@ -285,7 +285,7 @@ bool GridSearch::run(std::int32_t start, std::int32_t goal, std::uint32_t avoid,
     const int cell = tile_local(top.x, top.y);
     const std::uint32_t state = tile.cell[cell].state;
     if (state >= closed_state) continue;  // a stale entry: the cell was expanded at a lower cost
-    tile.cell[cell].state = (state & kKeepBelowStamp) | (closed << kStampShift);
+    tile.cell[cell].state = (state & kKeepBelowStamp) | closed_state;
     ++count;
     if (top.x == goal_x && top.y == goal_y) {
       found = true;
@@ -308,7 +308,7 @@ bool GridSearch::run(std::int32_t start, std::int32_t goal, std::uint32_t avoid,
         if (s >= reached_state && next_g >= t->g[next]) return;
         t->g[next] = next_g;
         t->cell[next].state =
-            (s & kFlagMask) | (static_cast<std::uint32_t>(k) << kDirectionShift) | (reached << kStampShift);
+            (s & kFlagMask) | (static_cast<std::uint32_t>(k) << kDirectionShift) | reached_state;
         const int x = top.x + kDx[k];
         const int y = top.y + kDy[k];
         reached_now[reached_count++] = {std::bit_cast<std::uint64_t>(next_g + heuristic(x, y)), x, y};
