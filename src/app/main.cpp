@@ -1,4 +1,3 @@
-#include <charconv>
 #include <chrono>
 #include <cstdint>
 #include <cstdio>
@@ -6,12 +5,15 @@
 #include <limits>
 #include <optional>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include <CLI/CLI.hpp>
 
+#include <groundhog/core/config_problem.h>
 #include <groundhog/core/input_error.h>
 #include <groundhog/core/version.h>
+#include <groundhog/io/text_format.h>
 #include <groundhog/scenario/scenario.h>
 
 #include "compare_command.h"
@@ -48,12 +50,48 @@ int validate_scenarios(const std::vector<std::string>& files) {
   return bad == 0 ? 0 : kExitBadInput;
 }
 
-// A seed: a whole number that fits 64 bits, with no sign (a negative one would wrap round to a huge one).
+// The largest seed: a scenario's `seed`, a YAML integer, goes as far, and --seed no further.
+constexpr std::uint64_t kMaxSeed = std::numeric_limits<std::int64_t>::max();
+
+// A seed: a whole number from 0 to kMaxSeed, with no sign (a negative one would wrap round to a huge one).
 std::optional<std::uint64_t> parse_seed(const std::string& text) {
-  std::uint64_t seed = 0;
-  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), seed);
-  if (text.empty() || error != std::errc() || end != text.data() + text.size()) return std::nullopt;
-  return seed;
+  const std::optional<std::uint64_t> seed = groundhog::io::parse_number<std::uint64_t>(text);
+  return seed && *seed <= kMaxSeed ? seed : std::nullopt;
+}
+
+// A number of type T from lo to hi, checked before CLI11 converts it, so that the message says what is wrong.
+template <typename T>
+CLI::Validator number_in(T lo, T hi) {
+  const std::string kind = std::is_integral_v<T> ? "whole number" : "number";
+  const auto text_of = [](T v) {
+    if constexpr (std::is_integral_v<T>)
+      return std::to_string(v);
+    else
+      return groundhog::shortest_text(v);
+  };
+  const std::string lo_text = text_of(lo);
+  const std::string hi_text = text_of(hi);
+  return CLI::Validator(
+      [=](std::string& text) -> std::string {
+        const std::optional<T> value = groundhog::io::parse_number<T>(text);
+        if (!value || !(*value >= lo) || !(*value <= hi))
+          return "must be a " + kind + " from " + lo_text + " to " + hi_text + ", not '" + text + "'";
+        return {};
+      },
+      (std::is_integral_v<T> ? "INT" : "NUMBER") + std::string(" in [") + lo_text + " - " + hi_text + "]");
+}
+CLI::Validator whole_in(long long lo, long long hi) { return number_in(lo, hi); }
+
+// The first argument when it names no command (and is no option): CLI11 would only say that one is needed.
+std::optional<std::string> unknown_command(const CLI::App& app, int argc, char** argv) {
+  if (argc < 2 || argv[1][0] == '-') return std::nullopt;
+  const std::string word = argv[1];
+  std::string names;
+  for (const CLI::App* command : app.get_subcommands({})) {
+    if (command->get_name() == word) return std::nullopt;
+    names += (names.empty() ? "" : ", ") + command->get_name();
+  }
+  return "no command '" + word + "'; the commands are " + names + " (groundhog --help)";
 }
 
 }  // namespace
@@ -68,7 +106,7 @@ int main(int argc, char** argv) {
   run->add_option("SCENARIO", run_options.scenario, "Scenario file (YAML)")->required();
   run->add_option("--out", run_options.out, "Output folder (default out/<scenario name>)");
   run->add_option("--days", run_options.days, "Simulated weekdays (overrides run.days)")
-      ->check(CLI::Range(1, 100000));
+      ->check(whole_in(1, 100000));
   std::string seed;
   run->add_option("--seed", seed, "Seed of every random generator (overrides seed)");
   run->add_option("--memory-in", run_options.memory_in, "Continue from a saved memory");
@@ -93,9 +131,9 @@ int main(int argc, char** argv) {
   render
       ->add_option("--hour", render_options.hours,
                    "An hour to draw, 0..23 (repeatable; default: every hour with V)")
-      ->check(CLI::Range(0, 23));
+      ->check(whole_in(0, 23));
   render->add_option("--pixels-per-metre", render_options.pixels_per_metre, "Scale (default: fit the map)")
-      ->check(CLI::Range(0.0, 1000.0));
+      ->check(number_in(0.0, 1000.0));
 
   std::vector<std::string> validate_files;
   groundhog::app::CompareOptions compare_options;
@@ -105,7 +143,7 @@ int main(int argc, char** argv) {
       ->required();
   compare->add_option("--out", compare_options.out, "Output folder (default out/<comparison name>)");
   compare->add_option("-j,--jobs", compare_options.jobs, "Runs at once (default: one per hardware thread)")
-      ->check(CLI::Range(1, 1024));
+      ->check(whole_in(1, 1024));
   compare->add_flag("--quiet", compare_options.quiet, "No progress lines and no summary");
   compare->add_flag("--dry-run", compare_options.dry_run,
                     "Check the file and every run's scenario, print the runs, run nothing");
@@ -119,12 +157,12 @@ int main(int argc, char** argv) {
   CLI::Option* task = sweep
                           ->add_option("--task", sweep_options.task,
                                        "Run the manifest's row I (default: SLURM_ARRAY_TASK_ID when set)")
-                          ->check(CLI::Range(0LL, 100'000'000LL));
+                          ->check(whole_in(0, 100'000'000));
   CLI::Option* local = sweep->add_flag("--local", sweep_options.local, "Run every row on this machine");
   sweep
       ->add_option("-j,--jobs", sweep_options.jobs,
                    "With --local: runs at once (default: one per hardware thread)")
-      ->check(CLI::Range(1, 1024))
+      ->check(whole_in(1, 1024))
       ->needs(local);
   CLI::Option* emit = sweep->add_option("--emit", sweep_options.emit, "Write a job array's scripts: slurm")
                           ->check(CLI::IsMember({"slurm"}));
@@ -161,13 +199,13 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"nav2"}));
   export_->add_option("--out", export_options.out, "Output folder")->required();
   export_->add_option("--hour", export_options.hours, "An hour of the day to export (default: all 24)")
-      ->check(CLI::Range(0, 23));
+      ->check(whole_in(0, 23));
   export_->add_option("--weekday", export_options.weekday,
                       "With a memory keyed by weekday: that weekday alone");
   export_
       ->add_option("--day", export_options.day,
                    "The calendar day (1-based) whose maps a time-dependent model gives (default 1)")
-      ->check(CLI::Range(1, 200000));
+      ->check(whole_in(1, 200000));
   export_->add_option("--ceiling", export_options.ceiling,
                       "V at and above this is lethal in the mask (default 100)");
 
@@ -177,17 +215,23 @@ int main(int argc, char** argv) {
   trace->add_option("OUT", trace_options.run, "A run's output folder (holding updates.csv)")->required();
   trace->add_option("--cell", trace_options.cell, "X,Y: the cell, as updates.csv's cell_x, cell_y")
       ->required();
-  trace->add_option("--hour", trace_options.hour, "That hour's layer alone")->check(CLI::Range(0, 23));
+  trace->add_option("--hour", trace_options.hour, "That hour's layer alone")->check(whole_in(0, 23));
   trace->add_option("--out", trace_options.out, "Where trace_cell_X_Y.csv and .png go (default: OUT)");
 
   CLI::App* validate = app.add_subcommand("validate", "Check scenario files without running them");
   validate->add_option("SCENARIO", validate_files, "Scenario files")->required();
 
+  if (const std::optional<std::string> problem = unknown_command(app, argc, argv)) {
+    std::fprintf(stderr, "groundhog: error: %s\n", problem->c_str());
+    return kExitBadInput;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e);
-    return code == 0 ? 0 : kExitBadInput;
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
+    std::fprintf(stderr, "groundhog: error: %s (groundhog %s--help)\n", e.what(),
+                 argc >= 2 && argv[1][0] != '-' ? (std::string(argv[1]) + " ").c_str() : "");
+    return kExitBadInput;
   }
 
   try {
@@ -195,7 +239,7 @@ int main(int argc, char** argv) {
       run_options.seed = parse_seed(seed);
       if (!run_options.seed) {
         throw groundhog::InputError("--seed " + seed + ": must be a whole number from 0 to " +
-                                    std::to_string(std::numeric_limits<std::uint64_t>::max()));
+                                    std::to_string(kMaxSeed));
       }
     }
     if (*run) return groundhog::app::run_scenario(run_options);

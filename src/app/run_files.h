@@ -27,5 +27,8 @@ inline constexpr std::array<std::string_view, 13> kAll = {
 inline constexpr std::string_view kVMaps = "vmaps";
 inline constexpr std::string_view kTimeLapsePrefix = "day";
 inline constexpr std::string_view kTimeLapseSuffix = ".mp4";
+// What `groundhog trace` writes into a run's folder by default: "trace_cell_X_Y" or "trace_cell_X_Y_hHH",
+// then ".csv" and ".png". A run replacing the folder takes them with it: they were of the run replaced.
+inline constexpr std::string_view kTracePrefix = "trace_cell_";
 
 }  // namespace groundhog::app::run_files

@@ -1,5 +1,6 @@
 #include "run_folder.h"
 
+#include <algorithm>
 #include <array>
 #include <cerrno>
 #include <charconv>
@@ -54,6 +55,25 @@ bool is_time_lapse(std::string_view name) {
              .find_first_not_of("0123456789") == std::string_view::npos;
 }
 
+// "trace_cell_<x>_<y>[_h<hh>].csv" or ".png".
+bool is_trace(std::string_view name) {
+  using run_files::kTracePrefix;
+  if (!name.starts_with(kTracePrefix) || !(name.ends_with(".csv") || name.ends_with(".png"))) return false;
+  std::string_view rest = name.substr(kTracePrefix.size(), name.size() - kTracePrefix.size() - 4);
+  const auto number = [&rest]() {
+    const std::size_t digits = std::min(rest.find_first_not_of("0123456789"), rest.size());
+    rest.remove_prefix(digits);
+    return digits > 0;
+  };
+  const auto skip = [&rest](std::string_view text) {
+    if (!rest.starts_with(text)) return false;
+    rest.remove_prefix(text.size());
+    return true;
+  };
+  if (!number() || !skip("_") || !number()) return false;
+  return rest.empty() || (skip("_h") && rest.size() == 2 && number() && rest.empty());
+}
+
 // Whether an entry of an existing --out folder is something a run writes, so that replacing the folder
 // cannot take anything else with it.
 bool is_run_output(const fs::directory_entry& entry) {
@@ -71,7 +91,7 @@ bool is_run_output(const fs::directory_entry& entry) {
   for (std::string_view known : run_files::kAll) {
     if (name == known) return true;
   }
-  return is_time_lapse(name);
+  return is_time_lapse(name) || is_trace(name);
 }
 
 // 0 when a file can be created in `folder`, else the errno that says why not. The probe is removed at once.

@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <map>
+#include <optional>
+#include <utility>
 
 #include <nlohmann/json.hpp>
 
@@ -62,9 +64,17 @@ int trace_cell(const TraceOptions& options) {
   const bool weekdays = column.count("layer_weekday") != 0;
   int days = 1;
   if (const fs::path summary = folder / run_files::kSummary; fs::exists(summary)) {
+    std::optional<std::pair<int, int>> grid;  // columns and rows
     try {
-      days = nlohmann::json::parse(io::read_file(summary)).at("days").get<int>();
+      const nlohmann::json j = nlohmann::json::parse(io::read_file(summary));
+      days = j.at("days").get<int>();
+      grid = std::pair(j.at("grid").at("cols").get<int>(), j.at("grid").at("rows").get<int>());
     } catch (const std::exception&) {
+    }
+    if (grid && (cell_x < 0 || cell_y < 0 || cell_x >= grid->first || cell_y >= grid->second)) {
+      throw InputError("--cell " + options.cell + ": off the run's grid of " + std::to_string(grid->first) +
+                       " x " + std::to_string(grid->second) + " cells (0,0 to " +
+                       std::to_string(grid->first - 1) + "," + std::to_string(grid->second - 1) + ")");
     }
   }
 

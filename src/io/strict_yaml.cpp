@@ -3,7 +3,10 @@
 #include <cmath>
 #include <cstdlib>
 #include <map>
+#include <optional>
 #include <sstream>
+#include <string_view>
+#include <vector>
 
 #include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/parser.h>
@@ -60,6 +63,52 @@ class ShapeCheck : public YAML::EventHandler {
   int depth_ = 0;
 };
 
+// Where a flow mapping or list the parser could not find the end of was opened, or the quote that swallowed
+// its end: the parser reports where it gave up, often many lines further on. Read roughly (block scalars
+// are not followed), so given as a hint; empty when nothing is left open before `offset`.
+std::string what_was_left_open(const std::string& text, std::size_t offset) {
+  struct Open {
+    char what;
+    int line, column;
+  };
+  std::vector<Open> brackets;
+  std::optional<Open> quote;
+  int line = 1;
+  int column = 1;
+  bool comment = false;
+  for (std::size_t i = 0; i < std::min(offset, text.size()); ++i) {
+    const char c = text[i];
+    if (c == '\n') {
+      ++line;
+      column = 1;
+      comment = false;
+      continue;
+    }
+    if (comment) {
+    } else if (quote) {
+      if (c == quote->what && !(c == '"' && i > 0 && text[i - 1] == '\\')) quote.reset();
+    } else if (c == '#' && (i == 0 || text[i - 1] == ' ' || text[i - 1] == '\t' || text[i - 1] == '\n')) {
+      comment = true;
+    } else if (c == '"' || c == '\'') {
+      // A quote opens a scalar only where one starts, not inside a word (it's, 5'10").
+      if (i == 0 || std::string_view(" \t\n[{,:").find(text[i - 1]) != std::string_view::npos)
+        quote = Open{c, line, column};
+    } else if (c == '{' || c == '[') {
+      brackets.push_back({c, line, column});
+    } else if ((c == '}' || c == ']') && !brackets.empty()) {
+      brackets.pop_back();
+    }
+    ++column;
+  }
+  const auto where = [](const Open& o) { return std::to_string(o.line) + ":" + std::to_string(o.column); };
+  if (quote)
+    return std::string(" (the quote ") + quote->what + " opened at " + where(*quote) + " is not closed)";
+  if (!brackets.empty())
+    return std::string(" (the '") + brackets.back().what + "' opened at " + where(brackets.back()) +
+           " is not closed)";
+  return {};
+}
+
 // from_chars takes no leading '+', YAML does.
 std::string_view without_plus(std::string_view text) {
   if (text.size() > 1 && text[0] == '+' && text[1] != '-' && text[1] != '+') text.remove_prefix(1);
@@ -85,7 +134,11 @@ StrictNode StrictNode::parse(const std::string& text, const std::string& source)
     }
     return StrictNode(YAML::Load(text), "", std::make_shared<const std::string>(source));
   } catch (const YAML::ParserException& e) {
-    throw InputError(at_mark(source, e.mark) + ": YAML syntax error: " + e.msg);
+    const bool unclosed = e.msg.find("flow not found") != std::string::npos;
+    throw InputError(at_mark(source, e.mark) + ": YAML syntax error: " + e.msg +
+                     (unclosed && !e.mark.is_null()
+                          ? what_was_left_open(text, static_cast<std::size_t>(e.mark.pos))
+                          : std::string()));
   }
 }
 

@@ -330,6 +330,48 @@ TEST(Cli, ResolvedScenarioRunsTheSameRun) {
     EXPECT_EQ(slurp(dir / "a" / file), slurp(dir / "b" / file)) << file;
 }
 
+// docs/outputs.md: besides its files, a run draws the day's V-maps into vmaps/, the learning curve days.png
+// and, asked for one, the time-lapse of a day as day<D>.mp4.
+TEST(Cli, PicturesGoWhereTheDocsSay) {
+  const fs::path out = scratch("pictures_named") / "run";
+  const Result r = groundhog("run " + (kScenarios / "corridor.yaml").string() +
+                             " --quiet --days 1 --set pictures.time_lapse.day=1 --out " + out.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(fs::exists(out / "days.png"));
+  // An OpenCV without an mp4 writer says so and writes no video (as TimeLapseWriter's test allows).
+  if (r.err.find("no time-lapse") == std::string::npos) {
+    EXPECT_TRUE(fs::exists(out / "day1.mp4")) << r.err;
+  }
+  ASSERT_TRUE(fs::is_directory(out / "vmaps"));
+  int pictures = 0;
+  for (const auto& entry : fs::directory_iterator(out / "vmaps")) {
+    EXPECT_THAT(entry.path().filename().string(), testing::MatchesRegex("day1_Mon_h[0-9][0-9]\\.png"));
+    ++pictures;
+  }
+  EXPECT_GT(pictures, 0);
+}
+
+// docs/outputs.md: two runs of a scenario, once by its absolute path and once by a relative one, write the
+// same summary but for the timings, the peak memory and scenario_file, which is each path as given.
+TEST(Cli, SummaryDiffersOnlyByTheScenarioPathGiven) {
+  const fs::path dir = scratch("scenario_path");
+  const fs::path absolute = kScenarios / "corridor.yaml";
+  const fs::path relative = fs::relative(absolute, fs::current_path());
+  ASSERT_TRUE(relative.is_relative());
+  std::map<std::string, nlohmann::json> summaries;
+  for (const fs::path& given : {absolute, relative}) {
+    const fs::path out = dir / (given.is_absolute() ? "absolute" : "relative");
+    const Result r = groundhog("run " + given.string() + " --quiet --days 1 --out " + out.string());
+    ASSERT_EQ(r.code, 0) << r.err;
+    nlohmann::json j = nlohmann::json::parse(slurp(out / "summary.json"));
+    EXPECT_EQ(j["scenario_file"], given.string());
+    for (const char* key : {"wall_time_s", "picture_time_s", "peak_memory_mib", "scenario_file"})
+      j.erase(key);
+    summaries[out.filename().string()] = j;
+  }
+  EXPECT_EQ(summaries["absolute"], summaries["relative"]);
+}
+
 // A run continued from its own memory starts from what it learned.
 TEST(Cli, MemoryInContinuesLearning) {
   const fs::path dir = scratch("memory_chain");

@@ -1,5 +1,6 @@
 // `groundhog trace`: one cell's V after every update of a run, as updates.csv has it.
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <string>
 
@@ -19,6 +20,8 @@ using ::testing::HasSubstr;
 
 namespace fs = std::filesystem;
 
+const fs::path kScenarios = fs::path(GROUNDHOG_SOURCE_DIR) / "scenarios";
+
 // Two weekdays of the office and the cell its updates touch most.
 struct Traced {
   fs::path run;
@@ -30,9 +33,8 @@ Traced office(const std::string& name) {
   Traced t;
   const fs::path dir = scratch(name);
   t.run = dir / "run";
-  const Result r =
-      groundhog("run " + (fs::path(GROUNDHOG_SOURCE_DIR) / "scenarios" / "office_week.yaml").string() +
-                " --days 2 --quiet --set pictures.vmaps=none --out " + t.run.string());
+  const Result r = groundhog("run " + (kScenarios / "office_week.yaml").string() +
+                             " --days 2 --quiet --set pictures.vmaps=none --out " + t.run.string());
   EXPECT_EQ(r.code, 0) << r.err;
   std::map<std::string, int> count;
   const auto updates = read_csv(t.run / "updates.csv");
@@ -90,6 +92,50 @@ TEST(Trace, RefusesACellWithoutBothIndicesAndAFolderThatIsNoRun) {
   r = groundhog("trace " + dir.string() + " --cell 3");
   EXPECT_EQ(r.code, 2);
   EXPECT_THAT(r.err, HasSubstr("give X,Y"));
+}
+
+// A cell off the run's grid is refused, not traced as a cell with no updates.
+TEST(Trace, RefusesACellOffTheGrid) {
+  const fs::path run = scratch("trace_off_grid") / "run";
+  ASSERT_EQ(
+      groundhog("run " + (kScenarios / "corridor.yaml").string() + " --quiet --out " + run.string()).code, 0);
+  const Result r = groundhog("trace " + run.string() + " --cell 10,0");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_THAT(r.err, HasSubstr("--cell 10,0: off the run's grid of 10 x 10 cells (0,0 to 9,9)"));
+  EXPECT_FALSE(fs::exists(run / "trace_cell_10_0.csv"));
+}
+
+// A trace written into its run's folder, as by default, does not stop a new run into that folder; the new
+// run's folder holds no trace of the old one.
+TEST(Trace, ARunReplacesTheTracesOfTheRunBefore) {
+  const fs::path run = scratch("trace_then_run") / "run";
+  const std::string again =
+      "run " + (kScenarios / "corridor.yaml").string() + " --quiet --out " + run.string();
+  ASSERT_EQ(groundhog(again).code, 0);
+  ASSERT_EQ(groundhog("trace " + run.string() + " --cell 4,5").code, 0);
+  ASSERT_EQ(groundhog("trace " + run.string() + " --cell 4,5 --hour 10").code, 0);
+  ASSERT_TRUE(fs::exists(run / "trace_cell_4_5_h10.png"));
+  const Result r = groundhog(again);
+  EXPECT_EQ(r.code, 0) << r.err;
+  for (const char* name :
+       {"trace_cell_4_5.csv", "trace_cell_4_5.png", "trace_cell_4_5_h10.csv", "trace_cell_4_5_h10.png"})
+    EXPECT_FALSE(fs::exists(run / name)) << name;
+}
+
+// Only trace's own names pass for it: a file named like one but not one keeps the folder from being replaced.
+TEST(Trace, ANameLikeATracesIsNoTrace) {
+  const fs::path run = scratch("trace_like") / "run";
+  const std::string again =
+      "run " + (kScenarios / "corridor.yaml").string() + " --quiet --out " + run.string();
+  ASSERT_EQ(groundhog(again).code, 0);
+  for (const char* name :
+       {"trace_cell_4.png", "trace_cell_4_5_h1.png", "trace_cell_4_5.txt", "trace_cell_a_5.csv"}) {
+    std::ofstream(run / name) << "mine";
+    const Result r = groundhog(again);
+    EXPECT_EQ(r.code, 2) << name;
+    EXPECT_THAT(r.err, HasSubstr("holds " + std::string(name) + ", which no run writes")) << name;
+    fs::remove(run / name);
+  }
 }
 
 }  // namespace

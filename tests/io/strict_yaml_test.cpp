@@ -127,7 +127,19 @@ TEST(StrictYaml, SyntaxErrorHasItsPosition) {
   EXPECT_THAT([] { parse("robot:\n  start: [1, 1]\n   radius: 0.2\n"); },
               Refused("t.yaml:3:4: YAML syntax error: end of map not found"));
   EXPECT_THAT([] { parse("a: [1, 2\nb: 3\n"); },
-              Refused("t.yaml:2:2: YAML syntax error: end of sequence flow not found"));
+              Refused("t.yaml:2:2: YAML syntax error: end of sequence flow not found (the '[' opened at 1:4 "
+                      "is not closed)"));
+}
+
+// Where the parser stopped can be far from the mistake: a flow mapping or list left open says where it was
+// opened, and a quote that swallowed its end where the quote was.
+TEST(StrictYaml, SyntaxErrorSaysWhatWasLeftOpen) {
+  EXPECT_THAT([] { parse("name: x\nrun: {start: {weekday: Mon, time: \"10:00}}\nseed: 1\n"); },
+              Refused("t.yaml:4:1: YAML syntax error: end of map flow not found (the quote \" opened at 2:35 "
+                      "is not closed)"));
+  EXPECT_THAT([] { parse("name: x # it's {\nrun: {days: 1\nseed: 1\n"); },
+              Refused("t.yaml:3:5: YAML syntax error: end of map flow not found (the '{' opened at 2:6 is "
+                      "not closed)"));
 }
 
 // A second document in the text is refused at its start, not ignored.

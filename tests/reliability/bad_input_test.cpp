@@ -178,6 +178,14 @@ TEST(BadInput, MemoryOutInAReadOnlyPlaceIsRefusedBeforeTheRun) {
   EXPECT_FALSE(fs::exists(dir / "out"));
 }
 
+// --out in a place where no folder can be made.
+TEST(BadInput, OutInAReadOnlyPlaceIsRefused) {
+  const Result r = run_groundhog(experiment1_run("/proc/groundhog_out", {}));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_THAT(r.err, HasSubstr("groundhog: error: --out /proc/groundhog_out: cannot write in /proc: "));
+  EXPECT_FALSE(fs::exists("/proc/groundhog_out"));
+}
+
 // --out naming a file: the file is left alone.
 TEST(BadInput, OutThatIsAFileIsRefused) {
   const fs::path dir = scratch("out_file");
@@ -199,12 +207,37 @@ TEST(BadInput, OutUnderAFileIsRefused) {
   EXPECT_EQ(slurp(dir / "notes.txt"), "mine");
 }
 
-// A negative --seed is refused, not wrapped round to a huge one.
-TEST(BadInput, NegativeSeedIsRefused) {
+// A negative --seed is refused, not wrapped round to a huge one; so is one beyond a scenario's own seed,
+// whose limit --seed shares.
+TEST(BadInput, SeedOutsideAScenariosSeedIsRefused) {
   const fs::path dir = scratch("seed");
-  const Result r = run_groundhog(experiment1_run(dir / "out", {"--seed", "-1"}));
+  for (const char* seed : {"-1", "9223372036854775808", "18446744073709551615"}) {
+    const Result r = run_groundhog(experiment1_run(dir / "out", {"--seed", seed}));
+    EXPECT_EQ(r.code, 2);
+    EXPECT_EQ(r.err, "groundhog: error: --seed " + std::string(seed) +
+                         ": must be a whole number from 0 to 9223372036854775807\n");
+  }
+  EXPECT_FALSE(fs::exists(dir / "out"));
+}
+
+// A command that is none is named, with the commands there are.
+TEST(BadInput, UnknownCommandIsNamed) {
+  const Result r = run_groundhog({"runn", scenario_path("experiment1.yaml").string()});
   EXPECT_EQ(r.code, 2);
-  EXPECT_EQ(r.err, "groundhog: error: --seed -1: must be a whole number from 0 to 18446744073709551615\n");
+  EXPECT_EQ(r.err,
+            "groundhog: error: no command 'runn'; the commands are run, render, compare, sweep, aggregate, "
+            "export, trace, validate (groundhog --help)\n");
+}
+
+// A number option given what is no number, or one out of its range, says what it must be.
+TEST(BadInput, BadNumberOptionSaysWhatItMustBe) {
+  const fs::path dir = scratch("bad_days");
+  for (const char* days : {"abc", "0", "1.5"}) {
+    const Result r = run_groundhog(experiment1_run(dir / "out", {"--days", days}));
+    EXPECT_EQ(r.code, 2);
+    EXPECT_EQ(r.err, "groundhog: error: --days: must be a whole number from 1 to 100000, not '" +
+                         std::string(days) + "' (groundhog run --help)\n");
+  }
   EXPECT_FALSE(fs::exists(dir / "out"));
 }
 

@@ -217,6 +217,28 @@ TEST(Scenario, OverrideMakesAMissingSection) {
   EXPECT_DOUBLE_EQ(s.run.conditioning.beta_of(conditioning::EventType::kDanger), 0.5);
 }
 
+// A comparison or sweep file given where a scenario goes says what it is and where it goes.
+TEST(Scenario, AComparisonFileSaysItIsNoScenario) {
+  EXPECT_THAT(
+      [] { load_scenario(kScenarios / "bench" / "example.yaml"); },
+      testing::ThrowsMessage<InputError>(testing::HasSubstr(
+          "example.yaml:1:1: missing required key 'robot': this is a comparison or sweep file (it lists "
+          "`scenarios`), not a scenario; give it to `groundhog compare` or `groundhog sweep`")));
+}
+
+// docs/scenarios.md: a seed runs from 0 to 2^63 - 1.
+TEST(Scenario, SeedRunsTo2To63Minus1) {
+  const Scenario s =
+      load_scenario(kScenarios / "corridor.yaml", {parse_override("seed=9223372036854775807")});
+  EXPECT_EQ(s.run.seed, 9223372036854775807u);
+  for (const char* seed : {"seed=9223372036854775808", "seed=-1"}) {
+    EXPECT_THAT(
+        [&] { load_scenario(kScenarios / "corridor.yaml", {parse_override(seed)}); },
+        testing::ThrowsMessage<InputError>(testing::HasSubstr("seed: must be in 0..9223372036854775807")))
+        << seed;
+  }
+}
+
 // An override under a key that holds a value, not a mapping, is refused naming the override and that key.
 TEST(Scenario, OverrideUnderAValueIsRefused) {
   EXPECT_THAT([] { load_scenario(kScenarios / "corridor.yaml", {parse_override("seed.x=1")}); },
