@@ -475,6 +475,8 @@ ComparisonReport write_comparison(const fs::path& out, const CompareSpec& spec,
                                 markers};
     render::BarChartSpec auc{
         scenario + ": ROC AUC of the cost maps over the run (0.5 is chance)", "ROC AUC", {}};
+    // Counts and the Brier score are never below 0, whatever an interval over a few seeds says.
+    for (render::BandChartSpec* chart : {&hurt, &harm, &brier}) chart->y_floor = 0.0;
     for (std::size_t m = 0; m < spec.models.size(); ++m) {
       const std::string& label = spec.models[m].label;
       const int colour = static_cast<int>(m);

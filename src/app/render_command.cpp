@@ -123,6 +123,12 @@ std::string named(const std::string& name, const char* kind, std::size_t k) {
 }  // namespace
 
 int render_preview(const RenderOptions& options) {
+  // One picture, written as PNG: a folder or another format's name would be a surprise, found too late.
+  const std::filesystem::path out = options.out;
+  if (!out.has_filename() || std::filesystem::is_directory(out))
+    throw InputError("--out " + options.out + ": a folder; the preview is one picture: give FILE.png");
+  if (out.extension() != ".png")
+    throw InputError("--out " + options.out + ": the preview is a PNG picture: give a name ending in .png");
   const scenario::Scenario s = scenario::load_scenario(options.preview);
   const sim::WorldConfig& world = s.run.sim.world;
   std::vector<sim::BoxState> boxes;
@@ -170,10 +176,10 @@ int render_preview(const RenderOptions& options) {
   scene.scenario_name = s.name;
   scene.title = s.name + " - preview";
   scene.day = -1;
+  scene.preview = true;
   render::VMapStyle style;
   style.pixels_per_metre = options.pixels_per_metre;
   style.view = s.pictures.view;
-  const std::filesystem::path out = options.out;
   if (out.has_parent_path()) {
     std::error_code error;
     std::filesystem::create_directories(out.parent_path(), error);

@@ -52,7 +52,8 @@ constexpr double kMinDayPxForMarkers = 9.0;  // closer days get lines only: mark
 constexpr double kMarkerRadius = 4.5;
 constexpr double kBandOpacity = 0.2;  // light enough that the bands under one another stay in sight
 constexpr double kWhiskerLightening = 0.45;
-constexpr double kAxisPad = 0.03;  // of the tick range, either side: lines clear of the frame
+constexpr double kDodgeMax = 12.0;  // lone days' whiskers of two series apart [px], at most
+constexpr double kAxisPad = 0.03;   // of the tick range, either side: lines clear of the frame
 
 const TextStyle kTitleStyle{0.7, detail::kText, true};
 const TextStyle kAxisTitleStyle{0.5, detail::kText, false};
@@ -119,19 +120,18 @@ bool band_at(const BandSeries& s, std::size_t i) {
   return true;
 }
 
-// An interval's line from one end to the other [continuous px], a cap across each end.
-void draw_whisker(cv::Mat& canvas, const Eigen::Vector2d& from, const Eigen::Vector2d& to, double cap_half,
-                  Bgr colour) {
+// An interval's line from one end to the other [continuous px] along the value axis `axis` (a unit vector),
+// a cap across each end but a cut `to`; an interval of no width is its caps alone.
+void draw_whisker(cv::Mat& canvas, const Eigen::Vector2d& from, const Eigen::Vector2d& to,
+                  const Eigen::Vector2d& axis, double cap_half, Bgr colour, bool to_cut = false) {
   const cv::Scalar ink = detail::scalar(colour);
   const auto stroke = [&](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
     cv::line(canvas, detail::fixed_point(a), detail::fixed_point(b), ink, 2, cv::LINE_AA, detail::kShift);
   };
   stroke(from, to);
-  const Eigen::Vector2d along = to - from;
-  const Eigen::Vector2d across = along.norm() > 0.0
-                                     ? Eigen::Vector2d(-along.y(), along.x()).normalized() * cap_half
-                                     : Eigen::Vector2d(cap_half, 0.0);
-  for (const Eigen::Vector2d& end : {from, to}) stroke(end - across, end + across);
+  const Eigen::Vector2d across = Eigen::Vector2d(-axis.y(), axis.x()) * cap_half;
+  stroke(from - across, from + across);
+  if (!to_cut) stroke(to - across, to + across);
 }
 
 // Mixes `colour` into the canvas with the mask's coverage (0..255) times `opacity`, inside `clip`.
@@ -147,8 +147,10 @@ void blend(cv::Mat& canvas, const cv::Mat& mask, Bgr colour, double opacity, con
   }
 }
 
-// A series' band: a tinted polygon over each run of days that have one, a whisker for a day alone.
-void draw_band(cv::Mat& canvas, const PlotAxes& axes, const BandSeries& s, Bgr colour, double day_px) {
+// A series' band, cut at `floor`: a tinted polygon over each run of days that have one, a whisker for a day
+// alone, `dodge` px aside.
+void draw_band(cv::Mat& canvas, const PlotAxes& axes, const BandSeries& s, Bgr colour, double day_px,
+               double floor, double dodge) {
   cv::Mat mask = cv::Mat::zeros(canvas.rows, canvas.cols, CV_8U);
   const std::size_t days = s.mean.size();
   bool any = false;
@@ -160,17 +162,18 @@ void draw_band(cv::Mat& canvas, const PlotAxes& axes, const BandSeries& s, Bgr c
     std::size_t end = first;
     while (end < days && band_at(s, end)) ++end;
     const auto day = [](std::size_t i) { return static_cast<double>(i + 1); };
+    const auto low = [&](std::size_t i) { return std::max(s.low[i], floor); };
     if (end - first == 1) {
-      const Eigen::Vector2d top = axes.at(day(first), s.high[first]);
-      const Eigen::Vector2d bottom = axes.at(day(first), s.low[first]);
-      draw_whisker(canvas, top, bottom, std::clamp(day_px / 5.0, 2.0, 6.0),
-                   detail::mix(colour, detail::kWhite, kWhiskerLightening));
+      const Eigen::Vector2d aside(dodge, 0.0);
+      const Eigen::Vector2d top = axes.at(day(first), std::max(s.high[first], floor)) + aside;
+      const Eigen::Vector2d bottom = axes.at(day(first), low(first)) + aside;
+      draw_whisker(canvas, top, bottom, {0.0, 1.0}, std::clamp(day_px / 5.0, 2.0, 6.0),
+                   detail::mix(colour, detail::kWhite, kWhiskerLightening), s.low[first] < floor);
     } else {
       std::vector<cv::Point> polygon;
       for (std::size_t i = first; i < end; ++i)
-        polygon.push_back(detail::fixed_point(axes.at(day(i), s.high[i])));
-      for (std::size_t i = end; i-- > first;)
-        polygon.push_back(detail::fixed_point(axes.at(day(i), s.low[i])));
+        polygon.push_back(detail::fixed_point(axes.at(day(i), std::max(s.high[i], floor))));
+      for (std::size_t i = end; i-- > first;) polygon.push_back(detail::fixed_point(axes.at(day(i), low(i))));
       cv::fillPoly(mask, std::vector<std::vector<cv::Point>>{polygon}, cv::Scalar(255), cv::LINE_AA,
                    detail::kShift);
       any = true;
@@ -180,9 +183,10 @@ void draw_band(cv::Mat& canvas, const PlotAxes& axes, const BandSeries& s, Bgr c
   if (any) blend(canvas, mask, colour, kBandOpacity, axes.plot);
 }
 
-// A series' mean: a line through each run of days that have one, and markers where days are wide enough.
+// A series' mean: a line through each run of days that have one, and markers where days are wide enough;
+// a lone day's marker `dodge` px aside, by its whisker.
 void draw_mean(cv::Mat& canvas, const PlotAxes& axes, const BandSeries& s, Bgr colour, MarkerShape shape,
-               double day_px) {
+               double day_px, double dodge) {
   std::vector<cv::Point> run;
   const auto flush = [&] {
     if (run.size() > 1)
@@ -204,7 +208,8 @@ void draw_mean(cv::Mat& canvas, const PlotAxes& axes, const BandSeries& s, Bgr c
     const bool alone = (i == 0 || !std::isfinite(s.mean[i - 1])) &&
                        (i + 1 == s.mean.size() || !std::isfinite(s.mean[i + 1]));
     if (day_px < kMinDayPxForMarkers && !alone) continue;
-    detail::draw_marker(canvas, axes.at(static_cast<double>(i + 1), s.mean[i]), shape, radius, colour,
+    const Eigen::Vector2d aside(alone ? dodge : 0.0, 0.0);
+    detail::draw_marker(canvas, axes.at(static_cast<double>(i + 1), s.mean[i]) + aside, shape, radius, colour,
                         colour);
   }
 }
@@ -291,8 +296,8 @@ BandChartPicture render_band_chart(const BandChartSpec& spec) {
     for (std::size_t i = 0; i < s.mean.size(); ++i) {
       values.add(s.mean[i]);
       if (band_at(s, i)) {
-        values.add(s.low[i]);
-        values.add(s.high[i]);
+        values.add(std::max(s.low[i], spec.y_floor));
+        values.add(std::max(s.high[i], spec.y_floor));
       }
     }
   }
@@ -361,9 +366,14 @@ BandChartPicture render_band_chart(const BandChartSpec& spec) {
                     Align::kCenter);
   detail::draw_vertical_text(canvas, spec.y_title, kYTitleCentre, plot.y + plot.height / 2, kAxisTitleStyle);
 
+  // Lone days' whiskers and markers side by side, centred on their day, within a third of its width.
+  const double spacing = std::min(kDodgeMax, day_px / (3.0 * static_cast<double>(spec.series.size())));
+  const auto dodge = [&](std::size_t k) {
+    return spacing * (static_cast<double>(k) - 0.5 * static_cast<double>(spec.series.size() - 1));
+  };
   // Bands under every line, so that no band hides another series' mean.
   for (std::size_t k = 0; k < spec.series.size(); ++k)
-    draw_band(canvas, axes, spec.series[k], picture.colours[k], day_px);
+    draw_band(canvas, axes, spec.series[k], picture.colours[k], day_px, spec.y_floor, dodge(k));
   const int label_half = detail::text_size("A", kTickStyle).height / 2;
   for (std::size_t k = 0; k < markers.size(); ++k) {
     const MarkerLabel& label = labels[k];
@@ -375,7 +385,8 @@ BandChartPicture render_band_chart(const BandChartSpec& spec) {
                       kTickStyle);
   }
   for (std::size_t k = 0; k < spec.series.size(); ++k) {
-    draw_mean(canvas, axes, spec.series[k], picture.colours[k], kShapes[k % kShapes.size()], day_px);
+    draw_mean(canvas, axes, spec.series[k], picture.colours[k], kShapes[k % kShapes.size()], day_px,
+              dodge(k));
   }
   cv::rectangle(canvas, plot, detail::scalar(detail::kFrame), 1, cv::LINE_8);
   if (!values.any || days == 0) {
@@ -487,7 +498,7 @@ BarChartPicture render_bar_chart(const BarChartSpec& spec) {
     if (bar.low && bar.high) {
       assert(*bar.low <= *bar.high && "an interval's low end is below its high end");
       draw_whisker(canvas, {axes.at(*bar.low, 0.0).x(), centre}, {axes.at(*bar.high, 0.0).x(), centre},
-                   kCapHalf, detail::kText);
+                   {1.0, 0.0}, kCapHalf, detail::kText);
     }
   }
   // The bars' common foot, over them.

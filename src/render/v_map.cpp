@@ -58,8 +58,9 @@ constexpr double kTrailOpacity = 0.6;  // a V cell under the trail still shows i
 constexpr double kRimFraction = 1.0 / 16.0;
 constexpr int kMinRimPx = 2;
 constexpr int kMaxRimPx = 3;
-constexpr Bgr kBox{20, 70, 150};     // brown
-constexpr Bgr kPerson{180, 90, 20};  // dark blue
+constexpr Bgr kBox{20, 70, 150};           // brown
+constexpr Bgr kPerson{180, 90, 20};        // dark blue
+constexpr double kLabelCardOpacity = 0.8;  // a preview label's card over what is beneath it
 constexpr Bgr kMarkerEdge{20, 20, 20};
 
 struct EventStyle {
@@ -356,7 +357,9 @@ void draw_world(cv::Mat& plot, const VMapScene& scene, const ViewTransform& loca
       cv::Mat tint = plot.clone();
       cv::fillPoly(tint, std::vector<std::vector<cv::Point>>{polygon}, detail::scalar(kHazard), cv::LINE_AA,
                    detail::kShift);
-      cv::addWeighted(tint, kHazardFill, plot, 1.0 - kHazardFill, 0.0, plot);
+      cv::addWeighted(tint, kHazardFill, plot, 1.0 - kHazardFill, 0.0, tint);
+      // The tint leaves the V cells their colour, which the colour bar reads.
+      tint.copyTo(plot, coloured == 0);
       cv::polylines(plot, polygon, true, detail::scalar(kHazard), 2, cv::LINE_AA, detail::kShift);
     }
     for (const sim::ConvexObstacle& obstacle : scene.world->obstacles) {
@@ -405,7 +408,7 @@ void draw_world(cv::Mat& plot, const VMapScene& scene, const ViewTransform& loca
     draw_robot(plot, local.to_pixel(scene.robot->p_W), scene.robot->theta,
                std::max(kMinRobotPx, scene.robot_radius * local.pixels_per_metre()));
   }
-  // Labels last, each on a white halo so that it reads over walls and cells; left of its dot where it would
+  // Labels last, each on a white card so that it reads over walls and cells; left of its dot where it would
   // leave the plot, and moved down a line while it would cover one drawn before.
   std::vector<cv::Rect> taken;
   const detail::TextStyle text_style{0.42, detail::kText, false};
@@ -426,9 +429,13 @@ void draw_world(cv::Mat& plot, const VMapScene& scene, const ViewTransform& loca
     };
     for (int tries = 0; tries < 20 && overlaps(y); ++tries) y += size.height + 5;
     taken.emplace_back(x - 1, y - size.height - 2, size.width + 2, size.height + 5);
-    const detail::TextStyle halo{0.42, detail::kWhite, false};
-    for (const auto& [dx, dy] : {std::pair{-1, 0}, std::pair{1, 0}, std::pair{0, -1}, std::pair{0, 1}})
-      detail::draw_text(plot, label.text, x + dx, y + dy, halo);
+    // A white card under the text, what is beneath faintly showing through.
+    const cv::Rect card = cv::Rect(x - 3, y - size.height - 3, size.width + 6, size.height + 7) &
+                          cv::Rect(0, 0, plot.cols, plot.rows);
+    cv::Mat beneath = plot(card);
+    cv::addWeighted(beneath, 1.0 - kLabelCardOpacity,
+                    cv::Mat(beneath.size(), beneath.type(), cv::Scalar::all(255)), kLabelCardOpacity, 0.0,
+                    beneath);
     detail::draw_text(plot, label.text, x, y, text_style);
   }
 }
@@ -457,14 +464,24 @@ PixelRect draw_colour_bar(cv::Mat& canvas, int x, int y, int bar_height, double 
   return bar;
 }
 
-int legend_height(bool hazards) {
-  const int things = 5 + (hazards ? 1 : 0);  // robot, trail, box, person, solid, hazard
+// What the legend lists: a run's map shows a trail and events; a preview shows the crowds' walks instead.
+struct LegendItems {
+  bool preview = false;
+  bool hazards = false;
+  bool routes = false;
+};
+
+int legend_height(const LegendItems& items) {
+  if (items.preview)  // robot, box, solid, then walk and hazard
+    return 20 + (3 + (items.hazards ? 1 : 0) + (items.routes ? 1 : 0)) * kLegendRow;
+  const int things = 5 + (items.hazards ? 1 : 0);  // robot, trail, box, person, solid, hazard
   return 20 + things * kLegendRow + 26 + conditioning::kEventTypeCount * kLegendRow;
 }
 
 // The legend, from (x, y); returns its rectangle.
-PixelRect draw_legend(cv::Mat& canvas, int x, int y, bool hazards) {
-  const PixelRect rect{x, y, kPanelWidth, legend_height(hazards)};
+PixelRect draw_legend(cv::Mat& canvas, int x, int y, const LegendItems& items) {
+  const bool hazards = items.hazards;
+  const PixelRect rect{x, y, kPanelWidth, legend_height(items)};
   detail::draw_text(canvas, "Legend", x, y + 14, kHeadingStyle);
   int row = y + 20;
   const int icon_x = x + 12;  // centre of the icons
@@ -477,8 +494,8 @@ PixelRect draw_legend(cv::Mat& canvas, int x, int y, bool hazards) {
   const auto centre = [&]() { return Eigen::Vector2d(icon_x + 0.5, row + kLegendRow / 2 + 0.5); };
 
   draw_robot(canvas, centre(), 0.0, 7.0);
-  label("robot and heading");
-  {
+  label(items.preview ? "robot at its start" : "robot and heading");
+  if (!items.preview) {
     const Eigen::Vector2d c = centre();
     const cv::Scalar ink = detail::scalar(detail::mix(detail::kWhite, kTrail, kTrailOpacity));
     cv::line(canvas, detail::fixed_point(c + Eigen::Vector2d(-10, 4)),
@@ -493,9 +510,16 @@ PixelRect draw_legend(cv::Mat& canvas, int x, int y, bool hazards) {
                   cv::LINE_AA);
     label("box (calendar object)");
   }
-  cv::circle(canvas, detail::fixed_point(centre()), detail::fixed_length(7.0), detail::scalar(kPerson), 2,
-             cv::LINE_AA, detail::kShift);
-  label("person");
+  if (!items.preview) {
+    cv::circle(canvas, detail::fixed_point(centre()), detail::fixed_length(7.0), detail::scalar(kPerson), 2,
+               cv::LINE_AA, detail::kShift);
+    label("person");
+  } else if (items.routes) {
+    const Eigen::Vector2d c = centre();
+    const std::vector<Eigen::Vector2d> walk = {c + Eigen::Vector2d(-10, 0), c + Eigen::Vector2d(10, 0)};
+    detail::draw_dashed_polyline(canvas, walk, kPerson, 2, 6.0, 4.0);
+    label("a crowd's walk");
+  }
   {
     const Eigen::Vector2d c = centre();
     cv::rectangle(canvas, cv::Rect(icon_x - 9, static_cast<int>(c.y()) - 6, 19, 12), detail::scalar(kSolid),
@@ -509,6 +533,7 @@ PixelRect draw_legend(cv::Mat& canvas, int x, int y, bool hazards) {
     cv::rectangle(canvas, r, detail::scalar(kHazard), 2, cv::LINE_AA);
     label("hazard (wheel drop)");
   }
+  if (items.preview) return rect;
   row += 6;
   detail::draw_text(canvas, "Events, where they hit", x, row + 14, kHeadingStyle);
   row += 20;
@@ -563,13 +588,14 @@ VMapPicture render_v_map(const VMapScene& scene, const VMapStyle& style) {
     v_highest = std::max(v_highest, c.v);
   }
   const std::string title = title_line(scene);
-  const std::string subtitle = subtitle_line(scene, coloured, v_highest);
+  const std::string subtitle = scene.preview ? scene.v_map.what : subtitle_line(scene, coloured, v_highest);
 
-  const bool hazards = scene.world != nullptr && !scene.world->hazards.empty();
+  const LegendItems items{scene.preview, scene.world != nullptr && !scene.world->hazards.empty(),
+                          !scene.routes.empty()};
   VMapPicture picture;
   picture.plot = {kMargin, kTitleHeight, static_cast<int>(plot_w), static_cast<int>(plot_h)};
-  const int bar_height = std::clamp(static_cast<int>(0.4 * plot_h), 140, 240);
-  const int panel_height = 26 + bar_height + 34 + legend_height(hazards);
+  const int bar_height = scene.preview ? 0 : std::clamp(static_cast<int>(0.4 * plot_h), 140, 240);
+  const int panel_height = (scene.preview ? 0 : 26 + bar_height + 34) + legend_height(items);
   const int panel_x = picture.plot.x + picture.plot.width + kPanelGap;
   const int text_width = std::max(detail::text_size(title, kTitleStyle).width,
                                   detail::text_size(subtitle, kSubtitleStyle).width);
@@ -592,10 +618,14 @@ VMapPicture render_v_map(const VMapScene& scene, const VMapStyle& style) {
   detail::draw_text(canvas, subtitle, kMargin, 50, kSubtitleStyle);
   picture.title = {kMargin, 8, text_width, 48};
 
-  picture.colour_bar =
-      draw_colour_bar(canvas, panel_x, kTitleHeight, bar_height, scene.conditioning.lambda_present);
-  picture.legend =
-      draw_legend(canvas, panel_x, picture.colour_bar.y + picture.colour_bar.height + 34, hazards);
+  if (scene.preview) {
+    picture.legend = draw_legend(canvas, panel_x, kTitleHeight, items);
+  } else {
+    picture.colour_bar =
+        draw_colour_bar(canvas, panel_x, kTitleHeight, bar_height, scene.conditioning.lambda_present);
+    picture.legend =
+        draw_legend(canvas, panel_x, picture.colour_bar.y + picture.colour_bar.height + 34, items);
+  }
   draw_scale_bar(canvas, picture.plot, picture.transform, grid);
   return picture;
 }

@@ -43,4 +43,17 @@ TEST(Preview, IsRefusedWithAMemoryAndForABadScenario) {
   EXPECT_FALSE(fs::exists(dir / "p.png"));
 }
 
+// The preview is one PNG picture: an --out that is a folder, or names another format, is refused before
+// anything is made.
+TEST(Preview, RefusesAnOutThatIsNoPngFile) {
+  const fs::path dir = scratch("preview_out");
+  const std::string scenario = (kScenarios / "corridor.yaml").string();
+  for (const fs::path& out : {dir / "pictures/", dir, dir / "pictures" / "office.jpg"}) {
+    const Result r = groundhog("render --preview " + scenario + " --out " + out.string());
+    EXPECT_EQ(r.code, 2) << out;
+    EXPECT_THAT(r.err, HasSubstr("groundhog: error: --out " + out.string() + ": ")) << out;
+  }
+  EXPECT_FALSE(fs::exists(dir / "pictures"));
+}
+
 }  // namespace

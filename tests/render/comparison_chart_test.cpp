@@ -181,6 +181,45 @@ TEST(BandChart, LoneBandDayGetsWhisker) {
   EXPECT_LT(bottom - top, 12);  // the mean's line and marker only
 }
 
+// Two series with a lone whisker on the same day stand side by side, each visible in a column of its own.
+TEST(BandChart, LoneWhiskersOfTwoSeriesStandApart) {
+  BandChartSpec spec;
+  spec.y_title = "value";
+  spec.series = {{"a", {5.0}, {2.0}, {9.0}, -1}, {"b", {4.0}, {1.0}, {8.0}, -1}};
+  const BandChartPicture picture = render_band_chart(spec);
+  const int y = row(picture.y_of(6.5));  // above both means, within both whiskers
+  std::vector<int> columns[2];
+  for (int x = picture.plot.x + 1; x < picture.plot.x + picture.plot.width - 1; ++x) {
+    for (int k = 0; k < 2; ++k) {
+      if (channel_distance(picture.image.at(x, y), picture.colours[static_cast<std::size_t>(k)]) < 140 &&
+          picture.image.at(x, y) != kWhite)
+        columns[k].push_back(x);
+    }
+  }
+  ASSERT_FALSE(columns[0].empty());
+  ASSERT_FALSE(columns[1].empty());
+  EXPECT_LT(columns[0].back(), columns[1].front());       // the first series' left of the second's
+  EXPECT_LT(columns[1].back() - columns[0].front(), 40);  // both by their day
+}
+
+// With a floor, an interval reaching below it is cut there and the axis goes no lower; without, it reaches.
+TEST(BandChart, FloorCutsTheBandAndTheAxis) {
+  BandChartSpec spec = one_series_spec(flat_series("a", 1, 10.0, -30.0, 50.0));
+  EXPECT_LE(render_band_chart(spec).y_lo, -30.0);
+  spec.y_floor = 0.0;
+  const BandChartPicture cut = render_band_chart(spec);
+  EXPECT_GT(cut.y_lo, -5.0);
+  EXPECT_LE(cut.y_lo, 0.0);
+  // The whisker runs down to 0, and there is no cap across its cut end, where an interval ending at 0 has
+  // one.
+  const int x = column(cut.x_of(1.0));
+  EXPECT_LT(channel_distance(cut.image.at(x, row(cut.y_of(1.0))), cut.colours[0]), 140);
+  EXPECT_EQ(cut.image.at(x + 4, row(cut.y_of(0.0)) - 1), kWhite);
+  const BandChartPicture ending = render_band_chart(one_series_spec(flat_series("a", 1, 10.0, 0.0, 50.0)));
+  ASSERT_EQ(ending.y_of(0.0), cut.y_of(0.0));
+  EXPECT_NE(ending.image.at(x + 4, row(ending.y_of(0.0)) - 1), kWhite);
+}
+
 // A missing mean breaks the line: nothing of the series between the days either side.
 TEST(BandChart, MissingMeanBreaksLine) {
   BandSeries series = flat_series("a", 9, 5.0, kNaN, kNaN);
@@ -286,6 +325,20 @@ TEST(BarChart, WhiskerSpansTheInterval) {
     EXPECT_LT(luma(picture.image.at(column(picture.x_of(v)), y)), 90.0) << v;
   EXPECT_GT(luma(picture.image.at(column(picture.x_of(27.5)), y)), 200.0);
   EXPECT_LT(luma(picture.image.at(column(picture.x_of(26.0)), y - 5)), 120.0);  // the cap
+}
+
+// An interval of no width is a cap across the bar's end, not a line along it.
+TEST(BarChart, IntervalOfNoWidthIsACap) {
+  BarChartSpec spec = three_bars();
+  spec.bars[1].low = 20.0;
+  spec.bars[1].high = 20.0;
+  const BarChartPicture picture = render_bar_chart(spec);
+  const PixelRect& bar = picture.bars[1];
+  const int x = column(picture.x_of(20.0));
+  const int y = bar.y + bar.height / 2;
+  EXPECT_LT(luma(picture.image.at(x, y - 5)), 120.0);
+  EXPECT_LT(luma(picture.image.at(x, y + 5)), 120.0);
+  EXPECT_GT(luma(picture.image.at(x + 5, y)), 200.0);  // nothing past the bar's end
 }
 
 // A bar without an interval has no whisker.

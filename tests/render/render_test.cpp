@@ -233,6 +233,23 @@ TEST(VMap, HazardDrawnOnlyWhileItsWindowIsOpen) {
   EXPECT_NE(centre(0), kWhite);
 }
 
+// A hazard's tint leaves a V cell under it its colour, which the colour bar reads, and tints the floor.
+TEST(VMap, HazardTintLeavesVCellsTheirColour) {
+  const Memory memory = small_memory();
+  sim::WorldConfig world;
+  // Over cell (3, 4), V = 100 (x 1.2 to 1.6, y 1.6 to 2.0), and the empty floor left of it.
+  world.hazards.push_back({"stair", {{0.5, 1.5}, {1.7, 1.5}, {1.7, 2.1}, {0.5, 2.1}}, {}});
+  VMapScene scene(conditioning::layer_cost_map(memory, kLayer));
+  scene.world = &world;
+  VMapStyle style;
+  style.pixels_per_metre = 50.0;
+  const VMapPicture picture = render_v_map(scene, style);
+  EXPECT_EQ(pixel_at(picture, cell_centre(memory, {3, 4})), v_color(100.0));
+  const Bgr floor = pixel_at(picture, {0.7, 1.7});
+  EXPECT_NE(floor, kWhite);
+  EXPECT_GT(floor.r, floor.b);  // red
+}
+
 // An event is marked at the position it is given: a hollow square of vermillion around it, and nowhere
 // else.
 TEST(VMap, EventMarkedAtItsPosition) {
@@ -355,6 +372,21 @@ TEST(VMap, ColourBarIsMonotone) {
   for (int y = bar.y + bar.height - 2; y >= bar.y; --y) {
     EXPECT_GE(luma(picture.image.at(x, y)), luma(picture.image.at(x, y + 1))) << "row " << y;
   }
+}
+
+// A preview has no colour bar, and its legend lists what a scenario before its run shows: fewer rows than a
+// run's map, which adds the trail, the person and the six events.
+TEST(VMap, PreviewHasNoColourBarAndAShortLegend) {
+  const Memory memory = small_memory();
+  VMapScene scene(conditioning::layer_cost_map(memory, kLayer));
+  const VMapPicture run_map = render_v_map(scene);
+  scene.preview = true;
+  const VMapPicture preview = render_v_map(scene);
+  EXPECT_EQ(preview.colour_bar.width, 0);
+  EXPECT_EQ(preview.colour_bar.height, 0);
+  EXPECT_GT(run_map.colour_bar.height, 100);
+  EXPECT_LT(preview.legend.height, run_map.legend.height / 2);
+  EXPECT_EQ(preview.legend.y, preview.plot.y);  // at the top, where the colour bar would be
 }
 
 // The title area holds text.

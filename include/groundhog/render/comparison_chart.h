@@ -1,5 +1,6 @@
 #pragma once
 
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -37,8 +38,11 @@ struct BandChartSpec {
   std::vector<BandSeries> series;
   std::vector<DayMarker> markers;
   bool y_from_zero = true;  ///< the value axis reaches 0 (counts, rates); false: it fits the data alone
-  int width = 960;          ///< [px]
-  int height = 540;         ///< [px]
+  /// The least value the quantity can take (0 for counts): a band reaching below it is cut there, a whisker
+  /// without its cap at the cut end, and the axis goes no lower.
+  double y_floor = -std::numeric_limits<double>::infinity();
+  int width = 960;   ///< [px]
+  int height = 540;  ///< [px]
 };
 
 /// A rendered band chart and where things are in it, so that tests and tools can probe pixels.
@@ -60,8 +64,9 @@ struct BandChartPicture {
 /// Days 1..D (D the longest series) across, a value up: each series a mean line with markers over its
 /// confidence band, a light tint of its colour that shows overlapping bands through one another; a day whose
 /// band stands alone (its neighbours have none) gets a whisker instead. Day markers are dashed vertical
-/// lines. A legend right of the plot names each series. Throws InputError when the size is too small for a
-/// plot.
+/// lines. Where two or more series have a lone day, their whiskers and markers there stand side by side, a
+/// few pixels apart, so that none hides another. A legend right of the plot names each series. Throws
+/// InputError when the size is too small for a plot.
 BandChartPicture render_band_chart(const BandChartSpec& spec);
 
 /// One bar: a model's mean with its confidence interval.

@@ -74,6 +74,10 @@ struct VMapScene {
   std::int64_t day = 0;  ///< 0-based index of the simulated weekday, as WeekTime::day; shown counted from 1;
                          ///< negative for a memory drawn outside a run (the title then gives only the hour)
   Weekday weekday = Weekday::kMonday;
+  /// A scenario drawn before anything runs (`groundhog render --preview`): no colour bar and no count of
+  /// cells with V, and a legend of what such a picture holds (the robot at its start, boxes, crowds' walks,
+  /// walls, hazards), without trail or events.
+  bool preview = false;
 };
 
 /// How a V-map is drawn.
