@@ -196,7 +196,9 @@ py::array_t<double> layer(const Memory& m, int hour, const py::object& weekday) 
 
 py::array_t<double> cost_map(const Memory& m, const py::object& weekday, double hour, std::int64_t day) {
   if (!(hour >= 0.0 && hour < 24.0)) throw py::value_error("an hour of the day is in [0, 24)");
-  const WeekTime when{day, weekday_arg(weekday), hour * kSecondsPerHour};
+  // 1-based, as the outputs' days, the Simulation's info and export's --day count them.
+  if (day < 1) throw py::value_error("day is the calendar's 1-based day: 1 or more");
+  const WeekTime when{day - 1, weekday_arg(weekday), hour * kSecondsPerHour};
   return dense(m.model->cost_map(when));
 }
 
@@ -571,7 +573,7 @@ PYBIND11_MODULE(_groundhog, m) {
                              })
       .def_property_readonly("stored_count", [](const Memory& mem) { return mem.model->stored_count(); })
       .def("layer", &layer, py::arg("hour"), py::arg("weekday") = py::none())
-      .def("cost_map", &cost_map, py::arg("weekday"), py::arg("hour"), py::arg("day") = 0)
+      .def("cost_map", &cost_map, py::arg("weekday"), py::arg("hour"), py::arg("day") = 1)
       .def("save",
            [](const Memory& mem, const std::filesystem::path& path) { io::save_model(*mem.model, path); })
       .def("__repr__", [](const Memory& mem) {

@@ -49,7 +49,7 @@ for ax, (model, result) in zip(axes, results.items()):
     memory = result.memory
     grid = memory.grid
     # The thesis's rule keeps a layer per hour; the compound model answers with its cost map of the moment.
-    noon = memory.layer(12) if memory.model == "rescorla_wagner" else memory.cost_map("Fri", 12.0, day=args.days - 1)
+    noon = memory.layer(12) if memory.model == "rescorla_wagner" else memory.cost_map("Fri", 12.0, day=args.days)
     extent = [grid["origin_x"], grid["origin_x"] + grid["cols"] * grid["cell_size_m"],
               grid["origin_y"], grid["origin_y"] + grid["rows"] * grid["cell_size_m"]]
     cmap = matplotlib.colormaps["magma_r"].copy()

@@ -37,8 +37,13 @@ def controller(obs, backing):
     near = np.nan_to_num(depth, nan=0.0, posinf=10.0)
     half = len(near) // 2
     right, left = near[:half].min(), near[half:].min()  # rays run from the right edge to the left
-    ahead = obs["v_patch"][obs["v_patch"].shape[0] // 2, obs["v_patch"].shape[1] // 2 + 1]
-    if min(left, right) < 0.7 or ahead > 20.0:
+    # The patch is the world's way up (rows of y, columns of x): the cells ahead lie along the heading.
+    patch, heading = obs["v_patch"], obs["pose"][2]
+    r, c = patch.shape[0] // 2, patch.shape[1] // 2
+    ahead = max(patch[r + round(k * math.sin(heading)), c + round(k * math.cos(heading))] for k in (1, 2))
+    if ahead > 20.0:
+        return (0.0, 1.2), 0  # a place that hurt: turn on the spot until it is no longer ahead
+    if min(left, right) < 0.7:
         return (0.1, 1.0 if left > right else -1.0), 0
     return (0.4, 0.0), 0
 

@@ -1,11 +1,14 @@
 """Simulation: stepping with one's own controller, in the Gymnasium API's shape."""
 import math
+import os
+import subprocess
+import sys
 
 import numpy as np
 import pytest
 
 import groundhog
-from conftest import OFFICE, SHORT
+from conftest import OFFICE, SHORT, SOURCE
 
 
 def drive(sim, seed, steps, command):
@@ -83,3 +86,15 @@ def test_reset_keeps_the_memory_only_when_asked():
     assert sim.memory.stored_count == learned
     sim.reset(seed=1)
     assert sim.memory.stored_count == 0
+
+
+def test_own_controller_example_keeps_out_of_the_corner_it_learned(tmp_path):
+    """docs/python.md: the example's first episode is hit once, the second nine times in the corner it turns
+    away from, and the third and fourth, remembering, not at all."""
+    script = SOURCE / "examples" / "python" / "own_controller.py"
+    env = dict(os.environ, MPLCONFIGDIR=str(tmp_path / "mpl"))
+    printed = subprocess.run([sys.executable, str(script), "--out", str(tmp_path)], env=env, check=True,
+                             capture_output=True, text=True).stdout
+    returns = [int(line.split("return ")[1].split()[0]) for line in printed.splitlines() if "return" in line]
+    assert returns == [-1, -9, 0, 0]
+    assert (tmp_path / "own_controller.png").stat().st_size > 0

@@ -62,6 +62,14 @@ def test_a_model_without_layers_answers_with_its_cost_map():
     assert memory.model == "decay"
     with pytest.raises(ValueError, match="cost_map"):
         memory.layer(12)
-    noon = memory.cost_map("Tue", 12.0, day=1)
+    noon = memory.cost_map("Tue", 12.0, day=2)
     assert noon.shape == (40, 78)
     assert noon.min() >= 0.0
+
+
+def test_cost_map_counts_days_from_1_as_the_outputs_do():
+    s = groundhog.load_scenario(OFFICE, dict(SHORT, **{"learning.model": "decay"}))
+    memory = groundhog.run(s, seed=3, frames=False).memory
+    assert np.array_equal(memory.cost_map("Mon", 12.0), memory.cost_map("Mon", 12.0, day=1))
+    with pytest.raises(ValueError, match="1-based"):
+        memory.cost_map("Mon", 12.0, day=0)
