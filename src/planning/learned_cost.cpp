@@ -39,6 +39,7 @@ void LearnedCost::set(const conditioning::CostMap& map, double lambda_present, c
         conditioning_index(grid.cell_of({inside.x(), y}), &conditioning::CellIndex::y, y - inside.y());
   }
   const bool spread = config.spread_learned && robot_radius > 0.0;
+  stamps_.reserve(map.cells.size());  // at most one a cell, not the doubling's spare
   for (const auto& [cell, v] : map.cells) {
     if (!(v > 0.0)) continue;
     const float extra = static_cast<float>(config.v_weight * v / lambda_present);

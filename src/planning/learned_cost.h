@@ -25,6 +25,7 @@ class LearnedCost {
     float extra;                  // v_weight * V / lambda_present; where stamps overlap, the highest counts
     bool forbid;                  // V >= forbid_above
   };
+  static_assert(sizeof(Stamp) == 24, "docs/planning.md gives a stamp's size");
 
   // Replaces the stamps with those of one layer's cells of V > 0 (V normalised by lambda_present), and
   // copies them into the tiles there are.

@@ -43,6 +43,8 @@ struct Tile {
   std::array<double, kTileCells> g;
 };
 
+static_assert(sizeof(Tile) == 16 * kTileCells, "docs/planning.md gives a tile's size: 16 B a cell");
+
 // The index within its tile of padded cell (x, y).
 inline int tile_local(int x, int y) { return ((y & kTileMask) << kTileShift) | (x & kTileMask); }
 

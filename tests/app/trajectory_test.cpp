@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <string>
 
+#include <Eigen/Core>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -42,6 +43,30 @@ TEST(Trajectory, APoseEverySecondTheRobotDrivesNoFartherThanItCan) {
     }
     EXPECT_LE(std::abs(std::stod(rows[k].at("heading_deg"))), 180.0);
   }
+}
+
+// docs/outputs.md: while the robot waits at its dock and the run skips ahead, no row is written and the clock
+// jumps: in the office's day, between errands, from the last row at the dock to the next.
+TEST(Trajectory, TheClockJumpsWhileTheRobotWaitsAtItsDock) {
+  const fs::path dir = scratch("trajectory_dock");
+  const Result r =
+      groundhog("run " + (kCorridor.parent_path() / "office_week.yaml").string() +
+                " --quiet --days 1 --set outputs.trajectory=true --set pictures.vmaps=none --out " +
+                (dir / "run").string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto rows = read_csv(dir / "run" / "trajectory.csv");
+  const Eigen::Vector2d dock(3.0, 12.5);  // office_week's places.dock
+  const auto at = [&](std::size_t k) {
+    return Eigen::Vector2d(std::stod(rows[k].at("x")), std::stod(rows[k].at("y")));
+  };
+  int jumps = 0;
+  for (std::size_t k = 1; k < rows.size(); ++k) {
+    if (seconds(rows[k].at("clock")) - seconds(rows[k - 1].at("clock")) <= 1.0) continue;
+    ++jumps;
+    EXPECT_LT((at(k - 1) - dock).norm(), 0.5) << rows[k - 1].at("clock");
+    EXPECT_LT((at(k) - dock).norm(), 0.5) << rows[k].at("clock");
+  }
+  EXPECT_GE(jumps, 30);  // 40 errands a quarter of an hour apart, most of them done well within it
 }
 
 TEST(Trajectory, IsNotWrittenUnlessAskedFor) {

@@ -270,6 +270,21 @@ TEST(WeekdayRunner, GivesUpATripHurtRepeatedly) {
   }
 }
 
+// docs/outputs.md: a route leg's shortest way is one way, to where it goes: experiment 1's legs run 3.6 m
+// between its two places, there or back, and not there and back.
+TEST(WeekdayRunner, RouteLegShortestIsOneWay) {
+  const scenario::Scenario s = scenario::load_scenario(kScenarios / "experiment1.yaml");
+  WeekdayRunner runner(s.run);
+  Recorder recorder;
+  runner.set_observer(&recorder);
+  ASSERT_EQ(runner.run(), RunStatus::kDone);
+  ASSERT_EQ(recorder.errands.size(), 5u);
+  for (const ErrandRecord& leg : recorder.errands) {
+    EXPECT_GE(leg.shortest, 3.6 - 0.15) << leg.place;  // from where the last leg stopped, within 0.15 m
+    EXPECT_LE(leg.shortest, 3.6 * 1.1) << leg.place;
+  }
+}
+
 // An errand's shortest way is the static map's, whatever the errand before it bumped into: in experiment 1
 // with bump marks of 0.3 m, the way back after trial 2's bump is as short as the way back after trial 1's.
 TEST(WeekdayRunner, ShortestIgnoresAnEarlierTripsBumpMarks) {

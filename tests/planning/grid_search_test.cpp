@@ -527,6 +527,48 @@ TEST(GridPlanner, SearchesAgainWhenTheChangeCanMatter) {
   EXPECT_EQ(fallen.cost, first.cost);
 }
 
+// The other changes a kept path does not outlive: a temporary obstacle added or cleared, the learned cost
+// cleared; after each the next plan searches again, and finds what a fresh planner finds. While there are
+// cells to avoid (near a temporary obstacle here), no plan is kept.
+TEST(GridPlanner, SearchesAgainAfterObstaclesOrTheCostCleared) {
+  Memory memory = fine_memory(9, 5);
+  memory.store(0, {4, 0}, conditioning::CellState(50.0));
+  GridPlanner planner(map_from_rows(test::kCorridor), 0.0, reusing_config(8.0, 101.0));
+  planner.set_learned_cost(conditioning::layer_cost_map(memory, 0));
+  const auto plan = [&] { return planner.plan(at(0, 2), at(8, 2)); };
+  const PlanResult first = plan();
+  ASSERT_TRUE(plan().reused);
+  planner.add_temporary_obstacle(at(4, 2), 0.05);  // on the straight way
+  const PlanResult around = plan();
+  EXPECT_FALSE(around.reused);
+  EXPECT_FALSE(visits(around, 4, 2));
+  EXPECT_FALSE(plan().reused);  // the obstacle's cells are avoided: not kept
+  planner.clear_temporary_obstacles();
+  const PlanResult cleared = plan();
+  EXPECT_FALSE(cleared.reused);
+  EXPECT_EQ(cleared.path, first.path);
+  ASSERT_TRUE(plan().reused);
+  planner.clear_learned_cost();
+  const PlanResult uncosted = plan();
+  EXPECT_FALSE(uncosted.reused);
+  GridPlanner fresh(map_from_rows(test::kCorridor), 0.0, exact_config(8.0, 101.0));
+  EXPECT_EQ(uncosted.path, fresh.plan(at(0, 2), at(8, 2)).path);
+}
+
+// With forbidden cells no plan is kept: here one that had to go through them, after two searches.
+TEST(GridPlanner, APathThroughForbiddenCellsIsNotKept) {
+  Memory memory = fine_memory(9, 5);
+  for (int j = 0; j < 5; ++j) memory.store(0, {4, j}, conditioning::CellState(90.0));  // across every way
+  GridPlanner planner(map_from_rows(test::kCorridor), 0.0, reusing_config(8.0, 80.0));
+  planner.set_learned_cost(conditioning::layer_cost_map(memory, 0));
+  const PlanResult first = planner.plan(at(0, 2), at(8, 2));
+  ASSERT_EQ(first.status, PlanStatus::kOkThroughForbidden);
+  const PlanResult again = planner.plan(at(0, 2), at(8, 2));
+  EXPECT_FALSE(again.reused);
+  EXPECT_EQ(again.status, PlanStatus::kOkThroughForbidden);
+  EXPECT_EQ(again.path, first.path);
+}
+
 // A short plan on a large open map allocates the few tiles it reaches, not the map: far less than the
 // 16 B a cell a dense grid would take.
 TEST(GridPlanner, SearchAllocatesOnlyTheTilesItReaches) {
@@ -540,6 +582,25 @@ TEST(GridPlanner, SearchAllocatesOnlyTheTilesItReaches) {
   EXPECT_LE(planner.tile_count(), 4u);
   const double cells = static_cast<double>(side) * side;
   EXPECT_LT(static_cast<double>(planner.allocated_bytes()), 0.5 * cells);  // under 4 bits a cell
+}
+
+// docs/planning.md: the learned cost takes 24 B a memory cell and its index little more: 10,000 cells of V
+// over a 200 m map take about 0.3 MiB.
+TEST(GridPlanner, LearnedCostTakesAFewBytesAMemoryCell) {
+  const int side = 2000;  // 200 m of 0.1 m cells
+  const OccupancyGrid map(side, side, 0.1, Eigen::Vector2d::Zero(),
+                          std::vector<Occupancy>(static_cast<std::size_t>(side) * side, Occupancy::kFree));
+  GridPlanner planner(map, 0.18);
+  const std::size_t before = planner.allocated_bytes();
+  conditioning::Memory memory(conditioning::Grid({0.0, 0.0}, 0.4, 500, 500),
+                              conditioning::LayerKeying::kHourOfDay);
+  for (std::int32_t y = 0; y < 100; ++y) {
+    for (std::int32_t x = 0; x < 100; ++x) memory.store(0, {2 * x, 2 * y}, conditioning::CellState(50.0));
+  }
+  planner.set_learned_cost(conditioning::layer_cost_map(memory, 0));
+  const double mib = static_cast<double>(planner.allocated_bytes() - before) / (1024.0 * 1024.0);
+  EXPECT_GT(mib, 0.25);
+  EXPECT_LT(mib, 0.32);
 }
 
 // The learned cost and temporary obstacles change plans the same whether the search's tiles were

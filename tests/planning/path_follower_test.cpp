@@ -128,6 +128,45 @@ TEST(PathFollower, SlowsForHeadingErrors) {
   EXPECT_LE(command.omega, 2.0);
 }
 
+// docs/planning.md: the speed falls linearly with the heading error, from max_speed to min_speed_fraction of
+// it at rotate_in_place. Off a straight path by a heading error e (the lookahead point e to the left), the
+// speed is max_speed (1 - (1 - min_speed_fraction) e / rotate_in_place).
+TEST(PathFollower, SpeedFallsLinearlyWithTheHeadingError) {
+  const FollowerConfig config;
+  for (const double e : {0.25, 0.5, 0.9}) {
+    PathFollower follower(config);
+    follower.set_path({{0.0, 0.0}, {5.0, 0.0}});
+    const sim::DriveCommand command = follower.command(Pose2(1.0, 0.0, -e));
+    EXPECT_NEAR(command.v,
+                config.max_speed * (1.0 - (1.0 - config.min_speed_fraction) * e / config.rotate_in_place),
+                1e-12)
+        << e;
+  }
+}
+
+// Near the goal the speed is at most sqrt(2 approach_decel d), d the path still to go: 0.2 m before it,
+// sqrt(0.2) m/s with the default 0.5 m/s^2.
+TEST(PathFollower, BrakesIntoTheGoal) {
+  PathFollower follower;
+  follower.set_path({{0.0, 0.0}, {1.0, 0.0}});
+  const sim::DriveCommand command = follower.command(Pose2(0.8, 0.0, 0.0));
+  EXPECT_NEAR(command.v, std::sqrt(2.0 * 0.5 * 0.2), 1e-12);
+  EXPECT_NEAR(command.omega, 0.0, 1e-12);
+}
+
+// A turn sharper than max_turn_rate allows keeps its arc, slower: the turn rate is the limit and the speed
+// the limit over the arc's curvature.
+TEST(PathFollower, TurnRateLimitKeepsTheArc) {
+  FollowerConfig config;
+  config.lookahead = 0.1;
+  PathFollower follower(config);
+  follower.set_path({{0.0, 0.0}, {5.0, 0.0}});
+  // The lookahead point (1.1, 0) is 0.1 ahead and 0.05 left: an arc of curvature 2 * 0.05 / 0.0125 = 8.
+  const sim::DriveCommand command = follower.command(Pose2(1.0, -0.05, 0.0));
+  EXPECT_DOUBLE_EQ(command.omega, config.max_turn_rate);
+  EXPECT_NEAR(command.v, config.max_turn_rate / 8.0, 1e-9);
+}
+
 // Within the tolerance of the goal the follower stops, reports it, and nothing remains.
 TEST(PathFollower, ReachedGivesZeroCommands) {
   PathFollower follower;

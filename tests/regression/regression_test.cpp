@@ -628,6 +628,21 @@ TEST_P(OfficeWeek, HurtFallsBelowTheMemorylessWeek) {
 // No errand of the office week meets one hurt more than five times in one cell.
 TEST_P(OfficeWeek, NoErrandHurtMoreThanFiveTimesInOneCell) { expect_at_most_five_of_a_kind_in_a_cell(); }
 
+// docs/outputs.md: a day's driven length over the static map's shortest can come out a little under 1, the
+// robot cutting the grid path's corners and stopping within the goal's tolerance; in the office week each
+// day's lies within 0.95 to 1.05.
+TEST_P(OfficeWeek, PathOverShortestStaysNearOne) {
+  const fs::path out = learned();
+  const RemovedIfPassed cleanup{out};
+  const std::vector<Row> days = read_csv(out / "days.csv");
+  ASSERT_EQ(days.size(), 5u);
+  for (const Row& day : days) {
+    const double ratio = std::stod(day.at("path_over_shortest"));
+    EXPECT_GE(ratio, 0.95) << day.at("weekday");
+    EXPECT_LE(ratio, 1.05) << day.at("weekday");
+  }
+}
+
 // Real worlds (docs/experiments.md): gdc_week, a week on a real floor mapped by laser SLAM.
 class GdcWeek : public WeekAgainstBaseline {
  protected:

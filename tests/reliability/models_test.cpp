@@ -113,6 +113,20 @@ TEST(ModelPictures, OnlyTheHoursTheRobotWorked) {
   EXPECT_EQ(drawn, expected);
 }
 
+// docs/models.md: an hour's V-map is drawn at the day's end from what the model learned by then. Experiment 1
+// starts at 14:00 with nothing learned, so its 14:00 map held no V when the hour began; the foot hit in
+// trial 2 puts V there, and the map of that hour is drawn.
+TEST(ModelPictures, DrawnAtTheDaysEndFromWhatWasLearned) {
+  const fs::path dir = scratch("model_pictures_end");
+  const Result r = run_groundhog(
+      {"run", scenario_path("experiment1.yaml").string(), "--quiet", "--out", (dir / "run").string()});
+  ASSERT_EQ(r.code, 0) << r.err;
+  std::vector<std::string> drawn;
+  for (const auto& entry : fs::directory_iterator(dir / "run" / "vmaps"))
+    drawn.push_back(entry.path().filename());
+  EXPECT_EQ(drawn, std::vector<std::string>{"day1_Mon_h14.png"});
+}
+
 INSTANTIATE_TEST_SUITE_P(Models, EveryModel, ::testing::ValuesIn(conditioning::kAllModelKinds),
                          [](const auto& param_info) {
                            return std::string(conditioning::model_name(param_info.param));

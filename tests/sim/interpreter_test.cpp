@@ -122,6 +122,66 @@ TEST(Interpreter, DrivingAtAnObstacleIsApproach) {
   EXPECT_EQ(events[0].type, EventType::kApproach);
 }
 
+// The scans at which "I approach something" is raised, the robot driving at `speed` [m/s], a scan every
+// 0.1 s, at an obstacle 0.9 m ahead that comes `step` [m] closer in each scan `closing(i)` says, and stays
+// put otherwise.
+std::vector<int> approach_scans(const InterpreterConfig& config, int scans, const auto& closing,
+                                double speed = 0.5, double step = 0.01) {
+  Interpreter interpreter(config);
+  std::vector<conditioning::Event> events;
+  std::vector<int> raised;
+  double range = 0.9;
+  for (int i = 0; i < scans; ++i) {
+    if (i > 0 && closing(i)) range -= step;
+    const double t = 0.1 * i;
+    const DepthScan scan = wall_scan(t, range);
+    SensorFrame frame = frame_at(t);
+    frame.velocity = {speed, 0.0};
+    frame.depth = &scan;
+    const std::size_t before = events.size();
+    interpreter.interpret(frame, events);
+    if (events.size() > before) raised.push_back(i);
+  }
+  return raised;
+}
+
+// A depth rule fires once its condition has held in consecutive_scans scans in a row (2 by default), not on
+// the first scan that meets it: closing from scan 1 on, the event comes at scan 2.
+TEST(Interpreter, DepthRuleFiresAfterConsecutiveScans) {
+  const auto always = [](int) { return true; };
+  EXPECT_EQ(approach_scans({}, 5, always), std::vector<int>{2});
+  InterpreterConfig one;
+  one.consecutive_scans = 1;
+  EXPECT_EQ(approach_scans(one, 5, always), std::vector<int>{1});
+  InterpreterConfig three;
+  three.consecutive_scans = 3;
+  EXPECT_EQ(approach_scans(three, 5, always), std::vector<int>{3});
+}
+
+// A depth rule fires again only after its condition has been false for rearm_time (2 s): closing in scans
+// 1 to 4 and again from scan `again` on, a second event comes only when the condition was false for 2 s.
+TEST(Interpreter, DepthRuleRearmsAfterTwoQuietSeconds) {
+  const auto closing_from = [](int again) { return [again](int i) { return i <= 4 || i >= again; }; };
+  EXPECT_EQ(approach_scans({}, 40, closing_from(15)), std::vector<int>{2});        // false for 1.1 s
+  EXPECT_EQ(approach_scans({}, 40, closing_from(30)), (std::vector<int>{2, 31}));  // false for 2.6 s
+}
+
+// "I approach something" needs the robot to drive forward at approach_min_speed (0.05 m/s) or faster.
+TEST(Interpreter, ApproachNeedsTheMinimumSpeed) {
+  const auto always = [](int) { return true; };
+  EXPECT_TRUE(approach_scans({}, 5, always, 0.04, 0.004).empty());
+  EXPECT_EQ(approach_scans({}, 5, always, 0.06, 0.006), std::vector<int>{2});
+}
+
+// A range that changes by more than max_jump (0.3 m) between scans is another obstacle, not a motion: at
+// 4 m/s towards something 0.4 m closer each scan, nothing is raised; 0.2 m closer each scan at 2 m/s is an
+// approach.
+TEST(Interpreter, AJumpInRangeIsNoMotion) {
+  const auto always = [](int) { return true; };
+  EXPECT_TRUE(approach_scans({}, 3, always, 4.0, 0.4).empty());
+  EXPECT_EQ(approach_scans({}, 3, always, 2.0, 0.2), std::vector<int>{2});
+}
+
 // Something closing in much faster than the robot drives is "something approaches me".
 TEST(Interpreter, FastClosingIsApproached) {
   Interpreter interpreter;

@@ -19,38 +19,62 @@ Pose2 advance(const Pose2& p, const DriveCommand& c, double dt) {
                wrap_angle(p.theta + c.omega * dt));
 }
 
+// The robot at the origin facing +x meets `type`; the reflex drives it, for at most 10 s, until it ends.
+// Returns where it stopped.
+Pose2 react_and_drive(Reflexes& reflexes, EventType type, bool left_is_freer = true) {
+  Pose2 pose(0, 0, 0);
+  const Event event{type, pose, {}};
+  reflexes.react(std::span(&event, 1), pose, 0.0, left_is_freer);
+  EXPECT_TRUE(reflexes.active());
+  for (double t = 0.0; reflexes.active() && t < 10.0; t += 1.0 / 60.0)
+    pose = advance(pose, reflexes.command({0.5, 0.0}, pose, t, kFar), 1.0 / 60.0);
+  return pose;
+}
+
 // With a turn angle, after a left hit the robot backs off 0.15 m, then turns right (away from the hit).
 TEST(Reflexes, LeftHitBacksOffThenTurnsRight) {
   ReflexConfig config;
   config.turn_angle = deg_to_rad(45.0);
   Reflexes reflexes(config);
-  Pose2 pose(0, 0, 0);
-  const Event hit{EventType::kHitLeft, pose, {}};
-  reflexes.react(std::span(&hit, 1), pose, 0.0, true);
-  EXPECT_TRUE(reflexes.active());
-  double t = 0.0;
-  const double dt = 1.0 / 60.0;
-  while (reflexes.active() && t < 10.0) {
-    pose = advance(pose, reflexes.command({0.5, 0.0}, pose, t, kFar), dt);
-    t += dt;
-  }
+  const Pose2 pose = react_and_drive(reflexes, EventType::kHitLeft);
   EXPECT_NEAR(pose.x(), -0.15, 0.01);
   EXPECT_NEAR(pose.theta, -deg_to_rad(45), 0.03);
   EXPECT_TRUE(reflexes.take_finished());
   EXPECT_FALSE(reflexes.take_finished());
 }
 
+// After a front hit the robot turns towards the side the depth scan saw freer: left when the left is.
+TEST(Reflexes, FrontHitTurnsTowardsTheFreerSide) {
+  ReflexConfig config;
+  config.turn_angle = deg_to_rad(45.0);
+  for (const bool left_is_freer : {true, false}) {
+    Reflexes reflexes(config);
+    const Pose2 pose = react_and_drive(reflexes, EventType::kHitFront, left_is_freer);
+    EXPECT_NEAR(pose.theta, (left_is_freer ? 1.0 : -1.0) * deg_to_rad(45), 0.03) << left_is_freer;
+  }
+}
+
+// A reflex that cannot finish (the robot held where it is, backing into something) gives up after its 5 s
+// timeout, and the planner is told to plan again.
+TEST(Reflexes, GivesUpAfterItsTimeout) {
+  Reflexes reflexes;
+  const Pose2 held(0, 0, 0);
+  const Event hit{EventType::kHitRight, held, {}};
+  reflexes.react(std::span(&hit, 1), held, 0.0, true);
+  double t = 0.0;
+  while (reflexes.active() && t < 10.0) {
+    reflexes.command({0.5, 0.0}, held, t, kFar);  // it never moves
+    t += 1.0 / 60.0;
+  }
+  EXPECT_FALSE(reflexes.active());
+  EXPECT_NEAR(t, 5.0, 0.05);
+  EXPECT_TRUE(reflexes.take_finished());
+}
+
 // By default a bump only backs off, as the thesis's reflex does ("the robot moves back", 4.1).
 TEST(Reflexes, BumpByDefaultOnlyBacksOff) {
   Reflexes reflexes;
-  Pose2 pose(0, 0, 0);
-  const Event hit{EventType::kHitRight, pose, {}};
-  reflexes.react(std::span(&hit, 1), pose, 0.0, true);
-  double t = 0.0;
-  while (reflexes.active() && t < 10.0) {
-    pose = advance(pose, reflexes.command({0.5, 0.0}, pose, t, kFar), 1.0 / 60.0);
-    t += 1.0 / 60.0;
-  }
+  const Pose2 pose = react_and_drive(reflexes, EventType::kHitRight);
   EXPECT_NEAR(pose.x(), -0.15, 0.01);
   EXPECT_DOUBLE_EQ(pose.theta, 0.0);
   EXPECT_TRUE(reflexes.take_finished());
@@ -61,14 +85,7 @@ TEST(Reflexes, DangerBacksOffWithoutTurning) {
   ReflexConfig config;
   config.turn_angle = deg_to_rad(45.0);
   Reflexes reflexes(config);
-  Pose2 pose(0, 0, 0);
-  const Event drop{EventType::kDanger, pose, {}};
-  reflexes.react(std::span(&drop, 1), pose, 0.0, true);
-  double t = 0.0;
-  while (reflexes.active() && t < 10.0) {
-    pose = advance(pose, reflexes.command({0.5, 0.0}, pose, t, kFar), 1.0 / 60.0);
-    t += 1.0 / 60.0;
-  }
+  const Pose2 pose = react_and_drive(reflexes, EventType::kDanger);
   EXPECT_NEAR(pose.x(), -0.25, 0.01);
   EXPECT_DOUBLE_EQ(pose.theta, 0.0);
 }

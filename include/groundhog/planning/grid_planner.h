@@ -41,8 +41,9 @@ struct PlannerConfig {
   /// A plan from the same start and goal cells as the last plan, after set_learned_cost, keeps the last
   /// path instead of searching again when the change cannot make it worse than another: V changed only
   /// where the last search did not look (then it is the path a fresh search finds), or rose only off the
-  /// path (then it is a path of the cost a fresh search finds, which may pick another of that cost). Off,
-  /// every plan searches afresh.
+  /// path (then it is a path of the cost a fresh search finds, which may pick another of that cost). No plan
+  /// is kept while cells are to be avoided (forbidden, or near a temporary obstacle). Off, every plan
+  /// searches afresh.
   bool reuse_plan = false;
 };
 
