@@ -10,5 +10,17 @@ if [[ $# -gt 0 && "$1" != -* ]]; then
   shift
 fi
 mkdir -p "$GROUNDHOG_ROOT/build"
-groundhog_build "$GROUNDHOG_ROOT/build" >/dev/null
-exec "$GROUNDHOG_ROOT/build/src/app/groundhog" run "$scenario" "$@"
+binary="$GROUNDHOG_ROOT/build/src/app/groundhog"
+log="$GROUNDHOG_ROOT/build/build.log"
+# The build's lines would bury the run's; they go to the log, and a first build says it may take a while.
+[[ -x $binary ]] || echo "tools/run.sh: building groundhog (Release) into build/; a first build takes some" \
+  "minutes ($GROUNDHOG_JOBS jobs; the log: build/build.log)" >&2
+started=$SECONDS
+"$GROUNDHOG_ROOT/tools/install-deps.sh" >&2  # what it asks of the user, or installs, is seen
+if ! groundhog_configure_and_build "$GROUNDHOG_ROOT/build" >"$log" 2>&1; then
+  tail -n 30 "$log" >&2
+  echo "tools/run.sh: the build failed; the whole log is build/build.log" >&2
+  exit 1
+fi
+(( SECONDS - started < 30 )) || echo "tools/run.sh: built in $(( SECONDS - started )) s" >&2
+exec "$binary" run "$scenario" "$@"
