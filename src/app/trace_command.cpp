@@ -1,6 +1,5 @@
 #include "trace_command.h"
 
-#include <charconv>
 #include <cstdio>
 #include <filesystem>
 #include <map>
@@ -24,11 +23,9 @@ namespace {
 namespace fs = std::filesystem;
 
 int whole(const std::string& text, const std::string& what) {
-  int value = 0;
-  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
-  if (text.empty() || error != std::errc() || end != text.data() + text.size())
-    throw InputError(what + ": not a whole number: '" + text + "'");
-  return value;
+  const std::optional<int> value = io::parse_number<int>(text);
+  if (!value) throw InputError(what + ": not a whole number: '" + text + "'");
+  return *value;
 }
 
 // "12:30:05" [s]

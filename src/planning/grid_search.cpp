@@ -225,7 +225,7 @@ void GridSearch::next_stamp() {
   constexpr std::uint32_t kMaxStamp = (std::uint32_t{1} << (32 - kStampShift)) - 1;
   if (stamp_ + 3 > kMaxStamp) {
     tiles_.for_each([](int, int, Tile& tile) {
-      for (TileCell& c : tile.cell) c.state &= (std::uint32_t{1} << kStampShift) - 1;
+      for (TileCell& c : tile.cell) c.state &= kBelowStamp;
     });
     stamp_ = 0;
   }
@@ -256,7 +256,6 @@ bool GridSearch::run(std::int32_t start, std::int32_t goal, std::uint32_t avoid,
   // The same moves within a tile.
   static constexpr std::array<int, 8> kLocal = {
       1, -1, kTileSide, -kTileSide, kTileSide + 1, kTileSide - 1, -kTileSide + 1, -kTileSide - 1};
-  constexpr std::uint32_t kKeepBelowStamp = (std::uint32_t{1} << kStampShift) - 1;
   // No cell holds a stamp above `closed`: a state at or above closed_state is expanded, and one at or above
   // reached_state that is not expanded is reached.
   const std::uint32_t closed_state = closed << kStampShift;
@@ -285,7 +284,7 @@ bool GridSearch::run(std::int32_t start, std::int32_t goal, std::uint32_t avoid,
     const int cell = tile_local(top.x, top.y);
     const std::uint32_t state = tile.cell[cell].state;
     if (state >= closed_state) continue;  // a stale entry: the cell was expanded at a lower cost
-    tile.cell[cell].state = (state & kKeepBelowStamp) | closed_state;
+    tile.cell[cell].state = (state & kBelowStamp) | closed_state;
     ++count;
     if (top.x == goal_x && top.y == goal_y) {
       found = true;

@@ -29,6 +29,7 @@ inline constexpr std::uint32_t kAvoided = kForbidden | kBumped;  // avoided unle
 inline constexpr std::uint32_t kFlagMask = 15;
 inline constexpr int kDirectionShift = 4;  // 3 bits: index of the move that reached the cell
 inline constexpr int kStampShift = 7;      // the search stamp, in the remaining 25 bits
+inline constexpr std::uint32_t kBelowStamp = (std::uint32_t{1} << kStampShift) - 1;  // flags and direction
 
 // A cell's state and learned cost side by side, read together by each move: one cache line holds eight
 // cells of both.
