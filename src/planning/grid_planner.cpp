@@ -271,7 +271,22 @@ PlanResult GridPlanner::Impl::result_of(const std::vector<std::int32_t>& trace, 
     if (result.path.empty() || result.path.back() != p) result.path.push_back(p);
   };
   append(start);
-  for (auto it = trace.rbegin(); it != trace.rend(); ++it) append(planes.center_of(*it));
+  if (!trace.empty()) {
+    // A trace steps from cell to neighbouring cell: its column and row follow without dividing the index.
+    const int stride = planes.stride();
+    int x = trace.back() % stride;
+    int y = trace.back() / stride;
+    append(planes.center_of(x, y));
+    for (std::size_t k = trace.size() - 1; k-- > 0;) {
+      const std::int32_t delta = trace[k] - trace[k + 1];
+      const int dy = delta > 1 ? 1 : (delta < -1 ? -1 : 0);
+      const int dx = delta - dy * stride;
+      assert(dx >= -1 && dx <= 1 && (dx != 0 || dy != 0));
+      x += dx;
+      y += dy;
+      append(planes.center_of(x, y));
+    }
+  }
   append(goal);
   result.cost = cost;
   for (std::size_t k = 1; k < result.path.size(); ++k)

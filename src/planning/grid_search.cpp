@@ -10,6 +10,10 @@
 namespace groundhog::planning::detail {
 namespace {
 
+// The moves in the order of GridSearch::offsets_, as steps in x and y.
+constexpr std::array<int, 8> kDx = {1, -1, 0, 0, 1, -1, 1, -1};
+constexpr std::array<int, 8> kDy = {0, 0, 1, -1, 1, 1, -1, -1};
+
 // A bucket queue on f. Bucket i holds the keys f with floor(f / width) = i; the buckets ahead of the one
 // taken from lie in a ring of kQueueSlots slots, and keys beyond the ring are kept aside until it reaches
 // them. With a consistent heuristic A* takes f out in non-decreasing order, so an entry is queued into its
@@ -251,8 +255,6 @@ bool GridSearch::run(std::int32_t start, std::int32_t goal, std::uint32_t avoid,
     const int lo = std::min(dx, dy);
     return straight_run[dx + dy - 2 * lo] + diagonal_run[lo];
   };
-  static constexpr std::array<int, 8> kDx = {1, -1, 0, 0, 1, -1, 1, -1};
-  static constexpr std::array<int, 8> kDy = {0, 0, 1, -1, 1, 1, -1, -1};
   // The same moves within a tile.
   static constexpr std::array<int, 8> kLocal = {
       1, -1, kTileSide, -kTileSide, kTileSide + 1, kTileSide - 1, -kTileSide + 1, -kTileSide - 1};
@@ -349,16 +351,20 @@ bool GridSearch::run(std::int32_t start, std::int32_t goal, std::uint32_t avoid,
 }
 
 const std::vector<std::int32_t>& GridSearch::trace(std::int32_t start, std::int32_t goal) {
-  // The goal and every cell traced back from it were reached by the search: their tiles exist.
+  // The goal and every cell traced back from it were reached by the search: their tiles exist. The walk
+  // keeps x and y, so that no cell's index is divided.
   trace_.clear();
+  int x = goal % stride_;
+  int y = goal / stride_;
   for (std::int32_t cell = goal;;) {
     trace_.push_back(cell);
     if (cell == start) break;
-    const int x = cell % stride_;
-    const int y = cell / stride_;
     const std::uint32_t state =
         tiles_.find_cell(x, y)->cell[static_cast<std::size_t>(tile_local(x, y))].state;
-    cell -= offsets_[(state >> kDirectionShift) & 7];
+    const auto k = static_cast<std::size_t>((state >> kDirectionShift) & 7);
+    x -= kDx[k];
+    y -= kDy[k];
+    cell -= offsets_[k];
   }
   return trace_;
 }

@@ -227,12 +227,6 @@ std::int32_t StaticPlanes::cell_at(const Eigen::Vector2d& p_W) const {
   return static_cast<std::int32_t>(index(static_cast<int>(fi), static_cast<int>(fj)));
 }
 
-Eigen::Vector2d StaticPlanes::center_of(std::int32_t cell) const {
-  const int i = cell % stride_ - 1;
-  const int j = cell / stride_ - 1;
-  return origin_ + resolution_ * Eigen::Vector2d(i + 0.5, j + 0.5);
-}
-
 std::int32_t StaticPlanes::nearest_free(const Eigen::Vector2d& p_W) const {
   const double radius = inflation_radius_;
   if (!(radius > 0.0)) return -1;

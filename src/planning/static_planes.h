@@ -45,7 +45,11 @@ class StaticPlanes {
   bool obstacle(std::int32_t cell) const;
   // The padded index of the cell holding a world point, or -1 when it is off the grid.
   std::int32_t cell_at(const Eigen::Vector2d& p_W) const;
-  Eigen::Vector2d center_of(std::int32_t cell) const;
+  Eigen::Vector2d center_of(std::int32_t cell) const { return center_of(cell % stride_, cell / stride_); }
+  // The centre of padded column x, row y.
+  Eigen::Vector2d center_of(int x, int y) const {
+    return origin_ + resolution_ * Eigen::Vector2d(x - 1 + 0.5, y - 1 + 0.5);
+  }
   // The nearest cell centre within the inflation radius of p_W that is not blocked, or -1.
   std::int32_t nearest_free(const Eigen::Vector2d& p_W) const;
 
