@@ -199,16 +199,13 @@ PlanResult GridPlanner::plan(const Eigen::Vector2d& start, const Eigen::Vector2d
 PlanResult GridPlanner::Impl::plan(const Eigen::Vector2d& start, const Eigen::Vector2d& goal) {
   PlanResult result;
   std::int32_t start_cell = planes.cell_at(start);
-  if (start_cell < 0 || planes.obstacle(start_cell)) {
+  // A start in the inflation moves to the nearest free cell. Obstacles are blocked cells: only a blocked
+  // start needs the (dearer) obstacle test.
+  if (start_cell >= 0 && planes.blocked(start_cell))
+    start_cell = planes.obstacle(start_cell) ? -1 : planes.nearest_free(start);
+  if (start_cell < 0) {
     result.status = PlanStatus::kStartBlocked;
     return result;
-  }
-  if (planes.blocked(start_cell)) {
-    start_cell = planes.nearest_free(start);
-    if (start_cell < 0) {
-      result.status = PlanStatus::kStartBlocked;
-      return result;
-    }
   }
   const std::int32_t goal_cell = planes.cell_at(goal);
   if (goal_cell < 0 || planes.blocked(goal_cell)) {
