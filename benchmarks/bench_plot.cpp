@@ -303,19 +303,25 @@ int main(int argc, char** argv) {
 
   // The goal line, the fit and the series, clipped to the plot.
   std::vector<std::pair<std::string, cv::Scalar>> legend;
+  // Every line drawn, in the plot's pixels: the legend goes where it hides the least of them.
+  std::vector<std::vector<cv::Point>> drawn;
   cv::Mat plot = image(cv::Rect(kLeft, kTop, plot_w + 1, plot_h + 1));
   const cv::Point origin(kLeft, kTop);
   if (o.has_hline) {
-    dashed(plot, cv::Point(px(ax.lo), py(o.hline)) - origin, cv::Point(px(ax.hi), py(o.hline)) - origin,
-           kGoal);
+    const cv::Point a = cv::Point(px(ax.lo), py(o.hline)) - origin;
+    const cv::Point b = cv::Point(px(ax.hi), py(o.hline)) - origin;
+    dashed(plot, a, b, kGoal);
+    drawn.push_back({a, b});
     legend.emplace_back(o.hline_label, kGoal);
   }
   if (o.fit && x.size() >= 2) {
     const groundhog::bench::LineFit fit = groundhog::bench::fit_line(x, o.series.front().y);
     const double a = fit.intercept;
     const double b = fit.slope;
-    dashed(plot, cv::Point(px(ax.lo), py(a + b * ax.lo)) - origin,
-           cv::Point(px(ax.hi), py(a + b * ax.hi)) - origin, kFitColor);
+    const cv::Point from = cv::Point(px(ax.lo), py(a + b * ax.lo)) - origin;
+    const cv::Point to = cv::Point(px(ax.hi), py(a + b * ax.hi)) - origin;
+    dashed(plot, from, to, kFitColor);
+    drawn.push_back({from, to});
     char text[96];
     std::snprintf(text, sizeof text, "least squares of the first: %.3g + %.4g x", a, b);
     legend.emplace_back(text, kFitColor);
@@ -331,14 +337,43 @@ int main(int argc, char** argv) {
     for (std::size_t i = 1; i < points.size(); ++i)
       cv::line(plot, points[i - 1], points[i], color, 2, cv::LINE_AA);
     for (const cv::Point& p : points) cv::circle(plot, p, 4, color, cv::FILLED, cv::LINE_AA);
+    drawn.push_back(std::move(points));
     legend.emplace_back(o.series[s].label, color);
   }
 
-  // The legend, top left inside the plot.
+  // The legend in the plot's corner that hides the least of the lines (the first of those that hide about
+  // as little, top left first): the lines sampled every few pixels, the samples under each corner's box
+  // counted.
   int widest = 0;
   for (const auto& [label, color] : legend) widest = std::max(widest, text_size(label, kTickScale).width);
   const int row = 22;
-  const cv::Rect box(kLeft + 12, kTop + 12, widest + 52, row * static_cast<int>(legend.size()) + 10);
+  const cv::Size box_size(widest + 52, row * static_cast<int>(legend.size()) + 10);
+  const auto hidden = [&](const cv::Rect& box) {
+    int count = 0;
+    for (const std::vector<cv::Point>& line : drawn) {
+      for (std::size_t i = 0; i < line.size(); ++i) {
+        const cv::Point a = line[i] + origin;
+        const cv::Point b = line[i + 1 < line.size() ? i + 1 : i] + origin;
+        const int steps = std::max(1, static_cast<int>(std::hypot(b.x - a.x, b.y - a.y) / 4.0));
+        for (int k = 0; k <= steps; ++k)
+          count += box.contains(a + (b - a) * (static_cast<double>(k) / steps));
+      }
+    }
+    return count;
+  };
+  cv::Rect box(kLeft + 12, kTop + 12, box_size.width, box_size.height);
+  int least = hidden(box);
+  for (const cv::Point corner :
+       {cv::Point(kLeft + plot_w - 12 - box_size.width, kTop + 12),
+        cv::Point(kLeft + 12, kTop + plot_h - 12 - box_size.height),
+        cv::Point(kLeft + plot_w - 12 - box_size.width, kTop + plot_h - 12 - box_size.height)}) {
+    const cv::Rect candidate(corner, box_size);
+    const int count = hidden(candidate);
+    if (count + 2 < least) {  // a few samples are rounding: as many lines under both
+      least = count;
+      box = candidate;
+    }
+  }
   cv::rectangle(image, box, cv::Scalar(255, 255, 255), cv::FILLED);
   cv::rectangle(image, box, cv::Scalar(160, 160, 160), 1);
   for (std::size_t i = 0; i < legend.size(); ++i) {
