@@ -67,14 +67,14 @@ CompareModel read_model(const StrictNode& node, CompareSpec& spec) {
 std::vector<std::uint64_t> read_seeds(const StrictNode& node) {
   std::vector<std::uint64_t> seeds;
   if (node.is_map()) {
-    const std::int64_t first = node["first"].as_int(0, INT64_MAX);
+    const std::int64_t first = node["first"].as_int(0, scenario::kMaxSeed);
     const std::int64_t count = node["count"].as_int(1, kMaxSeedCount);
-    if (first > INT64_MAX - count) node["count"].fail("runs past the largest seed");
+    if (first > scenario::kMaxSeed - count) node["count"].fail("runs past the largest seed");
     for (std::int64_t k = 0; k < count; ++k) seeds.push_back(static_cast<std::uint64_t>(first + k));
     node.finish();
   } else {
     for (const StrictNode& item : node.items(1, kMaxSeedCount)) {
-      const auto seed = static_cast<std::uint64_t>(item.as_int(0, INT64_MAX));
+      const auto seed = static_cast<std::uint64_t>(item.as_int(0, scenario::kMaxSeed));
       if (std::find(seeds.begin(), seeds.end(), seed) != seeds.end())
         item.fail("seed " + std::to_string(seed) + " is given twice");
       seeds.push_back(seed);

@@ -2,7 +2,6 @@
 #include <cstdint>
 #include <cstdio>
 #include <exception>
-#include <limits>
 #include <optional>
 #include <string>
 #include <type_traits>
@@ -50,13 +49,11 @@ int validate_scenarios(const std::vector<std::string>& files) {
   return bad == 0 ? 0 : kExitBadInput;
 }
 
-// The largest seed: a scenario's `seed`, a YAML integer, goes as far, and --seed no further.
-constexpr std::uint64_t kMaxSeed = std::numeric_limits<std::int64_t>::max();
-
-// A seed: a whole number from 0 to kMaxSeed, with no sign (a negative one would wrap round to a huge one).
+// A seed: a whole number from 0 to a scenario's largest `seed`, with no sign (a negative one would wrap round
+// to a huge one).
 std::optional<std::uint64_t> parse_seed(const std::string& text) {
   const std::optional<std::uint64_t> seed = groundhog::io::parse_number<std::uint64_t>(text);
-  return seed && *seed <= kMaxSeed ? seed : std::nullopt;
+  return seed && *seed <= static_cast<std::uint64_t>(groundhog::scenario::kMaxSeed) ? seed : std::nullopt;
 }
 
 // A number of type T from lo to hi, checked before CLI11 converts it, so that the message says what is wrong.
@@ -239,7 +236,7 @@ int main(int argc, char** argv) {
       run_options.seed = parse_seed(seed);
       if (!run_options.seed) {
         throw groundhog::InputError("--seed " + seed + ": must be a whole number from 0 to " +
-                                    std::to_string(kMaxSeed));
+                                    std::to_string(groundhog::scenario::kMaxSeed));
       }
     }
     if (*run) return groundhog::app::run_scenario(run_options);

@@ -123,7 +123,8 @@ int trace_cell(const TraceOptions& options) {
   std::error_code error;
   fs::create_directories(out, error);
   if (error) throw InputError("--out " + out.string() + ": cannot create the folder: " + error.message());
-  std::string stem = "trace_cell_" + std::to_string(cell_x) + "_" + std::to_string(cell_y);
+  std::string stem =
+      std::string(run_files::kTracePrefix) + std::to_string(cell_x) + "_" + std::to_string(cell_y);
   if (options.hour) stem += "_h" + std::string(*options.hour < 10 ? "0" : "") + std::to_string(*options.hour);
   io::write_file_atomically(out / (stem + ".csv"), csv);
   io::write_file_atomically(out / (stem + ".png"), render::encode_png(render::render_trace_chart(spec)));

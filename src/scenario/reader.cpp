@@ -84,16 +84,16 @@ Scenario Reader::read(const StrictNode& root) {
   Scenario s;
   mission::RunConfig& run = s.run;
   s.file = file_;
-  s.name = root.get("name", file_.stem().string());
-  if (root.has("name")) check_name(root["name"], s.name);
-  if (auto section = root.optional("run")) read_run(*section, run);
-  if (auto seed = root.optional("seed")) run.seed = static_cast<std::uint64_t>(seed->as_int(0, INT64_MAX));
-  if (auto world = root.optional("world")) read_world(*world, run.sim.world);
   if (!root.has("robot") && root.has("scenarios")) {
     root.fail(
         "missing required key 'robot': this is a comparison or sweep file (it lists `scenarios`), "
         "not a scenario; give it to `groundhog compare` or `groundhog sweep` (docs/evaluation.md)");
   }
+  s.name = root.get("name", file_.stem().string());
+  if (root.has("name")) check_name(root["name"], s.name);
+  if (auto section = root.optional("run")) read_run(*section, run);
+  if (auto seed = root.optional("seed")) run.seed = static_cast<std::uint64_t>(seed->as_int(0, kMaxSeed));
+  if (auto world = root.optional("world")) read_world(*world, run.sim.world);
   read_robot(root["robot"], run.sim.robot);
   if (auto sensors = root.optional("sensors")) read_sensors(*sensors, run.sim.robot);
   if (auto interpreter = root.optional("interpreter")) read_interpreter(*interpreter, run.sim.interpreter);

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <filesystem>
 #include <map>
 #include <optional>
@@ -14,6 +15,10 @@
 #include <groundhog/mission/run_config.h>
 
 namespace groundhog::scenario {
+
+/// The largest `seed`: a YAML integer goes as far, and so do the seeds given elsewhere (`--seed`, a
+/// comparison's `seeds`).
+inline constexpr std::int64_t kMaxSeed = INT64_MAX;
 
 /// Which pictures a run draws (docs/pictures.md).
 struct PictureConfig {
