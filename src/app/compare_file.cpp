@@ -107,6 +107,7 @@ GridAxis read_axis(const StrictNode& node, CompareSpec& spec) {
   GridAxis axis;
   axis.key = node["key"].as_string();
   if (axis.key == "seed") node["key"].fail("the seeds are given by `seeds`, not by the grid");
+  spec.key_given_at.emplace(axis.key, node["key"].where());
   std::vector<StrictNode> given;  // where each value is
   if (auto values = node.optional("values")) {
     if (node.has("range")) node.fail_key("range", "give `values` or `range`, not both");

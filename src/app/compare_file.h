@@ -54,6 +54,8 @@ struct CompareSpec {
   SlurmSpec slurm;
   /// Where the file gives each override ("file:line:column: key"), for the messages of the runs.
   std::map<std::string, std::string> given_at;
+  /// Where the grid names each axis's key, for a run's message that the key is unknown.
+  std::map<std::string, std::string> key_given_at;
 };
 
 /// Reads and checks a comparison file; bad input is an InputError naming the file, line and key.

@@ -120,7 +120,17 @@ int open_lock(const fs::path& file, bool inherit) {
   return fd;
 }
 
-// A scenario with a variant's overrides; a bad override is told where the sweep file gives it.
+// Whether `problem`, what the scenario says of an override of `path`, is that the path or one of the
+// mappings on its way is an unknown key: "planer: unknown key ...".
+bool names_unknown_key(const std::string& problem, const std::string& path) {
+  for (std::size_t end = path.find('.');; end = path.find('.', end + 1)) {
+    if (problem.rfind(path.substr(0, end) + ": unknown key", 0) == 0) return true;
+    if (end == std::string::npos) return false;
+  }
+}
+
+// A scenario with a variant's overrides; a bad override is told where the sweep file gives it, and an
+// unknown key of the grid at the axis's key.
 scenario::Scenario load_variant(const CompareSpec& spec, const fs::path& file,
                                 const std::vector<std::string>& set) {
   std::vector<scenario::Override> overrides;
@@ -129,10 +139,15 @@ scenario::Scenario load_variant(const CompareSpec& spec, const fs::path& file,
     return scenario::load_scenario(file, overrides);
   } catch (const InputError& e) {
     const std::string message = e.what();
-    for (const std::string& text : set) {
-      const auto given = spec.given_at.find(text);
-      if (given != spec.given_at.end() && message.rfind("--set " + text + ":", 0) == 0)
-        throw InputError(given->second + ": " + message);
+    for (std::size_t k = 0; k < set.size(); ++k) {
+      const std::string label = "--set " + set[k] + ": ";
+      const auto given = spec.given_at.find(set[k]);
+      if (given == spec.given_at.end() || message.rfind(label, 0) != 0) continue;
+      const auto key = spec.key_given_at.find(overrides[k].path);
+      if (key != spec.key_given_at.end() &&
+          names_unknown_key(message.substr(label.size()), overrides[k].path))
+        throw InputError(key->second + ": " + message);
+      throw InputError(given->second + ": " + message);
     }
     throw;
   }
