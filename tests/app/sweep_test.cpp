@@ -116,40 +116,28 @@ TEST(Sweep, RefusesABadGridNamingItsLineAndKey) {
 TEST(Sweep, RefusesAMisspeltGridKeyAtItsLine) {
   const fs::path dir = scratch("sweep_misspelt");
   const fs::path file = dir / "misspelt.yaml";
-  std::ofstream(file) << "scenarios: [" << (kScenarios / "corridor.yaml").string() << "]\n"
-                      << "models: [rescorla_wagner]\n"
-                      << "grid:\n"
-                      << "  - key: planner.v_weigth\n"
-                      << "    range: {from: 2, to: 8, step: 3}\n"
-                      << "  - key: planer.v_weight\n"
-                      << "    values: [1, 2]\n"
-                      << "seeds: [1]\n";
-  const Result r = groundhog("sweep " + file.string() + " --local --out " + (dir / "out").string());
-  EXPECT_EQ(r.code, 2);
-  EXPECT_THAT(r.err, HasSubstr("misspelt.yaml:4:10: grid[0].key: --set planner.v_weigth=2: "
-                               "planner.v_weigth: unknown key"));
-  EXPECT_FALSE(fs::exists(dir / "out"));
+  // The sweep of one axis, its key on line 4 and its values on line 5.
+  const auto sweep = [&](const std::string& key, const std::string& values) {
+    std::ofstream(file) << "scenarios: [" << (kScenarios / "corridor.yaml").string() << "]\n"
+                        << "models: [rescorla_wagner]\n"
+                        << "grid:\n"
+                        << "  - key: " << key << "\n"
+                        << "    " << values << "\n"
+                        << "seeds: [1]\n";
+    const Result r = groundhog("sweep " + file.string() + " --local --out " + (dir / "out").string());
+    EXPECT_EQ(r.code, 2);
+    EXPECT_FALSE(fs::exists(dir / "out"));
+    return r.err;
+  };
+  EXPECT_THAT(
+      sweep("planner.v_weigth", "range: {from: 2, to: 8, step: 3}"),
+      HasSubstr("misspelt.yaml:4:10: grid[0].key: --set planner.v_weigth=2: planner.v_weigth: unknown key"));
   // A mapping on the way misspelt is the key's too.
-  std::ofstream(file) << "scenarios: [" << (kScenarios / "corridor.yaml").string() << "]\n"
-                      << "models: [rescorla_wagner]\n"
-                      << "grid:\n"
-                      << "  - key: planer.v_weight\n"
-                      << "    values: [1, 2]\n"
-                      << "seeds: [1]\n";
-  const Result mapping = groundhog("sweep " + file.string() + " --local --out " + (dir / "out").string());
-  EXPECT_EQ(mapping.code, 2);
-  EXPECT_THAT(mapping.err,
+  EXPECT_THAT(sweep("planer.v_weight", "values: [1, 2]"),
               HasSubstr("misspelt.yaml:4:10: grid[0].key: --set planer.v_weight=1: planer: unknown key"));
   // A bad value is still told at the value.
-  std::ofstream(file) << "scenarios: [" << (kScenarios / "corridor.yaml").string() << "]\n"
-                      << "models: [rescorla_wagner]\n"
-                      << "grid:\n"
-                      << "  - key: planner.v_weight\n"
-                      << "    values: [1, -2]\n"
-                      << "seeds: [1]\n";
-  const Result value = groundhog("sweep " + file.string() + " --local --out " + (dir / "out").string());
-  EXPECT_EQ(value.code, 2);
-  EXPECT_THAT(value.err, HasSubstr("misspelt.yaml:5:17: grid[0].values[1]: --set planner.v_weight=-2"));
+  EXPECT_THAT(sweep("planner.v_weight", "values: [1, -2]"),
+              HasSubstr("misspelt.yaml:5:17: grid[0].values[1]: --set planner.v_weight=-2"));
 }
 
 TEST(Sweep, RefusesATaskBeyondTheRows) {
