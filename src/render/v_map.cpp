@@ -3,6 +3,7 @@
 #include <cassert>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -471,78 +472,93 @@ struct LegendItems {
   bool routes = false;
 };
 
+// One row of the legend: a heading (no icon), `gap` pixels below the row before it, or an icon drawn centred
+// at a point and its label.
+struct LegendRow {
+  std::string text;
+  std::function<void(cv::Mat&, const Eigen::Vector2d&)> icon;  // empty for a heading
+  int gap = 0;                                                 // [px], above a heading
+  int height() const { return icon ? kLegendRow : gap + 20; }
+};
+
+// The legend's rows, which both its height and its drawing follow.
+std::vector<LegendRow> legend_rows(const LegendItems& items) {
+  const auto box_icon = [](const Eigen::Vector2d& c) {  // the rectangle of a box's or solid's icon
+    return cv::Rect(static_cast<int>(c.x()) - 9, static_cast<int>(c.y()) - 6, 19, 12);
+  };
+  std::vector<LegendRow> rows;
+  rows.push_back({"Legend", {}});
+  rows.push_back({items.preview ? "robot at its start" : "robot and heading",
+                  [](cv::Mat& canvas, const Eigen::Vector2d& c) { draw_robot(canvas, c, 0.0, 7.0); }});
+  if (!items.preview) {
+    rows.push_back(
+        {"trail", [](cv::Mat& canvas, const Eigen::Vector2d& c) {
+           const cv::Scalar ink = detail::scalar(detail::mix(detail::kWhite, kTrail, kTrailOpacity));
+           cv::line(canvas, detail::fixed_point(c + Eigen::Vector2d(-10, 4)),
+                    detail::fixed_point(c + Eigen::Vector2d(-2, -3)), ink, 2, cv::LINE_AA, detail::kShift);
+           cv::line(canvas, detail::fixed_point(c + Eigen::Vector2d(-2, -3)),
+                    detail::fixed_point(c + Eigen::Vector2d(10, 2)), ink, 2, cv::LINE_AA, detail::kShift);
+         }});
+  }
+  rows.push_back({"box (calendar object)", [box_icon](cv::Mat& canvas, const Eigen::Vector2d& c) {
+                    cv::rectangle(canvas, box_icon(c), detail::scalar(kBox), 2, cv::LINE_AA);
+                  }});
+  if (!items.preview) {
+    rows.push_back({"person", [](cv::Mat& canvas, const Eigen::Vector2d& c) {
+                      cv::circle(canvas, detail::fixed_point(c), detail::fixed_length(7.0),
+                                 detail::scalar(kPerson), 2, cv::LINE_AA, detail::kShift);
+                    }});
+  } else if (items.routes) {
+    rows.push_back({"a crowd's walk", [](cv::Mat& canvas, const Eigen::Vector2d& c) {
+                      const std::vector<Eigen::Vector2d> walk = {c + Eigen::Vector2d(-10, 0),
+                                                                 c + Eigen::Vector2d(10, 0)};
+                      detail::draw_dashed_polyline(canvas, walk, kPerson, 2, 6.0, 4.0);
+                    }});
+  }
+  rows.push_back({"wall, obstacle, map", [box_icon](cv::Mat& canvas, const Eigen::Vector2d& c) {
+                    cv::rectangle(canvas, box_icon(c), detail::scalar(kSolid), cv::FILLED);
+                  }});
+  if (items.hazards) {
+    rows.push_back({"hazard (wheel drop)", [box_icon](cv::Mat& canvas, const Eigen::Vector2d& c) {
+                      const cv::Rect r = box_icon(c);
+                      canvas(r).setTo(detail::scalar(detail::mix(detail::kWhite, kHazard, kHazardFill)));
+                      cv::rectangle(canvas, r, detail::scalar(kHazard), 2, cv::LINE_AA);
+                    }});
+  }
+  if (items.preview) return rows;
+  rows.push_back({"Events, where they hit", {}, 6});
+  for (const conditioning::EventType type : conditioning::kAllEventTypes) {
+    rows.push_back(
+        {std::string(conditioning::event_name(type)), [type](cv::Mat& canvas, const Eigen::Vector2d& c) {
+           const EventStyle& look = kEventStyles[conditioning::index_of(type)];
+           detail::draw_hollow_marker(canvas, c, look.shape, 6.0, look.fill, kMarkerEdge);
+         }});
+  }
+  return rows;
+}
+
 int legend_height(const LegendItems& items) {
-  if (items.preview)  // robot, box, solid, then walk and hazard
-    return 20 + (3 + (items.hazards ? 1 : 0) + (items.routes ? 1 : 0)) * kLegendRow;
-  const int things = 5 + (items.hazards ? 1 : 0);  // robot, trail, box, person, solid, hazard
-  return 20 + things * kLegendRow + 26 + conditioning::kEventTypeCount * kLegendRow;
+  int height = 0;
+  for (const LegendRow& r : legend_rows(items)) height += r.height();
+  return height;
 }
 
 // The legend, from (x, y); returns its rectangle.
 PixelRect draw_legend(cv::Mat& canvas, int x, int y, const LegendItems& items) {
-  const bool hazards = items.hazards;
-  const PixelRect rect{x, y, kPanelWidth, legend_height(items)};
-  detail::draw_text(canvas, "Legend", x, y + 14, kHeadingStyle);
-  int row = y + 20;
   const int icon_x = x + 12;  // centre of the icons
   const int label_x = x + 32;
-  const auto label = [&](const std::string& text) {
-    const int half = detail::text_size("A", kLabelStyle).height / 2;
-    detail::draw_text(canvas, text, label_x, row + kLegendRow / 2 + half, kLabelStyle);
-    row += kLegendRow;
-  };
-  const auto centre = [&]() { return Eigen::Vector2d(icon_x + 0.5, row + kLegendRow / 2 + 0.5); };
-
-  draw_robot(canvas, centre(), 0.0, 7.0);
-  label(items.preview ? "robot at its start" : "robot and heading");
-  if (!items.preview) {
-    const Eigen::Vector2d c = centre();
-    const cv::Scalar ink = detail::scalar(detail::mix(detail::kWhite, kTrail, kTrailOpacity));
-    cv::line(canvas, detail::fixed_point(c + Eigen::Vector2d(-10, 4)),
-             detail::fixed_point(c + Eigen::Vector2d(-2, -3)), ink, 2, cv::LINE_AA, detail::kShift);
-    cv::line(canvas, detail::fixed_point(c + Eigen::Vector2d(-2, -3)),
-             detail::fixed_point(c + Eigen::Vector2d(10, 2)), ink, 2, cv::LINE_AA, detail::kShift);
-    label("trail");
+  const int half = detail::text_size("A", kLabelStyle).height / 2;
+  int row = y;
+  for (const LegendRow& r : legend_rows(items)) {
+    if (r.icon) {
+      r.icon(canvas, Eigen::Vector2d(icon_x + 0.5, row + kLegendRow / 2 + 0.5));
+      detail::draw_text(canvas, r.text, label_x, row + kLegendRow / 2 + half, kLabelStyle);
+    } else {
+      detail::draw_text(canvas, r.text, x, row + r.gap + 14, kHeadingStyle);
+    }
+    row += r.height();
   }
-  {
-    const Eigen::Vector2d c = centre();
-    cv::rectangle(canvas, cv::Rect(icon_x - 9, static_cast<int>(c.y()) - 6, 19, 12), detail::scalar(kBox), 2,
-                  cv::LINE_AA);
-    label("box (calendar object)");
-  }
-  if (!items.preview) {
-    cv::circle(canvas, detail::fixed_point(centre()), detail::fixed_length(7.0), detail::scalar(kPerson), 2,
-               cv::LINE_AA, detail::kShift);
-    label("person");
-  } else if (items.routes) {
-    const Eigen::Vector2d c = centre();
-    const std::vector<Eigen::Vector2d> walk = {c + Eigen::Vector2d(-10, 0), c + Eigen::Vector2d(10, 0)};
-    detail::draw_dashed_polyline(canvas, walk, kPerson, 2, 6.0, 4.0);
-    label("a crowd's walk");
-  }
-  {
-    const Eigen::Vector2d c = centre();
-    cv::rectangle(canvas, cv::Rect(icon_x - 9, static_cast<int>(c.y()) - 6, 19, 12), detail::scalar(kSolid),
-                  cv::FILLED);
-    label("wall, obstacle, map");
-  }
-  if (hazards) {
-    const Eigen::Vector2d c = centre();
-    const cv::Rect r(icon_x - 9, static_cast<int>(c.y()) - 6, 19, 12);
-    canvas(r).setTo(detail::scalar(detail::mix(detail::kWhite, kHazard, kHazardFill)));
-    cv::rectangle(canvas, r, detail::scalar(kHazard), 2, cv::LINE_AA);
-    label("hazard (wheel drop)");
-  }
-  if (items.preview) return rect;
-  row += 6;
-  detail::draw_text(canvas, "Events, where they hit", x, row + 14, kHeadingStyle);
-  row += 20;
-  for (const conditioning::EventType type : conditioning::kAllEventTypes) {
-    const EventStyle& look = kEventStyles[conditioning::index_of(type)];
-    detail::draw_hollow_marker(canvas, centre(), look.shape, 6.0, look.fill, kMarkerEdge);
-    label(std::string(conditioning::event_name(type)));
-  }
-  return rect;
+  return {x, y, kPanelWidth, row - y};
 }
 
 void draw_scale_bar(cv::Mat& canvas, const PixelRect& plot, const ViewTransform& transform,
