@@ -43,6 +43,7 @@ std::vector<std::string> overrides(const StrictNode& node, CompareSpec& spec) {
 
 CompareModel read_model(const StrictNode& node, CompareSpec& spec) {
   CompareModel m;
+  m.where = node.where();
   if (node.is_scalar()) {
     m.model = node.as_string();
     m.label = m.model;
@@ -107,6 +108,7 @@ GridAxis read_axis(const StrictNode& node, CompareSpec& spec) {
   GridAxis axis;
   axis.key = node["key"].as_string();
   if (axis.key == "seed") node["key"].fail("the seeds are given by `seeds`, not by the grid");
+  if (axis.key == "learning.model") node["key"].fail("the models are given by `models`, not by the grid");
   spec.key_given_at.emplace(axis.key, node["key"].where());
   std::vector<StrictNode> given;  // where each value is
   if (auto values = node.optional("values")) {
@@ -212,6 +214,25 @@ SlurmSpec read_slurm(const StrictNode& node) {
   return slurm;
 }
 
+// A key the grid varies that a `set` gives too: the grid's values would replace it on every run.
+void refuse_set_and_grid(const CompareSpec& spec, const std::vector<CompareModel>& models) {
+  std::vector<std::string> sets = spec.set;
+  for (const CompareScenario& s : spec.scenarios) sets.insert(sets.end(), s.set.begin(), s.set.end());
+  for (const CompareModel& m : models) sets.insert(sets.end(), m.set.begin(), m.set.end());
+  for (const GridAxis& axis : spec.grid) {
+    for (const std::string& text : sets) {
+      if (scenario::parse_override(text).path != axis.key) continue;
+      // "FILE:LINE:COLUMN: KEY", in this file: told as "KEY on line LINE".
+      const std::string& given = spec.given_at.at(text);
+      const std::size_t line = spec.file.string().size() + 1;
+      const std::size_t key = given.find(": ", line);
+      throw InputError(spec.key_given_at.at(axis.key) + ": is also given by " + given.substr(key + 2) +
+                       " on line " + given.substr(line, given.find(':', line) - line) + " (" + text +
+                       "): the grid's values would replace it on every run; give the key in one place");
+    }
+  }
+}
+
 }  // namespace
 
 CompareSpec load_compare(const std::filesystem::path& file) {
@@ -241,6 +262,7 @@ CompareSpec load_compare(const std::filesystem::path& file) {
       item.fail("the model name '" + m.label + "' is given twice (name each variant with `name`)");
     spec.models.push_back(std::move(m));
   }
+  std::vector<CompareModel> models_as_given;
   if (auto grid = root.optional("grid")) {
     std::size_t points = 1;
     for (const StrictNode& item : grid->items(1, 16)) {
@@ -252,6 +274,7 @@ CompareSpec load_compare(const std::filesystem::path& file) {
       if (points * spec.models.size() > kMaxRuns)
         item.fail("makes more than " + std::to_string(kMaxRuns) + " variants");
     }
+    models_as_given = spec.models;
     spec.models = expand(spec.models, spec.grid);
     labels.clear();
     for (const CompareModel& m : spec.models) {
@@ -266,6 +289,7 @@ CompareSpec load_compare(const std::filesystem::path& file) {
   const StrictNode seeds = root["seeds"];
   spec.seeds = read_seeds(seeds);
   if (auto set = root.optional("set")) spec.set = overrides(*set, spec);
+  refuse_set_and_grid(spec, models_as_given);
   spec.baseline = spec.models.front().label;
   if (auto baseline = root.optional("baseline")) {
     spec.baseline = baseline->as_string();

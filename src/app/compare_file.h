@@ -14,6 +14,7 @@ struct CompareModel {
   std::string label;
   std::string model;             ///< a learning.model name
   std::vector<std::string> set;  ///< KEY=VALUE, applied after the comparison's own
+  std::string where;             ///< where the file gives the model ("file:line:column: key")
 };
 
 /// A scenario as a comparison runs it.

@@ -330,6 +330,7 @@ ComparisonReport write_comparison(const fs::path& out, const CompareSpec& spec,
   for (const std::string& scenario : scenarios) {
     std::map<std::string, std::map<std::string, Cell>> cells;  // model -> metric -> values
     std::map<std::string, std::set<std::uint64_t>> prints;
+    std::map<std::string, std::vector<std::pair<std::uint64_t, std::uint64_t>>> seed_prints;  // seed, print
     std::map<std::string, int> finished;
     std::vector<std::string> metric_order;
     std::map<std::string, std::vector<const std::vector<double>*>> hurt_days, harm_days, brier_days;
@@ -340,6 +341,7 @@ ComparisonReport write_comparison(const fs::path& out, const CompareSpec& spec,
       if (run.scenario != scenario || !r.finished) continue;
       ++finished[run.model];
       prints[run.model].insert(r.fingerprint);
+      seed_prints[run.model].emplace_back(run.seed, r.fingerprint);
       for (const MetricValue& m : r.metrics) {
         if (std::find(metric_order.begin(), metric_order.end(), m.name) == metric_order.end())
           metric_order.push_back(m.name);
@@ -354,6 +356,23 @@ ComparisonReport write_comparison(const fs::path& out, const CompareSpec& spec,
       for (const auto& [day, what] : r.schedule_changes) changes[day].insert(what);
     }
 
+    // Two variants whose every seed made the same run: what sets them apart changes nothing in this
+    // scenario, though the scenarios differ as read (a key only another model reads, a default given).
+    std::map<std::vector<std::pair<std::uint64_t, std::uint64_t>>, std::string> same_runs;
+    for (const CompareModel& model : spec.models) {
+      auto& runs_of = seed_prints[model.label];
+      if (runs_of.empty()) continue;
+      std::sort(runs_of.begin(), runs_of.end());
+      const auto [first, inserted] = same_runs.emplace(runs_of, model.label);
+      if (!inserted)
+        report.warnings.push_back(scenario + " / " + first->second + " and " + model.label + ": " +
+                                  (runs_of.size() == 1
+                                       ? std::string("the seed")
+                                       : "each of " + std::to_string(runs_of.size()) + " seeds") +
+                                  " made the same run for both: what sets them apart changes nothing here, "
+                                  "and their difference says "
+                                  "nothing");
+    }
     std::map<std::string, std::map<std::string, Line>> lines;
     for (const CompareModel& model : spec.models) {
       const std::string& label = model.label;

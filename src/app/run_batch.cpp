@@ -173,8 +173,9 @@ std::vector<ComparedRun> plan_runs(const CompareSpec& spec) {
       // Past its first line (the file and overrides), the scenario the runs read.
       const std::string resolved = loaded.resolved.substr(loaded.resolved.find('\n') + 1);
       if (const auto [same, inserted] = variant_of.emplace(resolved, model.label); !inserted) {
-        throw InputError(scenario.where + ": the variants '" + same->second + "' and '" + model.label +
-                         "' give the same scenario, so the same runs: a key of theirs changes nothing here");
+        throw InputError(model.where + ": the variants '" + same->second + "' and '" + model.label +
+                         "' make the same scenario of " + scenario.file.string() +
+                         ", so the same runs: a key of theirs changes nothing here");
       }
       // A scenario's runs are in a folder of its name.
       if (&model == &spec.models.front() && !names.insert(loaded.name).second) {
@@ -282,7 +283,7 @@ CompareSpec read_plan(const fs::path& out, std::vector<ComparedRun>& runs) {
     spec.name = j.at("name").get<std::string>();
     spec.file = j.at("file").get<std::string>();
     spec.baseline = j.at("baseline").get<std::string>();
-    for (const auto& label : j.at("models")) spec.models.push_back({label.get<std::string>(), "", {}});
+    for (const auto& label : j.at("models")) spec.models.push_back({label.get<std::string>(), "", {}, ""});
   } catch (const std::exception& e) {
     throw InputError(plan.string() + ": not a sweep's plan: " + e.what());
   }

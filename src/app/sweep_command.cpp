@@ -296,9 +296,14 @@ int run_sweep(const SweepOptions& options) {
     const FolderLock lock(out);
     write_plan(out, spec, runs);
     if (!options.quiet) {
-      std::fprintf(stderr, "%s: %zu scenario%s x %zu model%s x %zu seed%s\n", options.tool,
-                   spec.scenarios.size(), spec.scenarios.size() == 1 ? "" : "s", spec.models.size(),
-                   spec.models.size() == 1 ? "" : "s", spec.seeds.size(), spec.seeds.size() == 1 ? "" : "s");
+      // spec.models holds every point of the grid: with a grid they are variants of the models given.
+      const auto count = [](std::size_t n, const char* what) {
+        return std::to_string(n) + " " + what + (n == 1 ? "" : "s");
+      };
+      std::fprintf(stderr, "%s: %s x %s x %s\n", options.tool,
+                   count(spec.scenarios.size(), "scenario").c_str(),
+                   count(spec.models.size(), spec.grid.empty() ? "model" : "variant").c_str(),
+                   count(spec.seeds.size(), "seed").c_str());
     }
     const BatchResult batch = run_batch(out, runs, jobs, options.quiet, options.tool);
     return finish_batch(out, spec, runs, batch, options.quiet, options.tool);

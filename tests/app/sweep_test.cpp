@@ -53,6 +53,14 @@ fs::path write_sweep(const fs::path& dir, const std::string& scenario = "corrido
   return file;
 }
 
+// A sweep file of the corridor: line 1 the scenario, line 2 the models, then `rest` (grid, seeds, set).
+fs::path write_corridor_sweep(const fs::path& file, const std::string& models, const std::string& rest) {
+  std::ofstream(file) << "scenarios: [" << (kScenarios / "corridor.yaml").string() << "]\n"
+                      << "models: " << models << "\n"
+                      << rest;
+  return file;
+}
+
 std::string run_folder(const fs::path& out, std::size_t row) {
   return (out / read_csv(out / "manifest.csv").at(row).at("folder")).string();
 }
@@ -118,12 +126,8 @@ TEST(Sweep, RefusesAMisspeltGridKeyAtItsLine) {
   const fs::path file = dir / "misspelt.yaml";
   // The sweep of one axis, its key on line 4 and its values on line 5.
   const auto sweep = [&](const std::string& key, const std::string& values) {
-    std::ofstream(file) << "scenarios: [" << (kScenarios / "corridor.yaml").string() << "]\n"
-                        << "models: [rescorla_wagner]\n"
-                        << "grid:\n"
-                        << "  - key: " << key << "\n"
-                        << "    " << values << "\n"
-                        << "seeds: [1]\n";
+    write_corridor_sweep(file, "[rescorla_wagner]",
+                         "grid:\n  - key: " + key + "\n    " + values + "\nseeds: [1]\n");
     const Result r = groundhog("sweep " + file.string() + " --local --out " + (dir / "out").string());
     EXPECT_EQ(r.code, 2);
     EXPECT_FALSE(fs::exists(dir / "out"));
@@ -138,6 +142,69 @@ TEST(Sweep, RefusesAMisspeltGridKeyAtItsLine) {
   // A bad value is still told at the value.
   EXPECT_THAT(sweep("planner.v_weight", "values: [1, -2]"),
               HasSubstr("misspelt.yaml:5:17: grid[0].values[1]: --set planner.v_weight=-2"));
+}
+
+// A key both a `set` and the grid give would have the grid's values replace the set's on every run.
+TEST(Sweep, RefusesAKeyBothSetAndTheGridGive) {
+  const fs::path dir = scratch("sweep_set_and_grid");
+  const fs::path file = dir / "twice.yaml";
+  const auto sweep = [&](const std::string& models, const std::string& set) {
+    write_corridor_sweep(
+        file, models,
+        "grid:\n  - {key: conditioning.alpha, values: [0.5, 1]}\nseeds: [1]\nset: " + set + "\n");
+    const Result r = groundhog("sweep " + file.string() + " --local --out " + (dir / "out").string());
+    EXPECT_EQ(r.code, 2);
+    EXPECT_FALSE(fs::exists(dir / "out"));
+    return r.err;
+  };
+  EXPECT_THAT(sweep("[rescorla_wagner]", "[run.days=1, conditioning.alpha=0.25]"),
+              HasSubstr("twice.yaml:4:11: grid[0].key: is also given by set[1] on line 6 "
+                        "(conditioning.alpha=0.25): the grid's values would replace it on every run"));
+  EXPECT_THAT(sweep("[{model: decay, set: [conditioning.alpha=0.25]}]", "[run.days=1]"),
+              HasSubstr("twice.yaml:4:11: grid[0].key: is also given by models[0].set[0] on line 2 "
+                        "(conditioning.alpha=0.25)"));
+}
+
+// What `sweep --dry-run` says of a corridor sweep file `name`.yaml that it must refuse.
+std::string refusal(const std::string& name, const std::string& models, const std::string& rest) {
+  const fs::path file = write_corridor_sweep(scratch("sweep_" + name) / (name + ".yaml"), models, rest);
+  const Result r = groundhog("sweep " + file.string() + " --dry-run");
+  EXPECT_EQ(r.code, 2);
+  return r.err;
+}
+
+// The model is `models`' to give: an axis of it would run another model than its variants are named after.
+TEST(Sweep, RefusesTheModelAsAnAxis) {
+  EXPECT_THAT(refusal("model", "[rescorla_wagner]",
+                      "grid: [{key: learning.model, values: [decay, none]}]\nseeds: [1]\n"),
+              HasSubstr("model.yaml:3:14: grid[0].key: the models are given by `models`"));
+}
+
+// Two variants that read the same scenario are refused at the second model, which names them both.
+TEST(Sweep, RefusesTwoVariantsOfOneScenarioAtTheSecondModel) {
+  EXPECT_THAT(
+      refusal("twins", "\n  - rescorla_wagner\n  - {name: rw2, model: rescorla_wagner}", "seeds: [1]\n"),
+      HasSubstr("twins.yaml:4:5: models[1]: the variants 'rescorla_wagner' and 'rw2' make the same "
+                "scenario of " +
+                (kScenarios / "corridor.yaml").string()));
+}
+
+// Variants whose scenarios differ as read but whose runs come out the same are run, and the sweep says so;
+// with a grid the progress line counts variants, not models.
+TEST(Sweep, WarnsOfVariantsWhoseRunsAreTheSame) {
+  const fs::path dir = scratch("sweep_same_runs");
+  const fs::path file = dir / "same.yaml";
+  // The decay model's time constant: the thesis's rule never reads it.
+  write_corridor_sweep(file, "[rescorla_wagner]",
+                       "grid: [{key: learning.decay.time_s, values: [3600, 7200]}]\nseeds: [1, 2]\n"
+                       "set: [run.days=1, pictures.vmaps=none, pictures.learning_curve=false]\n");
+  const Result r = groundhog("sweep " + file.string() + " --local --out " + (dir / "out").string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("sweep: 1 scenario x 2 variants x 2 seeds"));
+  EXPECT_THAT(r.err,
+              HasSubstr("corridor / rescorla_wagner_time_s-3600 and rescorla_wagner_time_s-7200: each of "
+                        "2 seeds made the same run for both"));
+  EXPECT_THAT(slurp(dir / "out" / "table.md"), HasSubstr("each of 2 seeds made the same run for both"));
 }
 
 TEST(Sweep, RefusesATaskBeyondTheRows) {
