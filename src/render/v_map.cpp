@@ -147,18 +147,43 @@ Bgr occupancy_colour(Occupancy value) {
   return kUnknown;
 }
 
+// The map's cell under each pixel column and row of a plot of `columns` x `rows` pixels (-1 off the map).
+struct UnderlayCells {
+  std::vector<int> column;
+  std::vector<int> row;
+};
+
+UnderlayCells underlay_cells(const OccupancyGrid& map, const ViewTransform& local, int columns, int rows) {
+  const double step = 1.0 / local.pixels_per_metre();
+  const Eigen::Vector2d first = local.to_world({0.5, 0.5});  // the centre of the top-left pixel
+  return {map_indices(columns, first.x(), step, map.origin().x(), map.resolution(), map.width()),
+          map_indices(rows, first.y(), -step, map.origin().y(), map.resolution(), map.height())};
+}
+
+bool has_cells(const OccupancyGrid* map) { return map != nullptr && map->width() > 0 && map->height() > 0; }
+
+// Whether the plot shows any of the map's unknown cells, which the legend then explains.
+bool shows_unknown(const OccupancyGrid* map, const ViewTransform& local, int columns, int rows) {
+  if (!has_cells(map)) return false;
+  const UnderlayCells cells = underlay_cells(*map, local, columns, rows);
+  for (const int j : cells.row) {
+    if (j < 0) continue;
+    for (const int i : cells.column) {
+      if (i >= 0 && map->at(i, j) == Occupancy::kUnknown) return true;
+    }
+  }
+  return false;
+}
+
 // The map (or a blank background) into the plot, and the mask of solid pixels.
 void draw_underlay(cv::Mat& plot, cv::Mat& solid, const OccupancyGrid* map, const ViewTransform& local) {
-  if (map == nullptr || map->width() == 0 || map->height() == 0) {
+  if (!has_cells(map)) {
     plot.setTo(detail::scalar(kBackground));
     return;
   }
-  const double step = 1.0 / local.pixels_per_metre();
-  const Eigen::Vector2d first = local.to_world({0.5, 0.5});  // the centre of the top-left pixel
-  const std::vector<int> column_cell =
-      map_indices(plot.cols, first.x(), step, map->origin().x(), map->resolution(), map->width());
-  const std::vector<int> row_cell =
-      map_indices(plot.rows, first.y(), -step, map->origin().y(), map->resolution(), map->height());
+  const UnderlayCells cells = underlay_cells(*map, local, plot.cols, plot.rows);
+  const std::vector<int>& column_cell = cells.column;
+  const std::vector<int>& row_cell = cells.row;
   for (int y = 0; y < plot.rows; ++y) {
     auto* row = plot.ptr<cv::Vec3b>(y);
     auto* solid_row = solid.ptr<std::uint8_t>(y);
@@ -470,7 +495,22 @@ struct LegendItems {
   bool preview = false;
   bool hazards = false;
   bool routes = false;
+  const char* unknown = nullptr;  // what the map's unknown cells shown are, when there are any
 };
+
+// What the map's unknown cells are to the robot, as the legend says it.
+const char* unknown_meaning(const sim::WorldConfig* world) {
+  if (world == nullptr) return "unknown (map)";
+  switch (world->unknown_space) {
+    case sim::UnknownSpace::kSolid:
+      return "unknown, a wall";
+    case sim::UnknownSpace::kFree:
+      return "unknown, free floor";
+    case sim::UnknownSpace::kPlannerOnly:
+      return "unknown, planner keeps out";
+  }
+  return "unknown (map)";
+}
 
 // One row of the legend: a heading (no icon), `gap` pixels below the row before it, or an icon drawn centred
 // at a point and its label.
@@ -518,6 +558,11 @@ std::vector<LegendRow> legend_rows(const LegendItems& items) {
   rows.push_back({"wall, obstacle, map", [box_icon](cv::Mat& canvas, const Eigen::Vector2d& c) {
                     cv::rectangle(canvas, box_icon(c), detail::scalar(kSolid), cv::FILLED);
                   }});
+  if (items.unknown != nullptr) {
+    rows.push_back({items.unknown, [box_icon](cv::Mat& canvas, const Eigen::Vector2d& c) {
+                      cv::rectangle(canvas, box_icon(c), detail::scalar(kUnknown), cv::FILLED);
+                    }});
+  }
   if (items.hazards) {
     rows.push_back({"hazard (wheel drop)", [box_icon](cv::Mat& canvas, const Eigen::Vector2d& c) {
                       const cv::Rect r = box_icon(c);
@@ -537,16 +582,28 @@ std::vector<LegendRow> legend_rows(const LegendItems& items) {
   return rows;
 }
 
+constexpr int kLegendLabelX = 32;  // [px] from the legend's left edge to its labels
+
 int legend_height(const LegendItems& items) {
   int height = 0;
   for (const LegendRow& r : legend_rows(items)) height += r.height();
   return height;
 }
 
+// The column of the colour bar and the legend: wide enough for its longest label.
+int panel_width(const LegendItems& items) {
+  int width = kPanelWidth;
+  for (const LegendRow& r : legend_rows(items)) {
+    width = std::max(width, r.icon ? kLegendLabelX + detail::text_size(r.text, kLabelStyle).width + 4
+                                   : detail::text_size(r.text, kHeadingStyle).width + 4);
+  }
+  return width;
+}
+
 // The legend, from (x, y); returns its rectangle.
 PixelRect draw_legend(cv::Mat& canvas, int x, int y, const LegendItems& items) {
   const int icon_x = x + 12;  // centre of the icons
-  const int label_x = x + 32;
+  const int label_x = x + kLegendLabelX;
   const int half = detail::text_size("A", kLabelStyle).height / 2;
   int row = y;
   for (const LegendRow& r : legend_rows(items)) {
@@ -558,7 +615,7 @@ PixelRect draw_legend(cv::Mat& canvas, int x, int y, const LegendItems& items) {
     }
     row += r.height();
   }
-  return {x, y, kPanelWidth, row - y};
+  return {x, y, panel_width(items), row - y};
 }
 
 void draw_scale_bar(cv::Mat& canvas, const PixelRect& plot, const ViewTransform& transform,
@@ -606,8 +663,10 @@ VMapPicture render_v_map(const VMapScene& scene, const VMapStyle& style) {
   const std::string title = title_line(scene);
   const std::string subtitle = scene.preview ? scene.v_map.what : subtitle_line(scene, coloured, v_highest);
 
+  const bool unknown = shows_unknown(map, ViewTransform(view, ppm, Eigen::Vector2d::Zero()),
+                                     static_cast<int>(plot_w), static_cast<int>(plot_h));
   const LegendItems items{scene.preview, scene.world != nullptr && !scene.world->hazards.empty(),
-                          !scene.routes.empty()};
+                          !scene.routes.empty(), unknown ? unknown_meaning(scene.world) : nullptr};
   VMapPicture picture;
   picture.plot = {kMargin, kTitleHeight, static_cast<int>(plot_w), static_cast<int>(plot_h)};
   const int bar_height = scene.preview ? 0 : std::clamp(static_cast<int>(0.4 * plot_h), 140, 240);
@@ -615,7 +674,7 @@ VMapPicture render_v_map(const VMapScene& scene, const VMapStyle& style) {
   const int panel_x = picture.plot.x + picture.plot.width + kPanelGap;
   const int text_width = std::max(detail::text_size(title, kTitleStyle).width,
                                   detail::text_size(subtitle, kSubtitleStyle).width);
-  const int width = std::max(panel_x + kPanelWidth + kMargin, text_width + 2 * kMargin);
+  const int width = std::max(panel_x + panel_width(items) + kMargin, text_width + 2 * kMargin);
   const int height =
       std::max(kTitleHeight + picture.plot.height + kFooterHeight, kTitleHeight + panel_height + kMargin);
 

@@ -389,6 +389,44 @@ TEST(VMap, PreviewHasNoColourBarAndAShortLegend) {
   EXPECT_EQ(preview.legend.y, preview.plot.y);  // at the top, where the colour bar would be
 }
 
+// A map's unknown cells get a legend row saying what they are, only where the view shows some; the
+// legend's column widens to hold the longest meaning in full.
+TEST(VMap, LegendExplainsUnknownCellsWhereTheViewShowsThem) {
+  std::vector<Occupancy> cells(80 * 80, Occupancy::kFree);
+  for (int j = 40; j < 80; ++j) {
+    for (int i = 40; i < 80; ++i) cells[static_cast<std::size_t>(j) * 80 + i] = Occupancy::kUnknown;
+  }
+  sim::WorldConfig world;
+  world.map = std::make_shared<const OccupancyGrid>(80, 80, 0.05, Eigen::Vector2d::Zero(), cells);
+  sim::WorldConfig free_world;
+  free_world.map = std::make_shared<const OccupancyGrid>(80, 80, 0.05, Eigen::Vector2d::Zero(),
+                                                         std::vector<Occupancy>(80 * 80, Occupancy::kFree));
+  const Memory memory = small_memory();
+  const auto render = [&](const sim::WorldConfig& w, std::optional<Eigen::AlignedBox2d> view) {
+    VMapScene scene(conditioning::layer_cost_map(memory, kLayer));
+    scene.world = &w;
+    VMapStyle style;
+    style.pixels_per_metre = 50.0;
+    style.view = view;
+    return render_v_map(scene, style);
+  };
+  const VMapPicture without = render(free_world, std::nullopt);
+  const VMapPicture with = render(world, std::nullopt);
+  EXPECT_EQ(with.legend.height, without.legend.height + 22);  // one row
+  // The row's icon, filled with the map's grey, under "wall, obstacle, map" (the row after the person's).
+  const int icon_y = with.legend.y + 20 + 5 * 22 + 11;
+  EXPECT_EQ(with.image.at(with.legend.x + 12, icon_y), (Bgr{205, 205, 205}));
+  // A view of the free half only shows no unknown cell: no row.
+  const VMapPicture free_half =
+      render(world, Eigen::AlignedBox2d(Eigen::Vector2d(0.0, 0.0), Eigen::Vector2d(1.9, 1.9)));
+  EXPECT_EQ(free_half.legend.height, without.legend.height);
+  // "unknown, planner keeps out" is longer than the column's usual width.
+  world.unknown_space = sim::UnknownSpace::kPlannerOnly;
+  const VMapPicture planner_only = render(world, std::nullopt);
+  EXPECT_GT(planner_only.legend.width, with.legend.width);
+  EXPECT_LE(planner_only.legend.x + planner_only.legend.width, planner_only.image.width);
+}
+
 // The title area holds text.
 TEST(VMap, TitleIsDrawn) {
   const Memory memory = small_memory();
