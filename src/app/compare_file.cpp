@@ -23,7 +23,7 @@ constexpr std::int64_t kMaxSeedCount = 10'000;
 
 // Remembers where an override was given, for the messages of the runs it makes.
 void given_at(CompareSpec& spec, const std::string& text, const StrictNode& node) {
-  spec.given_at.emplace(text, node.where());
+  spec.given_at.emplace(text, CompareSpec::Given{node.where(), node.path(), node.line()});
 }
 
 std::vector<std::string> overrides(const StrictNode& node, CompareSpec& spec) {
@@ -222,12 +222,9 @@ void refuse_set_and_grid(const CompareSpec& spec, const std::vector<CompareModel
   for (const GridAxis& axis : spec.grid) {
     for (const std::string& text : sets) {
       if (scenario::parse_override(text).path != axis.key) continue;
-      // "FILE:LINE:COLUMN: KEY", in this file: told as "KEY on line LINE".
-      const std::string& given = spec.given_at.at(text);
-      const std::size_t line = spec.file.string().size() + 1;
-      const std::size_t key = given.find(": ", line);
-      throw InputError(spec.key_given_at.at(axis.key) + ": is also given by " + given.substr(key + 2) +
-                       " on line " + given.substr(line, given.find(':', line) - line) + " (" + text +
+      const CompareSpec::Given& given = spec.given_at.at(text);
+      throw InputError(spec.key_given_at.at(axis.key) + ": is also given by " + given.key + " on line " +
+                       std::to_string(given.line) + " (" + text +
                        "): the grid's values would replace it on every run; give the key in one place");
     }
   }

@@ -53,8 +53,14 @@ struct CompareSpec {
   std::vector<std::string> set;  ///< KEY=VALUE for every run
   std::string baseline;          ///< the label the paired tests compare with: the first model by default
   SlurmSpec slurm;
-  /// Where the file gives each override ("file:line:column: key"), for the messages of the runs.
-  std::map<std::string, std::string> given_at;
+  /// Where the file gives an override, for the messages of the runs.
+  struct Given {
+    std::string where;  ///< "file:line:column: key"
+    std::string key;    ///< "set[2]"
+    int line = 0;
+  };
+  /// Where the file gives each override, by its KEY=VALUE text.
+  std::map<std::string, Given> given_at;
   /// Where the grid names each axis's key, for a run's message that the key is unknown.
   std::map<std::string, std::string> key_given_at;
 };

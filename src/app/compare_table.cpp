@@ -370,8 +370,7 @@ ComparisonReport write_comparison(const fs::path& out, const CompareSpec& spec,
                                        ? std::string("the seed")
                                        : "each of " + std::to_string(runs_of.size()) + " seeds") +
                                   " made the same run for both: what sets them apart changes nothing here, "
-                                  "and their difference says "
-                                  "nothing");
+                                  "and their difference says nothing");
     }
     std::map<std::string, std::map<std::string, Line>> lines;
     for (const CompareModel& model : spec.models) {

@@ -147,7 +147,7 @@ scenario::Scenario load_variant(const CompareSpec& spec, const fs::path& file,
       if (key != spec.key_given_at.end() &&
           names_unknown_key(message.substr(label.size()), overrides[k].path))
         throw InputError(key->second + ": " + message);
-      throw InputError(given->second + ": " + message);
+      throw InputError(given->second.where + ": " + message);
     }
     throw;
   }

@@ -167,6 +167,8 @@ StrictNode StrictNode::child(YAML::Node node, std::string path, const YAML::Node
 
 std::string StrictNode::position() const { return at_line_ ? at_mark(*source_, node_.Mark()) : *source_; }
 
+int StrictNode::line() const { return at_line_ && !node_.Mark().is_null() ? node_.Mark().line + 1 : 0; }
+
 std::string StrictNode::where() const {
   std::string at = position();
   if (!path_.empty()) at += ": " + path_;

@@ -584,16 +584,16 @@ std::vector<LegendRow> legend_rows(const LegendItems& items) {
 
 constexpr int kLegendLabelX = 32;  // [px] from the legend's left edge to its labels
 
-int legend_height(const LegendItems& items) {
+int legend_height(const std::vector<LegendRow>& rows) {
   int height = 0;
-  for (const LegendRow& r : legend_rows(items)) height += r.height();
+  for (const LegendRow& r : rows) height += r.height();
   return height;
 }
 
 // The column of the colour bar and the legend: wide enough for its longest label.
-int panel_width(const LegendItems& items) {
+int panel_width(const std::vector<LegendRow>& rows) {
   int width = kPanelWidth;
-  for (const LegendRow& r : legend_rows(items)) {
+  for (const LegendRow& r : rows) {
     width = std::max(width, r.icon ? kLegendLabelX + detail::text_size(r.text, kLabelStyle).width + 4
                                    : detail::text_size(r.text, kHeadingStyle).width + 4);
   }
@@ -601,12 +601,12 @@ int panel_width(const LegendItems& items) {
 }
 
 // The legend, from (x, y); returns its rectangle.
-PixelRect draw_legend(cv::Mat& canvas, int x, int y, const LegendItems& items) {
+PixelRect draw_legend(cv::Mat& canvas, int x, int y, const std::vector<LegendRow>& rows) {
   const int icon_x = x + 12;  // centre of the icons
   const int label_x = x + kLegendLabelX;
   const int half = detail::text_size("A", kLabelStyle).height / 2;
   int row = y;
-  for (const LegendRow& r : legend_rows(items)) {
+  for (const LegendRow& r : rows) {
     if (r.icon) {
       r.icon(canvas, Eigen::Vector2d(icon_x + 0.5, row + kLegendRow / 2 + 0.5));
       detail::draw_text(canvas, r.text, label_x, row + kLegendRow / 2 + half, kLabelStyle);
@@ -615,7 +615,7 @@ PixelRect draw_legend(cv::Mat& canvas, int x, int y, const LegendItems& items) {
     }
     row += r.height();
   }
-  return {x, y, panel_width(items), row - y};
+  return {x, y, panel_width(rows), row - y};
 }
 
 void draw_scale_bar(cv::Mat& canvas, const PixelRect& plot, const ViewTransform& transform,
@@ -667,14 +667,15 @@ VMapPicture render_v_map(const VMapScene& scene, const VMapStyle& style) {
                                      static_cast<int>(plot_w), static_cast<int>(plot_h));
   const LegendItems items{scene.preview, scene.world != nullptr && !scene.world->hazards.empty(),
                           !scene.routes.empty(), unknown ? unknown_meaning(scene.world) : nullptr};
+  const std::vector<LegendRow> legend = legend_rows(items);
   VMapPicture picture;
   picture.plot = {kMargin, kTitleHeight, static_cast<int>(plot_w), static_cast<int>(plot_h)};
   const int bar_height = scene.preview ? 0 : std::clamp(static_cast<int>(0.4 * plot_h), 140, 240);
-  const int panel_height = (scene.preview ? 0 : 26 + bar_height + 34) + legend_height(items);
+  const int panel_height = (scene.preview ? 0 : 26 + bar_height + 34) + legend_height(legend);
   const int panel_x = picture.plot.x + picture.plot.width + kPanelGap;
   const int text_width = std::max(detail::text_size(title, kTitleStyle).width,
                                   detail::text_size(subtitle, kSubtitleStyle).width);
-  const int width = std::max(panel_x + panel_width(items) + kMargin, text_width + 2 * kMargin);
+  const int width = std::max(panel_x + panel_width(legend) + kMargin, text_width + 2 * kMargin);
   const int height =
       std::max(kTitleHeight + picture.plot.height + kFooterHeight, kTitleHeight + panel_height + kMargin);
 
@@ -694,12 +695,12 @@ VMapPicture render_v_map(const VMapScene& scene, const VMapStyle& style) {
   picture.title = {kMargin, 8, text_width, 48};
 
   if (scene.preview) {
-    picture.legend = draw_legend(canvas, panel_x, kTitleHeight, items);
+    picture.legend = draw_legend(canvas, panel_x, kTitleHeight, legend);
   } else {
     picture.colour_bar =
         draw_colour_bar(canvas, panel_x, kTitleHeight, bar_height, scene.conditioning.lambda_present);
     picture.legend =
-        draw_legend(canvas, panel_x, picture.colour_bar.y + picture.colour_bar.height + 34, items);
+        draw_legend(canvas, panel_x, picture.colour_bar.y + picture.colour_bar.height + 34, legend);
   }
   draw_scale_bar(canvas, picture.plot, picture.transform, grid);
   return picture;

@@ -44,6 +44,8 @@ class StrictNode {
 
   /// Where this node is, as fail() tells it: "file:line:column: key.path".
   std::string where() const;
+  /// Its line in the file, from 1; 0 when an override gave it or the parser kept no position.
+  int line() const;
   /// A problem with this node.
   [[noreturn]] void fail(const std::string& message) const;
   /// A problem with the key `key` of this mapping, told at the key.
