@@ -120,13 +120,9 @@ int open_lock(const fs::path& file, bool inherit) {
   return fd;
 }
 
-// Whether `problem`, what the scenario says of an override of `path`, is that the path or one of the
-// mappings on its way is an unknown key: "planer: unknown key ...".
-bool names_unknown_key(const std::string& problem, const std::string& path) {
-  for (std::size_t end = path.find('.');; end = path.find('.', end + 1)) {
-    if (problem.rfind(path.substr(0, end) + ": unknown key", 0) == 0) return true;
-    if (end == std::string::npos) return false;
-  }
+// Whether `key` is `path` or one of the mappings on its way ("planner" of "planner.v_weight").
+bool on_the_way(const std::string& key, const std::string& path) {
+  return path.compare(0, key.size(), key) == 0 && (path.size() == key.size() || path[key.size()] == '.');
 }
 
 // A scenario with a variant's overrides; a bad override is told where the sweep file gives it, and an
@@ -138,16 +134,15 @@ scenario::Scenario load_variant(const CompareSpec& spec, const fs::path& file,
   try {
     return scenario::load_scenario(file, overrides);
   } catch (const InputError& e) {
-    const std::string message = e.what();
+    const InputError::Given* given = e.given();
+    if (given == nullptr) throw;
     for (std::size_t k = 0; k < set.size(); ++k) {
-      const std::string label = "--set " + set[k] + ": ";
-      const auto given = spec.given_at.find(set[k]);
-      if (given == spec.given_at.end() || message.rfind(label, 0) != 0) continue;
+      const auto site = spec.given_at.find(set[k]);
+      if (site == spec.given_at.end() || given->by != overrides[k].label()) continue;
       const auto key = spec.key_given_at.find(overrides[k].path);
-      if (key != spec.key_given_at.end() &&
-          names_unknown_key(message.substr(label.size()), overrides[k].path))
-        throw InputError(key->second + ": " + message);
-      throw InputError(given->second.where + ": " + message);
+      if (key != spec.key_given_at.end() && given->unknown_key && on_the_way(given->path, overrides[k].path))
+        throw InputError(key->second + ": " + e.what());
+      throw InputError(site->second.where + ": " + e.what());
     }
     throw;
   }

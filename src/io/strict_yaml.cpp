@@ -175,7 +175,12 @@ std::string StrictNode::where() const {
   return at;
 }
 
-void StrictNode::fail(const std::string& message) const { throw InputError(where() + ": " + message); }
+void StrictNode::fail(const std::string& message) const { fail_as(message, false); }
+
+void StrictNode::fail_as(const std::string& message, bool unknown_key) const {
+  if (at_line_) throw InputError(where() + ": " + message);
+  throw InputError(where() + ": " + message, {*source_, path_, unknown_key});
+}
 
 void StrictNode::fail_key(const std::string& key, const std::string& message) const {
   for (const auto& item : node_) {
@@ -251,7 +256,7 @@ StrictNode StrictNode::operator[](const std::string& key) const {
       const std::string& given = item.first.Scalar();
       if (keys_->known.count(given) == 0 && edit_distance(given, key) <= 2)
         child(item.first, child_path(given), item.second)
-            .fail("unknown key: is it '" + key + "', which is required here, misspelt?");
+            .fail_as("unknown key: is it '" + key + "', which is required here, misspelt?", true);
     }
     fail("missing required key '" + key + "'");
   }
@@ -276,7 +281,7 @@ void StrictNode::finish() const {
     std::string known;
     for (const std::string& k : keys_->known) known += (known.empty() ? "" : ", ") + k;
     const std::string hint = known.empty() ? "" : " (known keys: " + known + ")";
-    child(item.first, child_path(key), item.second).fail("unknown key" + hint);
+    child(item.first, child_path(key), item.second).fail_as("unknown key" + hint, true);
   }
 }
 

@@ -19,19 +19,19 @@ namespace {
 
 using io::StrictNode;
 
-// "--set KEY=VALUE", as the user wrote it: every problem an override causes is told at it.
-std::string override_label(const Override& o) { return "--set " + o.path + "=" + o.value; }
-
 // Applies the overrides to the tree in order, and marks what each one put there (its value, and any
 // mapping it had to make) as given by it, so that a problem found there names the override.
 void apply_overrides(StrictNode& root, const std::vector<Override>& overrides) {
   for (const Override& o : overrides) {
-    const std::string label = override_label(o);
+    const std::string label = o.label();
+    const auto fail = [&label](const std::string& path, const std::string& problem) {
+      throw InputError(label + ": " + path + ": " + problem, {label, path, false});
+    };
     std::vector<std::string> keys;
     for (std::size_t start = 0;;) {
       const std::size_t dot = o.path.find('.', start);
       keys.push_back(o.path.substr(start, dot - start));
-      if (keys.back().empty()) throw InputError(label + ": " + o.path + ": an empty key in the path");
+      if (keys.back().empty()) fail(o.path, "an empty key in the path");
       if (dot == std::string::npos) break;
       start = dot + 1;
     }
@@ -39,7 +39,7 @@ void apply_overrides(StrictNode& root, const std::vector<Override>& overrides) {
     try {
       value = YAML::Load(o.value);
     } catch (const YAML::ParserException& e) {
-      throw InputError(label + ": " + o.path + ": YAML syntax error in the value: " + e.msg);
+      fail(o.path, "YAML syntax error in the value: " + e.msg);
     }
     // Walk down by reset(): assigning a node writes the other into the tree rather than moving along. A
     // mapping the file leaves out is made, as many levels as the path needs, and checked like the file.
@@ -53,8 +53,8 @@ void apply_overrides(StrictNode& root, const std::vector<Override>& overrides) {
         root.given_by(parent[keys[i]], label);
       } else if (!existing.IsMap()) {
         const std::string what = existing.IsSequence() ? "a list" : "'" + existing.Scalar() + "'";
-        throw InputError(label + ": " + walked + ": is " + what + " in " + root.source() +
-                         ", not a mapping, so it has no key '" + keys[i + 1] + "'");
+        fail(walked, "is " + what + " in " + root.source() + ", not a mapping, so it has no key '" +
+                         keys[i + 1] + "'");
       }
       parent.reset(parent[keys[i]]);
     }
@@ -69,8 +69,7 @@ std::string resolved_text(const YAML::Node& root, const std::filesystem::path& f
   out.SetSeqFormat(YAML::Flow);  // points and poses on one line; lists of mappings stay valid YAML
   out << root;
   std::string header = "# " + file.filename().string() + " as this run read it";
-  for (const Override& o : overrides)
-    header += (&o == &overrides.front() ? ", with " : " ") + override_label(o);
+  for (const Override& o : overrides) header += (&o == &overrides.front() ? ", with " : " ") + o.label();
   std::replace(header.begin(), header.end(), '\n', ' ');  // one comment line, whatever a value holds
   return header + "\n" + out.c_str() + "\n";
 }

@@ -142,6 +142,11 @@ TEST(Sweep, RefusesAMisspeltGridKeyAtItsLine) {
   // A bad value is still told at the value.
   EXPECT_THAT(sweep("planner.v_weight", "values: [1, -2]"),
               HasSubstr("misspelt.yaml:5:17: grid[0].values[1]: --set planner.v_weight=-2"));
+  // And so is a misspelt key within a value.
+  EXPECT_THAT(
+      sweep("planner", "values: [\"{v_weigth: 2}\"]"),
+      HasSubstr("misspelt.yaml:5:14: grid[0].values[0]: --set planner={v_weigth: 2}: planner.v_weigth: "
+                "unknown key"));
 }
 
 // A key both a `set` and the grid give would have the grid's values replace the set's on every run.

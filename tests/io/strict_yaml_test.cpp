@@ -1,4 +1,5 @@
 #include <functional>
+#include <optional>
 #include <string>
 
 #include <gmock/gmock.h>
@@ -213,6 +214,35 @@ TEST(StrictYaml, GivenNodeIsToldAtItsLabel) {
   EXPECT_THAT([&] { root["b"]["c"]["d"].as_double(); },
               Refused("--set b.c={d: x}: b.c.d: must be a number, not 'x'"));
   EXPECT_THAT([&] { root["a"].as_bool(); }, Refused("t.yaml:1:4: a: must be true or false, not '1'"));
+}
+
+// The error says which override gave the part at fault, its path, and whether the fault is an unknown key
+// there, so that whoever made the override can tell it at its own source; a fault in the file says none.
+TEST(StrictYaml, ErrorInAGivenNodeSaysWhichOverrideGaveIt) {
+  StrictNode root = parse("a: 1\nb: {c: 2}\n");
+  YAML::Node tree = root.node();
+  tree["b"]["c"] = YAML::Load("{d: x}");
+  root.given_by(tree["b"]["c"], "--set b.c={d: x}");
+  const auto given = [](const auto& read) -> std::optional<InputError::Given> {
+    try {
+      read();
+    } catch (const InputError& e) {
+      if (e.given() == nullptr) return std::nullopt;
+      return *e.given();
+    }
+    ADD_FAILURE() << "not refused";
+    return std::nullopt;
+  };
+  const auto value = given([&] { root["b"]["c"]["d"].as_double(); });
+  ASSERT_TRUE(value.has_value());
+  EXPECT_EQ(value->by, "--set b.c={d: x}");
+  EXPECT_EQ(value->path, "b.c.d");
+  EXPECT_FALSE(value->unknown_key);
+  const auto key = given([&] { root["b"]["c"].finish(); });
+  ASSERT_TRUE(key.has_value());
+  EXPECT_EQ(key->path, "b.c.d");
+  EXPECT_TRUE(key->unknown_key);
+  EXPECT_FALSE(given([&] { root["a"].as_bool(); }).has_value());
 }
 
 }  // namespace

@@ -270,6 +270,34 @@ TEST(Scenario, OverrideUnknownKeyNamesTheOverride) {
                   "--set sensors.dept.rays=3: sensors.dept: unknown key (known keys: depth)")));
 }
 
+// Beside its message, the error names the override at fault and the key, so that a sweep file can tell
+// it at the line that gave the override, and an unknown key apart from a bad value.
+TEST(Scenario, OverrideErrorSaysWhichOverride) {
+  const auto given = [](const std::vector<Override>& overrides) -> InputError::Given {
+    try {
+      load_scenario(kScenarios / "corridor.yaml", overrides);
+    } catch (const InputError& e) {
+      if (e.given() != nullptr) return *e.given();
+      ADD_FAILURE() << "no override named: " << e.what();
+      return {};
+    }
+    ADD_FAILURE() << "not refused";
+    return {};
+  };
+  const InputError::Given unknown = given({parse_override("seed=3"), parse_override("sensors.dept.rays=3")});
+  EXPECT_EQ(unknown.by, "--set sensors.dept.rays=3");
+  EXPECT_EQ(unknown.path, "sensors.dept");
+  EXPECT_TRUE(unknown.unknown_key);
+  const InputError::Given value = given({parse_override("robot.radius=7")});
+  EXPECT_EQ(value.by, "--set robot.radius=7");
+  EXPECT_EQ(value.path, "robot.radius");
+  EXPECT_FALSE(value.unknown_key);
+  const InputError::Given syntax = given({parse_override("seed=[1")});
+  EXPECT_EQ(syntax.by, "--set seed=[1");
+  EXPECT_EQ(syntax.path, "seed");
+  EXPECT_FALSE(syntax.unknown_key);
+}
+
 // An override's own syntax error names it.
 TEST(Scenario, OverrideSyntaxErrorNamesTheOverride) {
   EXPECT_THAT([] { load_scenario(kScenarios / "corridor.yaml", {parse_override("seed=[1")}); },

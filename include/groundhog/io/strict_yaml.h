@@ -46,7 +46,7 @@ class StrictNode {
   std::string where() const;
   /// Its line in the file, from 1; 0 when an override gave it or the parser kept no position.
   int line() const;
-  /// A problem with this node.
+  /// A problem with this node; when an override gave it, the error says which (InputError::given()).
   [[noreturn]] void fail(const std::string& message) const;
   /// A problem with the key `key` of this mapping, told at the key.
   [[noreturn]] void fail_key(const std::string& key, const std::string& message) const;
@@ -119,6 +119,8 @@ class StrictNode {
   /// A node below this one; `owner` (the value, for a key) says whether an override gave it.
   StrictNode child(YAML::Node node, std::string path, const YAML::Node& owner) const;
   std::string child_path(const std::string& key) const;
+  // fail(), with whether the problem is that this node is a key the mapping does not know.
+  [[noreturn]] void fail_as(const std::string& message, bool unknown_key) const;
   std::string position() const;
   bool quoted() const;
   std::string describe_type() const;

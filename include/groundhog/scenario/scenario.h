@@ -66,6 +66,10 @@ std::string folder_name_problem(const std::string& name);
 struct Override {
   std::string path;   ///< "conditioning.beta.hit_left"
   std::string value;  ///< YAML text: "false", "0.5", "[1, 2]"
+
+  /// "--set KEY=VALUE", as the user wrote it: every problem the override causes is told at it, and an
+  /// InputError's given()->by names it so.
+  std::string label() const { return "--set " + path + "=" + value; }
 };
 /// Splits "KEY=VALUE"; throws InputError when there is no '=' or the key is empty.
 Override parse_override(const std::string& text);
