@@ -329,9 +329,8 @@ ComparisonReport write_comparison(const fs::path& out, const CompareSpec& spec,
       "|---|---|---|---|---|---|---|---|\n";
   for (const std::string& scenario : scenarios) {
     std::map<std::string, std::map<std::string, Cell>> cells;  // model -> metric -> values
-    std::map<std::string, std::set<std::uint64_t>> prints;
-    std::map<std::string, std::vector<std::pair<std::uint64_t, std::uint64_t>>> seed_prints;  // seed, print
-    std::map<std::string, int> finished;
+    // Each variant's finished runs, as (seed, fingerprint).
+    std::map<std::string, std::vector<std::pair<std::uint64_t, std::uint64_t>>> seed_prints;
     std::vector<std::string> metric_order;
     std::map<std::string, std::vector<const std::vector<double>*>> hurt_days, harm_days, brier_days;
     std::map<double, std::set<std::string>> changes;  // day -> what came or went
@@ -339,8 +338,6 @@ ComparisonReport write_comparison(const fs::path& out, const CompareSpec& spec,
       const ComparedRun& run = runs[i];
       const RunResult& r = results[i];
       if (run.scenario != scenario || !r.finished) continue;
-      ++finished[run.model];
-      prints[run.model].insert(r.fingerprint);
       seed_prints[run.model].emplace_back(run.seed, r.fingerprint);
       for (const MetricValue& m : r.metrics) {
         if (std::find(metric_order.begin(), metric_order.end(), m.name) == metric_order.end())
@@ -356,6 +353,15 @@ ComparisonReport write_comparison(const fs::path& out, const CompareSpec& spec,
       for (const auto& [day, what] : r.schedule_changes) changes[day].insert(what);
     }
 
+    const bool any_finished = !seed_prints.empty();  // before the look-ups below add empty entries
+    const auto finished = [&](const std::string& label) {
+      return static_cast<int>(seed_prints[label].size());
+    };
+    const auto distinct_runs = [&](const std::string& label) {
+      std::set<std::uint64_t> distinct;
+      for (const auto& [seed, print] : seed_prints[label]) distinct.insert(print);
+      return static_cast<int>(distinct.size());
+    };
     // Two variants whose every seed made the same run: what sets them apart changes nothing in this
     // scenario, though the scenarios differ as read (a key only another model reads, a default given).
     std::map<std::vector<std::pair<std::uint64_t, std::uint64_t>>, std::string> same_runs;
@@ -375,8 +381,8 @@ ComparisonReport write_comparison(const fs::path& out, const CompareSpec& spec,
     std::map<std::string, std::map<std::string, Line>> lines;
     for (const CompareModel& model : spec.models) {
       const std::string& label = model.label;
-      const int n = finished[label];
-      const auto distinct = static_cast<int>(prints[label].size());
+      const int n = finished(label);
+      const int distinct = distinct_runs(label);
       if (n > 1 && distinct < n)
         report.warnings.push_back(
             scenario + " / " + label + ": " + std::to_string(n) + " seeds gave " + std::to_string(distinct) +
@@ -408,11 +414,11 @@ ComparisonReport write_comparison(const fs::path& out, const CompareSpec& spec,
     }
 
     for (const CompareModel& model : spec.models) {
-      const auto& l = lines[model.label];
-      headline += "| " + scenario + " | " + model.label + " |" +
-                  shown(l.at("bumps_dangers_per_day"), model.label != spec.baseline) +
-                  shown(l.at("mean_errand_s"), model.label != spec.baseline) +
-                  shown(l.at("brier"), model.label != spec.baseline) + "\n";
+      // A variant none of whose runs finished has no lines: its cells show a dash.
+      auto& l = lines[model.label];
+      const bool compared = model.label != spec.baseline;
+      headline += "| " + scenario + " | " + model.label + " |" + shown(l["bumps_dangers_per_day"], compared) +
+                  shown(l["mean_errand_s"], compared) + shown(l["brier"], compared) + "\n";
     }
 
     // table.md: the scenario's main metrics, then its calendar objects.
@@ -429,8 +435,8 @@ ComparisonReport write_comparison(const fs::path& out, const CompareSpec& spec,
     sections += "\n" + rule + "\n";
     for (const CompareModel& model : spec.models) {
       const std::string& label = model.label;
-      sections += "| " + label + " | " + std::to_string(finished[label]) + " | " +
-                  std::to_string(prints[label].size()) + " |";
+      sections += "| " + label + " | " + std::to_string(finished(label)) + " | " +
+                  std::to_string(distinct_runs(label)) + " |";
       for (std::string_view name : kShown)
         sections += shown(lines[label][std::string(name)], label != spec.baseline);
       sections += "\n";
@@ -511,7 +517,7 @@ ComparisonReport write_comparison(const fs::path& out, const CompareSpec& spec,
         auc.bars.push_back(bar);
       }
     }
-    if (finished.empty()) continue;
+    if (!any_finished) continue;
     io::write_file_atomically(out / ("bumps_dangers_per_day_" + scenario + ".png"),
                               render::encode_png(render::render_band_chart(harm).image));
     io::write_file_atomically(out / ("hurt_per_day_" + scenario + ".png"),

@@ -349,6 +349,22 @@ TEST(Sweep, AStoppedRowIsMissingAndTheOnlyOneRunAgain) {
   EXPECT_EQ(groundhog("aggregate " + out.string()).code, 0);
 }
 
+// Before any row has run, aggregate writes the tables with every cell a dash, draws no plots, and says
+// which rows are missing.
+TEST(Sweep, AggregateBeforeAnyRowFinishedTabulatesDashes) {
+  const fs::path dir = scratch("sweep_none_finished");
+  const fs::path out = dir / "out";
+  ASSERT_EQ(groundhog("sweep " + write_sweep(dir).string() + " --out " + out.string()).code, 0);
+  const Result r = groundhog("aggregate " + out.string());
+  EXPECT_EQ(r.code, 1);
+  EXPECT_THAT(r.err, HasSubstr("8 of 8 runs are missing, rows 0-7"));
+  const std::string table = slurp(out / "table.md");
+  EXPECT_THAT(table, HasSubstr("| corridor | rescorla_wagner_alpha-0.25_days-1 | – |  | – |  | – |  |\n"));
+  EXPECT_THAT(table, HasSubstr("| corridor | decay_alpha-0.5_days-1 | – |  | – |  | – |  |\n"));
+  EXPECT_FALSE(fs::exists(out / "hurt_per_day_corridor.png"));
+  EXPECT_THAT(table, Not(HasSubstr(".png")));
+}
+
 TEST(Sweep, RefusesAnArrayLargerThanSlurmsDefault) {
   const fs::path dir = scratch("sweep_too_many");
   const fs::path file = dir / "many.yaml";
