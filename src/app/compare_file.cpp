@@ -26,15 +26,33 @@ void given_at(CompareSpec& spec, const std::string& text, const StrictNode& node
   spec.given_at.emplace(text, CompareSpec::Given{node.where(), node.path(), node.line()});
 }
 
-std::vector<std::string> overrides(const StrictNode& node, CompareSpec& spec) {
+// Whose `set` a list of overrides is: the file's or a scenario's, or a model's.
+enum class SetOf { kScenarios, kModel };
+
+// Refuses an override of what the file gives by sections of its own, `where` the key is given: the runs
+// would not be what the file says (the seed is the run's; the model, and a model's scenario name, make
+// the folders the runs are in).
+void refuse_own_keys(const std::string& key, const StrictNode& node, const std::string& where, SetOf set) {
+  if (key == "seed") node.fail("the seeds are given by `seeds`, not by " + where);
+  if (key == "learning.model") node.fail("the models are given by `models`, not by " + where);
+  if (key == "name" && set == SetOf::kModel)
+    node.fail(
+        "a scenario's name is given in its entry's `set` (scenarios: [{file: ..., set: [name=...]}]), "
+        "not by " +
+        where + ": each model's runs are in the folder of the scenario's name");
+}
+
+std::vector<std::string> overrides(const StrictNode& node, CompareSpec& spec, SetOf set) {
   std::vector<std::string> out;
   for (const StrictNode& item : node.items()) {
     std::string text = item.as_string();
+    scenario::Override override;
     try {
-      scenario::parse_override(text);
+      override = scenario::parse_override(text);
     } catch (const InputError& e) {
       item.fail(e.what());
     }
+    refuse_own_keys(override.path, item, set == SetOf::kModel ? "a model's `set`" : "a `set`", set);
     given_at(spec, text, item);
     out.push_back(std::move(text));
   }
@@ -50,7 +68,7 @@ CompareModel read_model(const StrictNode& node, CompareSpec& spec) {
   } else {
     m.model = node["model"].as_string();
     m.label = node.get("name", m.model);
-    if (auto set = node.optional("set")) m.set = overrides(*set, spec);
+    if (auto set = node.optional("set")) m.set = overrides(*set, spec, SetOf::kModel);
     node.finish();
   }
   given_at(spec, "learning.model=" + m.model, node);
@@ -107,8 +125,7 @@ bool same_number(const std::string& a, const std::string& b) {
 GridAxis read_axis(const StrictNode& node, CompareSpec& spec) {
   GridAxis axis;
   axis.key = node["key"].as_string();
-  if (axis.key == "seed") node["key"].fail("the seeds are given by `seeds`, not by the grid");
-  if (axis.key == "learning.model") node["key"].fail("the models are given by `models`, not by the grid");
+  refuse_own_keys(axis.key, node["key"], "the grid", SetOf::kModel);
   spec.key_given_at.emplace(axis.key, node["key"].where());
   std::vector<StrictNode> given;  // where each value is
   if (auto values = node.optional("values")) {
@@ -247,7 +264,7 @@ CompareSpec load_compare(const std::filesystem::path& file) {
       scenario.file = item.as_string();
     } else {
       scenario.file = item["file"].as_string();
-      if (auto set = item.optional("set")) scenario.set = overrides(*set, spec);
+      if (auto set = item.optional("set")) scenario.set = overrides(*set, spec, SetOf::kScenarios);
       if (auto seeds = item.optional("seeds")) scenario.seeds = read_seeds(*seeds);
       item.finish();
     }
@@ -285,7 +302,7 @@ CompareSpec load_compare(const std::filesystem::path& file) {
   if (auto slurm = root.optional("slurm")) spec.slurm = read_slurm(*slurm);
   const StrictNode seeds = root["seeds"];
   spec.seeds = read_seeds(seeds);
-  if (auto set = root.optional("set")) spec.set = overrides(*set, spec);
+  if (auto set = root.optional("set")) spec.set = overrides(*set, spec, SetOf::kScenarios);
   refuse_set_and_grid(spec, models_as_given);
   spec.baseline = spec.models.front().label;
   if (auto baseline = root.optional("baseline")) {

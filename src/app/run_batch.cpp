@@ -19,6 +19,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <groundhog/conditioning/learning_model.h>
 #include <groundhog/core/input_error.h>
 #include <groundhog/io/atomic_file.h>
 #include <groundhog/io/text_format.h>
@@ -158,6 +159,7 @@ std::vector<ComparedRun> plan_runs(const CompareSpec& spec) {
     const fs::path file = (base / scenario.file).lexically_normal();
     if (!fs::is_regular_file(file)) throw InputError(scenario.where + ": no scenario file " + file.string());
     std::map<std::string, std::string> variant_of;  // each variant's scenario as resolved: none twice
+    std::string first_name;                         // the scenario's name, as its first variant reads it
     for (const CompareModel& model : spec.models) {
       std::vector<std::string> set = spec.set;
       set.insert(set.end(), scenario.set.begin(), scenario.set.end());
@@ -165,6 +167,17 @@ std::vector<ComparedRun> plan_runs(const CompareSpec& spec) {
       set.insert(set.end(), model.set.begin(), model.set.end());
       // Checked here, once per scenario and model, so that bad input stops everything before anything runs.
       const scenario::Scenario loaded = load_variant(spec, file, set);
+      // What the file's own sections give, an override of a mapping above them could change.
+      if (loaded.run.learning.model != conditioning::parse_model_name(model.model)) {
+        throw InputError(model.where + ": its overrides make the learning model '" +
+                         std::string(conditioning::model_name(loaded.run.learning.model)) + "', not '" +
+                         model.model + "': the models are given by `models`");
+      }
+      if (&model != &spec.models.front() && loaded.name != first_name) {
+        throw InputError(model.where + ": its overrides name the scenario '" + loaded.name + "', not '" +
+                         first_name + "': a scenario's name is given in its entry's `set`");
+      }
+      if (&model == &spec.models.front()) first_name = loaded.name;
       // Past its first line (the file and overrides), the scenario the runs read.
       const std::string resolved = loaded.resolved.substr(loaded.resolved.find('\n') + 1);
       if (const auto [same, inserted] = variant_of.emplace(resolved, model.label); !inserted) {

@@ -185,6 +185,37 @@ TEST(Sweep, RefusesTheModelAsAnAxis) {
               HasSubstr("model.yaml:3:14: grid[0].key: the models are given by `models`"));
 }
 
+// What the file's own sections give, a `set` may not: the seed (the run's seed would replace it), the
+// model (a variant would run another model than it is named after), and in a model's `set` or on the grid
+// the scenario's name (one scenario's runs would be in two folders, or two rows in one).
+TEST(Sweep, RefusesInASetWhatTheFilesSectionsGive) {
+  EXPECT_THAT(refusal("seed", "[rescorla_wagner]", "seeds: [1]\nset: [seed=5]\n"),
+              HasSubstr("seed.yaml:4:7: set[0]: the seeds are given by `seeds`, not by a `set`"));
+  EXPECT_THAT(
+      refusal("model_set", "[decay, {name: d, model: decay, set: [learning.model=oracle]}]", "seeds: [1]\n"),
+      HasSubstr("model_set.yaml:2:47: models[1].set[0]: the models are given by `models`, not by a "
+                "model's `set`"));
+  EXPECT_THAT(
+      refusal("name_set", "[decay, {name: d, model: decay, set: [name=other]}]", "seeds: [1]\n"),
+      HasSubstr("name_set.yaml:2:47: models[1].set[0]: a scenario's name is given in its entry's `set`"));
+  EXPECT_THAT(refusal("name_axis", "[decay]", "grid: [{key: name, values: [a, b]}]\nseeds: [1]\n"),
+              HasSubstr("name_axis.yaml:3:14: grid[0].key: a scenario's name is given in its entry's `set`"));
+  // The file's `set` may name its one scenario.
+  const fs::path named = write_corridor_sweep(scratch("sweep_name_ok") / "named.yaml",
+                                              "[decay, rescorla_wagner]", "seeds: [1]\nset: [name=other]\n");
+  const Result r = groundhog("sweep " + named.string() + " --dry-run");
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_THAT(r.out, HasSubstr("runs/other/rescorla_wagner/seed-1"));
+}
+
+// An override of a mapping above the model is caught once the variant's scenario is read.
+TEST(Sweep, RefusesAVariantWhoseOverridesChangeItsModel) {
+  EXPECT_THAT(refusal("mapping", "[decay, {name: d, model: decay, set: [\"learning={model: oracle}\"]}]",
+                      "seeds: [1]\n"),
+              HasSubstr("mapping.yaml:2:17: models[1]: its overrides make the learning model 'oracle', not "
+                        "'decay': the models are given by `models`"));
+}
+
 // Two variants that read the same scenario are refused at the second model, which names them both.
 TEST(Sweep, RefusesTwoVariantsOfOneScenarioAtTheSecondModel) {
   EXPECT_THAT(
