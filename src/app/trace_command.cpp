@@ -1,9 +1,12 @@
 #include "trace_command.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <map>
 #include <optional>
+#include <string_view>
 #include <utility>
 
 #include <nlohmann/json.hpp>
@@ -23,8 +26,17 @@ namespace {
 namespace fs = std::filesystem;
 
 int whole(const std::string& text, const std::string& what) {
-  const std::optional<int> value = io::parse_number<int>(text);
-  if (!value) throw InputError(what + ": not a whole number: '" + text + "'");
+  if (const std::optional<int> value = io::parse_number<int>(text)) return *value;
+  const std::string_view digits = std::string_view(text).substr(text.rfind('-', 0) == 0 ? 1 : 0);
+  const bool too_large = !digits.empty() && std::all_of(digits.begin(), digits.end(),
+                                                        [](char c) { return c >= '0' && c <= '9'; });
+  throw InputError(what + (too_large ? ": out of range: '" : ": not a whole number: '") + text + "'");
+}
+
+// A V of updates.csv: a finite number.
+double finite(const std::string& text, const std::string& what) {
+  const std::optional<double> value = io::parse_number<double>(text);
+  if (!value || !std::isfinite(*value)) throw InputError(what + ": not a finite number: '" + text + "'");
   return *value;
 }
 
@@ -94,8 +106,8 @@ int trace_cell(const TraceOptions& options) {
     const std::string& kind = field(row, "kind");
     render::TracePoint p;
     p.day = time / 86400.0;
-    p.v_before = std::stod(field(row, "v_before"));
-    p.v_after = std::stod(field(row, "v_after"));
+    p.v_before = finite(field(row, "v_before"), where + ": v_before");
+    p.v_after = finite(field(row, "v_after"), where + ": v_after");
     p.kind = kind == "increase"   ? render::TracePoint::Kind::kIncrease
              : kind == "decrease" ? render::TracePoint::Kind::kDecrease
                                   : render::TracePoint::Kind::kErase;

@@ -94,6 +94,28 @@ TEST(Trace, RefusesACellWithoutBothIndicesAndAFolderThatIsNoRun) {
   EXPECT_THAT(r.err, HasSubstr("give X,Y"));
 }
 
+// A V in updates.csv that is no finite number is refused at its line, naming the column.
+TEST(Trace, RefusesAnUpdateWhoseVIsNoNumber) {
+  const fs::path run = scratch("trace_bad_v") / "run";
+  fs::create_directories(run);
+  for (const std::string v : {"abc", "", "1e999"}) {
+    std::ofstream(run / "updates.csv") << "day,weekday,clock,hour,kind,event,cell_x,cell_y,v_before,v_after\n"
+                                       << "1,Mon,10:00:00,10,increase,hit_front,3,4,0,1\n"
+                                       << "1,Mon,10:00:05,10,increase,hit_front,3,4," << v << ",2\n";
+    const Result r = groundhog("trace " + run.string() + " --cell 3,4");
+    EXPECT_EQ(r.code, 2) << v;
+    EXPECT_THAT(r.err, HasSubstr("updates.csv:3: v_before: not a finite number: '" + v + "'"));
+    EXPECT_FALSE(fs::exists(run / "trace_cell_3_4.csv")) << v;
+  }
+}
+
+// A cell index too large for a whole number is told as out of range, not as no number.
+TEST(Trace, RefusesACellIndexOutOfRange) {
+  const Result r = groundhog("trace " + scratch("trace_huge").string() + " --cell 99999999999,1");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_THAT(r.err, HasSubstr("--cell: out of range: '99999999999'"));
+}
+
 // A cell off the run's grid is refused, not traced as a cell with no updates.
 TEST(Trace, RefusesACellOffTheGrid) {
   const fs::path run = scratch("trace_off_grid") / "run";
