@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <set>
+#include <string_view>
 
 #include <groundhog/conditioning/learning_model.h>
 #include <groundhog/core/input_error.h>
@@ -217,13 +218,32 @@ SlurmSpec read_slurm(const StrictNode& node) {
   if (auto memory = node.optional("memory_mib"))
     slurm.memory_mib = static_cast<int>(memory->as_int(1, 1 << 24));
   if (auto sbatch = node.optional("sbatch")) {
+    // What the scripts write themselves, and where the file gives it; sbatch takes any unambiguous
+    // abbreviation of a long option, so those are refused too.
+    struct Owned {
+      std::string_view name;
+      std::string_view given;
+    };
+    static constexpr Owned kOwned[] = {{"array", "the sweep writes it itself"},
+                                       {"output", "the sweep writes it itself"},
+                                       {"error", "the sweep writes it itself"},
+                                       {"dependency", "the sweep writes it itself"},
+                                       {"time", "give `time_minutes`"},
+                                       {"mem", "give `memory_mib`"},
+                                       {"mem-per-cpu", "give `memory_mib`, which is --mem"},
+                                       {"mem-per-gpu", "give `memory_mib`, which is --mem"}};
     for (const StrictNode& item : sbatch->items()) {
       std::string option = item.as_string();
       if (option.rfind("--", 0) != 0 || option.size() < 3 ||
-          option.find_first_of("\n\r") != std::string::npos)
-        item.fail("must be one sbatch option on one line, as `--partition=short`");
-      for (const char* owned : {"--array", "--output", "--error", "--dependency"})
-        if (option.rfind(owned, 0) == 0) item.fail(std::string("the sweep writes ") + owned + " itself");
+          option.find_first_of(" \t\n\r") != std::string::npos)
+        item.fail("must be one sbatch option in its long form, without spaces, as `--partition=short`");
+      const std::string_view name = std::string_view(option).substr(2, option.find('=') - 2);
+      for (const Owned& owned : kOwned) {
+        if (owned.name.substr(0, name.size()) == name) {
+          item.fail("is --" + std::string(owned.name) + (name == owned.name ? "" : ", abbreviated") + ": " +
+                    std::string(owned.given));
+        }
+      }
       slurm.sbatch.push_back(std::move(option));
     }
   }

@@ -41,6 +41,24 @@ std::string shell_quoted(const std::string& text) {
 
 namespace {
 
+// `text` as one argument of an #SBATCH line: sbatch splits the line at blanks outside quotes (a backslash
+// does not keep a blank in) and ends it at a '#' outside them; within quotes a backslash escapes.
+std::string sbatch_quoted(const std::string& text) {
+  std::string quoted = "\"";
+  for (char c : text) {
+    if (c == '\\' || c == '"') quoted += '\\';
+    quoted += c;
+  }
+  return quoted + '"';
+}
+
+// A folder in a file name pattern of --output, whose '%' would start a replacement symbol.
+std::string pattern_folder(const std::string& folder) {
+  std::string text;
+  for (char c : folder) text += c == '%' ? "%%" : std::string(1, c);
+  return text;
+}
+
 // Appends piece by piece (one string built, no temporaries).
 template <typename... Parts>
 void append(std::string& text, const Parts&... parts) {
@@ -56,7 +74,9 @@ SlurmScripts slurm_scripts(const std::string& name, const fs::path& binary, cons
   if (slurm.limit) append(limit, "%", std::to_string(*slurm.limit));
   std::string own;
   for (const std::string& option : slurm.sbatch) append(own, "#SBATCH ", option, "\n");
-  const std::string logs = (out / "logs").string();
+  const std::string logs = pattern_folder((out / "logs").string());
+  const std::string job = sbatch_quoted("groundhog-" + name);
+  const std::string aggregate_job = sbatch_quoted("groundhog-" + name + "-aggregate");
   const std::string bin = shell_quoted(binary.string());
   const std::string quoted_out = shell_quoted(out.string());
   const std::string sweep = shell_quoted(sweep_file.string());
@@ -66,17 +86,18 @@ SlurmScripts slurm_scripts(const std::string& name, const fs::path& binary, cons
   append(s.array, "#!/bin/sh\n# groundhog sweep ", name, ": one task per row of manifest.csv (",
          std::to_string(runs),
          " rows).\n# Submit with submit.sh, which passes only the unfinished rows as --array.\n");
-  append(s.array, "#SBATCH --job-name=groundhog-", name, "\n#SBATCH --array=0-", std::to_string(runs - 1),
-         limit, "\n#SBATCH --ntasks=1\n#SBATCH --cpus-per-task=1\n#SBATCH --time=", slurm_time(size.minutes),
-         "\n#SBATCH --mem=", std::to_string(size.memory_mib), "M\n#SBATCH --output=", logs,
-         "/slurm-%A_%a.out\n", own);
+  append(s.array, "#SBATCH --job-name=", job, "\n#SBATCH --array=0-", std::to_string(runs - 1), limit,
+         "\n#SBATCH --ntasks=1\n#SBATCH --cpus-per-task=1\n#SBATCH --time=", slurm_time(size.minutes),
+         "\n#SBATCH --mem=", std::to_string(size.memory_mib),
+         "M\n#SBATCH --output=", sbatch_quoted(logs + "/slurm-%A_%a.out"), "\n", own);
   append(s.array, "exec ", bin, " sweep ", sweep, " --out ", quoted_out,
          " --task \"$SLURM_ARRAY_TASK_ID\"\n");
 
   append(s.aggregate, "#!/bin/sh\n# groundhog sweep ", name,
-         ": the table and plots, once every task of the array succeeded.\n#SBATCH --job-name=groundhog-",
-         name, "-aggregate\n#SBATCH --ntasks=1\n#SBATCH --cpus-per-task=1\n#SBATCH --time=", slurm_time(30),
-         "\n#SBATCH --mem=1024M\n#SBATCH --output=", logs, "/slurm-%j-aggregate.out\n", own);
+         ": the table and plots, once every task of the array succeeded.\n#SBATCH --job-name=", aggregate_job,
+         "\n#SBATCH --ntasks=1\n#SBATCH --cpus-per-task=1\n#SBATCH --time=", slurm_time(30),
+         "\n#SBATCH --mem=1024M\n#SBATCH --output=", sbatch_quoted(logs + "/slurm-%j-aggregate.out"), "\n",
+         own);
   append(s.aggregate, "exec ", bin, " aggregate ", quoted_out, "\n");
 
   append(s.submit,

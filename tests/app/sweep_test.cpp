@@ -494,4 +494,37 @@ TEST(Sweep, EmitsAnArrayOfTheRowsSizedFromAMeasuredDay) {
   EXPECT_EQ(read_csv(out / "manifest.csv").size(), 8u);
 }
 
+// sbatch options the scripts write, or the file gives by keys of its own, are refused, abbreviated too, and
+// so is an option that is not one long option without blanks.
+TEST(Sweep, RefusesSbatchOptionsTheScriptsWrite) {
+  const auto refused = [](const std::string& name, const std::string& option) {
+    return refusal(name, "[rescorla_wagner]", "seeds: [1]\nslurm: {sbatch: [\"" + option + "\"]}\n");
+  };
+  EXPECT_THAT(refused("mem", "--mem=1G"), HasSubstr("slurm.sbatch[0]: is --mem: give `memory_mib`"));
+  EXPECT_THAT(refused("time", "--time=5"), HasSubstr("slurm.sbatch[0]: is --time: give `time_minutes`"));
+  EXPECT_THAT(refused("arr", "--arr=0-1"),
+              HasSubstr("slurm.sbatch[0]: is --array, abbreviated: the sweep writes it itself"));
+  EXPECT_THAT(refused("short", "-p short"),
+              HasSubstr("slurm.sbatch[0]: must be one sbatch option in its long "
+                        "form, without spaces, as `--partition=short`"));
+  EXPECT_THAT(refused("blank", "--partition=a b"), HasSubstr("must be one sbatch option in its long form"));
+}
+
+// A folder whose path sbatch would split at a blank, cut at a '#' or read as a pattern at a '%' is
+// quoted in the scripts' #SBATCH lines, its '%' doubled.
+TEST(Sweep, QuotesTheFolderInTheScriptsSbatchLines) {
+  const fs::path dir = scratch("sweep_emit_odd");
+  const fs::path out = dir / "run #1 100%";
+  const Result r =
+      groundhog("sweep " + write_sweep(dir).string() + " --emit slurm --out '" + out.string() + "'");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string logs = (out / "logs").string();
+  std::string pattern;
+  for (char c : logs) pattern += c == '%' ? "%%" : std::string(1, c);
+  EXPECT_THAT(slurp(out / "slurm" / "sweep.sbatch"),
+              HasSubstr("#SBATCH --output=\"" + pattern + "/slurm-%A_%a.out\"\n"));
+  EXPECT_THAT(slurp(out / "slurm" / "aggregate.sbatch"),
+              HasSubstr("#SBATCH --output=\"" + pattern + "/slurm-%j-aggregate.out\"\n"));
+}
+
 }  // namespace

@@ -47,7 +47,8 @@ slurm:
 YAML
 sweep=(sweep "$scratch/sweep.yaml")
 "$binary" "${sweep[@]}" --local -j 2 --quiet --out "$scratch/local" || fail "the local sweep failed"
-out="$scratch/cluster-run"
+# A folder whose name sbatch would split, cut at its #, or read as a pattern: the scripts must escape it.
+out="$scratch/cluster run #1 100%"
 "$binary" "${sweep[@]}" --emit slurm --out "$out" || fail "--emit slurm failed"
 grep -q '^#SBATCH --partition=debug$' "$out/slurm/sweep.sbatch" || fail "the sweep file's own #SBATCH line is missing"
 
