@@ -1,5 +1,6 @@
 #include "run_batch.h"
 
+#include <algorithm>
 #include <atomic>
 #include <cerrno>
 #include <chrono>
@@ -285,17 +286,43 @@ CompareSpec read_plan(const fs::path& out, std::vector<ComparedRun>& runs) {
   const fs::path plan = out / kPlanFile;
   if (!fs::exists(plan) || !fs::exists(out / "manifest.csv"))
     throw InputError(out.string() + ": holds no sweep or comparison (no " + kPlanFile + " and manifest.csv)");
-  CompareSpec spec;
+  const auto bad = [&](const std::string& why) {
+    throw InputError(plan.string() + ": not a sweep's plan: " + why +
+                     " (the sweep writes it again: groundhog sweep FILE --out " + out.string() + ")");
+  };
+  nlohmann::json j;
   try {
-    const nlohmann::json j = nlohmann::json::parse(io::read_file(plan));
-    spec.name = j.at("name").get<std::string>();
-    spec.file = j.at("file").get<std::string>();
-    spec.baseline = j.at("baseline").get<std::string>();
-    for (const auto& label : j.at("models")) spec.models.push_back({label.get<std::string>(), "", {}, ""});
-  } catch (const std::exception& e) {
-    throw InputError(plan.string() + ": not a sweep's plan: " + e.what());
+    j = nlohmann::json::parse(io::read_file(plan));
+  } catch (const nlohmann::json::parse_error& e) {
+    bad("not JSON (at byte " + std::to_string(e.byte) + ")");
   }
+  if (!j.is_object()) bad("not a JSON object");
+  const auto text = [&](const char* key) {
+    const auto it = j.find(key);
+    if (it == j.end() || !it->is_string()) bad(std::string("no text `") + key + "`");
+    return it->get<std::string>();
+  };
+  CompareSpec spec;
+  spec.name = text("name");
+  spec.file = text("file");
+  spec.baseline = text("baseline");
+  const auto models = j.find("models");
+  if (models == j.end() || !models->is_array() || models->empty()) bad("no list of texts `models`");
+  for (const auto& label : *models) {
+    if (!label.is_string()) bad("no list of texts `models`");
+    spec.models.push_back({label.get<std::string>(), "", {}, ""});
+  }
+  if (std::none_of(spec.models.begin(), spec.models.end(),
+                   [&](const CompareModel& m) { return m.label == spec.baseline; }))
+    bad("its baseline '" + spec.baseline + "' is none of its models");
+  const auto count = j.find("runs");
+  if (count == j.end() || !count->is_number_unsigned()) bad("no count `runs`");
   runs = read_manifest(out / "manifest.csv");
+  if (count->get<std::size_t>() != runs.size()) {
+    throw InputError(plan.string() + ": counts " + std::to_string(count->get<std::size_t>()) + " runs, but " +
+                     (out / "manifest.csv").string() + " lists " + std::to_string(runs.size()) +
+                     " (the sweep writes both again: groundhog sweep FILE --out " + out.string() + ")");
+  }
   for (const ComparedRun& run : runs) {
     bool known = false;
     for (const CompareModel& m : spec.models) known = known || m.label == run.model;

@@ -396,6 +396,34 @@ TEST(Sweep, AggregateBeforeAnyRowFinishedTabulatesDashes) {
   EXPECT_THAT(table, Not(HasSubstr(".png")));
 }
 
+// A sweep.json that is not the sweep's plan is refused with what is wrong, not the JSON reader's words.
+TEST(Sweep, AggregateRefusesABrokenPlan) {
+  const fs::path dir = scratch("sweep_broken_plan");
+  const fs::path out = dir / "out";
+  ASSERT_EQ(groundhog("sweep " + write_sweep(dir).string() + " --out " + out.string()).code, 0);
+  const nlohmann::json plan = nlohmann::json::parse(slurp(out / "sweep.json"));
+  const auto refused = [&](const std::string& text) {
+    std::ofstream(out / "sweep.json") << text;
+    const Result r = groundhog("aggregate " + out.string());
+    EXPECT_EQ(r.code, 2) << text;
+    EXPECT_THAT(r.err, Not(HasSubstr("json.exception"))) << text;
+    return r.err;
+  };
+  EXPECT_THAT(refused("{"), HasSubstr("sweep.json: not a sweep's plan: not JSON (at byte 2)"));
+  nlohmann::json j = plan;
+  j.erase("models");
+  EXPECT_THAT(refused(j.dump()), HasSubstr("sweep.json: not a sweep's plan: no list of texts `models`"));
+  j = plan;
+  j["baseline"] = "nope";
+  EXPECT_THAT(refused(j.dump()),
+              HasSubstr("sweep.json: not a sweep's plan: its baseline 'nope' is none of its models"));
+  j = plan;
+  j["runs"] = 5;
+  EXPECT_THAT(refused(j.dump()), HasSubstr("sweep.json: counts 5 runs, but "));
+  std::ofstream(out / "sweep.json") << plan.dump(2);
+  EXPECT_EQ(groundhog("aggregate " + out.string()).code, 1);  // the plan as written: rows missing
+}
+
 TEST(Sweep, RefusesAnArrayLargerThanSlurmsDefault) {
   const fs::path dir = scratch("sweep_too_many");
   const fs::path file = dir / "many.yaml";
