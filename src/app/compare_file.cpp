@@ -21,6 +21,7 @@ using io::StrictNode;
 // A comparison of more runs than this is a sweep for a cluster (docs/evaluation.md).
 constexpr std::size_t kMaxRuns = 100'000;
 constexpr std::int64_t kMaxSeedCount = 10'000;
+constexpr std::string_view kModelFolder = "its runs' folders runs/<scenario>/<name>";
 
 // Remembers where an override was given, for the messages of the runs it makes.
 void given_at(CompareSpec& spec, const std::string& text, const StrictNode& node) {
@@ -79,8 +80,8 @@ CompareModel read_model(const StrictNode& node, CompareSpec& spec) {
       known += std::string(known.empty() ? "" : ", ") + std::string(conditioning::model_name(kind));
     node.fail("unknown learning model '" + m.model + "' (known: " + known + ")");
   }
-  if (const std::string problem = scenario::folder_name_problem(m.label); !problem.empty())
-    node.fail("a model's name " + problem);
+  if (const std::string problem = scenario::folder_name_problem(m.label, kModelFolder); !problem.empty())
+    (node.is_map() && node.has("name") ? node["name"] : node).fail("a model's name " + problem);
   return m;
 }
 
@@ -271,11 +272,14 @@ void refuse_set_and_grid(const CompareSpec& spec, const std::vector<CompareModel
 
 CompareSpec load_compare(const std::filesystem::path& file) {
   const StrictNode root = StrictNode::parse(io::read_file(file), file.string());
-  if (!root.is_map()) root.fail("must be a mapping of name, scenarios, models, seeds, set and baseline");
+  if (!root.is_map())
+    root.fail("must be a mapping of name, scenarios, models, grid, seeds, set, baseline and slurm");
   CompareSpec spec;
   spec.file = file;
   spec.name = root.get("name", file.stem().string());
-  if (const std::string problem = scenario::folder_name_problem(spec.name); !problem.empty())
+  if (const std::string problem =
+          scenario::folder_name_problem(spec.name, "the folder out/<name> by default");
+      !problem.empty())
     root["name"].fail(problem);
   for (const StrictNode& item : root["scenarios"].items(1, kMaxRuns)) {
     CompareScenario& scenario = spec.scenarios.emplace_back();
@@ -315,7 +319,7 @@ CompareSpec load_compare(const std::filesystem::path& file) {
       if (!labels.insert(m.label).second)
         grid->fail("two points of the grid are both named '" + m.label +
                    "': their values differ only in characters a folder name cannot hold; write them apart");
-      if (const std::string problem = scenario::folder_name_problem(m.label); !problem.empty())
+      if (const std::string problem = scenario::folder_name_problem(m.label, kModelFolder); !problem.empty())
         grid->fail("a variant's name " + problem);
     }
   }

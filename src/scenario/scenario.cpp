@@ -137,7 +137,7 @@ ConfigProblem find_problem(const PictureConfig& c, int days, const sim::WorldCon
 // A name is a folder's name in the outputs; longer ones are a mistake (NAME_MAX is 255 bytes).
 constexpr std::size_t kMaxNameLength = 100;
 
-std::string folder_name_problem(const std::string& name) {
+std::string folder_name_problem(const std::string& name, std::string_view folder) {
   if (name.empty()) return "must not be empty";
   for (std::size_t i = 0; i < name.size();) {
     // UTF-8: a lead byte and its continuation bytes; names are written back into JSON and folder names.
@@ -158,10 +158,8 @@ std::string folder_name_problem(const std::string& name) {
            c == '-' || c == '.';
   });
   if (!safe || name == "." || name == "..") {
-    return (
-        "must be one folder name of letters, digits, '_', '-' and '.' (it names the output folder "
-        "out/<name>), not '" +
-        name + "'");
+    return "must be one folder name of letters, digits, '_', '-' and '.' (it names " + std::string(folder) +
+           "), not '" + name + "'";
   }
   if (name.size() > kMaxNameLength)
     return "must be at most " + std::to_string(kMaxNameLength) + " characters, not " +

@@ -208,6 +208,14 @@ TEST(Sweep, RefusesInASetWhatTheFilesSectionsGive) {
   EXPECT_THAT(r.out, HasSubstr("runs/other/rescorla_wagner/seed-1"));
 }
 
+// A model's name names its runs' folders: one that is no folder name is refused at its key, saying so.
+TEST(Sweep, RefusesAModelNameThatIsNoFolderNameAtItsKey) {
+  EXPECT_THAT(refusal("model_name", "[decay, {name: \"a/b\", model: decay}]", "seeds: [1]\n"),
+              HasSubstr("model_name.yaml:2:24: models[1].name: a model's name must be one folder name of "
+                        "letters, digits, '_', '-' and '.' (it names its runs' folders "
+                        "runs/<scenario>/<name>), not 'a/b'"));
+}
+
 // An override of a mapping above the model is caught once the variant's scenario is read.
 TEST(Sweep, RefusesAVariantWhoseOverridesChangeItsModel) {
   EXPECT_THAT(refusal("mapping", "[decay, {name: d, model: decay, set: [\"learning={model: oracle}\"]}]",

@@ -6,6 +6,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <Eigen/Geometry>
@@ -58,9 +59,11 @@ struct Scenario {
   std::string resolved;
 };
 
-/// What is wrong with a name that becomes one output folder (a scenario's, out/<name>): empty, not UTF-8,
-/// other than letters, digits, '_', '-' and '.', "." or "..", longer than 100 characters; "" when nothing.
-std::string folder_name_problem(const std::string& name);
+/// What is wrong with a name that becomes one output folder, `folder` ("the output folder out/<name>"):
+/// empty, not UTF-8, other than letters, digits, '_', '-' and '.', "." or "..", longer than 100
+/// characters; "" when nothing.
+std::string folder_name_problem(const std::string& name,
+                                std::string_view folder = "the output folder out/<name>");
 
 /// An override of one key by its dotted path ("conditioning.enabled=false"), applied before checking.
 struct Override {
