@@ -348,13 +348,17 @@ void Reader::read_missions(const StrictNode& node, Scenario& s) {
   flag(node, "give_up_when_hurt", m.give_up_when_hurt);
   number(node, "replan_hysteresis", m.replan_hysteresis);
   if (auto errands = node.optional("errands")) {
-    for (const StrictNode& errand : errands->items(0, kMaxErrandsPerDay)) read_errand(errand, s);
-    if (m.errands.size() > kMaxErrandsPerDay) {
+    std::vector<std::pair<mission::Errand, StrictNode>> read;
+    for (const StrictNode& errand : errands->items(0, kMaxErrandsPerDay)) read_errand(errand, s, read);
+    if (read.size() > kMaxErrandsPerDay) {
       errands->fail("more than " + std::to_string(kMaxErrandsPerDay) +
                     " errands a day, the most there may be");
     }
-    std::stable_sort(m.errands.begin(), m.errands.end(),
-                     [](const mission::Errand& a, const mission::Errand& b) { return a.start < b.start; });
+    std::stable_sort(read.begin(), read.end(),
+                     [](const auto& a, const auto& b) { return a.first.start < b.first.start; });
+    for (auto& entry : read) m.errands.push_back(std::move(entry.first));
+    // Once the list is final: a problem with an errand's time is told at it.
+    for (std::size_t k = 0; k < read.size(); ++k) origins_.field(m.errands[k].start, read[k].second);
   }
   if (auto route = node.optional("route")) {
     if (auto start = route->optional("start")) {
@@ -384,28 +388,31 @@ void Reader::read_missions(const StrictNode& node, Scenario& s) {
 
 // {to: PLACE, at: [times]} or {to: PLACE or [PLACES], every_minutes: N, from: TIME, until: TIME}; a list of
 // places is visited in turn. The period and its span are this notation's own: they only say which times.
-void Reader::read_errand(const StrictNode& node, Scenario& s) {
+void Reader::read_errand(const StrictNode& node, const Scenario& s,
+                         std::vector<std::pair<mission::Errand, StrictNode>>& out) {
   const StrictNode to = node["to"];
   std::vector<StrictNode> places = to.is_sequence() ? to.items(1, 1000) : std::vector<StrictNode>{to};
-  std::vector<double> times;
+  std::vector<std::pair<double, StrictNode>> times;  // each with where it is given
   const auto at = node.optional("at");
   const auto every = node.optional("every_minutes");
   if (at && every) node.fail("give either at or every_minutes, not both");
   if (at) {
-    for (const StrictNode& time : at->items(1, kMaxErrandsPerDay)) times.push_back(time.as_time_in_day());
+    for (const StrictNode& time : at->items(1, kMaxErrandsPerDay))
+      times.emplace_back(time.as_time_in_day(), time);
   } else if (every) {
     const double period = every->as_double(0.1, 1440.0) * 60.0;
-    const double from = node["from"].as_time_in_day();
+    const StrictNode first = node["from"];
+    const double from = first.as_time_in_day();
     const double until = node["until"].as_time_of_day();
     if (!(from < until)) node.fail("the errands must end after they start (from < until)");
     for (double t = from; t < until - 1e-9 && times.size() <= kMaxErrandsPerDay; t += period)
-      times.push_back(t);
+      times.emplace_back(t, first);
   } else {
     node.fail("missing required key 'at' (or 'every_minutes' with 'from' and 'until')");
   }
   for (std::size_t i = 0; i < times.size(); ++i) {
     const StrictNode& p = places[i % places.size()];
-    s.run.missions.errands.push_back({p.as_string(), place(p, s), times[i]});
+    out.emplace_back(mission::Errand{p.as_string(), place(p, s), times[i].first}, times[i].second);
   }
   node.finish();
 }

@@ -39,7 +39,9 @@ class Reader {
   void read_reflexes(const io::StrictNode& node, sim::ReflexConfig& c);
   void read_places(const io::StrictNode& node, std::map<std::string, Pose2>& places);
   void read_missions(const io::StrictNode& node, Scenario& s);
-  void read_errand(const io::StrictNode& node, Scenario& s);
+  // Adds the errands of one entry, each with the node its time comes from.
+  void read_errand(const io::StrictNode& node, const Scenario& s,
+                   std::vector<std::pair<mission::Errand, io::StrictNode>>& out);
   void read_pictures(const io::StrictNode& node, PictureConfig& c);
   void read_outputs(const io::StrictNode& node, OutputConfig& c);
   void read_planner(const io::StrictNode& node, planning::PlannerConfig& c);

@@ -298,6 +298,29 @@ TEST(Scenario, OverrideErrorSaysWhichOverride) {
   EXPECT_FALSE(syntax.unknown_key);
 }
 
+// Each day of a run begins at run.start.time: an errand or a route due before it would never run, and is
+// refused at the time that says so.
+TEST(Scenario, RefusesWhatIsDueBeforeTheDayBegins) {
+  EXPECT_THAT(
+      [] { load_scenario(kScenarios / "office_week.yaml", {parse_override("run.start.time=12:00")}); },
+      testing::ThrowsMessage<InputError>(testing::HasSubstr(
+          "missions.errands[0].from: the errand to reception at 08:00 is before each day of the run "
+          "begins (run.start.time 12:00): it would never run")));
+  EXPECT_THAT(
+      [] {
+        load_scenario(kScenarios / "corridor.yaml",
+                      {parse_override("missions.errands=[{to: left_goal, at: [\"11:00\", \"09:30\"]}]")});
+      },
+      testing::ThrowsMessage<InputError>(testing::HasSubstr(
+          "missions.errands[0].at[1]: the errand to left_goal at 09:30 is before each day of the run begins "
+          "(run.start.time 10:00)")));
+  EXPECT_THAT(
+      [] { load_scenario(kScenarios / "corridor.yaml", {parse_override("missions.route.start=09:00")}); },
+      testing::ThrowsMessage<InputError>(testing::StrEq(
+          "--set missions.route.start=09:00: missions.route.start: the route's start 09:00 is before "
+          "each day of the run begins (run.start.time 10:00): it would never run")));
+}
+
 // An override's own syntax error names it.
 TEST(Scenario, OverrideSyntaxErrorNamesTheOverride) {
   EXPECT_THAT([] { load_scenario(kScenarios / "corridor.yaml", {parse_override("seed=[1")}); },
