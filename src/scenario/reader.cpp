@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <memory>
 
@@ -124,10 +125,21 @@ Scenario Reader::read(const StrictNode& root) {
   for (const auto& [name, pose] : s.places) sim::check_within_world(places, pose.p_W, "places." + name);
   if (places.failed()) origins_.fail(places.problem(), root);
   if (const ConfigProblem problem = mission::find_problem(run)) origins_.fail(problem, root);
-  // Once the world is known sound: a place the robot cannot stand on is a trip that ends no_path.
+  // Once the world is known sound: a place the robot cannot stand on, or off the planner's grid, is a trip
+  // that ends no_path.
+  const Eigen::AlignedBox2d bounds = mission::planning_bounds(run);
   for (const auto& [name, pose] : s.places) {
     const std::string blocked = sim::what_blocks(run.sim.world, pose.p_W, run.sim.robot.radius);
     places.that(blocked.empty(), &pose, "places." + name, blocked);
+    if (!bounds.contains(pose.p_W)) {
+      char off[256];
+      std::snprintf(
+          off, sizeof off,
+          "lies off the planner's grid (x %g to %g m, y %g to %g m, over the conditioning grid and any map), "
+          "where no path reaches",
+          bounds.min().x(), bounds.max().x(), bounds.min().y(), bounds.max().y());
+      places.that(false, &pose, "places." + name, off);
+    }
   }
   if (places.failed()) origins_.fail(places.problem(), root);
   if (const ConfigProblem problem = find_problem(s.pictures, run.days, run.sim.world, run.grid))

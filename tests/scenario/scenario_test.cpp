@@ -321,6 +321,19 @@ TEST(Scenario, RefusesWhatIsDueBeforeTheDayBegins) {
           "each day of the run begins (run.start.time 10:00): it would never run")));
 }
 
+// A place off the planner's grid is one no errand can reach: refused, with the grid's extent.
+TEST(Scenario, RefusesAPlaceOffThePlannersGrid) {
+  EXPECT_THAT(
+      [] {
+        load_scenario(kScenarios / "corridor.yaml", {parse_override("conditioning.grid.size=[10, 10]"),
+                                                     parse_override("places.start=[100, 100, 0]")});
+      },
+      testing::ThrowsMessage<InputError>(
+          testing::StrEq("--set places.start=[100, 100, 0]: places.start: lies off the planner's grid (x 0 "
+                         "to 4 m, y 0 to 4 m, "
+                         "over the conditioning grid and any map), where no path reaches")));
+}
+
 // An override's own syntax error names it.
 TEST(Scenario, OverrideSyntaxErrorNamesTheOverride) {
   EXPECT_THAT([] { load_scenario(kScenarios / "corridor.yaml", {parse_override("seed=[1")}); },
