@@ -55,20 +55,24 @@ Eigen::AlignedBox2d world_bounds(const Scenario& s) {
 }
 
 // Cells of `cell` metres aligned on multiples of the cell size from the world frame's origin, covering the
-// world and an event's distance around it.
-conditioning::Grid default_grid(const Scenario& s, double cell = 0.4) {
+// world and an event's distance around it; none when that takes more cells a side than a grid may have.
+std::optional<conditioning::Grid> default_grid(const Scenario& s, double cell = 0.4) {
   const Eigen::AlignedBox2d bounds = world_bounds(s);
   const double margin = s.run.conditioning.event_distance;
   const Eigen::Vector2d lo = bounds.min().array() - margin;
   const Eigen::Vector2d hi = bounds.max().array() + margin;
   const Eigen::Vector2d origin = (lo / cell).array().floor() * cell;
   const Eigen::Vector2d cells = ((hi - origin) / cell).array().ceil().max(1.0);
-  if (!(cells.maxCoeff() <= kMaxGridCellsPerSide)) {
-    throw InputError(s.file.string() + ": the world is too large for a conditioning grid of " +
-                     io::format_number(cell) + " m cells");
-  }
+  if (!(cells.maxCoeff() <= kMaxGridCellsPerSide)) return std::nullopt;
   return conditioning::Grid(origin, cell, static_cast<std::int32_t>(cells.x()),
                             static_cast<std::int32_t>(cells.y()));
+}
+
+// Why default_grid gave none.
+std::string too_large_for(double cell) {
+  return "the world is too large for a conditioning grid of " + io::format_number(cell) +
+         " m cells (at most " + std::to_string(kMaxGridCellsPerSide) +
+         " a side): give the grid a larger cell_size, or its origin and size";
 }
 
 }  // namespace
@@ -116,8 +120,10 @@ Scenario Reader::read(const StrictNode& root) {
   if (conditioning) read_conditioning(*conditioning, run, learning && learning->has("model"));
   if (conditioning && conditioning->has("grid")) {
     run.grid = read_grid((*conditioning)["grid"], s);
+  } else if (const auto grid = default_grid(s)) {
+    run.grid = *grid;
   } else {
-    run.grid = default_grid(s);
+    root.fail(too_large_for(0.4));
   }
   if (conditioning) conditioning->finish();
   root.finish();
@@ -599,11 +605,16 @@ conditioning::Grid Reader::read_grid(const StrictNode& node, const Scenario& s) 
   const double cell = node.get_positive("cell_size", 0.4, 100.0);
   const auto origin = node.optional("origin");
   const auto size = node.optional("size");
-  const conditioning::Grid fallback = default_grid(s, cell);
+  const std::optional<conditioning::Grid> fallback = default_grid(s, cell);
+  // Told at the cell size, which is what makes the cells too many.
+  const auto too_large = [&] {
+    (node.has("cell_size") ? node["cell_size"] : node).fail(too_large_for(cell));
+  };
+  if (!fallback && !origin) too_large();
   const Eigen::Vector2d o =
-      origin ? origin->as_vec2(-sim::kMaxCoordinate, sim::kMaxCoordinate) : fallback.origin();
-  std::int64_t cols = fallback.cols();
-  std::int64_t rows = fallback.rows();
+      origin ? origin->as_vec2(-sim::kMaxCoordinate, sim::kMaxCoordinate) : fallback->origin();
+  std::int64_t cols = fallback ? fallback->cols() : 0;
+  std::int64_t rows = fallback ? fallback->rows() : 0;
   if (size) {
     const std::vector<StrictNode> v = size->items(2, 2);
     cols = v[0].as_int(1, kMaxGridCellsPerSide);
@@ -615,7 +626,7 @@ conditioning::Grid Reader::read_grid(const StrictNode& node, const Scenario& s) 
     const double fx = std::ceil((bounds.max().x() - o.x()) / cell);
     const double fy = std::ceil((bounds.max().y() - o.y()) / cell);
     if (!(fx >= 1.0 && fy >= 1.0)) node.fail("the grid's origin lies beyond the world: give its size too");
-    if (!(fx <= kMaxGridCellsPerSide && fy <= kMaxGridCellsPerSide)) node.fail("the grid is too large");
+    if (!(fx <= kMaxGridCellsPerSide && fy <= kMaxGridCellsPerSide)) too_large();
     cols = static_cast<std::int64_t>(fx);
     rows = static_cast<std::int64_t>(fy);
   }
