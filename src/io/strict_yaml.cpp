@@ -2,6 +2,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
+#include <limits>
 #include <map>
 #include <optional>
 #include <sstream>
@@ -354,6 +355,15 @@ std::int64_t StrictNode::as_int(std::int64_t lo, std::int64_t hi) const {
     fail("must be in " + std::to_string(lo) + ".." + std::to_string(hi) + ", not " + node_.Scalar());
   }
   return *value;
+}
+
+std::int64_t StrictNode::as_int_clamped(std::int64_t lo, std::int64_t hi) const {
+  if (node_.IsScalar() && !quoted()) {
+    const std::string_view digits = without_plus(node_.Scalar());
+    if (out_of_range<std::int64_t>(digits)) return digits.starts_with('-') ? lo : hi;
+  }
+  return std::clamp(
+      as_int(std::numeric_limits<std::int64_t>::min(), std::numeric_limits<std::int64_t>::max()), lo, hi);
 }
 
 bool StrictNode::as_bool() const {

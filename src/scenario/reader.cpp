@@ -1,6 +1,7 @@
 #include "reader.h"
 
 #include <algorithm>
+#include <climits>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -188,7 +189,8 @@ void Reader::degrees(const StrictNode& parent, const std::string& key, double& f
 }
 
 void Reader::whole(const StrictNode& node, int& field) {
-  field = static_cast<int>(node.as_int(std::numeric_limits<int>::min(), std::numeric_limits<int>::max()));
+  // Beyond an int the value is held at its end, so that the module's check tells its own range.
+  field = static_cast<int>(node.as_int_clamped(INT_MIN, INT_MAX));
   origins_.field(field, node);
 }
 

@@ -205,6 +205,17 @@ TEST(StrictYaml, TimeInDayStopsBeforeMidnight) {
               "be the next weekday's 00:00)"));
 }
 
+// A whole number of any size is held at the ends given, so that a later check can tell its own range;
+// what is no whole number is still refused.
+TEST(StrictYaml, ClampedWholeNumberHoldsAtItsEnds) {
+  EXPECT_EQ(parse("key: 99999999999999999999\n")["key"].as_int_clamped(-5, 5), 5);
+  EXPECT_EQ(parse("key: -99999999999999999999\n")["key"].as_int_clamped(-5, 5), -5);
+  EXPECT_EQ(parse("key: 2147483648\n")["key"].as_int_clamped(-5, 5), 5);
+  EXPECT_EQ(parse("key: 3\n")["key"].as_int_clamped(-5, 5), 3);
+  EXPECT_THAT(reading("1.5", [](const StrictNode& n) { n.as_int_clamped(-5, 5); }),
+              Refused("t.yaml:1:6: key: must be a whole number, not '1.5'"));
+}
+
 // A node an override gave is told at the override, without a line of the file, and so is all within it.
 TEST(StrictYaml, GivenNodeIsToldAtItsLabel) {
   StrictNode root = parse("a: 1\nb: {c: 2}\n");

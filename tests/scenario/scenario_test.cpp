@@ -334,6 +334,15 @@ TEST(Scenario, RefusesAPlaceOffThePlannersGrid) {
                          "over the conditioning grid and any map), where no path reaches")));
 }
 
+// A whole number too large for its field is told with the field's own range, not a machine word's.
+TEST(Scenario, AWholeNumberTooLargeIsToldWithItsKeysRange) {
+  for (const std::string days : {"2147483648", "99999999999999999999", "-99999999999999999999"}) {
+    EXPECT_THAT([&] { load_scenario(kScenarios / "corridor.yaml", {parse_override("run.days=" + days)}); },
+                testing::ThrowsMessage<InputError>(testing::StrEq(
+                    "--set run.days=" + days + ": run.days: must be in 1..100000, not " + days)));
+  }
+}
+
 // An override's own syntax error names it.
 TEST(Scenario, OverrideSyntaxErrorNamesTheOverride) {
   EXPECT_THAT([] { load_scenario(kScenarios / "corridor.yaml", {parse_override("seed=[1")}); },

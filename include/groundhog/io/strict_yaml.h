@@ -72,6 +72,9 @@ class StrictNode {
   double as_double(double lo, double hi, bool lo_open = false) const;
   double as_positive() const;  ///< > 0
   std::int64_t as_int(std::int64_t lo, std::int64_t hi) const;
+  /// A whole number of any size, held at `lo` or `hi` beyond them: for a field whose own check tells its
+  /// range, with the number as written.
+  std::int64_t as_int_clamped(std::int64_t lo, std::int64_t hi) const;
   bool as_bool() const;
   /// true or false, or 1 or 0 as configs written for C code have it (map_server's negate).
   bool as_flag() const;
