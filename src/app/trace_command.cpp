@@ -1,12 +1,10 @@
 #include "trace_command.h"
 
-#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <map>
 #include <optional>
-#include <string_view>
 #include <utility>
 
 #include <nlohmann/json.hpp>
@@ -27,10 +25,8 @@ namespace fs = std::filesystem;
 
 int whole(const std::string& text, const std::string& what) {
   if (const std::optional<int> value = io::parse_number<int>(text)) return *value;
-  const std::string_view digits = std::string_view(text).substr(text.rfind('-', 0) == 0 ? 1 : 0);
-  const bool too_large = !digits.empty() && std::all_of(digits.begin(), digits.end(),
-                                                        [](char c) { return c >= '0' && c <= '9'; });
-  throw InputError(what + (too_large ? ": out of range: '" : ": not a whole number: '") + text + "'");
+  throw InputError(what + (io::out_of_range<int>(text) ? ": out of range: '" : ": not a whole number: '") +
+                   text + "'");
 }
 
 // A V of updates.csv: a finite number.

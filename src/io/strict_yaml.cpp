@@ -116,14 +116,6 @@ std::string_view without_plus(std::string_view text) {
   return text;
 }
 
-// The whole text is a number, but beyond what T holds.
-template <typename T>
-bool out_of_range(std::string_view text) {
-  T value{};
-  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
-  return error == std::errc::result_out_of_range && end == text.data() + text.size();
-}
-
 }  // namespace
 
 StrictNode StrictNode::parse(const std::string& text, const std::string& source) {

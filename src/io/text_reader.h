@@ -35,6 +35,7 @@ class TextReader {
   template <typename T>
   T number(std::string_view word, const std::string& what) const {
     const std::optional<T> value = parse_number<T>(word);
+    if (!value && out_of_range<T>(word)) fail(what + " is out of range: '" + std::string(word) + "'");
     if (!value) fail(what + " is not a number: '" + std::string(word) + "'");
     if constexpr (std::is_floating_point_v<T>) {
       if (!std::isfinite(*value)) fail(what + " must be finite, not " + std::string(word));

@@ -31,6 +31,14 @@ std::optional<T> parse_number(std::string_view word) {
   return value;
 }
 
+/// Whether the whole word is a number, but beyond what T holds.
+template <typename T>
+bool out_of_range(std::string_view word) {
+  T value{};
+  const auto [end, error] = std::from_chars(word.data(), word.data() + word.size(), value);
+  return error == std::errc::result_out_of_range && end == word.data() + word.size();
+}
+
 /// Walks a text line by line, skipping blank lines and lines starting with '#', splitting each into words
 /// at spaces, tabs and carriage returns. Line numbers start at 1.
 class LineReader {
