@@ -354,6 +354,10 @@ ComparisonReport write_comparison(const fs::path& out, const CompareSpec& spec,
     }
 
     const bool any_finished = !seed_prints.empty();  // before the look-ups below add empty entries
+    // With no run finished, table.csv still lists each variant's run metrics, with n = 0, as table.md does.
+    if (metric_order.empty()) {
+      for (const MetricInfo& m : kRunMetrics) metric_order.emplace_back(m.name);
+    }
     const auto finished = [&](const std::string& label) {
       return static_cast<int>(seed_prints[label].size());
     };

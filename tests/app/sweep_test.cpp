@@ -388,8 +388,8 @@ TEST(Sweep, AStoppedRowIsMissingAndTheOnlyOneRunAgain) {
   EXPECT_EQ(groundhog("aggregate " + out.string()).code, 0);
 }
 
-// Before any row has run, aggregate writes the tables with every cell a dash, draws no plots, and says
-// which rows are missing.
+// Before any row has run, aggregate writes the tables with every cell a dash (table.csv with n = 0),
+// draws no plots, and says which rows are missing.
 TEST(Sweep, AggregateBeforeAnyRowFinishedTabulatesDashes) {
   const fs::path dir = scratch("sweep_none_finished");
   const fs::path out = dir / "out";
@@ -402,6 +402,13 @@ TEST(Sweep, AggregateBeforeAnyRowFinishedTabulatesDashes) {
   EXPECT_THAT(table, HasSubstr("| corridor | decay_alpha-0.5_days-1 | – |  | – |  | – |  |\n"));
   EXPECT_FALSE(fs::exists(out / "hurt_per_day_corridor.png"));
   EXPECT_THAT(table, Not(HasSubstr(".png")));
+  // table.csv lists the same: each variant's run metrics, none with a value.
+  const auto rows = read_csv(out / "table.csv");
+  EXPECT_EQ(rows.size(), 4u * 14u);
+  for (const auto& row : rows) {
+    EXPECT_EQ(row.at("n"), "0") << row.at("model") << " " << row.at("metric");
+    EXPECT_EQ(row.at("mean"), "") << row.at("model") << " " << row.at("metric");
+  }
 }
 
 // A sweep.json that is not the sweep's plan is refused with what is wrong, not the JSON reader's words.
