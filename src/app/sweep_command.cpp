@@ -43,9 +43,10 @@ fs::path out_folder(const SweepOptions& options, const CompareSpec& spec) {
 void check_manifest(const fs::path& out, const std::vector<ComparedRun>& runs) {
   const fs::path manifest = out / "manifest.csv";
   if (fs::exists(manifest) && io::read_file(manifest) != manifest_csv(runs)) {
-    throw InputError(manifest.string() +
-                     ": lists other runs than the sweep file gives now: write it again with `--emit slurm` "
-                     "(or run into another --out)");
+    throw InputError(
+        manifest.string() +
+        ": lists other runs than the sweep file gives now: write it again (`groundhog sweep FILE "
+        "--out DIR`, with `--emit slurm` for the scripts too), or run into another --out");
   }
 }
 
