@@ -159,8 +159,8 @@ std::vector<ComparedRun> plan_runs(const CompareSpec& spec) {
   for (const CompareScenario& scenario : spec.scenarios) {
     const fs::path file = (base / scenario.file).lexically_normal();
     if (!fs::is_regular_file(file)) throw InputError(scenario.where + ": no scenario file " + file.string());
-    std::map<std::string, std::string> variant_of;  // each variant's scenario as resolved: none twice
-    std::string first_name;                         // the scenario's name, as its first variant reads it
+    std::map<std::string, const CompareModel*> variant_of;  // each variant's scenario as resolved: none twice
+    std::string first_name;  // the scenario's name, as its first variant reads it
     for (const CompareModel& model : spec.models) {
       std::vector<std::string> set = spec.set;
       set.insert(set.end(), scenario.set.begin(), scenario.set.end());
@@ -181,8 +181,18 @@ std::vector<ComparedRun> plan_runs(const CompareSpec& spec) {
       if (&model == &spec.models.front()) first_name = loaded.name;
       // Past its first line (the file and overrides), the scenario the runs read.
       const std::string resolved = loaded.resolved.substr(loaded.resolved.find('\n') + 1);
-      if (const auto [same, inserted] = variant_of.emplace(resolved, model.label); !inserted) {
-        throw InputError(model.where + ": the variants '" + same->second + "' and '" + model.label +
+      if (const auto [same, inserted] = variant_of.emplace(resolved, &model); !inserted) {
+        // Told at the first override of the second variant's that the first lacks: a grid's value, or a
+        // model's `set` item; else at the second model.
+        std::string where = model.where;
+        const std::vector<std::string>& first = same->second->set;
+        for (const std::string& o : model.set) {
+          if (std::find(first.begin(), first.end(), o) != first.end()) continue;
+          if (const auto site = spec.given_at.find(o); site != spec.given_at.end())
+            where = site->second.where;
+          break;
+        }
+        throw InputError(where + ": the variants '" + same->second->label + "' and '" + model.label +
                          "' make the same scenario of " + scenario.file.string() +
                          ", so the same runs: a key of theirs changes nothing here");
       }

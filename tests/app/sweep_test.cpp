@@ -233,6 +233,16 @@ TEST(Sweep, RefusesTwoVariantsOfOneScenarioAtTheSecondModel) {
                 (kScenarios / "corridor.yaml").string()));
 }
 
+// Two points of the grid whose values read the same are refused at the second value.
+TEST(Sweep, RefusesTwoGridPointsOfOneScenarioAtTheSecondValue) {
+  EXPECT_THAT(
+      refusal("twin_points", "[decay]",
+              "grid:\n  - key: places.start\n    values: [\"[1.95, 0.6, 90]\", \"[1.95,0.6,90]\"]\n"
+              "seeds: [1]\n"),
+      HasSubstr("twin_points.yaml:5:33: grid[0].values[1]: the variants 'decay_start-_1.95__0.6__90_' and "
+                "'decay_start-_1.95_0.6_90_' make the same scenario"));
+}
+
 // Variants whose scenarios differ as read but whose runs come out the same are run, and the sweep says so;
 // with a grid the progress line counts variants, not models.
 TEST(Sweep, WarnsOfVariantsWhoseRunsAreTheSame) {
