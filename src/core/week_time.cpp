@@ -2,6 +2,7 @@
 #include <cassert>
 #include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 #include <groundhog/core/week_time.h>
@@ -22,6 +23,16 @@ std::string lower(std::string_view text) {
 }  // namespace
 
 std::string_view weekday_name(Weekday day) { return kShortNames[static_cast<int>(day)]; }
+
+std::string time_of_day_text(double second_of_day) {
+  const auto s = static_cast<int>(std::floor(second_of_day));
+  char text[16];
+  if (s % 60 == 0)
+    std::snprintf(text, sizeof text, "%02d:%02d", s / 3600, s / 60 % 60);
+  else
+    std::snprintf(text, sizeof text, "%02d:%02d:%02d", s / 3600, s / 60 % 60, s % 60);
+  return text;
+}
 
 std::optional<Weekday> parse_weekday(std::string_view text) {
   const std::string key = lower(text);

@@ -1,5 +1,3 @@
-#include <cmath>
-#include <cstdio>
 #include <string>
 
 #include <groundhog/core/calendar_window.h>
@@ -11,17 +9,6 @@ namespace groundhog::mission {
 static_assert(kMaxCalendarDay == 2 * std::int64_t{kMaxDays}, "a window's days reach as far as a run");
 
 namespace {
-
-// "09:30", or "09:30:15" with seconds, as the scenario writes a time of day [s since midnight].
-std::string clock_text(double second_of_day) {
-  const auto s = static_cast<int>(std::floor(second_of_day));
-  char text[16];
-  if (s % 60 == 0)
-    std::snprintf(text, sizeof text, "%02d:%02d", s / 3600, s / 60 % 60);
-  else
-    std::snprintf(text, sizeof text, "%02d:%02d:%02d", s / 3600, s / 60 % 60, s % 60);
-  return text;
-}
 
 ConfigProblem find_problem(const MissionConfig& m) {
   ConfigCheck check;
@@ -77,18 +64,6 @@ ConfigProblem find_problem(const RunConfig& c) {
       .in(c.first_day, "run.start.day", std::int64_t{0}, std::int64_t{kMaxDays} - 1)
       .in(c.start_time, "run.start.time", 0.0, kSecondsPerDay)
       .that(c.start_time < kSecondsPerDay, &c.start_time, "run.start.time", "must be before 24:00");
-  // Each day of the run begins at run.start.time: what is due before it would never be done.
-  const std::string begins = " is before each day of the run begins (run.start.time " +
-                             clock_text(c.start_time) + "): it would never run";
-  for (std::size_t i = 0; i < c.missions.errands.size(); ++i) {
-    const Errand& e = c.missions.errands[i];
-    check.that(e.start >= c.start_time, &e.start, "missions.errands[" + std::to_string(i) + "].at",
-               "the errand to " + e.place + " at " + clock_text(e.start) + begins);
-  }
-  if (!c.missions.route.empty()) {
-    check.that(c.missions.route_start >= c.start_time, &c.missions.route_start, "missions.route.start",
-               "the route's start " + clock_text(c.missions.route_start) + begins);
-  }
   // The planner's grid covers the conditioning grid and the map.
   if (!check.failed())
     check.part(planning::find_problem(c.planner, planning_bounds(c)), "");  // its keys name the planner

@@ -8,6 +8,7 @@
 #include <memory>
 
 #include <groundhog/core/input_error.h>
+#include <groundhog/core/week_time.h>
 #include <groundhog/io/map_server.h>
 #include <groundhog/io/text_format.h>
 #include <groundhog/io/trajectory_file.h>
@@ -132,6 +133,20 @@ Scenario Reader::read(const StrictNode& root) {
   for (const auto& [name, pose] : s.places) sim::check_within_world(places, pose.p_W, "places." + name);
   if (places.failed()) origins_.fail(places.problem(), root);
   if (const ConfigProblem problem = mission::find_problem(run)) origins_.fail(problem, root);
+  // Each day of the run begins at run.start.time: what the file has due before it would never run.
+  ConfigCheck due;
+  const std::string begins = " is before each day of the run begins (run.start.time " +
+                             time_of_day_text(run.start_time) + "): it would never run";
+  for (std::size_t i = 0; i < run.missions.errands.size(); ++i) {
+    const mission::Errand& e = run.missions.errands[i];
+    due.that(e.start >= run.start_time, &e.start, "missions.errands[" + std::to_string(i) + "].at",
+             "the errand to " + e.place + " at " + time_of_day_text(e.start) + begins);
+  }
+  if (!run.missions.route.empty()) {
+    due.that(run.missions.route_start >= run.start_time, &run.missions.route_start, "missions.route.start",
+             "the route's start " + time_of_day_text(run.missions.route_start) + begins);
+  }
+  if (due.failed()) origins_.fail(due.problem(), root);
   // Once the world is known sound: a place the robot cannot stand on, or off the planner's grid, is a trip
   // that ends no_path.
   const Eigen::AlignedBox2d bounds = mission::planning_bounds(run);
@@ -369,10 +384,13 @@ void Reader::read_missions(const StrictNode& node, Scenario& s) {
   number(node, "replan_hysteresis", m.replan_hysteresis);
   if (auto errands = node.optional("errands")) {
     std::vector<std::pair<mission::Errand, StrictNode>> read;
-    for (const StrictNode& errand : errands->items(0, kMaxErrandsPerDay)) read_errand(errand, s, read);
-    if (read.size() > kMaxErrandsPerDay) {
-      errands->fail("more than " + std::to_string(kMaxErrandsPerDay) +
-                    " errands a day, the most there may be");
+    for (const StrictNode& errand : errands->items(0, kMaxErrandsPerDay)) {
+      read_errand(errand, s, read);
+      // At each entry, so that a short file of many periodic entries cannot make a huge list.
+      if (read.size() > kMaxErrandsPerDay) {
+        errands->fail("more than " + std::to_string(kMaxErrandsPerDay) +
+                      " errands a day, the most there may be");
+      }
     }
     std::stable_sort(read.begin(), read.end(),
                      [](const auto& a, const auto& b) { return a.first.start < b.first.start; });
@@ -381,6 +399,7 @@ void Reader::read_missions(const StrictNode& node, Scenario& s) {
     for (std::size_t k = 0; k < read.size(); ++k) origins_.field(m.errands[k].start, read[k].second);
   }
   if (auto route = node.optional("route")) {
+    m.route_start = s.run.start_time;  // unless given: when each day begins
     if (auto start = route->optional("start")) {
       m.route_start = start->as_time_in_day();
       origins_.field(m.route_start, *start);

@@ -40,5 +40,12 @@ TEST(Weekday, ParsesNames) {
   EXPECT_EQ(weekday_name(Weekday::kWednesday), "Wed");
 }
 
+// A time of day reads as a scenario writes it: minutes alone on the minute, seconds besides off it.
+TEST(WeekTime, TimeOfDayTextIsAsTheScenarioWritesIt) {
+  EXPECT_EQ(time_of_day_text(9 * 3600.0 + 30 * 60.0), "09:30");
+  EXPECT_EQ(time_of_day_text(9 * 3600.0 + 30 * 60.0 + 15.7), "09:30:15");
+  EXPECT_EQ(time_of_day_text(0.0), "00:00");
+}
+
 }  // namespace
 }  // namespace groundhog

@@ -321,6 +321,20 @@ TEST(Scenario, RefusesWhatIsDueBeforeTheDayBegins) {
           "each day of the run begins (run.start.time 10:00): it would never run")));
 }
 
+// A route without a start of its own starts when each day begins.
+TEST(Scenario, ARouteStartsWhenTheDayBeginsUnlessGivenAStart) {
+  const std::string text =
+      "run: {start: {time: \"09:15\"}}\n"
+      "robot: {start: [0.5, 0.5, 0]}\n"
+      "world: {walls: [[[0, 0], [3, 0]], [[3, 0], [3, 3]], [[3, 3], [0, 3]], [[0, 3], [0, 0]]]}\n"
+      "places: {goal: [2.0, 2.0, 0]}\n"
+      "missions: {route: {steps: [{to: goal}]}}\n";
+  EXPECT_EQ(parse_scenario(text, "r.yaml", {}).run.missions.route_start, 9.25 * 3600.0);
+  EXPECT_EQ(
+      parse_scenario(text, "r.yaml", {parse_override("missions.route.start=10:00")}).run.missions.route_start,
+      10.0 * 3600.0);
+}
+
 // A place off the planner's grid is one no errand can reach: refused, with the grid's extent.
 TEST(Scenario, RefusesAPlaceOffThePlannersGrid) {
   EXPECT_THAT(

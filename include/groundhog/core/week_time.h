@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <string>
 #include <string_view>
 
 namespace groundhog {
@@ -18,6 +19,9 @@ inline constexpr double kSecondsPerHour = 3600.0;
 std::string_view weekday_name(Weekday day);
 /// Accepts "Mon" .. "Fri" and the full English names, in any case.
 std::optional<Weekday> parse_weekday(std::string_view text);
+/// A time of day as a scenario writes it: "09:30", or "09:30:15" off the minute [s since midnight, whole
+/// seconds shown].
+std::string time_of_day_text(double second_of_day);
 
 /// A moment on the working calendar.
 struct WeekTime {
