@@ -23,10 +23,7 @@ constexpr std::size_t kMaxRuns = 100'000;
 constexpr std::int64_t kMaxSeedCount = 10'000;
 constexpr std::string_view kModelFolder = "its runs' folders runs/<scenario>/<name>";
 
-// Remembers where an override was given, for the messages of the runs it makes.
-void given_at(CompareSpec& spec, const std::string& text, const StrictNode& node) {
-  spec.given_at.emplace(text, CompareSpec::Given{node.where(), node.path(), node.line()});
-}
+OverrideSite site_of(const StrictNode& node) { return {node.where(), node.path(), node.line()}; }
 
 // Whose `set` a list of overrides is: the file's or a scenario's, or a model's.
 enum class SetOf { kScenarios, kModel };
@@ -44,7 +41,8 @@ void refuse_own_keys(const std::string& key, const StrictNode& node, const std::
         where + ": each model's runs are in the folder of the scenario's name");
 }
 
-std::vector<std::string> overrides(const StrictNode& node, CompareSpec& spec, SetOf set) {
+// The overrides of a `set`, and where each is given.
+std::vector<std::string> overrides(const StrictNode& node, SetOf set, std::vector<OverrideSite>& given) {
   std::vector<std::string> out;
   for (const StrictNode& item : node.items()) {
     std::string text = item.as_string();
@@ -55,13 +53,13 @@ std::vector<std::string> overrides(const StrictNode& node, CompareSpec& spec, Se
       item.fail(e.what());
     }
     refuse_own_keys(override.path, item, set == SetOf::kModel ? "a model's `set`" : "a `set`", set);
-    given_at(spec, text, item);
+    given.push_back(site_of(item));
     out.push_back(std::move(text));
   }
   return out;
 }
 
-CompareModel read_model(const StrictNode& node, CompareSpec& spec) {
+CompareModel read_model(const StrictNode& node) {
   CompareModel m;
   m.where = node.where();
   if (node.is_scalar()) {
@@ -70,10 +68,9 @@ CompareModel read_model(const StrictNode& node, CompareSpec& spec) {
   } else {
     m.model = node["model"].as_string();
     m.label = node.get("name", m.model);
-    if (auto set = node.optional("set")) m.set = overrides(*set, spec, SetOf::kModel);
+    if (auto set = node.optional("set")) m.set = overrides(*set, SetOf::kModel, m.set_given);
     node.finish();
   }
-  given_at(spec, "learning.model=" + m.model, node);
   if (!conditioning::parse_model_name(m.model)) {
     std::string known;
     for (conditioning::ModelKind kind : conditioning::kAllModelKinds)
@@ -167,7 +164,7 @@ GridAxis read_axis(const StrictNode& node, CompareSpec& spec) {
     } catch (const InputError& e) {
       node["key"].fail(e.what());
     }
-    given_at(spec, text, given[v]);
+    axis.given.push_back(site_of(given[v]));
   }
   node.finish();
   return axis;
@@ -200,6 +197,7 @@ std::vector<CompareModel> expand(const std::vector<CompareModel>& models, const 
         variant.label += '_';
         variant.label += axis_label(grid, a, grid[a].values[at[a]]);
         variant.set.push_back(grid[a].key + "=" + grid[a].values[at[a]]);
+        variant.set_given.push_back(grid[a].given[at[a]]);
       }
       out.push_back(std::move(variant));
       std::size_t a = grid.size();
@@ -254,15 +252,18 @@ SlurmSpec read_slurm(const StrictNode& node) {
 
 // A key the grid varies that a `set` gives too: the grid's values would replace it on every run.
 void refuse_set_and_grid(const CompareSpec& spec, const std::vector<CompareModel>& models) {
-  std::vector<std::string> sets = spec.set;
-  for (const CompareScenario& s : spec.scenarios) sets.insert(sets.end(), s.set.begin(), s.set.end());
-  for (const CompareModel& m : models) sets.insert(sets.end(), m.set.begin(), m.set.end());
+  std::vector<std::pair<const std::string*, const OverrideSite*>> sets;
+  const auto add = [&](const std::vector<std::string>& set, const std::vector<OverrideSite>& given) {
+    for (std::size_t k = 0; k < set.size(); ++k) sets.emplace_back(&set[k], &given[k]);
+  };
+  add(spec.set, spec.set_given);
+  for (const CompareScenario& s : spec.scenarios) add(s.set, s.set_given);
+  for (const CompareModel& m : models) add(m.set, m.set_given);
   for (const GridAxis& axis : spec.grid) {
-    for (const std::string& text : sets) {
-      if (scenario::parse_override(text).path != axis.key) continue;
-      const CompareSpec::Given& given = spec.given_at.at(text);
-      throw InputError(spec.key_given_at.at(axis.key) + ": is also given by " + given.key + " on line " +
-                       std::to_string(given.line) + " (" + text +
+    for (const auto& [text, given] : sets) {
+      if (scenario::parse_override(*text).path != axis.key) continue;
+      throw InputError(spec.key_given_at.at(axis.key) + ": is also given by " + given->key + " on line " +
+                       std::to_string(given->line) + " (" + *text +
                        "): the grid's values would replace it on every run; give the key in one place");
     }
   }
@@ -288,14 +289,15 @@ CompareSpec load_compare(const std::filesystem::path& file) {
       scenario.file = item.as_string();
     } else {
       scenario.file = item["file"].as_string();
-      if (auto set = item.optional("set")) scenario.set = overrides(*set, spec, SetOf::kScenarios);
+      if (auto set = item.optional("set"))
+        scenario.set = overrides(*set, SetOf::kScenarios, scenario.set_given);
       if (auto seeds = item.optional("seeds")) scenario.seeds = read_seeds(*seeds);
       item.finish();
     }
   }
   std::set<std::string> labels;
   for (const StrictNode& item : root["models"].items(1, kMaxRuns)) {
-    CompareModel m = read_model(item, spec);
+    CompareModel m = read_model(item);
     if (!labels.insert(m.label).second)
       item.fail("the model name '" + m.label + "' is given twice (name each variant with `name`)");
     spec.models.push_back(std::move(m));
@@ -326,7 +328,7 @@ CompareSpec load_compare(const std::filesystem::path& file) {
   if (auto slurm = root.optional("slurm")) spec.slurm = read_slurm(*slurm);
   const StrictNode seeds = root["seeds"];
   spec.seeds = read_seeds(seeds);
-  if (auto set = root.optional("set")) spec.set = overrides(*set, spec, SetOf::kScenarios);
+  if (auto set = root.optional("set")) spec.set = overrides(*set, SetOf::kScenarios, spec.set_given);
   refuse_set_and_grid(spec, models_as_given);
   spec.baseline = spec.models.front().label;
   if (auto baseline = root.optional("baseline")) {

@@ -9,26 +9,36 @@
 
 namespace groundhog::app {
 
+/// Where the file gives an override, for the messages of the runs it makes.
+struct OverrideSite {
+  std::string where;  ///< "file:line:column: key"
+  std::string key;    ///< "set[2]"
+  int line = 0;
+};
+
 /// A learning model as a comparison runs it: its label (a folder name), the model and its overrides.
 struct CompareModel {
   std::string label;
-  std::string model;             ///< a learning.model name
-  std::vector<std::string> set;  ///< KEY=VALUE, applied after the comparison's own
-  std::string where;             ///< where the file gives the model ("file:line:column: key")
+  std::string model;                    ///< a learning.model name
+  std::vector<std::string> set;         ///< KEY=VALUE, applied after the comparison's own
+  std::vector<OverrideSite> set_given;  ///< where the file gives each of `set`
+  std::string where;                    ///< where the file gives the model ("file:line:column: key")
 };
 
 /// A scenario as a comparison runs it.
 struct CompareScenario {
-  std::filesystem::path file;        ///< as given, relative to the comparison file's folder
-  std::vector<std::string> set;      ///< KEY=VALUE, applied after the comparison's own, before the model's
-  std::vector<std::uint64_t> seeds;  ///< its own seeds; empty: the comparison's
-  std::string where;                 ///< where the file gives it, for messages: "file:line:column: key"
+  std::filesystem::path file;           ///< as given, relative to the comparison file's folder
+  std::vector<std::string> set;         ///< KEY=VALUE, applied after the comparison's own, before the model's
+  std::vector<OverrideSite> set_given;  ///< where the file gives each of `set`
+  std::vector<std::uint64_t> seeds;     ///< its own seeds; empty: the comparison's
+  std::string where;                    ///< where the file gives it, for messages: "file:line:column: key"
 };
 
 /// One axis of a sweep's grid: a scenario key and the values it takes.
 struct GridAxis {
   std::string key;                  ///< a dotted scenario key, as --set takes it
   std::vector<std::string> values;  ///< as --set takes them
+  std::vector<OverrideSite> given;  ///< where the file gives each value
 };
 
 /// How `groundhog sweep --emit slurm` sizes and writes its job array (docs/sweeps.md).
@@ -50,17 +60,10 @@ struct CompareSpec {
   std::vector<CompareModel> models;
   std::vector<GridAxis> grid;
   std::vector<std::uint64_t> seeds;
-  std::vector<std::string> set;  ///< KEY=VALUE for every run
-  std::string baseline;          ///< the label the paired tests compare with: the first model by default
+  std::vector<std::string> set;         ///< KEY=VALUE for every run
+  std::vector<OverrideSite> set_given;  ///< where the file gives each of `set`
+  std::string baseline;  ///< the label the paired tests compare with: the first model by default
   SlurmSpec slurm;
-  /// Where the file gives an override, for the messages of the runs.
-  struct Given {
-    std::string where;  ///< "file:line:column: key"
-    std::string key;    ///< "set[2]"
-    int line = 0;
-  };
-  /// Where the file gives each override, by its KEY=VALUE text.
-  std::map<std::string, Given> given_at;
   /// Where the grid names each axis's key, for a run's message that the key is unknown.
   std::map<std::string, std::string> key_given_at;
 };

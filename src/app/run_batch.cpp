@@ -127,26 +127,28 @@ bool on_the_way(const std::string& key, const std::string& path) {
   return path.compare(0, key.size(), key) == 0 && (path.size() == key.size() || path[key.size()] == '.');
 }
 
-// A scenario with a variant's overrides; a bad override is told where the sweep file gives it, and an
-// unknown key of the grid at the axis's key.
+// A scenario with a variant's overrides, `set`, each given at `sites`; a bad override is told where the
+// sweep file gives it (an unknown key of the grid at the axis's key), and any other problem names the
+// variant being read.
 scenario::Scenario load_variant(const CompareSpec& spec, const fs::path& file,
-                                const std::vector<std::string>& set) {
+                                const std::vector<std::string>& set, const std::vector<OverrideSite>& sites,
+                                const CompareModel& model) {
   std::vector<scenario::Override> overrides;
   for (const std::string& text : set) overrides.push_back(scenario::parse_override(text));
   try {
     return scenario::load_scenario(file, overrides);
   } catch (const InputError& e) {
+    const std::string of = " (reading " + file.filename().string() + ")";
     const InputError::Given* given = e.given();
-    if (given == nullptr) throw;
-    for (std::size_t k = 0; k < set.size(); ++k) {
-      const auto site = spec.given_at.find(set[k]);
-      if (site == spec.given_at.end() || given->by != overrides[k].label()) continue;
+    for (std::size_t k = 0; given != nullptr && k < set.size(); ++k) {
+      if (given->by != overrides[k].label()) continue;
       const auto key = spec.key_given_at.find(overrides[k].path);
       if (key != spec.key_given_at.end() && given->unknown_key && on_the_way(given->path, overrides[k].path))
-        throw InputError(key->second + ": " + e.what());
-      throw InputError(site->second.where + ": " + e.what());
+        throw InputError(key->second + ": " + e.what() + of);
+      throw InputError(sites[k].where + ": " + e.what() + of);
     }
-    throw;
+    throw InputError(std::string(e.what()) + " (reading it for the variant '" + model.label + "', " +
+                     model.where + ")");
   }
 }
 
@@ -160,25 +162,23 @@ std::vector<ComparedRun> plan_runs(const CompareSpec& spec) {
     const fs::path file = (base / scenario.file).lexically_normal();
     if (!fs::is_regular_file(file)) throw InputError(scenario.where + ": no scenario file " + file.string());
     std::map<std::string, const CompareModel*> variant_of;  // each variant's scenario as resolved: none twice
-    std::string first_name;  // the scenario's name, as its first variant reads it
     for (const CompareModel& model : spec.models) {
       std::vector<std::string> set = spec.set;
       set.insert(set.end(), scenario.set.begin(), scenario.set.end());
       set.push_back("learning.model=" + model.model);
       set.insert(set.end(), model.set.begin(), model.set.end());
+      std::vector<OverrideSite> sites = spec.set_given;
+      sites.insert(sites.end(), scenario.set_given.begin(), scenario.set_given.end());
+      sites.push_back({model.where, "", 0});
+      sites.insert(sites.end(), model.set_given.begin(), model.set_given.end());
       // Checked here, once per scenario and model, so that bad input stops everything before anything runs.
-      const scenario::Scenario loaded = load_variant(spec, file, set);
+      const scenario::Scenario loaded = load_variant(spec, file, set, sites, model);
       // What the file's own sections give, an override of a mapping above them could change.
       if (loaded.run.learning.model != conditioning::parse_model_name(model.model)) {
         throw InputError(model.where + ": its overrides make the learning model '" +
                          std::string(conditioning::model_name(loaded.run.learning.model)) + "', not '" +
                          model.model + "': the models are given by `models`");
       }
-      if (&model != &spec.models.front() && loaded.name != first_name) {
-        throw InputError(model.where + ": its overrides name the scenario '" + loaded.name + "', not '" +
-                         first_name + "': a scenario's name is given in its entry's `set`");
-      }
-      if (&model == &spec.models.front()) first_name = loaded.name;
       // Past its first line (the file and overrides), the scenario the runs read.
       const std::string resolved = loaded.resolved.substr(loaded.resolved.find('\n') + 1);
       if (const auto [same, inserted] = variant_of.emplace(resolved, &model); !inserted) {
@@ -186,10 +186,9 @@ std::vector<ComparedRun> plan_runs(const CompareSpec& spec) {
         // model's `set` item; else at the second model.
         std::string where = model.where;
         const std::vector<std::string>& first = same->second->set;
-        for (const std::string& o : model.set) {
-          if (std::find(first.begin(), first.end(), o) != first.end()) continue;
-          if (const auto site = spec.given_at.find(o); site != spec.given_at.end())
-            where = site->second.where;
+        for (std::size_t k = 0; k < model.set.size(); ++k) {
+          if (std::find(first.begin(), first.end(), model.set[k]) != first.end()) continue;
+          where = model.set_given[k].where;
           break;
         }
         throw InputError(where + ": the variants '" + same->second->label + "' and '" + model.label +
@@ -320,7 +319,7 @@ CompareSpec read_plan(const fs::path& out, std::vector<ComparedRun>& runs) {
   if (models == j.end() || !models->is_array() || models->empty()) bad("no list of texts `models`");
   for (const auto& label : *models) {
     if (!label.is_string()) bad("no list of texts `models`");
-    spec.models.push_back({label.get<std::string>(), "", {}, ""});
+    spec.models.push_back({label.get<std::string>(), "", {}, {}, ""});
   }
   if (std::none_of(spec.models.begin(), spec.models.end(),
                    [&](const CompareModel& m) { return m.label == spec.baseline; }))

@@ -149,6 +149,26 @@ TEST(Sweep, RefusesAMisspeltGridKeyAtItsLine) {
                 "unknown key"));
 }
 
+// The same override in two scenarios' `set`s is told at the set of the scenario that refuses it, naming
+// that scenario.
+TEST(Sweep, RefusesAnOverrideAtTheSetOfTheScenarioThatRefusesIt) {
+  const fs::path dir = scratch("sweep_two_sets");
+  const fs::path file = dir / "two.yaml";
+  std::ofstream(file) << "scenarios:\n"
+                      << "  - {file: " << (kScenarios / "corridor.yaml").string()
+                      << ", set: [missions.route.start=10:00]}\n"
+                      << "  - {file: " << (kScenarios / "experiment1.yaml").string()
+                      << ", set: [missions.route.start=10:00]}\n"
+                      << "models: [decay]\nseeds: [1]\n";
+  const Result r = groundhog("sweep " + file.string() + " --dry-run");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_THAT(r.err, HasSubstr("two.yaml:3:"));
+  EXPECT_THAT(r.err,
+              HasSubstr(": scenarios[1].set[0]: --set missions.route.start=10:00: missions.route.start: "
+                        "the route's start 10:00 is before each day of the run begins (run.start.time "
+                        "14:00): it would never run (reading experiment1.yaml)"));
+}
+
 // A key both a `set` and the grid give would have the grid's values replace the set's on every run.
 TEST(Sweep, RefusesAKeyBothSetAndTheGridGive) {
   const fs::path dir = scratch("sweep_set_and_grid");
@@ -222,6 +242,17 @@ TEST(Sweep, RefusesAVariantWhoseOverridesChangeItsModel) {
                       "seeds: [1]\n"),
               HasSubstr("mapping.yaml:2:17: models[1]: its overrides make the learning model 'oracle', not "
                         "'decay': the models are given by `models`"));
+}
+
+// A problem found in the scenario itself, not in an override, names the variant that was being read.
+TEST(Sweep, RefusesAScenarioProblemNamingTheVariant) {
+  const std::string err =
+      refusal("late", "[decay]", "grid: [{key: run.start.time, values: [\"10:30\"]}]\nseeds: [1]\n");
+  EXPECT_THAT(err,
+              HasSubstr("corridor.yaml:52:12: missions.route.start: the route's start 10:00 is before each "
+                        "day of the run begins (run.start.time 10:30)"));
+  EXPECT_THAT(err, HasSubstr("(reading it for the variant 'decay_time-10_30', "));
+  EXPECT_THAT(err, HasSubstr("late.yaml:2:10: models[0])"));
 }
 
 // Two variants that read the same scenario are refused at the second model, which names them both.
