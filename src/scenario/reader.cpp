@@ -253,7 +253,7 @@ void Reader::read_run(const StrictNode& node, mission::RunConfig& run) {
   if (auto start = node.optional("start")) {
     if (auto day = start->optional("weekday")) run.start_weekday = read_weekday(*day);
     if (auto day = start->optional("day")) {
-      run.first_day = day->as_int(1, INT64_MAX) - 1;  // the file counts days from 1
+      run.first_day = day->as_int(1, mission::kMaxDays) - 1;  // the file counts days from 1
       origins_.field(run.first_day, *day);
     }
     if (auto time = start->optional("time")) {
