@@ -355,6 +355,13 @@ TEST(Scenario, AWholeNumberTooLargeIsToldWithItsKeysRange) {
                 testing::ThrowsMessage<InputError>(testing::StrEq(
                     "--set run.days=" + days + ": run.days: must be in 1..100000, not " + days)));
   }
+  // run.start.day counts from 1, as the file does.
+  for (const std::string day : {"200000", "99999999999999999999"}) {
+    EXPECT_THAT(
+        [&] { load_scenario(kScenarios / "corridor.yaml", {parse_override("run.start.day=" + day)}); },
+        testing::ThrowsMessage<InputError>(testing::StrEq(
+            "--set run.start.day=" + day + ": run.start.day: must be in 1..100000, not " + day)));
+  }
 }
 
 // An override's own syntax error names it.
