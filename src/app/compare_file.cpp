@@ -217,8 +217,8 @@ SlurmSpec read_slurm(const StrictNode& node) {
   if (auto memory = node.optional("memory_mib"))
     slurm.memory_mib = static_cast<int>(memory->as_int(1, 1 << 24));
   if (auto sbatch = node.optional("sbatch")) {
-    // What the scripts write themselves, and where the file gives it; sbatch takes any unambiguous
-    // abbreviation of a long option, so those are refused too.
+    // What the scripts write that a line of the file's would contradict, and where the file gives it;
+    // sbatch takes any unambiguous abbreviation of a long option, so those are refused too.
     struct Owned {
       std::string_view name;
       std::string_view given;
@@ -233,13 +233,13 @@ SlurmSpec read_slurm(const StrictNode& node) {
                                        {"mem-per-gpu", "give `memory_mib`, which is --mem"}};
     for (const StrictNode& item : sbatch->items()) {
       std::string option = item.as_string();
-      if (option.rfind("--", 0) != 0 || option.size() < 3 ||
+      if (option.rfind("--", 0) != 0 || option.size() < 3 || option[2] == '=' ||
           option.find_first_of(" \t\n\r") != std::string::npos)
         item.fail("must be one sbatch option in its long form, without spaces, as `--partition=short`");
       const std::string_view name = std::string_view(option).substr(2, option.find('=') - 2);
       for (const Owned& owned : kOwned) {
         if (owned.name.substr(0, name.size()) == name) {
-          item.fail("is --" + std::string(owned.name) + (name == owned.name ? "" : ", abbreviated") + ": " +
+          item.fail((name == owned.name ? "is --" : "could abbreviate --") + std::string(owned.name) + ": " +
                     std::string(owned.given));
         }
       }

@@ -42,8 +42,10 @@ std::string shell_quoted(const std::string& text) {
 namespace {
 
 // `text` as one argument of an #SBATCH line: sbatch splits the line at blanks outside quotes (a backslash
-// does not keep a blank in) and ends it at a '#' outside them; within quotes a backslash escapes.
+// does not keep a blank in) and ends it at a '#' outside them; within quotes a backslash escapes. Quoted
+// only where it must be, so that plain lines read as written.
 std::string sbatch_quoted(const std::string& text) {
+  if (text.find_first_of(" \t\"'\\#") == std::string::npos) return text;
   std::string quoted = "\"";
   for (char c : text) {
     if (c == '\\' || c == '"') quoted += '\\';
@@ -73,7 +75,14 @@ SlurmScripts slurm_scripts(const std::string& name, const fs::path& binary, cons
   std::string limit;
   if (slurm.limit) append(limit, "%", std::to_string(*slurm.limit));
   std::string own;
-  for (const std::string& option : slurm.sbatch) append(own, "#SBATCH ", option, "\n");
+  // The file's own options, their values quoted: a '#' in one would end the line for sbatch.
+  for (const std::string& option : slurm.sbatch) {
+    const std::size_t eq = option.find('=');
+    if (eq == std::string::npos)
+      append(own, "#SBATCH ", option, "\n");
+    else
+      append(own, "#SBATCH ", option.substr(0, eq + 1), sbatch_quoted(option.substr(eq + 1)), "\n");
+  }
   const std::string logs = pattern_folder((out / "logs").string());
   const std::string job = sbatch_quoted("groundhog-" + name);
   const std::string aggregate_job = sbatch_quoted("groundhog-" + name + "-aggregate");

@@ -207,6 +207,13 @@ int emit_slurm(const fs::path& out, const CompareSpec& spec, const std::vector<C
         " runs are more than a job array of Slurm's default MaxArraySize (1001) holds: split the "
         "sweep into several files");
   }
+  // sbatch reads a backslash in a log's name as "no replacement symbols", and a line break ends the line.
+  if (const std::string folder = fs::absolute(out).string();
+      folder.find_first_of("\\\n\r") != std::string::npos) {
+    throw InputError("--out " + out.string() +
+                     ": a folder whose path holds a backslash or a line break cannot be named in an #SBATCH "
+                     "line: choose another");
+  }
   std::map<std::string, Cost> costs;
   if (!spec.slurm.time_minutes || !spec.slurm.memory_mib) {
     const auto measured = measure(out, runs, quiet);
@@ -233,7 +240,7 @@ int emit_slurm(const fs::path& out, const CompareSpec& spec, const std::vector<C
   if (!quiet) {
     std::printf("%s: %zu runs, %zu unfinished; tasks of %s and %d MiB each\nsubmit with: %s\n",
                 spec.name.c_str(), runs.size(), rows.size(), slurm_time(size.minutes).c_str(),
-                size.memory_mib, (abs_out / "slurm" / "submit.sh").c_str());
+                size.memory_mib, shell_quoted((abs_out / "slurm" / "submit.sh").string()).c_str());
   }
   return 0;
 }

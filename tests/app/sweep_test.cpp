@@ -587,28 +587,51 @@ TEST(Sweep, RefusesSbatchOptionsTheScriptsWrite) {
   EXPECT_THAT(refused("mem", "--mem=1G"), HasSubstr("slurm.sbatch[0]: is --mem: give `memory_mib`"));
   EXPECT_THAT(refused("time", "--time=5"), HasSubstr("slurm.sbatch[0]: is --time: give `time_minutes`"));
   EXPECT_THAT(refused("arr", "--arr=0-1"),
-              HasSubstr("slurm.sbatch[0]: is --array, abbreviated: the sweep writes it itself"));
+              HasSubstr("slurm.sbatch[0]: could abbreviate --array: the sweep writes it itself"));
+  EXPECT_THAT(refused("no_name", "--=x"), HasSubstr("must be one sbatch option in its long form"));
   EXPECT_THAT(refused("short", "-p short"),
               HasSubstr("slurm.sbatch[0]: must be one sbatch option in its long "
                         "form, without spaces, as `--partition=short`"));
   EXPECT_THAT(refused("blank", "--partition=a b"), HasSubstr("must be one sbatch option in its long form"));
+  // Other options that begin alike are the file's to give.
+  const fs::path file =
+      write_corridor_sweep(scratch("sweep_sbatch_ok") / "ok.yaml", "[rescorla_wagner]",
+                           "seeds: [1]\nslurm: {sbatch: [--time-min=5, --mem-bind=local]}\n");
+  const Result r = groundhog("sweep " + file.string() + " --dry-run");
+  EXPECT_EQ(r.code, 0) << r.err;
 }
 
 // A folder whose path sbatch would split at a blank, cut at a '#' or read as a pattern at a '%' is
-// quoted in the scripts' #SBATCH lines, its '%' doubled.
+// quoted in the scripts' #SBATCH lines, a quote in it escaped and its '%' doubled; so is a value of the
+// file's own options that holds a '#'. A plain line is written as it is.
 TEST(Sweep, QuotesTheFolderInTheScriptsSbatchLines) {
   const fs::path dir = scratch("sweep_emit_odd");
-  const fs::path out = dir / "run #1 100%";
+  const fs::path base = dir / "run #1 100% \"q\"";
+  const fs::path file =
+      write_sweep(dir, "corridor.yaml", "[1]", "slurm: {sbatch: [--comment=run#2, --qos=low]}\n");
+  const Result r = groundhog("sweep " + file.string() + " --emit slurm --out '" + base.string() + "'");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string logs = fs::absolute(base / "logs").lexically_normal().string();
+  std::string pattern;  // as sbatch reads it within quotes
+  for (char c : logs) pattern += c == '%' ? "%%" : c == '"' ? "\\\"" : std::string(1, c);
+  const std::string array = slurp(base / "slurm" / "sweep.sbatch");
+  EXPECT_THAT(array, HasSubstr("#SBATCH --output=\"" + pattern + "/slurm-%A_%a.out\"\n"));
+  EXPECT_THAT(array, HasSubstr("#SBATCH --comment=\"run#2\"\n#SBATCH --qos=low\n"));
+  EXPECT_THAT(array, HasSubstr("#SBATCH --job-name=groundhog-grid\n"));
+  EXPECT_THAT(slurp(base / "slurm" / "aggregate.sbatch"),
+              HasSubstr("#SBATCH --output=\"" + pattern + "/slurm-%j-aggregate.out\"\n"));
+}
+
+// A folder sbatch cannot be told of (a backslash turns a log name's patterns off; a line break ends the
+// line) is refused before anything is written.
+TEST(Sweep, RefusesToEmitIntoAFolderSbatchCannotName) {
+  const fs::path dir = scratch("sweep_emit_backslash");
+  const fs::path out = dir / "a\\b";
   const Result r =
       groundhog("sweep " + write_sweep(dir).string() + " --emit slurm --out '" + out.string() + "'");
-  ASSERT_EQ(r.code, 0) << r.err;
-  const std::string logs = (out / "logs").string();
-  std::string pattern;
-  for (char c : logs) pattern += c == '%' ? "%%" : std::string(1, c);
-  EXPECT_THAT(slurp(out / "slurm" / "sweep.sbatch"),
-              HasSubstr("#SBATCH --output=\"" + pattern + "/slurm-%A_%a.out\"\n"));
-  EXPECT_THAT(slurp(out / "slurm" / "aggregate.sbatch"),
-              HasSubstr("#SBATCH --output=\"" + pattern + "/slurm-%j-aggregate.out\"\n"));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_THAT(r.err, HasSubstr("a folder whose path holds a backslash or a line break cannot be named"));
+  EXPECT_FALSE(fs::exists(out));
 }
 
 }  // namespace
