@@ -418,7 +418,7 @@ ComparisonReport write_comparison(const fs::path& out, const CompareSpec& spec,
     }
 
     for (const CompareModel& model : spec.models) {
-      // A variant none of whose runs finished has no lines: its cells show a dash.
+      // A variant none of whose runs finished has lines of n = 0: its cells show a dash.
       auto& l = lines[model.label];
       const bool compared = model.label != spec.baseline;
       headline += "| " + scenario + " | " + model.label + " |" + shown(l["bumps_dangers_per_day"], compared) +

@@ -74,7 +74,7 @@ std::optional<conditioning::Grid> default_grid(const Scenario& s, double cell = 
 std::string too_large_for(double cell) {
   return "the world is too large for a conditioning grid of " + io::format_number(cell) +
          " m cells (at most " + std::to_string(kMaxGridCellsPerSide) +
-         " a side): give the grid a larger cell_size, or its origin and size";
+         " a side): give conditioning.grid a larger cell_size, or its origin and size";
 }
 
 }  // namespace
@@ -150,18 +150,21 @@ Scenario Reader::read(const StrictNode& root) {
   // Once the world is known sound: a place the robot cannot stand on, or off the planner's grid, is a trip
   // that ends no_path.
   const Eigen::AlignedBox2d bounds = mission::planning_bounds(run);
+  const auto on_grid = [&](const Pose2& pose, const std::string& key) {
+    if (bounds.contains(pose.p_W)) return;
+    char off[256];
+    std::snprintf(
+        off, sizeof off,
+        "lies off the planner's grid (x %g to %g m, y %g to %g m, over the conditioning grid and any "
+        "map), where no path reaches",
+        bounds.min().x(), bounds.max().x(), bounds.min().y(), bounds.max().y());
+    places.that(false, &pose, key, off);
+  };
+  on_grid(run.sim.robot.start, "robot.start");
   for (const auto& [name, pose] : s.places) {
     const std::string blocked = sim::what_blocks(run.sim.world, pose.p_W, run.sim.robot.radius);
     places.that(blocked.empty(), &pose, "places." + name, blocked);
-    if (!bounds.contains(pose.p_W)) {
-      char off[256];
-      std::snprintf(
-          off, sizeof off,
-          "lies off the planner's grid (x %g to %g m, y %g to %g m, over the conditioning grid and any map), "
-          "where no path reaches",
-          bounds.min().x(), bounds.max().x(), bounds.min().y(), bounds.max().y());
-      places.that(false, &pose, "places." + name, off);
-    }
+    on_grid(pose, "places." + name);
   }
   if (places.failed()) origins_.fail(places.problem(), root);
   if (const ConfigProblem problem = find_problem(s.pictures, run.days, run.sim.world, run.grid))
