@@ -335,17 +335,26 @@ TEST(Scenario, ARouteStartsWhenTheDayBeginsUnlessGivenAStart) {
       10.0 * 3600.0);
 }
 
-// A place off the planner's grid is one no errand can reach: refused, with the grid's extent.
+// A place, or the robot's start, off the planner's grid is one no trip can reach: refused, with the grid's
+// extent.
 TEST(Scenario, RefusesAPlaceOffThePlannersGrid) {
-  EXPECT_THAT(
-      [] {
-        load_scenario(kScenarios / "corridor.yaml", {parse_override("conditioning.grid.size=[10, 10]"),
-                                                     parse_override("places.start=[100, 100, 0]")});
-      },
-      testing::ThrowsMessage<InputError>(
-          testing::StrEq("--set places.start=[100, 100, 0]: places.start: lies off the planner's grid (x 0 "
-                         "to 4 m, y 0 to 4 m, "
-                         "over the conditioning grid and any map), where no path reaches")));
+  const auto refused = [](const std::string& pose) {
+    try {
+      load_scenario(kScenarios / "corridor.yaml", {parse_override("conditioning.grid.size=[10, 10]"),
+                                                   parse_override(pose + "=[100, 100, 0]")});
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  EXPECT_EQ(
+      refused("places.start"),
+      "--set places.start=[100, 100, 0]: places.start: lies off the planner's grid (x 0 to 4 m, y 0 to 4 m, "
+      "over the conditioning grid and any map), where no path reaches");
+  EXPECT_EQ(
+      refused("robot.start"),
+      "--set robot.start=[100, 100, 0]: robot.start: lies off the planner's grid (x 0 to 4 m, y 0 to 4 m, "
+      "over the conditioning grid and any map), where no path reaches");
 }
 
 // A whole number too large for its field is told with the field's own range, not a machine word's.
