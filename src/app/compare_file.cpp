@@ -41,9 +41,9 @@ void refuse_own_keys(const std::string& key, const StrictNode& node, const std::
         where + ": each model's runs are in the folder of the scenario's name");
 }
 
-// The overrides of a `set`, and where each is given.
-std::vector<std::string> overrides(const StrictNode& node, SetOf set, std::vector<OverrideSite>& given) {
-  std::vector<std::string> out;
+// The overrides of a `set`, each with where it is given.
+std::vector<GivenOverride> overrides(const StrictNode& node, SetOf set) {
+  std::vector<GivenOverride> out;
   for (const StrictNode& item : node.items()) {
     std::string text = item.as_string();
     scenario::Override override;
@@ -53,8 +53,7 @@ std::vector<std::string> overrides(const StrictNode& node, SetOf set, std::vecto
       item.fail(e.what());
     }
     refuse_own_keys(override.path, item, set == SetOf::kModel ? "a model's `set`" : "a `set`", set);
-    given.push_back(site_of(item));
-    out.push_back(std::move(text));
+    out.push_back({std::move(text), site_of(item)});
   }
   return out;
 }
@@ -68,7 +67,7 @@ CompareModel read_model(const StrictNode& node) {
   } else {
     m.model = node["model"].as_string();
     m.label = node.get("name", m.model);
-    if (auto set = node.optional("set")) m.set = overrides(*set, SetOf::kModel, m.set_given);
+    if (auto set = node.optional("set")) m.set = overrides(*set, SetOf::kModel);
     node.finish();
   }
   if (!conditioning::parse_model_name(m.model)) {
@@ -196,8 +195,7 @@ std::vector<CompareModel> expand(const std::vector<CompareModel>& models, const 
       for (std::size_t a = 0; a < grid.size(); ++a) {
         variant.label += '_';
         variant.label += axis_label(grid, a, grid[a].values[at[a]]);
-        variant.set.push_back(grid[a].key + "=" + grid[a].values[at[a]]);
-        variant.set_given.push_back(grid[a].given[at[a]]);
+        variant.set.push_back({grid[a].key + "=" + grid[a].values[at[a]], grid[a].given[at[a]]});
       }
       out.push_back(std::move(variant));
       std::size_t a = grid.size();
@@ -252,18 +250,18 @@ SlurmSpec read_slurm(const StrictNode& node) {
 
 // A key the grid varies that a `set` gives too: the grid's values would replace it on every run.
 void refuse_set_and_grid(const CompareSpec& spec, const std::vector<CompareModel>& models) {
-  std::vector<std::pair<const std::string*, const OverrideSite*>> sets;
-  const auto add = [&](const std::vector<std::string>& set, const std::vector<OverrideSite>& given) {
-    for (std::size_t k = 0; k < set.size(); ++k) sets.emplace_back(&set[k], &given[k]);
+  std::vector<const GivenOverride*> sets;
+  const auto add = [&](const std::vector<GivenOverride>& set) {
+    for (const GivenOverride& o : set) sets.push_back(&o);
   };
-  add(spec.set, spec.set_given);
-  for (const CompareScenario& s : spec.scenarios) add(s.set, s.set_given);
-  for (const CompareModel& m : models) add(m.set, m.set_given);
+  add(spec.set);
+  for (const CompareScenario& s : spec.scenarios) add(s.set);
+  for (const CompareModel& m : models) add(m.set);
   for (const GridAxis& axis : spec.grid) {
-    for (const auto& [text, given] : sets) {
-      if (scenario::parse_override(*text).path != axis.key) continue;
-      throw InputError(spec.key_given_at.at(axis.key) + ": is also given by " + given->key + " on line " +
-                       std::to_string(given->line) + " (" + *text +
+    for (const GivenOverride* o : sets) {
+      if (scenario::parse_override(o->text).path != axis.key) continue;
+      throw InputError(spec.key_given_at.at(axis.key) + ": is also given by " + o->site.key + " on line " +
+                       std::to_string(o->site.line) + " (" + o->text +
                        "): the grid's values would replace it on every run; give the key in one place");
     }
   }
@@ -289,8 +287,7 @@ CompareSpec load_compare(const std::filesystem::path& file) {
       scenario.file = item.as_string();
     } else {
       scenario.file = item["file"].as_string();
-      if (auto set = item.optional("set"))
-        scenario.set = overrides(*set, SetOf::kScenarios, scenario.set_given);
+      if (auto set = item.optional("set")) scenario.set = overrides(*set, SetOf::kScenarios);
       if (auto seeds = item.optional("seeds")) scenario.seeds = read_seeds(*seeds);
       item.finish();
     }
@@ -328,7 +325,7 @@ CompareSpec load_compare(const std::filesystem::path& file) {
   if (auto slurm = root.optional("slurm")) spec.slurm = read_slurm(*slurm);
   const StrictNode seeds = root["seeds"];
   spec.seeds = read_seeds(seeds);
-  if (auto set = root.optional("set")) spec.set = overrides(*set, SetOf::kScenarios, spec.set_given);
+  if (auto set = root.optional("set")) spec.set = overrides(*set, SetOf::kScenarios);
   refuse_set_and_grid(spec, models_as_given);
   spec.baseline = spec.models.front().label;
   if (auto baseline = root.optional("baseline")) {

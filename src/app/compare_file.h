@@ -16,22 +16,26 @@ struct OverrideSite {
   int line = 0;
 };
 
+/// An override as the file gives it, and where.
+struct GivenOverride {
+  std::string text;  ///< KEY=VALUE
+  OverrideSite site;
+};
+
 /// A learning model as a comparison runs it: its label (a folder name), the model and its overrides.
 struct CompareModel {
   std::string label;
-  std::string model;                    ///< a learning.model name
-  std::vector<std::string> set;         ///< KEY=VALUE, applied after the comparison's own
-  std::vector<OverrideSite> set_given;  ///< where the file gives each of `set`
-  std::string where;                    ///< where the file gives the model ("file:line:column: key")
+  std::string model;               ///< a learning.model name
+  std::vector<GivenOverride> set;  ///< applied after the comparison's own
+  std::string where;               ///< where the file gives the model ("file:line:column: key")
 };
 
 /// A scenario as a comparison runs it.
 struct CompareScenario {
-  std::filesystem::path file;           ///< as given, relative to the comparison file's folder
-  std::vector<std::string> set;         ///< KEY=VALUE, applied after the comparison's own, before the model's
-  std::vector<OverrideSite> set_given;  ///< where the file gives each of `set`
-  std::vector<std::uint64_t> seeds;     ///< its own seeds; empty: the comparison's
-  std::string where;                    ///< where the file gives it, for messages: "file:line:column: key"
+  std::filesystem::path file;        ///< as given, relative to the comparison file's folder
+  std::vector<GivenOverride> set;    ///< applied after the comparison's own, before the model's
+  std::vector<std::uint64_t> seeds;  ///< its own seeds; empty: the comparison's
+  std::string where;                 ///< where the file gives it, for messages: "file:line:column: key"
 };
 
 /// One axis of a sweep's grid: a scenario key and the values it takes.
@@ -60,9 +64,8 @@ struct CompareSpec {
   std::vector<CompareModel> models;
   std::vector<GridAxis> grid;
   std::vector<std::uint64_t> seeds;
-  std::vector<std::string> set;         ///< KEY=VALUE for every run
-  std::vector<OverrideSite> set_given;  ///< where the file gives each of `set`
-  std::string baseline;  ///< the label the paired tests compare with: the first model by default
+  std::vector<GivenOverride> set;  ///< for every run
+  std::string baseline;            ///< the label the paired tests compare with: the first model by default
   SlurmSpec slurm;
   /// Where the grid names each axis's key, for a run's message that the key is unknown.
   std::map<std::string, std::string> key_given_at;

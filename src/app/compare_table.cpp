@@ -234,7 +234,7 @@ std::string comparison_page(const CompareSpec& spec, const std::vector<ComparedR
                       " models; the tests compare each with " + spec.baseline;
   if (!spec.set.empty()) {
     facts += " · every run with";
-    for (const std::string& s : spec.set) facts += " --set " + s;
+    for (const GivenOverride& o : spec.set) facts += " --set " + o.text;
   }
   std::string body = "<header>\n<h1>" + report_html::escape(spec.name) + "</h1>\n<p>" +
                      report_html::escape(facts) + "</p>\n</header>\n<main>\n";

@@ -127,14 +127,12 @@ bool on_the_way(const std::string& key, const std::string& path) {
   return path.compare(0, key.size(), key) == 0 && (path.size() == key.size() || path[key.size()] == '.');
 }
 
-// A scenario with a variant's overrides, `set`, each given at `sites`; a bad override is told where the
-// sweep file gives it (an unknown key of the grid at the axis's key), and any other problem names the
-// variant being read.
+// A scenario with a variant's overrides, `set`; a bad override is told where the sweep file gives it (an
+// unknown key of the grid at the axis's key), and any other problem names the variant being read.
 scenario::Scenario load_variant(const CompareSpec& spec, const fs::path& file,
-                                const std::vector<std::string>& set, const std::vector<OverrideSite>& sites,
-                                const CompareModel& model) {
+                                const std::vector<GivenOverride>& set, const CompareModel& model) {
   std::vector<scenario::Override> overrides;
-  for (const std::string& text : set) overrides.push_back(scenario::parse_override(text));
+  for (const GivenOverride& o : set) overrides.push_back(scenario::parse_override(o.text));
   try {
     return scenario::load_scenario(file, overrides);
   } catch (const InputError& e) {
@@ -145,7 +143,7 @@ scenario::Scenario load_variant(const CompareSpec& spec, const fs::path& file,
       const auto key = spec.key_given_at.find(overrides[k].path);
       if (key != spec.key_given_at.end() && given->unknown_key && on_the_way(given->path, overrides[k].path))
         throw InputError(key->second + ": " + e.what() + of);
-      throw InputError(sites[k].where + ": " + e.what() + of);
+      throw InputError(set[k].site.where + ": " + e.what() + of);
     }
     throw InputError(std::string(e.what()) + " (reading it for the variant '" + model.label + "', " +
                      model.where + ")");
@@ -163,16 +161,12 @@ std::vector<ComparedRun> plan_runs(const CompareSpec& spec) {
     if (!fs::is_regular_file(file)) throw InputError(scenario.where + ": no scenario file " + file.string());
     std::map<std::string, const CompareModel*> variant_of;  // each variant's scenario as resolved: none twice
     for (const CompareModel& model : spec.models) {
-      std::vector<std::string> set = spec.set;
+      std::vector<GivenOverride> set = spec.set;
       set.insert(set.end(), scenario.set.begin(), scenario.set.end());
-      set.push_back("learning.model=" + model.model);
+      set.push_back({"learning.model=" + model.model, {model.where, "", 0}});
       set.insert(set.end(), model.set.begin(), model.set.end());
-      std::vector<OverrideSite> sites = spec.set_given;
-      sites.insert(sites.end(), scenario.set_given.begin(), scenario.set_given.end());
-      sites.push_back({model.where, "", 0});
-      sites.insert(sites.end(), model.set_given.begin(), model.set_given.end());
       // Checked here, once per scenario and model, so that bad input stops everything before anything runs.
-      const scenario::Scenario loaded = load_variant(spec, file, set, sites, model);
+      const scenario::Scenario loaded = load_variant(spec, file, set, model);
       // What the file's own sections give, an override of a mapping above them could change.
       if (loaded.run.learning.model != conditioning::parse_model_name(model.model)) {
         throw InputError(model.where + ": its overrides make the learning model '" +
@@ -185,10 +179,12 @@ std::vector<ComparedRun> plan_runs(const CompareSpec& spec) {
         // Told at the first override of the second variant's that the first lacks: a grid's value, or a
         // model's `set` item; else at the second model.
         std::string where = model.where;
-        const std::vector<std::string>& first = same->second->set;
-        for (std::size_t k = 0; k < model.set.size(); ++k) {
-          if (std::find(first.begin(), first.end(), model.set[k]) != first.end()) continue;
-          where = model.set_given[k].where;
+        const std::vector<GivenOverride>& first = same->second->set;
+        for (const GivenOverride& o : model.set) {
+          if (std::any_of(first.begin(), first.end(),
+                          [&](const GivenOverride& f) { return f.text == o.text; }))
+            continue;
+          where = o.site.where;
           break;
         }
         throw InputError(where + ": the variants '" + same->second->label + "' and '" + model.label +
@@ -200,6 +196,8 @@ std::vector<ComparedRun> plan_runs(const CompareSpec& spec) {
         throw InputError(scenario.where + ": a second scenario named '" + loaded.name +
                          "': give it a name of its own (set: [name=...])");
       }
+      std::vector<std::string> texts;  // each run's --set arguments
+      for (const GivenOverride& o : set) texts.push_back(o.text);
       for (std::uint64_t seed : scenario.seeds.empty() ? spec.seeds : scenario.seeds) {
         ComparedRun run;
         run.index = runs.size();
@@ -208,7 +206,7 @@ std::vector<ComparedRun> plan_runs(const CompareSpec& spec) {
         run.model = model.label;
         run.seed = seed;
         run.days = loaded.run.days;
-        run.set = set;
+        run.set = texts;
         run.folder = fs::path("runs") / loaded.name / model.label / ("seed-" + std::to_string(seed));
         runs.push_back(std::move(run));
       }
@@ -319,7 +317,7 @@ CompareSpec read_plan(const fs::path& out, std::vector<ComparedRun>& runs) {
   if (models == j.end() || !models->is_array() || models->empty()) bad("no list of texts `models`");
   for (const auto& label : *models) {
     if (!label.is_string()) bad("no list of texts `models`");
-    spec.models.push_back({label.get<std::string>(), "", {}, {}, ""});
+    spec.models.push_back({label.get<std::string>(), "", {}, ""});
   }
   if (std::none_of(spec.models.begin(), spec.models.end(),
                    [&](const CompareModel& m) { return m.label == spec.baseline; }))
