@@ -1,12 +1,10 @@
 #pragma once
 
-#include <cmath>
 #include <cstddef>
 #include <optional>
 #include <set>
 #include <string>
 #include <string_view>
-#include <type_traits>
 #include <vector>
 
 #include <groundhog/conditioning/conditioning_config.h>
@@ -34,13 +32,7 @@ class TextReader {
 
   template <typename T>
   T number(std::string_view word, const std::string& what) const {
-    const std::optional<T> value = parse_number<T>(word);
-    if (!value && out_of_range<T>(word)) fail(what + " is out of range: '" + std::string(word) + "'");
-    if (!value) fail(what + " is not a number: '" + std::string(word) + "'");
-    if constexpr (std::is_floating_point_v<T>) {
-      if (!std::isfinite(*value)) fail(what + " must be finite, not " + std::string(word));
-    }
-    return *value;
+    return read_number<T>(word, what, [this](const std::string& message) { fail(message); });
   }
 
   void expect_words(const std::vector<std::string_view>& words, std::size_t count, const char* form) const {

@@ -58,12 +58,7 @@ class Parser {
   }
 
   double finite(std::string_view word, const char* what) const {
-    const std::optional<double> value = parse_number<double>(word);
-    if (!value && out_of_range<double>(word))
-      fail(std::string(what) + " is out of range: '" + std::string(word) + "'");
-    if (!value) fail(std::string(what) + " is not a number: '" + std::string(word) + "'");
-    if (!std::isfinite(*value)) fail(std::string(what) + " must be finite, not " + std::string(word));
-    return *value;
+    return read_number<double>(word, what, [this](const std::string& message) { fail(message); });
   }
 
   // Ids are integers, written "12" or "12.0" depending on the file.

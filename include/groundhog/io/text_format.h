@@ -1,10 +1,12 @@
 #pragma once
 
 #include <charconv>
+#include <cmath>
 #include <optional>
 #include <string>
 #include <string_view>
 #include <system_error>
+#include <type_traits>
 #include <vector>
 
 namespace groundhog::io {
@@ -37,6 +39,21 @@ bool out_of_range(std::string_view word) {
   T value{};
   const auto [end, error] = std::from_chars(word.data(), word.data() + word.size(), value);
   return error == std::errc::result_out_of_range && end == word.data() + word.size();
+}
+
+/// The whole word as a finite T, or fail(message) saying why it is not one, the word named `what`: not a
+/// number, beyond what T holds, or (a floating-point T) not finite. `fail` does not return.
+template <typename T, typename Fail>
+T read_number(std::string_view word, std::string_view what, const Fail& fail) {
+  const std::optional<T> value = parse_number<T>(word);
+  if (!value) {
+    fail(std::string(what) + (out_of_range<T>(word) ? " is out of range: '" : " is not a number: '") +
+         std::string(word) + "'");
+  }
+  if constexpr (std::is_floating_point_v<T>) {
+    if (!std::isfinite(*value)) fail(std::string(what) + " must be finite, not " + std::string(word));
+  }
+  return *value;
 }
 
 /// Walks a text line by line, skipping blank lines and lines starting with '#', splitting each into words
