@@ -1,7 +1,6 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
-#include <deque>
 #include <limits>
 
 #include <groundhog/mission/calendar_truth.h>
@@ -264,33 +263,19 @@ std::vector<HarmEvaluation> RunEvaluation::harms() const {
 std::vector<bool> reachable_cells(const RunConfig& config, const Eigen::Vector2d& from) {
   const planning::GridPlanner planner(config.sim.world, planning_bounds(config), config.sim.robot.radius,
                                       config.planner);
+  const std::vector<bool> reached = planner.reachable_from(from);
   const int w = planner.width();
   const int h = planner.height();
   const double res = planner.resolution();
   const conditioning::Grid& grid = config.grid;
   std::vector<bool> out(static_cast<std::size_t>(grid.cell_count()), false);
-  const Eigen::Vector2d local = (from - planner.origin()) / res;
-  const int i0 = static_cast<int>(std::floor(local.x()));
-  const int j0 = static_cast<int>(std::floor(local.y()));
-  if (i0 < 0 || j0 < 0 || i0 >= w || j0 >= h || planner.blocked(i0, j0)) return out;
-  std::vector<bool> seen(static_cast<std::size_t>(w) * static_cast<std::size_t>(h), false);
-  std::deque<std::pair<int, int>> open{{i0, j0}};
-  seen[static_cast<std::size_t>(j0) * static_cast<std::size_t>(w) + static_cast<std::size_t>(i0)] = true;
-  while (!open.empty()) {
-    const auto [i, j] = open.front();
-    open.pop_front();
-    const Eigen::Vector2d centre = planner.origin() + res * Eigen::Vector2d(i + 0.5, j + 0.5);
-    if (const std::optional<conditioning::CellIndex> cell = grid.cell_of(centre))
-      out[static_cast<std::size_t>(grid.linear(*cell))] = true;
-    for (const auto& [di, dj] : {std::pair{1, 0}, std::pair{-1, 0}, std::pair{0, 1}, std::pair{0, -1}}) {
-      const int a = i + di;
-      const int b = j + dj;
-      if (a < 0 || b < 0 || a >= w || b >= h) continue;
-      const std::size_t k =
-          static_cast<std::size_t>(b) * static_cast<std::size_t>(w) + static_cast<std::size_t>(a);
-      if (seen[k] || planner.blocked(a, b)) continue;
-      seen[k] = true;
-      open.emplace_back(a, b);
+  for (int j = 0; j < h; ++j) {
+    for (int i = 0; i < w; ++i) {
+      if (!reached[static_cast<std::size_t>(j) * static_cast<std::size_t>(w) + static_cast<std::size_t>(i)])
+        continue;
+      const Eigen::Vector2d centre = planner.origin() + res * Eigen::Vector2d(i + 0.5, j + 0.5);
+      if (const std::optional<conditioning::CellIndex> cell = grid.cell_of(centre))
+        out[static_cast<std::size_t>(grid.linear(*cell))] = true;
     }
   }
   return out;

@@ -1,7 +1,10 @@
 #include <algorithm>
+#include <array>
 #include <cassert>
 #include <cmath>
+#include <deque>
 #include <iterator>
+#include <optional>
 #include <tuple>
 #include <utility>
 #include <vector>
@@ -70,6 +73,8 @@ struct GridPlanner::Impl {
     return learned.forbidden(cell % planes.stride() - 1, cell / planes.stride() - 1) || bumps.contains(cell);
   }
   PlanResult plan(const Eigen::Vector2d& start, const Eigen::Vector2d& goal);
+  // The padded cell a plan from `start` begins at, or -1 when the start is blocked.
+  std::int32_t start_cell(const Eigen::Vector2d& start) const;
   // The result of a search that found the trace, or of the kept trace, from the exact start to the goal.
   PlanResult result_of(const std::vector<std::int32_t>& trace, const Eigen::Vector2d& start,
                        const Eigen::Vector2d& goal, PlanStatus status, double cost) const;
@@ -196,13 +201,17 @@ PlanResult GridPlanner::plan(const Eigen::Vector2d& start, const Eigen::Vector2d
   return impl_->plan(start, goal);
 }
 
-PlanResult GridPlanner::Impl::plan(const Eigen::Vector2d& start, const Eigen::Vector2d& goal) {
-  PlanResult result;
-  std::int32_t start_cell = planes.cell_at(start);
+std::int32_t GridPlanner::Impl::start_cell(const Eigen::Vector2d& start) const {
+  const std::int32_t cell = planes.cell_at(start);
   // A start in the inflation moves to the nearest free cell. Obstacles are blocked cells: only a blocked
   // start needs the (dearer) obstacle test.
-  if (start_cell >= 0 && planes.blocked(start_cell))
-    start_cell = planes.obstacle(start_cell) ? -1 : planes.nearest_free(start);
+  if (cell >= 0 && planes.blocked(cell)) return planes.obstacle(cell) ? -1 : planes.nearest_free(start);
+  return cell;
+}
+
+PlanResult GridPlanner::Impl::plan(const Eigen::Vector2d& start, const Eigen::Vector2d& goal) {
+  PlanResult result;
+  const std::int32_t start_cell = this->start_cell(start);
   if (start_cell < 0) {
     result.status = PlanStatus::kStartBlocked;
     return result;
@@ -322,6 +331,41 @@ double GridPlanner::cost_along(std::span<const Eigen::Vector2d> path) const {
     }
   }
   return cost;
+}
+
+std::optional<Eigen::Vector2i> GridPlanner::cell_of(const Eigen::Vector2d& p_W) const {
+  const std::int32_t cell = impl_->planes.cell_at(p_W);
+  if (cell < 0) return std::nullopt;
+  const int stride = impl_->planes.stride();
+  return Eigen::Vector2i(cell % stride - 1, cell / stride - 1);
+}
+
+std::vector<bool> GridPlanner::reachable_from(const Eigen::Vector2d& start) const {
+  const detail::StaticPlanes& planes = impl_->planes;
+  const int stride = planes.stride();
+  const auto width = static_cast<std::size_t>(planes.width());
+  std::vector<bool> reached(width * static_cast<std::size_t>(planes.height()), false);
+  const auto unpadded = [&](std::int32_t cell) {
+    return static_cast<std::size_t>(cell / stride - 1) * width + static_cast<std::size_t>(cell % stride - 1);
+  };
+  const std::int32_t first = impl_->start_cell(start);
+  if (first < 0) return reached;
+  // A diagonal move needs both cells beside it open, so the straight moves alone reach the same cells. The
+  // blocked border keeps every neighbour on the padded grid.
+  const std::array<std::int32_t, 4> moves = {1, -1, stride, -stride};
+  std::deque<std::int32_t> open{first};
+  reached[unpadded(first)] = true;
+  while (!open.empty()) {
+    const std::int32_t cell = open.front();
+    open.pop_front();
+    for (const std::int32_t move : moves) {
+      const std::int32_t next = cell + move;
+      if (planes.blocked(next) || reached[unpadded(next)]) continue;
+      reached[unpadded(next)] = true;
+      open.push_back(next);
+    }
+  }
+  return reached;
 }
 
 std::size_t GridPlanner::tile_count() const { return impl_->search.tiles().count(); }

@@ -12,6 +12,7 @@
 #include <groundhog/io/map_server.h>
 #include <groundhog/io/text_format.h>
 #include <groundhog/io/trajectory_file.h>
+#include <groundhog/planning/grid_planner.h>
 
 namespace groundhog::scenario::detail {
 namespace {
@@ -150,8 +151,9 @@ Scenario Reader::read(const StrictNode& root) {
   // Once the world is known sound: a place the robot cannot stand on, or off the planner's grid, is a trip
   // that ends no_path.
   const Eigen::AlignedBox2d bounds = mission::planning_bounds(run);
+  const planning::GridPlanner planner(run.sim.world, bounds, run.sim.robot.radius, run.planner);
   const auto on_grid = [&](const Pose2& pose, const std::string& key) {
-    if (bounds.contains(pose.p_W)) return;
+    if (planner.cell_of(pose.p_W)) return;
     char off[256];
     std::snprintf(
         off, sizeof off,
@@ -165,6 +167,40 @@ Scenario Reader::read(const StrictNode& root) {
     const std::string blocked = sim::what_blocks(run.sim.world, pose.p_W, run.sim.robot.radius);
     places.that(blocked.empty(), &pose, "places." + name, blocked);
     on_grid(pose, "places." + name);
+  }
+  if (places.failed()) origins_.fail(places.problem(), root);
+  // With each place on the grid and clear of the walls: one the planner's inflation covers, or that the
+  // static world shuts off from the robot's start, is a trip that ends goal_blocked or no_path every time.
+  const std::vector<bool> reached =
+      s.places.empty() ? std::vector<bool>() : planner.reachable_from(run.sim.robot.start.p_W);
+  // The sum without its rounding error ("0.23", not "0.22999999999999998").
+  const std::string inflation = shortest_text(std::round(planner.inflation_radius() * 1e9) / 1e9) +
+                                " m (robot.radius " + shortest_text(run.sim.robot.radius) +
+                                " + planner.inflation_margin " + shortest_text(run.planner.inflation_margin) +
+                                ")";
+  // Without places there are no trips to plan.
+  places.that(s.places.empty() || std::find(reached.begin(), reached.end(), true) != reached.end(),
+              &run.sim.robot.start, "robot.start",
+              "no plan to the places can start here: its cell on the planner's grid is blocked and no free "
+              "cell lies within " +
+                  inflation);
+  if (places.failed()) origins_.fail(places.problem(), root);
+  for (const auto& [name, pose] : s.places) {
+    const Eigen::Vector2i cell = *planner.cell_of(pose.p_W);
+    if (planner.blocked(cell.x(), cell.y())) {
+      places.that(false, &pose, "places." + name,
+                  "lies within " + inflation +
+                      " of a wall, an obstacle, the map's occupied cells or the planner grid's edge, where "
+                      "that grid is blocked: no plan can end here (move it farther away, or lower "
+                      "planner.inflation_margin)");
+    } else {
+      places.that(reached[static_cast<std::size_t>(cell.y()) * static_cast<std::size_t>(planner.width()) +
+                          static_cast<std::size_t>(cell.x())],
+                  &pose, "places." + name,
+                  "cannot be reached from robot.start: the walls, obstacles and the map's occupied cells, "
+                  "kept " +
+                      inflation + " clear, shut it off");
+    }
   }
   if (places.failed()) origins_.fail(places.problem(), root);
   if (const ConfigProblem problem = find_problem(s.pictures, run.days, run.sim.world, run.grid))

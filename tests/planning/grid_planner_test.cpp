@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <limits>
 #include <string>
 #include <vector>
@@ -89,6 +90,52 @@ TEST(GridPlanner, StartDeepInANarrowSlotIsBlocked) {
   for (std::string& row : rows) row[20] = row[28] = '#';  // a slot 0.35 m wide, closed by inflation
   GridPlanner planner(map_from_rows(rows, 0.05), 0.18);
   EXPECT_EQ(planner.plan({1.225, 0.75}, {0.3, 0.75}).status, PlanStatus::kStartBlocked);
+}
+
+// ---- Reach
+
+// reachable_from holds exactly the cells a plan from the start reaches: a region that touches the start's
+// only at a corner is not among them, since no plan cuts a corner.
+TEST(GridPlanner, ReachableFromIsWhereAPlanCanEnd) {
+  GridPlanner planner(map_from_rows({"..#.....", "..#.....", "##......", "...#...."}), 0.0, exact_config());
+  const std::vector<bool> reached = planner.reachable_from(at(7, 0));
+  ASSERT_EQ(reached.size(), 32u);
+  for (int j = 0; j < 4; ++j) {
+    for (int i = 0; i < 8; ++i) {
+      SCOPED_TRACE("cell " + std::to_string(i) + ", " + std::to_string(j));
+      EXPECT_EQ(reached[static_cast<std::size_t>(j * 8 + i)],
+                planner.plan(at(7, 0), at(i, j)).status == PlanStatus::kOk);
+    }
+  }
+  EXPECT_FALSE(reached[3 * 8 + 0]);  // the top-left room, beside (2, 1) only at a corner
+  EXPECT_TRUE(reached[0]);           // the bottom row, under the wall's gap
+}
+
+// A start in the inflation reaches what a plan from it reaches, from the nearest free cell; a blocked
+// start reaches nothing.
+TEST(GridPlanner, ReachableFromAStartInTheInflation) {
+  std::vector<std::string> rows(30, std::string(40, '.'));
+  for (std::string& row : rows) row[20] = '#';  // a wall over x 1.00..1.05, the whole height
+  GridPlanner planner(map_from_rows(rows, 0.05), 0.18);
+  const std::vector<bool> pushed = planner.reachable_from({1.0 - 0.18, 0.75});
+  const Eigen::Vector2i left = *planner.cell_of({0.3, 0.75});
+  const Eigen::Vector2i right = *planner.cell_of({1.7, 0.75});
+  const auto at_cell = [&](const std::vector<bool>& r, const Eigen::Vector2i& c) {
+    return static_cast<bool>(r[static_cast<std::size_t>(c.y() * planner.width() + c.x())]);
+  };
+  EXPECT_TRUE(at_cell(pushed, left));
+  EXPECT_FALSE(at_cell(pushed, right));
+  const std::vector<bool> inside = planner.reachable_from({1.025, 0.75});
+  EXPECT_EQ(std::count(inside.begin(), inside.end(), true), 0);
+}
+
+// cell_of gives a point's cell, and nothing for a point off the grid, its far edges included.
+TEST(GridPlanner, CellOfAPoint) {
+  GridPlanner planner(map_from_rows({"....", "...."}), 0.0, exact_config());
+  EXPECT_EQ(*planner.cell_of({0.35, 0.15}), Eigen::Vector2i(3, 1));
+  EXPECT_FALSE(planner.cell_of({0.4, 0.1}));
+  EXPECT_FALSE(planner.cell_of({0.1, 0.2}));
+  EXPECT_FALSE(planner.cell_of({-0.01, 0.1}));
 }
 
 // ---- Copies

@@ -142,8 +142,8 @@ class RunEvaluation : public RunObserver {
   std::map<std::int64_t, DayEvaluation> open_;  // begun, not ended; the night after the last has one too
 };
 
-/// Per conditioning cell (row-major), whether its area holds a planner cell the robot's centre can reach
-/// from `from` over the static map.
+/// Per conditioning cell (row-major), whether its area holds a planner cell that a plan from `from` can
+/// reach past the static world (planning::GridPlanner::reachable_from).
 std::vector<bool> reachable_cells(const RunConfig& config, const Eigen::Vector2d& from);
 
 }  // namespace groundhog::mission

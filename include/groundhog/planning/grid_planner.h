@@ -3,6 +3,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -146,6 +147,14 @@ class GridPlanner {
   /// most, costs its length times (1 + the extra cost of the cell holding its middle), as A*'s moves do.
   /// Static obstacles and avoided cells are not counted: this measures how V changed on a planned path.
   double cost_along(std::span<const Eigen::Vector2d> path) const;
+
+  /// The cell (i, j) holding a world point [m], or nothing off the grid.
+  std::optional<Eigen::Vector2i> cell_of(const Eigen::Vector2d& p_W) const;
+  /// The cells a plan from `start` [m] can reach past the static obstacles alone (the learned cost and the
+  /// temporary obstacles left out), row-major over width() x height(), the start's own cell among them; all
+  /// false when a plan from there ends start_blocked. A goal outside them always ends no_path or
+  /// goal_blocked.
+  std::vector<bool> reachable_from(const Eigen::Vector2d& start) const;
 
   /// Search tiles allocated so far (kTileSide x kTileSide cells each).
   std::size_t tile_count() const;
