@@ -89,7 +89,8 @@ ParsedMetadata parse_metadata(const std::filesystem::path& yaml_path) {
 // ---------------------------------------------------------------------------------------------------------
 // Pixels to occupancy.
 
-// The class of a grey level 0..maxval, as map_server computes it.
+// The class of a level 0..maxval, as map_server computes it: a grey level, or a sum of the channels a
+// pixel's shade is the mean of, maxval then their count times the image's.
 Occupancy classify(int level, int maxval, const MapMetadata& m) {
   if (m.mode == MapMode::kRaw) {
     // As nav2: the pixel scaled to 0..255 is the occupancy in percent, and negate does not apply.
@@ -104,11 +105,19 @@ Occupancy classify(int level, int maxval, const MapMetadata& m) {
       m.negate ? static_cast<double>(level) / maxval : static_cast<double>(maxval - level) / maxval;
   if (occupancy > m.occupied_thresh) return Occupancy::kOccupied;
   if (occupancy < m.free_thresh) return Occupancy::kFree;
-  // Scale mode would grade these; groundhog only needs to know they are not traversable.
+  if (m.mode == MapMode::kScale) {
+    // nav2 grades these 0..100: its ends are free and occupied, as its costmap reads them; groundhog has no
+    // cost between, so the rest stay unknown, for world.unknown_space to settle.
+    const double graded =
+        std::rint((occupancy - m.free_thresh) / (m.occupied_thresh - m.free_thresh) * 100.0);
+    if (graded >= 100.0) return Occupancy::kOccupied;
+    if (graded <= 0.0) return Occupancy::kFree;
+  }
   return Occupancy::kUnknown;
 }
 
-// The value nav2's map_server gives a grey level 0..maxval in its OccupancyGrid message: 0..100, or -1.
+// The value nav2's map_server gives a level 0..maxval (as classify's) in its OccupancyGrid message: 0..100,
+// or -1.
 std::int8_t nav2_value(int level, int maxval, const MapMetadata& m) {
   if (m.mode == MapMode::kRaw) {
     const double percent = std::round(level * 255.0 / maxval);
@@ -409,8 +418,11 @@ PngResult decode_png(PngDecode& d) {
   return PngResult::kDecoded;
 }
 
+// `make_table(full_scale)` gives what each level 0..full_scale becomes, a level being the sum of the channels
+// that a pixel's shade is the mean of.
 template <typename T, typename MakeTable>
-Raster<T> decode_png_map(std::string_view bytes, const MakeTable& make_table, const std::string& source) {
+Raster<T> decode_png_map(std::string_view bytes, MapMode mode, const MakeTable& make_table,
+                         const std::string& source) {
   PngDecode d;
   d.bytes = bytes;
   const PngResult result = decode_png(d);
@@ -421,11 +433,17 @@ Raster<T> decode_png_map(std::string_view bytes, const MakeTable& make_table, co
     fail_unreadable(source);
 
   const int maxval = d.bit_depth == 8 ? 255 : 65535;
-  const LevelTable<T> table = make_table(maxval);
   // Grey, grey and alpha, colour, colour and alpha.
   const int channels = d.channels;
   const bool has_alpha = channels == 2 || channels == 4;
   const int colours = has_alpha ? channels - 1 : channels;
+  // As nav2's map_server: a pixel's shade is the mean of its red, green and blue (a grey pixel's three
+  // equal), and in trinary mode of its alpha too, so that transparency reads as white. In scale mode a
+  // pixel not fully opaque is unknown; raw mode does not look at alpha.
+  const bool alpha_averaged = has_alpha && mode == MapMode::kTrinary;
+  const bool opaque_only = has_alpha && mode == MapMode::kScale;
+  const int divisor = alpha_averaged ? 4 : colours;
+  const LevelTable<T> table = make_table(divisor * maxval);
   const int sample_bytes = d.bit_depth / 8;
   const auto sample = [&](const unsigned char* at) {
     return sample_bytes == 1 ? at[0] : (at[0] << 8) | at[1];
@@ -436,24 +454,26 @@ Raster<T> decode_png_map(std::string_view bytes, const MakeTable& make_table, co
   for (int row = 0; row < height; ++row) {
     const unsigned char* pixel = d.rows[static_cast<std::size_t>(row)];
     for (int column = 0; column < width; ++column, pixel += channels * sample_bytes) {
-      // As map_server: a pixel not fully opaque is unknown, a colour pixel is the mean of its channels.
-      if (has_alpha && sample(pixel + colours * sample_bytes) < maxval) {
+      const int alpha = has_alpha ? sample(pixel + colours * sample_bytes) : maxval;
+      if (opaque_only && alpha < maxval) {
         cells.set(column, row, table.not_opaque);
         continue;
       }
       int sum = 0;
       for (int c = 0; c < colours; ++c) sum += sample(pixel + c * sample_bytes);
-      cells.set(column, row, table.of_level[static_cast<std::size_t>(sum / colours)]);
+      if (alpha_averaged) sum = (colours == 1 ? 3 * sum : sum) + alpha;  // a grey level is three channels
+      cells.set(column, row, table.of_level[static_cast<std::size_t>(sum)]);
     }
   }
   return std::move(cells).raster();
 }
 
 template <typename T, typename MakeTable>
-Raster<T> decode_image(const std::string& bytes, const MakeTable& make_table, const std::string& source) {
+Raster<T> decode_image(const std::string& bytes, MapMode mode, const MakeTable& make_table,
+                       const std::string& source) {
   if (bytes.size() >= 2 && bytes[0] == 'P' && (bytes[1] == '5' || bytes[1] == '2'))
     return PgmReader(bytes, source).read<T>(make_table);
-  if (is_png(bytes)) return decode_png_map<T>(bytes, make_table, source);
+  if (is_png(bytes)) return decode_png_map<T>(bytes, mode, make_table, source);
   fail_unreadable(source);
 }
 
@@ -470,7 +490,7 @@ std::string read_image(const ParsedMetadata& parsed) {
 OccupancyGrid decode_map_image(const std::string& bytes, const MapMetadata& metadata,
                                const std::string& source) {
   Raster<Occupancy> r = decode_image<Occupancy>(
-      bytes, [&](int maxval) { return class_table(maxval, metadata); }, source);
+      bytes, metadata.mode, [&](int full_scale) { return class_table(full_scale, metadata); }, source);
   return OccupancyGrid(r.width, r.height, metadata.resolution, metadata.origin, std::move(r.cells));
 }
 
@@ -478,7 +498,8 @@ MapValues load_map_values(const std::filesystem::path& yaml_path) {
   const ParsedMetadata parsed = parse_metadata(yaml_path);
   const MapMetadata& m = parsed.metadata;
   Raster<std::int8_t> r = decode_image<std::int8_t>(
-      read_image(parsed), [&](int maxval) { return value_table(maxval, m); }, m.image.string());
+      read_image(parsed), m.mode, [&](int full_scale) { return value_table(full_scale, m); },
+      m.image.string());
   return {r.width, r.height, m.resolution, m.origin, std::move(r.cells)};
 }
 

@@ -251,9 +251,31 @@ TEST(MapServer, ReadsGreyPng) {
   EXPECT_EQ(image_row(grid, 1), "FFO");
 }
 
-// A pixel that is not fully opaque is unknown, whatever its colour.
-TEST(MapServer, TransparentPixelsAreUnknown) {
-  EXPECT_EQ(image_row(decode_file(kMaps / "rgba.png"), 0), "F??");
+// In trinary mode alpha is averaged in with the colours, as nav2 reads it: opaque white, transparent white
+// (shade 0.75) and half-transparent black (shade 0.125).
+TEST(MapServer, TrinaryModeAveragesAlphaIn) {
+  EXPECT_EQ(image_row(decode_file(kMaps / "rgba.png"), 0), "F?O");
+}
+
+// In scale mode a pixel that is not fully opaque is unknown, whatever its colour.
+TEST(MapServer, ScaleModeTransparentPixelsAreUnknown) {
+  EXPECT_EQ(image_row(decode_file(kMaps / "rgba.png", with_mode(MapMode::kScale)), 0), "F??");
+}
+
+// Raw mode does not look at alpha: half-transparent black is 0 %, free (white is 255 %, unknown).
+TEST(MapServer, RawModeIgnoresAlpha) {
+  EXPECT_EQ(image_row(decode_file(kMaps / "rgba.png", with_mode(MapMode::kRaw)), 0), "??F");
+}
+
+// Scale mode's grades at its ends are occupied and free: with the thresholds at 1 and 0 (those of the nav2
+// masks groundhog writes), black is occupied and white free, the greys between unknown (level 3 grades to
+// 99; levels 1 and 2 to 100).
+TEST(MapServer, ScaleModeGradesItsEndsAsOccupiedAndFree) {
+  MapMetadata metadata = with_mode(MapMode::kScale);
+  metadata.occupied_thresh = 1.0;
+  metadata.free_thresh = 0.0;
+  const std::string pgm = std::string("P5\n4 1\n255\n") + '\0' + "\x03\x80\xff";  // 0, 3, 128, 255
+  EXPECT_EQ(image_row(decode_map_image(pgm, metadata, "scale.pgm"), 0), "O??F");
 }
 
 // A colour pixel is read as the mean of its channels.
@@ -275,8 +297,11 @@ TEST(MapServer, ReadsOneBitGreyPng) {
   EXPECT_EQ(image_row(decode_file(kMaps / "images" / "grey1bit.png"), 0), "FOFFOOOO");
 }
 
+// Opaque black, and white at half opacity: in trinary mode a grey level counts as three channels beside
+// alpha (shade 0.875, free); in scale mode the second is unknown.
 TEST(MapServer, ReadsGreyAndAlphaPng) {
-  EXPECT_EQ(image_row(decode_file(kMaps / "images" / "grey_alpha.png"), 0), "O?");
+  EXPECT_EQ(image_row(decode_file(kMaps / "images" / "grey_alpha.png"), 0), "OF");
+  EXPECT_EQ(image_row(decode_file(kMaps / "images" / "grey_alpha.png", with_mode(MapMode::kScale)), 0), "O?");
 }
 
 TEST(MapServer, RefusesEachBrokenImageWithItsOwnMessage) {

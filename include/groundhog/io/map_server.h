@@ -13,7 +13,8 @@ namespace groundhog::io {
 /// maxval M (255 for 8-bit, 65535 for 16-bit) has occupancy (M - p) / M, or p / M with negate.
 enum class MapMode {
   kTrinary,  ///< occupancy above occupied_thresh is occupied, below free_thresh free, else unknown
-  kScale,    ///< the same three classes here: between the thresholds is unknown, so not traversable
+  kScale,    ///< as trinary, but what nav2 grades between the thresholds is occupied where it grades it
+             ///< 100 and free where 0, the rest unknown (groundhog has no cost between)
   kRaw,      ///< p scaled to 0..255 is occupancy in percent: >= occupied_thresh * 100 occupied,
              ///< <= free_thresh * 100 free, else (and above 100) unknown; negate does not apply (as nav2)
 };
@@ -35,8 +36,9 @@ struct MapMetadata {
 
 /// Reads a map_server YAML file and its image (binary or ASCII PGM with '#' comment lines, or PNG).
 /// Throws InputError naming the file, line and key for any problem.
-/// The image's top row becomes the grid's top row (highest y). In images with alpha, a pixel that is not
-/// fully opaque is unknown; a colour pixel is the mean of its colour channels, as in map_server.
+/// The image's top row becomes the grid's top row (highest y). As in nav2's map_server, a pixel's p is the
+/// mean of its red, green and blue (a grey pixel's three alike) and, in trinary mode, of its alpha too; in
+/// scale mode a pixel that is not fully opaque is unknown, and raw mode does not look at alpha.
 OccupancyGrid load_map_server(const std::filesystem::path& yaml_path);
 
 /// A map's pixels as nav2's map_server puts them in its OccupancyGrid message, in all three modes: 0 free to
