@@ -477,12 +477,17 @@ Raster<T> decode_image(const std::string& bytes, MapMode mode, const MakeTable& 
   fail_unreadable(source);
 }
 
-// The image a map's YAML file names, read.
-std::string read_image(const ParsedMetadata& parsed) {
+// decode(bytes of the image a map's YAML file names), its problems told at the YAML file's image key.
+template <typename Decode>
+auto decode_named_image(const ParsedMetadata& parsed, const Decode& decode) {
   const std::filesystem::path& image = parsed.metadata.image;
   std::error_code error;
   if (!std::filesystem::exists(image, error)) parsed.image.fail("no such image file: " + image.string());
-  return read_file(image);
+  try {
+    return decode(read_file(image));
+  } catch (const InputError& e) {
+    parsed.image.fail(e.what());  // "/resolved/depot.pgm: what"
+  }
 }
 
 }  // namespace
@@ -497,9 +502,10 @@ OccupancyGrid decode_map_image(const std::string& bytes, const MapMetadata& meta
 MapValues load_map_values(const std::filesystem::path& yaml_path) {
   const ParsedMetadata parsed = parse_metadata(yaml_path);
   const MapMetadata& m = parsed.metadata;
-  Raster<std::int8_t> r = decode_image<std::int8_t>(
-      read_image(parsed), m.mode, [&](int full_scale) { return value_table(full_scale, m); },
-      m.image.string());
+  Raster<std::int8_t> r = decode_named_image(parsed, [&](const std::string& bytes) {
+    return decode_image<std::int8_t>(
+        bytes, m.mode, [&](int full_scale) { return value_table(full_scale, m); }, m.image.string());
+  });
   return {r.width, r.height, m.resolution, m.origin, std::move(r.cells)};
 }
 
@@ -509,7 +515,9 @@ MapMetadata read_map_metadata(const std::filesystem::path& yaml_path) {
 
 OccupancyGrid load_map_server(const std::filesystem::path& yaml_path) {
   const ParsedMetadata parsed = parse_metadata(yaml_path);
-  return decode_map_image(read_image(parsed), parsed.metadata, parsed.metadata.image.string());
+  return decode_named_image(parsed, [&](const std::string& bytes) {
+    return decode_map_image(bytes, parsed.metadata, parsed.metadata.image.string());
+  });
 }
 
 }  // namespace groundhog::io

@@ -327,11 +327,24 @@ TEST(MapServer, RefusesEachBrokenImageWithItsOwnMessage) {
   }
 }
 
-// A broken image found through a YAML file is named by its path next to the YAML file.
+// A broken image found through a YAML file is told at the YAML file's image key, and named by its path next
+// to the YAML file.
 TEST(MapServer, BrokenImageErrorNamesTheResolvedImage) {
   EXPECT_EQ(error_of([] { load_map_server(kMaps / "broken_image.yaml"); }),
-            (kMaps / "images" / "lying_header.pgm").string() +
+            (kMaps / "broken_image.yaml").string() +
+                ":1:8: image: " + (kMaps / "images" / "lying_header.pgm").string() +
                 ": PGM header promises 100 x 100 pixels of 1 byte (10000 bytes) but only 10 follow");
+}
+
+// An image path that names a folder is told at the image key.
+TEST(MapServer, ImageThatIsAFolderIsToldAtItsKey) {
+  const fs::path dir = fs::path(::testing::TempDir()) / "groundhog_image_folder";
+  fs::create_directories(dir / "folder.pgm");
+  std::ofstream(dir / "map.yaml") << "image: folder.pgm\nresolution: 0.05\norigin: [0, 0, 0]\nnegate: 0\n"
+                                     "occupied_thresh: 0.65\nfree_thresh: 0.196\n";
+  EXPECT_EQ(error_of([&] { load_map_server(dir / "map.yaml"); }),
+            (dir / "map.yaml").string() + ":1:8: image: " + (dir / "folder.pgm").string() +
+                ": is a directory, not a file");
 }
 
 // A missing image file is named, at the place of the YAML file that names it.

@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include "groundhog_process.h"
+#include "support/expected_error.h"
 
 namespace groundhog::reliability {
 namespace {
@@ -36,10 +37,9 @@ std::string first_line(const fs::path& file) {
 
 // The message a file of tests/data/invalid names on its first line, with $FILE replaced by its path.
 std::string expected_message(const fs::path& scenario) {
-  const std::string line = first_line(scenario);
-  const std::string marker = "# error: $FILE";
-  EXPECT_TRUE(line.starts_with(marker)) << scenario << " must name its expected error";
-  return scenario.string() + line.substr(marker.size());
+  const std::optional<std::string> message = groundhog::testing::expected_error(scenario);
+  EXPECT_TRUE(message) << scenario << " must name its expected error";
+  return message.value_or("");
 }
 
 // A scenario that should be refused but is not could ask for all the memory there is (a huge grid, a map

@@ -11,6 +11,8 @@
 #include <groundhog/core/input_error.h>
 #include <groundhog/scenario/scenario.h>
 
+#include "support/expected_error.h"
+
 namespace groundhog::scenario {
 namespace {
 
@@ -18,13 +20,6 @@ namespace fs = std::filesystem;
 
 const fs::path kScenarios = fs::path(GROUNDHOG_SOURCE_DIR) / "scenarios";
 const fs::path kInvalid = fs::path(GROUNDHOG_TEST_DATA_DIR) / "invalid";
-
-std::string first_line(const fs::path& file) {
-  std::ifstream in(file);
-  std::string line;
-  std::getline(in, line);
-  return line;
-}
 
 // Every shipped scenario loads.
 TEST(Scenario, ShippedScenariosLoad) {
@@ -221,7 +216,7 @@ TEST(Scenario, OverrideMakesAMissingSection) {
 TEST(Scenario, AComparisonFileSaysItIsNoScenario) {
   EXPECT_THAT(
       [] { load_scenario(kScenarios / "bench" / "example.yaml"); },
-      testing::ThrowsMessage<InputError>(testing::HasSubstr(
+      ::testing::ThrowsMessage<InputError>(::testing::HasSubstr(
           "example.yaml:1:1: missing required key 'robot': this is a comparison or sweep file (it lists "
           "`scenarios`), not a scenario; give it to `groundhog compare` or `groundhog sweep`")));
 }
@@ -234,7 +229,7 @@ TEST(Scenario, SeedRunsTo2To63Minus1) {
   for (const char* seed : {"seed=9223372036854775808", "seed=-1"}) {
     EXPECT_THAT(
         [&] { load_scenario(kScenarios / "corridor.yaml", {parse_override(seed)}); },
-        testing::ThrowsMessage<InputError>(testing::HasSubstr("seed: must be in 0..9223372036854775807")))
+        ::testing::ThrowsMessage<InputError>(::testing::HasSubstr("seed: must be in 0..9223372036854775807")))
         << seed;
   }
 }
@@ -242,7 +237,7 @@ TEST(Scenario, SeedRunsTo2To63Minus1) {
 // An override under a key that holds a value, not a mapping, is refused naming the override and that key.
 TEST(Scenario, OverrideUnderAValueIsRefused) {
   EXPECT_THAT([] { load_scenario(kScenarios / "corridor.yaml", {parse_override("seed.x=1")}); },
-              testing::ThrowsMessage<InputError>(testing::StartsWith(
+              ::testing::ThrowsMessage<InputError>(::testing::StartsWith(
                   "--set seed.x=1: seed: is '1' in " + (kScenarios / "corridor.yaml").string() +
                   ", not a mapping, so it has no key 'x'")));
 }
@@ -252,21 +247,21 @@ TEST(Scenario, OverrideUnderAValueIsRefused) {
 TEST(Scenario, OverrideProblemNamesTheOverride) {
   EXPECT_THAT(
       [] { load_scenario(kScenarios / "corridor.yaml", {parse_override("conditioning.beta.danger=abc")}); },
-      testing::ThrowsMessage<InputError>(testing::StrEq(
+      ::testing::ThrowsMessage<InputError>(::testing::StrEq(
           "--set conditioning.beta.danger=abc: conditioning.beta.danger: must be a number, not 'abc'")));
 }
 
 // A problem a module's check finds in an overridden value is told at the override too.
 TEST(Scenario, OverrideOutOfRangeNamesTheOverride) {
   EXPECT_THAT([] { load_scenario(kScenarios / "corridor.yaml", {parse_override("robot.radius=7")}); },
-              testing::ThrowsMessage<InputError>(
-                  testing::StrEq("--set robot.radius=7: robot.radius: must be in [0.05, 2], not 7")));
+              ::testing::ThrowsMessage<InputError>(
+                  ::testing::StrEq("--set robot.radius=7: robot.radius: must be in [0.05, 2], not 7")));
 }
 
 // An unknown key an override brings, and the mappings it made for it, are told at the override.
 TEST(Scenario, OverrideUnknownKeyNamesTheOverride) {
   EXPECT_THAT([] { load_scenario(kScenarios / "corridor.yaml", {parse_override("sensors.dept.rays=3")}); },
-              testing::ThrowsMessage<InputError>(testing::StrEq(
+              ::testing::ThrowsMessage<InputError>(::testing::StrEq(
                   "--set sensors.dept.rays=3: sensors.dept: unknown key (known keys: depth)")));
 }
 
@@ -303,7 +298,7 @@ TEST(Scenario, OverrideErrorSaysWhichOverride) {
 TEST(Scenario, RefusesWhatIsDueBeforeTheDayBegins) {
   EXPECT_THAT(
       [] { load_scenario(kScenarios / "office_week.yaml", {parse_override("run.start.time=12:00")}); },
-      testing::ThrowsMessage<InputError>(testing::HasSubstr(
+      ::testing::ThrowsMessage<InputError>(::testing::HasSubstr(
           "missions.errands[0].from: the errand to reception at 08:00 is before each day of the run "
           "begins (run.start.time 12:00): it would never run")));
   EXPECT_THAT(
@@ -311,12 +306,12 @@ TEST(Scenario, RefusesWhatIsDueBeforeTheDayBegins) {
         load_scenario(kScenarios / "corridor.yaml",
                       {parse_override("missions.errands=[{to: left_goal, at: [\"11:00\", \"09:30\"]}]")});
       },
-      testing::ThrowsMessage<InputError>(testing::HasSubstr(
+      ::testing::ThrowsMessage<InputError>(::testing::HasSubstr(
           "missions.errands[0].at[1]: the errand to left_goal at 09:30 is before each day of the run begins "
           "(run.start.time 10:00)")));
   EXPECT_THAT(
       [] { load_scenario(kScenarios / "corridor.yaml", {parse_override("missions.route.start=09:00")}); },
-      testing::ThrowsMessage<InputError>(testing::StrEq(
+      ::testing::ThrowsMessage<InputError>(::testing::StrEq(
           "--set missions.route.start=09:00: missions.route.start: the route's start 09:00 is before "
           "each day of the run begins (run.start.time 10:00): it would never run")));
 }
@@ -361,14 +356,14 @@ TEST(Scenario, RefusesAPlaceOffThePlannersGrid) {
 TEST(Scenario, AWholeNumberTooLargeIsToldWithItsKeysRange) {
   for (const std::string days : {"2147483648", "99999999999999999999", "-99999999999999999999"}) {
     EXPECT_THAT([&] { load_scenario(kScenarios / "corridor.yaml", {parse_override("run.days=" + days)}); },
-                testing::ThrowsMessage<InputError>(testing::StrEq(
+                ::testing::ThrowsMessage<InputError>(::testing::StrEq(
                     "--set run.days=" + days + ": run.days: must be in 1..100000, not " + days)));
   }
   // run.start.day counts from 1, as the file does.
   for (const std::string day : {"200000", "99999999999999999999"}) {
     EXPECT_THAT(
         [&] { load_scenario(kScenarios / "corridor.yaml", {parse_override("run.start.day=" + day)}); },
-        testing::ThrowsMessage<InputError>(testing::StrEq(
+        ::testing::ThrowsMessage<InputError>(::testing::StrEq(
             "--set run.start.day=" + day + ": run.start.day: must be in 1..100000, not " + day)));
   }
 }
@@ -376,11 +371,11 @@ TEST(Scenario, AWholeNumberTooLargeIsToldWithItsKeysRange) {
 // An override's own syntax error names it.
 TEST(Scenario, OverrideSyntaxErrorNamesTheOverride) {
   EXPECT_THAT([] { load_scenario(kScenarios / "corridor.yaml", {parse_override("seed=[1")}); },
-              testing::ThrowsMessage<InputError>(
-                  testing::StartsWith("--set seed=[1: seed: YAML syntax error in the value: ")));
+              ::testing::ThrowsMessage<InputError>(
+                  ::testing::StartsWith("--set seed=[1: seed: YAML syntax error in the value: ")));
   EXPECT_THAT([] { load_scenario(kScenarios / "corridor.yaml", {parse_override("run..days=1")}); },
-              testing::ThrowsMessage<InputError>(
-                  testing::StrEq("--set run..days=1: run..days: an empty key in the path")));
+              ::testing::ThrowsMessage<InputError>(
+                  ::testing::StrEq("--set run..days=1: run..days: an empty key in the path")));
 }
 
 // Two overrides may make the same missing levels: the second finds what the first made.
@@ -396,12 +391,12 @@ TEST(Scenario, OverridesShareTheLevelsTheyMake) {
 
 // A file that is not a mapping is refused as such before any override looks into it.
 TEST(Scenario, OverrideOnANonMappingFileIsRefused) {
-  EXPECT_THAT(
-      [] { parse_scenario("- a\n- b\n", "l.yaml", {parse_override("seed.x=1")}); },
-      testing::ThrowsMessage<InputError>(testing::StartsWith("l.yaml:1:1: a scenario must be a mapping")));
-  EXPECT_THAT(
-      [] { parse_scenario("just text\n", "l.yaml", {parse_override("seed=1")}); },
-      testing::ThrowsMessage<InputError>(testing::StartsWith("l.yaml:1:1: a scenario must be a mapping")));
+  EXPECT_THAT([] { parse_scenario("- a\n- b\n", "l.yaml", {parse_override("seed.x=1")}); },
+              ::testing::ThrowsMessage<InputError>(
+                  ::testing::StartsWith("l.yaml:1:1: a scenario must be a mapping")));
+  EXPECT_THAT([] { parse_scenario("just text\n", "l.yaml", {parse_override("seed=1")}); },
+              ::testing::ThrowsMessage<InputError>(
+                  ::testing::StartsWith("l.yaml:1:1: a scenario must be a mapping")));
 }
 
 // A scenario file larger than kMaxScenarioBytes is refused before it is read.
@@ -415,7 +410,7 @@ TEST(Scenario, TooLargeFileIsRefused) {
   }
   EXPECT_THAT(
       [&] { load_scenario(file); },
-      testing::ThrowsMessage<InputError>(testing::StrEq(
+      ::testing::ThrowsMessage<InputError>(::testing::StrEq(
           file.string() + ": the file is 1.0 MB; a scenario is at most 1.0 MB (its maps and recordings "
                           "are files of their own)")));
   fs::remove(file);
@@ -427,20 +422,20 @@ TEST(Scenario, TooManyWallsAreRefused) {
   for (int i = 0; i <= 10'000; ++i)
     text += "    - [[1, " + std::to_string(i) + "], [2, " + std::to_string(i) + "]]\n";
   EXPECT_THAT([&] { parse_scenario(text, "w.yaml"); },
-              testing::ThrowsMessage<InputError>(
-                  testing::StrEq("w.yaml:4:5: world.walls: must have 0 to 10000 items, not 10001")));
+              ::testing::ThrowsMessage<InputError>(
+                  ::testing::StrEq("w.yaml:4:5: world.walls: must have 0 to 10000 items, not 10001")));
 }
 
 // A name is one folder name: plain names pass, with dots, dashes and underscores.
 TEST(Scenario, PlainNamesAreTaken) {
   EXPECT_EQ(parse_scenario("name: office_week-2.v1\nrobot: {start: [0, 0]}\n", "n.yaml").name,
             "office_week-2.v1");
-  EXPECT_THAT(
-      [] { parse_scenario("name: ..\nrobot: {start: [0, 0]}\n", "n.yaml"); },
-      testing::ThrowsMessage<InputError>(testing::StartsWith("n.yaml:1:7: name: must be one folder name")));
-  EXPECT_THAT(
-      [] { parse_scenario("name: a b\nrobot: {start: [0, 0]}\n", "n.yaml"); },
-      testing::ThrowsMessage<InputError>(testing::StartsWith("n.yaml:1:7: name: must be one folder name")));
+  EXPECT_THAT([] { parse_scenario("name: ..\nrobot: {start: [0, 0]}\n", "n.yaml"); },
+              ::testing::ThrowsMessage<InputError>(
+                  ::testing::StartsWith("n.yaml:1:7: name: must be one folder name")));
+  EXPECT_THAT([] { parse_scenario("name: a b\nrobot: {start: [0, 0]}\n", "n.yaml"); },
+              ::testing::ThrowsMessage<InputError>(
+                  ::testing::StartsWith("n.yaml:1:7: name: must be one folder name")));
 }
 
 // The start is checked against the map as loaded: the depot's free floor is taken, its wall refused.
@@ -449,8 +444,8 @@ TEST(Scenario, StartOnTheMapsWallIsRefused) {
   const std::string world = "world: {map: " + depot.string() + "}\n";
   EXPECT_NO_THROW(parse_scenario("robot: {start: [3.0, 12.0, 0]}\n" + world, "m.yaml"));
   EXPECT_THAT([&] { parse_scenario("robot: {start: [1.425, 0.125, 0]}\n" + world, "m.yaml"); },
-              testing::ThrowsMessage<InputError>(
-                  testing::StrEq("m.yaml:1:16: robot.start: lies on an occupied cell of the map")));
+              ::testing::ThrowsMessage<InputError>(
+                  ::testing::StrEq("m.yaml:1:16: robot.start: lies on an occupied cell of the map")));
 }
 
 // planner.reuse_plan is off unless a scenario turns it on.
@@ -463,8 +458,8 @@ TEST(Scenario, ReadsReusePlan) {
 // The resolved text loads back to the same scenario: overrides applied, file paths absolute.
 TEST(Scenario, ResolvedTextLoadsBackTheSame) {
   const Scenario s = load_scenario(kScenarios / "office_week.yaml", {parse_override("planner.v_weight=5")});
-  EXPECT_THAT(s.resolved,
-              testing::StartsWith("# office_week.yaml as this run read it, with --set planner.v_weight=5\n"));
+  EXPECT_THAT(s.resolved, ::testing::StartsWith(
+                              "# office_week.yaml as this run read it, with --set planner.v_weight=5\n"));
   const fs::path elsewhere =
       fs::path(::testing::TempDir()) / ("resolved_" + std::to_string(::getpid()) + ".yaml");
   std::ofstream(elsewhere) << s.resolved;
@@ -544,14 +539,13 @@ TEST(Scenario, RefusesEachInvalidFileWithItsMessage) {
   for (const auto& entry : fs::directory_iterator(kInvalid)) {
     if (entry.path().extension() != ".yaml") continue;
     SCOPED_TRACE(entry.path().filename().string());
-    std::string expected = first_line(entry.path());
-    ASSERT_TRUE(expected.starts_with("# error: $FILE")) << "the file must name its expected error";
-    expected = entry.path().string() + expected.substr(std::string("# error: $FILE").size());
+    const std::optional<std::string> expected = groundhog::testing::expected_error(entry.path());
+    ASSERT_TRUE(expected) << "the file must name its expected error";
     try {
       load_scenario(entry.path());
       ADD_FAILURE() << "accepted";
     } catch (const InputError& e) {
-      EXPECT_EQ(std::string(e.what()), expected);
+      EXPECT_EQ(std::string(e.what()), *expected);
     }
     ++count;
   }
