@@ -618,23 +618,36 @@ PixelRect draw_legend(cv::Mat& canvas, int x, int y, const std::vector<LegendRow
   return {x, y, panel_width(rows), row - y};
 }
 
-void draw_scale_bar(cv::Mat& canvas, const PixelRect& plot, const ViewTransform& transform,
-                    const conditioning::Grid& grid) {
-  const double length = scale_bar_length(transform.view().sizes().x());
-  const int length_px = static_cast<int>(std::lround(length * transform.pixels_per_metre()));
-  const int x0 = plot.x;
-  const int y = plot.y + plot.height + 24;
-  const cv::Scalar ink = detail::scalar(detail::kText);
-  cv::line(canvas, {x0, y}, {x0 + length_px, y}, ink, 3, cv::LINE_8);
-  cv::line(canvas, {x0, y - 6}, {x0, y + 4}, ink, 1, cv::LINE_8);
-  cv::line(canvas, {x0 + length_px, y - 6}, {x0 + length_px, y + 4}, ink, 1, cv::LINE_8);
-  const std::string label = fixed_text(length, 2) + " m";
-  detail::draw_text(canvas, label, x0 + length_px + 8, y + 5, kLabelStyle);
-  const int note_x = x0 + length_px + 8 + detail::text_size(label, kLabelStyle).width + 24;
-  const std::string note = "grid: " + fixed_text(grid.cell_size(), 2) + " m cells, " +
-                           std::to_string(grid.cols()) + " x " + std::to_string(grid.rows());
-  detail::draw_text(canvas, note, note_x, y + 5, kNoteStyle);
-}
+// The row under the plot: a scale bar, its length, and a note on the grid.
+struct ScaleBar {
+  int length_px;
+  std::string label;  // "5 m"
+  std::string note;   // "grid: 0.40 m cells, 78 x 40"
+
+  ScaleBar(const ViewTransform& transform, const conditioning::Grid& grid) {
+    const double length = scale_bar_length(transform.view().sizes().x());
+    length_px = static_cast<int>(std::lround(length * transform.pixels_per_metre()));
+    label = fixed_text(length, 2) + " m";
+    note = "grid: " + fixed_text(grid.cell_size(), 2) + " m cells, " + std::to_string(grid.cols()) + " x " +
+           std::to_string(grid.rows());
+  }
+  int note_x() const { return length_px + 8 + detail::text_size(label, kLabelStyle).width + 24; }
+  // [px] from the plot's left edge to the end of the note.
+  int width() const { return note_x() + detail::text_size(note, kNoteStyle).width; }
+
+  // Draws the row under `plot`; returns its rectangle.
+  PixelRect draw(cv::Mat& canvas, const PixelRect& plot) const {
+    const int x0 = plot.x;
+    const int y = plot.y + plot.height + 24;
+    const cv::Scalar ink = detail::scalar(detail::kText);
+    cv::line(canvas, {x0, y}, {x0 + length_px, y}, ink, 3, cv::LINE_8);
+    cv::line(canvas, {x0, y - 6}, {x0, y + 4}, ink, 1, cv::LINE_8);
+    cv::line(canvas, {x0 + length_px, y - 6}, {x0 + length_px, y + 4}, ink, 1, cv::LINE_8);
+    detail::draw_text(canvas, label, x0 + length_px + 8, y + 5, kLabelStyle);
+    detail::draw_text(canvas, note, x0 + note_x(), y + 5, kNoteStyle);
+    return {x0, y - 6, width(), 12};
+  }
+};
 
 }  // namespace
 
@@ -672,7 +685,10 @@ VMapPicture render_v_map(const VMapScene& scene, const VMapStyle& style) {
   picture.plot = {kMargin, kTitleHeight, static_cast<int>(plot_w), static_cast<int>(plot_h)};
   const int bar_height = scene.preview ? 0 : std::clamp(static_cast<int>(0.4 * plot_h), 140, 240);
   const int panel_height = (scene.preview ? 0 : 26 + bar_height + 34) + legend_height(legend);
-  const int panel_x = picture.plot.x + picture.plot.width + kPanelGap;
+  picture.transform = ViewTransform(view, ppm, Eigen::Vector2d(picture.plot.x, picture.plot.y));
+  const ScaleBar scale_bar(picture.transform, grid);
+  // Right of the plot and of the row under it, which a narrow plot is narrower than.
+  const int panel_x = picture.plot.x + std::max(picture.plot.width, scale_bar.width()) + kPanelGap;
   const int text_width = std::max(detail::text_size(title, kTitleStyle).width,
                                   detail::text_size(subtitle, kSubtitleStyle).width);
   const int width = std::max(panel_x + panel_width(legend) + kMargin, text_width + 2 * kMargin);
@@ -681,7 +697,6 @@ VMapPicture render_v_map(const VMapScene& scene, const VMapStyle& style) {
 
   picture.image = Image(width, height, kBackground);
   cv::Mat canvas = detail::as_mat(picture.image);
-  picture.transform = ViewTransform(view, ppm, Eigen::Vector2d(picture.plot.x, picture.plot.y));
 
   cv::Mat plot = canvas(cv::Rect(picture.plot.x, picture.plot.y, picture.plot.width, picture.plot.height));
   draw_world(plot, scene, picture.transform.moved_to(Eigen::Vector2d::Zero()), style, map);
@@ -702,7 +717,7 @@ VMapPicture render_v_map(const VMapScene& scene, const VMapStyle& style) {
     picture.legend =
         draw_legend(canvas, panel_x, picture.colour_bar.y + picture.colour_bar.height + 34, legend);
   }
-  draw_scale_bar(canvas, picture.plot, picture.transform, grid);
+  picture.scale_bar = scale_bar.draw(canvas, picture.plot);
   return picture;
 }
 

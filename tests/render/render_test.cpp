@@ -389,6 +389,23 @@ TEST(VMap, PreviewHasNoColourBarAndAShortLegend) {
   EXPECT_EQ(preview.legend.y, preview.plot.y);  // at the top, where the colour bar would be
 }
 
+// On a plot narrower than the row under it (its scale bar and the grid's note), the colour bar and the
+// legend stand right of that row, not over it.
+TEST(VMap, NarrowPlotKeepsTheRowUnderItClearOfThePanel) {
+  const Memory memory = small_memory();  // 4 m across
+  VMapScene scene(conditioning::layer_cost_map(memory, kLayer));
+  VMapStyle style;
+  style.pixels_per_metre = 5.0;
+  const VMapPicture picture = render_v_map(scene, style);
+  ASSERT_LT(picture.plot.width, picture.scale_bar.width);
+  EXPECT_EQ(picture.scale_bar.x, picture.plot.x);
+  EXPECT_LT(picture.scale_bar.x + picture.scale_bar.width, picture.colour_bar.x);
+  EXPECT_LT(picture.scale_bar.x + picture.scale_bar.width, picture.legend.x);
+  scene.preview = true;
+  const VMapPicture preview = render_v_map(scene, style);
+  EXPECT_LT(preview.scale_bar.x + preview.scale_bar.width, preview.legend.x);
+}
+
 // A map's unknown cells get a legend row saying what they are, only where the view shows some; the
 // legend's column widens to hold the longest meaning in full.
 TEST(VMap, LegendExplainsUnknownCellsWhereTheViewShowsThem) {

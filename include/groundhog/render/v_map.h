@@ -107,6 +107,7 @@ struct VMapPicture {
   PixelRect title;          ///< the title lines
   PixelRect colour_bar;     ///< the bar itself: V = top at its top row, 0 at its bottom row
   PixelRect legend;
+  PixelRect scale_bar;  ///< the row under the plot: the scale bar, its length and the grid's note
 };
 
 /// Draws one hour layer of the memory: each cell coloured by V on viridis (cells with V = 0 left clear so
