@@ -204,7 +204,7 @@ Scenario Reader::read(const StrictNode& root) {
   }
   if (places.failed()) origins_.fail(places.problem(), root);
   if (const ConfigProblem problem = find_problem(s.pictures, run.days, run.sim.world, run.grid))
-    origins_.fail(problem, root);
+    origins_.fail(std::move(ConfigCheck().part(problem, "pictures")).problem(), root);
   return s;
 }
 

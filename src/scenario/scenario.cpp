@@ -127,8 +127,22 @@ ConfigProblem find_problem(const PictureConfig& c, int days, const sim::WorldCon
   // The V-maps and the film's frames are drawn as render draws them: too large a picture would stop the
   // run at the end of its first day.
   if (!check.failed() && (c.vmaps_end_of_day || c.time_lapse_day > 0)) {
-    const std::string problem =
-        render::v_map_frame(&world, nullptr, grid, c.pixels_per_metre, c.view).problem();
+    const render::VMapFrame frame = render::v_map_frame(&world, nullptr, grid, c.pixels_per_metre, c.view);
+    std::string problem = frame.problem();
+    if (!problem.empty() && c.pixels_per_metre == 0.0 && frame.width_px >= 1.0 && frame.height_px >= 1.0) {
+      // Too large at the least scale the automatic one takes: say which scale would do.
+      double fits = 0.0;  // the largest scale found that fits, to 0.001 px/m
+      for (double step = 64.0; step >= 0.001; step /= 2.0) {
+        const double tried = fits + step;
+        if (render::v_map_frame(&world, nullptr, grid, tried, c.view).problem().empty()) fits = tried;
+      }
+      problem = "left automatic, it draws the V-maps' " + fixed_text(frame.view.sizes().x(), 2) + " m x " +
+                fixed_text(frame.view.sizes().y(), 2) + " m at " + fixed_text(frame.pixels_per_metre, 2) +
+                " px/m, the least it takes, as " + fixed_text(frame.width_px, 0) + " x " +
+                fixed_text(frame.height_px, 0) + " px, beyond " + std::to_string(render::kMaxVMapSide) +
+                " px a side: give it a scale of at most " + fixed_text(std::floor(fits * 100.0) / 100.0, 2) +
+                " px/m, or set pictures.vmaps: none";
+    }
     check.that(problem.empty(), &c.pixels_per_metre, "pixels_per_metre", problem);
   }
   return std::move(check).problem();
