@@ -1,8 +1,8 @@
 // The Python module `groundhog._groundhog`: the library the command-line tool uses, for Python. Nothing is
 // computed here that the library does not compute; this file only carries values across (docs/python.md).
-#include <atomic>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <pybind11/numpy.h>
@@ -11,7 +11,6 @@
 #include <pybind11/stl/filesystem.h>
 #include <regex>
 #include <string>
-#include <unistd.h>
 #include <vector>
 
 #include <groundhog/conditioning/conditioning_unit.h>
@@ -39,7 +38,6 @@ namespace {
 // --- input errors: a Python exception that carries the file, line, column and key ---
 
 PyObject* g_input_error = nullptr;
-std::atomic<int> g_scratch{0};
 
 void raise_input_error(const std::string& message, const std::vector<std::string>& overrides = {}) {
   py::object error = py::reinterpret_borrow<py::object>(g_input_error)(message);
@@ -365,23 +363,12 @@ py::dict run(const Scenario& scenario, std::optional<int> days, std::optional<st
     options.on_finish = [&](const conditioning::LearningModel& model) {
       learned = copy_of(model, s.s).model;
     };
-    // The memory to continue from goes in as the command's --memory-in does: a file.
-    std::optional<std::filesystem::path> scratch;
     if (memory) {
-      scratch = std::filesystem::temp_directory_path() / ("groundhog-memory-" + std::to_string(::getpid()) +
-                                                          "-" + std::to_string(++g_scratch) + ".txt");
-      io::save_model(*memory->model, *scratch);
-      options.memory_in = scratch->string();
+      options.memory_in_model = memory->model.get();
       options.memory_in_name = "(a groundhog.Memory given to run)";
     }
-    try {
-      py::gil_scoped_release release;
-      code = app::run_scenario(options);
-    } catch (...) {
-      if (scratch) std::filesystem::remove(*scratch);
-      throw;
-    }
-    if (scratch) std::filesystem::remove(*scratch);
+    py::gil_scoped_release release;
+    code = app::run_scenario(options);
   } else {
     std::unique_ptr<conditioning::LearningModel> start;
     if (memory)
@@ -416,6 +403,11 @@ class Environment {
 
   py::tuple reset(std::optional<std::uint64_t> seed, bool keep_memory) {
     const mission::RunConfig& run = scenario_.s->run;
+    // A scenario's seed is at most the largest signed 64-bit number, as its file and outputs hold it.
+    if (seed && *seed > static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max())) {
+      throw py::value_error("seed must be in 0.." + std::to_string(std::numeric_limits<std::int64_t>::max()) +
+                            ", not " + std::to_string(*seed));
+    }
     const std::uint64_t used = seed.value_or(run.seed);
     if (!unit_ || !keep_memory) {
       unit_ = std::make_unique<conditioning::ConditioningUnit>(

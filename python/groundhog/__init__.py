@@ -14,6 +14,7 @@ The library the command-line tool uses, from Python (docs/python.md):
 """
 
 import json as _json
+import operator as _operator
 
 import numpy as _np
 
@@ -29,13 +30,24 @@ except ImportError:  # numpy structured arrays then
     _pandas = None
 
 
+def _plain(value):
+    """numpy's scalars and arrays as Python's own values, for JSON."""
+    if isinstance(value, _np.ndarray):
+        return value.tolist()
+    if isinstance(value, _np.generic):
+        return value.item()
+    raise TypeError(f"an override's value must be a number, a text, a bool, a list or a mapping, not {value!r}")
+
+
 def _yaml_text(value):
-    """A Python value as the YAML text an override takes."""
+    """A Python value as the YAML text an override takes; numpy's numbers and arrays as Python's."""
+    value = _plain(value) if isinstance(value, (_np.ndarray, _np.generic)) else value
     if isinstance(value, bool):
         return "true" if value else "false"
     if isinstance(value, (int, float)):
         return repr(value)
-    return _json.dumps(value)  # texts quoted ("a: b" stays a text), lists and mappings: JSON is YAML
+    # Texts quoted ("a: b" stays a text), lists and mappings: JSON is YAML.
+    return _json.dumps(value, default=_plain)
 
 
 def _override_texts(overrides):
@@ -121,7 +133,11 @@ class Simulation:
     """
 
     def __init__(self, scenario, episode_s=600.0, patch_radius=3):
-        self._env = _groundhog._Environment(scenario, float(episode_s), int(patch_radius))
+        try:
+            cells = _operator.index(patch_radius)  # a whole number: 2.7 is refused, not cut to 2
+        except TypeError:
+            raise TypeError(f"patch_radius is a whole number of cells, not {patch_radius!r}") from None
+        self._env = _groundhog._Environment(scenario, float(episode_s), cells)
 
     def reset(self, seed=None, keep_memory=False):
         """A new episode from the scenario's start; keep_memory carries what was learned over."""

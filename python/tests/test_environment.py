@@ -98,3 +98,17 @@ def test_own_controller_example_keeps_out_of_the_corner_it_learned(tmp_path):
     returns = [int(line.split("return ")[1].split()[0]) for line in printed.splitlines() if "return" in line]
     assert returns == [-1, -9, 0, 0]
     assert (tmp_path / "own_controller.png").stat().st_size > 0
+
+
+def test_a_patch_radius_that_is_not_whole_is_refused():
+    s = groundhog.load_scenario(OFFICE, SHORT)
+    with pytest.raises(TypeError, match="patch_radius is a whole number of cells, not 2.7"):
+        groundhog.Simulation(s, patch_radius=2.7)
+    assert groundhog.Simulation(s, patch_radius=np.int64(2)).reset(seed=1)[0]["v_patch"].shape == (5, 5)
+
+
+def test_a_seed_beyond_a_scenario_s_is_refused_as_a_run_refuses_it():
+    sim = groundhog.Simulation(groundhog.load_scenario(OFFICE, SHORT))
+    with pytest.raises(ValueError, match="seed must be in 0..9223372036854775807, not 9223372036854775808"):
+        sim.reset(seed=2**63)
+    assert sim.reset(seed=2**63 - 1)[1]["seed"] == 2**63 - 1

@@ -3,6 +3,7 @@ import json
 import math
 
 import numpy as np
+import pytest
 
 import groundhog
 from conftest import OFFICE, SHORT, read_csv
@@ -90,3 +91,16 @@ def test_a_continued_runs_summary_says_a_memory_was_given(tmp_path):
                   out=tmp_path / "continued")
     summary = json.loads((tmp_path / "continued" / "summary.json").read_text())
     assert summary["memory_in"] == "(a groundhog.Memory given to run)"
+
+
+def test_a_memory_that_does_not_fit_is_told_as_the_memory_with_or_without_out(tmp_path):
+    memory = run_office().memory
+    corridor = groundhog.load_scenario(OFFICE.parent / "corridor.yaml")
+    messages = []
+    for out in (None, tmp_path / "refused"):
+        with pytest.raises(groundhog.InputError) as caught:
+            groundhog.run(corridor, memory=memory, out=out)
+        messages.append(str(caught.value))
+    assert messages[0] == messages[1]
+    assert messages[0].startswith("memory: the memory's grid is 78 x 40 cells")
+    assert not (tmp_path / "refused").exists()

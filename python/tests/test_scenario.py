@@ -1,4 +1,5 @@
 """groundhog.load_scenario: a scenario read as the command-line tool reads it, bad input as InputError."""
+import numpy as np
 import pytest
 
 import groundhog
@@ -83,3 +84,11 @@ def test_a_text_value_stays_a_text_whatever_it_holds():
 def test_overrides_of_another_shape_are_a_type_error():
     with pytest.raises(TypeError, match="KEY=VALUE"):
         groundhog.load_scenario(OFFICE, "run.days=2")
+
+
+def test_numpy_numbers_and_arrays_are_override_values_as_python_s_are():
+    a = groundhog.load_scenario(OFFICE, {"run.days": np.int64(2), "conditioning.alpha": np.float32(0.5),
+                                         "pictures.hours": np.array([8, 12])})
+    b = groundhog.load_scenario(OFFICE, {"run.days": 2, "conditioning.alpha": 0.5, "pictures.hours": [8, 12]})
+    assert a.days == 2
+    assert a.resolved.split("\n", 1)[1] == b.resolved.split("\n", 1)[1]

@@ -144,6 +144,10 @@ int run_scenario(const RunOptions& options) {
   if (!options.memory_in.empty())
     learned = io::load_model(options.memory_in, s.run.learning, s.run.conditioning, s.run.grid,
                              mission::model_truth(s.run));
+  if (options.memory_in_model != nullptr) {
+    learned = io::parse_model(io::format_model(*options.memory_in_model), "memory", s.run.learning,
+                              s.run.conditioning, s.run.grid, mission::model_truth(s.run));
+  }
 
   std::vector<io::DayRecord> baseline;
   if (!options.baseline.empty()) baseline = io::load_days(options.baseline);
@@ -157,7 +161,7 @@ int run_scenario(const RunOptions& options) {
   RunFolder run_folder(folder);
   if (!options.memory_out.empty()) remove_stale_temporaries(options.memory_out);
   RunOutputs outputs(run_folder.staging(), s);
-  if (!options.memory_in.empty())
+  if (!options.memory_in.empty() || options.memory_in_model != nullptr)
     outputs.continues(options.memory_in_name.empty() ? std::filesystem::absolute(options.memory_in).string()
                                                      : options.memory_in_name);
   Progress progress(s, !options.quiet && ::isatty(STDERR_FILENO) != 0);

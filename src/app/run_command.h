@@ -25,6 +25,9 @@ struct RunOptions {
   std::optional<int> days;
   std::optional<std::uint64_t> seed;
   std::string memory_in;
+  /// A memory to continue instead of memory_in's file (from Python), checked against the scenario as a file
+  /// is and told as "memory"; not owned.
+  const conditioning::LearningModel* memory_in_model = nullptr;
   /// What summary.json calls the memory the run continues: memory_in's absolute path when empty.
   std::string memory_in_name;
   std::string memory_out;
