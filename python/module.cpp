@@ -176,20 +176,25 @@ py::array_t<double> dense(const conditioning::CostMap& map) {
 
 py::array_t<double> layer(const Memory& m, int hour, const py::object& weekday) {
   if (hour < 0 || hour > 23) throw py::value_error("an hour is 0 to 23, not " + std::to_string(hour));
-  if (m.model->kind() != conditioning::ModelKind::kRescorlaWagner) {
+  const conditioning::ModelKind kind = m.model->kind();
+  // The models that keep the thesis's layers: its rule, and Pearce-Hall's cues with their associability.
+  if (kind != conditioning::ModelKind::kRescorlaWagner && kind != conditioning::ModelKind::kPearceHall) {
     throw py::value_error(
-        "the model '" + std::string(conditioning::model_name(m.model->kind())) +
+        "the model '" + std::string(conditioning::model_name(kind)) +
         "' keeps no V layers: ask memory.cost_map(weekday, hour) for what the planner reads");
   }
-  const conditioning::Memory& memory = conditioning::memory_of(*m.model);
-  const bool by_weekday = memory.keying() == conditioning::LayerKeying::kWeekdayHour;
+  const bool by_weekday = m.scenario->run.conditioning.keying == conditioning::LayerKeying::kWeekdayHour;
   if (by_weekday && weekday.is_none())
     throw py::value_error("this memory keys its layers by weekday and hour: give the weekday");
   if (!by_weekday && !weekday.is_none())
     throw py::value_error("this memory keys its layers by the hour alone: give no weekday");
-  const int index =
-      by_weekday ? memory.layer_of(weekday_arg(weekday), hour) : memory.layer_of(Weekday::kMonday, hour);
-  return dense(conditioning::layer_cost_map(memory, index));
+  const Weekday day = by_weekday ? weekday_arg(weekday) : Weekday::kMonday;
+  if (kind == conditioning::ModelKind::kPearceHall) {
+    // Its cost map is the V of the layer of that moment.
+    return dense(m.model->cost_map(WeekTime{0, day, hour * kSecondsPerHour}));
+  }
+  const conditioning::Memory& memory = conditioning::memory_of(*m.model);
+  return dense(conditioning::layer_cost_map(memory, memory.layer_of(day, hour)));
 }
 
 py::array_t<double> cost_map(const Memory& m, const py::object& weekday, double hour, std::int64_t day) {

@@ -21,6 +21,7 @@ endfunction()
 
 groundhog_test(core_test
   SOURCES core/week_time_test.cpp core/calendar_window_test.cpp core/pose2_test.cpp core/geometry_test.cpp
+          core/input_error_test.cpp
   DEPS groundhog::core)
 
 groundhog_test(conditioning_test

@@ -56,6 +56,27 @@ def test_weekday_keyed_layers_need_a_weekday():
         memory.layer(8)
 
 
+def test_pearce_hall_s_layers_are_its_v_as_its_memory_txt_has_it(tmp_path):
+    s = groundhog.load_scenario(OFFICE, dict(SHORT, **{"learning.model": "pearce_hall"}))
+    memory = groundhog.run(s, seed=3, frames=False).memory
+    memory.save(tmp_path / "memory.txt")
+    cues = {}
+    layer = None
+    for line in (tmp_path / "memory.txt").read_text().splitlines():
+        words = line.split()
+        if words and words[0] == "layer":
+            layer = int(words[1])
+        elif words and words[0] == "cue":
+            cues[(layer, int(words[2]), int(words[1]))] = float(words[3])
+    assert cues
+    for hour in sorted({key[0] for key in cues}):
+        v = memory.layer(hour)
+        assert v.shape == (40, 78)
+        held = {(hour, y, x): v[y, x] for y, x in zip(*np.nonzero(v))}
+        assert held == {key: value for key, value in cues.items() if key[0] == hour and value > 0.0}
+        assert np.array_equal(memory.cost_map("Thu", hour + 0.25), v)
+
+
 def test_a_model_without_layers_answers_with_its_cost_map():
     s = groundhog.load_scenario(OFFICE, dict(SHORT, **{"learning.model": "decay"}))
     memory = groundhog.run(s, seed=3, frames=False).memory

@@ -29,8 +29,11 @@ Header read_header(std::string_view text, const std::string& source) {
   if (words[0] != kModelMagic) return {.line = in.line()};  // parse_memory says what else is wrong
   in.expect_words(words, 3, "groundhog-model NAME VERSION");
   const std::optional<ModelKind> kind = conditioning::parse_model_name(words[1]);
-  if (!kind || *kind == ModelKind::kRescorlaWagner || *kind == ModelKind::kNone)
-    in.fail("unknown model '" + std::string(words[1]) + "' in the header");
+  if (kind == ModelKind::kRescorlaWagner)
+    in.fail("the thesis's rule (rescorla_wagner) has the header 'groundhog-memory 1', not this one");
+  if (kind == ModelKind::kNone)
+    in.fail("the model none has no memory of its own: a run of it keeps the memory it is given as it is");
+  if (!kind) in.fail("unknown model '" + std::string(words[1]) + "' in the header");
   return {*kind, in.number<int>(words[2], "the format version"), in.line()};
 }
 

@@ -88,6 +88,28 @@ TEST(ModelFile, AnUnknownModelOrVersionIsRefused) {
             "m.txt:1: unsupported oracle format version 7 (this build reads version 1)");
 }
 
+// A run of none carries any model's memory through but an oracle's, which holds nothing to carry: without
+// the calendar's truth, which only an oracle's run has (mission::model_truth), it is refused.
+TEST(ModelFile, NoneRefusesAnOraclesMemory) {
+  EXPECT_THAT(
+      [] {
+        parse_model("groundhog-model oracle 1\ngrid -1.5 0.25 0.4 20 12\nend 0\n", "m.txt",
+                    learning(ModelKind::kNone), ConditioningConfig{}, kGrid, nullptr);
+      },
+      ::testing::ThrowsMessage<InputError>(
+          ::testing::StrEq("m.txt:1: an oracle's memory holds nothing to carry through")));
+}
+
+// The thesis's rule and none have no groundhog-model header: told so, not as models unknown.
+TEST(ModelFile, TheHeaderOfTheThesisRuleOrNoneSaysWhy) {
+  EXPECT_EQ(message_of("groundhog-model rescorla_wagner 1\ngrid 0 0 0.4 1 1\nend 0\n", ModelKind::kOracle),
+            "m.txt:1: the thesis's rule (rescorla_wagner) has the header 'groundhog-memory 1', not this one");
+  EXPECT_EQ(
+      message_of("groundhog-model none 1\ngrid 0 0 0.4 1 1\nend 0\n", ModelKind::kOracle),
+      "m.txt:1: the model none has no memory of its own: a run of it keeps the memory it is given as it "
+      "is");
+}
+
 // Another model's memory on another grid is refused as the thesis rule's is.
 TEST(ModelFile, AMemoryOfAnotherGridIsRefused) {
   EXPECT_EQ(message_of("groundhog-model oracle 1\ngrid 0 0 0.4 20 12\nend 0\n", ModelKind::kOracle),

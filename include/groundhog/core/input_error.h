@@ -18,9 +18,11 @@ class InputError : public std::runtime_error {
     bool unknown_key = false;  ///< the problem is that the document knows no key `path`
   };
 
-  explicit InputError(const std::string& message) : std::runtime_error(message) {}
+  /// The message's control bytes but line breaks and tabs are written \xNN: a NUL or an escape read from a
+  /// bad file would cut the message short or reach the terminal.
+  explicit InputError(const std::string& message) : std::runtime_error(printable(message)) {}
   InputError(const std::string& message, Given given)
-      : std::runtime_error(message), given_(std::make_shared<const Given>(std::move(given))) {}
+      : std::runtime_error(printable(message)), given_(std::make_shared<const Given>(std::move(given))) {}
 
   /// "source:line: message", or "source: message" when line is 0.
   static InputError at(const std::string& source, int line, const std::string& message);
@@ -29,6 +31,8 @@ class InputError : public std::runtime_error {
   const Given* given() const { return given_.get(); }
 
  private:
+  static std::string printable(const std::string& message);
+
   std::shared_ptr<const Given> given_;  // shared, so that copies cannot throw
 };
 
