@@ -263,19 +263,30 @@ std::vector<HarmEvaluation> RunEvaluation::harms() const {
 std::vector<bool> reachable_cells(const RunConfig& config, const Eigen::Vector2d& from) {
   const planning::GridPlanner planner(config.sim.world, planning_bounds(config), config.sim.robot.radius,
                                       config.planner);
-  const std::vector<bool> reached = planner.reachable_from(from);
-  const int w = planner.width();
-  const int h = planner.height();
+  const planning::Reach reached = planner.reachable_from(from);
   const double res = planner.resolution();
   const conditioning::Grid& grid = config.grid;
   std::vector<bool> out(static_cast<std::size_t>(grid.cell_count()), false);
-  for (int j = 0; j < h; ++j) {
-    for (int i = 0; i < w; ++i) {
-      if (!reached[static_cast<std::size_t>(j) * static_cast<std::size_t>(w) + static_cast<std::size_t>(i)])
-        continue;
-      const Eigen::Vector2d centre = planner.origin() + res * Eigen::Vector2d(i + 0.5, j + 0.5);
-      if (const std::optional<conditioning::CellIndex> cell = grid.cell_of(centre))
+  const auto cell_at = [&](int i, int j) {
+    return grid.cell_of(planner.origin() + res * Eigen::Vector2d(i + 0.5, j + 0.5));
+  };
+  for (int j = 0; j < planner.height(); ++j) {
+    for (const planning::Reach::Run& run : reached.row(j)) {
+      for (int i = run.first; i <= run.last;) {
+        const std::optional<conditioning::CellIndex> cell = cell_at(i, j);
+        if (!cell) {
+          ++i;
+          continue;
+        }
         out[static_cast<std::size_t>(grid.linear(*cell))] = true;
+        // On to the first centre of the run in another cell: from a centre before where this cell's column
+        // ends, a centre at a time, so that cell_of tells each cell as it would from every centre.
+        const double edge = grid.origin().x() + grid.cell_size() * (cell->x + 1);
+        int next =
+            std::max(i + 1, static_cast<int>(std::floor((edge - planner.origin().x()) / res - 0.5)) - 1);
+        while (next <= run.last && cell_at(next, j) == cell) ++next;
+        i = next;
+      }
     }
   }
   return out;

@@ -1,8 +1,6 @@
 #include <algorithm>
-#include <array>
 #include <cassert>
 #include <cmath>
-#include <deque>
 #include <iterator>
 #include <optional>
 #include <tuple>
@@ -340,32 +338,59 @@ std::optional<Eigen::Vector2i> GridPlanner::cell_of(const Eigen::Vector2d& p_W) 
   return Eigen::Vector2i(cell % stride - 1, cell / stride - 1);
 }
 
-std::vector<bool> GridPlanner::reachable_from(const Eigen::Vector2d& start) const {
+bool Reach::contains(int i, int j) const {
+  const std::span<const Run> runs = row(j);
+  const auto after =
+      std::upper_bound(runs.begin(), runs.end(), i, [](int x, const Run& r) { return x < r.first; });
+  return after != runs.begin() && i <= std::prev(after)->last;
+}
+
+Reach GridPlanner::reachable_from(const Eigen::Vector2d& start) const {
   const detail::StaticPlanes& planes = impl_->planes;
-  const int stride = planes.stride();
-  const auto width = static_cast<std::size_t>(planes.width());
-  std::vector<bool> reached(width * static_cast<std::size_t>(planes.height()), false);
-  const auto unpadded = [&](std::int32_t cell) {
-    return static_cast<std::size_t>(cell / stride - 1) * width + static_cast<std::size_t>(cell % stride - 1);
-  };
+  const int height = planes.height();
   const std::int32_t first = impl_->start_cell(start);
-  if (first < 0) return reached;
-  // A diagonal move needs both cells beside it open, so the straight moves alone reach the same cells. The
-  // blocked border keeps every neighbour on the padded grid.
-  const std::array<std::int32_t, 4> moves = {1, -1, stride, -stride};
-  std::deque<std::int32_t> open{first};
-  reached[unpadded(first)] = true;
-  while (!open.empty()) {
-    const std::int32_t cell = open.front();
-    open.pop_front();
-    for (const std::int32_t move : moves) {
-      const std::int32_t next = cell + move;
-      if (planes.blocked(next) || reached[unpadded(next)]) continue;
-      reached[unpadded(next)] = true;
-      open.push_back(next);
+  if (first < 0) return Reach({}, std::vector<std::size_t>(static_cast<std::size_t>(height) + 1, 0));
+  // Every row's runs of free cells, joined where runs of neighbouring rows share a column: a diagonal move
+  // needs both cells beside it open, so the straight moves alone reach the same cells.
+  std::vector<Reach::Run> runs;
+  std::vector<std::size_t> starts(static_cast<std::size_t>(height) + 1, 0);
+  std::vector<std::size_t> parent;  // a union-find over the runs
+  const auto root = [&parent](std::size_t r) {
+    while (parent[r] != r) r = parent[r] = parent[parent[r]];
+    return r;
+  };
+  for (int j = 0; j < height; ++j) {
+    const std::size_t previous = j > 0 ? starts[static_cast<std::size_t>(j) - 1] : 0;
+    const std::size_t mine = runs.size();
+    starts[static_cast<std::size_t>(j)] = mine;
+    planes.free_runs(j, [&](int a, int b) {
+      parent.push_back(runs.size());
+      runs.push_back({a, b});
+    });
+    for (std::size_t p = previous, q = mine; p < mine && q < runs.size();) {
+      if (runs[p].first <= runs[q].last && runs[q].first <= runs[p].last) parent[root(q)] = root(p);
+      runs[p].last < runs[q].last ? ++p : ++q;
     }
   }
-  return reached;
+  starts.back() = runs.size();
+  const int stride = planes.stride();
+  const int start_i = first % stride - 1;
+  const int start_j = first / stride - 1;
+  std::size_t holder = starts[static_cast<std::size_t>(start_j)];
+  while (runs[holder].last < start_i) ++holder;  // the start's cell is free: a run of its row holds it
+  assert(runs[holder].first <= start_i);
+  const std::size_t reached = root(holder);
+  std::vector<Reach::Run> kept;
+  std::vector<std::size_t> kept_starts(starts.size(), 0);
+  for (int j = 0; j < height; ++j) {
+    kept_starts[static_cast<std::size_t>(j)] = kept.size();
+    for (std::size_t r = starts[static_cast<std::size_t>(j)]; r < starts[static_cast<std::size_t>(j) + 1];
+         ++r) {
+      if (root(r) == reached) kept.push_back(runs[r]);
+    }
+  }
+  kept_starts.back() = kept.size();
+  return Reach(std::move(kept), std::move(kept_starts));
 }
 
 std::size_t GridPlanner::tile_count() const { return impl_->search.tiles().count(); }

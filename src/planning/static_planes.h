@@ -2,6 +2,8 @@
 
 // The planning grid's geometry and the static world on it; private to the planning module.
 
+#include <algorithm>
+#include <bit>
 #include <cstddef>
 #include <cstdint>
 #include <memory>
@@ -55,7 +57,32 @@ class StaticPlanes {
 
   std::size_t bytes() const;  // [B]
 
+  // Calls f(first, last) for each run of cells of row j (0 .. height - 1) that are not blocked, in
+  // column order, columns counted from 0 as in index(i, j).
+  template <typename F>
+  void free_runs(int j, F&& f) const {
+    const std::int64_t row = index(0, j);
+    const std::int64_t end = row + width_;
+    for (std::int64_t k = next_bit(row, end, false); k < end;) {
+      const std::int64_t stop = next_bit(k, end, true);
+      f(static_cast<int>(k - row), static_cast<int>(stop - 1 - row));
+      k = next_bit(stop, end, false);
+    }
+  }
+
  private:
+  // The first padded cell of [k, end) whose blocked bit is `value`, or end.
+  std::int64_t next_bit(std::int64_t k, std::int64_t end, bool value) const {
+    if (k >= end) return end;
+    const std::uint64_t flip = value ? 0 : ~std::uint64_t{0};
+    auto word = static_cast<std::size_t>(k >> 6);
+    std::uint64_t bits = (blocked_bits_[word] ^ flip) & (~std::uint64_t{0} << (k & 63));
+    while (bits == 0) {
+      if (static_cast<std::int64_t>(++word) << 6 >= end) return end;
+      bits = blocked_bits_[word] ^ flip;
+    }
+    return std::min(end, static_cast<std::int64_t>(word << 6) + std::countr_zero(bits));
+  }
   static bool bit(const std::vector<std::uint64_t>& plane, std::int64_t k) {
     return ((plane[static_cast<std::size_t>(k >> 6)] >> (k & 63)) & 1) != 0;
   }

@@ -171,16 +171,15 @@ Scenario Reader::read(const StrictNode& root) {
   if (places.failed()) origins_.fail(places.problem(), root);
   // With each place on the grid and clear of the walls: one the planner's inflation covers, or that the
   // static world shuts off from the robot's start, is a trip that ends goal_blocked or no_path every time.
-  const std::vector<bool> reached =
-      s.places.empty() ? std::vector<bool>() : planner.reachable_from(run.sim.robot.start.p_W);
+  const planning::Reach reached =
+      s.places.empty() ? planning::Reach() : planner.reachable_from(run.sim.robot.start.p_W);
   // The sum without its rounding error ("0.23", not "0.22999999999999998").
   const std::string inflation = shortest_text(std::round(planner.inflation_radius() * 1e9) / 1e9) +
                                 " m (robot.radius " + shortest_text(run.sim.robot.radius) +
                                 " + planner.inflation_margin " + shortest_text(run.planner.inflation_margin) +
                                 ")";
   // Without places there are no trips to plan.
-  places.that(s.places.empty() || std::find(reached.begin(), reached.end(), true) != reached.end(),
-              &run.sim.robot.start, "robot.start",
+  places.that(s.places.empty() || !reached.empty(), &run.sim.robot.start, "robot.start",
               "no plan to the places can start here: its cell on the planner's grid is blocked and no free "
               "cell lies within " +
                   inflation);
@@ -194,9 +193,7 @@ Scenario Reader::read(const StrictNode& root) {
                       "that grid is blocked: no plan can end here (move it farther away, or lower "
                       "planner.inflation_margin)");
     } else {
-      places.that(reached[static_cast<std::size_t>(cell.y()) * static_cast<std::size_t>(planner.width()) +
-                          static_cast<std::size_t>(cell.x())],
-                  &pose, "places." + name,
+      places.that(reached.contains(cell.x(), cell.y()), &pose, "places." + name,
                   "cannot be reached from robot.start: the walls, obstacles and the map's occupied cells, "
                   "kept " +
                       inflation + " clear, shut it off");

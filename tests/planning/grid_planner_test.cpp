@@ -98,17 +98,38 @@ TEST(GridPlanner, StartDeepInANarrowSlotIsBlocked) {
 // only at a corner is not among them, since no plan cuts a corner.
 TEST(GridPlanner, ReachableFromIsWhereAPlanCanEnd) {
   GridPlanner planner(map_from_rows({"..#.....", "..#.....", "##......", "...#...."}), 0.0, exact_config());
-  const std::vector<bool> reached = planner.reachable_from(at(7, 0));
-  ASSERT_EQ(reached.size(), 32u);
+  const Reach reached = planner.reachable_from(at(7, 0));
   for (int j = 0; j < 4; ++j) {
     for (int i = 0; i < 8; ++i) {
       SCOPED_TRACE("cell " + std::to_string(i) + ", " + std::to_string(j));
-      EXPECT_EQ(reached[static_cast<std::size_t>(j * 8 + i)],
-                planner.plan(at(7, 0), at(i, j)).status == PlanStatus::kOk);
+      EXPECT_EQ(reached.contains(i, j), planner.plan(at(7, 0), at(i, j)).status == PlanStatus::kOk);
     }
   }
-  EXPECT_FALSE(reached[3 * 8 + 0]);  // the top-left room, beside (2, 1) only at a corner
-  EXPECT_TRUE(reached[0]);           // the bottom row, under the wall's gap
+  EXPECT_FALSE(reached.contains(0, 3));  // the top-left room, beside (2, 1) only at a corner
+  EXPECT_TRUE(reached.contains(0, 0));   // the bottom row, under the wall's gap
+  // Row 0 is ".." "#" "....": two runs, both reached.
+  ASSERT_EQ(reached.row(0).size(), 2u);
+  EXPECT_EQ(reached.row(0)[0].first, 0);
+  EXPECT_EQ(reached.row(0)[0].last, 2);
+  EXPECT_EQ(reached.row(0)[1].first, 4);
+  EXPECT_EQ(reached.row(0)[1].last, 7);
+}
+
+// Runs meet where they share a column, at any row: a comb of walls whose teeth reach down from the top
+// leaves one region, found whichever tooth's gap the start is in.
+TEST(GridPlanner, ReachableFromJoinsRunsOverManyRows) {
+  std::vector<std::string> rows = {".#.#.#.#.", ".#.#.#.#.", ".#.#.#.#.", "........."};
+  GridPlanner planner(map_from_rows(rows), 0.0, exact_config());
+  for (const int start : {0, 4, 8}) {
+    const Reach reached = planner.reachable_from(at(start, 3));
+    for (int j = 0; j < 4; ++j) {
+      for (int i = 0; i < 9; ++i) {
+        SCOPED_TRACE("from " + std::to_string(start) + ", cell " + std::to_string(i) + ", " +
+                     std::to_string(j));
+        EXPECT_EQ(reached.contains(i, j), !planner.blocked(i, j));
+      }
+    }
+  }
 }
 
 // A start in the inflation reaches what a plan from it reaches, from the nearest free cell; a blocked
@@ -117,16 +138,12 @@ TEST(GridPlanner, ReachableFromAStartInTheInflation) {
   std::vector<std::string> rows(30, std::string(40, '.'));
   for (std::string& row : rows) row[20] = '#';  // a wall over x 1.00..1.05, the whole height
   GridPlanner planner(map_from_rows(rows, 0.05), 0.18);
-  const std::vector<bool> pushed = planner.reachable_from({1.0 - 0.18, 0.75});
+  const Reach pushed = planner.reachable_from({1.0 - 0.18, 0.75});
   const Eigen::Vector2i left = *planner.cell_of({0.3, 0.75});
   const Eigen::Vector2i right = *planner.cell_of({1.7, 0.75});
-  const auto at_cell = [&](const std::vector<bool>& r, const Eigen::Vector2i& c) {
-    return static_cast<bool>(r[static_cast<std::size_t>(c.y() * planner.width() + c.x())]);
-  };
-  EXPECT_TRUE(at_cell(pushed, left));
-  EXPECT_FALSE(at_cell(pushed, right));
-  const std::vector<bool> inside = planner.reachable_from({1.025, 0.75});
-  EXPECT_EQ(std::count(inside.begin(), inside.end(), true), 0);
+  EXPECT_TRUE(pushed.contains(left.x(), left.y()));
+  EXPECT_FALSE(pushed.contains(right.x(), right.y()));
+  EXPECT_TRUE(planner.reachable_from({1.025, 0.75}).empty());
 }
 
 // cell_of gives a point's cell, and nothing for a point off the grid, its far edges included.

@@ -6,6 +6,7 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -81,6 +82,35 @@ struct PlanResult {
   bool ok() const { return status == PlanStatus::kOk || status == PlanStatus::kOkThroughForbidden; }
 };
 
+/// The cells of a planning grid that a plan from one start can reach past the static obstacles, kept as
+/// runs of cells along each row: a 1 km grid of open floor takes a few runs a row, not a bit a cell.
+class Reach {
+ public:
+  struct Run {
+    int first;  ///< the run's first column
+    int last;   ///< its last column, inclusive
+  };
+
+  Reach() = default;
+  /// Runs given row by row: row j's are runs[row_starts[j] .. row_starts[j + 1]), in column order.
+  Reach(std::vector<Run> runs, std::vector<std::size_t> row_starts)
+      : runs_(std::move(runs)), row_starts_(std::move(row_starts)) {}
+
+  /// Whether no cell is reached: the start is blocked.
+  bool empty() const { return runs_.empty(); }
+  /// The reached runs of row j, in column order.
+  std::span<const Run> row(int j) const {
+    const auto k = static_cast<std::size_t>(j);
+    return {runs_.data() + row_starts_[k], row_starts_[k + 1] - row_starts_[k]};
+  }
+  /// Whether cell (i, j) is reached; (i, j) must lie on the grid.
+  bool contains(int i, int j) const;
+
+ private:
+  std::vector<Run> runs_;
+  std::vector<std::size_t> row_starts_;  // one more than the grid's rows
+};
+
 /// A* on an 8-connected grid with the octile heuristic and no corner cutting (a diagonal move needs both
 /// cells beside it free), optimal for its costs: moving into a cell costs the move's length (resolution or
 /// resolution * sqrt 2 [m]) times (1 + v_weight * V / lambda_present) of the conditioning cell holding that
@@ -151,10 +181,9 @@ class GridPlanner {
   /// The cell (i, j) holding a world point [m], or nothing off the grid.
   std::optional<Eigen::Vector2i> cell_of(const Eigen::Vector2d& p_W) const;
   /// The cells a plan from `start` [m] can reach past the static obstacles alone (the learned cost and the
-  /// temporary obstacles left out), row-major over width() x height(), the start's own cell among them; all
-  /// false when a plan from there ends start_blocked. A goal outside them always ends no_path or
-  /// goal_blocked.
-  std::vector<bool> reachable_from(const Eigen::Vector2d& start) const;
+  /// temporary obstacles left out), the start's own cell among them; none when a plan from there ends
+  /// start_blocked. A goal outside them always ends no_path or goal_blocked.
+  Reach reachable_from(const Eigen::Vector2d& start) const;
 
   /// Search tiles allocated so far (kTileSide x kTileSide cells each).
   std::size_t tile_count() const;
