@@ -287,8 +287,8 @@ class Collector : public mission::RunObserver {
                              "shortest_m", "bumps", "replans"})
       column(t, name);
     for (const mission::ErrandRecord& r : errands_) {
-      put_time(t, calendar_.at(r.start), "start");
-      column(t, "end").append(app::clock_text(calendar_.at(r.end).second_of_day));
+      put_time(t, app::errand_start(calendar_, r), "start");
+      column(t, "end").append(app::errand_end_text(r));
       column(t, "place").append(r.place);
       column(t, "status").append(std::string(mission::errand_status_name(r.status)));
       column(t, "duration_s").append(r.end - r.start);

@@ -170,15 +170,23 @@ void RunOutputs::on_event(const mission::PlacedEvent& e) {
   unfinished_.count(e.event.type);
 }
 
+WeekTime errand_start(const WorkCalendar& calendar, const mission::ErrandRecord& record) {
+  const double midnight = WorkCalendar::start_of_day(record.day);
+  WeekTime start = calendar.at(midnight);
+  start.second_of_day = std::min(record.start - midnight, kSecondsPerDay);
+  return start;
+}
+
+std::string errand_end_text(const mission::ErrandRecord& record) {
+  return clock_text(std::min(record.end - WorkCalendar::start_of_day(record.day), kSecondsPerDay));
+}
+
 void RunOutputs::on_errand(const mission::ErrandRecord& r) {
-  const WorkCalendar calendar = scenario_.run.calendar();
-  const WeekTime start = calendar.at(r.start);
   row_.clear();
-  append_day(row_, start);
-  row_ += clock_text(calendar.at(r.end).second_of_day) + ',' + r.place + ',' +
-          mission::errand_status_name(r.status) + ',' + fixed(r.end - r.start, 1) + ',' +
-          fixed(r.distance, 3) + ',' + fixed(r.shortest, 3) + ',' + std::to_string(r.bumps) + ',' +
-          std::to_string(r.replans) + '\n';
+  append_day(row_, errand_start(scenario_.run.calendar(), r));
+  row_ += errand_end_text(r) + ',' + r.place + ',' + mission::errand_status_name(r.status) + ',' +
+          fixed(r.end - r.start, 1) + ',' + fixed(r.distance, 3) + ',' + fixed(r.shortest, 3) + ',' +
+          std::to_string(r.bumps) + ',' + std::to_string(r.replans) + '\n';
   errands_.write(row_);
   ++unfinished_.errands;
   if (r.status == mission::ErrandStatus::kDone)

@@ -59,12 +59,17 @@ class RunOutputs : public mission::RunObserver {
 
 /// The version of what a run writes: raised on every change of an output's columns, statuses or formats that
 /// a script reading the old ones would misread (CHANGELOG.md lists them).
-inline constexpr int kOutputsVersion = 3;
+inline constexpr int kOutputsVersion = 4;
 
 /// A day as days.csv has it: its counts, and the means and ratios of its errands done.
 io::DayRecord day_record(const mission::DayStats& day);
 
 /// "HH:MM:SS" of a second of the day, with `decimals` digits of the second after a point ("HH:MM:SS.sss").
 std::string clock_text(double second_of_day, int decimals = 0);
+/// An errand's start, on the day it belongs to: its second of the day since that day's midnight, up to
+/// 86400 for one midnight came before (errands.csv's day, weekday and start).
+WeekTime errand_start(const WorkCalendar& calendar, const mission::ErrandRecord& record);
+/// An errand's end as errands.csv writes it, since the midnight of its day: 24:00:00 when cut at midnight.
+std::string errand_end_text(const mission::ErrandRecord& record);
 
 }  // namespace groundhog::app

@@ -21,6 +21,8 @@ const char* errand_status_name(ErrandStatus status) {
       return "stuck";
     case ErrandStatus::kHurtRepeatedly:
       return "hurt_repeatedly";
+    case ErrandStatus::kDayEnded:
+      return "day_ended";
   }
   return "?";
 }
@@ -85,26 +87,35 @@ struct WeekdayRunner::Impl {
     }
   }
 
-  // One trip: there and, for an errand, back to the dock. A robot that cannot get home is carried there.
-  void run_trip(const std::string& place, const Pose2& goal, bool and_back, const std::string& trigger) {
+  // One trip: there and, for an errand, back to the dock, within the day: at midnight (day_end [s]) what is
+  // under way ends and what is still due is not begun. A robot that cannot get home is carried there.
+  void run_trip(const std::string& place, const Pose2& goal, bool and_back, const std::string& trigger,
+                double day_end) {
     DayStats& today = nav.today();
     ErrandRecord record;
-    record.day = calendar.at(nav.time()).day;
+    record.day = today.day;
     record.place = place;
     record.start = nav.time();
+    if (nav.time() >= day_end) {
+      record.status = ErrandStatus::kDayEnded;
+      record.end = nav.time();
+      count(record, today);
+      return;
+    }
     // What was bumped into on earlier trips may have gone; forgotten first, so that the shortest way is the
     // static map's.
     nav.clear_temporary_obstacles();
     record.shortest = nav.shortest(nav.simulation().pose(), goal) +
                       (and_back ? nav.shortest(goal, config.missions.dock) : 0.0);
     const DayStats before = today;  // the trip's counts are what it adds
-    const double deadline = nav.time() + config.missions.errand_timeout;
+    const double deadline = std::min(nav.time() + config.missions.errand_timeout, day_end);
     nav.begin_trip();
     DriveOutcome outcome = nav.drive_to(goal, deadline);
     if (outcome == DriveOutcome::kArrived && !trigger.empty()) nav.simulation().world().fire_trigger(trigger);
     if (outcome == DriveOutcome::kArrived && and_back) outcome = nav.drive_to(config.missions.dock, deadline);
     if (outcome == DriveOutcome::kInterrupted) return;
     record.status = outcome == DriveOutcome::kArrived          ? ErrandStatus::kDone
+                    : nav.time() >= day_end                    ? ErrandStatus::kDayEnded
                     : outcome == DriveOutcome::kNoPath         ? ErrandStatus::kNoPath
                     : outcome == DriveOutcome::kHurtRepeatedly ? ErrandStatus::kHurtRepeatedly
                                                                : nav.why_timed_out();
@@ -112,7 +123,7 @@ struct WeekdayRunner::Impl {
       // Try once more to get home, then carry the robot there. The watch goes on: a trip given up as hurt
       // repeatedly is not driven home through more of the same, it is carried at once.
       const DriveOutcome home =
-          nav.drive_to(config.missions.dock, nav.time() + config.missions.errand_timeout);
+          nav.drive_to(config.missions.dock, std::min(nav.time() + config.missions.errand_timeout, day_end));
       if (home == DriveOutcome::kInterrupted) return;
       if (!nav.path_end_reached()) nav.teleport(config.missions.dock);
     }
@@ -120,6 +131,11 @@ struct WeekdayRunner::Impl {
     record.distance = today.distance - before.distance;
     record.bumps = today.bumps - before.bumps;
     record.replans = today.replans - before.replans;
+    count(record, today);
+  }
+
+  // An errand or leg ended: counted in the day, and told.
+  void count(const ErrandRecord& record, DayStats& today) {
     ++today.errands;
     if (record.status == ErrandStatus::kDone) {
       ++today.errands_ok;
@@ -138,13 +154,14 @@ struct WeekdayRunner::Impl {
     today.day = day;
     today.weekday = calendar.at(WorkCalendar::start_of_day(day)).weekday;
     const double midnight = WorkCalendar::start_of_day(day);
+    const double day_end = WorkCalendar::start_of_day(day + 1);
     const MissionConfig& m = config.missions;
     if (!m.route.empty() && midnight + m.route_start >= nav.time()) {
       wait_until(midnight + m.route_start);
       nav.drive_route(true);
       for (const RouteStep& step : m.route) {
         if (nav.interrupted()) break;
-        run_trip(step.place, step.goal, false, step.trigger);
+        run_trip(step.place, step.goal, false, step.trigger, day_end);
       }
       nav.drive_route(false);
     }
@@ -153,9 +170,9 @@ struct WeekdayRunner::Impl {
       const double at = midnight + errand.start;
       if (at < midnight + start_of_workday) continue;  // before the day began
       wait_until(at);
-      if (!nav.interrupted()) run_trip(errand.place, errand.goal, true, "");
+      if (!nav.interrupted()) run_trip(errand.place, errand.goal, true, "", day_end);
     }
-    wait_until(WorkCalendar::start_of_day(day + 1));
+    wait_until(day_end);
     if (nav.interrupted()) return;
     days.push_back(today);
     totals += today;

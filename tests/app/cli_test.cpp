@@ -320,7 +320,7 @@ TEST(Cli, ResolvedScenarioRunsTheSameRun) {
                 .code,
             0);
   const std::string summary = slurp(dir / "a" / "summary.json");
-  EXPECT_THAT(summary, testing::HasSubstr("\"outputs_version\": 3,"));
+  EXPECT_THAT(summary, testing::HasSubstr("\"outputs_version\": 4,"));
   EXPECT_THAT(summary, testing::ContainsRegex("\"commit\": \"[0-9a-f]+(\\+dirty)?\""));
   EXPECT_THAT(summary, testing::HasSubstr("\"seed\": 5,"));
   const Result r = groundhog("run " + (dir / "a" / "resolved_scenario.yaml").string() + " --quiet --out " +

@@ -214,6 +214,39 @@ TEST(WeekdayRunner, UnreachableGoalIsAStatus) {
   EXPECT_LT((runner.simulation().true_pose().p_W - s.run.missions.dock.p_W).norm(), 0.3);
 }
 
+// A day ends at midnight: the errand under way ends day_ended there, one still due is not begun, both are
+// the day's; the next day begins on time, its errands at their hours.
+TEST(WeekdayRunner, ADayEndsAtMidnight) {
+  scenario::Scenario s = scenario::load_scenario(kScenarios / "experiment1.yaml");
+  s.run.days = 2;
+  s.run.missions.route.clear();
+  const Pose2 goal = s.places.at("goal");
+  s.run.missions.errands = {{"goal", goal, kSecondsPerDay - 10.0}, {"goal", goal, kSecondsPerDay - 5.0}};
+  ASSERT_FALSE(mission::find_problem(s.run)) << mission::find_problem(s.run).message();
+  WeekdayRunner runner(s.run);
+  Recorder recorder;
+  runner.set_observer(&recorder);
+  ASSERT_EQ(runner.run(), RunStatus::kDone);
+  ASSERT_EQ(recorder.errands.size(), 4u);
+  for (std::int64_t day = 0; day < 2; ++day) {
+    SCOPED_TRACE(day);
+    const double midnight = WorkCalendar::start_of_day(day);
+    const ErrandRecord& under_way = recorder.errands[static_cast<std::size_t>(2 * day)];
+    const ErrandRecord& due = recorder.errands[static_cast<std::size_t>(2 * day + 1)];
+    EXPECT_EQ(under_way.day, day);
+    EXPECT_EQ(under_way.start, midnight + kSecondsPerDay - 10.0);
+    EXPECT_EQ(under_way.status, ErrandStatus::kDayEnded);
+    EXPECT_GE(under_way.end, midnight + kSecondsPerDay);
+    EXPECT_LT(under_way.end, midnight + kSecondsPerDay + 0.1);  // within a physics step of midnight
+    EXPECT_EQ(due.day, day);
+    EXPECT_EQ(due.status, ErrandStatus::kDayEnded);
+    EXPECT_EQ(due.start, due.end);
+    EXPECT_EQ(due.distance, 0.0);
+    EXPECT_EQ(runner.days()[static_cast<std::size_t>(day)].errands, 2);
+    EXPECT_EQ(runner.days()[static_cast<std::size_t>(day)].timeouts, 2);
+  }
+}
+
 // A stop request ends the run at the next second, with what was done so far.
 TEST(WeekdayRunner, StopsWhenAsked) {
   const scenario::Scenario s = scenario::load_scenario(kScenarios / "experiment1.yaml");
