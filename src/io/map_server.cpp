@@ -438,8 +438,8 @@ Raster<T> decode_png_map(std::string_view bytes, MapMode mode, const MakeTable& 
   const bool has_alpha = channels == 2 || channels == 4;
   const int colours = has_alpha ? channels - 1 : channels;
   // As nav2's map_server: a pixel's shade is the mean of its red, green and blue (a grey pixel's three
-  // equal), and in trinary mode of its alpha too, so that transparency reads as white. In scale mode a
-  // pixel not fully opaque is unknown; raw mode does not look at alpha.
+  // equal), and in trinary mode of its alpha too, so that a transparent pixel reads darker than its colour.
+  // In scale mode a pixel not fully opaque is unknown; raw mode does not look at alpha.
   const bool alpha_averaged = has_alpha && mode == MapMode::kTrinary;
   const bool opaque_only = has_alpha && mode == MapMode::kScale;
   const int divisor = alpha_averaged ? 4 : colours;

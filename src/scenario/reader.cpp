@@ -184,6 +184,16 @@ Scenario Reader::read(const StrictNode& root) {
               "cell lies within " +
                   inflation);
   if (places.failed()) origins_.fail(places.problem(), root);
+  // Without a dock of its own the robot's start is the dock, where every errand ends.
+  const bool start_is_dock = !s.places.contains(run.missions.dock_place);
+  if (start_is_dock && !run.missions.errands.empty()) {
+    const Eigen::Vector2i cell = *planner.cell_of(run.sim.robot.start.p_W);
+    places.that(!planner.blocked(cell.x(), cell.y()), &run.sim.robot.start, "robot.start",
+                "is the dock (no place is named dock) and lies within " + inflation +
+                    " of a wall, an obstacle, the map's occupied cells or the planner grid's edge, where "
+                    "that grid is blocked: no errand could end back here (move it farther away, name a "
+                    "dock among the places, or lower planner.inflation_margin)");
+  }
   for (const auto& [name, pose] : s.places) {
     const Eigen::Vector2i cell = *planner.cell_of(pose.p_W);
     if (planner.blocked(cell.x(), cell.y())) {

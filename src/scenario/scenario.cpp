@@ -130,18 +130,20 @@ ConfigProblem find_problem(const PictureConfig& c, int days, const sim::WorldCon
     const render::VMapFrame frame = render::v_map_frame(&world, nullptr, grid, c.pixels_per_metre, c.view);
     std::string problem = frame.problem();
     if (!problem.empty() && c.pixels_per_metre == 0.0 && frame.width_px >= 1.0 && frame.height_px >= 1.0) {
-      // Too large at the least scale the automatic one takes: say which scale would do.
-      double fits = 0.0;  // the largest scale found that fits, to 0.001 px/m
+      // Too large at the automatic scale: say which scale would do.
+      double fits = 0.0;  // the largest scale found that fits, to within 0.002 px/m
       for (double step = 64.0; step >= 0.001; step /= 2.0) {
         const double tried = fits + step;
         if (render::v_map_frame(&world, nullptr, grid, tried, c.view).problem().empty()) fits = tried;
       }
       problem = "left automatic, it draws the V-maps' " + fixed_text(frame.view.sizes().x(), 2) + " m x " +
                 fixed_text(frame.view.sizes().y(), 2) + " m at " + fixed_text(frame.pixels_per_metre, 2) +
-                " px/m, the least it takes, as " + fixed_text(frame.width_px, 0) + " x " +
-                fixed_text(frame.height_px, 0) + " px, beyond " + std::to_string(render::kMaxVMapSide) +
-                " px a side: give it a scale of at most " + fixed_text(std::floor(fits * 100.0) / 100.0, 2) +
-                " px/m, or set pictures.vmaps: none";
+                " px/m (about " + fixed_text(render::kVMapAutoWidth, 0) +
+                " px across the width, kept within " + fixed_text(render::kVMapAutoMinScale, 0) + " to " +
+                fixed_text(render::kVMapAutoMaxScale, 0) + " px/m) as " + fixed_text(frame.width_px, 0) +
+                " x " + fixed_text(frame.height_px, 0) + " px, beyond " +
+                std::to_string(render::kMaxVMapSide) + " px a side: give it a scale of at most " +
+                fixed_text(std::floor(fits * 100.0) / 100.0, 2) + " px/m, or set pictures.vmaps: none";
     }
     check.that(problem.empty(), &c.pixels_per_metre, "pixels_per_metre", problem);
   }

@@ -268,8 +268,8 @@ TEST(MapServer, RawModeIgnoresAlpha) {
 }
 
 // Scale mode's grades at its ends are occupied and free: with the thresholds at 1 and 0 (those of the nav2
-// masks groundhog writes), black is occupied and white free, the greys between unknown (level 3 grades to
-// 99; levels 1 and 2 to 100).
+// masks groundhog writes), black is occupied and white free, the greys between unknown (level 1 grades to
+// 100, levels 2 and 3 to 99).
 TEST(MapServer, ScaleModeGradesItsEndsAsOccupiedAndFree) {
   MapMetadata metadata = with_mode(MapMode::kScale);
   metadata.occupied_thresh = 1.0;

@@ -181,8 +181,9 @@ class GridPlanner {
   /// The cell (i, j) holding a world point [m], or nothing off the grid.
   std::optional<Eigen::Vector2i> cell_of(const Eigen::Vector2d& p_W) const;
   /// The cells a plan from `start` [m] can reach past the static obstacles alone (the learned cost and the
-  /// temporary obstacles left out), the start's own cell among them; none when a plan from there ends
-  /// start_blocked. A goal outside them always ends no_path or goal_blocked.
+  /// temporary obstacles left out), among them the cell a plan from there starts at (the start's own, or for
+  /// a start in the inflation the nearest free one); none when a plan from there ends start_blocked. A goal
+  /// outside them always ends no_path or goal_blocked.
   Reach reachable_from(const Eigen::Vector2d& start) const;
 
   /// Search tiles allocated so far (kTileSide x kTileSide cells each).
