@@ -88,6 +88,7 @@ std::string window_text(const CalendarWindow& w) {
   std::string text;
   int open_days = 0;
   for (int d = 0; d < kWeekdayCount; ++d) open_days += w.weekdays[d] ? 1 : 0;
+  if (open_days == 0) return "never";
   if (open_days < kWeekdayCount) {
     for (int d = 0; d < kWeekdayCount; ++d) {
       if (!w.weekdays[d]) continue;
@@ -155,8 +156,8 @@ int render_preview(const RenderOptions& options) {
   for (std::size_t c = 0; c < world.crowd_flows.size(); ++c) {
     const sim::CrowdFlowConfig& crowd = world.crowd_flows[c];
     routes.push_back(crowd.route);
-    labels.push_back(
-        {crowd.route.front(), named(crowd.name, "crowd_flows", c) + ": " + window_text(crowd.window)});
+    labels.push_back({crowd.route.front(),
+                      named(crowd.name, "crowd_flows", c) + ": " + window_text(sim::arrival_window(crowd))});
   }
   for (std::size_t r = 0; r < world.crowd_replays.size(); ++r) {
     const sim::CrowdReplayConfig& replay = world.crowd_replays[r];

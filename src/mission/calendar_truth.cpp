@@ -46,7 +46,7 @@ conditioning::GroundTruth calendar_truth(const RunConfig& config) {
     r.points = flow.route;
     r.closed = false;
     r.radius = flow.lateral_spread + flow.radius;
-    r.window = flow.window;
+    r.window = sim::arrival_window(flow);  // nobody walks it on a weekday of rate 0
   }
   for (std::size_t i = 0; i < world.crowd_replays.size(); ++i) {
     const sim::CrowdReplayConfig& replay = world.crowd_replays[i];

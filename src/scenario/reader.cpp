@@ -477,6 +477,7 @@ void Reader::read_errand(const StrictNode& node, const Scenario& s,
                          std::vector<std::pair<mission::Errand, StrictNode>>& out) {
   const StrictNode to = node["to"];
   std::vector<StrictNode> places = to.is_sequence() ? to.items(1, 1000) : std::vector<StrictNode>{to};
+  for (const StrictNode& p : places) place(p, s);    // each checked, also those no time reaches
   std::vector<std::pair<double, StrictNode>> times;  // each with where it is given
   const auto at = node.optional("at");
   const auto every = node.optional("every_minutes");

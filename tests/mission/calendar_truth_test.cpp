@@ -36,6 +36,16 @@ TEST_F(OfficeTruth, TheLunchAisleHoldsHarmAtNoonAndTheStairEdgeAlways) {
     EXPECT_TRUE(holds(truth_.cells_in_hour(at(0, Weekday::kMonday, hour)), g, 10.5, 13.7)) << hour;
 }
 
+// A crowd nobody walks on a weekday (its rate 0 there) holds no harm that day.
+TEST(CalendarTruth, ACrowdHoldsHarmOnlyOnTheWeekdaysItComes) {
+  mission::RunConfig run = scenario::load_scenario(kScenarios / "office_week.yaml").run;
+  ASSERT_FALSE(run.sim.world.crowd_flows.empty());
+  for (sim::CrowdFlowConfig& flow : run.sim.world.crowd_flows) flow.spawn_rate[4] = 0.0;  // Friday
+  const conditioning::GroundTruth truth = calendar_truth(run);
+  EXPECT_TRUE(holds(truth.cells_in_hour(at(3, Weekday::kThursday, 12.5)), run.grid, 18.0, 4.35));
+  EXPECT_FALSE(holds(truth.cells_in_hour(at(4, Weekday::kFriday, 12.5)), run.grid, 18.0, 4.35));
+}
+
 // The delivery box stands in the workshop's door on Tuesday and Thursday mornings only.
 TEST_F(OfficeTruth, TheDeliveryBoxIsThereOnItsMornings) {
   const conditioning::Grid& g = run_.grid;

@@ -128,6 +128,23 @@ TEST(CrowdFlow, NobodyOnAWeekdayTheWindowIsOff) {
   EXPECT_FALSE(people(flow, WorkCalendar::start_of_day(2) + open).empty());
 }
 
+// Nobody comes on a weekday whose rate is 0, and the flow's arrival window is closed then: what the
+// calendar's truth and the preview's label go by.
+TEST(CrowdFlow, ArrivalWindowClosesOnWeekdaysOfNoRate) {
+  CrowdFlowConfig config = corner_flow();
+  config.window.weekdays = {true, true, true, false, true};
+  config.spawn_rate = {0.1, 0.0, 0.2, 0.1, 0.0};
+  const CrowdFlow flow(config, 1, WorkCalendar(Weekday::kMonday));
+  for (std::int64_t day : {1, 4}) {  // Tue, Fri
+    for (double s = 0.0; s < kSecondsPerDay; s += 5.0)
+      ASSERT_TRUE(people(flow, WorkCalendar::start_of_day(day) + s).empty()) << day << " " << s;
+  }
+  const std::array<bool, kWeekdayCount> open = {true, false, true, false, false};
+  EXPECT_EQ(arrival_window(config).weekdays, open);
+  EXPECT_EQ(arrival_window(config).from, config.window.from);
+  EXPECT_EQ(arrival_window(config).to, config.window.to);
+}
+
 // Over many days, the mean count of arrivals is the rate times the window's length (a Poisson count).
 TEST(CrowdFlow, ArrivalsAverageRateTimesWindow) {
   CrowdFlowConfig config;

@@ -36,6 +36,13 @@ struct CrowdFlowConfig {
 /// The first thing wrong with a flow (its route, window, rate, speeds), or none.
 ConfigProblem find_problem(const CrowdFlowConfig& config);
 
+/// When a flow's people come: its window, closed on the weekdays whose rate is 0.
+inline CalendarWindow arrival_window(const CrowdFlowConfig& flow) {
+  CalendarWindow window = flow.window;
+  for (int d = 0; d < kWeekdayCount; ++d) window.weekdays[d] = window.weekdays[d] && flow.spawn_rate[d] > 0.0;
+  return window;
+}
+
 /// A recorded pedestrian: samples at increasing times, in the recording's own frame.
 struct PedestrianTrack {
   int id = 0;
