@@ -80,6 +80,11 @@ std::string what_blocks(const WorldConfig& w, const Eigen::Vector2d& p, double r
     if (distance_to_segment(p, w.walls[i].a, w.walls[i].b) < radius)
       return "puts the robot's disc across " + item("world.walls", i);
   }
+  for (std::size_t i = 0; i < w.hazards.size(); ++i) {
+    if (w.hazards[i].window.always() && point_in_polygon(p, w.hazards[i].polygon))
+      return "lies in " + item("world.hazards", i) +
+             ", there at every hour: the robot would drop a wheel here";
+  }
   return {};
 }
 

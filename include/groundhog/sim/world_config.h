@@ -121,8 +121,9 @@ ConfigProblem find_problem(const WorldConfig& config);
 /// Adds a problem when p [m] lies beyond kMaxCoordinate on an axis, naming key[0] or key[1].
 void check_within_world(ConfigCheck& check, const Eigen::Vector2d& p, const std::string& key);
 /// What keeps a robot of `radius` [m] from standing at p [m] in a sound world: p off the map or on a cell
-/// of it that is not free floor, or the robot's disc across an obstacle or a wall. Empty when nothing does.
-/// Boxes come and go, and are not asked.
+/// of it that is not free floor, the robot's disc across an obstacle or a wall, or p in a hazard that is
+/// there at every hour. Empty when nothing does. Boxes and hazards with a window come and go, and are not
+/// asked.
 std::string what_blocks(const WorldConfig& world, const Eigen::Vector2d& p, double radius);
 
 }  // namespace groundhog::sim
