@@ -32,6 +32,10 @@ void apply_overrides(StrictNode& root, const std::vector<Override>& overrides) {
       const std::size_t dot = o.path.find('.', start);
       keys.push_back(o.path.substr(start, dot - start));
       if (keys.back().empty()) fail(o.path, "an empty key in the path");
+      if (const std::size_t bracket = keys.back().find('['); bracket != std::string::npos) {
+        const std::string list = o.path.substr(0, start + bracket);
+        fail(o.path, "a key path cannot pick an item of a list: give the whole list, as " + list + "=[...]");
+      }
       if (dot == std::string::npos) break;
       start = dot + 1;
     }

@@ -352,6 +352,18 @@ TEST(Scenario, RefusesAPlaceOffThePlannersGrid) {
       "over the conditioning grid and any map), where no path reaches");
 }
 
+// An override cannot pick a list's item: told so, with how to give the whole list.
+TEST(Scenario, AnOverrideOfAListsItemSaysToGiveTheList) {
+  EXPECT_THAT(
+      [] {
+        load_scenario(kScenarios / "corridor.yaml", {parse_override("missions.route.steps[0].to=start")});
+      },
+      ::testing::ThrowsMessage<InputError>(
+          ::testing::StrEq("--set missions.route.steps[0].to=start: missions.route.steps[0].to: a key path "
+                           "cannot pick an item "
+                           "of a list: give the whole list, as missions.route.steps=[...]")));
+}
+
 // A whole number too large for its field is told with the field's own range, not a machine word's.
 TEST(Scenario, AWholeNumberTooLargeIsToldWithItsKeysRange) {
   for (const std::string days : {"2147483648", "99999999999999999999", "-99999999999999999999"}) {
