@@ -30,8 +30,11 @@ void Reader::read_window(const StrictNode& node, CalendarWindow& window) {
   origins_.section(window, node);
   if (auto days = node.optional("days")) {
     window.weekdays.fill(false);
-    for (const StrictNode& day : days->items(1, kWeekdayCount))
-      window.weekdays[static_cast<int>(read_weekday(day))] = true;
+    for (const StrictNode& day : days->items(1, kWeekdayCount)) {
+      bool& open = window.weekdays[static_cast<int>(read_weekday(day))];
+      if (open) day.fail(day.node().Scalar() + " is given twice");
+      open = true;
+    }
   }
   if (auto from = node.optional("from")) window.from = from->as_time_of_day();
   if (auto to = node.optional("to")) window.to = to->as_time_of_day();
