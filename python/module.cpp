@@ -159,9 +159,7 @@ struct Memory {
 };
 
 Memory copy_of(const conditioning::LearningModel& model, const std::shared_ptr<const scenario::Scenario>& s) {
-  const mission::RunConfig& run = s->run;
-  return {s, io::parse_model(io::format_model(model), s->name + " (memory)", run.learning, run.conditioning,
-                             run.grid, mission::model_truth(run))};
+  return {s, app::model_of_memory(io::format_model(model), s->name + " (memory)", s->run)};
 }
 
 py::array_t<double> dense(const conditioning::CostMap& map) {
@@ -376,9 +374,7 @@ py::dict run(const Scenario& scenario, std::optional<int> days, std::optional<st
     code = app::run_scenario(options);
   } else {
     std::unique_ptr<conditioning::LearningModel> start;
-    if (memory)
-      start = io::parse_model(io::format_model(*memory->model), "memory", s.s->run.learning,
-                              s.s->run.conditioning, s.s->run.grid, mission::model_truth(s.s->run));
+    if (memory) start = app::model_of_memory(io::format_model(*memory->model), "memory", s.s->run);
     mission::WeekdayRunner runner(s.s->run, std::move(start));
     runner.set_observer(&collector);
     {

@@ -9,10 +9,11 @@
 #include <groundhog/io/atomic_file.h>
 #include <groundhog/io/memory_file.h>
 #include <groundhog/io/model_file.h>
-#include <groundhog/mission/calendar_truth.h>
 #include <groundhog/render/png.h>
 #include <groundhog/render/v_map.h>
 #include <groundhog/scenario/scenario.h>
+
+#include "run_command.h"
 
 namespace groundhog::app {
 
@@ -20,8 +21,7 @@ std::unique_ptr<conditioning::LearningModel> load_any_memory(const std::string& 
                                                              mission::RunConfig run) {
   const std::string text = io::read_file(path);
   run.learning.model = io::model_in(text, path);
-  if (run.learning.model != conditioning::ModelKind::kRescorlaWagner)
-    return io::parse_model(text, path, run.learning, run.conditioning, run.grid, mission::model_truth(run));
+  if (run.learning.model != conditioning::ModelKind::kRescorlaWagner) return model_of_memory(text, path, run);
   conditioning::Memory memory = io::parse_memory(text, path);
   const std::string mismatch = conditioning::find_mismatch(memory, run.grid, std::nullopt);
   if (!mismatch.empty()) throw InputError(path + ": " + mismatch);

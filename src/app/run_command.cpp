@@ -127,6 +127,11 @@ class Progress : public mission::RunObserver {
 
 }  // namespace
 
+std::unique_ptr<conditioning::LearningModel> model_of_memory(std::string_view text, const std::string& source,
+                                                             const mission::RunConfig& run) {
+  return io::parse_model(text, source, run.learning, run.conditioning, run.grid, mission::model_truth(run));
+}
+
 int run_scenario(const RunOptions& options) {
   const auto started = Clock::now();
   std::vector<scenario::Override> overrides;
@@ -144,10 +149,8 @@ int run_scenario(const RunOptions& options) {
   if (!options.memory_in.empty())
     learned = io::load_model(options.memory_in, s.run.learning, s.run.conditioning, s.run.grid,
                              mission::model_truth(s.run));
-  if (options.memory_in_model != nullptr) {
-    learned = io::parse_model(io::format_model(*options.memory_in_model), "memory", s.run.learning,
-                              s.run.conditioning, s.run.grid, mission::model_truth(s.run));
-  }
+  if (options.memory_in_model != nullptr)
+    learned = model_of_memory(io::format_model(*options.memory_in_model), "memory", s.run);
 
   std::vector<io::DayRecord> baseline;
   if (!options.baseline.empty()) baseline = io::load_days(options.baseline);

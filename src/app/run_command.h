@@ -5,6 +5,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace groundhog::conditioning {
@@ -12,7 +13,8 @@ class LearningModel;
 }
 namespace groundhog::mission {
 class RunObserver;
-}
+struct RunConfig;
+}  // namespace groundhog::mission
 namespace groundhog::scenario {
 struct Scenario;
 }
@@ -41,6 +43,11 @@ struct RunOptions {
   /// Called with what was learned once the outputs are written.
   std::function<void(const conditioning::LearningModel&)> on_finish;
 };
+
+/// A memory's text as the learning model `run` continues: checked against the run's model, grid and keying
+/// as --memory-in's file is (io::parse_model, the oracle given the calendar's truth), `source` naming it.
+std::unique_ptr<conditioning::LearningModel> model_of_memory(std::string_view text, const std::string& source,
+                                                             const mission::RunConfig& run);
 
 /// `groundhog run`: checks everything first (bad input writes nothing), runs the scenario's weekdays and
 /// writes the outputs. Returns the exit code; throws InputError for bad input.

@@ -89,40 +89,15 @@ ParsedMetadata parse_metadata(const std::filesystem::path& yaml_path) {
 // ---------------------------------------------------------------------------------------------------------
 // Pixels to occupancy.
 
-// The class of a level 0..maxval, as map_server computes it: a grey level, or a sum of the channels a
-// pixel's shade is the mean of, maxval then their count times the image's.
-Occupancy classify(int level, int maxval, const MapMetadata& m) {
+// The value nav2's map_server gives a level 0..maxval in its OccupancyGrid message, 0..100 or -1: a grey
+// level, or a sum of the channels a pixel's shade is the mean of, maxval then their count times the image's.
+std::int8_t nav2_value(int level, int maxval, const MapMetadata& m) {
   if (m.mode == MapMode::kRaw) {
     // As nav2: the pixel scaled to 0..255 is the occupancy in percent, and negate does not apply.
     const double percent = std::round(level * 255.0 / maxval);
-    if (percent > kRawPercentMax) return Occupancy::kUnknown;
-    if (percent >= m.occupied_thresh * 100.0) return Occupancy::kOccupied;
-    if (percent <= m.free_thresh * 100.0) return Occupancy::kFree;
-    return Occupancy::kUnknown;
-  }
-  // (maxval - p) / maxval is map_server's (255 - p) / 255 for 8-bit images, to the last bit.
-  const double occupancy =
-      m.negate ? static_cast<double>(level) / maxval : static_cast<double>(maxval - level) / maxval;
-  if (occupancy > m.occupied_thresh) return Occupancy::kOccupied;
-  if (occupancy < m.free_thresh) return Occupancy::kFree;
-  if (m.mode == MapMode::kScale) {
-    // nav2 grades these 0..100: its ends are free and occupied, as its costmap reads them; groundhog has no
-    // cost between, so the rest stay unknown, for world.unknown_space to settle.
-    const double graded =
-        std::rint((occupancy - m.free_thresh) / (m.occupied_thresh - m.free_thresh) * 100.0);
-    if (graded >= 100.0) return Occupancy::kOccupied;
-    if (graded <= 0.0) return Occupancy::kFree;
-  }
-  return Occupancy::kUnknown;
-}
-
-// The value nav2's map_server gives a level 0..maxval (as classify's) in its OccupancyGrid message: 0..100,
-// or -1.
-std::int8_t nav2_value(int level, int maxval, const MapMetadata& m) {
-  if (m.mode == MapMode::kRaw) {
-    const double percent = std::round(level * 255.0 / maxval);
     return percent > kRawPercentMax ? std::int8_t{-1} : static_cast<std::int8_t>(percent);
   }
+  // (maxval - p) / maxval is map_server's (255 - p) / 255 for 8-bit images, to the last bit.
   const double occupancy =
       m.negate ? static_cast<double>(level) / maxval : static_cast<double>(maxval - level) / maxval;
   if (occupancy > m.occupied_thresh) return 100;
@@ -130,6 +105,20 @@ std::int8_t nav2_value(int level, int maxval, const MapMetadata& m) {
   if (m.mode == MapMode::kTrinary) return -1;
   return static_cast<std::int8_t>(
       std::rint((occupancy - m.free_thresh) / (m.occupied_thresh - m.free_thresh) * 100.0));
+}
+
+// The class of a level, as nav2_value's: raw percent by the thresholds; otherwise 100 occupied and 0 free,
+// as nav2's costmap reads scale mode's ends. groundhog has no cost between, so the rest stay unknown, for
+// world.unknown_space to settle.
+Occupancy classify(int level, int maxval, const MapMetadata& m) {
+  const int value = nav2_value(level, maxval, m);
+  if (value < 0) return Occupancy::kUnknown;
+  if (m.mode == MapMode::kRaw) {
+    if (value >= m.occupied_thresh * 100.0) return Occupancy::kOccupied;
+    if (value <= m.free_thresh * 100.0) return Occupancy::kFree;
+    return Occupancy::kUnknown;
+  }
+  return value == 100 ? Occupancy::kOccupied : value == 0 ? Occupancy::kFree : Occupancy::kUnknown;
 }
 
 // What each grey level of an image becomes, computed once; and what a pixel not fully opaque becomes.

@@ -184,24 +184,24 @@ Scenario Reader::read(const StrictNode& root) {
               "cell lies within " +
                   inflation);
   if (places.failed()) origins_.fail(places.problem(), root);
+  // The planner's cell of a pose on its grid.
+  const auto cell_of = [&](const Pose2& pose) { return *planner.cell_of(pose.p_W); };
+  const auto blocked = [&](const Eigen::Vector2i& cell) { return planner.blocked(cell.x(), cell.y()); };
+  const std::string within = "lies within " + inflation +
+                             " of a wall, an obstacle, the map's occupied cells or the planner grid's edge, "
+                             "where that grid is blocked: ";
   // Without a dock of its own the robot's start is the dock, where every errand ends.
-  const bool start_is_dock = !s.places.contains(run.missions.dock_place);
-  if (start_is_dock && !run.missions.errands.empty()) {
-    const Eigen::Vector2i cell = *planner.cell_of(run.sim.robot.start.p_W);
-    places.that(!planner.blocked(cell.x(), cell.y()), &run.sim.robot.start, "robot.start",
-                "is the dock (no place is named dock) and lies within " + inflation +
-                    " of a wall, an obstacle, the map's occupied cells or the planner grid's edge, where "
-                    "that grid is blocked: no errand could end back here (move it farther away, name a "
-                    "dock among the places, or lower planner.inflation_margin)");
+  if (!s.places.contains(run.missions.dock_place) && !run.missions.errands.empty()) {
+    places.that(!blocked(cell_of(run.sim.robot.start)), &run.sim.robot.start, "robot.start",
+                "is the dock (no place is named dock) and " + within +
+                    "no errand could end back here (move it farther away, name a dock among the places, or "
+                    "lower planner.inflation_margin)");
   }
   for (const auto& [name, pose] : s.places) {
-    const Eigen::Vector2i cell = *planner.cell_of(pose.p_W);
-    if (planner.blocked(cell.x(), cell.y())) {
+    const Eigen::Vector2i cell = cell_of(pose);
+    if (blocked(cell)) {
       places.that(false, &pose, "places." + name,
-                  "lies within " + inflation +
-                      " of a wall, an obstacle, the map's occupied cells or the planner grid's edge, where "
-                      "that grid is blocked: no plan can end here (move it farther away, or lower "
-                      "planner.inflation_margin)");
+                  within + "no plan can end here (move it farther away, or lower planner.inflation_margin)");
     } else {
       places.that(reached.contains(cell.x(), cell.y()), &pose, "places." + name,
                   "cannot be reached from robot.start: the walls, obstacles and the map's occupied cells, "

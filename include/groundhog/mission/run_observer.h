@@ -19,8 +19,8 @@
 namespace groundhog::mission {
 
 /// How one errand (or route leg) ended. Expected outcomes, not errors. A time-out says why: hurt again and
-/// again in one place, stuck where it stood, or still under way (kTimedOut).
-/// How an errand or route leg ended; kDayEnded: midnight came first, before it was done or begun.
+/// again in one place, stuck where it stood, or still under way (kTimedOut); kDayEnded: midnight came
+/// before it was done or begun.
 enum class ErrandStatus { kDone, kTimedOut, kNoPath, kStuck, kHurtRepeatedly, kDayEnded };
 const char* errand_status_name(ErrandStatus status);
 
